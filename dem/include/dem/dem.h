@@ -9,5 +9,6 @@
 #include <dem/part.h>
 #include <dem/insert.h>
 #include <dem/io.h>
+#include <dem/wear.h>
 
 #endif

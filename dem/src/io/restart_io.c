@@ -596,39 +596,6 @@ done:
     return rc;
 }
 
-/* dem_parts_state_unpack leaves the part histories in a stash, drops the part candidate list
- * and invalidates the neighbour list, so that the next step rebuilds both. That rebuild would
- * re-sort the store a step earlier than the uninterrupted run does, and the trajectories part
- * from the first bit. So the list stays as read, and the candidate list is rebuilt here, now,
- * which attaches the stashed histories. A candidate list built now instead of at the last
- * rebuild lists every sphere within the skin of a part now, hence every contact until the next
- * rebuild, and evaluates them in the same (particle, part) order: the same forces. The rebuild
- * also resets each part's reference pose and plane reach (the rebuild criterion for moving
- * parts), which are put back as unpacked.
- * TODO(#2): the parts module could store its candidate list verbatim (as the neighbour list is
- * here) and skip the invalidation; then this goes. */
-static int restore_part_candidates(dem_ctx *ctx, const rstate *r)
-{
-    ctx->nl.cell = r->cell; /* undo dem_nlist_invalidate */
-    struct dem_parts *P = ctx->parts;
-    if (!P || P->n == 0) return DEM_OK;
-    double (*keep)[3 + 9 + 1] = malloc((size_t)P->n * sizeof *keep);
-    if (!keep) return DEM_FAIL(ctx, DEM_E_NOMEM, "restart: out of memory");
-    for (int k = 0; k < P->n; k++) {
-        memcpy(keep[k], P->p[k].pos0, 3 * sizeof(double));
-        memcpy(keep[k] + 3, P->p[k].R0, 9 * sizeof(double));
-        keep[k][12] = P->p[k].plane_reach;
-    }
-    int rc = dem_parts_rebuild(ctx);
-    for (int k = 0; k < P->n; k++) {
-        memcpy(P->p[k].pos0, keep[k], 3 * sizeof(double));
-        memcpy(P->p[k].R0, keep[k] + 3, 9 * sizeof(double));
-        P->p[k].plane_reach = keep[k][12];
-    }
-    free(keep);
-    return rc;
-}
-
 /* Grow *p to hold need elements when its capacity *cap is smaller (never shrinks). */
 static int grow_to(void **p, size_t *cap, size_t need, size_t elem)
 {
@@ -729,8 +696,10 @@ static int apply(dem_ctx *ctx, rstate *r, const char *path)
     memcpy(gsl_rng_state(ctx->rng), r->rng, r->rng_n);
 
     int rc;
+    /* unpack (after init) rebuilds the part candidate list at once and attaches the saved
+     * histories, keeping the neighbour list as read: a forced list rebuild would re-sort the
+     * store a step earlier than the uninterrupted run does (part_state.c) */
     if ((rc = dem_parts_state_unpack(ctx, r->parts, r->parts_n))) return rc;
-    if ((rc = restore_part_candidates(ctx, r))) return rc;
     if ((rc = dem_inserts_state_unpack(ctx, r->ins, r->ins_n)))
         return rc;
     return DEM_OK;

@@ -55,8 +55,8 @@ static void rec_free(dem_part_rec *r)
 {
     if (r->geom) dGeomDestroy(r->geom);
     if (r->tmdata) dGeomTriMeshDataDestroy(r->tmdata);
-    void *arrs[] = {r->vert, r->tri, r->tri_n, r->nbr, r->join, r->stamp, r->slot_of, r->tri_fn,
-                    r->tri_ft, r->tri_shear, r->tri_archard, r->tri_imp};
+    void *arrs[] = {r->vert, r->tri, r->tri_n, r->nbr, r->join, r->tri_fn, r->tri_ft,
+                    r->tri_shear, r->tri_archard, r->tri_imp, r->wear_W, r->wear_L, r->wear_J};
     for (size_t k = 0; k < sizeof arrs / sizeof arrs[0]; k++) free(arrs[k]);
 }
 
@@ -68,9 +68,10 @@ void dem_parts_free(dem_ctx *ctx)
     free(P->p);
     dGeomDestroy(P->sphere);
     dSpaceDestroy(P->space);
+    dem_parts_scratch_free(P);
     void *arrs[] = {P->c_i, P->c_part, P->c_id, P->c_t0, P->c_nt, P->c_slot, P->c_act, P->ctri,
-                    P->c_start, P->col, P->scr_d2, P->scr_q, P->scr_t, P->scr_up, P->scr_best, P->touch_part,
-                    P->touch_tri, P->stash, P->coef};
+                    P->c_start, P->col, P->out, P->nout, P->touch_part, P->touch_tri, P->stash,
+                    P->coef};
     for (size_t k = 0; k < sizeof arrs / sizeof arrs[0]; k++) free(arrs[k]);
     free(P);
     ctx->parts = NULL;

@@ -19,15 +19,20 @@
  * flat tessellation that is exactly the analytic plane's contact whether the sphere sits over a
  * face, an edge or a vertex; at a concave corner each face keeps its own contact.
  *
- * Serial by design: the part loads (force, torque, per-triangle sums) would need a per-thread
- * copy of every part's triangle arrays to stay deterministic, and the ODE queries would need
- * per-thread spheres and ODE thread data; wall contacts are a surface fraction of all contacts,
- * and the candidate loop does nothing but these contacts. Summation order is the candidate
- * order (particle index, then part), fixed between rebuilds. */
+ * Threads (dem_parts_forces): each thread evaluates a static block of candidates -- geometry,
+ * history slots, the law -- into that candidate's own output slots (dem_pout), with its own
+ * scratch and its own ODE query sphere (ODE's sphere-cylinder test reads the shared cylinder
+ * geom and writes nothing in it; the mesh queries of a rebuild stay serial, since OPCODE's
+ * collider cache is per ODE thread data). Then one serial pass adds the outputs to the
+ * particles, the part loads and the per-triangle sums in candidate order (particle index, then
+ * part), fixed between rebuilds. So the result does not depend on the thread count at all, and
+ * the part loads need no per-thread copies of the triangle arrays. The serial pass is a few
+ * additions per contact; the contact evaluation (about 100 ns each) is what runs in parallel. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include <omp.h>
 #include <ode/ode.h>
 
 #include "contact/hertz_mindlin.h"
@@ -272,6 +277,60 @@ static int stash_history(struct dem_parts *P)
     return DEM_OK;
 }
 
+/* Make *p hold at least need elements when cap (in candidates or triangles) is below need. */
+static int grow_exact(void **p, size_t cap, size_t need, size_t elem)
+{
+    if (need <= cap && *p) return DEM_OK;
+    void *q = realloc(*p, (need ? need : 1) * elem);
+    if (!q) return DEM_E_NOMEM;
+    *p = q;
+    return DEM_OK;
+}
+
+/* Per-thread scratch for nthr threads, each for candidates of up to max_nt triangles. */
+static int ensure_scratch(struct dem_parts *P, int nthr, size_t max_nt)
+{
+    if (P->nscr < nthr) {
+        dem_pscr *q = realloc(P->scr, (size_t)nthr * sizeof *q);
+        if (!q) return DEM_E_NOMEM;
+        P->scr = q;
+        for (int t = P->nscr; t < nthr; t++) {
+            memset(&q[t], 0, sizeof q[t]);
+            q[t].sphere = dCreateSphere(0, 1.0);
+        }
+        P->nscr = nthr;
+    }
+    for (int t = 0; t < P->nscr; t++) {
+        dem_pscr *w = &P->scr[t];
+        if (max_nt <= w->cap) continue;
+        const size_t nc = max_nt > 2 * w->cap ? max_nt : 2 * w->cap;
+        if (grow_exact((void **)&w->d2, 0, nc, sizeof *w->d2) ||
+            grow_exact((void **)&w->q, 0, 3 * nc, sizeof *w->q) ||
+            grow_exact((void **)&w->t, 0, nc, sizeof *w->t) ||
+            grow_exact((void **)&w->up, 0, nc, sizeof *w->up) ||
+            grow_exact((void **)&w->best, 0, nc, sizeof *w->best))
+            return DEM_E_NOMEM;
+        w->cap = nc;
+    }
+    return DEM_OK;
+}
+
+void dem_parts_scratch_free(struct dem_parts *P)
+{
+    for (int t = 0; t < P->nscr; t++) {
+        dem_pscr *w = &P->scr[t];
+        free(w->d2);
+        free(w->q);
+        free(w->t);
+        free(w->up);
+        free(w->best);
+        if (w->sphere) dGeomDestroy(w->sphere);
+    }
+    free(P->scr);
+    P->scr = NULL;
+    P->nscr = 0;
+}
+
 int dem_parts_rebuild(dem_ctx *ctx)
 {
     struct dem_parts *P = ctx->parts;
@@ -355,23 +414,12 @@ int dem_parts_rebuild(dem_ctx *ctx)
     for (int a = 0; a < ctx->nmat; a++)
         for (int b = 0; b < ctx->nmat; b++)
             dem_hm_coef_of(dem_pair_of(ctx, a, b), (dem_hm_coef *)P->coef + a * DEM_MAX_MATERIALS + b);
-    /* scratch for the step: no allocation until the next rebuild */
-    if (max_nt > P->cap_scr) {
-        size_t nc = max_nt, dummy;
-        int fail = 0;
-        dummy = P->cap_scr;
-        fail |= dem_parts_grow((void **)&P->scr_d2, &dummy, nc, sizeof *P->scr_d2);
-        dummy = P->cap_scr;
-        fail |= dem_parts_grow((void **)&P->scr_q, &dummy, 3 * nc, sizeof *P->scr_q);
-        dummy = P->cap_scr;
-        fail |= dem_parts_grow((void **)&P->scr_t, &dummy, nc, sizeof *P->scr_t);
-        dummy = P->cap_scr;
-        fail |= dem_parts_grow((void **)&P->scr_up, &dummy, nc, sizeof *P->scr_up);
-        dummy = P->cap_scr;
-        fail |= dem_parts_grow((void **)&P->scr_best, &dummy, nc, sizeof *P->scr_best);
-        if (fail) return DEM_FAIL(ctx, DEM_E_NOMEM, "part contact scratch");
-        P->cap_scr = nc;
-    }
+    /* scratch and outputs for the step, per thread: no allocation until the next rebuild */
+    if (ensure_scratch(P, ctx->n_threads, max_nt) ||
+        grow_exact((void **)&P->out, P->cap_out, DEM_PSLOTS * P->ncand, sizeof *P->out) ||
+        grow_exact((void **)&P->nout, P->cap_out, P->ncand, sizeof *P->nout))
+        return DEM_FAIL(ctx, DEM_E_NOMEM, "part contact scratch");
+    if (P->ncand > P->cap_out) P->cap_out = P->ncand;
     size_t need = DEM_PSLOTS * P->ncand, c1 = P->cap_touch, c2 = P->cap_touch;
     if (dem_parts_grow((void **)&P->touch_part, &c1, need, sizeof *P->touch_part) ||
         dem_parts_grow((void **)&P->touch_tri, &c2, need, sizeof *P->touch_tri))
@@ -425,75 +473,84 @@ static inline int find_root(int32_t *up, int32_t j)
     return j;
 }
 
-/* Contacts of the sphere (c, rad) with mesh part r over the candidate triangles tris[0..nt).
- * Returns the number written to out (<= DEM_PSLOTS, the deepest patches first cut). */
-static int mesh_contacts(struct dem_parts *P, dem_part_rec *r, const double c[3], double rad,
+/* Index of triangle u among the in-contact triangles t[0..k) (ascending, because the candidate
+ * triangles are: query_tris sorts them), or -1. */
+static int32_t find_tri(const uint32_t *t, int32_t k, uint32_t u)
+{
+    int32_t lo = 0, hi = k;
+    while (lo < hi) {
+        const int32_t m = lo + (hi - lo) / 2;
+        if (t[m] < u) lo = m + 1;
+        else hi = m;
+    }
+    return lo < k && t[lo] == u ? lo : -1;
+}
+
+/* Contacts of the sphere (c, rad) with mesh part r over the candidate triangles tris[0..nt)
+ * (ascending), with the thread's scratch w. Returns the number written to out (<= DEM_PSLOTS,
+ * the deepest patches first cut). Reads r only. */
+static int mesh_contacts(dem_pscr *w, const dem_part_rec *r, const double c[3], double rad,
                          const uint32_t *tris, uint32_t nt, pcontact *out)
 {
     double cl[3];
     to_local(r, c, cl);
     const double r2 = rad * rad;
-    if (++r->gen == 0) { /* generation counter wrapped: forget all stamps once */
-        memset(r->stamp, 0, r->nt * sizeof *r->stamp);
-        r->gen = 1;
-    }
-    const uint32_t gen = r->gen;
     int32_t k = 0;
     for (uint32_t m = 0; m < nt; m++) {
         const uint32_t t = tris[m];
         const dTriIndex *v = r->tri + 3 * t;
-        double *q = P->scr_q + 3 * k;
+        double *q = w->q + 3 * k;
         dem_closest_on_triangle(cl, r->vert + 3 * v[0], r->vert + 3 * v[1], r->vert + 3 * v[2], q);
         const double d[3] = {cl[0] - q[0], cl[1] - q[1], cl[2] - q[2]};
         const double d2 = dot3(d, d);
         if (d2 >= r2) continue;
-        P->scr_d2[k] = d2;
-        P->scr_t[k] = t;
-        P->scr_up[k] = k;
-        r->stamp[t] = gen;
-        r->slot_of[t] = k;
+        w->d2[k] = d2;
+        w->t[k] = t;
+        w->up[k] = k;
         k++;
     }
     if (k == 0) return 0;
     /* patches: union across joinable edges between in-contact triangles */
     for (int32_t j = 0; j < k; j++) {
-        const uint32_t t = P->scr_t[j];
+        const uint32_t t = w->t[j];
         for (int e = 0; e < 3; e++) {
             const int32_t u = r->nbr[3 * t + e];
-            if (u < 0 || !r->join[3 * t + e] || r->stamp[u] != gen) continue;
-            int32_t a = find_root(P->scr_up, j), b = find_root(P->scr_up, r->slot_of[u]);
-            if (a != b) P->scr_up[a > b ? a : b] = a < b ? a : b; /* lower index is the root */
+            if (u < 0 || !r->join[3 * t + e]) continue;
+            const int32_t ju = find_tri(w->t, k, (uint32_t)u);
+            if (ju < 0) continue;
+            int32_t a = find_root(w->up, j), b = find_root(w->up, ju);
+            if (a != b) w->up[a > b ? a : b] = a < b ? a : b; /* lower index is the root */
         }
     }
-    for (int32_t j = 0; j < k; j++) P->scr_best[j] = -1;
+    for (int32_t j = 0; j < k; j++) w->best[j] = -1;
     for (int32_t j = 0; j < k; j++) {
-        int32_t a = find_root(P->scr_up, j);
-        if (P->scr_best[a] < 0 || P->scr_d2[j] < P->scr_d2[P->scr_best[a]]) P->scr_best[a] = j;
+        int32_t a = find_root(w->up, j);
+        if (w->best[a] < 0 || w->d2[j] < w->d2[w->best[a]]) w->best[a] = j;
     }
     int nout = 0;
     for (int32_t j = 0; j < k; j++) {
-        if (P->scr_up[j] != j) continue;
-        const int32_t b = P->scr_best[j];
+        if (w->up[j] != j) continue;
+        const int32_t b = w->best[j];
         pcontact pc;
-        const double *q = P->scr_q + 3 * b;
+        const double *q = w->q + 3 * b;
         const double dl[3] = {cl[0] - q[0], cl[1] - q[1], cl[2] - q[2]};
-        pc.dist = sqrt(P->scr_d2[b]);
+        pc.dist = sqrt(w->d2[b]);
         double nl[3];
         if (pc.dist > 1e-12 * rad) {
             for (int m = 0; m < 3; m++) nl[m] = dl[m] / pc.dist;
         } else { /* centre on the surface: the face normal */
-            memcpy(nl, r->tri_n + 3 * P->scr_t[b], sizeof nl);
+            memcpy(nl, r->tri_n + 3 * w->t[b], sizeof nl);
         }
         rot(r->R, nl, pc.n);
         to_world(r, q, pc.q);
-        pc.tri = P->scr_t[b];
+        pc.tri = w->t[b];
         if (nout < DEM_PSLOTS) {
             out[nout++] = pc;
         } else { /* keep the deepest: replace the shallowest if this one is deeper */
-            int w = 0;
+            int wi = 0;
             for (int m = 1; m < nout; m++)
-                if (out[m].dist > out[w].dist) w = m;
-            if (pc.dist < out[w].dist) out[w] = pc;
+                if (out[m].dist > out[wi].dist) wi = m;
+            if (pc.dist < out[wi].dist) out[wi] = pc;
         }
     }
     return nout;
@@ -534,6 +591,143 @@ static void match_slots(const pcontact *pc, int nc, double *slot, unsigned char 
     for (int k = 0; k < nc; k++) memcpy(slot + use[k] * DEM_PSLOT_D + DEM_HIST, pc[k].n, 3 * sizeof *slot);
 }
 
+/* Evaluate candidate e (geometry, history slots, law) into its outputs P->out[e * DEM_PSLOTS
+ * + k], k < P->nout[e]. Writes only candidate e's slots and outputs and the scratch w, so
+ * candidates can be evaluated on any thread. Returns -1 for a stale candidate. */
+static int eval_cand(struct dem_parts *P, const dem_store *s, double dt, size_t e, dem_pscr *w)
+{
+    P->nout[e] = 0;
+    const size_t i = (size_t)P->c_i[e];
+    if (i >= s->n || s->id[i] != P->c_id[e]) return -1;
+    const dem_part_rec *r = &P->p[P->c_part[e]];
+    const double c[3] = {s->x[i], s->y[i], s->z[i]}, rad = s->r[i];
+    pcontact pc[DEM_PSLOTS];
+    int nc = 0;
+    switch (r->shape) {
+    case DEM_PART_PLANE: {
+        const double *n = r->wn;
+        const double sd = dot3(n, c) - r->wd;
+        if (sd < rad) {
+            memcpy(pc[0].n, n, sizeof pc[0].n);
+            pc[0].dist = sd;
+            for (int m = 0; m < 3; m++) pc[0].q[m] = c[m] - sd * n[m];
+            double ql[3];
+            to_local(r, pc[0].q, ql);
+            pc[0].tri = attribute(r, ql, NULL);
+            nc = 1;
+        }
+        break;
+    }
+    case DEM_PART_BOX: {
+        double l[3], ql[3], nl[3];
+        to_local(r, c, l);
+        const double d = box_closest(r->half, l, ql, nl);
+        if (d < rad) {
+            pc[0].dist = d;
+            rot(r->R, nl, pc[0].n);
+            to_world(r, ql, pc[0].q);
+            pc[0].tri = attribute(r, ql, nl);
+            nc = 1;
+        }
+        break;
+    }
+    case DEM_PART_CYLINDER: {
+        dGeomSphereSetRadius(w->sphere, rad);
+        dGeomSetPosition(w->sphere, c[0], c[1], c[2]);
+        dContactGeom cg;
+        /* dCollide(sphere, cylinder): normal points from the cylinder into the sphere, depth is
+         * the overlap */
+        if (dCollide(w->sphere, r->geom, 1, &cg, sizeof cg) > 0 && cg.depth > 0) {
+            double nn = sqrt(cg.normal[0] * cg.normal[0] + cg.normal[1] * cg.normal[1] +
+                             cg.normal[2] * cg.normal[2]);
+            for (int m = 0; m < 3; m++) pc[0].n[m] = cg.normal[m] / nn;
+            pc[0].dist = rad - cg.depth;
+            for (int m = 0; m < 3; m++) pc[0].q[m] = c[m] - pc[0].dist * pc[0].n[m];
+            double ql[3];
+            to_local(r, pc[0].q, ql);
+            pc[0].tri = attribute(r, ql, NULL);
+            nc = 1;
+        }
+        break;
+    }
+    default:
+        nc = mesh_contacts(w, r, c, rad, P->ctri + P->c_t0[e], P->c_nt[e], pc);
+        break;
+    }
+    double *slot = P->c_slot + e * DEM_PSLOTS * DEM_PSLOT_D;
+    unsigned char *act = P->c_act + e * DEM_PSLOTS;
+    int use[DEM_PSLOTS];
+    if (r->shape != DEM_PART_TRIMESH) {
+        /* one contact at most: slot 0, history cleared when the contact ends */
+        use[0] = 0;
+        if (nc != act[0]) {
+            memset(slot, 0, DEM_PSLOT_D * sizeof *slot);
+            act[0] = (unsigned char)nc;
+        }
+    } else {
+        match_slots(pc, nc, slot, act, use);
+    }
+    if (!nc) return 0;
+    const dem_hm_coef *cf =
+        (const dem_hm_coef *)P->coef + s->mat[i] * DEM_MAX_MATERIALS + r->material;
+    const double wi[3] = {s->wx[i], s->wy[i], s->wz[i]}, vi[3] = {s->vx[i], s->vy[i], s->vz[i]};
+    const int wear = r->wear_W != NULL;
+    for (int k = 0; k < nc; k++) {
+        dem_pout *out = P->out + e * DEM_PSLOTS + k;
+        dem_cgeom g;
+        for (int m = 0; m < 3; m++) g.n[m] = -pc[k].n[m]; /* from the particle to the part */
+        g.delta = rad - pc[k].dist;
+        g.R_star = rad;
+        g.m_star = s->m[i];
+        g.li = pc[k].dist > 0 ? pc[k].dist : 0.0;
+        g.lj = 0.0;
+        g.Ri = rad;
+        g.Rj = 0.0;
+        g.I_roll = cf->rolling == DEM_ROLL_EPSD ? 1.0 / s->inv_I[i] + s->m[i] * rad * rad : 0.0;
+        /* velocity of the part's material point at q: v + w x (q - pos) */
+        const double rq[3] = {pc[k].q[0] - r->pos[0], pc[k].q[1] - r->pos[1],
+                              pc[k].q[2] - r->pos[2]};
+        double wxr[3], wxn[3];
+        dem_cross(r->w, rq, wxr);
+        dem_cross(wi, g.n, wxn);
+        for (int m = 0; m < 3; m++) {
+            g.vrel[m] = vi[m] + g.li * wxn[m] - (r->v[m] + wxr[m]);
+            g.wrel[m] = wi[m] - r->w[m];
+        }
+        dem_cforce o;
+        dem_hm_eval_coef(cf, &g, slot + use[k] * DEM_PSLOT_D, dt, &o);
+        out->diss = o.Pdiss * dt;
+        /* energy account: elastic energy now stored, and the work the moving part does on the
+         * particle over the step (reaction -F at the centre c and couple -Ti on a part moving
+         * with v + w x (c - pos), w) */
+        out->U = dem_hm_elastic_energy(cf, g.R_star, g.delta, slot + use[k] * DEM_PSLOT_D);
+        {
+            const double rcp[3] = {c[0] - r->pos[0], c[1] - r->pos[1], c[2] - r->pos[2]};
+            double wxc[3];
+            dem_cross(r->w, rcp, wxc);
+            out->win = (o.F[0] * (r->v[0] + wxc[0]) + o.F[1] * (r->v[1] + wxc[1]) +
+                        o.F[2] * (r->v[2] + wxc[2]) + o.Ti[0] * r->w[0] + o.Ti[1] * r->w[1] +
+                        o.Ti[2] * r->w[2]) * dt;
+        }
+        memcpy(out->F, o.F, sizeof out->F);
+        memcpy(out->Ti, o.Ti, sizeof out->Ti);
+        /* per triangle: tangential force F + fn n (F = -fn n + F_t) and slip velocity */
+        double ft[3];
+        for (int m = 0; m < 3; m++) ft[m] = o.F[m] + o.fn * g.n[m];
+        const double vn = dot3(g.vrel, g.n);
+        const double vt[3] = {g.vrel[0] - vn * g.n[0], g.vrel[1] - vn * g.n[1],
+                              g.vrel[2] - vn * g.n[2]};
+        out->fn = o.fn;
+        out->ftm = sqrt(dot3(ft, ft));
+        out->vtm = sqrt(dot3(vt, vt));
+        /* wear: friction power |F_t . v_t| (Archard's sliding work, dem/wear.h) */
+        out->slide = wear ? fabs(dot3(ft, vt)) : 0.0;
+        out->tri = pc[k].tri;
+    }
+    P->nout[e] = (unsigned char)nc;
+    return 0;
+}
+
 int dem_parts_forces(dem_ctx *ctx)
 {
     struct dem_parts *P = ctx->parts;
@@ -553,154 +747,75 @@ int dem_parts_forces(dem_ctx *ctx)
         r->ncontacts = 0;
         if (r->shape == DEM_PART_PLANE) plane_world(r, r->R, r->pos, r->wn, r->wp, &r->wd);
     }
+    const size_t nc = P->ncand;
+    if (nc == 0) {
+        ctx->U_parts = 0.0;
+        return DEM_OK;
+    }
+    /* the scratch was sized at the rebuild for the thread count of then */
+    int nthr = ctx->n_threads < P->nscr ? ctx->n_threads : P->nscr;
+    if (nc < 64 || nthr < 1) nthr = 1;
+#pragma omp parallel num_threads(nthr) if (nthr > 1)
+    {
+        const int t = nthr > 1 ? omp_get_thread_num() : 0;
+        dem_pscr *w = &P->scr[t];
+        const size_t e0 = nc * (size_t)t / (size_t)nthr, e1 = nc * (size_t)(t + 1) / (size_t)nthr;
+        w->fail = 0;
+        for (size_t e = e0; e < e1; e++)
+            if (eval_cand(P, s, dt, e, w)) {
+                w->fail = 1;
+                w->bad = e;
+                break;
+            }
+    }
+    for (int t = 0; t < nthr; t++)
+        if (P->scr[t].fail)
+            return DEM_FAIL(ctx, DEM_E_INTERNAL, "part candidate %zu is stale (particle %lld)",
+                            P->scr[t].bad, (long long)P->c_id[P->scr[t].bad]);
+    /* sums in candidate order */
     double diss = 0.0, Uel = 0.0, win = 0.0;
-    for (size_t e = 0; e < P->ncand; e++) {
+    for (size_t e = 0; e < nc; e++) {
+        const int ne = P->nout[e];
+        if (!ne) continue;
         const size_t i = (size_t)P->c_i[e];
-        if (i >= s->n || s->id[i] != P->c_id[e])
-            return DEM_FAIL(ctx, DEM_E_INTERNAL, "part candidate %zu is stale (particle %lld)", e,
-                            (long long)P->c_id[e]);
         dem_part_rec *r = &P->p[P->c_part[e]];
-        const double c[3] = {s->x[i], s->y[i], s->z[i]}, rad = s->r[i];
-        pcontact pc[DEM_PSLOTS];
-        int nc = 0;
-        switch (r->shape) {
-        case DEM_PART_PLANE: {
-            const double *n = r->wn;
-            const double sd = dot3(n, c) - r->wd;
-            if (sd < rad) {
-                memcpy(pc[0].n, n, sizeof pc[0].n);
-                pc[0].dist = sd;
-                for (int m = 0; m < 3; m++) pc[0].q[m] = c[m] - sd * n[m];
-                double ql[3];
-                to_local(r, pc[0].q, ql);
-                pc[0].tri = attribute(r, ql, NULL);
-                nc = 1;
-            }
-            break;
-        }
-        case DEM_PART_BOX: {
-            double l[3], ql[3], nl[3];
-            to_local(r, c, l);
-            const double d = box_closest(r->half, l, ql, nl);
-            if (d < rad) {
-                pc[0].dist = d;
-                rot(r->R, nl, pc[0].n);
-                to_world(r, ql, pc[0].q);
-                pc[0].tri = attribute(r, ql, nl);
-                nc = 1;
-            }
-            break;
-        }
-        case DEM_PART_CYLINDER: {
-            dGeomSphereSetRadius(P->sphere, rad);
-            dGeomSetPosition(P->sphere, c[0], c[1], c[2]);
-            dContactGeom cg;
-            /* dCollide(sphere, cylinder): normal points from the cylinder into the sphere,
-             * depth is the overlap */
-            if (dCollide(P->sphere, r->geom, 1, &cg, sizeof cg) > 0 && cg.depth > 0) {
-                double nn = sqrt(cg.normal[0] * cg.normal[0] + cg.normal[1] * cg.normal[1] +
-                                 cg.normal[2] * cg.normal[2]);
-                for (int m = 0; m < 3; m++) pc[0].n[m] = cg.normal[m] / nn;
-                pc[0].dist = rad - cg.depth;
-                for (int m = 0; m < 3; m++) pc[0].q[m] = c[m] - pc[0].dist * pc[0].n[m];
-                double ql[3];
-                to_local(r, pc[0].q, ql);
-                pc[0].tri = attribute(r, ql, NULL);
-                nc = 1;
-            }
-            break;
-        }
-        default:
-            nc = mesh_contacts(P, r, c, rad, P->ctri + P->c_t0[e], P->c_nt[e], pc);
-            break;
-        }
-        double *slot = P->c_slot + e * DEM_PSLOTS * DEM_PSLOT_D;
-        unsigned char *act = P->c_act + e * DEM_PSLOTS;
-        int use[DEM_PSLOTS];
-        if (r->shape != DEM_PART_TRIMESH) {
-            /* one contact at most: slot 0, history cleared when the contact ends */
-            use[0] = 0;
-            if (nc != act[0]) {
-                memset(slot, 0, DEM_PSLOT_D * sizeof *slot);
-                act[0] = (unsigned char)nc;
-            }
-        } else {
-            match_slots(pc, nc, slot, act, use);
-        }
-        if (!nc) continue;
-        const dem_hm_coef *cf =
-            (const dem_hm_coef *)P->coef + s->mat[i] * DEM_MAX_MATERIALS + r->material;
-        const double wi[3] = {s->wx[i], s->wy[i], s->wz[i]}, vi[3] = {s->vx[i], s->vy[i], s->vz[i]};
-        for (int k = 0; k < nc; k++) {
-            dem_cgeom g;
-            for (int m = 0; m < 3; m++) g.n[m] = -pc[k].n[m]; /* from the particle to the part */
-            g.delta = rad - pc[k].dist;
-            g.R_star = rad;
-            g.m_star = s->m[i];
-            g.li = pc[k].dist > 0 ? pc[k].dist : 0.0;
-            g.lj = 0.0;
-            g.Ri = rad;
-            g.Rj = 0.0;
-            g.I_roll = cf->rolling == DEM_ROLL_EPSD ? 1.0 / s->inv_I[i] + s->m[i] * rad * rad : 0.0;
-            /* velocity of the part's material point at q: v + w x (q - pos) */
-            const double rq[3] = {pc[k].q[0] - r->pos[0], pc[k].q[1] - r->pos[1],
-                                  pc[k].q[2] - r->pos[2]};
-            double wxr[3], wxn[3];
-            dem_cross(r->w, rq, wxr);
-            dem_cross(wi, g.n, wxn);
-            for (int m = 0; m < 3; m++) {
-                g.vrel[m] = vi[m] + g.li * wxn[m] - (r->v[m] + wxr[m]);
-                g.wrel[m] = wi[m] - r->w[m];
-            }
-            dem_cforce o;
-            dem_hm_eval_coef(cf, &g, slot + use[k] * DEM_PSLOT_D, dt, &o);
-            diss += o.Pdiss * dt;
-            /* energy account: elastic energy now stored, and the work the moving part does on
-             * the particle over the step (reaction -F at the centre c and couple -Ti on a part
-             * moving with v + w x (c - pos), w) */
-            Uel += dem_hm_elastic_energy(cf, g.R_star, g.delta, slot + use[k] * DEM_PSLOT_D);
-            {
-                const double rcp[3] = {c[0] - r->pos[0], c[1] - r->pos[1], c[2] - r->pos[2]};
-                double wxc[3];
-                dem_cross(r->w, rcp, wxc);
-                win += (o.F[0] * (r->v[0] + wxc[0]) + o.F[1] * (r->v[1] + wxc[1]) +
-                        o.F[2] * (r->v[2] + wxc[2]) + o.Ti[0] * r->w[0] + o.Ti[1] * r->w[1] +
-                        o.Ti[2] * r->w[2]) * dt;
-            }
-            s->fx[i] += o.F[0];
-            s->fy[i] += o.F[1];
-            s->fz[i] += o.F[2];
-            s->tx[i] += o.Ti[0];
-            s->ty[i] += o.Ti[1];
-            s->tz[i] += o.Ti[2];
-            /* reaction on the part: -F at the particle centre and -Ti, i.e. the exact opposite
-             * of the contact's moment on the particle about the torque point */
-            const double rc[3] = {c[0] - r->tpoint[0], c[1] - r->tpoint[1], c[2] - r->tpoint[2]};
+        /* reaction on the part: -F at the particle centre and -Ti, i.e. the exact opposite of
+         * the contact's moment on the particle about the torque point */
+        const double rc[3] = {s->x[i] - r->tpoint[0], s->y[i] - r->tpoint[1],
+                              s->z[i] - r->tpoint[2]};
+        for (int k = 0; k < ne; k++) {
+            const dem_pout *o = P->out + e * DEM_PSLOTS + k;
+            diss += o->diss;
+            Uel += o->U;
+            win += o->win;
+            s->fx[i] += o->F[0];
+            s->fy[i] += o->F[1];
+            s->fz[i] += o->F[2];
+            s->tx[i] += o->Ti[0];
+            s->ty[i] += o->Ti[1];
+            s->tz[i] += o->Ti[2];
             double m1[3];
-            dem_cross(rc, o.F, m1);
+            dem_cross(rc, o->F, m1);
             for (int m = 0; m < 3; m++) {
-                r->F[m] -= o.F[m];
-                r->T[m] -= m1[m] + o.Ti[m];
+                r->F[m] -= o->F[m];
+                r->T[m] -= m1[m] + o->Ti[m];
             }
             r->ncontacts++;
-            /* per triangle */
-            double ft[3];
-            for (int m = 0; m < 3; m++) ft[m] = o.F[m] + o.fn * g.n[m];
-            const double ftm = sqrt(dot3(ft, ft));
-            const double vn = dot3(g.vrel, g.n);
-            const double vt[3] = {g.vrel[0] - vn * g.n[0], g.vrel[1] - vn * g.n[1],
-                                  g.vrel[2] - vn * g.n[2]};
-            const double vtm = sqrt(dot3(vt, vt));
-            const uint32_t t = pc[k].tri;
+            const uint32_t t = o->tri;
             if (r->tri_fn[t] == 0 && r->tri_ft[t] == 0 && P->ntouch < P->cap_touch) {
                 P->touch_part[P->ntouch] = P->c_part[e];
                 P->touch_tri[P->ntouch++] = t;
             }
-            r->tri_fn[t] += o.fn;
-            r->tri_ft[t] += ftm;
-            r->tri_shear[t] += ftm * vtm * dt;
-            r->tri_archard[t] += o.fn * vtm * dt;
-            r->tri_imp[t] += o.fn * dt;
+            r->tri_fn[t] += o->fn;
+            r->tri_ft[t] += o->ftm;
+            r->tri_shear[t] += o->ftm * o->vtm * dt;
+            r->tri_archard[t] += o->fn * o->vtm * dt;
+            r->tri_imp[t] += o->fn * dt;
+            if (r->wear_W) {
+                r->wear_W[t] += o->slide * dt;
+                r->wear_L[t] += o->fn * o->vtm * dt;
+                r->wear_J[t] += o->fn * dt;
+            }
         }
     }
     ctx->dissipated += diss;

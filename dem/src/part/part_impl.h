@@ -54,9 +54,6 @@ typedef struct {
     int32_t *nbr;      /* 3 nt: triangle across edge k (v_k, v_k+1), -1 on a boundary */
     unsigned char *join; /* 3 nt: 1 if contacts across that edge merge (smooth or convex) */
     double smooth_angle;
-    uint32_t *stamp;   /* nt: evaluation generation that last saw the triangle in contact */
-    int32_t *slot_of;  /* nt: its index in the evaluation scratch */
-    uint32_t gen;
 
     /* pose and motion */
     double pos[3], R[9], v[3], w[3], tpoint[3];
@@ -70,7 +67,35 @@ typedef struct {
     long ncontacts;
     double *tri_fn, *tri_ft;                 /* nt */
     double *tri_shear, *tri_archard, *tri_imp; /* nt */
+
+    /* wear account (dem/wear.h), NULL until dem_part_set_wear: per triangle the sliding work
+     * sum |F_t . v_t| dt [J], the load-distance sum F_n |v_t| dt [N m] and the normal impulse
+     * sum F_n dt [N s]; Archard constants k_w (dimensionless) and hardness H [Pa] */
+    double *wear_W, *wear_L, *wear_J;
+    double wear_k, wear_H;
 } dem_part_rec;
+
+/* One evaluated sphere-part contact (dem_parts_forces computes these on the threads, one per
+ * slot of a candidate, and sums them into particles and parts serially in candidate order). */
+typedef struct {
+    double F[3], Ti[3];     /* force and torque on the particle [N], [N m] */
+    double fn, ftm, vtm;    /* normal force, |tangential force|, |tangential slip velocity| */
+    double slide;           /* |F_t . v_t| [W] (only for parts with wear) */
+    double diss, U, win;    /* dissipated energy, elastic energy, work of the moving part [J] */
+    uint32_t tri;           /* triangle that gets the load */
+} dem_pout;
+
+/* Evaluation scratch of one thread: mesh patch finding (sized for the largest candidate
+ * triangle count) and a query sphere for ODE's sphere-cylinder test. */
+typedef struct {
+    size_t cap;
+    double *d2, *q;
+    uint32_t *t;
+    int32_t *up, *best;
+    dGeomID sphere;
+    int fail;            /* a stale candidate was met (index of it + 1 in bad) */
+    size_t bad;
+} dem_pscr;
 
 /* A candidate's saved history, keyed by particle id (rebuilds, restarts); at most one per
  * (id, part). */
@@ -105,11 +130,13 @@ struct dem_parts {
     size_t ncol, cap_col;
     int col_fail;
 
-    /* evaluation scratch, sized at rebuild: the largest candidate triangle count */
-    size_t cap_scr;
-    double *scr_d2, *scr_q;
-    uint32_t *scr_t;
-    int32_t *scr_up, *scr_best;
+    /* evaluation scratch per thread, sized at rebuild (nscr threads) */
+    int nscr;
+    dem_pscr *scr;
+    /* contacts of the last evaluation: DEM_PSLOTS per candidate, nout[e] of them used */
+    dem_pout *out;
+    unsigned char *nout;
+    size_t cap_out;
 
     /* triangles whose loads were set at the last evaluation (zeroed at the next) */
     size_t ntouch, cap_touch;
@@ -133,6 +160,14 @@ int dem_parts_grow(void **p, size_t *cap, size_t need, size_t elem);
 
 /* Push the part's pose into its ODE geom. */
 void dem_part_sync_geom(dem_part_rec *r);
+
+/* part_contact.c */
+/* Free the per-thread evaluation scratch (and its ODE query spheres). */
+void dem_parts_scratch_free(struct dem_parts *P);
+
+/* wear.c */
+/* Allocate the zeroed wear arrays of r (nothing if it has them); DEM_E_NOMEM. */
+int dem_part_wear_alloc(dem_part_rec *r);
 
 /* part_mesh.c */
 /* Check a mesh (see dem_part_create_trimesh); `where` prefixes messages ("file.stl" or

@@ -138,10 +138,7 @@ int dem_mesh_topology(dem_part_rec *rec)
     rec->tri_n = malloc(3 * nt * sizeof *rec->tri_n);
     rec->nbr = malloc(3 * nt * sizeof *rec->nbr);
     rec->join = malloc(3 * nt);
-    rec->stamp = calloc(nt, sizeof *rec->stamp);
-    rec->slot_of = malloc(nt * sizeof *rec->slot_of);
-    if (!rec->tri_n || !rec->nbr || !rec->join || !rec->stamp || !rec->slot_of)
-        return DEM_E_NOMEM;
+    if (!rec->tri_n || !rec->nbr || !rec->join) return DEM_E_NOMEM;
     for (size_t t = 0; t < nt; t++) {
         const double *a = rec->vert + 3 * rec->tri[3 * t], *b = rec->vert + 3 * rec->tri[3 * t + 1],
                      *c = rec->vert + 3 * rec->tri[3 * t + 2];
@@ -162,7 +159,6 @@ int dem_mesh_topology(dem_part_rec *rec)
         }
     free(e);
     dem_mesh_join_flags(rec);
-    rec->gen = 0;
     return DEM_OK;
 }
 

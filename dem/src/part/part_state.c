@@ -1,6 +1,7 @@
 /* Restart state of the machine parts (part_state.h): a versioned native-endian blob. */
 #include "part/part_state.h"
 
+#include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -8,7 +9,9 @@
 #include "part/part_impl.h"
 
 static const char MAGIC[8] = {'D', 'E', 'M', 'P', 'A', 'R', 'T', 'S'};
-enum { STATE_VERSION = 1 };
+/* Version 2 adds the wear account of each part (dem/wear.h); version 1 blobs (no wear) are
+ * still read. */
+enum { STATE_VERSION = 2 };
 
 typedef struct {
     unsigned char *p;
@@ -64,6 +67,15 @@ static void pack_into(const dem_ctx *ctx, wbuf *w)
         put(w, r->tri_shear, r->nt * sizeof *r->tri_shear);
         put(w, r->tri_archard, r->nt * sizeof *r->tri_archard);
         put(w, r->tri_imp, r->nt * sizeof *r->tri_imp);
+        const int32_t wear = r->wear_W != NULL;
+        put(w, &wear, sizeof wear);
+        if (wear) {
+            put(w, &r->wear_k, sizeof r->wear_k);
+            put(w, &r->wear_H, sizeof r->wear_H);
+            put(w, r->wear_W, r->nt * sizeof *r->wear_W);
+            put(w, r->wear_L, r->nt * sizeof *r->wear_L);
+            put(w, r->wear_J, r->nt * sizeof *r->wear_J);
+        }
     }
     /* histories: active slots of the candidate list, and any not yet attached (a restart
      * unpacked before init) */
@@ -127,8 +139,8 @@ int dem_parts_state_unpack(dem_ctx *ctx, const void *buf, size_t len)
     get(&r, &n, sizeof n);
     if (r.bad || memcmp(magic, MAGIC, sizeof MAGIC))
         return DEM_FAIL(ctx, DEM_E_INPUT, "part state: not a part state blob");
-    if (ver != STATE_VERSION)
-        return DEM_FAIL(ctx, DEM_E_INPUT, "part state: version %u, this build reads %d", ver,
+    if (ver != 1 && ver != STATE_VERSION)
+        return DEM_FAIL(ctx, DEM_E_INPUT, "part state: version %u, this build reads 1..%d", ver,
                         STATE_VERSION);
     if (n != dem_part_count(ctx))
         return DEM_FAIL(ctx, DEM_E_INPUT, "part state: %d parts, the run has %d", (int)n,
@@ -155,6 +167,29 @@ int dem_parts_state_unpack(dem_ctx *ctx, const void *buf, size_t len)
                             "shape %d with %zu",
                             k, (int)shape, (unsigned long long)nt, P->p[k].shape, P->p[k].nt);
         r.n += (3 * 5 + 9 * 2 + 2) * sizeof(double) /* 5 vectors, 2 matrices, 2 scalars */ + 3 * nt * sizeof(double);
+        if (ver >= 2) {
+            int32_t wear = 0;
+            get(&r, &wear, sizeof wear);
+            if (r.bad || (wear != 0 && wear != 1))
+                return DEM_FAIL(ctx, DEM_E_INPUT, "part state: part %d: truncated, or a bad wear flag", k);
+            if (wear) {
+                /* A part that has wear in the file gets it here (the account is overwritten
+                 * below); the case's own constants win when it set some. */
+                double kH[2];
+                get(&r, kH, sizeof kH);
+                if (r.bad || !(isfinite(kH[0]) && kH[0] >= 0 && isfinite(kH[1]) && kH[1] > 0))
+                    return DEM_FAIL(ctx, DEM_E_INPUT, "part state: part %d: bad wear constants",
+                                    k);
+                dem_part_rec *p = &P->p[k];
+                if (!p->wear_W) {
+                    if (dem_part_wear_alloc(p))
+                        return DEM_FAIL(ctx, DEM_E_NOMEM, "part state: out of memory");
+                    p->wear_k = kH[0];
+                    p->wear_H = kH[1];
+                }
+                r.n += 3 * nt * sizeof(double);
+            }
+        }
     }
     uint64_t nh = 0;
     get(&r, &nh, sizeof nh);
@@ -183,6 +218,19 @@ int dem_parts_state_unpack(dem_ctx *ctx, const void *buf, size_t len)
         get(&r, p->tri_shear, p->nt * sizeof *p->tri_shear);
         get(&r, p->tri_archard, p->nt * sizeof *p->tri_archard);
         get(&r, p->tri_imp, p->nt * sizeof *p->tri_imp);
+        int32_t wear = 0;
+        if (ver >= 2) get(&r, &wear, sizeof wear);
+        if (wear) { /* arrays allocated by the check above */
+            double kH[2];
+            get(&r, kH, sizeof kH);
+            get(&r, p->wear_W, p->nt * sizeof *p->wear_W);
+            get(&r, p->wear_L, p->nt * sizeof *p->wear_L);
+            get(&r, p->wear_J, p->nt * sizeof *p->wear_J);
+        } else if (p->wear_W) { /* the file has no account for it: it starts here, at zero */
+            memset(p->wear_W, 0, p->nt * sizeof *p->wear_W);
+            memset(p->wear_L, 0, p->nt * sizeof *p->wear_L);
+            memset(p->wear_J, 0, p->nt * sizeof *p->wear_J);
+        }
         dem_part_sync_geom(p);
         if (p->shape == DEM_PART_TRIMESH) dem_mesh_join_flags(p);
     }
