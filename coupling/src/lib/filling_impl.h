@@ -1,0 +1,52 @@
+/* filling_impl.h: the layout of the filling observer (cpl/filling.h), shared by filling.c, its
+ * writer filling_io.c and its plots filling_plot.c. Private to coupling/src/lib. */
+#ifndef ELEVSIM_CPL_FILLING_IMPL_H
+#define ELEVSIM_CPL_FILLING_IMPL_H
+
+#include <stddef.h>
+
+#include <cpl/filling.h>
+#include <dem/ctx.h>
+#include <mdl/bucket_volume.h>
+#include <mdl/ctx.h>
+
+typedef struct {
+    double J[3];     /* impulse at the last observation */
+    double p[3];     /* attachment point at the last observation */
+    double s;        /* nominal path coordinate there */
+    int in_zone;
+    int open;        /* a pass is being accumulated */
+    cpl_filling_pass cur;
+    double A;        /* work since create */
+    double *F, *S, *W; /* series per window: force, path coordinate, work since create */
+    unsigned char *Z;  /* in the zone at the window's end */
+} bucket_obs;
+
+struct cpl_filling {
+    cpl_filling_settings s;
+    mdl_ctx *mctx;
+    mdl_bucket_volume *bv;
+    double Vk, brim, reach; /* reach: farthest mesh vertex from the bucket origin */
+    double r, H, L;         /* drum radius, head height, loop length of the nominal path */
+    double pitch;
+    int nb;
+    int *part;
+    bucket_obs *b;
+    double t;               /* last observation */
+    double t_first;
+    dem_ctx *dem;           /* the sim's (borrowed) */
+    /* series: nobs windows, their end times (the buckets hold the rest) */
+    size_t nobs, capobs;
+    double *ts;
+    double v_sum;           /* sum of |dp| / dt over windows and buckets, for the mean speed */
+    size_t v_n;
+    cpl_filling_pass *pass;
+    size_t npass, cappass;
+    unsigned char *flag;    /* by particle id: seen beyond the discharge plane */
+    size_t capflag;
+    double delivered;
+    double *dlv_t, *dlv_m;  /* delivered mass (cumulative) at each observation */
+    char msg[1024];
+};
+
+#endif
