@@ -4,9 +4,12 @@
  *  2. take-up sizing at one frequency and load: the take-up forces for which the belt does not
  *     slip on the drive drum (slip margin > 0), the up-leg deflection stays under a limit and the
  *     tight-side tension under the belt's allowance.
- * Prints tables and writes PNG plots (docs/drive.md). */
+ * Prints tables and writes PNG plots (docs/drive.md).
+ *  3. `elevsim sweep discharge ...`: the coupled single-bucket discharge test over the speeds of
+ *     Table 8.1 (sweep_discharge.c, docs/analyses.md). */
 #include "cmd.h"
 #include "plot.h"
+#include "sweep_discharge.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -67,7 +70,8 @@ static void usage(void)
             "usage: elevsim sweep [--machine NAME|FILE] [--frequency-Hz F] [--filling-factor K]\n"
             "                     [--bucket-volume-m3 V] [--bulk-density-kg-m3 RHO] [--deflection-limit-m D]\n"
             "                     [--max-tension-N T] [--takeup-min-N A] [--takeup-max-N B] [--takeup-step-N S]\n"
-            "                     [--duration-s T] [--out DIR] [--no-speeds] [--no-takeup]\n");
+            "                     [--duration-s T] [--out DIR] [--no-speeds] [--no-takeup]\n"
+            "       elevsim sweep discharge [--help]   (coupled single-bucket discharge sweep)\n");
 }
 
 int cmd_sweep(int argc, char **argv)
@@ -76,6 +80,7 @@ int cmd_sweep(int argc, char **argv)
     double f0 = 50, kphi = 0.6, Vk = 3.5e-4, rho = 1070, dlim = 0.005, Tmax = 1200, dur = 0.8;
     double A0 = 20, A1 = 300, dA = 20;
     int speeds = 1, takeup = 1;
+    if (argc > 1 && !strcmp(argv[1], "discharge")) return sweep_discharge(argc - 1, argv + 1);
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
         double *dst = !strcmp(a, "--frequency-Hz") ? &f0 : !strcmp(a, "--filling-factor") ? &kphi

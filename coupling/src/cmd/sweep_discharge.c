@@ -1,0 +1,536 @@
+/* `elevsim sweep discharge`: the book's single-bucket discharge test (ch. 8-10) over the speeds
+ * of Table 8.1, coupled runs observed by cpl/discharge.h. Per speed (and gravity preset): start
+ * and end angle, 10/50/90 % mass points, discharge time, regime from the flow and from the pole
+ * method, eq 4.8, mass into the chute and back down the shafts. Writes
+ *   <out>/discharge-sweep.csv, discharge-sweep.json, discharge-angles.png (with the pole-method
+ *   boundaries), discharge-mass.png; with --field: per speed the speed field (CSV and HDF5,
+ *   windows CSV) and PNG pictures of the head at the chosen angles (docs/analyses.md). */
+#include "sweep_discharge.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include <sys/stat.h>
+
+#include <plplot/plplot.h>
+
+#include <cpl/discharge.h>
+#include <cpl/sim.h>
+#include <dem/dem.h>
+#include <dem/particle.h>
+#include <drive/ctx.h>
+#include <mdl/elevator.h>
+
+#include "cmd.h"
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+/* Table 8.1: converter frequency and measured belt speed */
+static const double TAB_F[17] = {20, 25, 30, 35, 40, 45, 50, 55, 60, 65, 70, 75, 80, 85, 90, 95, 100};
+static const double TAB_V[17] = {0.39, 0.49, 0.59, 0.69, 0.79, 0.89, 0.99, 1.09, 1.19,
+                                 1.29, 1.38, 1.48, 1.58, 1.68, 1.78, 1.87, 1.97};
+
+/* The book's observed regime at belt speed v (ch. 10): gravity 0.39-0.69, mixed 0.79,
+ * centrifugal 0.89-1.97 m/s; between the measured speeds the boundary is put halfway. */
+int sweep_discharge_book_regime(double v)
+{
+    return v < 0.74 ? CPL_REGIME_GRAVITY : v < 0.84 ? CPL_REGIME_MIXED : CPL_REGIME_CENTRIFUGAL;
+}
+
+typedef struct {
+    double f, v, g;
+    const char *gname;
+    cpl_discharge_result r;
+    double wall_s, cpu_s, sim_s;
+    int ok;
+} point;
+
+static void usage(void)
+{
+    fprintf(stderr,
+            "usage: elevsim sweep discharge [--case FILE] [--speeds all|3|V,V,...] [--bucket K]\n"
+            "         [--gravity earth|mars|moon|all|LIST] [--out DIR] [--field]\n"
+            "         [--images DEG,DEG,...] [--observe-every S] [--exchange-every M] [--quiet]\n"
+            "  The single-bucket discharge test over the speeds of Table 8.1 (all 17, the 3 of\n"
+            "  the default check 0.59/0.79/1.19, or a list of belt speeds from the table).\n");
+}
+
+static double gravity_of(const char *name)
+{
+    return !strcmp(name, "earth") ? DEM_GRAVITY_EARTH_M_S2 : !strcmp(name, "mars")
+           ? DEM_GRAVITY_MARS_M_S2 : !strcmp(name, "moon") ? DEM_GRAVITY_MOON_M_S2 : NAN;
+}
+
+/* PNG of the head at one angle: particles coloured by in-plane speed, drum, bucket outline,
+ * casing walls. Written to path.tmp and renamed. */
+static int head_png(const char *path, const cpl_discharge_image *im, double r, double H,
+                    double vmax, const char *title)
+{
+    char tmp[4200];
+    snprintf(tmp, sizeof tmp, "%s.tmp.png", path);
+    PLINT strm;
+    plmkstrm(&strm);
+    plsdev("pngcairo");
+    plsfnam(tmp);
+    plspage(0, 0, 800, 700, 0, 0);
+    plscolbg(255, 255, 255);
+    plscol0(15, 0, 0, 0);
+    plinit();
+    plcol0(15);
+    plenv(-0.30, 0.30, H - 0.25, H + 0.30, 1, 0);
+    pllab("x [m]", "z [m]", title);
+    PLFLT cx[73], cz[73];
+    for (int i = 0; i <= 72; i++)
+        cx[i] = r * cos(i * M_PI / 36), cz[i] = H + r * sin(i * M_PI / 36);
+    plcol0(8);
+    plline(73, cx, cz);
+    PLFLT wx[2] = {-0.26, -0.26}, wz[2] = {H - 0.25, H + 0.25};
+    plline(2, wx, wz);
+    wx[0] = wx[1] = 0.26;
+    wz[1] = H - 0.05;
+    plline(2, wx, wz);
+    PLFLT ox[5], oz[5];
+    for (int q = 0; q < 5; q++) ox[q] = im->outline_m[2 * q], oz[q] = im->outline_m[2 * q + 1];
+    plcol0(1);
+    plline(5, ox, oz);
+    /* cmap1: blue (slow) to red (fast) */
+    PLFLT pos[2] = {0, 1}, rr[2] = {0, 1}, gg[2] = {0, 0}, bb[2] = {1, 0};
+    plscmap1l(1, 2, pos, rr, gg, bb, NULL);
+    for (size_t i = 0; i < im->n; i++) {
+        const double x = im->x_m[i], z = im->z_m[i], sp = im->speed_m_s[i];
+        if (x < -0.30 || x > 0.30 || z < H - 0.25 || z > H + 0.30) continue;
+        plcol1(fmin(1, fmax(0, sp / vmax)));
+        PLFLT px = x, pz = z;
+        plpoin(1, &px, &pz, 17);
+    }
+    plcol0(15);
+    char lab[96];
+    snprintf(lab, sizeof lab, "colour: in-plane speed 0 (blue) .. %.2f m/s (red)", vmax);
+    plptex(-0.28, H + 0.27, 1, 0, 0, lab);
+    plend1();
+    if (rename(tmp, path)) {
+        remove(tmp);
+        return -1;
+    }
+    return 0;
+}
+
+/* Line plot with vertical marker lines (pole-method boundaries), atomic. */
+typedef struct {
+    const double *x, *y;
+    int n;
+    const char *label;
+    int col, style; /* style: 0 line, 1 points, 2 both */
+} curve;
+
+static int lines_png(const char *path, const char *title, const char *xl, const char *yl,
+                     const curve *c, int nc, const double *vx, const char *const *vlab, int nv)
+{
+    double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+    for (int k = 0; k < nc; k++)
+        for (int i = 0; i < c[k].n; i++)
+            if (isfinite(c[k].x[i]) && isfinite(c[k].y[i])) {
+                x0 = fmin(x0, c[k].x[i]), x1 = fmax(x1, c[k].x[i]);
+                y0 = fmin(y0, c[k].y[i]), y1 = fmax(y1, c[k].y[i]);
+            }
+    if (!(x1 >= x0)) return -1;
+    if (x1 == x0) x0 -= 0.1, x1 += 0.1;
+    const double dy = y1 > y0 ? y1 - y0 : fmax(fabs(y0), 1);
+    y0 -= 0.08 * dy, y1 += 0.25 * dy;
+    const double dx = x1 - x0;
+    x0 -= 0.03 * dx, x1 += 0.03 * dx;
+    char tmp[4200];
+    snprintf(tmp, sizeof tmp, "%s.tmp.png", path);
+    PLINT strm;
+    plmkstrm(&strm);
+    plsdev("pngcairo");
+    plsfnam(tmp);
+    plspage(0, 0, 1000, 700, 0, 0);
+    plscolbg(255, 255, 255);
+    plscol0(15, 0, 0, 0);
+    plinit();
+    plcol0(15);
+    plenv(x0, x1, y0, y1, 0, 2);
+    pllab(xl, yl, title);
+    for (int k = 0; k < nv; k++) {
+        if (!(vx[k] > x0 && vx[k] < x1)) continue;
+        PLFLT lx[2] = {vx[k], vx[k]}, ly[2] = {y0, y1};
+        plcol0(8);
+        pllsty(2);
+        plline(2, lx, ly);
+        pllsty(1);
+        plptex(vx[k], y1 - (0.04 + 0.04 * (k % 2)) * (y1 - y0), 1, 0, 0.5, vlab[k]);
+    }
+    for (int k = 0; k < nc; k++) {
+        PLFLT *px = malloc((size_t)c[k].n * sizeof *px), *py = malloc((size_t)c[k].n * sizeof *py);
+        int m = 0;
+        for (int i = 0; px && py && i < c[k].n; i++)
+            if (isfinite(c[k].x[i]) && isfinite(c[k].y[i])) px[m] = c[k].x[i], py[m++] = c[k].y[i];
+        plcol0(c[k].col);
+        if (m > 1 && c[k].style != 1) plline(m, px, py);
+        if (m > 0 && c[k].style >= 1) plpoin(m, px, py, 17);
+        plptex(x0 + 0.02 * (x1 - x0), y1 - (0.14 + 0.045 * k) * (y1 - y0), 1, 0, 0, c[k].label);
+        free(px), free(py);
+    }
+    plend1();
+    if (rename(tmp, path)) {
+        remove(tmp);
+        return -1;
+    }
+    return 0;
+}
+
+typedef struct {
+    const char *case_path, *out;
+    int bucket, field, exchange_every, quiet;
+    double observe_every;
+    int nimg;
+    double img[32];
+} opts;
+
+/* One coupled run of the discharge case at (f, v) under gravity g. */
+static int run_point(const opts *op, point *pt)
+{
+    mdl_ctx *m = NULL;
+    if (mdl_ctx_create(&m)) return 1;
+    mdl_elevator_case *ec = NULL;
+    cpl_sim *sim = NULL;
+    cpl_discharge *ob = NULL;
+    drive_ctx *drv = NULL;
+    int rc = 0;
+    const clock_t c0 = clock();
+    const double w0 = cmd_wall_s();
+    if (mdl_elevator_case_open(m, op->case_path, &ec)) {
+        fprintf(stderr, "elevsim sweep discharge: %s\n", mdl_ctx_errmsg(m));
+        mdl_ctx_free(&m);
+        return 1;
+    }
+    const mdl_elevator_settings *S = mdl_elevator_case_get_settings(ec);
+    drive_params P = *mdl_elevator_case_get_machine(ec);
+    P.gravity_m_s2 = pt->g; /* the drive train feels the same gravity (belt, buckets, take-up) */
+    dem_ctx *d = mdl_elevator_case_get_dem(ec);
+    const double t0[1] = {0}, f0[1] = {pt->f};
+    if (!S->parametric_bucket) {
+        fprintf(stderr, "elevsim sweep discharge: %s: needs the parametric bucket\n",
+                op->case_path);
+        rc = 1;
+    }
+    if (!rc && (dem_ctx_set_gravity_preset(d, pt->gname) || drive_ctx_create(&P, &drv) ||
+                drive_set_schedule(drv, 1, t0, f0) || drive_set_initial_speed(drv, pt->v))) {
+        fprintf(stderr, "elevsim sweep discharge: %s %s\n", dem_ctx_errmsg(d),
+                drv ? drive_ctx_errmsg(drv) : "");
+        drive_ctx_free(&drv);
+        rc = 1;
+    }
+    if (!rc) {
+        cpl_settings cs = cpl_settings_default();
+        cs.exchange_every = op->exchange_every > 0 ? op->exchange_every : S->exchange_every;
+        cs.bucket_material = S->bucket_material;
+        cs.bucket_vert = S->bucket_vert, cs.bucket_nv = S->bucket_nv;
+        cs.bucket_tri = S->bucket_tri, cs.bucket_nt = S->bucket_nt;
+        cs.borrow_dem = 1;
+        if (S->drum_first_part >= 0) {
+            cs.drum_part[0] = S->drum_first_part + MDL_DRUM_BOOT;
+            cs.drum_part[1] = S->drum_first_part + MDL_DRUM_HEAD;
+        }
+        if (cpl_sim_create(d, drv, &cs, &sim) || cpl_sim_init(sim)) {
+            fprintf(stderr, "elevsim sweep discharge: %s\n", cpl_sim_errmsg(sim));
+            rc = 1;
+        }
+    }
+    cpl_discharge_geom g;
+    if (!rc) {
+        /* the fill rides with the belt from the start (the case inserts it at one speed) */
+        dem_particle_view pv;
+        dem_particle_get_view(d, &pv);
+        int64_t *ids = malloc((pv.n + 1) * sizeof *ids);
+        const size_t n = pv.n;
+        for (size_t i = 0; ids && i < n; i++) ids[i] = pv.id[i];
+        const double vz[3] = {0, 0, pt->v}, w0v[3] = {0, 0, 0};
+        for (size_t i = 0; ids && i < n; i++) dem_particle_set_velocity(d, ids[i], vz, w0v);
+        free(ids);
+        rc = cpl_discharge_geom_default(&S->bucket, P.drum_radius_m, P.head_height_m, pt->g, &g) ||
+             cpl_discharge_create(&g, &ob) || cpl_discharge_set_buckets(ob, 1, &op->bucket);
+        if (!rc && op->field) {
+            cpl_discharge_field_spec fs = cpl_discharge_field_default(P.drum_radius_m,
+                                                                      P.head_height_m);
+            fs.bucket = op->bucket;
+            rc = cpl_discharge_set_field(ob, &fs) ||
+                 cpl_discharge_set_image_angles(ob, op->nimg, op->img);
+        }
+        if (rc) fprintf(stderr, "elevsim sweep discharge: observer: %s\n", cpl_discharge_errmsg(ob));
+    }
+    /* time limit: the bucket's path from its start to 250 deg past the wrap entry, + 1 s */
+    double tmax = 0;
+    if (!rc) {
+        double p[3];
+        drive_get_bucket_pose(drv, op->bucket, p, NULL, NULL, NULL);
+        const double s0 = cpl_path_locate(P.drum_radius_m, P.head_height_m, p);
+        const double s1 = P.head_height_m + P.drum_radius_m * 250 * M_PI / 180;
+        tmax = (s1 - s0) / pt->v + 1.5;
+    }
+    while (!rc) {
+        const double t = cpl_sim_get_time(sim) + op->observe_every;
+        if (cpl_sim_advance_to(sim, t)) {
+            fprintf(stderr, "elevsim sweep discharge: t = %g s: %s\n", t, cpl_sim_errmsg(sim));
+            rc = 1;
+            break;
+        }
+        if (cpl_discharge_observe(ob, sim)) {
+            fprintf(stderr, "elevsim sweep discharge: %s\n", cpl_discharge_errmsg(ob));
+            rc = 1;
+            break;
+        }
+        if (cpl_discharge_done(ob) || cpl_sim_get_time(sim) > tmax) break;
+        if (!op->quiet)
+            cmd_progress(10.0, "  %s %.2f m/s: t = %.3f s of <= %.2f s", pt->gname, pt->v,
+                         cpl_sim_get_time(sim), tmax);
+    }
+    pt->ok = !rc && cpl_discharge_count(ob) > 0 &&
+             !cpl_discharge_get_result(ob, 0, &pt->r) && pt->r.mass_kg > 0;
+    if (!rc && !pt->ok) fprintf(stderr, "elevsim sweep discharge: %.2f m/s: bucket %d took no "
+                                "content over the head\n", pt->v, op->bucket);
+    if (pt->ok && op->field) {
+        char path[4096], pw[4096];
+        snprintf(path, sizeof path, "%s/field-%s-%.2f.csv", op->out, pt->gname, pt->v);
+        snprintf(pw, sizeof pw, "%s/field-windows-%s-%.2f.csv", op->out, pt->gname, pt->v);
+        if (cpl_discharge_write_field_csv(ob, path, pw)) fprintf(stderr, "%s\n", cpl_discharge_errmsg(ob));
+        snprintf(path, sizeof path, "%s/field-%s-%.2f.h5", op->out, pt->gname, pt->v);
+        if (cpl_discharge_write_field_h5(ob, path)) fprintf(stderr, "%s: write failed\n", path);
+        const double vmax = 1.5 * pt->v + 1.0;
+        for (int j = 0; j < cpl_discharge_image_count(ob); j++) {
+            cpl_discharge_image im;
+            cpl_discharge_get_image(ob, j, &im);
+            if (!im.taken) continue;
+            char title[160];
+            snprintf(path, sizeof path, "%s/head-%s-%.2f-%03.0fdeg.png", op->out, pt->gname, pt->v,
+                     im.angle_deg);
+            snprintf(title, sizeof title, "head at %.0f deg, belt %.2f m/s, %s gravity, t = %.3f s",
+                     im.angle_deg, pt->v, pt->gname, im.t_s);
+            if (head_png(path, &im, P.drum_radius_m, P.head_height_m, vmax, title))
+                fprintf(stderr, "%s: write failed\n", path);
+        }
+    }
+    pt->sim_s = sim ? cpl_sim_get_time(sim) : 0;
+    pt->wall_s = cmd_wall_s() - w0;
+    pt->cpu_s = (double)(clock() - c0) / CLOCKS_PER_SEC;
+    cpl_discharge_free(&ob);
+    cpl_sim_free(&sim);
+    mdl_elevator_case_close(&ec);
+    mdl_ctx_free(&m);
+    return rc;
+}
+
+static int parse_list(const char *s, double *x, int nmax)
+{
+    int n = 0;
+    char *end;
+    while (*s && n < nmax) {
+        x[n++] = strtod(s, &end);
+        if (end == s) return -1;
+        s = *end == ',' ? end + 1 : end;
+        if (*end && *end != ',') return -1;
+    }
+    return n;
+}
+
+int sweep_discharge(int argc, char **argv)
+{
+    opts op = {.case_path = "examples/validation-discharge.yaml", .out = "out/discharge",
+               .bucket = 12, .observe_every = 1e-3, .nimg = 4, .img = {60, 90, 120, 150}};
+    const char *speeds = "all", *grav = "earth";
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i], *nx = i + 1 < argc ? argv[i + 1] : NULL;
+        if (!strcmp(a, "--case") && nx) op.case_path = argv[++i];
+        else if (!strcmp(a, "--speeds") && nx) speeds = argv[++i];
+        else if (!strcmp(a, "--gravity") && nx) grav = argv[++i];
+        else if (!strcmp(a, "--out") && nx) op.out = argv[++i];
+        else if (!strcmp(a, "--bucket") && nx) op.bucket = atoi(argv[++i]);
+        else if (!strcmp(a, "--field")) op.field = 1;
+        else if (!strcmp(a, "--quiet")) op.quiet = 1;
+        else if (!strcmp(a, "--images") && nx) {
+            op.nimg = parse_list(argv[++i], op.img, 32);
+            if (op.nimg < 0) return usage(), 2;
+        } else if (!strcmp(a, "--observe-every") && nx) op.observe_every = atof(argv[++i]);
+        else if (!strcmp(a, "--exchange-every") && nx) op.exchange_every = atoi(argv[++i]);
+        else if (!strcmp(a, "-h") || !strcmp(a, "--help")) return usage(), 0;
+        else return usage(), 2;
+    }
+    if (!(op.observe_every > 0)) return usage(), 2;
+    int idx[17], ns = 0;
+    if (!strcmp(speeds, "all"))
+        for (ns = 0; ns < 17; ns++) idx[ns] = ns;
+    else if (!strcmp(speeds, "3")) idx[0] = 2, idx[1] = 4, idx[2] = 8, ns = 3;
+    else {
+        double v[17];
+        const int n = parse_list(speeds, v, 17);
+        for (int k = 0; k < n; k++) {
+            int j = 0;
+            while (j < 17 && fabs(TAB_V[j] - v[k]) > 0.005) j++;
+            if (j == 17) {
+                fprintf(stderr, "elevsim sweep discharge: --speeds %g: not a belt speed of Table "
+                        "8.1 (0.39 ... 1.97 m/s)\n", v[k]);
+                return 2;
+            }
+            idx[ns++] = j;
+        }
+        if (n <= 0) return usage(), 2;
+    }
+    const char *gn[3];
+    int ng = 0;
+    if (!strcmp(grav, "all")) gn[0] = "earth", gn[1] = "mars", gn[2] = "moon", ng = 3;
+    else {
+        static char buf[64];
+        snprintf(buf, sizeof buf, "%s", grav);
+        for (char *tok = strtok(buf, ","); tok && ng < 3; tok = strtok(NULL, ",")) {
+            if (isnan(gravity_of(tok))) {
+                fprintf(stderr, "elevsim sweep discharge: --gravity %s: known presets earth, "
+                        "mars, moon, all\n", tok);
+                return 2;
+            }
+            gn[ng++] = tok;
+        }
+    }
+    mkdir("out", 0777);
+    mkdir(op.out, 0777);
+    point *pts = calloc((size_t)(ns * ng), sizeof *pts);
+    if (!pts) return 1;
+    int rc = 0, np = 0;
+    const double wall0 = cmd_wall_s();
+    printf("single-bucket discharge (%s, bucket %d), %d speed(s) x %d gravity preset(s)\n",
+           op.case_path, op.bucket, ns, ng);
+    printf("  gravity      v   start    p10    p50    p90    end  eq4.8  t_dis  front  flow         "
+           "pole         book         r_s    chute   up+ret  retain  cpu\n"
+           "            m/s     deg    deg    deg    deg    deg    deg      s                     "
+           "                                m       kg       kg      kg    s\n");
+    for (int gi = 0; gi < ng; gi++)
+        for (int k = 0; k < ns; k++) {
+            point *pt = &pts[np++];
+            pt->f = TAB_F[idx[k]], pt->v = TAB_V[idx[k]], pt->gname = gn[gi];
+            pt->g = gravity_of(gn[gi]);
+            if (run_point(&op, pt)) rc = 1;
+            const cpl_discharge_result *r = &pt->r;
+            printf("  %-7s %6.2f %7.1f %6.1f %6.1f %6.1f %6.1f %6.1f %6.3f %6.2f  %-12s %-12s %-12s "
+                   "%6.3f %8.4f %8.4f %7.4f %5.0f\n", pt->gname, pt->v, r->start_deg, r->p10_deg,
+                   r->p50_deg, r->p90_deg, r->end_deg, r->eq48_deg, r->discharge_time_s,
+                   r->front_fraction, cpl_discharge_regime_name(r->regime_flow),
+                   cpl_discharge_regime_name(r->regime_pole),
+                   pt->g == DEM_GRAVITY_EARTH_M_S2
+                       ? cpl_discharge_regime_name(sweep_discharge_book_regime(pt->v)) : "-",
+                   r->r_s_m, r->chute_kg, r->up_shaft_kg + r->return_shaft_kg, r->retained_kg,
+                   pt->cpu_s);
+            fflush(stdout);
+        }
+    /* CSV + JSON */
+    char path[4096], tmp[4200];
+    snprintf(path, sizeof path, "%s/discharge-sweep.csv", op.out);
+    snprintf(tmp, sizeof tmp, "%s.tmp", path);
+    FILE *f = fopen(tmp, "w");
+    if (f) {
+        fprintf(f, "gravity,gravity_m_s2,frequency_Hz,belt_speed_m_s,mass_kg,r_s_m,omega_rad_s,"
+                   "content_speed_m_s,start_deg,p10_deg,p50_deg,p90_deg,end_deg,eq48_deg,"
+                   "start_s,end_s,discharge_time_s,front_fraction,regime_flow,regime_pole,"
+                   "regime_book,pole_m,r_inner_m,r_outer_m,chute_kg,up_shaft_kg,"
+                   "return_shaft_kg,retained_kg,undecided_kg,spread_max_m,sim_s,wall_s,cpu_s\n");
+        for (int i = 0; i < np; i++) {
+            const point *p = &pts[i];
+            const cpl_discharge_result *r = &p->r;
+            fprintf(f, "%s,%.6g,%g,%g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,"
+                       "%.6g,%.6g,%s,%s,%s,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,"
+                       "%.4g,%.4g\n",
+                    p->gname, p->g, p->f, p->v, r->mass_kg, r->r_s_m, r->omega_rad_s,
+                    r->content_speed_m_s, r->start_deg, r->p10_deg, r->p50_deg, r->p90_deg,
+                    r->end_deg, r->eq48_deg, r->start_s, r->end_s, r->discharge_time_s,
+                    r->front_fraction, cpl_discharge_regime_name(r->regime_flow),
+                    cpl_discharge_regime_name(r->regime_pole),
+                    p->g == DEM_GRAVITY_EARTH_M_S2
+                        ? cpl_discharge_regime_name(sweep_discharge_book_regime(p->v)) : "",
+                    r->pole_m, r->r_inner_m, r->r_outer_m, r->chute_kg, r->up_shaft_kg,
+                    r->return_shaft_kg, r->retained_kg, r->undecided_kg, r->spread_max_m,
+                    p->sim_s, p->wall_s, p->cpu_s);
+        }
+        if (fclose(f) || rename(tmp, path)) rc = 1;
+        else printf("  wrote %s\n", path);
+    }
+    snprintf(path, sizeof path, "%s/discharge-sweep.json", op.out);
+    snprintf(tmp, sizeof tmp, "%s.tmp", path);
+    if ((f = fopen(tmp, "w"))) {
+        fprintf(f, "{\n  \"case\": \"%s\",\n  \"bucket\": %d,\n  \"points\": [", op.case_path,
+                op.bucket);
+        for (int i = 0; i < np; i++) {
+            const point *p = &pts[i];
+            const cpl_discharge_result *r = &p->r;
+/* JSON has no NaN: a value not reached is written as -1 (angles, times) */
+#define J(x) (isfinite(x) ? (x) : -1.0)
+            fprintf(f, "%s\n    {\"gravity\": \"%s\", \"gravity_m_s2\": %.6g, \"frequency_Hz\": %g, "
+                       "\"belt_speed_m_s\": %g, \"mass_kg\": %.6g, \"r_s_m\": %.6g, "
+                       "\"omega_rad_s\": %.6g, \"start_deg\": %.6g, \"p10_deg\": %.6g, "
+                       "\"p50_deg\": %.6g, \"p90_deg\": %.6g, \"end_deg\": %.6g, "
+                       "\"eq48_deg\": %.6g, \"discharge_time_s\": %.6g, \"front_fraction\": %.6g, "
+                       "\"regime_flow\": \"%s\", \"regime_pole\": \"%s\", \"pole_m\": %.6g, "
+                       "\"chute_kg\": %.6g, \"up_shaft_kg\": %.6g, \"return_shaft_kg\": %.6g, "
+                       "\"retained_kg\": %.6g, \"undecided_kg\": %.6g, \"cpu_s\": %.4g}",
+                    i ? "," : "", p->gname, p->g, p->f, p->v, r->mass_kg, r->r_s_m,
+                    J(r->omega_rad_s), J(r->start_deg), J(r->p10_deg), J(r->p50_deg),
+                    J(r->p90_deg), J(r->end_deg), J(r->eq48_deg), J(r->discharge_time_s),
+                    J(r->front_fraction), cpl_discharge_regime_name(r->regime_flow),
+                    cpl_discharge_regime_name(r->regime_pole), J(r->pole_m), r->chute_kg,
+                    r->up_shaft_kg, r->return_shaft_kg, r->retained_kg, r->undecided_kg, p->cpu_s);
+        }
+        fprintf(f, "\n  ]\n}\n");
+        if (fclose(f) || rename(tmp, path)) rc = 1;
+        else printf("  wrote %s\n", path);
+    }
+    /* plots per gravity preset */
+    for (int gi = 0; gi < ng; gi++) {
+        double v[17], a[6][17], mch[17], mret[17], eq[17];
+        int n = 0;
+        double rin = NAN, rout = NAN, g = gravity_of(gn[gi]);
+        for (int i = 0; i < np; i++) {
+            const point *p = &pts[i];
+            if (strcmp(p->gname, gn[gi]) || !p->ok) continue;
+            v[n] = p->v;
+            a[0][n] = p->r.start_deg, a[1][n] = p->r.p10_deg, a[2][n] = p->r.p90_deg;
+            a[3][n] = p->r.end_deg;
+            eq[n] = p->r.eq48_deg;
+            mch[n] = p->r.chute_kg;
+            mret[n] = p->r.up_shaft_kg + p->r.return_shaft_kg + p->r.retained_kg;
+            rin = p->r.r_inner_m, rout = p->r.r_outer_m;
+            n++;
+        }
+        if (!n) continue;
+        /* pole-method boundaries as belt speeds: omega = sqrt(g / r_edge), v = omega r_drum */
+        const double rd = 0.125;
+        const double vb[4] = {rd * sqrt(g / rout), rd * sqrt(g / rin), 0.74, 0.84};
+        const char *vl[4] = {"pole: l_p = r_outer", "pole: l_p = r_inner", "book: gravity|mixed",
+                             "book: mixed|centrifugal"};
+        const curve c[5] = {{v, a[0], n, "first particle out", 1, 2},
+                            {v, a[1], n, "10 % of the mass out", 9, 2},
+                            {v, a[2], n, "90 % out", 3, 2},
+                            {v, a[3], n, "last particle out", 8, 2},
+                            {v, eq, n, "eq 4.8 (run's r_s)", 13, 2}};
+        char title[160];
+        snprintf(title, sizeof title, "discharge angle vs belt speed (%s gravity; 90 deg = top)",
+                 gn[gi]);
+        snprintf(path, sizeof path, "%s/discharge-angles-%s.png", op.out, gn[gi]);
+        if (!lines_png(path, title, "belt speed [m/s]", "bucket rotation past the wrap entry [deg]",
+                       c, 5, vb, vl, g == DEM_GRAVITY_EARTH_M_S2 ? 4 : 2))
+            printf("  wrote %s\n", path);
+        const curve cm[2] = {{v, mch, n, "into the discharge chute", 1, 2},
+                             {v, mret, n, "returned (up/return shaft, kept in the bucket)", 9, 2}};
+        snprintf(title, sizeof title, "transported and returned mass vs belt speed (%s gravity)",
+                 gn[gi]);
+        snprintf(path, sizeof path, "%s/discharge-mass-%s.png", op.out, gn[gi]);
+        if (!lines_png(path, title, "belt speed [m/s]", "mass [kg]", cm, 2, vb, vl,
+                       g == DEM_GRAVITY_EARTH_M_S2 ? 4 : 2))
+            printf("  wrote %s\n", path);
+    }
+    printf("discharge sweep done in %.1f s wall\n", cmd_wall_s() - wall0);
+    free(pts);
+    return rc;
+}
