@@ -87,6 +87,147 @@ int mdl_machine_path(mdl_ctx *ctx, const char *s, char *buf, size_t len)
     return MDL_OK;
 }
 
+/* ---- effects: section ---- */
+
+/* Unit words of the key suffixes used in elevsim (STYLE.md §2: `viscous_N_m_s`, `torque_N_m`,
+ * `air_density_kg_m3`). The quantity of a key is what precedes its first unit word; two keys of
+ * one quantity with different suffixes differ in unit only. */
+static int unit_word(const char *w, size_t n)
+{
+    static const char *const u[] = {"N", "m", "s", "kg", "m2", "m3", "kg_m3", "W", "A", "V", "Hz",
+                                    "rpm", "rad", "deg", "J", "ohm", "Nm", "mm", "min", "h", "K",
+                                    "Pa", "g", "kW", NULL};
+    for (int i = 0; u[i]; i++)
+        if (strlen(u[i]) == n && !strncmp(u[i], w, n)) return 1;
+    return 0;
+}
+
+/* Length of the quantity part of key (the whole key when it has no unit: dimensionless). */
+static size_t quantity_len(const char *key)
+{
+    size_t n = strlen(key);
+    for (size_t i = 0; i < n;) {
+        size_t j = i;
+        while (j < n && key[j] != '_') j++;
+        if (i > 0 && unit_word(key + i, j - i)) return i - 1;
+        i = j + 1;
+    }
+    return n;
+}
+
+static int effect_param_index(const drive_effect_type *t, const char *key)
+{
+    for (int k = 0; k < t->n_params; k++)
+        if (!strcmp(t->params[k].key, key)) return k;
+    return -1;
+}
+
+int mdl_machine_read_effects(mdl_ctx *ctx, mdl_node *root, mdl_machine_effects *out)
+{
+    char wb[512];
+    memset(out, 0, sizeof *out);
+    mdl_node *ef = mdl_node_child(root, "effects");
+    if (!ef) return MDL_OK;
+    if (mdl_node_get_kind(ef) == MDL_NODE_SCALAR) {
+        const char *tx = mdl_node_text(ef);
+        if (!tx || !*tx || !strcmp(tx, "~") || !strcmp(tx, "null")) return MDL_OK; /* `effects:` */
+    }
+    if (mdl_node_get_kind(ef) != MDL_NODE_MAP)
+        return MDL_FAIL(ctx, MDL_E_INPUT, "%s: effects: must be a map of effect names "
+                        "(effects: {bearing_friction: {friction_coefficient: 0.03}})",
+                        mdl_node_where(ef, wb, sizeof wb));
+    const drive_effect_type *const *ty = drive_effect_types();
+    for (size_t i = 0; i < mdl_node_len(ef); i++) {
+        const char *name;
+        mdl_node *e = mdl_node_at(ef, i, &name);
+        const drive_effect_type *t = drive_effect_type_find(name);
+        if (!t) {
+            char list[512] = "";
+            for (int j = 0; ty[j]; j++) {
+                strncat(list, ty[j]->name, sizeof list - strlen(list) - 3);
+                if (ty[j + 1]) strcat(list, ", ");
+            }
+            return MDL_FAIL(ctx, MDL_E_INPUT, "%s: effects.%s: unknown effect (known: %s)",
+                            mdl_node_where(e, wb, sizeof wb), name, list);
+        }
+        for (int j = 0; j < out->n; j++)
+            if (out->type[j] == t)
+                return MDL_FAIL(ctx, MDL_E_INPUT, "%s: effects.%s: given twice (first at line %d)",
+                                mdl_node_where(e, wb, sizeof wb), name, out->line[j]);
+        if (out->n >= MDL_MACHINE_MAX_EFFECTS)
+            return MDL_FAIL(ctx, MDL_E_INPUT, "%s: effects: more than %d effects",
+                            mdl_node_where(e, wb, sizeof wb), MDL_MACHINE_MAX_EFFECTS);
+        int q = out->n++;
+        out->type[q] = t;
+        out->line[q] = mdl_node_line(e);
+        for (int k = 0; k < t->n_params; k++) out->par[q][k] = t->params[k].def;
+        if (mdl_node_get_kind(e) == MDL_NODE_SCALAR) {
+            const char *tx = mdl_node_text(e);
+            if (!tx || !*tx || !strcmp(tx, "~") || !strcmp(tx, "null")) continue; /* defaults */
+        }
+        if (mdl_node_get_kind(e) != MDL_NODE_MAP)
+            return MDL_FAIL(ctx, MDL_E_INPUT, "%s: effects.%s: must be a map of parameters "
+                            "(key: value; {} for the defaults)", mdl_node_where(e, wb, sizeof wb), name);
+        char keys[512] = "";
+        for (int k = 0; k < t->n_params; k++) {
+            strncat(keys, t->params[k].key, sizeof keys - strlen(keys) - 3);
+            if (k + 1 < t->n_params) strcat(keys, ", ");
+        }
+        for (size_t j = 0; j < mdl_node_len(e); j++) {
+            const char *key;
+            mdl_node *v = mdl_node_at(e, j, &key);
+            int k = effect_param_index(t, key);
+            if (k < 0) {
+                /* the same quantity with another unit suffix: say which key (and unit) is meant */
+                size_t ql = quantity_len(key);
+                for (int kk = 0; kk < t->n_params; kk++) {
+                    const char *known = t->params[kk].key;
+                    if (quantity_len(known) != ql || strncmp(known, key, ql)) continue;
+                    return MDL_FAIL(ctx, MDL_E_INPUT, "%s: effects.%s.%s: wrong unit: the key is %s "
+                                    "(%s; SI, unit in the key)", mdl_node_where(v, wb, sizeof wb),
+                                    name, key, known, known[ql] ? "unit suffix" : "dimensionless");
+                }
+                return MDL_FAIL(ctx, MDL_E_INPUT, "%s: effects.%s: unknown parameter '%s' (known: %s)",
+                                mdl_node_where(v, wb, sizeof wb), name, key, keys);
+            }
+            double x;
+            char what[160];
+            snprintf(what, sizeof what, "effects.%s.%s", name, key);
+            int rc = mdl_node_as_double(ctx, v, what, &x);
+            if (rc) return rc;
+            const drive_effect_param *pp = &t->params[k];
+            if (!(x >= pp->min && x <= pp->max))
+                return MDL_FAIL(ctx, MDL_E_INPUT, "%s: effects.%s.%s = %g: must be in [%g, %g] (%s)",
+                                mdl_node_where(v, wb, sizeof wb), name, key, x, pp->min, pp->max, pp->doc);
+            out->par[q][k] = x;
+        }
+    }
+    return MDL_OK;
+}
+
+int mdl_machine_load_effects(mdl_ctx *ctx, const char *path, mdl_machine_effects *out)
+{
+    mdl_cfg *cfg = NULL;
+    int rc = mdl_cfg_open(ctx, path, &cfg);
+    if (rc) return rc;
+    rc = mdl_machine_read_effects(ctx, mdl_cfg_root(cfg), out);
+    mdl_cfg_close(&cfg);
+    return rc;
+}
+
+int mdl_machine_effects_apply(mdl_ctx *ctx, const mdl_machine_effects *e, drive_ctx *d)
+{
+    for (int i = 0; e && i < e->n; i++) {
+        const drive_effect_type *t = e->type[i];
+        int rc = drive_set_effect(d, t->name, 1);
+        for (int k = 0; !rc && k < t->n_params; k++)
+            rc = drive_set_effect_param(d, t->name, t->params[k].key, e->par[i][k]);
+        if (rc)
+            return MDL_FAIL(ctx, MDL_E_INPUT, "machine effect %s: %s", t->name, drive_ctx_errmsg(d));
+    }
+    return MDL_OK;
+}
+
 static const char *sections[] = {"drums", "belt", "buckets", "takeup", "motor", "gearbox", "vfd", "numerics"};
 
 int mdl_machine_read(mdl_ctx *ctx, mdl_node *root, drive_params *p)
@@ -165,6 +306,11 @@ int mdl_machine_read(mdl_ctx *ctx, mdl_node *root, drive_params *p)
             return MDL_FAIL(ctx, MDL_E_INPUT, "%s: numerics.linear_solver = '%s': band or gmres-bandpre",
                             mdl_node_where(mdl_node_child(nu, "linear_solver"), wb, sizeof wb), s);
     }
+    /* effects: checked here so that a bad section stops the load; applied to a drive_ctx by the
+     * caller (mdl_machine_load_effects + mdl_machine_effects_apply) */
+    mdl_machine_effects eff;
+    rc = mdl_machine_read_effects(ctx, root, &eff);
+    if (rc) return rc;
     rc = mdl_node_check_known(ctx, root, "");
     for (size_t i = 0; !rc && i < sizeof sections / sizeof sections[0]; i++) {
         mdl_node *sec = mdl_node_child(root, sections[i]);

@@ -109,7 +109,9 @@ int mdl_synth_write(mdl_ctx *ctx, const mdl_synth_spec *s, const char *path)
     char mpath[4096];
     drive_params p;
     int rc = mdl_machine_path(ctx, s->machine, mpath, sizeof mpath);
+    mdl_machine_effects declared;
     if (!rc) rc = mdl_machine_load(ctx, mpath, &p);
+    if (!rc) rc = mdl_machine_load_effects(ctx, mpath, &declared);
     if (!rc && !isnan(s->takeup_force_N)) rc = mdl_machine_override(ctx, &p, "takeup_force_N", s->takeup_force_N, "synth");
     if (rc) return rc;
     double T = s->n_steps * s->hold_s;
@@ -136,6 +138,7 @@ int mdl_synth_write(mdl_ctx *ctx, const mdl_synth_spec *s, const char *path)
         cal_qs_model m;
         cal_qs_model_init(&m, &p, s->step_dt_s);
         m.ripple_N_m = s->ripple_N_m;
+        cal_qs_model_set_effects(&m, &declared);
         for (int e = 0; e < s->n_eff; e++) {
             int k = cal_effect_index(s->eff_name[e]);
             const drive_effect_type *ty = drive_effect_types()[k];
@@ -183,6 +186,11 @@ int mdl_synth_write(mdl_ctx *ctx, const mdl_synth_spec *s, const char *path)
             st[ns] = t0 + dur, sf[ns++] = s->steps_Hz[k];
         }
         if (!dr) dr = drive_set_schedule(d, ns, st, sf);
+        if (!dr && mdl_machine_effects_apply(ctx, &declared, d)) {
+            drive_ctx_free(&d);
+            rc = MDL_E_INPUT;
+            goto out;
+        }
         for (int e = 0; !dr && e < s->n_eff; e++) {
             dr = drive_set_effect(d, s->eff_name[e], 1);
             for (int q = 0; !dr && q < s->eff_n_kv[e]; q++)

@@ -73,3 +73,10 @@ add_test(NAME mdl.calibrate.cli_synth_unknown_effect_lists_known
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(mdl.calibrate.cli_synth_unknown_effect_lists_known PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "unknown effect 'no_such_effect' \\(known: bearing_friction, drum_bending")
+
+# The machine file's effects: section (docs/machine-format.md) and the fitted machine file of
+# `elevsim calibrate`: read back with the same values, and the drive train with it reproduces a
+# recording better than with the declared file.
+elevsim_add_test(mdl.machine.effects_section_errors_name_file_line_key machine_effects.c ARGS errors VALGRIND)
+elevsim_add_test(mdl.calibrate.fitted_machine_file_round_trips_and_beats_declared_in_drive machine_effects.c
+  ARGS roundtrip)

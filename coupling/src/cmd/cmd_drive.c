@@ -50,6 +50,18 @@ static int read_case(const char *path, drive_case *dc)
     if (mdl_node_get_string(m, root, "machine", NULL, &mach) || mdl_machine_path(m, mach, mpath, sizeof mpath) ||
         mdl_machine_load(m, mpath, &dc->p))
         goto out;
+    { /* the machine file's effects (docs/machine-format.md), before the case's own */
+        mdl_machine_effects me;
+        if (mdl_machine_load_effects(m, mpath, &me)) goto out;
+        for (int i = 0; i < me.n && dc->n_eff < 16; i++) {
+            snprintf(dc->eff_name[dc->n_eff++], 64, "%s", me.type[i]->name);
+            for (int k = 0; k < me.type[i]->n_params && dc->n_effp < 64; k++, dc->n_effp++) {
+                snprintf(dc->eff_keyof[dc->n_effp], 64, "%s", me.type[i]->name);
+                snprintf(dc->eff_key[dc->n_effp], 64, "%s", me.type[i]->params[k].key);
+                dc->eff_val[dc->n_effp] = me.par[i][k];
+            }
+        }
+    }
     mdl_node *ov = mdl_node_child(root, "overrides");
     for (size_t i = 0; ov && i < mdl_node_len(ov); i++) {
         const char *key;

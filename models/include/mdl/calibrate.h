@@ -114,7 +114,8 @@ typedef struct mdl_cal mdl_cal;
 int mdl_cal_create(mdl_ctx *ctx, const mdl_cal_options *o, mdl_cal **out);
 /* Free (NULL-safe); sets *cal = NULL. Recordings are borrowed and not freed. */
 void mdl_cal_free(mdl_cal **cal);
-/* Add a recording (borrowed). Its header's machine is loaded and its overrides applied
+/* Add a recording (borrowed). Its header's machine is loaded (with the effects its `effects:`
+ * section declares: part of the declared model, not candidates) and its overrides applied
  * (mdl_machine_override; messages name the recording's header line). use_for_fit = 0 keeps it
  * for the cross-check only. MDL_OK, MDL_E_INPUT (machine, override, too many recordings, a
  * recording of another machine than the first). */
@@ -141,9 +142,11 @@ const char *mdl_cal_state_name(int k);
 int mdl_cal_write_json(const mdl_cal *cal, const char *path);
 /* Write the readable Markdown report; png_names (may be NULL) lists plot files to link. */
 int mdl_cal_write_markdown(const mdl_cal *cal, const char *path, int n_png, const char *const *png_names);
-/* Write a machine file: the recordings' machine file with the chosen effects added in an
- * `effects:` block (name: key: value), commented out until the machine reader knows that section
- * (the file loads with mdl_machine_load as written). MDL_OK, MDL_E_IO. */
+/* Write a machine file: the recordings' machine file with the refitted declared values (gear
+ * efficiency, rotor and iron-loss resistances) in place and an `effects:` section holding the
+ * file's declared effects and the chosen ones with their fitted values (10 significant digits;
+ * keys not fitted at their defaults), so that mdl_machine_load + mdl_machine_load_effects read
+ * back the fitted model. Written atomically (temp file + rename). MDL_OK, MDL_E_IO. */
 int mdl_cal_write_machine(const mdl_cal *cal, const char *path);
 
 /* Apply `key: value` overrides of a recording header to p (mdl_machine_override with the line

@@ -3,11 +3,22 @@
  * A machine file is YAML with sections drums, belt, buckets, takeup, motor, gearbox, vfd and an
  * optional numerics section; every key carries its unit. Unknown keys are rejected with file,
  * line and key. Each parameter also has a flat name with its unit (`takeup_force_N`,
- * `belt_EA_N`, `gear_efficiency`), used for overrides from case files and recordings. */
+ * `belt_EA_N`, `gear_efficiency`), used for overrides from case files and recordings.
+ *
+ * An optional `effects:` section switches effects of the drive's effect library on
+ * (drive/effect.h), each by its type name with its parameters by key (unit in the key); keys not
+ * given keep the type's default:
+ *     effects:
+ *       bearing_friction: {friction_coefficient: 0.03, viscous_N_m_s: 0.005}
+ *       air_drag: {}
+ * `elevsim calibrate` writes its fitted effects there. drive_params has no room for effects, so
+ * they are read into an mdl_machine_effects value and applied to a drive_ctx with
+ * mdl_machine_effects_apply. */
 #ifndef ELEVSIM_MDL_MACHINE_H
 #define ELEVSIM_MDL_MACHINE_H
 
 #include <stddef.h>
+#include <drive/effect.h>
 #include <drive/params.h>
 #include <mdl/cfg.h>
 #include <mdl/ctx.h>
@@ -33,6 +44,33 @@ int mdl_machine_read(mdl_ctx *ctx, mdl_node *root, drive_params *out);
  * of range. */
 int mdl_machine_override(mdl_ctx *ctx, drive_params *p, const char *name, double value,
                          const char *where);
+
+/* Effects of a machine file, in file order. par holds every key of the type (the file's value
+ * or the type's default), indexed as type->params. */
+#define MDL_MACHINE_MAX_EFFECTS 16
+typedef struct {
+    int n;
+    const drive_effect_type *type[MDL_MACHINE_MAX_EFFECTS];
+    double par[MDL_MACHINE_MAX_EFFECTS][DRIVE_EFFECT_MAX_PARAMS];
+    int line[MDL_MACHINE_MAX_EFFECTS]; /* source line of each effect (0: not from a file) */
+} mdl_machine_effects;
+
+/* Read the `effects:` section of the machine map root into *out (out->n = 0 when there is
+ * none). MDL_E_INPUT with file:line and key for: an effect name not in the library (listing
+ * the known ones), a parameter the type does not have (listing its keys), a key with the right
+ * quantity but another unit suffix (`viscous_N_m` for `viscous_N_m_s`: names the expected
+ * key), a value that is not a number or is outside the type's range, more than
+ * MDL_MACHINE_MAX_EFFECTS effects. mdl_machine_read calls this too, so a machine file with a bad
+ * effects section does not load at all. */
+int mdl_machine_read_effects(mdl_ctx *ctx, mdl_node *root, mdl_machine_effects *out);
+
+/* Open the machine file at path and read its effects (mdl_machine_read_effects). */
+int mdl_machine_load_effects(mdl_ctx *ctx, const char *path, mdl_machine_effects *out);
+
+/* Switch the effects of e on in d and set every parameter (drive_set_effect,
+ * drive_set_effect_param). e may be NULL or empty (nothing to do). MDL_OK, or MDL_E_INPUT with
+ * the drive's message. */
+int mdl_machine_effects_apply(mdl_ctx *ctx, const mdl_machine_effects *e, drive_ctx *d);
 
 /* Number of overridable parameters and the flat name of the i-th (for docs and `--help`). */
 size_t mdl_machine_n_keys(void);

@@ -5,6 +5,7 @@
 #include <stddef.h>
 #include <drive/drive.h>
 #include <mdl/calibrate.h>
+#include <mdl/machine.h>
 
 #define CAL_MAX_EFF 16
 
@@ -45,6 +46,8 @@ void cal_qs_model_init(cal_qs_model *m, const drive_params *p, double dt_s);
  * the state went non-finite. */
 int cal_qs_replay(const cal_qs_model *m, const cal_qs_inputs *in, const double *sample_t_s,
                   size_t ns, cal_qs_outputs *out);
+/* Switch the effects of e on in m at their file values (declared effects of a machine file). */
+void cal_qs_model_set_effects(cal_qs_model *m, const mdl_machine_effects *e);
 /* Index of an effect type by name in drive_effect_types(), -1 if unknown. */
 int cal_effect_index(const char *name);
 

@@ -2,6 +2,8 @@
 #ifndef ELEVSIM_MDL_CAL_PRIV_H
 #define ELEVSIM_MDL_CAL_PRIV_H
 
+#include <mdl/machine.h>
+
 #include "cal_impl.h"
 
 /* One fitted parameter: a declared one (eff < 0, key = index in the declared table) or an
@@ -29,6 +31,7 @@ typedef struct {
 typedef struct {
     const mdl_recording *rec;
     drive_params p;            /* machine + header overrides */
+    mdl_machine_effects eff;   /* the machine file's declared effects (on in every model) */
     int fit;
     size_t n;
     const double *t;

@@ -95,6 +95,7 @@ int mdl_cal_add_recording(mdl_cal *cal, const mdl_recording *rec, int use_for_fi
     memset(r, 0, sizeof *r);
     drive_params p;
     rc = mdl_machine_load(cal->ctx, path, &p);
+    if (!rc) rc = mdl_machine_load_effects(cal->ctx, path, &r->eff);
     if (!rc) rc = mdl_cal_apply_header(cal->ctx, rec, &p);
     if (rc) return rc;
     snprintf(cal->machine_path, sizeof cal->machine_path, "%s", path);
@@ -232,6 +233,7 @@ static void space_build(const mdl_cal *cal, cal_space *s, const int *effs, int n
 static void model_at(const mdl_cal *cal, int i, const cal_space *s, const double *x, cal_qs_model *m)
 {
     cal_qs_model_init(m, &cal->r[i].p, cal->o.replay_dt_s);
+    cal_qs_model_set_effects(m, &cal->r[i].eff);
     for (int j = 0; j < s->np; j++) {
         const cal_pspec *q = &s->sp[j];
         if (q->eff < 0) *(double *)((char *)&m->p + declared[q->key].off) = x[j];
@@ -618,6 +620,8 @@ int mdl_cal_run(mdl_cal *cal)
         for (int e = 0; e < ntypes; e++) {
             int in = 0;
             for (int j = 0; j < neff; j++) in |= effs[j] == e;
+            /* an effect the machine file declares is part of the declared model */
+            for (int j = 0; j < cal->r[0].eff.n; j++) in |= cal->r[0].eff.type[j] == ty[e];
             if (!in) cand[nc++] = e;
         }
         double ex[CAL_MAX_EFF];

@@ -51,6 +51,16 @@ void cal_qs_model_init(cal_qs_model *m, const drive_params *p, double dt_s)
         for (int k = 0; k < ty[e]->n_params; k++) m->eff_par[e][k] = ty[e]->params[k].def;
 }
 
+void cal_qs_model_set_effects(cal_qs_model *m, const mdl_machine_effects *e)
+{
+    for (int i = 0; e && i < e->n; i++) {
+        int k = cal_effect_index(e->type[i]->name);
+        if (k < 0 || k >= CAL_MAX_EFF) continue;
+        m->eff_on[k] = 1;
+        for (int j = 0; j < e->type[i]->n_params; j++) m->eff_par[k][j] = e->par[i][j];
+    }
+}
+
 typedef struct {
     double f, feed, Fa;
     double theta; /* head-drum angle (for the synth-only ripple) */

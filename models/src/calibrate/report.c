@@ -9,6 +9,24 @@
 
 #include "cal_stats.h"
 
+/* Outputs are written atomically: into "<path>.tmp", renamed over path once complete, so a
+ * reader never sees a half-written report (and an old one survives a failed write). */
+static FILE *open_tmp(const char *path, char *tmp, size_t len)
+{
+    if ((size_t)snprintf(tmp, len, "%s.tmp", path) >= len) return NULL;
+    return fopen(tmp, "w");
+}
+
+static int close_tmp(mdl_ctx *ctx, FILE *f, const char *tmp, const char *path)
+{
+    int bad = ferror(f);
+    if (fclose(f) || bad || rename(tmp, path)) {
+        remove(tmp);
+        return MDL_FAIL(ctx, MDL_E_IO, "%s: write failed", path);
+    }
+    return MDL_OK;
+}
+
 static const char *verdict_name(mdl_cal_verdict v)
 {
     switch (v) {
@@ -66,7 +84,8 @@ static int chan_of(const char *name)
 int mdl_cal_write_json(const mdl_cal *cal, const char *path)
 {
     const mdl_cal_result *R = &cal->res;
-    FILE *f = fopen(path, "w");
+    char tmp[4200];
+    FILE *f = open_tmp(path, tmp, sizeof tmp);
     if (!f) return MDL_FAIL(cal->ctx, MDL_E_IO, "%s: cannot write", path);
     fprintf(f, "{\n  \"format\": \"elevsim-calibrate v1\",\n  \"machine\": ");
     jstr(f, cal->machine_path);
@@ -191,14 +210,14 @@ int mdl_cal_write_json(const mdl_cal *cal, const char *path)
         fprintf(f, "}}");
     }
     fprintf(f, "\n  ],\n  \"replays\": %ld\n}\n", cal->n_replays);
-    if (fclose(f)) return MDL_FAIL(cal->ctx, MDL_E_IO, "%s: write failed", path);
-    return MDL_OK;
+    return close_tmp(cal->ctx, f, tmp, path);
 }
 
 int mdl_cal_write_markdown(const mdl_cal *cal, const char *path, int n_png, const char *const *png)
 {
     const mdl_cal_result *R = &cal->res;
-    FILE *f = fopen(path, "w");
+    char tmp[4200];
+    FILE *f = open_tmp(path, tmp, sizeof tmp);
     if (!f) return MDL_FAIL(cal->ctx, MDL_E_IO, "%s: cannot write", path);
     fprintf(f, "# elevsim calibrate\n\nMachine: `%s`\n\n", cal->machine_path);
     fprintf(f, "**Verdict: %s** - %s\n\n", verdict_name(R->verdict), R->message);
@@ -238,15 +257,50 @@ int mdl_cal_write_markdown(const mdl_cal *cal, const char *path, int n_png, cons
         fprintf(f, "\n## Plots\n\n");
         for (int k = 0; k < n_png; k++) fprintf(f, "![%s](%s)\n\n", png[k], png[k]);
     }
-    if (fclose(f)) return MDL_FAIL(cal->ctx, MDL_E_IO, "%s: write failed", path);
-    return MDL_OK;
+    return close_tmp(cal->ctx, f, tmp, path);
+}
+
+/* A top-level key line (`effects:`): no indentation, not a comment. */
+static int top_key(const char *line, const char *key)
+{
+    size_t n = strlen(key);
+    return !strncmp(line, key, n) && line[n] == ':';
+}
+
+static void write_effect(FILE *f, const drive_effect_type *t, const double *par, const mdl_cal_result *R)
+{
+    fprintf(f, "  %s:\n", t->name);
+    for (int k = 0; k < t->n_params; k++) {
+        char nm[96];
+        snprintf(nm, sizeof nm, "%s.%s", t->name, t->params[k].key);
+        int q = -1;
+        for (int j = 0; R && j < R->n_par; j++)
+            if (!strcmp(R->par[j].name, nm)) q = j;
+        /* 10 significant digits: the file reads back to the fitted value within 1e-9. A fit a
+         * hair outside the type's range (a friction of -1e-4 whose interval holds 0: the fit is
+         * unconstrained, calibrate.c keeps it only if its 95 % interval meets the range) is
+         * written at the bound, which the reader accepts, and the comment says so. */
+        const drive_effect_param *pp = &t->params[k];
+        if (q >= 0) {
+            double v = R->par[q].value, w = fmin(fmax(v, pp->min), pp->max);
+            if (w != v)
+                fprintf(f, "    %s: %.10g   # fitted %.6g, at the range bound; 95 %% CI [%.4g, %.4g]\n",
+                        pp->key, w, v, R->par[q].ci_lo, R->par[q].ci_hi);
+            else
+                fprintf(f, "    %s: %.10g   # fitted, 95 %% CI [%.4g, %.4g]\n", pp->key, v,
+                        R->par[q].ci_lo, R->par[q].ci_hi);
+        }
+        else
+            fprintf(f, "    %s: %.10g\n", t->params[k].key, par[k]);
+    }
 }
 
 int mdl_cal_write_machine(const mdl_cal *cal, const char *path)
 {
     FILE *in = fopen(cal->machine_path, "r");
     if (!in) return MDL_FAIL(cal->ctx, MDL_E_IO, "%s: cannot read", cal->machine_path);
-    FILE *f = fopen(path, "w");
+    char tmp[4200];
+    FILE *f = open_tmp(path, tmp, sizeof tmp);
     if (!f) {
         fclose(in);
         return MDL_FAIL(cal->ctx, MDL_E_IO, "%s: cannot write", path);
@@ -256,7 +310,17 @@ int mdl_cal_write_machine(const mdl_cal *cal, const char *path)
     static const char *const decl_key[] = {"efficiency:", "Rr_ohm:", "Rfe_ohm:"};
     static const char *const decl_name[] = {"gear_efficiency", "motor_Rr_ohm", "motor_Rfe_ohm"};
     char line[1024];
+    int in_effects = 0;
     while (fgets(line, sizeof line, in)) {
+        /* the file's own effects block is rewritten below (declared + found) */
+        if (top_key(line, "effects")) {
+            in_effects = 1;
+            continue;
+        }
+        if (in_effects) {
+            if (line[0] == ' ' || line[0] == '\t' || line[0] == '\n' || line[0] == '#') continue;
+            in_effects = 0;
+        }
         char *k = line;
         while (*k == ' ') k++;
         int done = 0;
@@ -264,7 +328,7 @@ int mdl_cal_write_machine(const mdl_cal *cal, const char *path)
             if (strncmp(k, decl_key[d], strlen(decl_key[d]))) continue;
             for (int j = 0; j < R->n_par; j++)
                 if (!strcmp(R->par[j].name, decl_name[d])) {
-                    fprintf(f, "%.*s%s %.6g  # refitted by elevsim calibrate (95 %% CI [%.4g, %.4g])\n",
+                    fprintf(f, "%.*s%s %.10g  # refitted by elevsim calibrate (95 %% CI [%.4g, %.4g])\n",
                             (int)(k - line), line, decl_key[d], R->par[j].value, R->par[j].ci_lo,
                             R->par[j].ci_hi);
                     done = 1;
@@ -274,25 +338,21 @@ int mdl_cal_write_machine(const mdl_cal *cal, const char *path)
     }
     fclose(in);
     fprintf(f, "# elevsim calibrate: %s\n", R->message);
-    if (R->n_found) {
-        /* The machine reader (models/src/machine.c) has no effects section yet and rejects
-         * unknown sections, so the effects are written as a commented block that loads as it
-         * is and becomes live by removing the leading '# ' once the reader knows `effects:`. */
-        fprintf(f, "# effects found (drive_set_effect / drive_set_effect_param names):\n# effects:\n");
+    const mdl_machine_effects *de = &cal->r[0].eff;
+    if (de->n || R->n_found) {
+        /* read by the machine reader (docs/machine-format.md, effects:); `elevsim drive` applies
+         * them, as any user of mdl_machine_load_effects + mdl_machine_effects_apply */
+        fprintf(f, "effects:\n");
+        if (de->n) fprintf(f, "  # declared in %s\n", cal->machine_path);
+        for (int j = 0; j < de->n; j++) write_effect(f, de->type[j], de->par[j], NULL);
         const drive_effect_type *const *ty = drive_effect_types();
+        if (R->n_found) fprintf(f, "  # found by elevsim calibrate, in order of size\n");
         for (int j = 0; j < R->n_found; j++) {
-            int e = cal_effect_index(R->found[j]);
-            fprintf(f, "#   %s:\n", R->found[j]);
-            for (int k = 0; k < ty[e]->n_params; k++) {
-                double v = ty[e]->params[k].def;
-                char nm[96];
-                snprintf(nm, sizeof nm, "%s.%s", R->found[j], ty[e]->params[k].key);
-                for (int q = 0; q < R->n_par; q++)
-                    if (!strcmp(R->par[q].name, nm)) v = R->par[q].value;
-                fprintf(f, "#     %s: %.6g\n", ty[e]->params[k].key, v);
-            }
+            const drive_effect_type *t = ty[cal_effect_index(R->found[j])];
+            double def[DRIVE_EFFECT_MAX_PARAMS];
+            for (int k = 0; k < t->n_params; k++) def[k] = t->params[k].def;
+            write_effect(f, t, def, R);
         }
     }
-    if (fclose(f)) return MDL_FAIL(cal->ctx, MDL_E_IO, "%s: write failed", path);
-    return MDL_OK;
+    return close_tmp(cal->ctx, f, tmp, path);
 }
