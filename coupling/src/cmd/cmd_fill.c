@@ -1,0 +1,216 @@
+/* `elevsim fill <case.yaml>`: the filling analyses of a coupled run (docs/analyses.md, section
+ * Filling): runs the coupled case as `elevsim run` does (same case file, same solvers) with the
+ * filling observer (cpl/filling.h) looking every --observe-every seconds, and writes per bucket
+ * pass the work of scooping / direct-flow filling A = int F ds, the mean drag F_hs, the content
+ * and k_phi, the specific work A_h, the run's Q_h by eq 4.1 against the measured throughput, and
+ * the force of every bucket vs time (CSV, JSON, PNG). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <sys/stat.h>
+
+#include <cpl/filling.h>
+#include <cpl/sim.h>
+#include <dem/dem.h>
+#include <drive/ctx.h>
+#include <mdl/elevator.h>
+
+#include "cmd.h"
+
+static void usage(void)
+{
+    fprintf(stderr,
+            "usage: elevsim fill <case.yaml> [--duration S] [--observe-every S] [--out PREFIX]\n"
+            "                    [--exchange-every M] [--frequency HZ] [--speed M_S]\n"
+            "                    [--prescribed M_S] [--bulk-density KG_M3] [--zone FROM_M TO_M]\n"
+            "                    [--heap M] [--fall-height M] [--measure-from S] [--no-plots]\n"
+            "                    [--quiet]\n"
+            "  Runs the coupled case (as elevsim run) with the filling observer and writes\n"
+            "  <prefix>_fill_passes.csv, _fill_force.csv, _fill_summary.json and PNG plots.\n"
+            "  --zone: the filling zone as belt path coordinates [m] (0 at the up-leg tangent\n"
+            "  point of the boot drum; default: the boot wrap's start to z = 0.65 m on the up\n"
+            "  leg). --fall-height: h1 of eq 4.12 for the eq 4.11 direct-flow drag.\n");
+}
+
+int cmd_fill(int argc, char **argv)
+{
+    const char *case_path = NULL, *out_prefix = NULL;
+    double duration = 0, obs_every = 1e-3, freq = 0, speed = -1, prescribed = -1;
+    long every = 0;
+    int plots = 1, quiet = 0;
+    cpl_filling_settings fs = cpl_filling_settings_default();
+    for (int i = 1; i < argc; i++) {
+        if (!strcmp(argv[i], "--duration") && i + 1 < argc) duration = atof(argv[++i]);
+        else if (!strcmp(argv[i], "--observe-every") && i + 1 < argc) obs_every = atof(argv[++i]);
+        else if (!strcmp(argv[i], "--out") && i + 1 < argc) out_prefix = argv[++i];
+        else if (!strcmp(argv[i], "--exchange-every") && i + 1 < argc) every = atol(argv[++i]);
+        else if (!strcmp(argv[i], "--frequency") && i + 1 < argc) freq = atof(argv[++i]);
+        else if (!strcmp(argv[i], "--speed") && i + 1 < argc) speed = atof(argv[++i]);
+        else if (!strcmp(argv[i], "--prescribed") && i + 1 < argc) prescribed = atof(argv[++i]);
+        else if (!strcmp(argv[i], "--bulk-density") && i + 1 < argc)
+            fs.bulk_density_kg_m3 = atof(argv[++i]);
+        else if (!strcmp(argv[i], "--zone") && i + 2 < argc) {
+            fs.zone_from_m = atof(argv[++i]);
+            fs.zone_to_m = atof(argv[++i]);
+        } else if (!strcmp(argv[i], "--heap") && i + 1 < argc) fs.heap_m = atof(argv[++i]);
+        else if (!strcmp(argv[i], "--fall-height") && i + 1 < argc)
+            fs.fall_height_m = atof(argv[++i]);
+        else if (!strcmp(argv[i], "--measure-from") && i + 1 < argc)
+            fs.measure_from_s = atof(argv[++i]);
+        else if (!strcmp(argv[i], "--no-plots")) plots = 0;
+        else if (!strcmp(argv[i], "--quiet")) quiet = 1;
+        else if (!strcmp(argv[i], "-h") || !strcmp(argv[i], "--help")) {
+            usage();
+            return 0;
+        } else if (argv[i][0] != '-' && !case_path) case_path = argv[i];
+        else {
+            usage();
+            return 2;
+        }
+    }
+    if (!case_path || duration < 0 || every < 0 || !(obs_every > 0)) {
+        usage();
+        return 2;
+    }
+    mdl_ctx *m = NULL;
+    if (mdl_ctx_create(&m)) return 1;
+    mdl_elevator_case *ec = NULL;
+    if (mdl_elevator_case_open(m, case_path, &ec)) {
+        fprintf(stderr, "elevsim fill: %s\n", mdl_ctx_errmsg(m));
+        mdl_ctx_free(&m);
+        return 1;
+    }
+    const mdl_elevator_settings *S = mdl_elevator_case_get_settings(ec);
+    const drive_params *P = mdl_elevator_case_get_machine(ec);
+    if (duration <= 0) duration = S->duration_s;
+    char prefix[2048];
+    if (out_prefix) snprintf(prefix, sizeof prefix, "%s", out_prefix);
+    else if (S->run->output_prefix) snprintf(prefix, sizeof prefix, "%s", S->run->output_prefix);
+    else snprintf(prefix, sizeof prefix, "%s", S->name);
+    {
+        char dir[2048];
+        snprintf(dir, sizeof dir, "%s", prefix);
+        char *sl = strrchr(dir, '/');
+        if (sl && sl != dir) {
+            *sl = 0;
+            mkdir(dir, 0777); /* exists already: fine; other failures show at the first write */
+        }
+    }
+    drive_ctx *drv = NULL;
+    int rc = drive_ctx_create(P, &drv);
+    const double t0[1] = {0}, f0[1] = {freq > 0 ? freq : S->frequency_Hz};
+    const double v0 = speed >= 0 ? speed : S->initial_speed_m_s;
+    if (!rc) rc = drive_set_schedule(drv, 1, t0, f0);
+    if (!rc && v0 > 0) rc = drive_set_initial_speed(drv, v0);
+    if (rc) {
+        fprintf(stderr, "elevsim fill: %s: drive: %s\n", case_path, drive_ctx_errmsg(drv));
+        drive_ctx_free(&drv);
+        mdl_elevator_case_close(&ec);
+        mdl_ctx_free(&m);
+        return 1;
+    }
+    cpl_settings cs = cpl_settings_default();
+    cs.exchange_every = every > 0 ? (int)every : S->exchange_every;
+    cs.bucket_material = S->bucket_material;
+    cs.bucket_vert = S->bucket_vert, cs.bucket_nv = S->bucket_nv;
+    cs.bucket_tri = S->bucket_tri, cs.bucket_nt = S->bucket_nt;
+    cs.prescribed_speed_m_s = prescribed >= 0 ? prescribed : S->prescribed_speed_m_s;
+    cs.borrow_dem = 1;
+    if (S->drum_first_part >= 0) {
+        cs.drum_part[0] = S->drum_first_part + MDL_DRUM_BOOT;
+        cs.drum_part[1] = S->drum_first_part + MDL_DRUM_HEAD;
+    }
+    dem_ctx *d = mdl_elevator_case_get_dem(ec);
+    cpl_sim *sim = NULL;
+    rc = cpl_sim_create(d, drv, &cs, &sim);
+    if (!rc) rc = cpl_sim_init(sim);
+    if (rc) {
+        fprintf(stderr, "elevsim fill: %s: %s\n", case_path, cpl_sim_errmsg(sim));
+        cpl_sim_free(&sim);
+        mdl_elevator_case_close(&ec);
+        mdl_ctx_free(&m);
+        return 1;
+    }
+    fs.bucket_vert = S->bucket_vert, fs.bucket_nv = S->bucket_nv;
+    fs.bucket_tri = S->bucket_tri, fs.bucket_nt = S->bucket_nt;
+    if (isnan(fs.discharge_x_m)) fs.discharge_x_m = S->discharge_x_m;
+    cpl_filling *f = NULL;
+    char msg[1024];
+    if (cpl_filling_create(sim, &fs, &f, msg, sizeof msg)) {
+        fprintf(stderr, "elevsim fill: %s: %s\n", case_path, msg);
+        cpl_sim_free(&sim);
+        mdl_elevator_case_close(&ec);
+        mdl_ctx_free(&m);
+        return 1;
+    }
+    const double dt = dem_ctx_get_dt(d);
+    if (!quiet)
+        fprintf(stderr, "elevsim fill %s: %zu particles, %d buckets, dt = %.3g s, %.3f s at %.1f "
+                "Hz, observing every %.3g s\n", S->name, dem_particle_count(d),
+                drive_get_n_buckets(drv), dt, duration, f0[0], obs_every);
+    const double wall0 = cmd_wall_s();
+    double t = cpl_sim_get_time(sim);
+    while (!rc && t < duration - 0.5 * dt) {
+        const double t1 = fmin(duration, t + obs_every);
+        if (cpl_sim_advance_to(sim, t1) ||
+            (cpl_sim_get_time(sim) <= t &&
+             cpl_sim_advance_to(sim, t + cs.exchange_every * dt))) {
+            fprintf(stderr, "\nelevsim fill: t = %.6f s: %s\n", t, cpl_sim_errmsg(sim));
+            rc = 1;
+            break;
+        }
+        t = cpl_sim_get_time(sim);
+        if (cpl_filling_observe(f, sim)) {
+            fprintf(stderr, "\nelevsim fill: %s\n", cpl_filling_errmsg(f));
+            rc = 1;
+            break;
+        }
+        if (!quiet) {
+            cpl_filling_results r;
+            cpl_filling_get_results(f, &r);
+            const double wall = cmd_wall_s() - wall0;
+            cmd_progress(10.0, "t = %.4f s of %.3f s | %zu particles | %zu passes, k_phi %.3f | "
+                         "ETA %.0f s", t, duration, dem_particle_count(d), r.n_passes,
+                         r.k_phi_mean, wall / fmax(t, 1e-12) * (duration - t));
+        }
+    }
+    if (!quiet) fprintf(stderr, "\n");
+    const double wall = cmd_wall_s() - wall0;
+    cpl_filling_results r;
+    cpl_filling_get_results(f, &r);
+    printf("== elevsim fill %s: %.4f s simulated in %.1f s wall\n", S->name, t, wall);
+    printf("   bucket V_k %.4g m^3 (%.4f L, brim %.4f m); bulk density %.0f kg/m3; pitch t_k "
+           "%.4f m; bucket speed %.4f m/s\n", r.V_k_m3, 1e3 * r.V_k_m3, r.brim_m,
+           r.bulk_density_kg_m3, r.pitch_m, r.belt_speed_m_s);
+    printf("   %zu bucket passes through the zone:\n", r.n_passes);
+    printf("   bucket  t_out[s]  path[m]  A[J]      F_hs[N]   F_peak[N] content[kg] k_phi  "
+           "A_h[J/kg]\n");
+    for (size_t i = 0; i < r.n_passes; i++) {
+        const cpl_filling_pass *p = &r.pass[i];
+        printf("   %6d  %8.4f  %7.4f  %8.4g  %8.4g  %8.4g  %10.4g  %5.3f  %8.4g\n", p->bucket,
+               p->t_out_s, p->path_m, p->work_J, p->force_mean_N, p->force_peak_N, p->content_kg,
+               p->k_phi, p->A_h_J_kg);
+    }
+    printf("   mean k_phi %.3f; Q_h eq 4.1 %.4g t/h; measured %.4g t/h (%.4g kg crossed the "
+           "discharge plane, window %.3f .. %.3f s; %.4g kg left the domain)\n", r.k_phi_mean,
+           r.Q_h_eq41_t_h, r.Q_h_measured_t_h, r.delivered_kg, r.measure_from_s, r.measure_to_s,
+           r.left_domain_kg);
+    printf("   work of filling %.4g J for %.4g kg: A_h (eq 4.15, z_k = passes) %.4g J/kg\n",
+           r.work_total_J, r.content_total_kg, r.A_h_J_kg);
+    if (fs.fall_height_m > 0) printf("   eq 4.11 direct-flow drag (h1 = %.3f m): %.4g N\n",
+                                     fs.fall_height_m, r.F_s_eq411_N);
+    if (cpl_filling_write(f, prefix) || (plots && cpl_filling_plot(f, prefix))) {
+        fprintf(stderr, "elevsim fill: %s\n", cpl_filling_errmsg(f));
+        rc = 1;
+    } else {
+        printf("   outputs: %s_fill_passes.csv, _fill_force.csv, _fill_summary.json%s\n", prefix,
+               plots ? ", _fill_force_bNN.png, _fill_kphi.png" : "");
+    }
+    cpl_filling_free(&f);
+    cpl_sim_free(&sim);
+    mdl_elevator_case_close(&ec);
+    mdl_ctx_free(&m);
+    return rc ? 1 : 0;
+}
