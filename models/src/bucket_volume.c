@@ -404,11 +404,11 @@ int mdl_bucket_volume_create(mdl_ctx *ctx, const double *vert, size_t nv, const 
     bv->ntab = n;
     for (size_t i = 0; i < n; i++) bv->Vtab[i] = exact_V(bv, bv->htab[i], par, area);
     bv->Vtab[0] = 0, bv->Vtab[n - 1] = bv->Vk; /* the ends by definition */
-    gsl_error_handler_t *old = gsl_set_error_handler_off();
+    /* the inputs are made valid above (strictly increasing levels and volumes, n >= 3), so
+     * GSL's handler is not called; the command turns it off for the rest (STYLE.md 3) */
     bv->sV = gsl_spline_alloc(gsl_interp_steffen, n);
     bv->sh = gsl_spline_alloc(gsl_interp_steffen, n);
     if (!bv->sV || !bv->sh) {
-        gsl_set_error_handler(old);
         rc = MDL_FAIL(ctx, MDL_E_NOMEM, "bucket volume: out of memory (spline)");
         goto done;
     }
@@ -417,7 +417,6 @@ int mdl_bucket_volume_create(mdl_ctx *ctx, const double *vert, size_t nv, const 
     for (size_t i = 0; i + 1 < n && !grc; i++)
         if (!(bv->Vtab[i + 1] > bv->Vtab[i])) grc = GSL_EINVAL;
     if (!grc) grc = gsl_spline_init(bv->sh, bv->Vtab, bv->htab, n);
-    gsl_set_error_handler(old);
     if (grc) {
         rc = MDL_FAIL(ctx, MDL_E_INTERNAL, "bucket volume: spline of V(h): %s",
                       gsl_strerror(grc));
