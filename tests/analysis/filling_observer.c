@@ -10,7 +10,7 @@
  *  - Q_h of eq 4.1 from that pass = m v / t_k * 3.6 (0.1 %: the measured mean speed is the chord
  *    speed of the attachment points, on the wraps 1e-5 below the path speed);
  *  - a sphere thrown across the discharge plane counts as delivered once; one beyond it at
- *    create does not;
+ *    create does not; when it leaves the domain, circulation brings it back in the return box;
  *  - the files are written and refused settings are named. */
 #include <math.h>
 #include <stdio.h>
@@ -113,8 +113,10 @@ int main(void)
     pb.restitution = 0.34, pb.mu_s = 0.54, pb.mu_r = 0.024;
     if (!rc) rc = dem_pair_set(d, mp, mp, &pp) || dem_pair_set(d, mp, mb, &pb) ||
                   dem_pair_set(d, mb, mb, &bb);
+    /* the domain ends at x = 0.45 m: the thrown sphere leaves it (circulation check) */
+    const double lo[3] = {-0.5, -0.2, -0.5}, hi[3] = {0.45, 0.2, 2.0};
     if (!rc) rc = dem_ctx_set_seed(d, 3) || dem_ctx_set_radius_range(d, RAD, RAD) ||
-                  dem_ctx_set_max_impact_speed(d, 3.0);
+                  dem_ctx_set_max_impact_speed(d, 3.0) || dem_ctx_set_domain(d, lo, hi);
     mdl_bucket b = mdl_bucket_default();
     double vert[3 * MDL_BUCKET_NV];
     int tri[3 * MDL_BUCKET_NT];
@@ -124,7 +126,7 @@ int main(void)
      * buckets), one beyond it from the start */
     dem_particle thrown = {.x_m = {0.30, 0, 1.2}, .v_m_s = {1.0, 0, 0}, .radius_m = RAD,
                            .material = mp};
-    dem_particle beyond = {.x_m = {0.40, 0, 1.2}, .radius_m = RAD, .material = mp};
+    dem_particle beyond = {.x_m = {0.40, 0.05, 1.2}, .radius_m = RAD, .material = mp};
     if (!rc) rc = dem_particle_add(d, &thrown, 0, NULL) || dem_particle_add(d, &beyond, 0, NULL);
     /* two spheres that fall past the filled bucket and are just outside it (8 mm in front of its
      * front lip, 8 mm beside its side wall, mid height) when the pass closes at T = 0.30 m / v:
@@ -180,6 +182,12 @@ int main(void)
     fs.zone_to_m = zf + 0.30;
     fs.discharge_x_m = 0.32;
     fs.discharge_z_m = 1.0;
+    /* circulation: what leaves the domain re-enters in a free box off the buckets' path */
+    const double rlo[3] = {0.35, -0.02, 0.10}, rhi[3] = {0.40, 0.02, 0.15};
+    for (int q = 0; q < 3; q++) fs.return_lo_m[q] = rlo[q], fs.return_hi_m[q] = rhi[q];
+    fs.return_radius_m = RAD;
+    fs.return_material = mp;
+    const size_t n_before = dem_particle_count(cpl_sim_get_dem(sim));
     rc = cpl_filling_create(sim, &fs, &f, msg, sizeof msg);
     EXPECT_CODE(rc, CPL_OK, "observer created");
     if (rc) {
@@ -221,6 +229,26 @@ int main(void)
         EXPECT_REL(r.belt_speed_m_s, V_BELT, 1e-4, "mean bucket speed [m/s]");
     }
     EXPECT_REL(r.delivered_kg, mp_kg, 1e-9, "delivered: the thrown sphere only [kg]");
+    double lost_kg;
+    const long lost = dem_ctx_get_lost(cpl_sim_get_dem(sim), &lost_kg);
+    printf("     left the domain: %ld (%.4g kg); returned %ld\n", lost, lost_kg, r.returned);
+    EXPECT_TRUE(lost == 1, "circulation: the thrown sphere left the domain");
+    EXPECT_TRUE(r.returned == 1 && r.return_owed == 0, "circulation: it re-entered once");
+    EXPECT_REL(r.returned_kg, lost_kg, 1e-9, "circulation: returned mass = mass lost [kg]");
+    EXPECT_TRUE(dem_particle_count(cpl_sim_get_dem(sim)) == n_before,
+                "circulation: the particle count is kept");
+    {
+        dem_particle_view v;
+        dem_particle_get_view(cpl_sim_get_dem(sim), &v);
+        int in_box = 0; /* the newest particle (largest id) */
+        size_t inew = 0;
+        for (size_t i = 0; i < v.n; i++)
+            if (v.id[i] > v.id[inew]) inew = i;
+        /* it fell from rest for at most the run's last 0.25 s: within the box's x and y */
+        in_box = v.x[inew] >= rlo[0] && v.x[inew] <= rhi[0] && v.y[inew] >= rlo[1] &&
+                 v.y[inew] <= rhi[1] && v.z[inew] <= rhi[2];
+        EXPECT_TRUE(in_box, "circulation: the new particle entered in the return box");
+    }
     size_t n;
     const double *ts, *F, *S, *W;
     EXPECT_CODE(cpl_filling_get_series(f, kf, &n, &ts, &F, &S, &W), CPL_OK, "series");

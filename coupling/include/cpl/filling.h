@@ -51,6 +51,16 @@ typedef struct {
      * span, the first being start-up). */
     double measure_from_s;
     double fall_height_m;      /* h1 of eq 4.12 for the eq 4.11 reference drag (0: none) */
+    /* Circulation (the book's runs with the discharged material fed back to the boot): when
+     * return_radius_m > 0, each particle the DEM removed on leaving the domain since the last
+     * observation re-enters at rest at a free random point of the box return_lo_m ..
+     * return_hi_m (where the return chute would end), as a sphere of this radius and DEM
+     * material return_material (one radius: for the monodisperse cases). The return's transit
+     * time and the hopper are not modelled. Off by default. */
+    double return_lo_m[3], return_hi_m[3];
+    double return_radius_m;
+    int return_material;
+    unsigned long return_seed;  /* the re-entry points' random stream (deterministic) */
 } cpl_filling_settings;
 
 /* Defaults as documented on the fields. */
@@ -88,6 +98,9 @@ typedef struct {
     double work_total_J, content_total_kg;
     double A_h_J_kg;             /* eq 4.15 over all passes: sum A / sum content (z_k passes) */
     double F_s_eq411_N;          /* eq 4.11 with k_phi_mean, v, v_1 = sqrt(2 g h1); 0 if h1 = 0 */
+    long returned;               /* circulation: particles re-entered, their mass [kg], and */
+    double returned_kg;          /* those still owed (no free point found yet) */
+    long return_owed;
 } cpl_filling_results;
 
 /* Create an observer of sim (borrowed: must be initialised and outlive the observer; the
@@ -104,8 +117,9 @@ const char *cpl_filling_errmsg(const cpl_filling *f);
 /* Observe the sim at its current time (after cpl_sim_advance_to): the window since the last
  * observation gives each bucket's mean force along its running direction, passes are opened
  * and closed as buckets enter and leave the zone, and crossings of the discharge plane are
- * counted. Calls at the same time as the last are ignored. CPL_E_INPUT if the sim went back in
- * time; CPL_E_NOMEM. */
+ * counted; with circulation on, the particles that left the domain re-enter (the sim's DEM gets
+ * new particles). Calls at the same time as the last are ignored. CPL_E_INPUT if the sim went
+ * back in time; CPL_E_NOMEM. */
 int cpl_filling_observe(cpl_filling *f, cpl_sim *sim);
 
 /* Results so far (see cpl_filling_results). */

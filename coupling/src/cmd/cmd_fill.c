@@ -25,13 +25,16 @@ static void usage(void)
             "usage: elevsim fill <case.yaml> [--duration S] [--observe-every S] [--out PREFIX]\n"
             "                    [--exchange-every M] [--frequency HZ] [--speed M_S]\n"
             "                    [--prescribed M_S] [--bulk-density KG_M3] [--zone FROM_M TO_M]\n"
-            "                    [--heap M] [--fall-height M] [--measure-from S] [--no-plots]\n"
-            "                    [--quiet]\n"
+            "                    [--heap M] [--fall-height M] [--measure-from S] [--circulate]\n"
+            "                    [--no-plots] [--quiet]\n"
             "  Runs the coupled case (as elevsim run) with the filling observer and writes\n"
             "  <prefix>_fill_passes.csv, _fill_force.csv, _fill_summary.json and PNG plots.\n"
             "  --zone: the filling zone as belt path coordinates [m] (0 at the up-leg tangent\n"
             "  point of the boot drum; default: the boot wrap's start to z = 0.65 m on the up\n"
-            "  leg). --fall-height: h1 of eq 4.12 for the eq 4.11 direct-flow drag.\n");
+            "  leg). --fall-height: h1 of eq 4.12 for the eq 4.11 direct-flow drag.\n"
+            "  --circulate: particles leaving the domain (past the discharge chute) re-enter at\n"
+            "  rest in the down shaft above the boot (x from drum radius + 0.08 m to the outer\n"
+            "  wall - 0.01 m, |y| < 0.07 m, z 0.05 .. 0.30 m), as the book's circulation runs.\n");
 }
 
 int cmd_fill(int argc, char **argv)
@@ -39,7 +42,7 @@ int cmd_fill(int argc, char **argv)
     const char *case_path = NULL, *out_prefix = NULL;
     double duration = 0, obs_every = 1e-3, freq = 0, speed = -1, prescribed = -1;
     long every = 0;
-    int plots = 1, quiet = 0;
+    int plots = 1, quiet = 0, circulate = 0;
     cpl_filling_settings fs = cpl_filling_settings_default();
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--duration") && i + 1 < argc) duration = atof(argv[++i]);
@@ -59,6 +62,7 @@ int cmd_fill(int argc, char **argv)
             fs.fall_height_m = atof(argv[++i]);
         else if (!strcmp(argv[i], "--measure-from") && i + 1 < argc)
             fs.measure_from_s = atof(argv[++i]);
+        else if (!strcmp(argv[i], "--circulate")) circulate = 1;
         else if (!strcmp(argv[i], "--no-plots")) plots = 0;
         else if (!strcmp(argv[i], "--quiet")) quiet = 1;
         else if (!strcmp(argv[i], "-h") || !strcmp(argv[i], "--help")) {
@@ -136,6 +140,18 @@ int cmd_fill(int argc, char **argv)
     fs.bucket_vert = S->bucket_vert, fs.bucket_nv = S->bucket_nv;
     fs.bucket_tri = S->bucket_tri, fs.bucket_nt = S->bucket_nt;
     if (isnan(fs.discharge_x_m)) fs.discharge_x_m = S->discharge_x_m;
+    if (circulate) {
+        /* the down shaft between the down-leg buckets' reach and the outer wall, above the boot:
+         * the particles slide down the boot slope into the trough, as from a return chute */
+        dem_particle_view v;
+        dem_particle_get_view(d, &v);
+        const double lo[3] = {P->drum_radius_m + 0.08, -0.07, 0.05},
+                     hi[3] = {S->discharge_x_m - 0.01, 0.07, 0.30};
+        for (int q = 0; q < 3; q++) fs.return_lo_m[q] = lo[q], fs.return_hi_m[q] = hi[q];
+        fs.return_radius_m = v.n ? v.r[0] : 0.003;
+        fs.return_material = v.n ? v.mat[0] : 0;
+        fs.return_seed = 1;
+    }
     cpl_filling *f = NULL;
     char msg[1024];
     if (cpl_filling_create(sim, &fs, &f, msg, sizeof msg)) {
@@ -199,6 +215,9 @@ int cmd_fill(int argc, char **argv)
            r.left_domain_kg);
     printf("   work of filling %.4g J for %.4g kg: A_h (eq 4.15, z_k = passes) %.4g J/kg\n",
            r.work_total_J, r.content_total_kg, r.A_h_J_kg);
+    if (circulate)
+        printf("   circulation: %ld particles (%.4g kg) re-entered in the down shaft, %ld owed\n",
+               r.returned, r.returned_kg, r.return_owed);
     if (fs.fall_height_m > 0) printf("   eq 4.11 direct-flow drag (h1 = %.3f m): %.4g N\n",
                                      fs.fall_height_m, r.F_s_eq411_N);
     if (cpl_filling_write(f, prefix) || (plots && cpl_filling_plot(f, prefix))) {

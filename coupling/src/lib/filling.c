@@ -152,6 +152,52 @@ static void close_pass(cpl_filling *f, int k, cpl_sim *sim, const dem_particle_v
     b->open = 0;
 }
 
+/* uniform in [0, 1): xorshift64* (Vigna 2016), the observer's own stream */
+static double rng_uniform(unsigned long long *x)
+{
+    *x ^= *x >> 12;
+    *x ^= *x << 25;
+    *x ^= *x >> 27;
+    return (double)((*x * 2685821657736338717ULL) >> 11) * 0x1.0p-53;
+}
+
+/* Circulation: the particles removed since the last look re-enter in the return box, each at
+ * the first of up to 64 random points where it overlaps no particle (parts: the DEM checks). */
+static void recirculate(cpl_filling *f)
+{
+    double kg;
+    const long lost = dem_ctx_get_lost(f->dem, &kg);
+    f->owed += lost - f->lost_seen;
+    f->lost_seen = lost;
+    const double r = f->s.return_radius_m;
+    while (f->owed > 0) {
+        dem_particle_view v;
+        dem_particle_get_view(f->dem, &v);
+        int placed = 0;
+        for (int k = 0; k < 64 && !placed; k++) {
+            double x[3];
+            for (int q = 0; q < 3; q++)
+                x[q] = f->s.return_lo_m[q] +
+                       rng_uniform(&f->rng) * (f->s.return_hi_m[q] - f->s.return_lo_m[q]);
+            int free_ = 1;
+            for (size_t i = 0; i < v.n && free_; i++) {
+                const double dx = v.x[i] - x[0], dy = v.y[i] - x[1], dz = v.z[i] - x[2],
+                             rr = v.r[i] + r;
+                free_ = dx * dx + dy * dy + dz * dz >= rr * rr;
+            }
+            if (!free_) continue;
+            const dem_particle p = {.x_m = {x[0], x[1], x[2]}, .radius_m = r,
+                                    .material = f->s.return_material};
+            if (dem_particle_add(f->dem, &p, 1, NULL)) continue; /* a part there: next point */
+            placed = 1;
+        }
+        if (!placed) break; /* the box is full now: owed to the next observation */
+        f->owed--;
+        f->returned++;
+        f->returned_kg += f->return_mass;
+    }
+}
+
 int cpl_filling_observe(cpl_filling *f, cpl_sim *sim)
 {
     const double t = cpl_sim_get_time(sim);
@@ -226,6 +272,7 @@ int cpl_filling_observe(cpl_filling *f, cpl_sim *sim)
         b->Z[w] = (unsigned char)z;
     }
     if (delivered_scan(f, &v)) return ffail(f, CPL_E_NOMEM, "out of memory (particle flags)");
+    if (f->s.return_radius_m > 0) recirculate(f); /* v is stale from here on */
     f->ts[w] = t;
     f->dlv_t[w] = t, f->dlv_m[w] = f->delivered;
     f->nobs++;
@@ -269,6 +316,24 @@ int cpl_filling_create(cpl_sim *sim, const cpl_filling_settings *s, cpl_filling 
                    f->s.fall_height_m);
     else if (f->nb < 1)
         rc = ffail(f, CPL_E_INPUT, "filling: the sim has no buckets");
+    else if (f->s.return_radius_m > 0) {
+        dem_material mat;
+        for (int q = 0; q < 3 && !rc; q++)
+            if (!(f->s.return_hi_m[q] - f->s.return_lo_m[q] > 2 * f->s.return_radius_m))
+                rc = ffail(f, CPL_E_INPUT, "filling: return box %c %g .. %g m: must be wider than "
+                           "a particle (%g m)", "xyz"[q], f->s.return_lo_m[q],
+                           f->s.return_hi_m[q], 2 * f->s.return_radius_m);
+        if (!rc && dem_material_get(d, f->s.return_material, &mat))
+            rc = ffail(f, CPL_E_INPUT, "filling: return_material = %d: no such DEM material",
+                       f->s.return_material);
+        if (!rc) {
+            const double r = f->s.return_radius_m;
+            f->return_mass = mat.density_kg_m3 * 4.0 / 3.0 * M_PI * r * r * r;
+            f->rng = 0x9E3779B97F4A7C15ULL ^ (unsigned long long)f->s.return_seed;
+            if (!f->rng) f->rng = 1;
+            f->lost_seen = dem_ctx_get_lost(d, NULL);
+        }
+    }
     if (!rc && mdl_ctx_create(&f->mctx)) rc = ffail(f, CPL_E_NOMEM, "out of memory");
     if (!rc) {
         const double up[3] = {0, 0, 1};
@@ -357,6 +422,9 @@ int cpl_filling_get_results(const cpl_filling *f, cpl_filling_results *o)
     o->measure_to_s = t1;
     o->Q_h_measured_t_h = t1 > ta ? (f->delivered - m0) / (t1 - ta) * 3.6 : 0;
     dem_ctx_get_lost(f->dem, &o->left_domain_kg);
+    o->returned = f->returned;
+    o->returned_kg = f->returned_kg;
+    o->return_owed = f->owed;
     /* eq 4.11-4.12: F_s = V_k k_phi rho_v (v_1 + v) v / t_k, v_1 = sqrt(2 g h_1) */
     if (f->s.fall_height_m > 0 && o->pitch_m > 0) {
         double g[3];

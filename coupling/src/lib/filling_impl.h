@@ -46,6 +46,10 @@ struct cpl_filling {
     size_t capflag;
     double delivered;
     double *dlv_t, *dlv_m;  /* delivered mass (cumulative) at each observation */
+    long lost_seen;         /* circulation: the DEM's removed count at the last look */
+    long owed, returned;
+    double returned_kg, return_mass;
+    unsigned long long rng; /* xorshift64* state for the re-entry points */
     char msg[1024];
 };
 

@@ -67,12 +67,13 @@ static int w_summary(FILE *fp, cpl_filling *f)
                 "  \"Q_h_measured_t_h\": %.6g,\n  \"left_domain_kg\": %.6g,\n"
                 "  \"work_total_J\": %.6g,\n  \"content_total_kg\": %.6g,\n"
                 "  \"A_h_J_kg\": %.6g,\n  \"fall_height_m\": %.6g,\n  \"F_s_eq411_N\": %.6g,\n"
+                "  \"returned\": %ld,\n  \"returned_kg\": %.6g,\n  \"return_owed\": %ld,\n"
                 "  \"pass\": [",
             r.V_k_m3, r.brim_m, r.bulk_density_kg_m3, r.pitch_m, r.belt_speed_m_s,
             f->s.zone_from_m, f->s.zone_to_m, r.n_passes, r.k_phi_mean, r.Q_h_eq41_t_h,
             r.delivered_kg, r.measure_from_s, r.measure_to_s, r.Q_h_measured_t_h,
             r.left_domain_kg, r.work_total_J, r.content_total_kg, r.A_h_J_kg, f->s.fall_height_m,
-            r.F_s_eq411_N);
+            r.F_s_eq411_N, r.returned, r.returned_kg, r.return_owed);
     for (size_t i = 0; i < r.n_passes; i++) {
         const cpl_filling_pass *p = &r.pass[i];
         fprintf(fp, "%s\n    {\"bucket\": %d, \"t_in_s\": %.6g, \"t_out_s\": %.6g, \"path_m\": "
