@@ -20,12 +20,25 @@ static const cmd_entry cmds[] = {
 #undef ELEVSIM_CMD
 };
 
+/* A command's C name spells '-' as '_' (calibrate_material is typed calibrate-material). */
+static int name_eq(const char *arg, const char *name)
+{
+    for (; *arg && *name; arg++, name++)
+        if (*arg != *name && !(*name == '_' && *arg == '-')) return 0;
+    return *arg == *name;
+}
+
 static void usage(FILE *f)
 {
     fprintf(f, "elevsim: coupled DEM + drive-train simulator for bucket elevators\n"
                "usage: elevsim <command> [args]\n\ncommands:\n");
-    for (size_t i = 0; i < sizeof cmds / sizeof cmds[0]; i++)
-        fprintf(f, "  %-10s %s\n", cmds[i].name, cmds[i].summary);
+    for (size_t i = 0; i < sizeof cmds / sizeof cmds[0]; i++) {
+        char name[64];
+        snprintf(name, sizeof name, "%s", cmds[i].name);
+        for (char *c = name; *c; c++)
+            if (*c == '_') *c = '-';
+        fprintf(f, "  %-10s %s\n", name, cmds[i].summary);
+    }
 }
 
 double cmd_wall_s(void)
@@ -60,7 +73,7 @@ int main(int argc, char **argv)
         return argc < 2 ? 2 : 0;
     }
     for (size_t i = 0; i < sizeof cmds / sizeof cmds[0]; i++)
-        if (!strcmp(argv[1], cmds[i].name)) return cmds[i].fn(argc - 1, argv + 1);
+        if (name_eq(argv[1], cmds[i].name)) return cmds[i].fn(argc - 1, argv + 1);
     fprintf(stderr, "elevsim: unknown command '%s'\n", argv[1]);
     usage(stderr);
     return 2;

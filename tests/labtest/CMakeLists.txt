@@ -1,0 +1,19 @@
+# tests/labtest: the virtual lab tests of the material calibration and `elevsim calibrate-material`
+# (issue #6; docs/material-calibration.md).
+elevsim_add_test(mdl.labtest.drop_recovers_restitution_within_1pct drop.c)
+elevsim_add_test(mdl.labtest.tilting_plane_slide_recovers_mu_s_within_1pct slide.c)
+elevsim_add_test(mdl.labtest.tilting_plane_roll_recovers_type_a_mu_r_within_2pct roll.c)
+elevsim_add_test(mdl.labtest.calibrate_recovers_e_and_mu_s_from_synthetic_lab_values calibrate.c)
+add_test(NAME mdl.labtest.calibrate_recovers_e_mu_s_mu_r_G_from_synthetic_lab_values
+         COMMAND t_mdl_labtest_calibrate_recovers_e_and_mu_s_from_synthetic_lab_values full
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(mdl.labtest.calibrate_recovers_e_mu_s_mu_r_G_from_synthetic_lab_values
+  PROPERTIES LABELS long TIMEOUT 1200
+  ENVIRONMENT "ELEVSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR};OMP_NUM_THREADS=1")
+
+# The command: a bad lab file is refused naming file, line and key.
+add_test(NAME mdl.labtest.cli_bad_lab_file_names_file_line_key
+         COMMAND $<TARGET_FILE:elevsim> calibrate-material -o cli-bad.yaml ${CMAKE_CURRENT_SOURCE_DIR}/data/bad-angle.yaml
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(mdl.labtest.cli_bad_lab_file_names_file_line_key PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "bad-angle.yaml:9: angles_deg = 95: must be in \\[0.01, 80\\]")
