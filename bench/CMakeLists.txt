@@ -19,3 +19,4 @@ add_test(NAME dem.force.simd_kernel_bit_identical_to_scalar_1_and_2_threads
   COMMAND t_dem_force_simd_bit_identical_to_scalar)
 set_tests_properties(dem.force.simd_kernel_bit_identical_to_scalar_1_and_2_threads PROPERTIES
   LABELS unit TIMEOUT 120)
+add_subdirectory(drive) # bench/drive: drive_bench (owner: drive)

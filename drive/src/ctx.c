@@ -18,10 +18,11 @@
 #include <cvodes/cvodes.h>
 #include <nvector/nvector_serial.h>
 #include <sunlinsol/sunlinsol_band.h>
+#include <sunlinsol/sunlinsol_klu.h>
 #include <sunlinsol/sunlinsol_spgmr.h>
 #include <sunmatrix/sunmatrix_band.h>
+#include <sunmatrix/sunmatrix_sparse.h>
 
-enum { S_WM, S_WB, S_U, S_UD, S_X, N_SCALARS };
 
 /* CVodeGetReturnFlagName returns a malloc'ed string (SUNDIALS 6): copy it and free it. */
 static const char *flag_name(int fl, char *buf, size_t len)
@@ -68,7 +69,7 @@ void drive_params_default(drive_params *p)
     p->rtol = 1e-5;
     p->atol_m = 1e-7;
     p->max_step_s = 0;
-    p->linsol = DRIVE_LS_GMRES_BANDPRE;
+    p->linsol = DRIVE_LS_KLU;
 }
 
 /* Range check of one parameter: finite and in [lo, hi]. */
@@ -129,7 +130,7 @@ static int check_params(drive_ctx *tmp, const drive_params *p)
     CHK(rtol, 1e-14, 1e-1);
     CHK(atol_m, 1e-16, 1);
     CHK(max_step_s, 0, 1e6);
-    CHK(linsol, 0, 1);
+    CHK(linsol, 0, DRIVE_LS_COUNT - 1);
     if (p->n_buckets > p->n_nodes)
         return drive_fail(tmp, DRIVE_E_INPUT, "drive_ctx_create",
                           "n_buckets = %d > n_nodes = %d: each bucket needs a node", p->n_buckets,
@@ -175,7 +176,10 @@ int drive_ctx_create(const drive_params *p, drive_ctx **out)
     c->fx = calloc(N, sizeof(double));
     c->fz = calloc(N, sizeof(double));
     c->fq = calloc(2 * (size_t)c->M, sizeof(double));
-    if (!c->m_node || !c->bucket_j || !c->bucket_a || !c->bucket_F || !c->bucket_M || !c->T_el ||
+    c->c_head = calloc(N, sizeof(double));
+    c->c_boot = calloc(N, sizeof(double));
+    c->c_fu = calloc(N, sizeof(double));
+    if (!c->c_head || !c->c_boot || !c->c_fu || !c->m_node || !c->bucket_j || !c->bucket_a || !c->bucket_F || !c->bucket_M || !c->T_el ||
         !c->T_tot || !c->Phi || !c->dPhi || !c->fx || !c->fz || !c->fq) {
         drive_ctx_free(&c);
         return DRIVE_E_NOMEM;
@@ -195,7 +199,8 @@ int drive_ctx_create(const drive_params *p, drive_ctx **out)
     c->rho_t = p->belt_mass_kg_m + p->n_buckets * p->bucket_mass_kg / p->belt_length_m;
     c->off_w = 2 * c->N;
     c->off_s = c->off_w + 4 * c->M;
-    c->n_state = c->off_s + N_SCALARS;
+    c->off_q = c->off_s + N_SCALARS;
+    c->n_state = c->off_q + NQ;
     *out = c;
     return DRIVE_OK;
 }
@@ -213,7 +218,6 @@ void drive_ctx_free(drive_ctx **ctx)
     free(c->pc_inc);
     if (c->A) SUNMatDestroy(c->A);
     if (c->y) N_VDestroy(c->y);
-    if (c->yQ) N_VDestroy(c->yQ);
     if (c->atol) N_VDestroy(c->atol);
     if (c->sun) SUNContext_Free(&c->sun);
     free(c->m_node);
@@ -228,6 +232,10 @@ void drive_ctx_free(drive_ctx **ctx)
     free(c->fx);
     free(c->fz);
     free(c->fq);
+    free(c->c_head);
+    free(c->c_boot);
+    free(c->c_fu);
+    drive_jac_free(c);
     free(c->sch_t);
     free(c->sch_f);
     free(c);
@@ -306,12 +314,6 @@ static int rhs_cb(sunrealtype t, N_Vector y, N_Vector yd, void *user)
     return drive_model_eval(user, t, N_VGetArrayPointer(y), N_VGetArrayPointer(yd), NULL, NULL);
 }
 
-static int quad_cb(sunrealtype t, N_Vector y, N_Vector qd, void *user)
-{
-    drive_ctx *c = user;
-    return drive_model_eval(c, t, N_VGetArrayPointer(y), NULL, N_VGetArrayPointer(qd), NULL);
-}
-
 /* SUNDIALS prints its errors to stderr by default; a library keeps quiet and keeps the text. */
 static void cv_err_cb(int code, const char *module, const char *func, char *msg, void *user)
 {
@@ -337,7 +339,7 @@ static int pc_setup(sunrealtype t, N_Vector yv, N_Vector fyv, sunbooleantype jok
         double *inc = c->pc_inc;
         SUNMatZero(c->J);
         int width = 2 * bw + 1;
-        for (int g = 0; g < width + (n - ns); g++) {
+        for (int g = 0; g < width + N_SCALARS; g++) {
             int single = g >= width; /* scalar column alone */
             int c0 = single ? ns + (g - width) : g;
             int step = single ? n : width;
@@ -382,11 +384,12 @@ int drive_ctx_init(drive_ctx *ctx)
     if (SUNContext_Create(NULL, &c->sun)) return DRIVE_FAIL(c, DRIVE_E_NOMEM, "SUNContext_Create");
     c->y = N_VNew_Serial(c->n_state, c->sun);
     c->atol = N_VNew_Serial(c->n_state, c->sun);
-    c->yQ = N_VNew_Serial(NQ, c->sun);
-    if (!c->y || !c->atol || !c->yQ) return DRIVE_FAIL(c, DRIVE_E_NOMEM, "state vectors");
+    if (!c->y || !c->atol) return DRIVE_FAIL(c, DRIVE_E_NOMEM, "state vectors");
+    /* compiled vector kernels (the Debian library's are unoptimised); CVODE's clones inherit them */
+    drive_nvec_fast(c->y);
+    drive_nvec_fast(c->atol);
     double *y = N_VGetArrayPointer(c->y), *at = N_VGetArrayPointer(c->atol);
     memset(y, 0, (size_t)c->n_state * sizeof *y);
-    N_VConst(0.0, c->yQ);
     /* initial state: nodes evenly on the reference path, the belt's extra length 2u chosen so
      * that the mean strain matches the take-up force shared by two legs */
     double F0 = p->takeup == DRIVE_TAKEUP_GRAVITY ? p->takeup_force_N : p->takeup_preload_N;
@@ -425,6 +428,9 @@ int drive_ctx_init(drive_ctx *ctx)
     at[c->off_s + S_U] = p->atol_m;
     at[c->off_s + S_UD] = av;
     at[c->off_s + S_X] = p->atol_m;
+    /* energy flows: out of the error test (as CVODES quadratures are by default); their
+     * accuracy follows from the state's */
+    for (int k = 0; k < NQ; k++) at[c->off_q + k] = 1e30;
     c->cv = CVodeCreate(CV_BDF, c->sun);
     if (!c->cv) return DRIVE_FAIL(c, DRIVE_E_NOMEM, "CVodeCreate");
     int fl = CVodeInit(c->cv, rhs_cb, 0.0, c->y);
@@ -441,7 +447,7 @@ int drive_ctx_init(drive_ctx *ctx)
         c->LS = SUNLinSol_Band(c->y, c->A, c->sun);
         if (!c->A || !c->LS) return DRIVE_FAIL(c, DRIVE_E_NOMEM, "band matrix/solver");
         fl = CVodeSetLinearSolver(c->cv, c->LS, c->A);
-    } else {
+    } else if (p->linsol == DRIVE_LS_GMRES_BANDPRE) {
         c->LS = SUNLinSol_SPGMR(c->y, SUN_PREC_LEFT, 20, c->sun);
         if (!c->LS) return DRIVE_FAIL(c, DRIVE_E_NOMEM, "SPGMR");
         /* classical Gram-Schmidt: one fused dot-product sweep per iteration instead of k */
@@ -456,8 +462,18 @@ int drive_ctx_init(drive_ctx *ctx)
         if (!c->J || !c->P || !c->pc_ls || !c->pc_tmp || !c->pc_inc)
             return DRIVE_FAIL(c, DRIVE_E_NOMEM, "band preconditioner");
         if (!fl) fl = CVodeSetPreconditioner(c->cv, pc_setup, pc_solve);
+    } else { /* DRIVE_LS_KLU */
+        if (drive_jac_create(c)) return DRIVE_FAIL(c, DRIVE_E_NOMEM, "sparse Jacobian workspace");
+        c->A = SUNSparseMatrix(c->n_state, c->n_state, 16 * (sunindextype)c->n_state, CSC_MAT, c->sun);
+        c->LS = c->A ? SUNLinSol_KLU(c->y, c->A, c->sun) : NULL;
+        if (!c->A || !c->LS) return DRIVE_FAIL(c, DRIVE_E_NOMEM, "sparse matrix/KLU");
+        fl = CVodeSetLinearSolver(c->cv, c->LS, c->A);
+        if (!fl) fl = CVodeSetLinSysFn(c->cv, drive_jac_linsys);
+        /* setups every 10 steps (CVODE: 20), and J when the belt has moved (drive_jac_linsys)
+         * or CVODE asks after a failure; CVODE's own step count for J (51) is only a backstop */
+        if (!fl) fl = CVodeSetLSetupFrequency(c->cv, 10);
+        if (!fl) fl = CVodeSetJacEvalFrequency(c->cv, 1000);
     }
-    if (!fl) fl = CVodeQuadInit(c->cv, quad_cb, c->yQ);
     if (fl) return DRIVE_FAIL(c, DRIVE_E_INTERNAL, "CVODE linear solver: %s", flag_name(fl, fb, sizeof fb));
     double K, U, E;
     drive_model_energy(c, y, &K, &U, &E);
@@ -525,8 +541,6 @@ int drive_advance_to(drive_ctx *ctx, double t_s)
         if (brk && c->t >= next) {
             /* restart the multistep history after a kink: BDF would otherwise step across it */
             CVodeReInit(c->cv, c->t, c->y);
-            CVodeGetQuad(c->cv, &tret, c->yQ);
-            CVodeQuadReInit(c->cv, c->yQ);
         }
     }
     return DRIVE_OK;
@@ -638,9 +652,7 @@ int drive_get_node(const drive_ctx *ctx, int i, double *s_m, double *v_m_s)
 int drive_get_energy(drive_ctx *ctx, drive_energy *e)
 {
     if (!ctx->initialised) return DRIVE_FAIL(ctx, DRIVE_E_INPUT, "energy before drive_ctx_init");
-    sunrealtype tq;
-    if (ctx->t > 0) CVodeGetQuad(ctx->cv, &tq, ctx->yQ);
-    const double *q = N_VGetArrayPointer(ctx->yQ);
+    const double *q = N_VGetArrayPointer(ctx->y) + ctx->off_q;
     drive_model_energy(ctx, N_VGetArrayPointer(ctx->y), &e->kinetic_J, &e->potential_J, &e->elastic_J);
     e->stored_initial_J = ctx->E0;
     e->electric_J = q[Q_ELEC];
@@ -668,4 +680,60 @@ int drive_get_stats(const drive_ctx *ctx, long *steps, long *rhs_evals, long *fa
     if (rhs_evals) *rhs_evals = ctx->n_rhs;
     if (fails) *fails = nf;
     return DRIVE_OK;
+}
+
+int drive_get_solver_stats(const drive_ctx *ctx, drive_solver_stats *o)
+{
+    *o = (drive_solver_stats){0};
+    if (!ctx->initialised)
+        return drive_fail((drive_ctx *)ctx, DRIVE_E_INPUT, __func__, "solver stats before drive_ctx_init");
+    void *cv = ctx->cv;
+    CVodeGetNumSteps(cv, &o->steps);
+    o->rhs_evals = ctx->n_rhs;
+    CVodeGetNumNonlinSolvIters(cv, &o->newton_iters);
+    CVodeGetNumNonlinSolvConvFails(cv, &o->newton_fails);
+    CVodeGetNumErrTestFails(cv, &o->error_test_fails);
+    CVodeGetNumLinIters(cv, &o->linear_iters);
+    long nj = 0;
+    if (ctx->p.linsol == DRIVE_LS_GMRES_BANDPRE) CVodeGetNumPrecEvals(cv, &nj);
+    else if (ctx->p.linsol == DRIVE_LS_KLU) nj = ctx->n_jac;
+    else CVodeGetNumJacEvals(cv, &nj);
+    o->jac_evals = nj;
+    CVodeGetNumLinSolvSetups(cv, &o->lin_setups);
+    CVodeGetLastOrder(cv, &o->last_order);
+    sunrealtype h = 0;
+    CVodeGetLastStep(cv, &h);
+    o->last_step_s = h;
+    return DRIVE_OK;
+}
+
+static const char *const linsol_names[] = {
+#define DRIVE_LINSOL_NAME(tag, name, summary) name,
+    DRIVE_LINSOL_LIST(DRIVE_LINSOL_NAME)
+#undef DRIVE_LINSOL_NAME
+};
+static const char *const linsol_summaries[] = {
+#define DRIVE_LINSOL_SUMMARY(tag, name, summary) summary,
+    DRIVE_LINSOL_LIST(DRIVE_LINSOL_SUMMARY)
+#undef DRIVE_LINSOL_SUMMARY
+};
+
+const char *drive_linsol_name(drive_linsol ls)
+{
+    return (int)ls >= 0 && ls < DRIVE_LS_COUNT ? linsol_names[ls] : "?";
+}
+
+const char *drive_linsol_summary(drive_linsol ls)
+{
+    return (int)ls >= 0 && ls < DRIVE_LS_COUNT ? linsol_summaries[ls] : "";
+}
+
+int drive_linsol_find(const char *name, drive_linsol *out)
+{
+    for (int i = 0; i < DRIVE_LS_COUNT; i++)
+        if (name && !strcmp(name, linsol_names[i])) {
+            *out = (drive_linsol)i;
+            return DRIVE_OK;
+        }
+    return DRIVE_E_INPUT;
 }

@@ -18,7 +18,9 @@
 _Static_assert(sizeof(sunrealtype) == sizeof(double), "SUNDIALS must be built in double");
 
 #define DRIVE_MAX_EFFECTS 16
-/* Quadratures: energy flows integrated alongside the state (drive_energy). */
+/* The scalar states, in this order at off_s. */
+enum { S_WM, S_WB, S_U, S_UD, S_X, N_SCALARS };
+/* Energy flows, integrated as states after the scalars (drive_energy). */
 enum { Q_ELEC, Q_EXT, Q_MOTOR, Q_GEAR, Q_DAMP, Q_SLIP, Q_EFF, Q_STOP, NQ };
 
 /* Path on the fixed reference geometry (take-up at nominal): arc length p in [0, L) from the
@@ -48,6 +50,7 @@ struct drive_ctx {
     int N, M;             /* belt nodes, transverse points per span */
     int n_state;
     int off_w, off_s;     /* offsets: transverse block, scalars */
+    int off_q;            /* offset of the energy flows (NQ integrals, after the scalars) */
     double l_ref, l0;     /* node spacing on the reference path, unstretched element length */
     double *m_node;       /* lumped node mass */
     int *bucket_j;        /* bucket k sits between node bucket_j[k] and the next */
@@ -66,10 +69,21 @@ struct drive_ctx {
     int n_eff_types;
     /* scratch (allocated at init; the rhs allocates nothing) */
     double *T_el, *T_tot, *Phi, *dPhi, *fx, *fz, *fq;
+    /* by-products of the last rhs evaluation, read by the sparse Jacobian (jac.c): per-node
+     * shares of the aggregates through which the scalar rows see the belt */
+    double *c_head, *c_boot, *c_fu; /* friction torque on head/boot of node i; take-up force of
+                                       element i + gravity share of node i */
+    int tk_e[4][2];       /* T1..T4: the two elements tension_at interpolates between ... */
+    double tk_w[4][2];    /* ... and their weights */
+    double Tsp[2][2];     /* span end tensions [leg][bottom, top] */
+    double vbar;          /* mean belt speed */
+    double dwm_dB;        /* d(motor acceleration)/d(belt torque on the head drum) */
+    /* sparse direct solver (jac.c) */
+    struct drive_jac *jac;
     /* integrator */
     SUNContext sun;
     void *cv;
-    N_Vector y, yQ, atol;
+    N_Vector y, atol;
     SUNMatrix A;
     SUNLinearSolver LS;
     /* own band preconditioner */
@@ -82,6 +96,7 @@ struct drive_ctx {
     int initialised;
     double E0;            /* stored energy at init */
     long n_rhs;
+    long n_jac;           /* Jacobian evaluations (klu) */
 };
 
 /* Store a message, call the handler, return code. */
@@ -106,7 +121,18 @@ int drive_model_eval(drive_ctx *ctx, double t, const double *y, double *ydot, do
 /* Stored energy (kinetic, potential, elastic) of state y. */
 void drive_model_energy(const drive_ctx *ctx, const double *y, double *kin, double *pot,
                         double *el);
+/* Sparse Jacobian for KLU (jac.c): create the workspace at init, the CVODE Jacobian callback,
+ * free. */
+int drive_jac_create(drive_ctx *ctx);
+int drive_jac_linsys(double t, N_Vector y, N_Vector fy, SUNMatrix A, sunbooleantype jok,
+                     sunbooleantype *jcur, double gamma, void *user, N_Vector t1, N_Vector t2,
+                     N_Vector t3);
+void drive_jac_free(drive_ctx *ctx);
+/* Give a serial N_Vector compiled kernels (nvec_fast.c); clones inherit them. */
+void drive_nvec_fast(N_Vector v);
 /* Index of node i's (s, v) pair in the state: folded order keeps loop neighbours close. */
 static inline int drive_slot(int N, int i) { return i <= (N - 1) / 2 ? 2 * i : 2 * (N - 1 - i) + 1; }
+/* The node in slot k (inverse of drive_slot). */
+static inline int drive_slot_node(int N, int k) { return k & 1 ? N - 1 - (k - 1) / 2 : k / 2; }
 
 #endif

@@ -44,10 +44,20 @@
 /* state layout helpers */
 #define SV(y, N, i) ((y)[2 * drive_slot((N), (i))])
 #define VV(y, N, i) ((y)[2 * drive_slot((N), (i)) + 1])
-enum { S_WM, S_WB, S_U, S_UD, S_X, N_SCALARS };
 #ifndef PHI_WIN
 #define PHI_WIN 1.0
 #endif
+
+/* p reduced to [0, L). fmod is exact but slow (a tenth of the rhs); the floor form rounds like
+ * s itself, and callers that already hold a reduced p skip it. */
+static inline double path_reduce(const drive_path *pa, double p)
+{
+    if (p >= 0 && p < pa->L) return p;
+    p -= pa->L * floor(p / pa->L);
+    if (p >= pa->L) p -= pa->L;
+    if (p < 0) p += pa->L;
+    return p;
+}
 
 void drive_path_setup(drive_path *pa, double r, double H)
 {
@@ -63,8 +73,7 @@ void drive_path_setup(drive_path *pa, double r, double H)
 void drive_path_eval(const drive_path *pa, double p, drive_path_pt *o)
 {
     double r = pa->r, H = pa->H;
-    p = fmod(p, pa->L);
-    if (p < 0) p += pa->L;
+    p = path_reduce(pa, p);
     if (p < pa->a1 || p >= pa->a4) { /* head wrap, angle a from the top towards +x */
         double a = (p < pa->a1 ? p : p - pa->L) / r;
         double s = sin(a), c = cos(a);
@@ -85,8 +94,7 @@ void drive_path_eval(const drive_path *pa, double p, drive_path_pt *o)
 
 void drive_path_eval_u(const drive_path *pa, double s, double u, drive_path_pt *o)
 {
-    double p = fmod(s, pa->L);
-    if (p < 0) p += pa->L;
+    double p = path_reduce(pa, s);
     if (p <= pa->a2 || p >= pa->a3) {
         drive_path_eval(pa, p, o); /* head wrap and legs above the boot region do not move */
         return;
@@ -108,8 +116,7 @@ void drive_path_eval_u(const drive_path *pa, double s, double u, drive_path_pt *
 /* Share of a node's length l (centred at p) on the head (which 0) or boot (1) wrap. */
 static double wrap_share(const drive_path *pa, double p, double l, int which)
 {
-    p = fmod(p, pa->L);
-    if (p < 0) p += pa->L;
+    p = path_reduce(pa, p);
     double q = which == 0 ? (p < 0.5 * pa->L ? p : p - pa->L) : p - 0.5 * pa->L;
     double hw = pa->a1; /* half the wrap length (180 deg wraps) */
     double ov = fmin(q + 0.5 * l, hw) - fmax(q - 0.5 * l, -hw);
@@ -163,8 +170,9 @@ static double node_rel(const drive_ctx *ctx, const double *y, double X, int i, d
     return d;
 }
 
-/* Tension of the element that contains path position p (its start node at or before p). */
-static double tension_at(const drive_ctx *ctx, const double *y, double X, double p)
+/* Tension of the element that contains path position p (its start node at or before p); e and w
+ * receive the two elements interpolated between and their weights (for the Jacobian). */
+static double tension_at(const drive_ctx *ctx, const double *y, double X, double p, int e[2], double w[2])
 {
     int N = ctx->N;
     double L = ctx->path.L;
@@ -182,10 +190,12 @@ static double tension_at(const drive_ctx *ctx, const double *y, double X, double
     if (mid <= 0) { /* p beyond the midpoint: towards element i+1 */
         double rnn = node_rel(ctx, y, X, (ip + 1) % N, p), midn = 0.5 * (rn + rnn);
         double a = midn > mid ? -mid / (midn - mid) : 0;
+        e[0] = i, e[1] = ip, w[0] = 1 - a, w[1] = a;
         return (1 - a) * ctx->T_tot[i] + a * ctx->T_tot[ip];
     }
     double midp = 0.5 * (node_rel(ctx, y, X, im, p) + ri);
     double a = mid > midp ? mid / (mid - midp) : 0;
+    e[0] = i, e[1] = im, w[0] = 1 - a, w[1] = a;
     return (1 - a) * ctx->T_tot[i] + a * ctx->T_tot[im];
 }
 
@@ -248,7 +258,8 @@ int drive_model_eval(drive_ctx *ctx, double t, const double *y, double *ydot, do
         Tel[i] = EA * e;
         T[i] = EA * (e + tau * edot);
         Pw[Q_DAMP] += EA * tau * l0 * edot * edot;
-        Fu_belt -= 2 * T[i] * (Phj - Phi[i]);
+        ctx->c_fu[i] = -2 * T[i] * (Phj - Phi[i]);
+        Fu_belt += ctx->c_fu[i];
     }
 
     /* bucket loads onto node force accumulators (x, z) and the transverse grid */
@@ -299,11 +310,13 @@ int drive_model_eval(drive_ctx *ctx, double t, const double *y, double *ydot, do
     vreg *= eo.slip_velocity_factor;
     for (int i = 0; i < N; i++) {
         int im = (i + N - 1) % N;
-        double s = X + i * lr + SV(y, N, i), v = VV(y, N, i), m = ctx->m_node[i];
+        double s = path_reduce(pa, X + i * lr + SV(y, N, i)), v = VV(y, N, i), m = ctx->m_node[i];
         drive_path_pt pt;
         drive_path_eval_u(pa, s, u, &pt);
         double F = (T[i] - T[im]) * (1 + 2 * u * dPhi[i]) - m * g * pt.dzds + fx[i];
         Fu_grav -= m * g * pt.dzdu;
+        ctx->c_fu[i] -= m * g * pt.dzdu;
+        ctx->c_head[i] = ctx->c_boot[i] = 0;
         Pw[Q_EXT] += fx[i] * v;
         double Tn = 0.5 * (T[i] + T[im]);
         for (int w = 0; w < 2; w++) {
@@ -317,9 +330,13 @@ int drive_model_eval(drive_ctx *ctx, double t, const double *y, double *ydot, do
             Pw[Q_SLIP] -= Ff * vs;
             if (w == 0) {
                 tq_head -= Ff * r;
+                ctx->c_head[i] = -Ff * r;
                 slip_h += sh * vs;
                 wsum_h += sh;
-            } else tq_boot -= Ff * r;
+            } else {
+                tq_boot -= Ff * r;
+                ctx->c_boot[i] = -Ff * r;
+            }
         }
         if (ydot) {
             ydot[2 * drive_slot(N, i)] = v - r * wh;
@@ -328,8 +345,10 @@ int drive_model_eval(drive_ctx *ctx, double t, const double *y, double *ydot, do
     }
 
     /* tangent-point tensions (head: up leg end a4 = tight, down leg start a1 = slack) */
-    double T1 = tension_at(ctx, y, X, pa->a4), T2 = tension_at(ctx, y, X, pa->a1);
-    double T3 = tension_at(ctx, y, X, pa->a2), T4 = tension_at(ctx, y, X, pa->a3);
+    double T1 = tension_at(ctx, y, X, pa->a4, ctx->tk_e[0], ctx->tk_w[0]);
+    double T2 = tension_at(ctx, y, X, pa->a1, ctx->tk_e[1], ctx->tk_w[1]);
+    double T3 = tension_at(ctx, y, X, pa->a2, ctx->tk_e[2], ctx->tk_w[2]);
+    double T4 = tension_at(ctx, y, X, pa->a3, ctx->tk_e[3], ctx->tk_w[3]);
     es.head_tension_sum_N = T1 + T2;
     es.boot_tension_sum_N = T3 + T4;
     es.head_bearing_load_N = T1 + T2;
@@ -353,7 +372,9 @@ int drive_model_eval(drive_ctx *ctx, double t, const double *y, double *ydot, do
         effects_eval(ctx, &es, &eo2);
         double hB = Jh * (mp.torque_N_m - A - dA) -
                     n * Jm * (n * (A + dA - gear_loss(ctx, A + dA, wm, eo2.gear_loss_torque_N_m)) + B);
-        double step = -hA / ((hB - hA) / dA);
+        double hprime = (hB - hA) / dA, step = -hA / hprime;
+        /* h(A, B) = 0 with dh/dB = -n Jm: dA/dB = n Jm / h', and wm' = (T_m - A) / Jm */
+        ctx->dwm_dB = -n / hprime;
         A += step;
         if (fabs(step) <= 1e-13 * (1 + fabs(A))) break;
     }
@@ -391,6 +412,8 @@ int drive_model_eval(drive_ctx *ctx, double t, const double *y, double *ydot, do
 
     /* transverse spans */
     double Tspan[2][2] = {{T4, T1}, {T3, T2}}; /* [leg][bottom, top] */
+    memcpy(ctx->Tsp, Tspan, sizeof Tspan);
+    ctx->vbar = vbar;
     const double *yw = y + ctx->off_w;
     double ct = P->belt_transverse_damping_N_s_m2, rt = ctx->rho_t;
     for (int leg = 0; leg < 2; leg++) {
@@ -429,6 +452,9 @@ int drive_model_eval(drive_ctx *ctx, double t, const double *y, double *ydot, do
     Pw[Q_EFF] += Leff * wm - eo.head_torque_N_m * wh - eo.boot_torque_N_m * wb;
     Pw[Q_EXT] -= ctx->head_load_N_m * wh;
     if (q) memcpy(q, Pw, sizeof Pw);
+    /* the energy flows are integrated with the state (not as CVODES quadratures, which cost one
+     * more rhs evaluation per step) */
+    if (ydot) memcpy(ydot + ctx->off_q, Pw, sizeof Pw);
 
     if (out) {
         out->time_s = t;

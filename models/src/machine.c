@@ -298,12 +298,10 @@ int mdl_machine_read(mdl_ctx *ctx, mdl_node *root, drive_params *p)
     }
     mdl_node *nu = mdl_node_child(root, "numerics");
     if (nu) {
-        rc = mdl_node_get_string(ctx, nu, "linear_solver", "gmres-bandpre", &s);
+        rc = mdl_node_get_string(ctx, nu, "linear_solver", drive_linsol_name(p->linsol), &s);
         if (rc) return rc;
-        if (!strcmp(s, "band")) p->linsol = DRIVE_LS_BAND;
-        else if (!strcmp(s, "gmres-bandpre")) p->linsol = DRIVE_LS_GMRES_BANDPRE;
-        else
-            return MDL_FAIL(ctx, MDL_E_INPUT, "%s: numerics.linear_solver = '%s': band or gmres-bandpre",
+        if (drive_linsol_find(s, &p->linsol)) /* names: drive/params.h, DRIVE_LINSOL_LIST */
+            return MDL_FAIL(ctx, MDL_E_INPUT, "%s: numerics.linear_solver = '%s': klu, band or gmres-bandpre",
                             mdl_node_where(mdl_node_child(nu, "linear_solver"), wb, sizeof wb), s);
     }
     /* effects: checked here so that a bad section stops the load; applied to a drive_ctx by the

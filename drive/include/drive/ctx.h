@@ -116,6 +116,22 @@ int drive_get_node(const drive_ctx *ctx, int i, double *s_m, double *v_m_s);
 int drive_get_energy(drive_ctx *ctx, drive_energy *out);
 /* Integrator counters: steps, rhs evaluations, failures. */
 int drive_get_stats(const drive_ctx *ctx, long *steps, long *rhs_evals, long *fails);
+/* Integrator counters since init (drive_get_solver_stats): what a benchmark or a tuning run
+ * needs to see where the time goes. */
+typedef struct {
+    long steps;            /* CVODE internal steps */
+    long rhs_evals;        /* right-hand-side evaluations, all callers (Jacobian, quadratures) */
+    long newton_iters;     /* nonlinear (Newton) iterations */
+    long newton_fails;     /* nonlinear convergence failures */
+    long error_test_fails; /* local error test failures */
+    long linear_iters;     /* Krylov iterations (0 for direct solvers) */
+    long jac_evals;        /* Jacobian (direct) or preconditioner (Krylov) evaluations */
+    long lin_setups;       /* linear solver setups (factorisations) */
+    int last_order;        /* BDF order of the last step */
+    double last_step_s;    /* size of the last step */
+} drive_solver_stats;
+/* Fill *out with the integrator counters. DRIVE_OK, or DRIVE_E_INPUT before drive_ctx_init. */
+int drive_get_solver_stats(const drive_ctx *ctx, drive_solver_stats *out);
 /* The parameters in use (after create). */
 const drive_params *drive_get_params(const drive_ctx *ctx);
 

@@ -14,11 +14,28 @@ typedef enum {
     DRIVE_TAKEUP_SPRING = 1   /* screw + spring: force = preload - stiffness * travel */
 } drive_takeup_kind;
 
-/* Linear solver inside CVODE's Newton iteration. */
+/* Linear solver inside CVODE's Newton iteration, selected by name (machine file key
+ * numerics.linear_solver). One line per solver: enum tag, name, summary. */
+#define DRIVE_LINSOL_LIST(X)                                                                     \
+    X(GMRES_BANDPRE, "gmres-bandpre",                                                            \
+      "SPGMR, banded difference-quotient preconditioner (drum/take-up coupling left to GMRES)")  \
+    X(BAND, "band", "banded direct, difference-quotient Jacobian (drops the drum coupling)")      \
+    X(KLU, "klu", "sparse direct (KLU), coloured difference-quotient Jacobian with the drum, "    \
+                  "take-up and span-tension couplings (default)")
 typedef enum {
-    DRIVE_LS_GMRES_BANDPRE = 0, /* SPGMR, banded difference-quotient preconditioner (default) */
-    DRIVE_LS_BAND = 1           /* banded direct (SUNBandMatrix + SUNLinSol_Band), DQ Jacobian */
+#define DRIVE_LINSOL_ENUM(tag, name, summary) DRIVE_LS_##tag,
+    DRIVE_LINSOL_LIST(DRIVE_LINSOL_ENUM)
+#undef DRIVE_LINSOL_ENUM
+    DRIVE_LS_COUNT
 } drive_linsol;
+
+/* Name of linear solver ls ("?" if out of range); a static string. */
+const char *drive_linsol_name(drive_linsol ls);
+/* One-line summary of linear solver ls ("" if out of range); a static string. */
+const char *drive_linsol_summary(drive_linsol ls);
+/* Look up a linear solver by name: DRIVE_OK and *out set, or DRIVE_E_INPUT (unknown name; the
+ * known names are "gmres-bandpre", "band", "klu"). */
+int drive_linsol_find(const char *name, drive_linsol *out);
 
 /* All inputs of a drive train, SI units, the unit in each name. Geometry: boot drum axis at
  * the origin, head drum axis at (0, 0, head_height_m); up leg at x = -r, down leg at x = +r. */
@@ -75,7 +92,7 @@ typedef struct {
 
 /* Fill p with NaN for every physical value (so a forgotten one is caught by drive_ctx_create)
  * and with the numerical defaults: 200 nodes, 24 span points, rtol 1e-5, atol 1e-7 m, slip
- * regularisation 0.01 m/s, end-stop stiffness 1e6 N/m.
+ * regularisation 0.01 m/s, end-stop stiffness 1e6 N/m, linear solver "klu".
  * Machine values belong in machine files (models/data/ *.yaml), never here. */
 void drive_params_default(drive_params *p);
 
