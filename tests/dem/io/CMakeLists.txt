@@ -30,3 +30,12 @@ elevsim_add_test(dem.io.restart_with_a_flipped_byte_is_refused_or_harmless bitfl
 # detection is off for this one test.
 set_property(TEST dem.io.restart_with_a_flipped_byte_is_refused_or_harmless APPEND PROPERTY
   ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+elevsim_add_test(dem.io.wear_maps_h5_xdmf_cell_fields wear_io.c LIBS PkgConfig::HDF5)
+set_tests_properties(dem.io.wear_maps_h5_xdmf_cell_fields PROPERTIES FIXTURES_SETUP dem_io_wear)
+if(PVPYTHON_EXE)
+  add_test(NAME dem.io.wear_maps_open_in_paraview_with_cell_fields
+    COMMAND ${PVPYTHON_EXE} --force-offscreen-rendering ${CMAKE_CURRENT_SOURCE_DIR}/paraview_wear.py
+            ${CMAKE_CURRENT_BINARY_DIR}/wearmap)
+  set_tests_properties(dem.io.wear_maps_open_in_paraview_with_cell_fields PROPERTIES
+    FIXTURES_REQUIRED dem_io_wear LABELS unit TIMEOUT 300)
+endif()

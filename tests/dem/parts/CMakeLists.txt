@@ -10,3 +10,5 @@ elevsim_add_test(dem.parts.restart_state_restores_pose_and_contact_history state
 target_include_directories(t_dem_parts_restart_state_restores_pose_and_contact_history PRIVATE
                            ${PROJECT_SOURCE_DIR}/dem/src)
 elevsim_add_test(dem.parts.warm_step_with_part_contacts_allocates_nothing warm.c LABELS unit nosan)
+elevsim_add_test(dem.parts.wear_sliding_work_mu_m_g_distance_on_crossed_triangles_within_1pct wear.c)
+elevsim_add_test(dem.parts.part_contacts_bit_identical_on_1_and_2_threads threads.c)
