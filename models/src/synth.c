@@ -102,6 +102,67 @@ static double freq_at(const mdl_synth_spec *s, double t)
     return f0 + (f1 - f0) * tau / dur;
 }
 
+/* Sensor noise and quantisation on the true series y (NCH rows, channels of s), then the file:
+ * header (machine, filling, the take-up override, a note that never names a hidden effect) and
+ * the columns time, frequency, feed (if given) and the channels. y is modified. */
+static int write_noisy(mdl_ctx *ctx, const mdl_synth_spec *s, const char *filling, size_t n, const double *t,
+                       const double *f, const double *feed, const double *const *yin, gsl_rng *rng,
+                       const char *path)
+{
+    double **y = (double **)yin;
+    for (int c = 0; c < NCH; c++) {
+        if (!s->channels[c]) continue;
+        for (size_t i = 0; i < n; i++) y[c][i] += gsl_ran_gaussian(rng, s->noise[c]);
+    }
+    mdl_recording_header h;
+    memset(&h, 0, sizeof h);
+    snprintf(h.machine, sizeof h.machine, "%s", s->machine);
+    snprintf(h.filling, sizeof h.filling, "%s", filling);
+    if (!isnan(s->takeup_force_N)) {
+        snprintf(h.override_key[0], sizeof h.override_key[0], "takeup_force_N");
+        h.override_value[0] = s->takeup_force_N;
+        h.n_overrides = 1;
+    }
+    /* the note never names the hidden effect: the analysis must find it */
+    if (s->note[0]) snprintf(h.note, sizeof h.note, "%s", s->note);
+    else snprintf(h.note, sizeof h.note, "synthetic commissioning run (elevsim synth, seed %lu)", s->seed);
+    const char *names[2 + NCH + 1];
+    const double *cols[2 + NCH + 1];
+    int dig[2 + NCH + 1], nc = 0;
+    names[nc] = "time_s", cols[nc] = t, dig[nc++] = 4;
+    names[nc] = "vfd_frequency_Hz", cols[nc] = f, dig[nc++] = 2;
+    if (feed) names[nc] = "feed_rate_kg_s", cols[nc] = feed, dig[nc++] = 4;
+    for (int c = 0; c < NCH; c++)
+        if (s->channels[c]) names[nc] = cal_channel_names[c], cols[nc] = y[c], dig[nc++] = s->decimals[c];
+    return mdl_recording_write(ctx, path, &h, nc, names, n, cols, dig);
+}
+
+int mdl_synth_write_series(mdl_ctx *ctx, const mdl_synth_spec *s, const char *filling, size_t n,
+                           const double *t_s, const double *f_Hz, const double *feed_kg_s,
+                           const double *const y[6], const char *path)
+{
+    if (n < 2) return MDL_FAIL(ctx, MDL_E_INPUT, "synth: need two samples or more");
+    double *yy[NCH] = {0};
+    int ok = 1;
+    for (int c = 0; c < NCH; c++) {
+        if (!s->channels[c]) continue;
+        if (!y[c]) return MDL_FAIL(ctx, MDL_E_INPUT, "synth: channel %s requested but not given", cal_channel_names[c]);
+        ok &= (yy[c] = malloc(n * sizeof(double))) != NULL;
+        if (yy[c]) memcpy(yy[c], y[c], n * sizeof(double));
+    }
+    gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+    int rc;
+    if (!ok || !rng) rc = MDL_FAIL(ctx, MDL_E_NOMEM, "synth: out of memory");
+    else {
+        gsl_rng_set(rng, s->seed);
+        rc = write_noisy(ctx, s, filling ? filling : "none", n, t_s, f_Hz, feed_kg_s, (const double *const *)yy, rng,
+                         path);
+    }
+    for (int c = 0; c < NCH; c++) free(yy[c]);
+    if (rng) gsl_rng_free(rng);
+    return rc;
+}
+
 int mdl_synth_write(mdl_ctx *ctx, const mdl_synth_spec *s, const char *path)
 {
     if (s->n_steps < 1 || !(s->hold_s > 0) || !(s->sample_dt_s > 0) || !(s->step_dt_s > 0))
@@ -160,7 +221,7 @@ int mdl_synth_write(mdl_ctx *ctx, const mdl_synth_spec *s, const char *path)
             ff[i] = freq_at(s, tf[i]);
             qf[i] = s->feed_kg_s;
         }
-        cal_qs_inputs in = {nf, tf, ff, qf, NULL};
+        cal_qs_inputs in = {nf, tf, ff, qf, NULL, NULL};
         cal_qs_outputs o;
         for (int c = 0; c < NCH; c++) o.y[c] = y[c];
         for (int k = 0; k < NST; k++) o.st[k] = NULL;
@@ -223,34 +284,7 @@ int mdl_synth_write(mdl_ctx *ctx, const mdl_synth_spec *s, const char *path)
         }
         drive_ctx_free(&d);
     }
-    /* sensor noise and quantisation */
-    for (int c = 0; c < NCH; c++) {
-        if (!s->channels[c]) continue;
-        for (size_t i = 0; i < n; i++) y[c][i] += gsl_ran_gaussian(rng, s->noise[c]);
-    }
-    {
-        mdl_recording_header h;
-        memset(&h, 0, sizeof h);
-        snprintf(h.machine, sizeof h.machine, "%s", s->machine);
-        snprintf(h.filling, sizeof h.filling, "none");
-        if (!isnan(s->takeup_force_N)) {
-            snprintf(h.override_key[0], sizeof h.override_key[0], "takeup_force_N");
-            h.override_value[0] = s->takeup_force_N;
-            h.n_overrides = 1;
-        }
-        /* the note never names the hidden effect: the analysis must find it */
-        if (s->note[0]) snprintf(h.note, sizeof h.note, "%s", s->note);
-        else snprintf(h.note, sizeof h.note, "synthetic commissioning run (elevsim synth, seed %lu)", s->seed);
-        const char *names[2 + NCH + 1];
-        const double *cols[2 + NCH + 1];
-        int dig[2 + NCH + 1], nc = 0;
-        names[nc] = "time_s", cols[nc] = t, dig[nc++] = 4;
-        names[nc] = "vfd_frequency_Hz", cols[nc] = f, dig[nc++] = 2;
-        if (s->feed_kg_s > 0) names[nc] = "feed_rate_kg_s", cols[nc] = feed, dig[nc++] = 4;
-        for (int c = 0; c < NCH; c++)
-            if (s->channels[c]) names[nc] = cal_channel_names[c], cols[nc] = y[c], dig[nc++] = s->decimals[c];
-        rc = mdl_recording_write(ctx, path, &h, nc, names, n, cols, dig);
-    }
+    rc = write_noisy(ctx, s, "none", n, t, f, s->feed_kg_s > 0 ? feed : NULL, (const double *const *)y, rng, path);
 out:
     free(t), free(ts), free(f), free(feed);
     for (int c = 0; c < NCH; c++) free(y[c]);

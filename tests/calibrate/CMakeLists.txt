@@ -80,3 +80,11 @@ set_tests_properties(mdl.calibrate.cli_synth_unknown_effect_lists_known PROPERTI
 elevsim_add_test(mdl.machine.effects_section_errors_name_file_line_key machine_effects.c ARGS errors VALGRIND)
 elevsim_add_test(mdl.calibrate.fitted_machine_file_round_trips_and_beats_declared_in_drive machine_effects.c
   ARGS roundtrip)
+
+# A coupled recording (elevsim synth --coupled: DEM + drive, 1.2 s of direct-flow feeding, about
+# a minute) with a hidden tachometer gain, replayed with its head-shaft torque as the known load.
+add_test(NAME mdl.calibrate.coupled_recording_finds_tach_gain_ci_holds_truth
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/coupled.sh $<TARGET_FILE:elevsim> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/coupled)
+set_tests_properties(mdl.calibrate.coupled_recording_finds_tach_gain_ci_holds_truth
+  PROPERTIES LABELS long TIMEOUT 900 ENVIRONMENT OMP_NUM_THREADS=1)

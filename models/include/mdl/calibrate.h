@@ -202,6 +202,18 @@ int mdl_synth_add_effect(mdl_ctx *ctx, mdl_synth_spec *s, const char *name, cons
  * MDL_E_INPUT, MDL_E_IO, MDL_E_NOCONV (use_drive: the drive failed). */
 int mdl_synth_write(mdl_ctx *ctx, const mdl_synth_spec *s, const char *path);
 
+/* Write a recording from true time series made by a generator outside models/ (the coupled
+ * run of `elevsim synth --coupled`): y[c] in the channel order of mdl_synth_spec.channels
+ * (power W, current A, drum speed rpm, belt speed m/s, head-shaft torque N m, take-up m; rows
+ * of channels s does not write may be NULL) at times t_s with converter frequency f_Hz and
+ * feed_kg_s (NULL: no feed column). s gives the machine, the take-up override, the channels,
+ * Gaussian noise, quantisation, seed and note; `filling` goes into the header (none,
+ * direct-flow, scooping, bucket-discharge). Clock jitter is the caller's (sample the generator
+ * at jittered instants). MDL_OK, MDL_E_INPUT, MDL_E_NOMEM, MDL_E_IO. */
+int mdl_synth_write_series(mdl_ctx *ctx, const mdl_synth_spec *s, const char *filling, size_t n,
+                           const double *t_s, const double *f_Hz, const double *feed_kg_s,
+                           const double *const y[6], const char *path);
+
 #ifdef __cplusplus
 }
 #endif

@@ -31,6 +31,8 @@ typedef struct {
 typedef struct {
     size_t n;
     const double *t_s, *f_Hz, *feed_kg_s, *takeup_N; /* feed/takeup may be NULL */
+    const double *shaft_torque_N_m; /* recorded head-shaft torque as a known load (NULL: the
+                                       model's own load; coupled recordings) */
 } cal_qs_inputs;
 
 /* Outputs at each sample time: y[ch][i]; st[k][i] model states (either may be NULL rows). */

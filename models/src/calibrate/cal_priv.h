@@ -33,6 +33,7 @@ typedef struct {
     drive_params p;            /* machine + header overrides */
     mdl_machine_effects eff;   /* the machine file's declared effects (on in every model) */
     int fit;
+    int torque_input;          /* 1: coupled recording, shaft_torque_Nm replayed as the load */
     size_t n;
     const double *t;
     cal_qs_inputs in;

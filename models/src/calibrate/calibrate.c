@@ -112,9 +112,23 @@ int mdl_cal_add_recording(mdl_cal *cal, const mdl_recording *rec, int use_for_fi
     if (!r->in.f_Hz)
         return MDL_FAIL(cal->ctx, MDL_E_INPUT, "%s: no vfd_frequency_Hz column: a drive-only replay "
                         "needs the converter frequency", mdl_recording_get_path(rec));
+    /* A coupled recording (particles in the machine: filling is not "none") carries a load the
+     * rigid replay cannot predict (scooping, filling drag, the lift of a filling elevator): its
+     * recorded head-shaft torque is replayed as a known input and is no longer a fitted output
+     * (qs_model.c, "Coupled recordings"). */
+    const double *tsh = mdl_recording_get_column(rec, "shaft_torque_Nm");
+    if (h->filling[0] && strcmp(h->filling, "none")) {
+        if (!tsh)
+            return MDL_FAIL(cal->ctx, MDL_E_INPUT, "%s: filling '%s' (a coupled recording) needs a "
+                            "shaft_torque_Nm column: the head-shaft torque is the replay's known load",
+                            mdl_recording_get_path(rec), h->filling);
+        r->in.shaft_torque_N_m = tsh;
+        r->torque_input = 1;
+    }
     int any = 0;
     for (int c = 0; c < NCH; c++) {
         r->y[c] = mdl_recording_get_column(rec, cal_channel_names[c]);
+        if (c == CH_TORQUE && r->torque_input) r->y[c] = NULL;
         if (r->y[c]) {
             any = 1;
             r->noise[c] = cal_noise_level(r->y[c], r->in.f_Hz, r->t, r->n);

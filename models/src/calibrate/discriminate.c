@@ -88,7 +88,7 @@ void cal_discriminate(mdl_cal *cal, const cal_space *sa, const double *xa, const
             t[j] = 0.01 * j;
             f[j] = t[j] < 5 ? 20 : 100;
         }
-        cal_qs_inputs in = {NS, t, f, NULL, NULL};
+        cal_qs_inputs in = {NS, t, f, NULL, NULL, NULL};
         D[3] = run_pair(cal, i0, sa, xa, sb, xb, &in, -1, 0);
     }
     free(t);

@@ -15,6 +15,12 @@
  * Take-up travel: half the elastic elongation of the loop under that static tension profile.
  * Feed: the lift work of a direct feed, torque g H mdot / omega_head on the head shaft
  * (filling drag and spill need the DEM and are not modelled here).
+ * Coupled recordings (particles scooped, filled, lifted, discharged: a load the rigid model
+ * cannot predict): the recorded head-shaft torque is replayed as a known input instead
+ * (cal_qs_inputs.shaft_torque_N_m): the gearbox must deliver it, n (A - L_g(A)) = T_shaft, and
+ * the motor runs J_m w_m' = T_m - A. Everything behind the shaft (material, drums, belt and
+ * their effects) is then inside the input; the motor, gearbox and sensor effects stay
+ * identifiable, the drum-side ones are not (their sensitivities vanish and they rank last).
  * Departures from drive/: no belt dynamics, no take-up carriage dynamics; the numerics
  * (rigid vs n_nodes belt) is the "different belt discretisation" the synth/fit tests span. */
 #include "cal_impl.h"
@@ -65,6 +71,7 @@ typedef struct {
     double f, feed, Fa;
     double theta; /* head-drum angle (for the synth-only ripple) */
     double A0;    /* start of the gear-torque Newton iteration (the last step's value) */
+    double tsh;   /* recorded head-shaft torque as the known load (NaN: none) */
 } qs_in;
 
 typedef struct {
@@ -109,7 +116,23 @@ static void qs_rhs(const cal_qs_model *m, double wm, const qs_in *in, qs_eval *o
     /* Rigid train: Jm wm' = Tm - A ; J_out wm'/n = n (A - Lg(A)) - L_h. Solve for A by Newton
      * (Lg depends on A through |A| and the load-dependent effects), as drive/src/model.c does. */
     double A = isfinite(in->A0) ? in->A0 : mp.torque_N_m * 0.5, L_h = 0, Lg = 0;
-    for (int it = 0; it < 30; it++) {
+    /* torque-driven replay (a recorded head-shaft torque tsh): the gearbox delivers tsh, so
+     * n (A - Lg(A)) = tsh fixes A; the drums, belt and load behind the shaft are the recording's */
+    const int driven = isfinite(in->tsh);
+    for (int it = 0; driven && it < 30; it++) {
+        es.gear_torque_N_m = A;
+        effects(m, &es, &eo);
+        double h0 = n * (A - gear_loss(P, A, wm, eo.gear_loss_torque_N_m)) - in->tsh;
+        double dA = 1e-7 * (1 + fabs(A));
+        es.gear_torque_N_m = A + dA;
+        drive_effect_out eo2;
+        effects(m, &es, &eo2);
+        double h1 = n * (A + dA - gear_loss(P, A + dA, wm, eo2.gear_loss_torque_N_m)) - in->tsh;
+        double step = -h0 * dA / (h1 - h0);
+        A += step;
+        if (fabs(step) <= 1e-13 * (1 + fabs(A))) break;
+    }
+    for (int it = 0; !driven && it < 30; it++) {
         es.gear_torque_N_m = A;
         effects(m, &es, &eo);
         L_h = T_feed - eo.head_torque_N_m - eo.boot_torque_N_m - P->n_buckets * eo.bucket_force_N * r;
@@ -129,7 +152,8 @@ static void qs_rhs(const cal_qs_model *m, double wm, const qs_in *in, qs_eval *o
     es.gear_torque_N_m = A;
     effects(m, &es, &eo);
     Lg = gear_loss(P, A, wm, eo.gear_loss_torque_N_m);
-    double T_shaft = n * (A - Lg);
+    double T_shaft = driven ? in->tsh : n * (A - Lg);
+    (void)L_h;
     /* slip/creep on the head wrap: dT = T_shaft / r carried by mu * pi * T_mean * tanh(vs/vreg) */
     double vreg = P->slip_velocity_m_s * eo.slip_velocity_factor;
     double cap = P->belt_drum_friction * M_PI * 0.5 * S_head;
@@ -197,11 +221,12 @@ int cal_qs_replay(const cal_qs_model *m, const cal_qs_inputs *in, const double *
 {
     const drive_params *P = &m->p;
     if (!ts) ts = in->t_s, ns = in->n;
-    size_t n = in->n, kf = 0, kq = 0, ka = 0;
+    size_t n = in->n, kf = 0, kq = 0, ka = 0, kt = 0;
     double Fa0 = P->takeup == DRIVE_TAKEUP_GRAVITY ? P->takeup_force_N : P->takeup_preload_N;
     double t = in->t_s[0];
     qs_in u = {input_at(in->t_s, in->f_Hz, n, &kf, t, 0), input_at(in->t_s, in->feed_kg_s, n, &kq, t, 0),
-               input_at(in->t_s, in->takeup_N, n, &ka, t, Fa0), 0, NAN};
+               input_at(in->t_s, in->takeup_N, n, &ka, t, Fa0), 0, NAN, NAN};
+    u.tsh = input_at(in->t_s, in->shaft_torque_N_m, n, &kt, t, NAN);
     /* start in steady running at the first input (the drive's drive_set_initial_speed): run
      * 3 s of the constant first input before t0 */
     double pp = 0.5 * P->motor_poles, wm = 2 * M_PI * u.f / pp, h = m->dt_s;
@@ -214,19 +239,21 @@ int cal_qs_replay(const cal_qs_model *m, const cal_qs_inputs *in, const double *
         wm += h * e.wm_dot; /* midpoint (RK2): the motor mode (~8 ms) is well resolved at 1 ms */
         u.A0 = e.A;
     }
-    kf = kq = ka = 0;
+    kf = kq = ka = kt = 0;
     double theta = 0, Aprev = u.A0;
     for (size_t i = 0; i < ns; i++) {
         double ti = ts[i];
         while (t < ti) {
             double hh = fmin(h, ti - t);
-            size_t a = kf, b = kq, c = ka;
+            size_t a = kf, b = kq, c = ka, d = kt;
             qs_in u0 = {input_at(in->t_s, in->f_Hz, n, &a, t, 0), input_at(in->t_s, in->feed_kg_s, n, &b, t, 0),
-                        input_at(in->t_s, in->takeup_N, n, &c, t, Fa0), 0, NAN};
-            a = kf, b = kq, c = ka;
+                        input_at(in->t_s, in->takeup_N, n, &c, t, Fa0), 0, NAN,
+                        input_at(in->t_s, in->shaft_torque_N_m, n, &d, t, NAN)};
+            a = kf, b = kq, c = ka, d = kt;
             double tm = t + 0.5 * hh;
             qs_in um = {input_at(in->t_s, in->f_Hz, n, &a, tm, 0), input_at(in->t_s, in->feed_kg_s, n, &b, tm, 0),
-                        input_at(in->t_s, in->takeup_N, n, &c, tm, Fa0), 0, NAN};
+                        input_at(in->t_s, in->takeup_N, n, &c, tm, Fa0), 0, NAN,
+                        input_at(in->t_s, in->shaft_torque_N_m, n, &d, tm, NAN)};
             u0.theta = theta;
             um.theta = theta + 0.5 * hh * wm / P->gear_ratio;
             u0.A0 = Aprev;
@@ -243,11 +270,13 @@ int cal_qs_replay(const cal_qs_model *m, const cal_qs_inputs *in, const double *
             input_at(in->t_s, in->f_Hz, n, &kf, t, 0);
             input_at(in->t_s, in->feed_kg_s, n, &kq, t, 0);
             input_at(in->t_s, in->takeup_N, n, &ka, t, Fa0);
+            input_at(in->t_s, in->shaft_torque_N_m, n, &kt, t, NAN);
             if (!isfinite(wm)) return -1;
         }
-        size_t a = kf, b = kq, c = ka;
+        size_t a = kf, b = kq, c = ka, d = kt;
         qs_in ui = {input_at(in->t_s, in->f_Hz, n, &a, t, 0), input_at(in->t_s, in->feed_kg_s, n, &b, t, 0),
-                    input_at(in->t_s, in->takeup_N, n, &c, t, Fa0), theta, Aprev};
+                    input_at(in->t_s, in->takeup_N, n, &c, t, Fa0), theta, Aprev,
+                    input_at(in->t_s, in->shaft_torque_N_m, n, &d, t, NAN)};
         sample(m, wm, &ui, out, i);
     }
     return 0;

@@ -89,7 +89,8 @@ int mdl_cal_write_json(const mdl_cal *cal, const char *path)
     if (!f) return MDL_FAIL(cal->ctx, MDL_E_IO, "%s: cannot write", path);
     fprintf(f, "{\n  \"format\": \"elevsim-calibrate v1\",\n  \"machine\": ");
     jstr(f, cal->machine_path);
-    fprintf(f, ",\n  \"replay_model\": \"rigid-belt declared drive train (qs_model)\",\n  \"recordings\": [");
+    fprintf(f, ",\n  \"replay_model\": \"rigid-belt declared drive train (qs_model)%s\",\n  \"recordings\": [",
+            cal->r[0].torque_input ? ", recorded head-shaft torque as the known load" : "");
     for (int i = 0; i < cal->nrec; i++) {
         fprintf(f, "%s\n    {\"path\": ", i ? "," : "");
         jstr(f, mdl_recording_get_path(cal->r[i].rec));
