@@ -123,6 +123,10 @@ static int write_noisy(mdl_ctx *ctx, const mdl_synth_spec *s, const char *fillin
         h.override_value[0] = s->takeup_force_N;
         h.n_overrides = 1;
     }
+    for (int k = 0; k < s->n_overrides && h.n_overrides < MDL_REC_MAX_OVERRIDES; k++) {
+        snprintf(h.override_key[h.n_overrides], sizeof h.override_key[0], "%s", s->override_key[k]);
+        h.override_value[h.n_overrides++] = s->override_value[k];
+    }
     /* the note never names the hidden effect: the analysis must find it */
     if (s->note[0]) snprintf(h.note, sizeof h.note, "%s", s->note);
     else snprintf(h.note, sizeof h.note, "synthetic commissioning run (elevsim synth, seed %lu)", s->seed);

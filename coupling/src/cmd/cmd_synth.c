@@ -18,6 +18,7 @@
 #include <cpl/sim.h>
 #include <drive/drive.h>
 #include <mdl/calibrate.h>
+#include <mdl/cfg.h>
 #include <mdl/elevator.h>
 #include <mdl/machine.h>
 
@@ -49,7 +50,8 @@ static int usage(void)
             "                         case's machine, held frequency or --steps/--hold-s plateaus,\n"
             "                         --duration-s (default: the case's), --filling NAME (header,\n"
             "                         default direct-flow); channels default power,current,speed,\n"
-            "                         torque, sampling 5 ms\n");
+            "                         torque, sampling 5 ms; the header names the case's machine\n"
+            "                         and its machine_overrides\n");
     return 2;
 }
 
@@ -87,6 +89,43 @@ static int synth_coupled(mdl_ctx *m, mdl_synth_spec *s, const char *case_path, d
     if (mdl_elevator_case_open(m, case_path, &ec)) {
         fprintf(stderr, "elevsim synth: %s\n", mdl_ctx_errmsg(m));
         return 1;
+    }
+    /* the header names the case's machine and its machine_overrides, so that the replay sees
+     * the machine the run had (a name as it is, a file as an absolute path) */
+    {
+        mdl_cfg *cfg = NULL;
+        const char *mn = "validation-elevator";
+        if (mdl_cfg_open(m, case_path, &cfg) == MDL_OK) {
+            mdl_node *root = mdl_cfg_root(cfg);
+            mdl_node_get_string(m, root, "machine", "validation-elevator", &mn);
+            if (strchr(mn, '/') || strstr(mn, ".yaml")) {
+                char dir[4096], rel[8192], abs_[4096];
+                snprintf(dir, sizeof dir, "%s", case_path);
+                char *sl = strrchr(dir, '/');
+                if (mn[0] == '/' || !sl) snprintf(rel, sizeof rel, "%s", mn);
+                else *sl = 0, snprintf(rel, sizeof rel, "%s/%s", dir, mn);
+                const char *mp = realpath(rel, abs_) ? abs_ : rel;
+                if (strlen(mp) >= sizeof s->machine) {
+                    fprintf(stderr, "elevsim synth: %s: machine path %s too long for the header\n", case_path, mp);
+                    mdl_cfg_close(&cfg);
+                    mdl_elevator_case_close(&ec);
+                    return 1;
+                }
+                memcpy(s->machine, mp, strlen(mp) + 1);
+            } else snprintf(s->machine, sizeof s->machine, "%s", mn);
+            mdl_node *ov = mdl_node_child(root, "machine_overrides");
+            for (size_t i = 0; ov && i < mdl_node_len(ov) && s->n_overrides < 8; i++) {
+                const char *key;
+                double x;
+                mdl_node *v = mdl_node_at(ov, i, &key);
+                if (!strcmp(key, "takeup_force_N") && !isnan(s->takeup_force_N)) continue;
+                if (mdl_node_as_double(m, v, key, &x) == MDL_OK) {
+                    snprintf(s->override_key[s->n_overrides], 64, "%s", key);
+                    s->override_value[s->n_overrides++] = x;
+                }
+            }
+            mdl_cfg_close(&cfg);
+        }
     }
     const mdl_elevator_settings *S = mdl_elevator_case_get_settings(ec);
     drive_params P = *mdl_elevator_case_get_machine(ec);

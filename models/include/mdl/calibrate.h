@@ -190,6 +190,11 @@ typedef struct {
     int decimals[6];              /* quantisation: decimals written per channel */
     unsigned long seed;
     char note[200];
+    /* further header overrides by flat name (e.g. a coupled case's machine_overrides), written
+     * after takeup_force_N; default none */
+    int n_overrides;
+    char override_key[8][64];
+    double override_value[8];
 } mdl_synth_spec;
 
 /* Defaults: validation-elevator, steps 20 40 60 80 100 70 30 Hz held 4 s, 50 Hz sampling,
