@@ -784,6 +784,12 @@ int mdl_cal_run(mdl_cal *cal)
                  "no missing effect found: no candidate beats the declared model by dBIC > %g",
                  cal->o.dbic_clear);
     }
+    int driven = 0;
+    for (int i = 0; i < cal->nrec; i++) driven |= cal->r[i].torque_input;
+    if (driven)
+        strncat(R->message, " [head-shaft torque replayed as the load: effects behind the shaft "
+                "(drums, belt, material) are inside it and not identifiable here]",
+                sizeof R->message - strlen(R->message) - 1);
     return MDL_OK;
 }
 
