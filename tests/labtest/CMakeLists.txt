@@ -17,3 +17,6 @@ add_test(NAME mdl.labtest.cli_bad_lab_file_names_file_line_key
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(mdl.labtest.cli_bad_lab_file_names_file_line_key PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "bad-angle.yaml:9: angles_deg = 95: must be in \\[0.01, 80\\]")
+
+# The pouring tests: physical bulk density, friction trends of density and repose (four pours).
+elevsim_add_test(mdl.labtest.pour_bulk_density_and_repose_respond_to_friction pour.c LABELS long TIMEOUT 3000)

@@ -113,7 +113,7 @@ typedef struct {
     long n_particles;     /* spheres poured (default 1500) */
     double tray_radius_m; /* repose: radius of the round tray (0: from n_particles) */
     double cylinder_radius_m; /* bulk: inner radius of the cylinder (0: 10 R) */
-    double pour_rate_kg_s;    /* default 0.5 */
+    double pour_rate_kg_s;    /* default 0.2 (1000 spheres of 6 mm per second) */
     double settle_s;          /* after the pour (default 0.3) */
 } mdl_lab_pour_opts;
 mdl_lab_pour_opts mdl_lab_pour_default(void);
@@ -123,14 +123,15 @@ typedef struct {
     double angle_sd_rad;   /* standard error of the fitted slope, as an angle */
     double height_m;       /* pile height */
     long n_on_tray;        /* spheres left on the tray */
-    double sim_s;          /* simulated time */
+    double sim_s;          /* simulated time [s] */
 } mdl_lab_repose_result;
 
-/* Angle of repose: spheres poured at pour_rate_kg_s from a funnel outlet (a disc of 3 R above
- * the tray's centre, inserted at 5 R above the top of the pile so far) onto a round tray of the
- * wall material (spheres falling off its edge are removed). The surface is the highest sphere
- * top in each of 12 rings; a least-squares line through the rings between 25 % and 85 % of
- * the pile radius gives the slope. MDL_E_INPUT on bad options. */
+/* Angle of repose: spheres poured at pour_rate_kg_s from a funnel outlet (a cylinder of radius
+ * 5 R above the tray's centre) onto a round tray of the wall material with a rim 2 R high, which
+ * holds a bed of spheres (spheres falling off the tray are removed). The surface is the highest
+ * sphere top in each of 16 rings; a least-squares line through the rings between 20 % and 80 %
+ * of the height from the bed to the apex gives the slope (pour.c). MDL_E_INPUT on bad options,
+ * MDL_E_NOCONV when fewer than 3 rings lie on the slope. */
 int mdl_labtest_repose_eval(mdl_ctx *ctx, const mdl_lab_setup *s, const mdl_lab_pour_opts *o,
                             mdl_lab_repose_result *out);
 

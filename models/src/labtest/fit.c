@@ -93,6 +93,7 @@ struct mdl_labfit {
     char pp_rolling[16], pp_damping[16];
     int pp_in_file;
     lf_meas repose, bulk;
+    long pour_n;         /* spheres per pouring test */
     int fit_e, fit_mus, fit_mur, fit_G, fit_given;
     mdl_labfit_param par[LF_MAX_PAR];
     char par_a[LF_MAX_PAR][64], par_b[LF_MAX_PAR][64];
@@ -370,7 +371,10 @@ static int read_lab(mdl_ctx *m, mdl_labfit *f, mdl_cfg *cfg, const char *base_di
         }
     }
     mdl_node *pp = mdl_node_child(root, "particle_particle");
+    f->pour_n = mdl_lab_pour_default().n_particles;
     if (pp) {
+        if ((rc = mdl_node_get_int(m, pp, "n_particles", f->pour_n, 0, 50, 200000, &f->pour_n)))
+            goto out;
         mdl_node *r = mdl_node_child(pp, "repose");
         if (r && ((rc = read_meas(m, r, "angles_deg", "uncertainty_deg", 1.0, 80.0, DEG,
                                   &f->repose)) ||
@@ -479,6 +483,8 @@ typedef struct {
     int runs;
     int rc;              /* first failure inside the solver's callback */
     char msg[600];
+    double memo_p[32], memo_v[32]; /* runs so far: GSL's solvers re-evaluate the bracket ends */
+    int n_memo;
 } lf_fn;
 
 static double wall_s(void)
@@ -526,6 +532,8 @@ static double virt_eval(double p, void *arg)
 {
     lf_fn *F = arg;
     if (F->rc) return GSL_NAN;
+    for (int i = 0; i < F->n_memo; i++)
+        if (F->memo_p[i] == p) return F->memo_v[i];
     mdl_labfit *f = F->f;
     lf_wall *w = F->w;
     mdl_lab_setup s = setup_for(f, w);
@@ -568,6 +576,10 @@ static double virt_eval(double p, void *arg)
         F->rc = rc;
         snprintf(F->msg, sizeof F->msg, "%s", mdl_ctx_errmsg(F->m));
         return GSL_NAN;
+    }
+    if (F->n_memo < 32) {
+        F->memo_p[F->n_memo] = p;
+        F->memo_v[F->n_memo++] = v;
     }
     progress(f, "  %s %s %s = %.6g -> %.6g (%.1f s)", F->which == P_E ? "drop" :
              F->which == P_G ? "drop" : F->which == P_MUS ? "slide" : "roll", w->name, pn,
@@ -762,6 +774,7 @@ static int pp_virtual(lf_pp *P, double mus, double mur, double *rep, double *rho
     s.pp.mu_r = mur;
     if (f->n_walls == 0) s.pw = s.pp;
     mdl_lab_pour_opts o = mdl_lab_pour_default();
+    o.n_particles = f->pour_n;
     mdl_lab_repose_result r;
     mdl_lab_bulk_result b;
     double t0 = wall_s();

@@ -9,9 +9,10 @@
  * foot reaches the rim, further spheres roll over it and leave the domain, so the slope is set
  * by the material, not by the amount poured. The tray radius by default is that of a 27 deg
  * cone holding n_particles at a solid fraction 0.6. The surface is read as the lab reads a
- * photograph: the highest sphere top in each of 12 rings out to the pile's foot (the farthest
- * sphere on the tray); a least-squares line through the rings between 25 % and 85 % of the
- * foot radius (off the rounded apex and the rim) gives the slope b and its standard error;
+ * photograph: the highest sphere top in each of 16 rings out to the farthest sphere on the
+ * tray; a least-squares line through the rings whose surface lies between 20 % and 80 % of the
+ * way from the bed (the lowest ring) to the apex (off the rounded top and the foot) gives the
+ * slope b and its standard error;
  * angle = atan(b). A pile of 1000-2000 spheres is 10-15 diameters across: the angle's
  * run-to-run scatter is about a degree (docs/material-calibration.md).
  *
@@ -34,7 +35,7 @@
 
 #include "labtest_impl.h"
 
-#define N_RINGS 12
+#define N_RINGS 16
 #define N_SEG 48
 
 mdl_lab_pour_opts mdl_lab_pour_default(void)
@@ -42,7 +43,7 @@ mdl_lab_pour_opts mdl_lab_pour_default(void)
     mdl_lab_pour_opts o;
     memset(&o, 0, sizeof o);
     o.n_particles = 1500;
-    o.pour_rate_kg_s = 0.5;
+    o.pour_rate_kg_s = 0.2;
     o.settle_s = 0.3;
     return o;
 }
@@ -156,6 +157,7 @@ int mdl_labtest_repose_eval(mdl_ctx *m, const mdl_lab_setup *s, const mdl_lab_po
         dem_ctx_free(&d);
         return rc;
     }
+    const double t_sim = dem_ctx_get_time(d);
     /* the surface */
     dem_particle_view v;
     dem_particle_get_view(d, &v);
@@ -179,20 +181,25 @@ int mdl_labtest_repose_eval(mdl_ctx *m, const mdl_lab_setup *s, const mdl_lab_po
         if (k >= N_RINGS) k = N_RINGS - 1;
         if (v.z[i] + v.r[i] > zmax[k]) zmax[k] = v.z[i] + v.r[i];
     }
-    /* least squares z = a - b r over the rings in [0.25, 0.85] r_foot */
-    double sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0;
+    /* the slope: rings whose surface lies between 20 % and 80 % of the way from the bed (the
+     * lowest ring: the layer the rim holds) up to the apex -- off the rounded top and the
+     * foot's transition into the bed; least squares z = a - b r through them */
+    double z_bed = INFINITY, z_apex = -INFINITY;
+    for (int k = 0; k < N_RINGS; k++)
+        if (zmax[k] > 0) z_bed = fmin(z_bed, zmax[k]), z_apex = fmax(z_apex, zmax[k]);
+    const double dz = z_apex - z_bed;
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
     int n = 0;
     double xs[N_RINGS], ys[N_RINGS];
     for (int k = 0; k < N_RINGS; k++) {
         double rc_ = (k + 0.5) / N_RINGS * r_foot;
-        if (rc_ < 0.25 * r_foot || rc_ > 0.85 * r_foot || zmax[k] < 0) continue;
+        if (zmax[k] < z_bed + 0.2 * dz || zmax[k] > z_bed + 0.8 * dz) continue;
         xs[n] = rc_;
         ys[n] = zmax[k];
         sx += rc_;
         sy += zmax[k];
         sxx += rc_ * rc_;
         sxy += rc_ * zmax[k];
-        syy += zmax[k] * zmax[k];
         n++;
     }
     dem_ctx_free(&d);
@@ -208,7 +215,7 @@ int mdl_labtest_repose_eval(mdl_ctx *m, const mdl_lab_setup *s, const mdl_lab_po
     out->angle_sd_rad = se_b / (1 + b * b);
     out->height_m = z_top;
     out->n_on_tray = n_on;
-    out->sim_s = 0;
+    out->sim_s = t_sim;
     return MDL_OK;
 fail:
     rc = lab_dem_fail(m, d, rc, "repose", "set-up");
