@@ -51,7 +51,7 @@ struct drive_jac {
     int *colptr, *rowind;  /* pattern (CSC), fixed */
     double *val;           /* J at the last evaluation */
     int have_J;
-    double X_J;            /* reference position of the belt at the last evaluation */
+    double X_J, t_J;       /* belt reference position and time at the last evaluation */
     double *f0, *ch0, *cb0, *cf0, *inc;
     double Tsp[2][2], vbar, dwm_dB;
 };
@@ -288,11 +288,12 @@ int drive_jac_linsys(double t, N_Vector yv, N_Vector fyv, SUNMatrix Am, sunboole
     struct drive_jac *j = c->jac;
     const double X = N_VGetArrayPointer(yv)[c->off_s + S_X];
     *jcur = SUNFALSE;
-    if (!jok || !j->have_J || fabs(X - j->X_J) > 0.5 * c->l_ref) {
+    if (!jok || !j->have_J || fabs(X - j->X_J) > 0.5 * c->l_ref || fabs(t - j->t_J) > 0.02) {
         int rc = jac_eval(c, t, yv, t1);
         if (rc) return rc;
         j->have_J = 1;
         j->X_J = X;
+        j->t_J = t;
         *jcur = SUNTRUE;
         c->n_jac++;
     }
