@@ -8,4 +8,11 @@ elevsim_add_test(ana.discharge.throw_follows_eq_4_9_4_10_within_1pct discharge_t
   LIBS elevsim_coupling)
 elevsim_add_test(ana.discharge.pole_method_and_eq_4_8_match_bucket_geometry discharge_pole.c
   LIBS elevsim_coupling)
+elevsim_add_test(ana.discharge.regimes_at_3_speeds_vs_book_and_eq_4_8 discharge_regimes.c
+  LIBS elevsim_coupling)
+elevsim_add_test(ana.discharge.speed_field_rigid_speed_and_hdf5_round_trip discharge_field_io.c
+  LIBS elevsim_coupling PkgConfig::HDF5)
+# Long: the full sweep over Table 8.1 through `elevsim sweep discharge` (~10 CPU min).
+elevsim_add_test(ana.discharge.sweep_17_speeds_vs_book discharge_sweep.c
+  LABELS long TIMEOUT 14400)
 # <<< discharge

@@ -55,9 +55,12 @@ static void usage(void)
     fprintf(stderr,
             "usage: elevsim sweep discharge [--case FILE] [--speeds all|3|V,V,...] [--bucket K]\n"
             "         [--gravity earth|mars|moon|all|LIST] [--out DIR] [--field]\n"
-            "         [--images DEG,DEG,...] [--observe-every S] [--exchange-every M] [--quiet]\n"
+            "         [--images DEG,DEG,...] [--observe-every S] [--settle-s S]\n"
+            "         [--exchange-every M] [--quiet]\n"
             "  The single-bucket discharge test over the speeds of Table 8.1 (all 17, the 3 of\n"
-            "  the default check 0.59/0.79/1.19, or a list of belt speeds from the table).\n");
+            "  the default check 0.59/0.79/1.19, or a list of belt speeds from the table).\n"
+            "  --settle-s: how long a pass waits after 250 deg for thrown particles to land\n"
+            "  (default 0.5 s; longer under Mars or Moon gravity).\n");
 }
 
 static double gravity_of(const char *name)
@@ -188,7 +191,7 @@ static int lines_png(const char *path, const char *title, const char *xl, const 
 typedef struct {
     const char *case_path, *out;
     int bucket, field, exchange_every, quiet;
-    double observe_every;
+    double observe_every, settle_s;
     int nimg;
     double img[32];
 } opts;
@@ -255,7 +258,8 @@ static int run_point(const opts *op, point *pt)
         for (size_t i = 0; ids && i < n; i++) dem_particle_set_velocity(d, ids[i], vz, w0v);
         free(ids);
         rc = cpl_discharge_geom_default(&S->bucket, P.drum_radius_m, P.head_height_m, pt->g, &g) ||
-             cpl_discharge_create(&g, &ob) || cpl_discharge_set_buckets(ob, 1, &op->bucket);
+             cpl_discharge_create(&g, &ob) || cpl_discharge_set_buckets(ob, 1, &op->bucket) ||
+             cpl_discharge_set_angles(ob, -5, 250, op->settle_s);
         if (!rc && op->field) {
             cpl_discharge_field_spec fs = cpl_discharge_field_default(P.drum_radius_m,
                                                                       P.head_height_m);
@@ -272,7 +276,7 @@ static int run_point(const opts *op, point *pt)
         drive_get_bucket_pose(drv, op->bucket, p, NULL, NULL, NULL);
         const double s0 = cpl_path_locate(P.drum_radius_m, P.head_height_m, p);
         const double s1 = P.head_height_m + P.drum_radius_m * 250 * M_PI / 180;
-        tmax = (s1 - s0) / pt->v + 1.5;
+        tmax = (s1 - s0) / pt->v + op->settle_s + 1.0;
     }
     while (!rc) {
         const double t = cpl_sim_get_time(sim) + op->observe_every;
@@ -342,7 +346,7 @@ static int parse_list(const char *s, double *x, int nmax)
 int sweep_discharge(int argc, char **argv)
 {
     opts op = {.case_path = "examples/validation-discharge.yaml", .out = "out/discharge",
-               .bucket = 12, .observe_every = 1e-3, .nimg = 4, .img = {60, 90, 120, 150}};
+               .bucket = 12, .observe_every = 1e-3, .settle_s = 0.5, .nimg = 4, .img = {60, 90, 120, 150}};
     const char *speeds = "all", *grav = "earth";
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i], *nx = i + 1 < argc ? argv[i + 1] : NULL;
@@ -357,11 +361,12 @@ int sweep_discharge(int argc, char **argv)
             op.nimg = parse_list(argv[++i], op.img, 32);
             if (op.nimg < 0) return usage(), 2;
         } else if (!strcmp(a, "--observe-every") && nx) op.observe_every = atof(argv[++i]);
+        else if (!strcmp(a, "--settle-s") && nx) op.settle_s = atof(argv[++i]);
         else if (!strcmp(a, "--exchange-every") && nx) op.exchange_every = atoi(argv[++i]);
         else if (!strcmp(a, "-h") || !strcmp(a, "--help")) return usage(), 0;
         else return usage(), 2;
     }
-    if (!(op.observe_every > 0)) return usage(), 2;
+    if (!(op.observe_every > 0) || !(op.settle_s >= 0)) return usage(), 2;
     int idx[17], ns = 0;
     if (!strcmp(speeds, "all"))
         for (ns = 0; ns < 17; ns++) idx[ns] = ns;

@@ -1,0 +1,124 @@
+/* Validation (long): `elevsim sweep discharge` over the 17 speeds of Table 8.1 with the full
+ * single-bucket case (examples/validation-discharge.yaml: casing, drive train, 150 g), or over
+ * the speeds given as arguments (belt speeds of the table, comma-separated, e.g. 0.59,0.79,1.19).
+ * Reads the sweep's CSV and checks, against the book (ch. 10):
+ *  - the regime from the flow is the book's observed regime at every speed (gravity <= 0.69,
+ *    mixed 0.79, centrifugal >= 0.89 m/s);
+ *  - the start angle (first sphere out) rises with speed through the gravity and mixed speeds
+ *    (the book: rises up to ~0.87 m/s);
+ *  - eq 4.8 (gamma = asin(g / (r_s omega^2)), the run's r_s and omega): where it has no solution
+ *    (r_s omega^2 < g) the discharge starts past the top dead centre (> 90 deg), where it has one
+ *    the discharge starts before the top (< 90 deg), and there start - eq 4.8 lies in
+ *    [0, 40] deg: the first spheres out are the heap above the rim; a sphere counts as out once
+ *    its centre is 1 cm beyond the rim or the front wall, tens of milliseconds after the force
+ *    balance of eq 4.7 lets it go (docs/analyses.md gives the figures). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "check.h"
+
+#define MAXP 17
+
+typedef struct {
+    double v, start, p10, eq48, tdis, chute, mass;
+    char flow[16], book[16];
+} row;
+
+static int col(const char *hdr, const char *name)
+{
+    char buf[4096];
+    snprintf(buf, sizeof buf, "%s", hdr);
+    int i = 0;
+    for (char *t = strtok(buf, ",\n"); t; t = strtok(NULL, ",\n"), i++)
+        if (!strcmp(t, name)) return i;
+    return -1;
+}
+
+static const char *field(const char *line, int k, char *out, size_t n)
+{
+    const char *p = line;
+    for (int i = 0; i < k && p; i++) {
+        p = strchr(p, ',');
+        if (p) p++;
+    }
+    if (!p) return NULL;
+    size_t len = strcspn(p, ",\n");
+    if (len >= n) len = n - 1;
+    memcpy(out, p, len);
+    out[len] = 0;
+    return out;
+}
+
+int main(int argc, char **argv)
+{
+    const char *src = getenv("ELEVSIM_SOURCE_DIR"), *bin = getenv("ELEVSIM_BINARY_DIR");
+    if (!src || !bin) {
+        printf("ELEVSIM_SOURCE_DIR / ELEVSIM_BINARY_DIR not set\n");
+        return 1;
+    }
+    char cmd[8192], csv[4200];
+    snprintf(csv, sizeof csv, "%s/tests/analysis/discharge-sweep/discharge-sweep.csv", bin);
+    snprintf(cmd, sizeof cmd, "%s/elevsim sweep discharge --case %s/examples/validation-discharge.yaml "
+             "--speeds %s --out %s/tests/analysis/discharge-sweep --quiet", bin, src,
+             argc > 1 ? argv[1] : "all", bin);
+    printf("%s\n", cmd);
+    EXPECT_TRUE(system(cmd) == 0, "the sweep runs");
+    FILE *f = fopen(csv, "r");
+    if (!f) {
+        EXPECT_TRUE(0, "sweep CSV written");
+        return check_summary();
+    }
+    char hdr[4096], line[4096], b[64];
+    if (!fgets(hdr, sizeof hdr, f)) return 1;
+    const int cv = col(hdr, "belt_speed_m_s"), cs = col(hdr, "start_deg"), c10 = col(hdr, "p10_deg"),
+              ce = col(hdr, "eq48_deg"), ct = col(hdr, "discharge_time_s"),
+              cc = col(hdr, "chute_kg"), cm = col(hdr, "mass_kg"), cf = col(hdr, "regime_flow"),
+              cb = col(hdr, "regime_book");
+    row r[MAXP];
+    int n = 0;
+    while (n < MAXP && fgets(line, sizeof line, f)) {
+        row *x = &r[n++];
+        x->v = atof(field(line, cv, b, sizeof b));
+        x->start = atof(field(line, cs, b, sizeof b));
+        x->p10 = atof(field(line, c10, b, sizeof b));
+        x->eq48 = atof(field(line, ce, b, sizeof b));
+        x->tdis = atof(field(line, ct, b, sizeof b));
+        x->chute = atof(field(line, cc, b, sizeof b));
+        x->mass = atof(field(line, cm, b, sizeof b));
+        field(line, cf, x->flow, sizeof x->flow);
+        field(line, cb, x->book, sizeof x->book);
+    }
+    fclose(f);
+    EXPECT_TRUE(n > 0, "sweep points read");
+    for (int i = 0; i < n; i++) {
+        char what[128];
+        snprintf(what, sizeof what, "%.2f m/s: flow regime %s is the book's %s", r[i].v,
+                 r[i].flow, r[i].book);
+        EXPECT_TRUE(!strcmp(r[i].flow, r[i].book), what);
+        /* the CSV writes a start angle eq 4.8 does not have as nan */
+        if (isfinite(r[i].eq48)) {
+            snprintf(what, sizeof what, "%.2f m/s: eq 4.8 has a start: starts before the top",
+                     r[i].v);
+            EXPECT_TRUE(r[i].start < 90, what);
+            snprintf(what, sizeof what, "%.2f m/s: start - eq 4.8 in [0, 40] deg", r[i].v);
+            EXPECT_ABS(r[i].start - r[i].eq48, 20, 20, what);
+        } else {
+            snprintf(what, sizeof what, "%.2f m/s: no eq 4.8 start: starts past the top",
+                     r[i].v);
+            EXPECT_TRUE(r[i].start > 90, what);
+        }
+        printf("  %.2f m/s: start %.1f, p10 %.1f, eq 4.8 %.1f deg, t90-t10 %.3f s, chute %.1f %%\n",
+               r[i].v, r[i].start, r[i].p10, r[i].eq48, r[i].tdis,
+               100 * r[i].chute / r[i].mass);
+    }
+    for (int i = 1; i < n; i++)
+        if (r[i].v < 0.84 && r[i - 1].v < r[i].v) {
+            char what[96];
+            snprintf(what, sizeof what, "start angle rises from %.2f to %.2f m/s", r[i - 1].v,
+                     r[i].v);
+            EXPECT_TRUE(r[i].start > r[i - 1].start, what);
+        }
+    return check_summary();
+}
