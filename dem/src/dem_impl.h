@@ -110,6 +110,11 @@ struct dem_ctx {
      * contacts at the last evaluation (part/), elastic energy of all contacts at init */
     double work_contacts, work_parts_in, U_parts, U0;
     long contacts;
+    /* largest squared displacement since the list build of particles [0, disp_n), found by the
+     * drift of step disp_step (integrate.c), so the rebuild check needs no pass of its own */
+    double disp2_max;
+    size_t disp_n;
+    int64_t disp_step;
 
     dem_material_rec mat[DEM_MAX_MATERIALS];
     int nmat;

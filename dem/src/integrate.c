@@ -18,7 +18,7 @@ static int kick_threads(const dem_ctx *ctx, long n)
  * update with the new velocity. Returns sum F . (v_before + v_after) + T . (w_before + w_after):
  * the kick's work on the block is that times dt/4 (see dem_integrate_second). */
 static inline double kick_block(dem_store *s, long i0, long i1, double dt, const double g[3],
-                                int drift)
+                                int drift, double *disp2)
 {
     const double h = 0.5 * dt, gx = g[0] * h, gy = g[1] * h, gz = g[2] * h;
     double *restrict x = s->x, *restrict y = s->y, *restrict z = s->z;
@@ -27,7 +27,8 @@ static inline double kick_block(dem_store *s, long i0, long i1, double dt, const
     const double *restrict fx = s->fx, *restrict fy = s->fy, *restrict fz = s->fz;
     const double *restrict tx = s->tx, *restrict ty = s->ty, *restrict tz = s->tz;
     const double *restrict im = s->inv_m, *restrict iI = s->inv_I;
-    double w = 0.0;
+    const double *restrict x0 = s->x0, *restrict y0 = s->y0, *restrict z0 = s->z0;
+    double w = 0.0, m2 = 0.0;
     for (long i = i0; i < i1; i++) {
         const double a = h * im[i], b = h * iI[i];
         const double ux = vx[i] + (a * fx[i] + gx), uy = vy[i] + (a * fy[i] + gy),
@@ -45,8 +46,13 @@ static inline double kick_block(dem_store *s, long i0, long i1, double dt, const
             x[i] += dt * ux;
             y[i] += dt * uy;
             z[i] += dt * uz;
+            /* displacement since the list build, for dem_nlist_needs_rebuild (same pass) */
+            const double dx = x[i] - x0[i], dy = y[i] - y0[i], dz = z[i] - z0[i];
+            const double d2 = dx * dx + dy * dy + dz * dz;
+            m2 = d2 > m2 ? d2 : m2;
         }
     }
+    if (drift) *disp2 = m2;
     return w;
 }
 
@@ -57,15 +63,22 @@ static void kick(dem_ctx *ctx, int drift)
     dem_store *s = &ctx->p;
     const long n = (long)s->n;
     const int nt = kick_threads(ctx, n);
-    double part[256];
+    double part[256], m2[256];
 #pragma omp parallel num_threads(nt) if (nt > 1)
     {
         const int t = nt > 1 ? omp_get_thread_num() : 0;
-        part[t] = kick_block(s, n * t / nt, n * (t + 1) / nt, ctx->dt, ctx->g, drift);
+        part[t] = kick_block(s, n * t / nt, n * (t + 1) / nt, ctx->dt, ctx->g, drift, &m2[t]);
     }
     double w = 0.0;
     for (int t = 0; t < nt; t++) w += part[t];
     ctx->work_contacts += 0.25 * ctx->dt * w;
+    if (drift) { /* a max is exact: the same at any thread count */
+        double m = 0.0;
+        for (int t = 0; t < nt; t++) m = m2[t] > m ? m2[t] : m;
+        ctx->disp2_max = m;
+        ctx->disp_n = s->n;
+        ctx->disp_step = ctx->step + 1; /* for the step being made (dem_ctx_step) */
+    }
 }
 
 /* Half-kick and drift in one pass over the store (one parallel region, one read of v). */

@@ -98,6 +98,12 @@ int dem_nlist_needs_rebuild(dem_ctx *ctx, double part_disp)
     const double *restrict x0 = s->x0, *restrict y0 = s->y0, *restrict z0 = s->z0;
     const long n = (long)s->n;
     double m2 = 0.0;
+    /* The drift of this step has found the maximum already (particles appended since, by an
+     * inserter, sit at their x0); removals invalidate the list, caught above. */
+    if (ctx->disp_step == ctx->step && s->n >= ctx->disp_n) {
+        const double dmax = sqrt(ctx->disp2_max);
+        return 2.0 * dmax > ctx->skin || dmax + part_disp > ctx->skin;
+    }
     /* a max is exact, so the threaded reduction is deterministic */
 #pragma omp parallel for schedule(static) reduction(max : m2) num_threads(ctx->n_threads) \
     if (ctx->n_threads > 1)

@@ -244,7 +244,7 @@ int dem_h5_dims(dem_ctx *ctx, dem_hid loc, const char *name, int *rank, uint64_t
 int dem_h5_read(dem_ctx *ctx, dem_hid loc, const char *name, int type, size_t count, void *data,
                 const char *shown)
 {
-    int rank;
+    int rank = 0; /* set by dem_h5_dims on success; GCC -O3 cannot see that */
     uint64_t d[3];
     int rc = dem_h5_dims(ctx, loc, name, &rank, d, shown);
     if (rc) return rc;

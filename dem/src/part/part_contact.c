@@ -23,11 +23,13 @@
  * history slots, the law -- into that candidate's own output slots (dem_pout), with its own
  * scratch and its own ODE query sphere (ODE's sphere-cylinder test reads the shared cylinder
  * geom and writes nothing in it; the mesh queries of a rebuild stay serial, since OPCODE's
- * collider cache is per ODE thread data). Then one serial pass adds the outputs to the
- * particles, the part loads and the per-triangle sums in candidate order (particle index, then
- * part), fixed between rebuilds. So the result does not depend on the thread count at all, and
- * the part loads need no per-thread copies of the triangle arrays. The serial pass is a few
- * additions per contact; the contact evaluation (about 100 ns each) is what runs in parallel. */
+ * collider cache is per ODE thread data). A particle's own force and torque are added on the
+ * thread at once: the blocks are cut between particles, so its candidates are added in the same
+ * order as on one thread. Then one serial pass adds the outputs to the part loads and the
+ * per-triangle sums in candidate order (particle index, then part), fixed between rebuilds.
+ * So the result does not depend on the thread count at all, and the part loads
+ * need no per-thread copies of the triangle arrays. The serial pass is a few additions per
+ * contact; the contact evaluation (about 50 ns each) is what runs in parallel. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -592,9 +594,10 @@ static void match_slots(const pcontact *pc, int nc, double *slot, unsigned char 
 }
 
 /* Evaluate candidate e (geometry, history slots, law) into its outputs P->out[e * DEM_PSLOTS
- * + k], k < P->nout[e]. Writes only candidate e's slots and outputs and the scratch w, so
- * candidates can be evaluated on any thread. Returns -1 for a stale candidate. */
-static int eval_cand(struct dem_parts *P, const dem_store *s, double dt, size_t e, dem_pscr *w)
+ * + k], k < P->nout[e], and add the forces to its particle. Writes only candidate e's slots and
+ * outputs, its particle's force and torque and the scratch w, so candidates can be evaluated on
+ * any thread that owns all candidates of the particle. Returns -1 for a stale candidate. */
+static int eval_cand(struct dem_parts *P, dem_store *s, double dt, size_t e, dem_pscr *w)
 {
     P->nout[e] = 0;
     const size_t i = (size_t)P->c_i[e];
@@ -711,6 +714,13 @@ static int eval_cand(struct dem_parts *P, const dem_store *s, double dt, size_t 
         }
         memcpy(out->F, o.F, sizeof out->F);
         memcpy(out->Ti, o.Ti, sizeof out->Ti);
+        /* the particle's own sum: all its candidates are in this thread's block, in order */
+        s->fx[i] += o.F[0];
+        s->fy[i] += o.F[1];
+        s->fz[i] += o.F[2];
+        s->tx[i] += o.Ti[0];
+        s->ty[i] += o.Ti[1];
+        s->tz[i] += o.Ti[2];
         /* per triangle: tangential force F + fn n (F = -fn n + F_t) and slip velocity */
         double ft[3];
         for (int m = 0; m < 3; m++) ft[m] = o.F[m] + o.fn * g.n[m];
@@ -726,6 +736,15 @@ static int eval_cand(struct dem_parts *P, const dem_store *s, double dt, size_t 
     }
     P->nout[e] = (unsigned char)nc;
     return 0;
+}
+
+/* First candidate of thread t's block of [0, nc): an equal share, moved up to the next change
+ * of particle, so that each particle's candidates fall in one block. */
+static size_t block_start(const struct dem_parts *P, size_t nc, int t, int nthr)
+{
+    size_t e = nc * (size_t)t / (size_t)nthr;
+    while (e > 0 && e < nc && P->c_i[e] == P->c_i[e - 1]) e++;
+    return e;
 }
 
 int dem_parts_forces(dem_ctx *ctx)
@@ -759,7 +778,7 @@ int dem_parts_forces(dem_ctx *ctx)
     {
         const int t = nthr > 1 ? omp_get_thread_num() : 0;
         dem_pscr *w = &P->scr[t];
-        const size_t e0 = nc * (size_t)t / (size_t)nthr, e1 = nc * (size_t)(t + 1) / (size_t)nthr;
+        const size_t e0 = block_start(P, nc, t, nthr), e1 = block_start(P, nc, t + 1, nthr);
         w->fail = 0;
         for (size_t e = e0; e < e1; e++)
             if (eval_cand(P, s, dt, e, w)) {
@@ -772,7 +791,7 @@ int dem_parts_forces(dem_ctx *ctx)
         if (P->scr[t].fail)
             return DEM_FAIL(ctx, DEM_E_INTERNAL, "part candidate %zu is stale (particle %lld)",
                             P->scr[t].bad, (long long)P->c_id[P->scr[t].bad]);
-    /* sums in candidate order */
+    /* part loads: sums in candidate order */
     double diss = 0.0, Uel = 0.0, win = 0.0;
     for (size_t e = 0; e < nc; e++) {
         const int ne = P->nout[e];
@@ -788,12 +807,6 @@ int dem_parts_forces(dem_ctx *ctx)
             diss += o->diss;
             Uel += o->U;
             win += o->win;
-            s->fx[i] += o->F[0];
-            s->fy[i] += o->F[1];
-            s->fz[i] += o->F[2];
-            s->tx[i] += o->Ti[0];
-            s->ty[i] += o->Ti[1];
-            s->tz[i] += o->Ti[2];
             double m1[3];
             dem_cross(rc, o->F, m1);
             for (int m = 0; m < 3; m++) {
