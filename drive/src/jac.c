@@ -88,9 +88,9 @@ int drive_jac_create(drive_ctx *ctx)
     if (!j) return DRIVE_E_NOMEM;
     ctx->jac = j;
     j->n = n;
-    /* node column: 5 node rows + 3 scalar rows; span column: 4; scalar column: all rows but the
-     * energy flows; energy column: its diagonal */
-    j->cap = 2 * N * 8 + 4 * 2 * ctx->M + N_SCALARS * ctx->off_q + NQ;
+    /* 2N node columns: 4 node rows + 3 scalar rows (8 with slack); 4M span columns: 4 rows;
+     * scalar columns: all rows but the energy flows; energy columns: their diagonal */
+    j->cap = 2 * N * 8 + 4 * 4 * ctx->M + N_SCALARS * ctx->off_q + NQ;
     j->colour = calloc((size_t)N, sizeof(int));
     j->colptr = calloc((size_t)n + 1, sizeof(int));
     j->rowind = malloc((size_t)j->cap * sizeof(int));
