@@ -56,11 +56,12 @@ static void usage(void)
             "usage: elevsim sweep discharge [--case FILE] [--speeds all|3|V,V,...] [--bucket K]\n"
             "         [--gravity earth|mars|moon|all|LIST] [--out DIR] [--field]\n"
             "         [--images DEG,DEG,...] [--observe-every S] [--settle-s S]\n"
-            "         [--exchange-every M] [--quiet]\n"
+            "         [--exchange-every M] [--quiet] [--replot SWEEP.csv]\n"
             "  The single-bucket discharge test over the speeds of Table 8.1 (all 17, the 3 of\n"
             "  the default check 0.59/0.79/1.19, or a list of belt speeds from the table).\n"
             "  --settle-s: how long a pass waits after 250 deg for thrown particles to land\n"
-            "  (default 0.5 s; longer under Mars or Moon gravity).\n");
+            "  (default 0.5 s; longer under Mars or Moon gravity). --replot redraws the PNGs\n"
+            "  of an earlier sweep from its CSV into --out.\n");
 }
 
 static double gravity_of(const char *name)
@@ -97,6 +98,9 @@ static int head_png(const char *path, const cpl_discharge_image *im, double r, d
     wx[0] = wx[1] = 0.26;
     wz[1] = H - 0.05;
     plline(2, wx, wz);
+    /* hood roof (mdl_casing_default: 40 mm above the buckets' sweep, radius 0.209 m) */
+    PLFLT rx[2] = {-0.26, 0.26}, rz[2] = {H + 0.249, H + 0.249};
+    plline(2, rx, rz);
     PLFLT ox[5], oz[5];
     for (int q = 0; q < 5; q++) ox[q] = im->outline_m[2 * q], oz[q] = im->outline_m[2 * q + 1];
     plcol0(1);
@@ -144,7 +148,7 @@ static int lines_png(const char *path, const char *title, const char *xl, const 
     if (!(x1 >= x0)) return -1;
     if (x1 == x0) x0 -= 0.1, x1 += 0.1;
     const double dy = y1 > y0 ? y1 - y0 : fmax(fabs(y0), 1);
-    y0 -= 0.08 * dy, y1 += 0.25 * dy;
+    y0 -= 0.08 * dy, y1 += 0.30 * dy;
     const double dx = x1 - x0;
     x0 -= 0.03 * dx, x1 += 0.03 * dx;
     char tmp[4200];
@@ -167,7 +171,8 @@ static int lines_png(const char *path, const char *title, const char *xl, const 
         pllsty(2);
         plline(2, lx, ly);
         pllsty(1);
-        plptex(vx[k], y1 - (0.04 + 0.04 * (k % 2)) * (y1 - y0), 1, 0, 0.5, vlab[k]);
+        /* label along the line, from the bottom, so it never meets the legend */
+        plptex(vx[k] - 0.006 * (x1 - x0), y0 + 0.03 * (y1 - y0), 0, 1, 0, vlab[k]);
     }
     for (int k = 0; k < nc; k++) {
         PLFLT *px = malloc((size_t)c[k].n * sizeof *px), *py = malloc((size_t)c[k].n * sizeof *py);
@@ -330,6 +335,115 @@ static int run_point(const opts *op, point *pt)
     return rc;
 }
 
+/* The sweep's PNGs, one pair per gravity preset present in pts. */
+static void plots(const char *out, const point *pts, int np)
+{
+    const char *gn[3];
+    int ng = 0;
+    for (int i = 0; i < np; i++) {
+        int seen = 0;
+        for (int j = 0; j < ng; j++) seen |= !strcmp(gn[j], pts[i].gname);
+        if (!seen && ng < 3) gn[ng++] = pts[i].gname;
+    }
+    char path[4096];
+    for (int gi = 0; gi < ng; gi++) {
+        double v[34], a[6][34], mch[34], mret[34], eq[34];
+        int n = 0;
+        double rin = NAN, rout = NAN, g = gravity_of(gn[gi]);
+        for (int i = 0; i < np; i++) {
+            const point *p = &pts[i];
+            if (strcmp(p->gname, gn[gi]) || !p->ok || n >= 34) continue;
+            v[n] = p->v;
+            a[0][n] = p->r.start_deg, a[1][n] = p->r.p10_deg, a[2][n] = p->r.p90_deg;
+            a[3][n] = p->r.end_deg;
+            eq[n] = p->r.eq48_deg;
+            mch[n] = p->r.chute_kg;
+            mret[n] = p->r.up_shaft_kg + p->r.return_shaft_kg + p->r.retained_kg;
+            rin = p->r.r_inner_m, rout = p->r.r_outer_m;
+            n++;
+        }
+        if (!n) continue;
+        /* pole-method boundaries as belt speeds: omega = sqrt(g / r_edge), v = omega r_drum */
+        const double rd = 0.125;
+        const double vb[4] = {rd * sqrt(g / rout), rd * sqrt(g / rin), 0.74, 0.84};
+        const char *vl[4] = {"pole: l_p = r_outer", "pole: l_p = r_inner", "book: gravity|mixed",
+                             "book: mixed|centrifugal"};
+        const curve c[5] = {{v, a[0], n, "first particle out", 1, 2},
+                            {v, a[1], n, "10 % of the mass out", 9, 2},
+                            {v, a[2], n, "90 % out", 3, 2},
+                            {v, a[3], n, "last particle out", 8, 2},
+                            {v, eq, n, "eq 4.8 (run's r_s)", 13, 2}};
+        char title[160];
+        snprintf(title, sizeof title, "discharge angle vs belt speed (%s gravity; 90 deg = top)",
+                 gn[gi]);
+        snprintf(path, sizeof path, "%s/discharge-angles-%s.png", out, gn[gi]);
+        if (!lines_png(path, title, "belt speed [m/s]", "bucket rotation past the wrap entry [deg]",
+                       c, 5, vb, vl, g == DEM_GRAVITY_EARTH_M_S2 ? 4 : 2))
+            printf("  wrote %s\n", path);
+        const curve cm[2] = {{v, mch, n, "into the discharge chute", 1, 2},
+                             {v, mret, n, "returned (up/return shaft, kept in the bucket)", 9, 2}};
+        snprintf(title, sizeof title, "transported and returned mass vs belt speed (%s gravity)",
+                 gn[gi]);
+        snprintf(path, sizeof path, "%s/discharge-mass-%s.png", out, gn[gi]);
+        if (!lines_png(path, title, "belt speed [m/s]", "mass [kg]", cm, 2, vb, vl,
+                       g == DEM_GRAVITY_EARTH_M_S2 ? 4 : 2))
+            printf("  wrote %s\n", path);
+    }
+}
+
+/* --replot: the points of a sweep CSV written earlier (the columns the plots need). */
+static int read_csv(const char *path, point **out, int *np, char (**names)[16])
+{
+    FILE *f = fopen(path, "r");
+    if (!f) return fprintf(stderr, "elevsim sweep discharge: %s: cannot open\n", path), 1;
+    static const char *want[] = {"gravity", "gravity_m_s2", "frequency_Hz", "belt_speed_m_s",
+                                 "start_deg", "p10_deg", "p90_deg", "end_deg", "eq48_deg",
+                                 "chute_kg", "up_shaft_kg", "return_shaft_kg", "retained_kg",
+                                 "r_inner_m", "r_outer_m"};
+    enum { NW = sizeof want / sizeof *want };
+    int at[NW];
+    char line[8192];
+    if (!fgets(line, sizeof line, f)) return fclose(f), 1;
+    for (int w = 0; w < NW; w++) {
+        at[w] = -1;
+        int c = 0;
+        for (char *t = strtok(line, ",\n"); t; t = strtok(NULL, ",\n"), c++)
+            if (!strcmp(t, want[w])) at[w] = c;
+        if (at[w] < 0) {
+            fprintf(stderr, "elevsim sweep discharge: %s:1: no column %s\n", path, want[w]);
+            return fclose(f), 1;
+        }
+        rewind(f);
+        if (!fgets(line, sizeof line, f)) return fclose(f), 1;
+    }
+    point *pts = calloc(64, sizeof *pts);
+    char (*nm)[16] = calloc(64, sizeof *nm);
+    int n = 0;
+    while (pts && nm && n < 64 && fgets(line, sizeof line, f)) {
+        char *fld[64];
+        int nf = 0;
+        for (char *q = line; nf < 64; nf++) {
+            fld[nf] = q;
+            q = strchr(q, ',');
+            if (!q) { nf++; break; }
+            *q++ = 0;
+        }
+        double x[NW];
+        for (int w = 1; w < NW; w++) x[w] = at[w] < nf ? strtod(fld[at[w]], NULL) : NAN;
+        point *p = &pts[n];
+        snprintf(nm[n], sizeof nm[n], "%s", fld[at[0]]);
+        p->gname = nm[n], p->g = x[1], p->f = x[2], p->v = x[3], p->ok = 1;
+        p->r.start_deg = x[4], p->r.p10_deg = x[5], p->r.p90_deg = x[6], p->r.end_deg = x[7];
+        p->r.eq48_deg = x[8], p->r.chute_kg = x[9], p->r.up_shaft_kg = x[10];
+        p->r.return_shaft_kg = x[11], p->r.retained_kg = x[12], p->r.r_inner_m = x[13];
+        p->r.r_outer_m = x[14];
+        n++;
+    }
+    fclose(f);
+    *out = pts, *np = n, *names = nm;
+    return pts && nm ? 0 : 1;
+}
+
 static int parse_list(const char *s, double *x, int nmax)
 {
     int n = 0;
@@ -347,7 +461,7 @@ int sweep_discharge(int argc, char **argv)
 {
     opts op = {.case_path = "examples/validation-discharge.yaml", .out = "out/discharge",
                .bucket = 12, .observe_every = 1e-3, .settle_s = 0.5, .nimg = 4, .img = {60, 90, 120, 150}};
-    const char *speeds = "all", *grav = "earth";
+    const char *speeds = "all", *grav = "earth", *replot = NULL;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i], *nx = i + 1 < argc ? argv[i + 1] : NULL;
         if (!strcmp(a, "--case") && nx) op.case_path = argv[++i];
@@ -356,6 +470,7 @@ int sweep_discharge(int argc, char **argv)
         else if (!strcmp(a, "--out") && nx) op.out = argv[++i];
         else if (!strcmp(a, "--bucket") && nx) op.bucket = atoi(argv[++i]);
         else if (!strcmp(a, "--field")) op.field = 1;
+        else if (!strcmp(a, "--replot") && nx) replot = argv[++i];
         else if (!strcmp(a, "--quiet")) op.quiet = 1;
         else if (!strcmp(a, "--images") && nx) {
             op.nimg = parse_list(argv[++i], op.img, 32);
@@ -367,6 +482,15 @@ int sweep_discharge(int argc, char **argv)
         else return usage(), 2;
     }
     if (!(op.observe_every > 0) || !(op.settle_s >= 0)) return usage(), 2;
+    if (replot) { /* plots only, from an earlier sweep's CSV */
+        point *pts = NULL;
+        char(*nm)[16] = NULL;
+        int np = 0, rc = read_csv(replot, &pts, &np, &nm);
+        mkdir(op.out, 0777);
+        if (!rc) plots(op.out, pts, np);
+        free(pts), free(nm);
+        return rc;
+    }
     int idx[17], ns = 0;
     if (!strcmp(speeds, "all"))
         for (ns = 0; ns < 17; ns++) idx[ns] = ns;
@@ -491,50 +615,7 @@ int sweep_discharge(int argc, char **argv)
         if (fclose(f) || rename(tmp, path)) rc = 1;
         else printf("  wrote %s\n", path);
     }
-    /* plots per gravity preset */
-    for (int gi = 0; gi < ng; gi++) {
-        double v[17], a[6][17], mch[17], mret[17], eq[17];
-        int n = 0;
-        double rin = NAN, rout = NAN, g = gravity_of(gn[gi]);
-        for (int i = 0; i < np; i++) {
-            const point *p = &pts[i];
-            if (strcmp(p->gname, gn[gi]) || !p->ok) continue;
-            v[n] = p->v;
-            a[0][n] = p->r.start_deg, a[1][n] = p->r.p10_deg, a[2][n] = p->r.p90_deg;
-            a[3][n] = p->r.end_deg;
-            eq[n] = p->r.eq48_deg;
-            mch[n] = p->r.chute_kg;
-            mret[n] = p->r.up_shaft_kg + p->r.return_shaft_kg + p->r.retained_kg;
-            rin = p->r.r_inner_m, rout = p->r.r_outer_m;
-            n++;
-        }
-        if (!n) continue;
-        /* pole-method boundaries as belt speeds: omega = sqrt(g / r_edge), v = omega r_drum */
-        const double rd = 0.125;
-        const double vb[4] = {rd * sqrt(g / rout), rd * sqrt(g / rin), 0.74, 0.84};
-        const char *vl[4] = {"pole: l_p = r_outer", "pole: l_p = r_inner", "book: gravity|mixed",
-                             "book: mixed|centrifugal"};
-        const curve c[5] = {{v, a[0], n, "first particle out", 1, 2},
-                            {v, a[1], n, "10 % of the mass out", 9, 2},
-                            {v, a[2], n, "90 % out", 3, 2},
-                            {v, a[3], n, "last particle out", 8, 2},
-                            {v, eq, n, "eq 4.8 (run's r_s)", 13, 2}};
-        char title[160];
-        snprintf(title, sizeof title, "discharge angle vs belt speed (%s gravity; 90 deg = top)",
-                 gn[gi]);
-        snprintf(path, sizeof path, "%s/discharge-angles-%s.png", op.out, gn[gi]);
-        if (!lines_png(path, title, "belt speed [m/s]", "bucket rotation past the wrap entry [deg]",
-                       c, 5, vb, vl, g == DEM_GRAVITY_EARTH_M_S2 ? 4 : 2))
-            printf("  wrote %s\n", path);
-        const curve cm[2] = {{v, mch, n, "into the discharge chute", 1, 2},
-                             {v, mret, n, "returned (up/return shaft, kept in the bucket)", 9, 2}};
-        snprintf(title, sizeof title, "transported and returned mass vs belt speed (%s gravity)",
-                 gn[gi]);
-        snprintf(path, sizeof path, "%s/discharge-mass-%s.png", op.out, gn[gi]);
-        if (!lines_png(path, title, "belt speed [m/s]", "mass [kg]", cm, 2, vb, vl,
-                       g == DEM_GRAVITY_EARTH_M_S2 ? 4 : 2))
-            printf("  wrote %s\n", path);
-    }
+    plots(op.out, pts, np);
     printf("discharge sweep done in %.1f s wall\n", cmd_wall_s() - wall0);
     free(pts);
     return rc;
