@@ -15,3 +15,4 @@ elevsim_add_test(cpl.validation.scooping_power_ratio_vs_book validation_scooping
 elevsim_add_test(cpl.validation.discharge_regime_vs_table_8_1 validation_discharge.c
   LIBS elevsim_coupling LABELS long TIMEOUT 72000)
 elevsim_add_test(mdl.bucket_stl.reads_back_parametric_bucket bucket_stl.c LIBS elevsim_coupling)
+elevsim_add_test(cpl.settle.parked_bed_settles_and_audit_restarts settle.c LIBS elevsim_coupling)

@@ -70,6 +70,18 @@ int cpl_sim_init(cpl_sim *sim);
 /* Advance both solvers to t_s (rounded down to whole exchange intervals). */
 int cpl_sim_advance_to(cpl_sim *sim, double t_s);
 double cpl_sim_get_time(const cpl_sim *sim);
+/* Let the particles settle for duration_s of DEM time with the machine parked: every bucket at
+ * rest at its initial pose, the drums at rest; the drive is not advanced (its time stays). Then
+ * cpl_sim_rebase: the coupled run starts from the settled bed with the energy audit, impulses
+ * and work counters at zero. Only after init and before the first cpl_sim_advance_to.
+ * *kinetic_J (may be NULL): the particles' kinetic + rotational energy at the end, the measure
+ * of how settled the bed is. CPL_OK, CPL_E_INPUT, CPL_E_UNSTABLE. */
+int cpl_sim_settle(cpl_sim *sim, double duration_s, double *kinetic_J);
+/* Take the energy reference (stored energies, the DEM's dissipation and carried-out counters),
+ * zero the bucket impulses and work counters, and take the present particles as the initial
+ * ones, as at init: after the DEM state was replaced (dem_io_restart_read of a settled bed).
+ * Only before the first cpl_sim_advance_to. CPL_OK, CPL_E_INPUT. */
+int cpl_sim_rebase(cpl_sim *sim);
 /* The solvers (borrowed; valid while the sim lives). */
 struct dem_ctx *cpl_sim_get_dem(cpl_sim *sim);
 struct drive_ctx *cpl_sim_get_drive(cpl_sim *sim);
@@ -114,8 +126,15 @@ int cpl_sim_get_energy(cpl_sim *sim, cpl_energy *out);
 typedef struct {
     double dem_s, drive_s, exchange_s;             /* wall (CLOCK_MONOTONIC) */
     double dem_cpu_s, drive_cpu_s, exchange_cpu_s; /* process CPU time (all threads): the
-                                                      robust measure on a shared machine */
+                                                      robust measure on a shared machine;
+                                                      estimated: wall x CPU/wall of the
+                                                      exchange intervals sampled (1 in 16)
+                                                      (reading the CPU clock every step
+                                                      cost more than the exchange) */
     long n_exchanges, n_dem_steps;
+    double dem_settle_s, dem_settle_cpu_s;         /* cpl_sim_settle (not in the above) */
+    double total_s, total_cpu_s; /* all of cpl_sim_advance_to, measured (not estimated): the
+                                    figure to compare with a prescribed (DEM-alone) run */
 } cpl_timing;
 int cpl_sim_get_timing(const cpl_sim *sim, cpl_timing *out);
 

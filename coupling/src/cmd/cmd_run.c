@@ -32,7 +32,13 @@ static void usage(void)
     fprintf(stderr,
             "usage: elevsim run <case.yaml> [--duration S] [--exchange-every M] [--out PREFIX]\n"
             "                   [--record-every S] [--frequency HZ] [--speed M_S] [--no-plots]\n"
-            "                   [--quiet]\n"
+            "                   [--quiet] [--settle S] [--save-restart FILE] [--restart FILE]\n"
+            "                   [--takeup-force N]\n"
+            "  --settle S lets the particles settle for S s with the machine parked (buckets and\n"
+            "  drums at rest, drive not advanced) before the coupled run; --save-restart writes\n"
+            "  the settled DEM state (dem/io.h restart) and --restart starts from such a file\n"
+            "  (same DEM case); the run's clock, energy audit and counters start there.\n"
+            "  --takeup-force N overrides the machine's take-up force (coupled take-up sweep).\n"
             "  --frequency and --speed override the case's drive.frequency_Hz and\n"
             "  drive.initial_speed_m_s (speed sweeps); --prescribed V runs the buckets on the\n"
             "  rigid path at V m/s without the drive (the DEM-alone reference).\n"
@@ -43,6 +49,7 @@ static void usage(void)
 /* One record of the time series. */
 typedef struct {
     double t, P, T_head, T_mat, T1, T2, F_takeup, u, w_feed, w_max, v, slip_margin;
+    double F_fill, F_boot; /* filling resistance below z_ref: up leg, boot (see fill_drag) */
 } rec;
 
 typedef struct {
@@ -73,6 +80,8 @@ typedef struct {
     int *fill_k;
     size_t nfill, capfill;
     double *z_prev;      /* per bucket: attachment z at the previous look */
+    double *J_prev;      /* per bucket: impulse (force 3, moment 3) at the previous look */
+    double v1_mom, v1_mass; /* particles entering a bucket: sum m (-v_z), sum m (v_1) */
 } tracker;
 
 static int track_flags(tracker *tk, int64_t id)
@@ -110,6 +119,69 @@ static double bucket_content(dem_ctx *d, int part, const mdl_elevator_settings *
     return m;
 }
 
+/* Filling resistance [N] over the last record interval dt: for every bucket whose attachment
+ * point is below z_ref (boot wrap, the up leg up to z_ref and the lower down leg: where
+ * buckets dig or are fed), the particles' power on the bucket against its motion,
+ * -(F . v + M_y w) (mean F, M over the interval from the impulse difference), minus the power
+ * of lifting the bucket's present content at the bucket's vertical speed, m g v_z, divided by
+ * the belt speed: the force along the belt that filling costs beyond the content's weight (the
+ * F_s of eq 4.11 for direct flow; the digging force for scooping), split into the up leg
+ * (F_up: the fed buckets) and the boot wrap with the lower down leg (F_boot). Also books v_1: the
+ * mass-weighted downward speed of particles at the record they are first seen inside the
+ * cavity of an up-leg bucket (entry speed, flag bit 4). */
+static void fill_drag(tracker *tk, cpl_sim *sim, const mdl_elevator_settings *S,
+                      const dem_particle_view *v, double dt, double v_belt, double *F_up,
+                      double *F_boot)
+{
+    *F_up = *F_boot = 0;
+    dem_ctx *d = cpl_sim_get_dem(sim);
+    drive_ctx *drv = cpl_sim_get_drive(sim);
+    const double zref = S->feed_height_m + 0.30, g = 9.81;
+    const int nb = drive_get_n_buckets(drv);
+    double Pu = 0, Pb = 0;
+    for (int k = 0; k < nb; k++) {
+        double J[3], Hm[3], pos[3], vel[3], a, om;
+        int part;
+        if (cpl_sim_get_bucket_impulse(sim, k, J, Hm) || cpl_sim_get_bucket_part(sim, k, &part))
+            return;
+        double *jp = tk->J_prev + 6 * k, F[3], M[3];
+        for (int q = 0; q < 3; q++) {
+            F[q] = (J[q] - jp[q]) / dt, M[q] = (Hm[q] - jp[3 + q]) / dt;
+            jp[q] = J[q], jp[3 + q] = Hm[q];
+        }
+        drive_get_bucket_pose(drv, k, pos, &a, vel, &om);
+        if (pos[2] >= zref || dt <= 0) continue;
+        double pp[3], R[9];
+        const int up = pos[0] < 0 && pos[2] >= 0;
+        dem_part_get_pose(d, part, pp, R);
+        const double xr = S->parametric_bucket ? S->bucket.rear_offset_m : 0.002;
+        const double xp = S->parametric_bucket ? xr + S->bucket.projection_m : 0.072;
+        const double hw = S->parametric_bucket ? 0.5 * S->bucket.width_m : 0.05;
+        const double hh = S->parametric_bucket ? S->bucket.height_m : 0.07;
+        double m = 0;
+        for (size_t i = 0; i < v->n; i++) {
+            const double dx = v->x[i] - pp[0], dy = v->y[i] - pp[1], dz = v->z[i] - pp[2];
+            if (dx * dx + dy * dy + dz * dz > 0.04) continue;
+            const double lx = R[0] * dx + R[3] * dy + R[6] * dz;
+            const double ly = R[1] * dx + R[4] * dy + R[7] * dz;
+            const double lz = R[2] * dx + R[5] * dy + R[8] * dz;
+            if (!(lx > xr && lx < xp && fabs(ly) < hw && lz > 0 && lz < hh)) continue;
+            m += v->m[i];
+            unsigned char *f = (size_t)v->id[i] < tk->cap ? &tk->flag[v->id[i]] : NULL;
+            if (f && !(*f & 4) && up) {
+                *f |= 4;
+                tk->v1_mom += v->m[i] * -v->vz[i];
+                tk->v1_mass += v->m[i];
+            }
+        }
+        const double Pk = -(F[0] * vel[0] + F[1] * vel[1] + F[2] * vel[2] + M[1] * om) -
+                          m * g * vel[2];
+        if (up) Pu += Pk; /* up leg: the fed buckets */
+        else Pb += Pk;                           /* boot wrap and lower down leg: digging */
+    }
+    if (fabs(v_belt) > 1e-9) *F_up = Pu / fabs(v_belt), *F_boot = Pb / fabs(v_belt);
+}
+
 static void track(tracker *tk, cpl_sim *sim, const mdl_elevator_settings *S, double H)
 {
     dem_ctx *d = cpl_sim_get_dem(sim);
@@ -119,9 +191,10 @@ static void track(tracker *tk, cpl_sim *sim, const mdl_elevator_settings *S, dou
     for (size_t i = 0; i < v.n; i++) {
         if (track_flags(tk, v.id[i])) return;
         unsigned char *f = &tk->flag[v.id[i]];
-        if (*f == 0 && v.z[i] > H - 0.15) *f = 1;
-        else if (*f == 1 && v.z[i] < 0.15 && v.x[i] > -S->discharge_x_m) {
-            *f = 2;
+        const unsigned char st = *f & 3, in = *f & 4; /* bit 4: entered a bucket (fill_drag) */
+        if (st == 0 && v.z[i] > H - 0.15) *f = 1 | in;
+        else if (st == 1 && v.z[i] < 0.15 && v.x[i] > -S->discharge_x_m) {
+            *f = 2 | in;
             tk->spilled_kg += v.m[i];
         }
     }
@@ -195,7 +268,9 @@ static void plot(const char *path, const char *title, const char *ylab, const se
 int cmd_run(int argc, char **argv)
 {
     const char *case_path = NULL, *out_prefix = NULL;
-    double duration = 0, record_every = 1e-3, freq = 0, speed = -1, prescribed = -1;
+    double duration = 0, record_every = 1e-3, freq = 0, speed = -1, prescribed = -1, settle = 0,
+           takeup = 0;
+    const char *restart_in = NULL, *restart_out = NULL;
     long every = 0;
     int plots = 1, quiet = 0;
     for (int i = 1; i < argc; i++) {
@@ -207,6 +282,10 @@ int cmd_run(int argc, char **argv)
         else if (!strcmp(argv[i], "--prescribed") && i + 1 < argc) prescribed = atof(argv[++i]);
         else if (!strcmp(argv[i], "--record-every") && i + 1 < argc)
             record_every = atof(argv[++i]);
+        else if (!strcmp(argv[i], "--settle") && i + 1 < argc) settle = atof(argv[++i]);
+        else if (!strcmp(argv[i], "--takeup-force") && i + 1 < argc) takeup = atof(argv[++i]);
+        else if (!strcmp(argv[i], "--restart") && i + 1 < argc) restart_in = argv[++i];
+        else if (!strcmp(argv[i], "--save-restart") && i + 1 < argc) restart_out = argv[++i];
         else if (!strcmp(argv[i], "--no-plots")) plots = 0;
         else if (!strcmp(argv[i], "--quiet")) quiet = 1;
         else if (!strcmp(argv[i], "-h") || !strcmp(argv[i], "--help")) {
@@ -218,7 +297,7 @@ int cmd_run(int argc, char **argv)
             return 2;
         }
     }
-    if (!case_path || duration < 0 || every < 0 || !(record_every > 0)) {
+    if (!case_path || duration < 0 || every < 0 || !(record_every > 0) || !(settle >= 0)) {
         usage();
         return 2;
     }
@@ -231,7 +310,9 @@ int cmd_run(int argc, char **argv)
         return 1;
     }
     const mdl_elevator_settings *S = mdl_elevator_case_get_settings(ec);
-    const drive_params *P = mdl_elevator_case_get_machine(ec);
+    drive_params Pq = *mdl_elevator_case_get_machine(ec);
+    if (takeup > 0) Pq.takeup_force_N = takeup;
+    const drive_params *P = &Pq;
     if (duration <= 0) duration = S->duration_s;
     char prefix[2048];
     if (out_prefix) snprintf(prefix, sizeof prefix, "%s", out_prefix);
@@ -282,6 +363,30 @@ int cmd_run(int argc, char **argv)
         mdl_ctx_free(&m);
         return 1;
     }
+    dem_ctx *d0 = mdl_elevator_case_get_dem(ec);
+    if (restart_in) {
+        if (dem_io_restart_read(d0, restart_in) || cpl_sim_rebase(sim)) {
+            fprintf(stderr, "elevsim run: %s: restart %s: %s %s\n", case_path, restart_in,
+                    dem_ctx_errmsg(d0), cpl_sim_errmsg(sim));
+            rc = 1;
+        } else if (!quiet)
+            fprintf(stderr, "elevsim run: %zu particles from %s (DEM time %.4f s)\n",
+                    dem_particle_count(d0), restart_in, dem_ctx_get_time(d0));
+    }
+    if (!rc && settle > 0) {
+        double ke = 0;
+        const double c0 = cmd_wall_s();
+        if (cpl_sim_settle(sim, settle, &ke)) {
+            fprintf(stderr, "elevsim run: %s: %s\n", case_path, cpl_sim_errmsg(sim));
+            rc = 1;
+        } else if (!quiet)
+            fprintf(stderr, "elevsim run: settled %.3f s (machine parked) in %.0f s wall: "
+                    "particle kinetic energy %.3g J\n", settle, cmd_wall_s() - c0, ke);
+    }
+    if (!rc && restart_out && dem_io_restart_write(d0, restart_out)) {
+        fprintf(stderr, "elevsim run: %s: %s\n", restart_out, dem_ctx_errmsg(d0));
+        rc = 1;
+    }
     dem_io_snap *snap = NULL;
     cpl_geom_out *geo = NULL;
     const double snap_every = S->run->snapshot_every_s;
@@ -300,6 +405,8 @@ int cmd_run(int argc, char **argv)
     series ser = {0};
     tracker tk = {0};
     tk.z_prev = calloc((size_t)nb, sizeof *tk.z_prev);
+    tk.J_prev = calloc(6 * (size_t)nb, sizeof *tk.J_prev);
+    if (!tk.z_prev || !tk.J_prev) rc = 1;
     for (int k = 0; k < nb && tk.z_prev; k++) {
         double pos[3];
         drive_get_bucket_pose(drv, k, pos, NULL, NULL, NULL);
@@ -346,13 +453,18 @@ int cmd_run(int argc, char **argv)
         rec x = {t, o.power_W, o.head_shaft_torque_N_m,
                  fabs(o.head_speed_rad_s) > 1e-9 ? Pm / o.head_speed_rad_s : 0, o.tension_tight_N,
                  o.tension_slack_N, o.takeup_force_N, o.takeup_travel_m, wf, o.deflection_max_m,
-                 o.belt_speed_m_s, o.slip_margin};
+                 o.belt_speed_m_s, o.slip_margin, 0, 0};
         if (cs.prescribed_speed_m_s > 0) x.v = cs.prescribed_speed_m_s;
+        track(&tk, sim, S, H);
+        {
+            dem_particle_view pv;
+            dem_particle_get_view(d, &pv);
+            fill_drag(&tk, sim, S, &pv, t - tprev, x.v, &x.F_fill, &x.F_boot);
+        }
         if (series_push(&ser, &x)) {
             rc = 1;
             break;
         }
-        track(&tk, sim, S, H);
         const double wall = cmd_wall_s() - wall0;
         const double sps = (double)(dem_ctx_get_step(d) - step0) / fmax(wall, 1e-9);
         const double eta = wall / fmax(t, 1e-12) * (duration - t);
@@ -371,13 +483,14 @@ int cmd_run(int argc, char **argv)
     cpl_sim_get_timing(sim, &tm);
     double Pmean = 0, Ppk = -INFINITY, Tmean = 0, Tpk = -INFINITY, Tm = 0, Tmin = INFINITY,
            Tmax = -INFINITY, umin = INFINITY, umax = -INFINITY, wfmax = 0, wmax = 0, vmean = 0,
-           smin = INFINITY;
+           smin = INFINITY, Ffill = 0, Fboot = 0;
     /* means over the second half (the first is start-up and filling) */
     size_t i0 = ser.n / 2, nh = ser.n - i0;
     for (size_t i = 0; i < ser.n; i++) {
         const rec *q = &ser.r[i];
         if (i >= i0) {
             Pmean += q->P / nh, Tmean += q->T_head / nh, Tm += q->T_mat / nh, vmean += q->v / nh;
+            Ffill += q->F_fill / nh, Fboot += q->F_boot / nh;
         }
         Ppk = fmax(Ppk, q->P), Tpk = fmax(Tpk, q->T_head);
         Tmin = fmin(Tmin, fmin(q->T1, q->T2)), Tmax = fmax(Tmax, fmax(q->T1, q->T2));
@@ -395,6 +508,14 @@ int cmd_run(int argc, char **argv)
     for (size_t i = 0; i < tk.nfill; i++)
         if (S->bucket_cavity_m3 > 0) kphi += tk.fill_kg[i] / (rho_bulk * S->bucket_cavity_m3), nk++;
     if (nk) kphi /= nk;
+    /* eq 4.11 with the run's own content and entry speed: F_s = m_b (v_1 + v) v / t_k, where
+     * m_b = V_k k_phi rho_v is the mean content per bucket pass (measured at z_ref, no packing
+     * assumption) and v_1 the mass-weighted entry speed of the particles into the buckets */
+    double mb = 0;
+    for (size_t i = 0; i < tk.nfill; i++) mb += tk.fill_kg[i] / tk.nfill;
+    const double v1 = tk.v1_mass > 0 ? tk.v1_mom / tk.v1_mass : 0;
+    const double tkp = (2 * H + 2 * M_PI * r) / nb;
+    const double F411 = mb * (v1 + fabs(vmean)) * fabs(vmean) / tkp;
     const double hours = wall / 3600;
     printf("== elevsim run %s: %.4f s simulated in %.1f s wall (%.3g simulated s per wall hour)\n",
            S->name, t, wall, hours > 0 ? t / hours : 0);
@@ -413,6 +534,10 @@ int cmd_run(int argc, char **argv)
     printf("   belt speed %.4f m/s; throughput Q_h %.4g t/h; mean filling factor k_phi %.3f over "
            "%zu bucket passes (bulk density %.0f kg/m3 assumed)\n", vmean, Qh, kphi, nk,
            rho_bulk);
+    printf("   filling resistance (mean, second half): up leg below z = %.2f m %.4g N, boot and "
+           "lower down leg %.4g N; eq 4.11 with the run's content %.4g kg per bucket and entry "
+           "speed v_1 = %.3g m/s: %.4g N\n",
+           S->feed_height_m + 0.30, Ffill, Fboot, mb, v1, F411);
     printf("   energy audit [J]: electric in %.6g + inserted %.4g + drum work %.4g = "
            "d(stored drive) %.6g + "
            "d(stored particles) %.4g + dissipated drive %.6g + dissipated DEM %.4g + carried out "
@@ -426,6 +551,9 @@ int cmd_run(int argc, char **argv)
     printf("   CPU time: DEM %.1f s, drive %.1f s, exchange %.2f s: coupling cost (drive + "
            "exchange) / DEM = %.1f %%\n", tm.dem_cpu_s, tm.drive_cpu_s, tm.exchange_cpu_s,
            tm.dem_cpu_s > 0 ? 100 * (tm.drive_cpu_s + tm.exchange_cpu_s) / tm.dem_cpu_s : 0);
+    printf("   CPU time of the whole loop %.2f s (measured; the split above is estimated from "
+           "sampled intervals)%s\n", tm.total_cpu_s,
+           tm.dem_settle_cpu_s > 0 ? "; settling not included" : "");
     char path[2200];
     snprintf(path, sizeof path, "%s_summary.json", prefix);
     FILE *js = fopen(path, "w");
@@ -442,10 +570,15 @@ int cmd_run(int argc, char **argv)
                 "  \"deflection_max_m\": %.6g,\n  \"deflection_feed_m\": %.6g,\n"
                 "  \"feed_height_m\": %.6g,\n  \"belt_speed_m_s\": %.6g,\n"
                 "  \"throughput_t_h\": %.6g,\n  \"filling_factor_mean\": %.6g,\n"
+                "  \"fill_resistance_N\": %.6g,\n  \"boot_resistance_N\": %.6g,\n"
+                "  \"content_per_bucket_kg\": %.6g,\n"
+                "  \"entry_speed_v1_m_s\": %.6g,\n  \"eq_4_11_drag_N\": %.6g,\n"
+                "  \"bucket_pitch_m\": %.6g,\n  \"settle_s\": %.6g,\n"
                 "  \"filling_factor\": [",
                 S->name, t, wall, hours > 0 ? t / hours : 0, S->G_scale, cs.exchange_every, dt,
                 dem_particle_count(d), lost, lost_kg, tk.spilled_kg, Pmean, Ppk, Tmean, Tpk, Tm,
-                Tmin, Tmax, umin, umax, smin, wmax, wfmax, S->feed_height_m, vmean, Qh, kphi);
+                Tmin, Tmax, umin, umax, smin, wmax, wfmax, S->feed_height_m, vmean, Qh, kphi,
+                Ffill, Fboot, mb, v1, F411, tkp, restart_in ? -1.0 : settle);
         for (size_t i = 0; i < tk.nfill; i++)
             fprintf(js, "%s{\"bucket\": %d, \"mass_kg\": %.6g, \"k_phi\": %.6g}", i ? ", " : "",
                     tk.fill_k[i], tk.fill_kg[i],
@@ -457,12 +590,13 @@ int cmd_run(int argc, char **argv)
                 "\"load_work\": %.9g, \"exchange\": %.9g, \"residual\": %.9g, \"relative\": "
                 "%.6g},\n  \"wall_s_split\": {\"dem\": %.6g, \"drive\": %.6g, \"exchange\": "
                 "%.6g},\n  \"cpu_s_split\": {\"dem\": %.6g, \"drive\": %.6g, \"exchange\": "
-                "%.6g}\n}\n",
+                "%.6g},\n  \"cpu_s_loop\": %.6g,\n  \"wall_s_loop\": %.6g\n}\n",
                 e.electric_in_J, e.inserted_J, e.drum_work_J, e.d_stored_drive_J,
                 e.d_stored_particles_J, e.dissipated_drive_J, e.dissipated_dem_J, e.carried_out_J,
                 e.bucket_work_J,
                 e.load_work_J, e.exchange_J, e.residual_J, e.relative, tm.dem_s, tm.drive_s,
-                tm.exchange_s, tm.dem_cpu_s, tm.drive_cpu_s, tm.exchange_cpu_s);
+                tm.exchange_s, tm.dem_cpu_s, tm.drive_cpu_s, tm.exchange_cpu_s, tm.total_cpu_s,
+                tm.total_s);
         fclose(js);
     } else {
         fprintf(stderr, "elevsim run: %s: cannot write\n", path);
@@ -473,12 +607,13 @@ int cmd_run(int argc, char **argv)
     if (cv) {
         fprintf(cv, "time_s,power_W,head_torque_N_m,material_torque_N_m,tension_tight_N,"
                     "tension_slack_N,takeup_force_N,takeup_travel_m,deflection_feed_m,"
-                    "deflection_max_m,belt_speed_m_s,slip_margin\n");
+                    "deflection_max_m,belt_speed_m_s,slip_margin,fill_resistance_N,"
+                    "boot_resistance_N\n");
         for (size_t i = 0; i < ser.n; i++) {
             const rec *q = &ser.r[i];
-            fprintf(cv, "%.9g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n", q->t, q->P,
-                    q->T_head, q->T_mat, q->T1, q->T2, q->F_takeup, q->u, q->w_feed, q->w_max,
-                    q->v, q->slip_margin);
+            fprintf(cv, "%.9g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n",
+                    q->t, q->P, q->T_head, q->T_mat, q->T1, q->T2, q->F_takeup, q->u, q->w_feed,
+                    q->w_max, q->v, q->slip_margin, q->F_fill, q->F_boot);
         }
         fclose(cv);
     }
@@ -495,9 +630,8 @@ int cmd_run(int argc, char **argv)
     printf("   outputs: %s_summary.json, %s_series.csv%s%s\n", prefix, prefix,
            plots ? ", _power/_torque/_deflection.png" : "",
            snap ? ", particle and geometry snapshots (.xdmf)" : "");
-    (void)r;
     free(ser.r);
-    free(tk.flag), free(tk.fill_kg), free(tk.fill_k), free(tk.z_prev);
+    free(tk.flag), free(tk.fill_kg), free(tk.fill_k), free(tk.z_prev), free(tk.J_prev);
     dem_io_snap_close(&snap);
     cpl_geom_close(&geo);
     cpl_sim_free(&sim);

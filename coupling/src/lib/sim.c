@@ -38,7 +38,8 @@ struct cpl_sim {
     double *imp;     /* 6 per bucket: impulse since init */
     double t;
     int initialised;
-    double e0_drive, e0_part; /* stored energies at init */
+    double e0_drive, e0_part; /* stored energies at init (or at the last rebase) */
+    double e0_diss, e0_removed; /* the DEM's cumulative dissipated / carried-out energy then */
     double bucket_work;       /* sum over steps of -(load . bucket velocity) dt (DEM side) */
     double inserted;          /* energy of particles inserted since init */
     double drum_work;         /* work of the drum parts on the particles */
@@ -49,7 +50,8 @@ struct cpl_sim {
     double *s0;               /* prescribed mode: initial path coordinate of each bucket */
     double t0;
     bucket_state *bs;        /* per bucket: state at the start of the interval */
-    cpl_timing tm;
+    cpl_timing tm;           /* wall times; the CPU times are estimated in get_timing */
+    double smp_wall[3], smp_cpu[3]; /* sampled intervals: DEM, drive, exchange */
     char msg[1024];
 };
 
@@ -349,13 +351,24 @@ int cpl_sim_init(cpl_sim *sim)
     return CPL_OK;
 }
 
+/* Where the time goes, cheaply. The process CPU clock is a system call (measured 2-20 us on
+ * the shared VM: with five reads per step it was the largest part of the "exchange" cost at
+ * m = 1); the monotonic clock is read in user space (0.05-0.5 us). So every interval books
+ * its segments' wall time, and only every CPU_SAMPLE-th interval also reads the CPU clock
+ * around each segment and each DEM step; a segment's CPU time is then its
+ * total wall time times the CPU / wall ratio of its sampled intervals (the ratio also covers
+ * a multi-threaded DEM). */
+enum { CPU_SAMPLE = 16 };
+
 /* One exchange interval of m DEM steps. */
 static int exchange(cpl_sim *sim, int m)
 {
     const double dt = dem_ctx_get_dt(sim->dem);
     const int nb = sim->s.buckets_in_dem ? sim->nb : 0;
     bucket_state *bs = sim->bs;
-    double w0 = wall_now(), c0 = cpu_now(), tdem = 0, cdem = 0;
+    /* a sampled interval reads the CPU clock 2 m + 3 times: one interval in CPU_SAMPLE */
+    const int sample = sim->tm.n_exchanges % CPU_SAMPLE == CPU_SAMPLE - 1; /* not the first */
+    double w0 = wall_now(), c0 = sample ? cpu_now() : 0, tdem = 0, cdem = 0;
     int rc = 0;
     for (int k = 0; k < nb && !rc; k++) rc = bucket_get(sim, k, &bs[k]);
     if (!rc && drums_place(sim))
@@ -364,10 +377,10 @@ static int exchange(cpl_sim *sim, int m)
     for (int i = 0; i < m && !rc; i++) {
         for (int k = 0; k < nb && !rc; k++) rc = bucket_place(sim, k, &bs[k], (i + 1) * dt);
         if (rc) break;
-        double w1 = wall_now(), c1 = cpu_now();
+        const double w1 = wall_now(), c1 = sample ? cpu_now() : 0;
         rc = dem_ctx_step(sim->dem, 1);
         tdem += wall_now() - w1;
-        cdem += cpu_now() - c1;
+        if (sample) cdem += cpu_now() - c1;
         if (rc) break;
         sim->tm.n_dem_steps++;
         account_inserted(sim);
@@ -403,18 +416,21 @@ static int exchange(cpl_sim *sim, int m)
         if (rc) return fail(sim, CPL_E_INPUT, "drive: %s", drive_ctx_errmsg(sim->drive));
     }
     const double t1 = sim->t + m * dt;
-    double w2 = wall_now(), c2 = cpu_now();
+    const double w2 = wall_now(), c2 = sample ? cpu_now() : 0;
     if (coupled) {
         rc = drive_advance_to(sim->drive, t1);
         if (rc) return fail(sim, CPL_E_NOCONV, "drive: %s", drive_ctx_errmsg(sim->drive));
     }
-    double w3 = wall_now(), c3 = cpu_now();
+    const double w3 = wall_now();
     sim->tm.drive_s += w3 - w2;
-    sim->tm.drive_cpu_s += c3 - c2;
-    sim->tm.dem_cpu_s += cdem;
-    sim->tm.exchange_cpu_s += (c2 - c0) - cdem;
     sim->tm.dem_s += tdem;
     sim->tm.exchange_s += (w2 - w0) - tdem;
+    if (sample) {
+        const double c3 = cpu_now();
+        sim->smp_wall[0] += tdem, sim->smp_cpu[0] += cdem;
+        sim->smp_wall[1] += w3 - w2, sim->smp_cpu[1] += c3 - c2;
+        sim->smp_wall[2] += (w2 - w0) - tdem, sim->smp_cpu[2] += (c2 - c0) - cdem;
+    }
     sim->tm.n_exchanges++;
     sim->t = t1;
     return CPL_OK;
@@ -425,11 +441,73 @@ int cpl_sim_advance_to(cpl_sim *sim, double t_s)
     if (!sim->initialised) return fail(sim, CPL_E_INPUT, "cpl_sim_advance_to before init");
     const double dt = dem_ctx_get_dt(sim->dem);
     const int m = sim->s.exchange_every;
-    while (sim->t + m * dt <= t_s * (1 + 1e-12)) {
-        int rc = exchange(sim, m);
-        if (rc) return rc;
-    }
+    const double c0 = cpu_now(), w0 = wall_now();
+    int rc = CPL_OK;
+    while (!rc && sim->t + m * dt <= t_s * (1 + 1e-12)) rc = exchange(sim, m);
+    sim->tm.total_cpu_s += cpu_now() - c0;
+    sim->tm.total_s += wall_now() - w0;
+    return rc;
+}
+
+int cpl_sim_rebase(cpl_sim *sim)
+{
+    if (!sim->initialised) return fail(sim, CPL_E_INPUT, "cpl_sim_rebase before init");
+    if (sim->tm.n_exchanges)
+        return fail(sim, CPL_E_INPUT, "cpl_sim_rebase after %ld exchanges: only before the run",
+                    sim->tm.n_exchanges);
+    drive_energy de;
+    sim->e0_drive = stored_drive(sim->drive, &de);
+    sim->e0_part = stored_particles(sim->dem, &sim->e0_diss, &sim->e0_removed);
+    sim->bucket_work = sim->drum_work = sim->inserted = 0;
+    memset(sim->imp, 0, 6 * (size_t)sim->nb * sizeof *sim->imp);
+    memset(sim->load, 0, 6 * (size_t)sim->nb * sizeof *sim->load);
+    dem_particle_view v;
+    dem_particle_get_view(sim->dem, &v);
+    sim->max_id = 0;
+    for (size_t i = 0; i < v.n; i++)
+        if (v.id[i] > sim->max_id) sim->max_id = v.id[i];
+    sim->n_seen = v.n;
     return CPL_OK;
+}
+
+int cpl_sim_settle(cpl_sim *sim, double duration_s, double *kinetic_J)
+{
+    if (!sim->initialised) return fail(sim, CPL_E_INPUT, "cpl_sim_settle before init");
+    if (sim->tm.n_exchanges)
+        return fail(sim, CPL_E_INPUT, "cpl_sim_settle after %ld exchanges: only before the run",
+                    sim->tm.n_exchanges);
+    if (!(duration_s >= 0)) return fail(sim, CPL_E_INPUT, "settle duration %g s", duration_s);
+    /* the machine parked at its initial pose: the buckets where the drive puts them at t0, at
+     * rest; the drums at rest (their poses are already set by init) */
+    const int nb = sim->s.buckets_in_dem ? sim->nb : 0;
+    const double v0[3] = {0, 0, 0};
+    for (int k = 0; k < nb; k++) {
+        bucket_state b;
+        if (bucket_get(sim, k, &b)) return fail(sim, CPL_E_INPUT, "bucket %d pose", k);
+        b.vel[0] = b.vel[1] = b.vel[2] = b.om = 0;
+        if (bucket_place(sim, k, &b, 0.0))
+            return fail(sim, CPL_E_INPUT, "bucket %d: %s", k, dem_ctx_errmsg(sim->dem));
+    }
+    for (int k = 0; k < 2; k++)
+        if (sim->s.drum_part[k] >= 0 && dem_part_set_velocity(sim->dem, sim->s.drum_part[k], v0, v0))
+            return fail(sim, CPL_E_INPUT, "drum %d: %s", k, dem_ctx_errmsg(sim->dem));
+    const double dt = dem_ctx_get_dt(sim->dem);
+    const long n = (long)floor(duration_s / dt + 1e-9);
+    double c0 = cpu_now(), w0 = wall_now();
+    for (long i = 0; i < n; i += 1000) {
+        const long k = n - i < 1000 ? n - i : 1000;
+        if (dem_ctx_step(sim->dem, k))
+            return fail(sim, CPL_E_UNSTABLE, "dem settling at step %ld: %s", i,
+                        dem_ctx_errmsg(sim->dem));
+    }
+    sim->tm.dem_settle_cpu_s += cpu_now() - c0;
+    sim->tm.dem_settle_s += wall_now() - w0;
+    if (kinetic_J) {
+        dem_energy e;
+        dem_ctx_get_energy(sim->dem, &e);
+        *kinetic_J = e.kinetic_J + e.rotational_J;
+    }
+    return cpl_sim_rebase(sim);
 }
 
 int cpl_sim_get_bucket_part(const cpl_sim *sim, int k, int *part)
@@ -467,8 +545,8 @@ int cpl_sim_get_energy(cpl_sim *sim, cpl_energy *e)
     e->d_stored_particles_J = sp - sim->e0_part;
     e->dissipated_drive_J = de.motor_loss_J + de.gear_loss_J + de.belt_damping_J + de.slip_J +
                             de.effects_J + de.stop_J;
-    e->dissipated_dem_J = diss;
-    e->carried_out_J = removed;
+    e->dissipated_dem_J = diss - sim->e0_diss;
+    e->carried_out_J = removed - sim->e0_removed;
     e->inserted_J = sim->inserted;
     e->bucket_work_J = sim->bucket_work;
     e->drum_work_J = sim->drum_work;
@@ -484,5 +562,10 @@ int cpl_sim_get_energy(cpl_sim *sim, cpl_energy *e)
 int cpl_sim_get_timing(const cpl_sim *sim, cpl_timing *out)
 {
     *out = sim->tm;
+    const double w[3] = {sim->tm.dem_s, sim->tm.drive_s, sim->tm.exchange_s};
+    double c[3];
+    for (int i = 0; i < 3; i++)
+        c[i] = sim->smp_wall[i] > 0 ? w[i] * sim->smp_cpu[i] / sim->smp_wall[i] : 0;
+    out->dem_cpu_s = c[0], out->drive_cpu_s = c[1], out->exchange_cpu_s = c[2];
     return CPL_OK;
 }
