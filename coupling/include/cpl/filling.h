@@ -38,8 +38,9 @@ typedef struct {
                                   1780: random packing of the ABS spheres [assumed]) */
     /* The filling zone as nominal belt path coordinates [m] (cpl_path_eval: 0 at the up-leg
      * tangent point of the boot drum, increasing in the running direction, modulo the loop).
-     * Default (both NaN): from the start of the boot wrap (2H + pi r) to z = 0.65 m on the up leg
-     * (the feed outlet 0.35 m + 0.30 m, where the run summary samples k_phi). A pass ends, and
+     * Default (both NaN): from z = 0.25 m on the down leg (2H + pi r - 0.25: descending buckets
+     * plough into the boot bed before the wrap) to z = 0.65 m on the up leg (the feed outlet
+     * 0.35 m + 0.30 m, where the run summary samples k_phi). A pass ends, and
      * its content is taken, when the bucket leaves the zone. */
     double zone_from_m, zone_to_m;
     double heap_m;             /* particles up to this far above the brim count as content (0) */
@@ -132,7 +133,8 @@ int cpl_filling_get_series(const cpl_filling *f, int k, size_t *n, const double 
                            const double **work_J);
 
 /* Write <prefix>_fill_passes.csv (one row per pass), <prefix>_fill_force.csv (time_s, bucket,
- * path_m, force_run_N, work_J, in_zone per observation and bucket) and
+ * path_m, force_run_N, work_J, in_zone per observation and bucket, and the mass delivered
+ * since create, delivered_kg) and
  * <prefix>_fill_summary.json, each atomically (temp file + rename). CPL_E_IO names the path. */
 int cpl_filling_write(cpl_filling *f, const char *prefix);
 /* PNG plots: <prefix>_fill_force_bNN.png per bucket that ran through the zone (force vs time,

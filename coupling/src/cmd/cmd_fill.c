@@ -220,6 +220,10 @@ int cmd_fill(int argc, char **argv)
                r.returned, r.returned_kg, r.return_owed);
     if (fs.fall_height_m > 0) printf("   eq 4.11 direct-flow drag (h1 = %.3f m): %.4g N\n",
                                      fs.fall_height_m, r.F_s_eq411_N);
+    cpl_timing tm;
+    cpl_sim_get_timing(sim, &tm);
+    printf("   CPU time: DEM %.1f s, drive %.1f s, exchange %.2f s (%ld DEM steps); wall %.1f s\n",
+           tm.dem_cpu_s, tm.drive_cpu_s, tm.exchange_cpu_s, tm.n_dem_steps, wall);
     if (cpl_filling_write(f, prefix) || (plots && cpl_filling_plot(f, prefix))) {
         fprintf(stderr, "elevsim fill: %s\n", cpl_filling_errmsg(f));
         rc = 1;

@@ -298,7 +298,10 @@ int cpl_filling_create(cpl_sim *sim, const cpl_filling_settings *s, cpl_filling 
     f->L = 2 * f->H + 2 * M_PI * f->r;
     f->nb = drive_get_n_buckets(drv);
     f->pitch = f->nb > 0 ? P->belt_length_m / f->nb : 0;
-    if (isnan(f->s.zone_from_m)) f->s.zone_from_m = 2 * f->H + M_PI * f->r;
+    /* from 0.25 m above the boot drum axis on the down leg: a descending bucket (open side
+     * first) ploughs into the bed on the down side of the trough before the wrap begins
+     * (measured on the 1.58 m/s scooping case: 350 N at 0.04 m above the axis) */
+    if (isnan(f->s.zone_from_m)) f->s.zone_from_m = 2 * f->H + M_PI * f->r - 0.25;
     if (isnan(f->s.zone_to_m)) f->s.zone_to_m = 0.65;
     if (isnan(f->s.discharge_x_m)) f->s.discharge_x_m = f->r + 0.08;
     if (isnan(f->s.discharge_z_m)) f->s.discharge_z_m = 0.5 * f->H;

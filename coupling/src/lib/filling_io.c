@@ -46,12 +46,12 @@ static int w_passes(FILE *fp, cpl_filling *f)
 
 static int w_force(FILE *fp, cpl_filling *f)
 {
-    fprintf(fp, "time_s,bucket,path_m,force_run_N,work_J,in_zone\n");
+    fprintf(fp, "time_s,bucket,path_m,force_run_N,work_J,in_zone,delivered_kg\n");
     for (size_t w = 0; w < f->nobs; w++)
         for (int k = 0; k < f->nb; k++) {
             const bucket_obs *b = &f->b[k];
-            fprintf(fp, "%.9g,%d,%.6g,%.6g,%.6g,%d\n", f->ts[w], k, b->S[w], b->F[w], b->W[w],
-                    b->Z[w]);
+            fprintf(fp, "%.9g,%d,%.6g,%.6g,%.6g,%d,%.6g\n", f->ts[w], k, b->S[w], b->F[w],
+                    b->W[w], b->Z[w], f->dlv_m[w]);
         }
     return 0;
 }
