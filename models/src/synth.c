@@ -36,7 +36,7 @@ void mdl_synth_spec_default(mdl_synth_spec *s)
     s->sample_dt_s = 0.02;
     s->jitter_s = 2e-4;
     s->step_dt_s = 2.5e-4;
-    s->drive_n_nodes = 40;
+    s->drive_n_nodes = 100;
     s->drive_rtol = 1e-5;
     int ch[6] = {1, 1, 1, 0, 0, 0};
     double nz[6] = {0.5, 0.002, 0.05, 0.001, 0.01, 2e-5};

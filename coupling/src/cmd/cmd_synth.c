@@ -45,7 +45,7 @@ static int usage(void)
             "rpm, belt m/s, torque N m, take-up m)\n"
             "  --seed N               noise seed (default 1)\n"
             "  --drive                generate with the belt-resolving drive train (slow)\n"
-            "  --nodes N              belt nodes with --drive (default 40)\n"
+            "  --nodes N              belt nodes with --drive (default 100)\n"
             "  --coupled CASE.yaml    generate with a coupled run of CASE (DEM + drive; slow); the\n"
             "                         case's machine, held frequency or --steps/--hold-s plateaus,\n"
             "                         --duration-s (default: the case's), --filling NAME (header,\n"

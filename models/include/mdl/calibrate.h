@@ -176,7 +176,7 @@ typedef struct {
                                      uses 1e-3 s) */
     int use_drive;                /* 1: generate with the belt-resolving drive_ctx instead of
                                      the rigid replay model (slow: ~3 s per simulated s) */
-    int drive_n_nodes;            /* belt nodes for use_drive (default 40) */
+    int drive_n_nodes;            /* belt nodes for use_drive (default 100) */
     double drive_rtol;            /* rtol for use_drive (default 1e-5) */
     int n_eff;
     char eff_name[MDL_SYNTH_MAX_EFF][40];
