@@ -94,7 +94,8 @@ int mdl_cal_write_json(const mdl_cal *cal, const char *path)
     for (int i = 0; i < cal->nrec; i++) {
         fprintf(f, "%s\n    {\"path\": ", i ? "," : "");
         jstr(f, mdl_recording_get_path(cal->r[i].rec));
-        fprintf(f, ", \"rows\": %zu, \"used_for_fit\": %s}", cal->r[i].n, cal->r[i].fit ? "true" : "false");
+        fprintf(f, ", \"rows\": %zu, \"used_for_fit\": %s, \"load\": \"%s\"}", cal->r[i].n,
+                cal->r[i].fit ? "true" : "false", cal->r[i].torque_input ? "recorded shaft_torque_Nm" : "model");
     }
     fprintf(f, "\n  ],\n  \"verdict\": \"%s\",\n  \"message\": ", verdict_name(R->verdict));
     jstr(f, R->message);
