@@ -70,6 +70,7 @@ void drive_params_default(drive_params *p)
     p->atol_m = 1e-7;
     p->max_step_s = 0;
     p->linsol = DRIVE_LS_KLU;
+    p->motor_model = DRIVE_MOTOR_QUASI_STATIC;
 }
 
 /* Range check of one parameter: finite and in [lo, hi]. */
@@ -131,6 +132,11 @@ static int check_params(drive_ctx *tmp, const drive_params *p)
     CHK(atol_m, 1e-16, 1);
     CHK(max_step_s, 0, 1e6);
     CHK(linsol, 0, DRIVE_LS_COUNT - 1);
+    CHK(motor_model, 0, DRIVE_MOTOR_MODEL_COUNT - 1);
+    if (p->motor_model == DRIVE_MOTOR_DQ && !(p->motor_Xls_ohm > 0 && p->motor_Xlr_ohm > 0))
+        return drive_fail(tmp, DRIVE_E_INPUT, "drive_ctx_create",
+                          "motor model dq needs motor_Xls_ohm > 0 and motor_Xlr_ohm > 0 (got %g, %g)",
+                          p->motor_Xls_ohm, p->motor_Xlr_ohm);
     if (p->n_buckets > p->n_nodes)
         return drive_fail(tmp, DRIVE_E_INPUT, "drive_ctx_create",
                           "n_buckets = %d > n_nodes = %d: each bucket needs a node", p->n_buckets,
@@ -199,7 +205,9 @@ int drive_ctx_create(const drive_params *p, drive_ctx **out)
     c->rho_t = p->belt_mass_kg_m + p->n_buckets * p->bucket_mass_kg / p->belt_length_m;
     c->off_w = 2 * c->N;
     c->off_s = c->off_w + 4 * c->M;
-    c->off_q = c->off_s + N_SCALARS;
+    c->off_m = c->off_s + N_SCALARS;
+    c->n_m = p->motor_model == DRIVE_MOTOR_DQ ? DRIVE_MOTOR_DQ_STATES : 0;
+    c->off_q = c->off_m + c->n_m;
     c->n_state = c->off_q + NQ;
     *out = c;
     return DRIVE_OK;
@@ -339,7 +347,7 @@ static int pc_setup(sunrealtype t, N_Vector yv, N_Vector fyv, sunbooleantype jok
         double *inc = c->pc_inc;
         SUNMatZero(c->J);
         int width = 2 * bw + 1;
-        for (int g = 0; g < width + N_SCALARS; g++) {
+        for (int g = 0; g < width + (c->off_q - ns); g++) {
             int single = g >= width; /* scalar column alone */
             int c0 = single ? ns + (g - width) : g;
             int step = single ? n : width;
@@ -431,6 +439,8 @@ int drive_ctx_init(drive_ctx *ctx)
     /* energy flows: out of the error test (as CVODES quadratures are by default); their
      * accuracy follows from the state's */
     for (int k = 0; k < NQ; k++) at[c->off_q + k] = 1e30;
+    /* dq motor: flux linkages ~1 Wb (V / w); they start at zero (the motor is switched on) */
+    for (int k = 0; k < c->n_m; k++) at[c->off_m + k] = 1e-6;
     c->cv = CVodeCreate(CV_BDF, c->sun);
     if (!c->cv) return DRIVE_FAIL(c, DRIVE_E_NOMEM, "CVodeCreate");
     int fl = CVodeInit(c->cv, rhs_cb, 0.0, c->y);
@@ -733,6 +743,27 @@ int drive_linsol_find(const char *name, drive_linsol *out)
     for (int i = 0; i < DRIVE_LS_COUNT; i++)
         if (name && !strcmp(name, linsol_names[i])) {
             *out = (drive_linsol)i;
+            return DRIVE_OK;
+        }
+    return DRIVE_E_INPUT;
+}
+
+static const char *const motor_names[] = {
+#define DRIVE_MOTOR_MODEL_NAME(tag, name, summary) name,
+    DRIVE_MOTOR_MODEL_LIST(DRIVE_MOTOR_MODEL_NAME)
+#undef DRIVE_MOTOR_MODEL_NAME
+};
+
+const char *drive_motor_model_name(drive_motor_model m)
+{
+    return (int)m >= 0 && m < DRIVE_MOTOR_MODEL_COUNT ? motor_names[m] : "?";
+}
+
+int drive_motor_model_find(const char *name, drive_motor_model *out)
+{
+    for (int i = 0; i < DRIVE_MOTOR_MODEL_COUNT; i++)
+        if (name && !strcmp(name, motor_names[i])) {
+            *out = (drive_motor_model)i;
             return DRIVE_OK;
         }
     return DRIVE_E_INPUT;

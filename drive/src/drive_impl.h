@@ -50,7 +50,8 @@ struct drive_ctx {
     int N, M;             /* belt nodes, transverse points per span */
     int n_state;
     int off_w, off_s;     /* offsets: transverse block, scalars */
-    int off_q;            /* offset of the energy flows (NQ integrals, after the scalars) */
+    int off_m, n_m;       /* offset and count of the motor's electrical states (dq model) */
+    int off_q;            /* offset of the energy flows (NQ integrals, after the motor) */
     double l_ref, l0;     /* node spacing on the reference path, unstretched element length */
     double *m_node;       /* lumped node mass */
     int *bucket_j;        /* bucket k sits between node bucket_j[k] and the next */

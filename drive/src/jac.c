@@ -89,8 +89,8 @@ int drive_jac_create(drive_ctx *ctx)
     ctx->jac = j;
     j->n = n;
     /* 2N node columns: 4 node rows + 3 scalar rows (8 with slack); 4M span columns: 4 rows;
-     * scalar columns: all rows but the energy flows; energy columns: their diagonal */
-    j->cap = 2 * N * 8 + 4 * 4 * ctx->M + N_SCALARS * ctx->off_q + NQ;
+     * scalar (and dq motor) columns: all rows but the energy flows; energy columns: diagonal */
+    j->cap = 2 * N * 8 + 4 * 4 * ctx->M + (ctx->off_q - ctx->off_s) * ctx->off_q + NQ;
     j->colour = calloc((size_t)N, sizeof(int));
     j->colptr = calloc((size_t)n + 1, sizeof(int));
     j->rowind = malloc((size_t)j->cap * sizeof(int));
@@ -256,9 +256,8 @@ static int jac_eval(drive_ctx *c, double t, N_Vector yv, N_Vector t1)
             }
         }
 
-    /* scalar columns, one at a time */
-    for (int k = 0; k < N_SCALARS; k++) {
-        int col = os + k;
+    /* scalar columns (and the dq motor's), one at a time */
+    for (int col = os; col < oq; col++) {
         double d = 1e-7 * fmax(fabs(y[col]), 1e4 * at[col]);
         y[col] += d;
         int rc = drive_model_eval(c, t, y, ft, NULL, NULL);

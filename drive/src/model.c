@@ -357,7 +357,12 @@ int drive_model_eval(drive_ctx *ctx, double t, const double *y, double *ydot, do
     /* motor + gear + head drum */
     double f = drive_frequency_at(ctx, t), V = drive_vfd_voltage(P, f);
     drive_motor_point mp;
-    drive_motor_eval(P, f, V, wm, &mp);
+    if (ctx->n_m) { /* dq: the fluxes are states */
+        double dl[DRIVE_MOTOR_DQ_STATES];
+        drive_motor_dq_eval(P, f, V, wm, y + ctx->off_m, dl, &mp);
+        if (ydot) memcpy(ydot + ctx->off_m, dl, sizeof dl);
+    } else
+        drive_motor_eval(P, f, V, wm, &mp);
     double Jm = P->motor_inertia_kg_m2, Jh = P->head_inertia_kg_m2;
     double A = (Jh * mp.torque_N_m + n * Jm * (tq_head - ctx->head_load_N_m)) / (Jh + n * n * Jm);
     double B = 0, Lg = 0, Leff = 0;
@@ -534,6 +539,7 @@ void drive_model_energy(const drive_ctx *ctx, const double *y, double *kin, doub
     const double *yw = y + ctx->off_w;
     double h = pa->H / (M + 1);
     for (int idx = 0; idx < 2 * M; idx++) K += 0.5 * ctx->rho_t * h * yw[2 * idx + 1] * yw[2 * idx + 1];
+    if (ctx->n_m) E += drive_motor_dq_energy(P, y + ctx->off_m); /* magnetic, dq motor */
     *kin = K;
     *pot = U;
     *el = E;

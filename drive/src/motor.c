@@ -61,3 +61,63 @@ int drive_motor_eval(const drive_params *p, double f_Hz, double V_line_V, double
     o->loss_iron_W = 3.0 * creal(E * conj(E)) / p->motor_Rfe_ohm;
     return DRIVE_OK;
 }
+
+/* dq model (Krause, Wasynczuk & Sudhoff, Analysis of Electric Machinery and Drive Systems, 2nd ed.
+ * 2002, ch. 4: voltage equations in the arbitrary reference frame, here the synchronous one), in
+ * space-vector form with peak values (amplitude-invariant: P = 3/2 Re(v conj(i))):
+ *   v_s = R_s i_s + d(lam_s)/dt + j w lam_s            lam_s = L_ls i_s + lam_m
+ *   0   = R_r i_r + d(lam_r)/dt + j (w - w_r) lam_r    lam_r = L_lr i_r + lam_m
+ *   e   = d(lam_m)/dt + j w lam_m = R_fe i_fe           lam_m = L_m i_m,  i_s + i_r = i_m + i_fe
+ *   T   = 3/2 (p/2) Im(lam_r conj(i_r))
+ * w = 2 pi f is the supply's electrical frequency, w_r = (p/2) x the rotor's mechanical speed.
+ * Krause's 5th-order model (4 fluxes + speed) has no iron loss; the sheet's R_fe sits parallel to
+ * X_m (see above), so the magnetising flux is a state too: at steady state (d/dt = 0) these are
+ * exactly the T-circuit's equations (E = j w lam_m, rotor current -I_r), so the two models agree
+ * there and differ only in the electrical transients the circuit leaves out (start-up, steps).
+ * The R_fe branch makes lam_m fast (time constant (L_ls || L_lr) / R_fe ~ 16 us for the
+ * validation motor): a stiff state, fine for BDF. */
+int drive_motor_dq_eval(const drive_params *p, double f_Hz, double V_line_V, double omega_rad_s,
+                        const double lam[DRIVE_MOTOR_DQ_STATES], double dlam[DRIVE_MOTOR_DQ_STATES],
+                        drive_motor_point *o)
+{
+    *o = (drive_motor_point){0};
+    if (!(p->motor_Xls_ohm > 0 && p->motor_Xlr_ohm > 0)) return DRIVE_E_INPUT;
+    double wb = 2.0 * M_PI * p->motor_f_rated_Hz, pp = 0.5 * p->motor_poles;
+    double Lls = p->motor_Xls_ohm / wb, Llr = p->motor_Xlr_ohm / wb, Lm = p->motor_Xm_ohm / wb;
+    int on = f_Hz > 0 && V_line_V > 0;
+    double w = on ? 2.0 * M_PI * f_Hz : 0.0, wr = pp * omega_rad_s;
+    double complex vs = on ? sqrt(2.0 / 3.0) * V_line_V : 0.0; /* peak phase voltage */
+    double complex ls = lam[0] + I * lam[1], lr = lam[2] + I * lam[3], lm = lam[4] + I * lam[5];
+    double complex is = (ls - lm) / Lls, ir = (lr - lm) / Llr, im = lm / Lm;
+    double complex ife = is + ir - im;
+    if (dlam) {
+        double complex ds = vs - p->motor_Rs_ohm * is - I * w * ls;
+        double complex dr = -p->motor_Rr_ohm * ir - I * (w - wr) * lr;
+        double complex dm = p->motor_Rfe_ohm * ife - I * w * lm;
+        dlam[0] = creal(ds), dlam[1] = cimag(ds);
+        dlam[2] = creal(dr), dlam[3] = cimag(dr);
+        dlam[4] = creal(dm), dlam[5] = cimag(dm);
+    }
+    double is2 = creal(is * conj(is)), ir2 = creal(ir * conj(ir)), if2 = creal(ife * conj(ife));
+    o->torque_N_m = 1.5 * pp * cimag(lr * conj(ir));
+    o->current_A = sqrt(0.5 * is2);
+    o->power_W = 1.5 * creal(vs * conj(is));
+    double S = sqrt(3.0) * V_line_V * o->current_A;
+    o->power_factor = on && S > 0 ? o->power_W / S : 0;
+    o->slip = on ? (w - wr) / w : 0;
+    o->loss_stator_W = 1.5 * p->motor_Rs_ohm * is2;
+    o->loss_rotor_W = 1.5 * p->motor_Rr_ohm * ir2;
+    o->loss_iron_W = 1.5 * p->motor_Rfe_ohm * if2;
+    return DRIVE_OK;
+}
+
+double drive_motor_dq_energy(const drive_params *p, const double lam[DRIVE_MOTOR_DQ_STATES])
+{
+    double wb = 2.0 * M_PI * p->motor_f_rated_Hz;
+    double Lls = p->motor_Xls_ohm / wb, Llr = p->motor_Xlr_ohm / wb, Lm = p->motor_Xm_ohm / wb;
+    double isd = (lam[0] - lam[4]) / Lls, isq = (lam[1] - lam[5]) / Lls;
+    double ird = (lam[2] - lam[4]) / Llr, irq = (lam[3] - lam[5]) / Llr;
+    /* 3/2 x (1/2 L |i|^2) per inductance, peak values */
+    return 0.75 * (Lls * (isd * isd + isq * isq) + Llr * (ird * ird + irq * irq) +
+                   (lam[4] * lam[4] + lam[5] * lam[5]) / Lm);
+}

@@ -277,7 +277,11 @@ int mdl_machine_read(mdl_ctx *ctx, mdl_node *root, drive_params *p)
     if (!rc) rc = mdl_node_get_double(ctx, mo, "rated_power_W", 0, 0, 1e9, &d);
     if (!rc) rc = mdl_node_get_double(ctx, mo, "rated_speed_rpm", 0, 0, 1e6, &d);
     if (!rc) rc = mdl_node_get_double(ctx, mo, "rated_voltage_V", 0, 0, 1e6, &d);
+    if (!rc) rc = mdl_node_get_string(ctx, mo, "model", drive_motor_model_name(p->motor_model), &s);
     if (rc) return rc;
+    if (drive_motor_model_find(s, &p->motor_model)) /* names: drive/params.h, DRIVE_MOTOR_MODEL_LIST */
+        return MDL_FAIL(ctx, MDL_E_INPUT, "%s: motor.model = '%s': quasi-static or dq",
+                        mdl_node_where(mdl_node_child(mo, "model"), wb, sizeof wb), s);
     mdl_node_know(bk, "shape");
     if (!rc) rc = mdl_node_get_string(ctx, tu, "type", NULL, &s);
     if (rc) return rc;

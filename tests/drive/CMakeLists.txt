@@ -12,3 +12,4 @@ elevsim_add_test(drive.integrator.failure_reports_time_state_flag integrator_fai
 elevsim_add_test(drive.determinism.bit_identical_runs determinism.c)
 elevsim_add_test(drive.effects.registry_contract effects_contract.c)
 elevsim_add_test(drive.solver.klu_agrees_with_gmres_bandpre_on_startup solver_agreement.c TIMEOUT 60)
+elevsim_add_test(drive.motor.dq_steady_state_matches_circuit_within_1pct motor_dq.c)

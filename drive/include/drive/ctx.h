@@ -42,7 +42,7 @@ typedef struct {
 typedef struct {
     double electric_J;        /* electric input */
     double external_J;        /* work of the bucket loads on the belt */
-    double kinetic_J, potential_J, elastic_J; /* stored now */
+    double kinetic_J, potential_J, elastic_J; /* stored now; elastic_J includes the dq motor's magnetic energy */
     double stored_initial_J;  /* kinetic+potential+elastic at init */
     double motor_loss_J;      /* stator + rotor copper, iron */
     double gear_loss_J;

@@ -37,6 +37,26 @@ const char *drive_linsol_summary(drive_linsol ls);
  * known names are "gmres-bandpre", "band", "klu"). */
 int drive_linsol_find(const char *name, drive_linsol *out);
 
+/* Induction motor model, selected by name (machine file key motor.model). One line per model:
+ * enum tag, name, summary. */
+#define DRIVE_MOTOR_MODEL_LIST(X)                                                                \
+    X(QUASI_STATIC, "quasi-static",                                                              \
+      "per-phase equivalent circuit at each instant; the rotor speed is the only state (default)") \
+    X(DQ, "dq", "5th-order dq model (Krause) in the synchronous frame, plus the iron-loss branch: "  \
+                "stator, rotor and magnetising flux linkages are states")
+typedef enum {
+#define DRIVE_MOTOR_MODEL_ENUM(tag, name, summary) DRIVE_MOTOR_##tag,
+    DRIVE_MOTOR_MODEL_LIST(DRIVE_MOTOR_MODEL_ENUM)
+#undef DRIVE_MOTOR_MODEL_ENUM
+    DRIVE_MOTOR_MODEL_COUNT
+} drive_motor_model;
+
+/* Name of motor model m ("?" if out of range); a static string. */
+const char *drive_motor_model_name(drive_motor_model m);
+/* Look up a motor model by name: DRIVE_OK and *out set, or DRIVE_E_INPUT (unknown; the known
+ * names are "quasi-static" and "dq"). */
+int drive_motor_model_find(const char *name, drive_motor_model *out);
+
 /* All inputs of a drive train, SI units, the unit in each name. Geometry: boot drum axis at
  * the origin, head drum axis at (0, 0, head_height_m); up leg at x = -r, down leg at x = +r. */
 typedef struct {
@@ -88,6 +108,7 @@ typedef struct {
     double atol_m;                     /* absolute tolerance on positions (velocities scaled) */
     double max_step_s;                 /* CVODE maximum step (0: none) */
     drive_linsol linsol;
+    drive_motor_model motor_model;     /* default quasi-static */
 } drive_params;
 
 /* Fill p with NaN for every physical value (so a forgotten one is caught by drive_ctx_create)
