@@ -288,7 +288,7 @@ int mdl_synth_write(mdl_ctx *ctx, const mdl_synth_spec *s, const char *path)
         }
         drive_ctx_free(&d);
     }
-    rc = write_noisy(ctx, s, "none", n, t, f, s->feed_kg_s > 0 ? feed : NULL, (const double *const *)y, rng, path);
+    rc = write_noisy(ctx, s, s->filling[0] ? s->filling : "none", n, t, f, s->feed_kg_s > 0 ? feed : NULL, (const double *const *)y, rng, path);
 out:
     free(t), free(ts), free(f), free(feed);
     for (int c = 0; c < NCH; c++) free(y[c]);

@@ -35,6 +35,14 @@ cal_case(two_effects_found_in_order_of_size
 cal_case(effect_outside_library_is_unresolved ARGS ripple:0.5 power,current,speed unresolved LABELS slow)
 cal_case(one_takeup_force_confounds_drum_and_motor_drag
   ARGS gear_churning:torque_N_m=0.02,viscous_N_m_s=1e-4 power,current,speed ambiguous forces=1)
+# Coupled recordings (header filling: direct-flow), replayed with their head-shaft torque as the
+# known load (fast: the rigid generator with a 0.3 kg/s feed stands in for the coupled run; the
+# coupled run itself: coupled.sh, ctest -L long). A gearbox loss in front of the shaft is found;
+# a bearing friction behind it is inside the recorded torque: "no missing effect found".
+cal_case(coupled_torque_driven_finds_gear_churning
+  ARGS gear_churning:torque_N_m=0.02,viscous_N_m_s=1e-4 power,current,speed,torque found feed=0.3 coupled=1)
+cal_case(coupled_torque_driven_bearing_friction_behind_shaft_is_none
+  ARGS bearing_friction:friction_coefficient=0.03,viscous_N_m_s=0.005 power,current,speed,torque none feed=0.3 coupled=1)
 
 # Real data: the book's Table 8.1 (drum speed of the empty rig at 17 frequencies).
 elevsim_add_test(mdl.calibrate.table81_empty_rig_near_synchronous_speed table81.c)
@@ -68,6 +76,11 @@ add_test(NAME mdl.calibrate.cli_table81_writes_reports
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(mdl.calibrate.cli_table81_writes_reports PROPERTIES LABELS unit TIMEOUT 300
   PASS_REGULAR_EXPRESSION "drum_speed_rpm.*0\\.92[0-9]* -> 0\\.0[0-9]*.*reports in cli-t81/")
+add_test(NAME mdl.calibrate.cli_coupled_recording_without_torque_refused
+         COMMAND $<TARGET_FILE:elevsim> calibrate -o cli-nt ${CMAKE_CURRENT_SOURCE_DIR}/data/coupled-no-torque.csv
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(mdl.calibrate.cli_coupled_recording_without_torque_refused PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "coupled-no-torque.csv: filling 'direct-flow' \\(a coupled recording\\) needs a shaft_torque_Nm column")
 add_test(NAME mdl.calibrate.cli_synth_unknown_effect_lists_known
          COMMAND $<TARGET_FILE:elevsim> synth -o cli-x.csv --effect no_such_effect
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -14,6 +14,8 @@
  *            are then confounded, and the analysis must say so (expect ambiguous)
  *   seed=N   noise seed of the first recording (default 1000; the identification-rate study
  *            repeats each case over seeds)
+ *   coupled=1 the header says filling: direct-flow (a coupled recording): the analysis replays
+ *            the recorded head-shaft torque as the known load (give the torque channel)
  * Checks: the verdict; for found, the hidden effect chosen (or named in an ambiguous pair, where
  * it is confounded on these data); the true value of every fitted effect parameter inside its
  * 95 % interval; each fitted channel's residual RMS within 10 % of the noise level (fit % at the
@@ -36,7 +38,7 @@ int main(int argc, char **argv)
         return 2;
     }
     const char *hidden = argv[1], *expect = argv[3], *order = NULL;
-    int one_force = 0;
+    int one_force = 0, coupled = 0;
     unsigned long seed0 = 1000;
     double feed = 0;
     for (int i = 4; i < argc; i++) {
@@ -44,11 +46,13 @@ int main(int argc, char **argv)
         else if (!strncmp(argv[i], "feed=", 5)) feed = atof(argv[i] + 5);
         else if (!strcmp(argv[i], "forces=1")) one_force = 1;
         else if (!strncmp(argv[i], "seed=", 5)) seed0 = strtoul(argv[i] + 5, NULL, 10);
+        else if (!strcmp(argv[i], "coupled=1")) coupled = 1;
     }
     mdl_ctx *ctx = NULL;
     mdl_ctx_create(&ctx);
     mdl_synth_spec s;
     mdl_synth_spec_default(&s);
+    if (coupled) snprintf(s.filling, sizeof s.filling, "direct-flow");
     /* 15 s of steps (20, 60, 100, 40, 80 Hz, 3 s each, 40 Hz/s ramps): low and high speed, up
      * and down steps, so speed-dependent, load-dependent and constant losses differ */
     static const double steps[] = {20, 60, 100, 40, 80};

@@ -195,6 +195,8 @@ typedef struct {
     int n_overrides;
     char override_key[8][64];
     double override_value[8];
+    char filling[24];             /* header filling (default "": none); not "none" makes it a
+                                     coupled recording, which calibrate replays torque-driven */
 } mdl_synth_spec;
 
 /* Defaults: validation-elevator, steps 20 40 60 80 100 70 30 Hz held 4 s, 50 Hz sampling,
