@@ -2,3 +2,6 @@
 # coupled call). Not a test: run bench/drive/run.sh.
 add_executable(drive_bench drive_bench.c)
 target_link_libraries(drive_bench PRIVATE elevsim_models elevsim_drive ${MATH_LIB})
+# Start-up with the quasi-static and the dq motor model side by side: CSV and PNG.
+add_executable(motor_startup motor_startup.c)
+target_link_libraries(motor_startup PRIVATE elevsim_models elevsim_drive PkgConfig::PLPLOT ${MATH_LIB})

@@ -1,9 +1,9 @@
 /* drive_bench: the drive train's two costs (issue #3 performance, issue #4 coupling cost).
  *
- *   drive_bench run     [--nodes N] [--solver NAME] [--duration-s T]
+ *   drive_bench run     [--nodes N] [--solver NAME] [--motor NAME] [--duration-s T]
  *       the empty validation elevator, start-up 0 -> 50 Hz in 1 s, then 50 Hz to T (default 10 s),
  *       outputs read every 0.1 s (as `elevsim drive` does); prints CPU time and x real time.
- *   drive_bench percall [--nodes N] [--solver NAME] [--dt-s DT] [--calls K]
+ *   drive_bench percall [--nodes N] [--solver NAME] [--motor NAME] [--dt-s DT] [--calls K]
  *       the coupled run's calling pattern (coupling/src/lib/sim.c): running at 50 Hz, every call
  *       sets the loads of all 18 buckets (new values each call, as a DEM step gives) and advances
  *       by DT (default 5e-5 s); prints the CPU time per call.
@@ -46,7 +46,7 @@ static void print_stats(drive_ctx *c)
 int main(int argc, char **argv)
 {
     if (argc < 2 || (strcmp(argv[1], "run") && strcmp(argv[1], "percall"))) {
-        fprintf(stderr, "usage: drive_bench run|percall [--nodes N] [--solver NAME] "
+        fprintf(stderr, "usage: drive_bench run|percall [--nodes N] [--solver NAME] [--motor NAME] "
                         "[--duration-s T] [--dt-s DT] [--calls K]\n");
         return 2;
     }
@@ -54,10 +54,11 @@ int main(int argc, char **argv)
     int nodes = 200;
     long calls = 4000;
     double T = 10, dt = 5e-5;
-    const char *solver = NULL;
+    const char *solver = NULL, *motor = NULL;
     for (int i = 2; i + 1 < argc; i += 2) {
         if (!strcmp(argv[i], "--nodes")) nodes = atoi(argv[i + 1]);
         else if (!strcmp(argv[i], "--solver")) solver = argv[i + 1];
+        else if (!strcmp(argv[i], "--motor")) motor = argv[i + 1];
         else if (!strcmp(argv[i], "--duration-s")) T = atof(argv[i + 1]);
         else if (!strcmp(argv[i], "--dt-s")) dt = atof(argv[i + 1]);
         else if (!strcmp(argv[i], "--calls")) calls = atol(argv[i + 1]);
@@ -73,13 +74,15 @@ int main(int argc, char **argv)
     mdl_ctx_free(&m);
     p.n_nodes = nodes;
     if (solver && drive_linsol_find(solver, &p.linsol)) die("unknown --solver", solver);
+    if (motor && drive_motor_model_find(motor, &p.motor_model)) die("unknown --motor", motor);
     drive_ctx *c = NULL;
     if (drive_ctx_create(&p, &c)) die("create", c ? drive_ctx_errmsg(c) : "no memory");
     /* running start for the per-call case: the coupled run starts from a running belt too */
     double v50 = 0.98; /* belt speed of the empty elevator at 50 Hz (drive_bench run) */
     if (percall) drive_set_initial_speed(c, v50);
     if (drive_ctx_init(c)) die("init", drive_ctx_errmsg(c));
-    printf("drive_bench %s: %d nodes, solver %s\n", argv[1], nodes, drive_linsol_name(p.linsol));
+    printf("drive_bench %s: %d nodes, solver %s, motor %s\n", argv[1], nodes,
+           drive_linsol_name(p.linsol), drive_motor_model_name(p.motor_model));
     if (!percall) {
         double ts[] = {0, 1}, fs[] = {0, 50};
         drive_set_schedule(c, 2, ts, fs);
