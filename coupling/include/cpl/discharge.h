@@ -149,6 +149,8 @@ typedef struct {
     double eq48_deg;         /* cpl_discharge_start_angle_eq48(g, r_s, omega) */
     double chute_kg, up_shaft_kg, return_shaft_kg, retained_kg, undecided_kg;
     double spread_max_m;     /* largest RMS radius of the thrown cloud about its centre */
+    double p01_deg;          /* 1 % of the mass left: the onset of discharge, robust against a
+                                single sphere jerked off the heap at the wrap entry */
 } cpl_discharge_result;
 /* Number of passes recorded so far (one per bucket and passage over the head). */
 int cpl_discharge_count(const cpl_discharge *o);

@@ -533,9 +533,9 @@ int sweep_discharge(int argc, char **argv)
     const double wall0 = cmd_wall_s();
     printf("single-bucket discharge (%s, bucket %d), %d speed(s) x %d gravity preset(s)\n",
            op.case_path, op.bucket, ns, ng);
-    printf("  gravity      v   start    p10    p50    p90    end  eq4.8  t_dis  front  flow         "
+    printf("  gravity      v   start     p1    p10    p50    p90    end  eq4.8  t_dis  front  flow         "
            "pole         book         r_s    chute   up+ret  retain  cpu\n"
-           "            m/s     deg    deg    deg    deg    deg    deg      s                     "
+           "            m/s     deg    deg    deg    deg    deg    deg    deg      s                     "
            "                                m       kg       kg      kg    s\n");
     for (int gi = 0; gi < ng; gi++)
         for (int k = 0; k < ns; k++) {
@@ -544,8 +544,8 @@ int sweep_discharge(int argc, char **argv)
             pt->g = gravity_of(gn[gi]);
             if (run_point(&op, pt)) rc = 1;
             const cpl_discharge_result *r = &pt->r;
-            printf("  %-7s %6.2f %7.1f %6.1f %6.1f %6.1f %6.1f %6.1f %6.3f %6.2f  %-12s %-12s %-12s "
-                   "%6.3f %8.4f %8.4f %7.4f %5.0f\n", pt->gname, pt->v, r->start_deg, r->p10_deg,
+            printf("  %-7s %6.2f %7.1f %6.1f %6.1f %6.1f %6.1f %6.1f %6.1f %6.3f %6.2f  %-12s %-12s %-12s "
+                   "%6.3f %8.4f %8.4f %7.4f %5.0f\n", pt->gname, pt->v, r->start_deg, r->p01_deg, r->p10_deg,
                    r->p50_deg, r->p90_deg, r->end_deg, r->eq48_deg, r->discharge_time_s,
                    r->front_fraction, cpl_discharge_regime_name(r->regime_flow),
                    cpl_discharge_regime_name(r->regime_pole),
@@ -565,13 +565,13 @@ int sweep_discharge(int argc, char **argv)
                    "content_speed_m_s,start_deg,p10_deg,p50_deg,p90_deg,end_deg,eq48_deg,"
                    "start_s,end_s,discharge_time_s,front_fraction,regime_flow,regime_pole,"
                    "regime_book,pole_m,r_inner_m,r_outer_m,chute_kg,up_shaft_kg,"
-                   "return_shaft_kg,retained_kg,undecided_kg,spread_max_m,sim_s,wall_s,cpu_s\n");
+                   "return_shaft_kg,retained_kg,undecided_kg,spread_max_m,sim_s,wall_s,cpu_s,p01_deg\n");
         for (int i = 0; i < np; i++) {
             const point *p = &pts[i];
             const cpl_discharge_result *r = &p->r;
             fprintf(f, "%s,%.6g,%g,%g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,"
                        "%.6g,%.6g,%s,%s,%s,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,"
-                       "%.4g,%.4g\n",
+                       "%.4g,%.4g,%.6g\n",
                     p->gname, p->g, p->f, p->v, r->mass_kg, r->r_s_m, r->omega_rad_s,
                     r->content_speed_m_s, r->start_deg, r->p10_deg, r->p50_deg, r->p90_deg,
                     r->end_deg, r->eq48_deg, r->start_s, r->end_s, r->discharge_time_s,
@@ -581,7 +581,7 @@ int sweep_discharge(int argc, char **argv)
                         ? cpl_discharge_regime_name(sweep_discharge_book_regime(p->v)) : "",
                     r->pole_m, r->r_inner_m, r->r_outer_m, r->chute_kg, r->up_shaft_kg,
                     r->return_shaft_kg, r->retained_kg, r->undecided_kg, r->spread_max_m,
-                    p->sim_s, p->wall_s, p->cpu_s);
+                    p->sim_s, p->wall_s, p->cpu_s, r->p01_deg);
         }
         if (fclose(f) || rename(tmp, path)) rc = 1;
         else printf("  wrote %s\n", path);
@@ -603,13 +603,15 @@ int sweep_discharge(int argc, char **argv)
                        "\"eq48_deg\": %.6g, \"discharge_time_s\": %.6g, \"front_fraction\": %.6g, "
                        "\"regime_flow\": \"%s\", \"regime_pole\": \"%s\", \"pole_m\": %.6g, "
                        "\"chute_kg\": %.6g, \"up_shaft_kg\": %.6g, \"return_shaft_kg\": %.6g, "
-                       "\"retained_kg\": %.6g, \"undecided_kg\": %.6g, \"cpu_s\": %.4g}",
+                       "\"retained_kg\": %.6g, \"undecided_kg\": %.6g, \"cpu_s\": %.4g, "
+                       "\"p01_deg\": %.6g}",
                     i ? "," : "", p->gname, p->g, p->f, p->v, r->mass_kg, r->r_s_m,
                     J(r->omega_rad_s), J(r->start_deg), J(r->p10_deg), J(r->p50_deg),
                     J(r->p90_deg), J(r->end_deg), J(r->eq48_deg), J(r->discharge_time_s),
                     J(r->front_fraction), cpl_discharge_regime_name(r->regime_flow),
                     cpl_discharge_regime_name(r->regime_pole), J(r->pole_m), r->chute_kg,
-                    r->up_shaft_kg, r->return_shaft_kg, r->retained_kg, r->undecided_kg, p->cpu_s);
+                    r->up_shaft_kg, r->return_shaft_kg, r->retained_kg, r->undecided_kg, p->cpu_s,
+                    J(r->p01_deg));
         }
         fprintf(f, "\n  ]\n}\n");
         if (fclose(f) || rename(tmp, path)) rc = 1;

@@ -389,7 +389,7 @@ static int new_pass(cpl_discharge *o, follow *f, double t)
     memset(p, 0, sizeof *p);
     cpl_discharge_result *r = &p->r;
     r->bucket = f->k, r->t_ref_s = t;
-    r->start_deg = r->end_deg = r->p10_deg = r->p50_deg = r->p90_deg = NAN;
+    r->start_deg = r->end_deg = r->p10_deg = r->p50_deg = r->p90_deg = r->p01_deg = NAN;
     r->start_s = r->end_s = r->t10_s = r->t90_s = r->discharge_time_s = NAN;
     r->front_fraction = r->omega_rad_s = r->content_speed_m_s = r->eq48_deg = NAN;
     r->pole_m = NAN;
@@ -436,6 +436,7 @@ static void mass_points(pass *p, double before, double t, double th)
     cpl_discharge_result *r = &p->r;
     const double m0 = r->mass_kg, after = p->left_kg;
     if (!(m0 > 0)) return;
+    if (before < 0.01 * m0 && after >= 0.01 * m0) r->p01_deg = th * DEG;
     if (before < 0.1 * m0 && after >= 0.1 * m0) r->p10_deg = th * DEG, r->t10_s = t;
     if (before < 0.5 * m0 && after >= 0.5 * m0) r->p50_deg = th * DEG;
     if (before < 0.9 * m0 && after >= 0.9 * m0) {
