@@ -21,6 +21,13 @@ done
 # 2. Close the loop: residual -> candidate effects -> fit -> error before and after.
 "$E" calibrate -o out run_120.csv run_200.csv run_300.csv --check check_250.csv
 
+# 2b. The fitted machine file is a machine file: run the belt-resolving drive train with it
+#     (its effects: section switches the churning loss on) and with the declared machine.
+for M in validation-elevator "$PWD/out/machine.yaml"; do
+  printf 'machine: %s\nrun: {duration_s: 3, output_interval_s: 0.01, initial_speed_m_s: 0.79}\nschedule: [[0, 40]]\noutput: {dir: drive-out, h5: false, plots: false}\n' "$M" > drive-case.yaml
+  "$E" drive drive-case.yaml | grep "electric power"
+done
+
 # 3. Real data: the book's Table 8.1 (drum speed of the empty rig at 17 frequencies).
 "$E" calibrate -o out-table81 "$here/table-8.1-empty-rig.csv"
 
