@@ -1,6 +1,8 @@
 # DEM part of validation-discharge.yaml: the book's single-bucket discharge test -- one bucket pre-filled
 # with 150 g of spheres (746), carried over the head; the 17 speeds of Table 8.1 are run with
-# `elevsim run examples/validation-discharge.yaml --frequency F --speed V` (docs/coupled-run.md).
+# `elevsim run examples/validation-discharge.yaml --frequency F --speed V` (docs/coupled-run.md)
+# or all at once, observed by the discharge analysis, with `elevsim sweep discharge`
+# (docs/analyses.md).
 # The fill box is the cavity of bucket 12 at t = 0 (attachment point (-0.125, 0, 0.467) m on
 # the up leg), up to 6 cm above its rim; spheres above the rim settle into it.
 # STIFFNESS SCALED as in validation-default.dem.yaml: particle and bucket G = 8.89e6 Pa (1/100 of

@@ -1,5 +1,8 @@
 # single-bucket discharge, 150 g (regime vs Table 8.1 speeds, start angle vs eq 4.8)
 # Run: build/elevsim run examples/validation-discharge.yaml     (docs/coupled-run.md)
+# Discharge analysis over the 17 speeds of Table 8.1 (start/end angle, regimes, pole method,
+# eq 4.8, chute vs return-shaft mass, speed fields, gravity presets; docs/analyses.md):
+#      build/elevsim sweep discharge [--speeds 3] [--field] [--gravity all]
 elevsim: coupled-case-1
 description: "single-bucket discharge, 150 g (regime vs Table 8.1 speeds, start angle vs eq 4.8)"
 dem_case: validation-discharge.dem.yaml

@@ -93,11 +93,15 @@ static int head_png(const char *path, const cpl_discharge_image *im, double r, d
         cx[i] = r * cos(i * M_PI / 36), cz[i] = H + r * sin(i * M_PI / 36);
     plcol0(8);
     plline(73, cx, cz);
-    PLFLT wx[2] = {-0.26, -0.26}, wz[2] = {H - 0.25, H + 0.25};
+    /* casing of mdl_casing_default: up-side wall, down-side wall above the discharge opening
+     * (z H - 0.35 ... H - 0.05), discharge chute from its lip (r + 0.090, H - 0.18) at 45 deg */
+    PLFLT wx[2] = {-0.26, -0.26}, wz[2] = {H - 0.25, H + 0.249};
     plline(2, wx, wz);
     wx[0] = wx[1] = 0.26;
-    wz[1] = H - 0.05;
+    wz[0] = H - 0.05;
     plline(2, wx, wz);
+    PLFLT chx[2] = {r + 0.090, 0.30}, chz[2] = {H - 0.18, H - 0.18 - (0.30 - r - 0.090)};
+    plline(2, chx, chz);
     /* hood roof (mdl_casing_default: 40 mm above the buckets' sweep, radius 0.209 m) */
     PLFLT rx[2] = {-0.26, 0.26}, rz[2] = {H + 0.249, H + 0.249};
     plline(2, rx, rz);
