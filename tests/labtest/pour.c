@@ -4,9 +4,11 @@
  *   random loose packing at high friction (~0.55, Onoda & Liniger 1990) and random close
  *   packing (0.64), here minus the wall zone of a 10 R cylinder: 0.50 .. 0.64. More friction
  *   packs looser: phi(mu_s = 0.8) < phi(mu_s = 0.1).
- *   Angle of repose: more rolling friction gives a steeper pile: angle(mu_r = 0.1) exceeds
- *   angle(mu_r = 0.005) by more than 3 standard errors of the two slopes (the pile is 10-15
- *   diameters across: its angle scatters by ~1 deg). */
+ *   Angle of repose: more sliding friction gives a steeper pile: angle(mu_s = 0.8) exceeds
+ *   angle(mu_s = 0.1) by more than 3 standard errors of the two slopes (the pile is 10-15
+ *   diameters across: each slope's standard error is ~2 deg). Rolling friction alone is not
+ *   resolved on such a pile (measured: mu_r 0.005 -> 0.1 at mu_s 0.4 steepens it by 2.5 deg,
+ *   standard error 3.3 deg; docs/material-calibration.md), so it is not asserted. */
 #include <mdl/labtest.h>
 
 #include <math.h>
@@ -37,18 +39,16 @@ int main(void)
     EXPECT_TRUE(b[1].solid_fraction < b[0].solid_fraction, "more friction packs looser");
     s = mdl_lab_setup_default();
     mdl_lab_repose_result r[2];
-    const double mur[2] = {0.005, 0.1};
     for (int i = 0; i < 2; i++) {
-        s.pp.mu_r = mur[i];
-        s.pw.mu_r = mur[i];
+        s.pp.mu_s = mus[i];
         EXPECT_CODE(mdl_labtest_repose_eval(m, &s, &o, &r[i]), MDL_OK, mdl_ctx_errmsg(m));
-        printf("     repose mu_r %.3f: %.2f +- %.2f deg, apex %.4f m, %ld on the tray, %.2f s\n",
-               mur[i], r[i].angle_rad * 180 / M_PI, r[i].angle_sd_rad * 180 / M_PI,
+        printf("     repose mu_s %.1f: %.2f +- %.2f deg, apex %.4f m, %ld on the tray, %.2f s\n",
+               mus[i], r[i].angle_rad * 180 / M_PI, r[i].angle_sd_rad * 180 / M_PI,
                r[i].height_m, r[i].n_on_tray, r[i].sim_s);
     }
     double diff = r[1].angle_rad - r[0].angle_rad;
     double se = hypot(r[0].angle_sd_rad, r[1].angle_sd_rad);
-    EXPECT_TRUE(diff > 3 * se, "rolling friction steepens the pile (> 3 standard errors)");
+    EXPECT_TRUE(diff > 3 * se, "sliding friction steepens the pile (> 3 standard errors)");
     mdl_ctx_free(&m);
     return check_summary();
 }

@@ -116,6 +116,7 @@ typedef struct {
     double pour_rate_kg_s;    /* default 0.2 (1000 spheres of 6 mm per second) */
     double settle_s;          /* after the pour (default 0.3) */
 } mdl_lab_pour_opts;
+/* 1500 spheres, tray and cylinder radius from the count / 10 R, 0.2 kg/s, 0.3 s settling. */
 mdl_lab_pour_opts mdl_lab_pour_default(void);
 
 typedef struct {
@@ -160,8 +161,9 @@ int mdl_labfit_open(mdl_ctx *ctx, const char *path, mdl_labfit **out);
  * materials file (NULL: "."). */
 int mdl_labfit_open_string(mdl_ctx *ctx, const char *name, const char *text,
                            const char *base_dir, mdl_labfit **out);
+/* Free the fit (NULL-safe; sets *f = NULL). */
 void mdl_labfit_close(mdl_labfit **f);
-/* Called with a line of progress text for every virtual test run (NULL: quiet). */
+/* Called with a line of progress text for every virtual test run (NULL: quiet). MDL_OK. */
 int mdl_labfit_set_progress(mdl_labfit *f, void (*fn)(const char *line, void *user), void *user);
 
 /* Fit the parameters the file asks for. Per wall material: e from the drop test, mu_s from
@@ -187,7 +189,10 @@ typedef struct {
     int runs;               /* virtual tests run for this parameter */
 } mdl_labfit_param;
 
+/* Number of fitted parameters after mdl_labfit_eval (0 before). */
 size_t mdl_labfit_get_count(const mdl_labfit *f);
+/* The i-th fitted parameter (0-based, in fitting order); MDL_E_INPUT for i out of range. The
+ * strings in *out are owned by f. */
 int mdl_labfit_get_param(const mdl_labfit *f, size_t i, mdl_labfit_param *out);
 /* Write the materials and the fitted interactions as a `materials-1` file that DEM case files
  * load with `materials_file:` (atomically: temp + rename). MDL_E_IO names the path. */

@@ -17,12 +17,15 @@
  *     with the slope the secant over the first bracket (5 % wide: wider than the tilt test's
  *     resolution, narrow enough to be local).
  *   - the particle's shear modulus G, if asked, from the drop test's contact time (Hertz:
- *     t_c ~ E*^(-2/5)), by a 1-D root in log G; none of the other tests sees G.
+ *     t_c ~ E*^(-2/5)), together with that wall's e (the contact time depends on e, the bounce
+ *     on G through the step): a 2 x 2 Gauss-Newton (fit_drop_G); none of the other tests sees G.
  *   - the particle-particle mu_s and mu_r from the angle of repose and the bulk density
  *     together: both depend on both, so this is a 2 x 2 weighted nonlinear least-squares
  *     problem, solved by Levenberg-Marquardt (gsl_multifit_nlinear_trust, forward-difference
- *     Jacobian with a 5 % step, far above the pile's run-to-run noise at a fixed seed); the
- *     covariance is (J^T W J)^-1 (gsl_multifit_nlinear_covar).
+ *     Jacobian with a 15 % step: a pile of ~1000 spheres reads its angle to 1-2 deg, and a
+ *     smaller step would difference that noise); the covariance is (J^T W J)^-1
+ *     (gsl_multifit_nlinear_covar), i.e. the sd from the measurements' uncertainty only --
+ *     the virtual pile's own scatter is not in it (docs).
  * The fit is for DEM runs at the file's dt_fraction: the virtual tests run at that step, so a
  * discretisation error of the contact (the drop test restitutes ~1 % above e at 0.25 T_R) is
  * calibrated out instead of being carried into the machine runs.
@@ -591,12 +594,21 @@ static double virt_eval(double p, void *arg)
 static mdl_labfit_param *new_par(mdl_labfit *f, const char *a, const char *b, const char *name,
                                  const char *measured)
 {
-    if (f->np >= LF_MAX_PAR) return NULL;
-    size_t i = f->np++;
+    size_t i = f->np, np0 = f->np;
+    for (size_t k = 0; k < f->np; k++) /* a parameter fitted again (G and e in turn) */
+        if (!strcmp(f->par_a[k], a) && !strcmp(f->par_b[k], b ? b : "") &&
+            !strcmp(f->par[k].name, name))
+            i = k;
+    if (i == f->np) {
+        if (f->np >= LF_MAX_PAR) return NULL;
+        f->np++;
+    }
     copy_name(f->par_a[i], 64, a);
     copy_name(f->par_b[i], 64, b ? b : "");
     mdl_labfit_param *P = &f->par[i];
+    int runs = i < np0 ? P->runs : 0;
     memset(P, 0, sizeof *P);
+    P->runs = runs;
     P->material_a = f->par_a[i];
     P->material_b = b ? f->par_b[i] : NULL;
     P->name = name;
@@ -745,7 +757,7 @@ static int fit_one(mdl_ctx *m, mdl_labfit *f, lf_wall *w, int which)
     P->meas_sd = ang ? tsd / DEG : tsd;
     P->virt = ang ? v / DEG : v;
     P->residual = (v - target) / tsd;
-    P->runs = F.runs;
+    P->runs += F.runs;
     return MDL_OK;
 }
 
@@ -818,7 +830,7 @@ static int fit_pp(mdl_ctx *m, mdl_labfit *f)
     const gsl_multifit_nlinear_type *T = gsl_multifit_nlinear_trust;
     gsl_multifit_nlinear_parameters fp = gsl_multifit_nlinear_default_parameters();
     fp.trs = gsl_multifit_nlinear_trs_lm;
-    fp.h_df = 0.05; /* forward-difference step: relative, above the pile's noise */
+    fp.h_df = 0.15; /* forward-difference step, relative (see the file comment) */
     gsl_multifit_nlinear_workspace *w = gsl_multifit_nlinear_alloc(T, &fp, 2, 2);
     if (!w) return MDL_FAIL(m, MDL_E_NOMEM, "least squares: out of memory");
     gsl_multifit_nlinear_fdf fdf = {.f = pp_f, .df = NULL, .fvv = NULL, .n = 2, .p = 2,
@@ -858,25 +870,105 @@ static int fit_pp(mdl_ctx *m, mdl_labfit *f)
     return MDL_OK;
 }
 
+/* G and e of one wall's drop test together: the contact time depends on both (damping lengthens
+ * the contact) and so does the bounce (G sets the step, dt = fraction * T_R, and the step's
+ * resolution of the contact moves the restitution by up to ~1 %, not smoothly). A 2 x 2
+ * Gauss-Newton on the weighted residuals ((t_v - t)/sd_t, (h_v - h)/sd_h) in (log G, e) with
+ * forward differences of 3 % in G and 0.005 in e (above the step-phase roughness), halving
+ * a step that does not lower the residual; covariance (J^T J)^-1 of the weighted problem. */
+static int fit_drop_G(mdl_ctx *m, mdl_labfit *f, lf_wall *w)
+{
+    lf_fn Ft = {.m = m, .f = f, .w = w, .which = P_G}, Fe = {.m = m, .f = f, .w = w, .which = P_E};
+    const double st = w->contact.sd, sh = w->bounce.sd;
+    double x[2] = {log(f->particle.G_Pa), w->pair.restitution};
+    if (!w->bounce.has || !f->fit_e) return fit_one(m, f, w, P_G);
+    /* residuals at (lg, e): set the state both evaluations read */
+    double r[2], J[4] = {0, 0, 0, 0};
+#define DROP_RES(lg, e, out)                                                                  \
+    do {                                                                                      \
+        w->pair.restitution = (e);                                                            \
+        (out)[0] = (virt_eval((lg), &Ft) - w->contact.mean) / st;                             \
+        f->particle.G_Pa = exp(lg);                                                           \
+        if (w->is_particle) w->mat = f->particle, w->mat.name = w->name;                      \
+        (out)[1] = (virt_eval((e), &Fe) - w->bounce.mean) / sh;                               \
+        Ft.n_memo = Fe.n_memo = 0; /* the memo holds one of the two parameters fixed */       \
+    } while (0)
+    DROP_RES(x[0], x[1], r);
+    double cost = r[0] * r[0] + r[1] * r[1];
+    int it;
+    for (it = 0; it < 12 && !Ft.rc && !Fe.rc; it++) {
+        const double d[2] = {0.03, 0.005};
+        for (int j = 0; j < 2; j++) {
+            double xp[2] = {x[0], x[1]}, rp[2];
+            xp[j] += d[j];
+            DROP_RES(xp[0], xp[1], rp);
+            J[0 * 2 + j] = (rp[0] - r[0]) / d[j];
+            J[1 * 2 + j] = (rp[1] - r[1]) / d[j];
+        }
+        double det = J[0] * J[3] - J[1] * J[2];
+        if (!(fabs(det) > 0)) break;
+        double dx[2] = {-(J[3] * r[0] - J[1] * r[1]) / det, -(-J[2] * r[0] + J[0] * r[1]) / det};
+        double lam = 1.0, xn[2], rn[2], cn = cost;
+        for (int k = 0; k < 6; k++, lam *= 0.5) {
+            xn[0] = x[0] + lam * dx[0];
+            xn[1] = fmin(1.0, fmax(0.02, x[1] + lam * dx[1]));
+            DROP_RES(xn[0], xn[1], rn);
+            cn = rn[0] * rn[0] + rn[1] * rn[1];
+            if (cn < cost) break;
+        }
+        if (!(cn < cost)) break;
+        x[0] = xn[0], x[1] = xn[1], r[0] = rn[0], r[1] = rn[1];
+        double dc = cost - cn;
+        cost = cn;
+        if (cost < 1e-6 || dc < 1e-6) break;
+    }
+    /* leave the state at the solution */
+    DROP_RES(x[0], x[1], r);
+#undef DROP_RES
+    if (Ft.rc || Fe.rc) return MDL_FAIL(m, Ft.rc ? Ft.rc : Fe.rc, "%s", Ft.rc ? Ft.msg : Fe.msg);
+    /* covariance of (log G, e): (J^T J)^-1 */
+    double a = J[0] * J[0] + J[2] * J[2], b = J[0] * J[1] + J[2] * J[3], c = J[1] * J[1] + J[3] * J[3];
+    double dt_ = a * c - b * b;
+    double var_lg = dt_ > 0 ? c / dt_ : GSL_NAN, var_e = dt_ > 0 ? a / dt_ : GSL_NAN;
+    mdl_labfit_param *P = new_par(f, f->pname, NULL, "shear_modulus_Pa", "contact_time_s");
+    mdl_labfit_param *Q = new_par(f, f->pname, w->name, "restitution", "bounce_height_m");
+    if (!P || !Q) return MDL_FAIL(m, MDL_E_INPUT, "%s: more than %d parameters", f->file, LF_MAX_PAR);
+    P->value = exp(x[0]);
+    P->sd = sqrt(var_lg) * P->value;
+    P->meas = w->contact.mean;
+    P->meas_sd = st;
+    P->residual = r[0];
+    P->virt = P->meas + r[0] * st;
+    P->runs = Ft.runs;
+    Q->value = x[1];
+    Q->sd = sqrt(var_e);
+    Q->meas = w->bounce.mean;
+    Q->meas_sd = sh;
+    Q->residual = r[1];
+    Q->virt = Q->meas + r[1] * sh;
+    Q->runs = Fe.runs;
+    progress(f, "  G = %.6g Pa, e = %.6g after %d Gauss-Newton steps", P->value, Q->value, it);
+    return MDL_OK;
+}
+
 int mdl_labfit_eval(mdl_ctx *m, mdl_labfit *f)
 {
     f->np = 0;
     int rc = MDL_OK;
-    /* G first: it changes the contact stiffness every other test sees */
-    if (f->fit_G) {
-        for (int i = 0; i < f->n_walls && !rc; i++)
-            if (f->walls[i].contact.has) {
-                progress(f, "shear modulus of %s from the drop onto %s:", f->pname,
-                         f->walls[i].name);
-                rc = fit_one(m, f, &f->walls[i], P_G);
-                /* the first drop with a contact time fixes G; the others are checked by the
-                 * pair fits below */
-                break;
-            }
+    /* G first: it changes the contact stiffness every other test sees; with that wall's e
+     * (fit_drop_G). */
+    lf_wall *wg = NULL;
+    if (f->fit_G)
+        for (int i = 0; i < f->n_walls && !wg; i++)
+            if (f->walls[i].contact.has) wg = &f->walls[i];
+    if (wg) {
+        progress(f, "shear modulus of %s and restitution on %s from the drop test:", f->pname,
+                 wg->name);
+        rc = fit_drop_G(m, f, wg);
     }
     for (int i = 0; i < f->n_walls && !rc; i++) {
         lf_wall *w = &f->walls[i];
-        if (f->fit_e && w->bounce.has) {
+        if (f->fit_e && w->bounce.has && w != wg) {
             progress(f, "restitution %s-%s from the drop test:", f->pname, w->name);
             rc = fit_one(m, f, w, P_E);
         }
