@@ -598,24 +598,31 @@ int sweep_discharge(int argc, char **argv)
         for (int i = 0; i < np; i++) {
             const point *p = &pts[i];
             const cpl_discharge_result *r = &p->r;
-/* JSON has no NaN: a value not reached is written as -1 (angles, times) */
-#define J(x) (isfinite(x) ? (x) : -1.0)
+            /* JSON has no NaN: a value not reached (an angle, eq 4.8 below the mixed speed) is
+             * written as null */
+            char jb[11][32];
+            const double jv[11] = {r->omega_rad_s, r->start_deg, r->p10_deg, r->p50_deg,
+                                   r->p90_deg, r->end_deg, r->eq48_deg, r->discharge_time_s,
+                                   r->front_fraction, r->pole_m, r->p01_deg};
+            for (int q = 0; q < 11; q++) {
+                if (isfinite(jv[q])) snprintf(jb[q], sizeof jb[q], "%.6g", jv[q]);
+                else snprintf(jb[q], sizeof jb[q], "null");
+            }
             fprintf(f, "%s\n    {\"gravity\": \"%s\", \"gravity_m_s2\": %.6g, \"frequency_Hz\": %g, "
                        "\"belt_speed_m_s\": %g, \"mass_kg\": %.6g, \"r_s_m\": %.6g, "
-                       "\"omega_rad_s\": %.6g, \"start_deg\": %.6g, \"p10_deg\": %.6g, "
-                       "\"p50_deg\": %.6g, \"p90_deg\": %.6g, \"end_deg\": %.6g, "
-                       "\"eq48_deg\": %.6g, \"discharge_time_s\": %.6g, \"front_fraction\": %.6g, "
-                       "\"regime_flow\": \"%s\", \"regime_pole\": \"%s\", \"pole_m\": %.6g, "
+                       "\"omega_rad_s\": %s, \"start_deg\": %s, \"p10_deg\": %s, "
+                       "\"p50_deg\": %s, \"p90_deg\": %s, \"end_deg\": %s, "
+                       "\"eq48_deg\": %s, \"discharge_time_s\": %s, \"front_fraction\": %s, "
+                       "\"regime_flow\": \"%s\", \"regime_pole\": \"%s\", \"pole_m\": %s, "
                        "\"chute_kg\": %.6g, \"up_shaft_kg\": %.6g, \"return_shaft_kg\": %.6g, "
                        "\"retained_kg\": %.6g, \"undecided_kg\": %.6g, \"cpu_s\": %.4g, "
-                       "\"p01_deg\": %.6g}",
-                    i ? "," : "", p->gname, p->g, p->f, p->v, r->mass_kg, r->r_s_m,
-                    J(r->omega_rad_s), J(r->start_deg), J(r->p10_deg), J(r->p50_deg),
-                    J(r->p90_deg), J(r->end_deg), J(r->eq48_deg), J(r->discharge_time_s),
-                    J(r->front_fraction), cpl_discharge_regime_name(r->regime_flow),
-                    cpl_discharge_regime_name(r->regime_pole), J(r->pole_m), r->chute_kg,
+                       "\"p01_deg\": %s}",
+                    i ? "," : "", p->gname, p->g, p->f, p->v, r->mass_kg, r->r_s_m, jb[0], jb[1],
+                    jb[2], jb[3], jb[4], jb[5], jb[6], jb[7], jb[8],
+                    cpl_discharge_regime_name(r->regime_flow),
+                    cpl_discharge_regime_name(r->regime_pole), jb[9], r->chute_kg,
                     r->up_shaft_kg, r->return_shaft_kg, r->retained_kg, r->undecided_kg, p->cpu_s,
-                    J(r->p01_deg));
+                    jb[10]);
         }
         fprintf(f, "\n  ]\n}\n");
         if (fclose(f) || rename(tmp, path)) rc = 1;
