@@ -417,11 +417,15 @@ int dem_parts_rebuild(dem_ctx *ctx)
         for (int b = 0; b < ctx->nmat; b++)
             dem_hm_coef_of(dem_pair_of(ctx, a, b), (dem_hm_coef *)P->coef + a * DEM_MAX_MATERIALS + b);
     /* scratch and outputs for the step, per thread: no allocation until the next rebuild */
-    if (ensure_scratch(P, ctx->n_threads, max_nt) ||
-        grow_exact((void **)&P->out, P->cap_out, DEM_PSLOTS * P->ncand, sizeof *P->out) ||
-        grow_exact((void **)&P->nout, P->cap_out, P->ncand, sizeof *P->nout))
+    if (ensure_scratch(P, ctx->n_threads, max_nt))
         return DEM_FAIL(ctx, DEM_E_NOMEM, "part contact scratch");
-    if (P->ncand > P->cap_out) P->cap_out = P->ncand;
+    if (P->ncand > P->cap_out || !P->out) { /* geometric growth: rebuilds rarely reallocate */
+        const size_t nc = P->ncand > 2 * P->cap_out ? P->ncand : 2 * P->cap_out;
+        if (grow_exact((void **)&P->out, 0, DEM_PSLOTS * nc, sizeof *P->out) ||
+            grow_exact((void **)&P->nout, 0, nc, sizeof *P->nout))
+            return DEM_FAIL(ctx, DEM_E_NOMEM, "part contact scratch");
+        P->cap_out = nc;
+    }
     size_t need = DEM_PSLOTS * P->ncand, c1 = P->cap_touch, c2 = P->cap_touch;
     if (dem_parts_grow((void **)&P->touch_part, &c1, need, sizeof *P->touch_part) ||
         dem_parts_grow((void **)&P->touch_tri, &c2, need, sizeof *P->touch_tri))
