@@ -6,14 +6,18 @@
  *  - a frustum cup with all four walls sloped (cross-section area quadratic, V cubic), a mesh
  *    built here, independent of mdl/bucket.c;
  *  - the same bucket mesh turned by an arbitrary rotation, with up turned alike: same V(h);
+ *  - the sheet's bucket written as an ASCII STL (unshared vertices) and read back with
+ *    mdl_bucket_read_stl: the same V_k (the STL path of a case, whose V_k was 0 before);
  *  - the inside test on chosen points, and refusals (open mesh, zero up, upside down). */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include <mdl/bucket.h>
 #include <mdl/bucket_volume.h>
 #include <mdl/ctx.h>
+#include <mdl/elevator.h>
 
 #include "check.h"
 
@@ -265,6 +269,37 @@ int main(void)
             EXPECT_TRUE(in == 1, "turned bucket: a cavity point is inside");
         }
         mdl_bucket_volume_free(&bv);
+
+        /* 4b. through an STL file: triangles with their own vertices, merged on reading */
+        FILE *fp = fopen("filling_volume_bucket.stl", "w");
+        if (fp) {
+            fprintf(fp, "solid bucket\n");
+            for (int k = 0; k < MDL_BUCKET_NT; k++) {
+                fprintf(fp, " facet normal 0 0 0\n  outer loop\n");
+                for (int c = 0; c < 3; c++) {
+                    const double *q = v + 3 * tri[3 * k + c];
+                    fprintf(fp, "   vertex %.17g %.17g %.17g\n", q[0], q[1], q[2]);
+                }
+                fprintf(fp, "  endloop\n endfacet\n");
+            }
+            fprintf(fp, "endsolid bucket\n");
+            fclose(fp);
+        }
+        double *sv = NULL;
+        int *st = NULL;
+        size_t snv = 0, snt = 0;
+        const double upz1[3] = {0, 0, 1};
+        rc = mdl_bucket_read_stl(m, "filling_volume_bucket.stl", 1.0, &sv, &snv, &st, &snt);
+        EXPECT_CODE(rc, MDL_OK, "STL bucket read back");
+        if (!rc) rc = mdl_bucket_volume_create(m, sv, snv, st, snt, upz1, &bv);
+        EXPECT_CODE(rc, MDL_OK, "STL bucket: V(h) built");
+        if (rc) printf("     %s\n", mdl_ctx_errmsg(m));
+        double Vk_stl = 0;
+        if (bv) mdl_bucket_volume_get_brim(bv, NULL, &Vk_stl);
+        EXPECT_REL(Vk_stl, trapezoid_V(&bk, bk.height_m), 1e-9, "STL bucket: V_k [m^3]");
+        mdl_bucket_volume_free(&bv);
+        free(sv), free(st);
+        remove("filling_volume_bucket.stl");
 
         /* 5. refusals */
         const double up0[3] = {0, 0, 0}, upz[3] = {0, 0, 1}, down[3] = {0, 0, -1};
