@@ -78,6 +78,7 @@ typedef struct {
     double spilled_kg;
     double *fill_kg;     /* per bucket pass: content mass */
     int *fill_k;
+    double *fill_t;      /* per bucket pass: time [s] */
     size_t nfill, capfill;
     double *z_prev;      /* per bucket: attachment z at the previous look */
     double *J_prev;      /* per bucket: impulse (force 3, moment 3) at the previous look */
@@ -215,12 +216,48 @@ static void track(tracker *tk, cpl_sim *sim, const mdl_elevator_settings *S, dou
             if (a) tk->fill_kg = a;
             int *b = realloc(tk->fill_k, cap * sizeof *b);
             if (b) tk->fill_k = b;
-            if (!a || !b) return;
+            double *c = realloc(tk->fill_t, cap * sizeof *c);
+            if (c) tk->fill_t = c;
+            if (!a || !b || !c) return;
             tk->capfill = cap;
         }
+        tk->fill_t[tk->nfill] = cpl_sim_get_time(sim);
         tk->fill_kg[tk->nfill] = bucket_content(d, part, S, &v);
         tk->fill_k[tk->nfill++] = k;
     }
+}
+
+static int cmp_dbl(const void *a, const void *b)
+{
+    const double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+/* The boot bed at the start of the run: the height of its surface (95th percentile of the
+ * centres below the boot drum axis within |x| < 0.13 m, the trough between the slopes) and how
+ * deep the buckets' sweep (radius r_sweep about the boot axis, its lowest point at -r_sweep)
+ * reaches into it; the mass inside the swept annulus (r_belt .. r_sweep below the axis), what
+ * the buckets can scoop in one turn at most. */
+static void bed_stats(const dem_particle_view *v, double r_belt, double r_sweep, double *top_z,
+                      double *depth, double *swept_kg, double *boot_kg)
+{
+    double *z = malloc((v->n + 1) * sizeof *z);
+    size_t n = 0;
+    *swept_kg = *boot_kg = 0;
+    for (size_t i = 0; i < v->n; i++) {
+        if (v->z[i] >= 0) continue;
+        *boot_kg += v->m[i];
+        const double d = hypot(v->x[i], v->z[i]);
+        if (d > r_belt && d < r_sweep) *swept_kg += v->m[i];
+        if (z && fabs(v->x[i]) < 0.13) z[n++] = v->z[i];
+    }
+    *top_z = NAN;
+    if (n) {
+        qsort(z, n, sizeof *z, cmp_dbl);
+        *top_z = z[(size_t)(0.95 * (n - 1))];
+    }
+    *depth = *top_z + r_sweep;
+    free(z);
 }
 
 /* One PNG plot of up to two series against time. */
@@ -402,6 +439,15 @@ int cmd_run(int argc, char **argv)
                 "%d steps, %.3f s at %.1f Hz%s\n", S->name, dem_particle_count(d), nb, dt,
                 cs.exchange_every, duration, f0[0],
                 S->G_scale != 1 ? " (particle stiffness scaled, see summary)" : "");
+    double bed_top = NAN, bed_depth = NAN, bed_swept = 0, bed_kg = 0;
+    const double r_sweep = hypot(r + (S->parametric_bucket ? S->bucket.rear_offset_m +
+                                      S->bucket.projection_m : 0.072),
+                                 S->parametric_bucket ? S->bucket.height_m : 0.07);
+    if (!rc) {
+        dem_particle_view pv;
+        dem_particle_get_view(d, &pv);
+        bed_stats(&pv, r, r_sweep, &bed_top, &bed_depth, &bed_swept, &bed_kg);
+    }
     series ser = {0};
     tracker tk = {0};
     tk.z_prev = calloc((size_t)nb, sizeof *tk.z_prev);
@@ -505,14 +551,20 @@ int cmd_run(int argc, char **argv)
     const double rho_bulk = 0.60 * 1780;              /* random packing of the ABS spheres */
     double kphi = 0;
     size_t nk = 0;
+    /* over the passes of the second half, as the other means (the first passes come before the
+     * feed reaches the buckets, or while a bed is still being dug into) */
     for (size_t i = 0; i < tk.nfill; i++)
-        if (S->bucket_cavity_m3 > 0) kphi += tk.fill_kg[i] / (rho_bulk * S->bucket_cavity_m3), nk++;
+        if (S->bucket_cavity_m3 > 0 && tk.fill_t[i] >= 0.5 * t)
+            kphi += tk.fill_kg[i] / (rho_bulk * S->bucket_cavity_m3), nk++;
     if (nk) kphi /= nk;
     /* eq 4.11 with the run's own content and entry speed: F_s = m_b (v_1 + v) v / t_k, where
      * m_b = V_k k_phi rho_v is the mean content per bucket pass (measured at z_ref, no packing
      * assumption) and v_1 the mass-weighted entry speed of the particles into the buckets */
     double mb = 0;
-    for (size_t i = 0; i < tk.nfill; i++) mb += tk.fill_kg[i] / tk.nfill;
+    size_t nmb = 0;
+    for (size_t i = 0; i < tk.nfill; i++)
+        if (tk.fill_t[i] >= 0.5 * t) mb += tk.fill_kg[i], nmb++;
+    if (nmb) mb /= nmb;
     const double v1 = tk.v1_mass > 0 ? tk.v1_mom / tk.v1_mass : 0;
     const double tkp = (2 * H + 2 * M_PI * r) / nb;
     const double F411 = mb * (v1 + fabs(vmean)) * fabs(vmean) / tkp;
@@ -524,6 +576,10 @@ int cmd_run(int argc, char **argv)
                S->G_scale);
     printf("   %zu particles now, %ld discharged (%.4f kg), %.4f kg spilled back to the boot\n",
            dem_particle_count(d), lost, lost_kg, tk.spilled_kg);
+    if (bed_kg > 0)
+        printf("   boot bed at the start: %.3f kg below the boot axis, surface z = %.4f m; the "
+               "buckets' sweep (radius %.4f m) reaches %.1f mm into it; %.3f kg inside the swept "
+               "annulus\n", bed_kg, bed_top, r_sweep, 1e3 * bed_depth, bed_swept);
     printf("   electric power: mean %.2f W (second half), peak %.2f W\n", Pmean, Ppk);
     printf("   head-shaft torque: mean %.3f N m, peak %.3f N m; due to the material %.4f N m\n",
            Tmean, Tpk, Tm);
@@ -532,7 +588,7 @@ int cmd_run(int argc, char **argv)
     printf("   up-leg deflection: max %.3g mm, at feed height %.2f m %.3g mm\n", 1e3 * wmax,
            S->feed_height_m, 1e3 * wfmax);
     printf("   belt speed %.4f m/s; throughput Q_h %.4g t/h; mean filling factor k_phi %.3f over "
-           "%zu bucket passes (bulk density %.0f kg/m3 assumed)\n", vmean, Qh, kphi, nk,
+           "%zu bucket passes of the second half (bulk density %.0f kg/m3 assumed)\n", vmean, Qh, kphi, nk,
            rho_bulk);
     printf("   filling resistance (mean, second half): up leg below z = %.2f m %.4g N, boot and "
            "lower down leg %.4g N; eq 4.11 with the run's content %.4g kg per bucket and entry "
@@ -574,14 +630,17 @@ int cmd_run(int argc, char **argv)
                 "  \"content_per_bucket_kg\": %.6g,\n"
                 "  \"entry_speed_v1_m_s\": %.6g,\n  \"eq_4_11_drag_N\": %.6g,\n"
                 "  \"bucket_pitch_m\": %.6g,\n  \"settle_s\": %.6g,\n"
+                "  \"bed_kg\": %.6g,\n  \"bed_surface_z_m\": %.6g,\n  \"dig_depth_m\": %.6g,\n"
+                "  \"bed_swept_kg\": %.6g,\n"
                 "  \"filling_factor\": [",
                 S->name, t, wall, hours > 0 ? t / hours : 0, S->G_scale, cs.exchange_every, dt,
                 dem_particle_count(d), lost, lost_kg, tk.spilled_kg, Pmean, Ppk, Tmean, Tpk, Tm,
                 Tmin, Tmax, umin, umax, smin, wmax, wfmax, S->feed_height_m, vmean, Qh, kphi,
-                Ffill, Fboot, mb, v1, F411, tkp, restart_in ? -1.0 : settle);
+                Ffill, Fboot, mb, v1, F411, tkp, restart_in ? -1.0 : settle, bed_kg,
+                bed_kg > 0 ? bed_top : 0, bed_kg > 0 ? bed_depth : 0, bed_swept);
         for (size_t i = 0; i < tk.nfill; i++)
-            fprintf(js, "%s{\"bucket\": %d, \"mass_kg\": %.6g, \"k_phi\": %.6g}", i ? ", " : "",
-                    tk.fill_k[i], tk.fill_kg[i],
+            fprintf(js, "%s{\"bucket\": %d, \"time_s\": %.6g, \"mass_kg\": %.6g, \"k_phi\": %.6g}",
+                    i ? ", " : "", tk.fill_k[i], tk.fill_t[i], tk.fill_kg[i],
                     S->bucket_cavity_m3 > 0 ? tk.fill_kg[i] / (rho_bulk * S->bucket_cavity_m3) : 0);
         fprintf(js, "],\n  \"energy_J\": {\"electric_in\": %.9g, \"inserted\": %.9g, "
                 "\"drum_work\": %.9g, "
@@ -631,7 +690,8 @@ int cmd_run(int argc, char **argv)
            plots ? ", _power/_torque/_deflection.png" : "",
            snap ? ", particle and geometry snapshots (.xdmf)" : "");
     free(ser.r);
-    free(tk.flag), free(tk.fill_kg), free(tk.fill_k), free(tk.z_prev), free(tk.J_prev);
+    free(tk.flag), free(tk.fill_kg), free(tk.fill_k), free(tk.fill_t);
+    free(tk.z_prev), free(tk.J_prev);
     dem_io_snap_close(&snap);
     cpl_geom_close(&geo);
     cpl_sim_free(&sim);
