@@ -2,8 +2,9 @@
  * of Table 8.1, coupled runs observed by cpl/discharge.h. Per speed (and gravity preset): start
  * and end angle, 10/50/90 % mass points, discharge time, regime from the flow and from the pole
  * method, eq 4.8, mass into the chute and back down the shafts. Writes
- *   <out>/discharge-sweep.csv, discharge-sweep.json, discharge-angles.png (with the pole-method
- *   boundaries), discharge-mass.png; with --field: per speed the speed field (CSV and HDF5,
+ *   <out>/discharge-sweep.csv, discharge-sweep.json, discharge-angles-<g>.png (with the
+ *   pole-method boundaries), discharge-mass-<g>.png; per speed throw-<g>-<v>.csv (centre of
+ *   mass and spread of the thrown spheres every look); with --field: per speed the speed field (CSV and HDF5,
  *   windows CSV) and PNG pictures of the head at the chosen angles (docs/analyses.md). */
 #include "sweep_discharge.h"
 
@@ -308,6 +309,25 @@ static int run_point(const opts *op, point *pt)
              !cpl_discharge_get_result(ob, 0, &pt->r) && pt->r.mass_kg > 0;
     if (!rc && !pt->ok) fprintf(stderr, "elevsim sweep discharge: %.2f m/s: bucket %d took no "
                                 "content over the head\n", pt->v, op->bucket);
+    if (pt->ok) { /* the throw: centre of mass and spread of the thrown spheres, every look */
+        const cpl_discharge_sample *sm;
+        size_t ns = 0;
+        char path[4096], tmp[4200];
+        cpl_discharge_get_trajectory(ob, 0, &sm, &ns);
+        snprintf(path, sizeof path, "%s/throw-%s-%.2f.csv", op->out, pt->gname, pt->v);
+        snprintf(tmp, sizeof tmp, "%s.tmp", path);
+        FILE *f = fopen(tmp, "w");
+        if (f) {
+            fprintf(f, "time_s,angle_deg,flying_kg,x_m,z_m,vx_m_s,vz_m_s,spread_m,in_bucket_kg,"
+                       "bucket_x_m,bucket_z_m\n");
+            for (size_t i = 0; i < ns; i++)
+                fprintf(f, "%.6f,%.3f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n", sm[i].t_s,
+                        sm[i].angle_deg, sm[i].flying_kg, sm[i].x_m, sm[i].z_m, sm[i].vx_m_s,
+                        sm[i].vz_m_s, sm[i].spread_m, sm[i].in_bucket_kg, sm[i].bucket_x_m,
+                        sm[i].bucket_z_m);
+            if (fclose(f) || rename(tmp, path)) fprintf(stderr, "%s: write failed\n", path);
+        }
+    }
     if (pt->ok && op->field) {
         char path[4096], pw[4096];
         snprintf(path, sizeof path, "%s/field-%s-%.2f.csv", op->out, pt->gname, pt->v);
