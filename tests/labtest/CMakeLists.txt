@@ -20,3 +20,10 @@ set_tests_properties(mdl.labtest.cli_bad_lab_file_names_file_line_key PROPERTIES
 
 # The pouring tests: physical bulk density, friction trends of density and repose (four pours).
 elevsim_add_test(mdl.labtest.pour_bulk_density_and_repose_respond_to_friction pour.c LABELS long TIMEOUT 3000)
+
+# The book's rolling set-up: a loaded plate on loose spheres (1 g, 0.05 T_R: see roll.c).
+add_test(NAME mdl.labtest.tilting_plane_roll_plate_on_spheres_recovers_mu_r
+         COMMAND t_mdl_labtest_tilting_plane_roll_recovers_type_a_mu_r_within_2pct plate
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(mdl.labtest.tilting_plane_roll_plate_on_spheres_recovers_mu_r
+  PROPERTIES LABELS long TIMEOUT 1200 ENVIRONMENT "OMP_NUM_THREADS=1")

@@ -5,8 +5,9 @@
  * sqrt(h/H) is 1.6 % off at this step: the fit must correct it), mu_s within 1 %, mu_r within 2 %
  * (the tilt tests' resolution, slide.c/roll.c). The standard deviation of e must be the
  * measurement's propagated through dh/de = 2 e H (within 10 %). The fitted materials file must
- * load in a DEM case. Argument "full" adds the rolling friction and G from the contact time
- * (ctest -L long); without it e and mu_s only (default suite). */
+ * load in a DEM case. Argument "full" adds the rolling friction and G from the contact time of
+ * a sphere twice as stiff (ctest -L long): G within 3 %, and e, fitted jointly with G, within
+ * 1 % and 2 sd; without it e and mu_s only (default suite). */
 #include <mdl/labtest.h>
 
 #include <math.h>
@@ -97,9 +98,14 @@ int main(int argc, char **argv)
         printf("     fit %s-%s %s = %.6g +- %.3g (measured %s %.6g, virtual %.6g, resid %.3f, %d runs)\n",
                p.material_a, p.material_b ? p.material_b : "-", p.name, p.value, p.sd,
                p.measured, p.meas, p.virt, p.residual, p.runs);
-        if (!strcmp(p.name, "restitution")) {
+        if (!strcmp(p.name, "restitution") && !full) {
             EXPECT_REL(p.value, 0.5, 0.003, "fitted restitution vs the known 0.5");
             EXPECT_REL(p.sd, 0.001 / (2 * 0.5 * H), 0.1, "sd(e) = sd(h) / (2 e H)");
+        } else if (!strcmp(p.name, "restitution")) {
+            /* fitted with G: the joint minimum is flat within the measurements' sd (sd(e) ~
+             * 0.004 here) and the bounce is rough in G (G sets the step): 1 % */
+            EXPECT_REL(p.value, 0.5, 0.01, "fitted restitution (jointly with G) vs the known 0.5");
+            EXPECT_TRUE(fabs(p.value - 0.5) < 2 * p.sd, "... and within 2 sd of it");
         } else if (!strcmp(p.name, "static_friction")) {
             EXPECT_REL(p.value, 0.44, 0.01, "fitted mu_s vs the known 0.44");
             EXPECT_TRUE(p.sd > 0 && p.sd < 0.02, "sd(mu_s) from 0.2 deg: ~0.004");

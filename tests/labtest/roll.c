@@ -5,21 +5,35 @@
  * 0.1 %; the slip detection's bias floor is 3.8e-5 in tan a (0.8 % of 0.005); the rest covers
  * the chatter of the constant torque about w = 0 (a sphere at rest creeps ~0.4 um/s). The
  * threshold must not depend on the sliding friction while mu_s > mu_r (no slip): checked at
- * mu_s = 0.2 and 0.73. */
+ * mu_s = 0.2 and 0.73. Argument "plate" (ctest -L long) checks the book's set-up instead: a rigid
+ * plate on 3 loose spheres, threshold tan a = mu_r whatever the load (virtual work, tilt.c), at
+ * a 1 g load and dt = 0.05 T_R, within 2 %. (At the book's 1.1 kg the DEM's type-A torque
+ * chatters and holds nothing: docs/material-calibration.md; not asserted, as it is the DEM's.) */
 #include <mdl/labtest.h>
 
 #include <stdio.h>
+#include <string.h>
 
 #include <mdl/ctx.h>
 
 #include "check.h"
 
-int main(void)
+int main(int argc, char **argv)
 {
     mdl_ctx *m = NULL;
     mdl_ctx_create(&m);
     mdl_lab_setup s = mdl_lab_setup_default();
     mdl_lab_tilt_opts o = mdl_lab_tilt_default();
+    if (argc > 1 && !strcmp(argv[1], "plate")) {
+        s.dt_fraction = 0.05;
+        o.tan_hi = 0.1;
+        o.load_kg = 0.001;
+        mdl_lab_tilt_result r;
+        EXPECT_CODE(mdl_labtest_roll_eval(m, &s, &o, &r), MDL_OK, mdl_ctx_errmsg(m));
+        EXPECT_REL(r.tan_angle, 0.013, 0.02, "plate of 1 g on 3 loose spheres, mu_r = 0.013");
+        mdl_ctx_free(&m);
+        return check_summary();
+    }
     o.n_spheres = 1;
     o.tan_hi = 0.2;
     const double mur[] = {0.005, 0.013, 0.05};
