@@ -110,6 +110,35 @@ static int material(mdl_ctx *m, dem_ctx *d, mdl_node *map, const char *key, cons
     return MDL_OK;
 }
 
+/* wear: the section `wear: {enabled, k_w, hardness_Pa, parts: [buckets, casing]}` (dem/wear.h) */
+static int read_wear(mdl_ctx *m, mdl_node *root, mdl_elevator_settings *s)
+{
+    mdl_node *w = mdl_node_child(root, "wear"), *pl;
+    char where[256];
+    int on = 1, rc;
+    if (!w) return MDL_OK;
+    if ((rc = mdl_node_get_bool(m, w, "enabled", 1, &on)) ||
+        (rc = mdl_node_get_double(m, w, "k_w", on ? MDL_REQUIRED : 0, 0, 1, &s->wear_k_w)) ||
+        (rc = mdl_node_get_double(m, w, "hardness_Pa", on ? MDL_REQUIRED : 1e9, 1e3, 1e13,
+                                  &s->wear_hardness_Pa)))
+        return rc;
+    s->wear_buckets = on && !(pl = mdl_node_child(w, "parts"));
+    if (on && pl && mdl_node_get_kind(pl) != MDL_NODE_SEQ)
+        return MDL_FAIL(m, MDL_E_INPUT, "%s: wear.parts: a list such as [buckets, casing]",
+                        mdl_node_where(pl, where, sizeof where));
+    for (size_t i = 0; on && pl && i < mdl_node_len(pl); i++) {
+        mdl_node *e = mdl_node_at(pl, i, NULL);
+        const char *t = mdl_node_get_kind(e) == MDL_NODE_SCALAR ? mdl_node_text(e) : NULL;
+        if (t && !strcmp(t, "buckets")) s->wear_buckets = 1;
+        else if (t && !strcmp(t, "casing")) s->wear_casing = 1;
+        else
+            return MDL_FAIL(m, MDL_E_INPUT, "%s: wear.parts: '%s': known parts are buckets, "
+                            "casing (a list)", mdl_node_where(e, where, sizeof where),
+                            t ? t : "(not a name)");
+    }
+    return mdl_node_check_known(m, w, "wear");
+}
+
 static int read_case(mdl_ctx *m, mdl_elevator_case *c, const char *path, mdl_node *root)
 {
     char where[256], buf[4096], mpath[4096];
@@ -134,7 +163,9 @@ static int read_case(mdl_ctx *m, mdl_elevator_case *c, const char *path, mdl_nod
         mname = buf;
     }
     if ((rc = mdl_machine_path(m, mname, mpath, sizeof mpath)) ||
-        (rc = mdl_machine_load(m, mpath, &c->machine)))
+        (rc = mdl_machine_load(m, mpath, &c->machine)) ||
+        (rc = mdl_machine_load_effects(m, mpath, &c->s.machine_effects)) || /* wear: effects */
+        (rc = read_wear(m, root, &c->s)))                                  /* wear: wear keys */
         return rc;
     mdl_node *ov = mdl_node_child(root, "machine_overrides");
     for (size_t i = 0; ov && i < mdl_node_len(ov); i++) {
@@ -226,6 +257,10 @@ static int read_case(mdl_ctx *m, mdl_elevator_case *c, const char *path, mdl_nod
                                    &c->s.casing_first_part)))
             return rc;
         c->s.discharge_x_m = cas.outer_x_m;
+        for (int i = 0; c->s.wear_casing && i < MDL_CASING_N; i++) /* wear: casing parts */
+            if (dem_part_set_wear(d, c->s.casing_first_part + i, c->s.wear_k_w,
+                                  c->s.wear_hardness_Pa))
+                return MDL_FAIL(m, MDL_E_INPUT, "%s: wear: %s", path, dem_ctx_errmsg(d));
     }
     if (cs && (rc = mdl_node_check_known(m, cs, "casing"))) return rc;
     /* drums with the belt on them (the belt face: the bucket's material, sheet [assumed]) */

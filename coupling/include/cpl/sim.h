@@ -37,6 +37,10 @@ typedef struct {
      * drum with the take-up travel. Their loads are not fed back to the drive (the drive has
      * no boot-drum load input): their work on the particles is reported as drum_work_J. */
     int drum_part[2];
+    /* wear: 1 switches the Archard wear account (dem/wear.h) on for every bucket part with
+     * these constants (default 0: no account, no cost) */
+    int wear_buckets;
+    double wear_k_w, wear_hardness_Pa;
 } cpl_settings;
 
 /* Bucket frame -> world rotation R (row-major, world = p + R local) for the belt tangent angle

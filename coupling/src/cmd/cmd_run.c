@@ -19,6 +19,7 @@
 
 #include <cpl/output.h>
 #include <cpl/sim.h>
+#include <cpl/wear_map.h>
 #include <dem/dem.h>
 #include <dem/io.h>
 #include <dem/part.h>
@@ -371,6 +372,7 @@ int cmd_run(int argc, char **argv)
     const double v0 = speed >= 0 ? speed : S->initial_speed_m_s;
     if (!rc) rc = drive_set_schedule(drv, 1, t0, f0);
     if (!rc && v0 > 0) rc = drive_set_initial_speed(drv, v0);
+    if (!rc) rc = mdl_machine_effects_apply(m, &S->machine_effects, drv); /* machine effects */
     if (rc) {
         fprintf(stderr, "elevsim run: %s: drive: %s\n", case_path, drive_ctx_errmsg(drv));
         drive_ctx_free(&drv);
@@ -385,6 +387,8 @@ int cmd_run(int argc, char **argv)
     cs.bucket_tri = S->bucket_tri, cs.bucket_nt = S->bucket_nt;
     cs.prescribed_speed_m_s = prescribed >= 0 ? prescribed : S->prescribed_speed_m_s;
     cs.borrow_dem = 1;
+    cs.wear_buckets = S->wear_buckets; /* wear: case section `wear:` */
+    cs.wear_k_w = S->wear_k_w, cs.wear_hardness_Pa = S->wear_hardness_Pa;
     if (S->drum_first_part >= 0) {
         cs.drum_part[0] = S->drum_first_part + MDL_DRUM_BOOT;
         cs.drum_part[1] = S->drum_first_part + MDL_DRUM_HEAD;
@@ -463,7 +467,8 @@ int cmd_run(int argc, char **argv)
     const int64_t step0 = dem_ctx_get_step(d);
     while (!rc && t < duration - 0.5 * dt) {
         if (snap && t >= next_snap - 0.5 * dt) {
-            if (dem_io_snap_write(snap) || cpl_geom_write(geo)) {
+            if (dem_io_snap_write(snap) || cpl_geom_write(geo) ||
+                ((S->wear_buckets || S->wear_casing) && dem_io_wear_write(d, prefix))) {
                 fprintf(stderr, "elevsim run: snapshot: %s %s\n", dem_ctx_errmsg(d),
                         cpl_geom_errmsg(geo));
                 rc = 1;
@@ -685,6 +690,18 @@ int cmd_run(int argc, char **argv)
         snprintf(path, sizeof path, "%s_deflection.png", prefix);
         plot(path, "up-leg deflection", "w [m]", &ser, offsetof(rec, w_max), "max",
              offsetof(rec, w_feed), "at feed height");
+    }
+    { /* wear: the account at the end and the bucket wear map (cpl/wear_map.h) */
+        char we[512];
+        if (cpl_wear_run_output(sim, S->wear_buckets, S->bucket_vert, S->bucket_nv,
+                                S->bucket_tri, S->bucket_nt, prefix, plots, NULL, we,
+                                sizeof we)) {
+            fprintf(stderr, "elevsim run: %s\n", we);
+            rc = 1;
+        } else if (S->wear_buckets || S->wear_casing)
+            printf("   wear: %s_wear.h5/.xdmf%s\n", prefix,
+                   S->wear_buckets ? ", _wear_regions.csv/.json, _wear_triangles.csv, "
+                                     "_wear_map.png" : "");
     }
     printf("   outputs: %s_summary.json, %s_series.csv%s%s\n", prefix, prefix,
            plots ? ", _power/_torque/_deflection.png" : "",

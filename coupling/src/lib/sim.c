@@ -328,6 +328,9 @@ int cpl_sim_init(cpl_sim *sim)
     for (int k = 0; k < sim->nb && sim->s.buckets_in_dem; k++) {
         rc = dem_part_create_trimesh(sim->dem, sim->vert, sim->s.bucket_nv, sim->tri,
                                      sim->s.bucket_nt, sim->s.bucket_material, &sim->part[k]);
+        if (!rc && sim->s.wear_buckets) /* wear: the bucket's account (dem/wear.h) */
+            rc = dem_part_set_wear(sim->dem, sim->part[k], sim->s.wear_k_w,
+                                   sim->s.wear_hardness_Pa);
         bucket_state b;
         if (!rc) rc = bucket_get(sim, k, &b) ? DEM_E_INPUT : DEM_OK;
         if (!rc) rc = bucket_place(sim, k, &b, 0.0);

@@ -20,6 +20,7 @@
 #include <mdl/bucket.h>
 #include <mdl/ctx.h>
 #include <mdl/dem_case.h>
+#include <mdl/machine.h>
 
 #ifdef __cplusplus
 extern "C" {
@@ -120,6 +121,10 @@ typedef struct {
                                      discharged (throughput) */
     double G_scale;               /* the DEM case's stated stiffness scaling (info for output) */
     const mdl_dem_run *run;       /* the DEM case's run/output settings */
+    /* wear (section `wear:`, docs/coupled-run.md; Archard account of dem/wear.h) */
+    int wear_buckets, wear_casing; /* 1: those parts get dem_part_set_wear */
+    double wear_k_w, wear_hardness_Pa;
+    mdl_machine_effects machine_effects; /* the machine file's `effects:` (applied by the run) */
 } mdl_elevator_settings;
 
 /* Read the coupled case at path: the DEM case it names (opened with mdl_dem_case_open), the
