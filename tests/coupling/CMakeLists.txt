@@ -18,3 +18,8 @@ elevsim_add_test(mdl.bucket_stl.reads_back_parametric_bucket bucket_stl.c LIBS e
 elevsim_add_test(cpl.settle.parked_bed_settles_and_audit_restarts settle.c LIBS elevsim_coupling)
 elevsim_add_test(cpl.validation.directflow_drag_vs_eq_4_11 validation_directflow.c
   LIBS elevsim_coupling LABELS long TIMEOUT 36000)
+# wear (cpl/wear_map.h): the bucket wear map against sliding spheres
+elevsim_add_test(cpl.wear.map_sums_buckets_into_regions wear_map.c LIBS elevsim_coupling)
+elevsim_add_test(cpl.wear.run_applies_machine_effects_and_writes_wear wear_run.c
+  LIBS elevsim_coupling)
+add_dependencies(t_cpl_wear_run_applies_machine_effects_and_writes_wear elevsim)

@@ -39,7 +39,10 @@ typedef enum {
     CPL_WEAR_FRONT_OUTER,  /* the outside of the front wall */
     CPL_WEAR_BOTTOM_INNER, /* the floor of the cavity */
     CPL_WEAR_BOTTOM_OUTER, /* the underside of the bottom */
-    CPL_WEAR_BACK,         /* the rear wall inside and out and its rim (on the belt) */
+    CPL_WEAR_BACK,         /* the inside of the rear wall and its rim */
+    CPL_WEAR_BELT_SIDE,    /* the outside of the rear wall: it lies on the belt, so in the
+                              machine it is covered; the DEM has the belt only on the drums,
+                              so on the legs spheres can reach it (a model artefact) */
     CPL_WEAR_SIDES,        /* the two side walls inside and out and their rims */
     CPL_WEAR_N_REGIONS
 } cpl_wear_region;
@@ -55,7 +58,7 @@ const char *cpl_wear_region_name(int r);
  * half of the depth and away from the sides, back when over the rear half); |n_y| > 0.9 is a
  * side; n_z < -0.9 the bottom's underside, n_z > 0.9 in the lower half the cavity floor; the
  * remaining walls are front (centroid in the outer half of the depth; outer when n_x > 0) or
- * back. CPL_E_INPUT for an empty mesh or a vertex index out of range. */
+ * back (belt side when n_x < 0). CPL_E_INPUT for an empty mesh or a vertex index out of range. */
 int cpl_wear_classify(const double *vert, size_t nv, const int *tri, size_t nt, int *region);
 
 /* The bucket wear map: per triangle of the bucket mesh, summed over buckets, and per region. */
@@ -98,6 +101,10 @@ int cpl_wear_map_write(const cpl_wear_map *m, const double *vert, const int *tri
                        const char *prefix, int png, char *err, size_t errlen);
 
 struct cpl_sim;
+
+/* Zero the wear account of every part of dem that has wear (dem_part_reset_wear), e.g. after
+ * the bed has settled with the machine parked, so the account counts the run only. */
+int cpl_wear_reset_all(struct dem_ctx *dem);
 
 /* The wear outputs of a coupled run at its end: dem_io_wear_write(<prefix>) for every part with
  * wear and, when the buckets have wear (wear_buckets of cpl_settings), the bucket map of the

@@ -423,6 +423,7 @@ int cmd_run(int argc, char **argv)
         } else if (!quiet)
             fprintf(stderr, "elevsim run: settled %.3f s (machine parked) in %.0f s wall: "
                     "particle kinetic energy %.3g J\n", settle, cmd_wall_s() - c0, ke);
+        if (!rc) cpl_wear_reset_all(d0); /* wear: the account counts the run, not the settling */
     }
     if (!rc && restart_out && dem_io_restart_write(d0, restart_out)) {
         fprintf(stderr, "elevsim run: %s: %s\n", restart_out, dem_ctx_errmsg(d0));

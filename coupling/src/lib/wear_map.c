@@ -18,7 +18,7 @@
 #include <dem/wear.h>
 
 static const char *const region_names[CPL_WEAR_N_REGIONS] = {
-    "lip", "front_inner", "front_outer", "bottom_inner", "bottom_outer", "back", "sides"};
+    "lip", "front_inner", "front_outer", "bottom_inner", "bottom_outer", "back", "belt_side", "sides"};
 
 const char *cpl_wear_region_name(int r)
 {
@@ -79,7 +79,7 @@ int cpl_wear_classify(const double *vert, size_t nv, const int *tri, size_t nt, 
         else if (n[2] < -0.9) r = CPL_WEAR_BOTTOM_OUTER;
         else if (n[2] > 0.9) r = CPL_WEAR_BOTTOM_INNER;
         else if (c[0] > xm) r = n[0] > 0 ? CPL_WEAR_FRONT_OUTER : CPL_WEAR_FRONT_INNER;
-        else r = CPL_WEAR_BACK;
+        else r = n[0] < 0 ? CPL_WEAR_BELT_SIDE : CPL_WEAR_BACK;
         region[t] = r;
     }
     return CPL_OK;
@@ -346,4 +346,15 @@ int cpl_wear_run_output(cpl_sim *sim, int buckets, const double *vert, size_t nv
     if (!rc && map) *map = m;
     else if (!rc) cpl_wear_map_free(&m);
     return rc;
+}
+
+int cpl_wear_reset_all(dem_ctx *dem)
+{
+    for (int p = 0; p < dem_part_count(dem); p++) {
+        int on = 0;
+        if (!dem_part_get_wear_params(dem, p, &on, NULL, NULL) && on &&
+            dem_part_reset_wear(dem, p))
+            return CPL_E_INPUT;
+    }
+    return CPL_OK;
 }
