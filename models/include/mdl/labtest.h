@@ -112,11 +112,12 @@ int mdl_labtest_roll_eval(mdl_ctx *ctx, const mdl_lab_setup *s, const mdl_lab_ti
 typedef struct {
     long n_particles;     /* spheres poured (default 1500) */
     double tray_radius_m; /* repose: radius of the round tray (0: from n_particles) */
-    double cylinder_radius_m; /* bulk: inner radius of the cylinder (0: 10 R) */
+    double cylinder_radius_m; /* bulk: inner radius of the cylinder (0: 10 R, or less for few
+                                 spheres, so that the fill stands >= 20 R high) */
     double pour_rate_kg_s;    /* default 0.2 (1000 spheres of 6 mm per second) */
     double settle_s;          /* after the pour (default 0.3) */
 } mdl_lab_pour_opts;
-/* 1500 spheres, tray and cylinder radius from the count / 10 R, 0.2 kg/s, 0.3 s settling. */
+/* 1500 spheres, tray and cylinder radius 0 (from the count), 0.2 kg/s, 0.3 s settling. */
 mdl_lab_pour_opts mdl_lab_pour_default(void);
 
 typedef struct {

@@ -17,7 +17,8 @@
  * run-to-run scatter is about a degree (docs/material-calibration.md).
  *
  * Bulk density: spheres placed at random in a tall cylinder region inside a tube (a two-sided
- * triangle mesh, radius 10 R by default, of the wall material) on a floor of the wall material,
+ * triangle mesh, radius 10 R by default -- less for few spheres, so that the fill stands >= 20 R
+ * high --, of the wall material) on a floor of the wall material,
  * dropped and settled. The core density counts the sphere volume (exact sphere-slab
  * intersections) between 5 R above the floor and 5 R below the highest sphere top, over the
  * tube's cross-section: this excludes the floor's and the free surface's loose layers but keeps
@@ -240,7 +241,12 @@ int mdl_labtest_bulk_eval(mdl_ctx *m, const mdl_lab_setup *s, const mdl_lab_pour
     if (rc) return rc;
     const double R = s->radius_m;
     const double vp = 4.0 / 3.0 * M_PI * R * R * R;
-    const double rc_ = o.cylinder_radius_m > 0 ? o.cylinder_radius_m : 10.0 * R;
+    /* default radius 10 R, narrower for few spheres so that the fill stands >= 20 R high (a
+     * core of >= 10 R between the excluded floor and surface layers) */
+    double rc_ = o.cylinder_radius_m;
+    if (rc_ <= 0)
+        rc_ = fmax(4.0 * R,
+                   fmin(10.0 * R, sqrt((double)o.n_particles * vp / (0.55 * M_PI * 20.0 * R))));
     if (rc_ < 3 * R)
         return MDL_FAIL(m, MDL_E_INPUT, "bulk test: cylinder_radius_m = %g: must be >= 3 R", rc_);
     const double area = M_PI * rc_ * rc_;
