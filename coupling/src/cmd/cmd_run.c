@@ -608,8 +608,9 @@ int cmd_run(int argc, char **argv)
            e.d_stored_particles_J, e.dissipated_drive_J, e.dissipated_dem_J, e.carried_out_J,
            e.residual_J,
            100 * e.relative, e.exchange_J, e.bucket_work_J);
-    printf("   wall time: DEM %.1f s, drive %.1f s, exchange %.2f s (%ld exchanges, %ld DEM steps)\n",
-           tm.dem_s, tm.drive_s, tm.exchange_s, tm.n_exchanges, tm.n_dem_steps);
+    printf("   wall time: DEM %.1f s, drive %.1f s, exchange %.2f s (%ld exchanges, %ld DEM steps, "
+           "%ld neighbour-list builds)\n", tm.dem_s, tm.drive_s, tm.exchange_s, tm.n_exchanges,
+           tm.n_dem_steps, dem_ctx_get_rebuilds(d));
     printf("   CPU time: DEM %.1f s, drive %.1f s, exchange %.2f s: coupling cost (drive + "
            "exchange) / DEM = %.1f %%\n", tm.dem_cpu_s, tm.drive_cpu_s, tm.exchange_cpu_s,
            tm.dem_cpu_s > 0 ? 100 * (tm.drive_cpu_s + tm.exchange_cpu_s) / tm.dem_cpu_s : 0);
