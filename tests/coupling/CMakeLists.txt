@@ -23,3 +23,8 @@ elevsim_add_test(cpl.wear.map_sums_buckets_into_regions wear_map.c LIBS elevsim_
 elevsim_add_test(cpl.wear.run_applies_machine_effects_and_writes_wear wear_run.c
   LIBS elevsim_coupling)
 add_dependencies(t_cpl_wear_run_applies_machine_effects_and_writes_wear elevsim)
+elevsim_add_test(cpl.wear.scooping_front_edge_wears_most_ch12 wear_scooping.c
+  LIBS elevsim_coupling LABELS long TIMEOUT 3600)
+add_dependencies(t_cpl_wear_scooping_front_edge_wears_most_ch12 elevsim)
+elevsim_add_test(cpl.directflow.stream_drag_matches_eq_4_11_momentum stream_drag.c
+  LIBS elevsim_coupling)
