@@ -231,7 +231,7 @@ static int cmp_order(const void *a, const void *b)
 
 /* One view: the triangles whose normal has a component > 0.05 along `view` (towards the
  * viewer), painted back to front, projected on the axes (ax, ay) of the bucket frame, in the
- * current subpage. Colour: sliding work per area, linear in [0, qmax]. */
+ * next subpage (plenv advances). Colour: sliding work per area, log scale up to qmax. */
 static void view(const cpl_wear_map *m, const double *vert, const int *tri, int axis, int ax,
                  int ay, double qmax, order *o, const char *title, const char *xl,
                  const char *yl)
@@ -264,7 +264,9 @@ static void view(const cpl_wear_map *m, const double *vert, const int *tri, int 
         }
         x[3] = x[0], y[3] = y[0];
         const double q = m->area_m2[t] > 0 ? m->sliding_work_J[t] / (nb * m->area_m2[t]) : 0;
-        plcol1(qmax > 0 ? fmin(1, q / qmax) : 0);
+        /* logarithmic over three decades below the maximum: the lip's work per area is several
+         * times that of any face, a linear scale would leave the faces blank */
+        plcol1(qmax > 0 && q > 1e-3 * qmax ? fmin(1, 1 + log10(q / qmax) / 3) : 0);
         plfill(3, x, y);
         plcol0(15);
         plline(4, x, y);
@@ -294,13 +296,12 @@ static int write_png(const cpl_wear_map *m, const double *vert, const int *tri,
     PLFLT pos[4] = {0, 0.33, 0.67, 1}, rr[4] = {1, 1, 0.85, 0.1}, gg[4] = {1, 0.9, 0.1, 0},
           bb[4] = {1, 0.2, 0.05, 0};
     plscmap1l(1, 4, pos, rr, gg, bb, NULL);
-    snprintf(title, sizeof title, "into the bucket (inner faces, rim); max %.3g J/m#u2#d", qmax);
-    pladv(1);
+    plschr(0, 0.8);
+    snprintf(title, sizeof title, "into the bucket (inner faces, rim): max %.3g J/m#u2#d", qmax);
     view(m, vert, tri, 2, 1, 0, qmax, o, title, "y across the belt [m]",
          "x outward from the belt [m]");
-    snprintf(title, sizeof title, "front wall from outside; %d buckets summed, per bucket",
+    snprintf(title, sizeof title, "front wall, outside: per bucket (%d), log, 3 decades",
              m->n_buckets);
-    pladv(2);
     view(m, vert, tri, 0, 1, 2, qmax, o, title, "y across the belt [m]",
          "z along the belt [m]");
     plend1();
