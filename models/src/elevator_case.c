@@ -122,7 +122,8 @@ static int read_wear(mdl_ctx *m, mdl_node *root, mdl_elevator_settings *s)
         (rc = mdl_node_get_double(m, w, "hardness_Pa", on ? MDL_REQUIRED : 1e9, 1e3, 1e13,
                                   &s->wear_hardness_Pa)))
         return rc;
-    s->wear_buckets = on && !(pl = mdl_node_child(w, "parts"));
+    pl = mdl_node_child(w, "parts");
+    s->wear_buckets = on && !pl;
     if (on && pl && mdl_node_get_kind(pl) != MDL_NODE_SEQ)
         return MDL_FAIL(m, MDL_E_INPUT, "%s: wear.parts: a list such as [buckets, casing]",
                         mdl_node_where(pl, where, sizeof where));
