@@ -2,8 +2,9 @@
  * 0.3 kg/s of ABS spheres (G scaled by 0.01, stated), thrown down at 1 m/s from a patch 0.10 m
  * above the rim of a bucket rising on the up leg at v = 0.79 m/s (prescribed kinematics: the
  * bucket speed is exactly v; the patch lies below the next bucket up), for 0.06 s; the run goes
- * on to 0.135 s so that the content comes to rest in the bucket. Momentum of the content: the bucket must supply, beyond the content's weight, each
- * entering particle's change of velocity from -v_1 (its downward entry speed) to +v:
+ * on to 0.135 s so that the content comes to rest in the bucket. Momentum of the content: the
+ * bucket must supply, beyond the content's weight, each entering particle's change of velocity
+ * from -v_1 (its downward entry speed) to +v:
  *     integral of (-F_z - g M_content) dt  =  sum over entering particles m_i (v_1,i + v)
  * which, per unit time, is F_s = q (v_1 + v), eq 4.11 with q = V_k k_phi rho_v v / t_k the
  * mass flow into the bucket. F_z: the particles' force on the bucket from the coupling's
