@@ -701,9 +701,9 @@ int cmd_run(int argc, char **argv)
             fprintf(stderr, "elevsim run: %s\n", we);
             rc = 1;
         } else if (S->wear_buckets || S->wear_casing)
-            printf("   wear: %s_wear.h5/.xdmf%s\n", prefix,
-                   S->wear_buckets ? ", _wear_regions.csv/.json, _wear_triangles.csv, "
-                                     "_wear_map.png" : "");
+            printf("   wear: %s_wear.h5/.xdmf%s%s\n", prefix,
+                   S->wear_buckets ? ", _wear_regions.csv/.json, _wear_triangles.csv" : "",
+                   S->wear_buckets && plots ? ", _wear_map.png" : "");
     }
     printf("   outputs: %s_summary.json, %s_series.csv%s%s\n", prefix, prefix,
            plots ? ", _power/_torque/_deflection.png" : "",

@@ -630,7 +630,7 @@ int mdl_cal_run(mdl_cal *cal)
     while (ty[ntypes]) ntypes++;
     int ambiguous = 0;
     for (int step = 0; step < cal->o.max_effects && step < MDL_CAL_MAX_FOUND; step++) {
-        int cand[CAL_MAX_EFF], nc = 0;
+        int cand[CAL_MAX_EFF] = {0}, nc = 0; /* = {0}: GCC -O2 sees no bound on nc */
         for (int e = 0; e < ntypes; e++) {
             int in = 0;
             for (int j = 0; j < neff; j++) in |= effs[j] == e;
