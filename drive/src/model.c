@@ -324,9 +324,23 @@ int drive_model_eval(drive_ctx *ctx, double t, const double *y, double *ydot, do
             if (sh <= 0) continue;
             double Nn = (Tn - rho * v * v) * lr / r + m * g * pt.nz - fz[i];
             Nn = sh * fmax(Nn, 0.0);
-            double vs = v - r * (w == 0 ? wh : wb);
+            /* Slip speed of the belt on the drum surface. The material point at reference s
+             * sits at real arc length s + 2u Phi(s) (the take-up's extra length is fed in
+             * across the boot wrap), so in steady running it passes the boot drum at
+             * v (1 + 2u Phi'), and the reference nodes crowd in the window so that this real
+             * speed is the same as on the legs. The slip is that minus r w_b; v - r w_b made a
+             * steady belt creep on the idle boot drum and drag the head shaft (~F_takeup^2.3:
+             * 0.134 N m at 300 N, tests/drive/takeup_slip.c). Virtual work of F_f along the
+             * real arc gives the node the force F_f (1 + 2u Phi'), so the friction power is
+             * F_f v_slip. Left out on purpose: the term u' (2 Phi - 1) of the same map. It is
+             * an artifact of where the map puts the extra length (a real belt on the drum moves
+             * with the drum as the carriage moves, the legs stretch), and with it the stuck
+             * wrap would lock the carriage (mu N / v_reg is stiff). On the head wrap Phi is
+             * constant and the map the identity. */
+            double Jv = w == 1 ? 1 + 2 * u * dPhi[i] : 1;
+            double vs = v * Jv - r * (w == 0 ? wh : wb);
             double Ff = -mu * Nn * tanh(vs / vreg);
-            F += Ff;
+            F += Ff * Jv;
             Pw[Q_SLIP] -= Ff * vs;
             if (w == 0) {
                 tq_head -= Ff * r;

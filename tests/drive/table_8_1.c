@@ -3,8 +3,12 @@
  * residual (model - measured) is printed per point and as RMS; asserted: every point within 3 %
  * (the rig runs up to 1.5 % above synchronous - a tachometer/drum-radius offset the declared
  * model has no parameter for; the sensor effect's speed_gain is there to fit it in #5),
- * and the model below synchronous (it is motoring). Measured on this model: residual -1.5 ... +0.2 %,
- * RMS 1.05 %: the rig reads above synchronous speed from 25 Hz up, which no load can give. */
+ * and the model not above synchronous beyond 1e-5 (it is not generating). The declared model of
+ * the empty drive is nearly lossless (no bearing or air drag: those are effects; gear loss
+ * ~ |torque|), so it runs at synchronous speed to ~2e-7, the sign set by integration noise; the
+ * slip below synchronous it used to show (up to -1e-4) was the boot-drum drag of the take-up
+ * slip bug (tests/drive/takeup_slip.c). Measured on this model: residual -1.5 ... +0.2 %,
+ * RMS 1.0 %: the rig reads above synchronous speed from 25 Hz up, which no load can give. */
 #include "drive_test.h"
 #include "check.h"
 
@@ -36,7 +40,7 @@ int main(void)
         char what[96];
         snprintf(what, sizeof what, "drum speed at %g Hz (min^-1), residual %+.2f %%", f[i], 100 * res);
         EXPECT_REL(n, n1[i], 0.03, what);
-        EXPECT_TRUE(n < n_sync, "below synchronous speed");
+        EXPECT_TRUE(n < n_sync * (1 + 1e-5), "not above synchronous speed (1e-5: integration noise)");
         drive_ctx_free(&c);
     }
     printf("RMS residual model - Table 8.1: %.2f %%\n", 100 * sqrt(rms));
