@@ -8,6 +8,9 @@
 # mu_s = 0.40, mu_r = 0.021 (repose 14.45 deg, core bulk density 955.97 kg/m3 with 1000
 # spheres, seed 1), so the fit should return those from the deliberately wrong start in
 # start-materials.yaml (0.25 / 0.01). The tray and the cylinder are steel (the first wall).
+# Caveat (docs/material-calibration.md): the repose angle of a pile this small scatters by ~2 deg
+# and jumps with tiny parameter changes, so the fitted mu_r in particular is weakly determined;
+# the reported sd covers the measurements' uncertainty only.
 elevsim: lab-values-1
 materials_file: start-materials.yaml
 particle: abs-particles
