@@ -13,7 +13,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <sys/stat.h>
 
 #include <plplot.h>
 
@@ -26,6 +25,7 @@
 #include <drive/ctx.h>
 #include <mdl/elevator.h>
 
+#include "case_setup.h"
 #include "cmd.h"
 
 static void usage(void)
@@ -353,46 +353,19 @@ int cmd_run(int argc, char **argv)
     const drive_params *P = &Pq;
     if (duration <= 0) duration = S->duration_s;
     char prefix[2048];
-    if (out_prefix) snprintf(prefix, sizeof prefix, "%s", out_prefix);
-    else if (S->run->output_prefix) snprintf(prefix, sizeof prefix, "%s", S->run->output_prefix);
-    else snprintf(prefix, sizeof prefix, "%s", S->name);
-
-    { /* the output directory (one level, e.g. out/) is made when missing */
-        char dir[2048];
-        snprintf(dir, sizeof dir, "%s", prefix);
-        char *sl = strrchr(dir, '/');
-        if (sl && sl != dir) {
-            *sl = 0;
-            mkdir(dir, 0777); /* exists already: fine; other failures show at the first write */
-        }
-    }
+    cmd_case_prefix(S, out_prefix, prefix, sizeof prefix);
     drive_ctx *drv = NULL;
-    int rc = drive_ctx_create(P, &drv);
-    const double t0[1] = {0}, f0[1] = {freq > 0 ? freq : S->frequency_Hz};
+    const double f_Hz = freq > 0 ? freq : S->frequency_Hz;
     const double v0 = speed >= 0 ? speed : S->initial_speed_m_s;
-    if (!rc) rc = drive_set_schedule(drv, 1, t0, f0);
-    if (!rc && v0 > 0) rc = drive_set_initial_speed(drv, v0);
-    if (!rc) rc = mdl_machine_effects_apply(m, &S->machine_effects, drv); /* machine effects */
+    int rc = cmd_case_drive("elevsim run", case_path, m, S, P, f_Hz, v0, &drv);
     if (rc) {
-        fprintf(stderr, "elevsim run: %s: drive: %s\n", case_path, drive_ctx_errmsg(drv));
-        drive_ctx_free(&drv);
         mdl_elevator_case_close(&ec);
         mdl_ctx_free(&m);
         return 1;
     }
-    cpl_settings cs = cpl_settings_default();
-    cs.exchange_every = every > 0 ? (int)every : S->exchange_every;
-    cs.bucket_material = S->bucket_material;
-    cs.bucket_vert = S->bucket_vert, cs.bucket_nv = S->bucket_nv;
-    cs.bucket_tri = S->bucket_tri, cs.bucket_nt = S->bucket_nt;
-    cs.prescribed_speed_m_s = prescribed >= 0 ? prescribed : S->prescribed_speed_m_s;
-    cs.borrow_dem = 1;
-    cs.wear_buckets = S->wear_buckets; /* wear: case section `wear:` */
-    cs.wear_k_w = S->wear_k_w, cs.wear_hardness_Pa = S->wear_hardness_Pa;
-    if (S->drum_first_part >= 0) {
-        cs.drum_part[0] = S->drum_first_part + MDL_DRUM_BOOT;
-        cs.drum_part[1] = S->drum_first_part + MDL_DRUM_HEAD;
-    }
+    cpl_settings cs = cmd_case_cpl_settings(S);
+    if (every > 0) cs.exchange_every = (int)every;
+    if (prescribed >= 0) cs.prescribed_speed_m_s = prescribed;
     dem_ctx *d = mdl_elevator_case_get_dem(ec);
     cpl_sim *sim = NULL;
     rc = cpl_sim_create(d, drv, &cs, &sim);
@@ -442,7 +415,7 @@ int cmd_run(int argc, char **argv)
     if (!quiet)
         fprintf(stderr, "elevsim run %s: %zu particles, %d buckets, dt = %.3g s, exchange every "
                 "%d steps, %.3f s at %.1f Hz%s\n", S->name, dem_particle_count(d), nb, dt,
-                cs.exchange_every, duration, f0[0],
+                cs.exchange_every, duration, f_Hz,
                 S->G_scale != 1 ? " (particle stiffness scaled, see summary)" : "");
     double bed_top = NAN, bed_depth = NAN, bed_swept = 0, bed_kg = 0;
     const double r_sweep = hypot(r + (S->parametric_bucket ? S->bucket.rear_offset_m +

@@ -5,6 +5,7 @@
  * loop of `elevsim run`, cpl/sim.h) of that case with the effects switched on in its drive
  * train: particles in the machine, the header says the case's filling, and the head-shaft
  * torque is written so that `elevsim calibrate` can replay it as the known load. */
+#include "case_setup.h"
 #include "cmd.h"
 
 #include <math.h>
@@ -173,16 +174,8 @@ static int synth_coupled(mdl_ctx *m, mdl_synth_spec *s, const char *case_path, d
         drive_ctx_free(&drv);
         goto out;
     }
-    cpl_settings cs = cpl_settings_default();
-    cs.exchange_every = S->exchange_every;
-    cs.bucket_material = S->bucket_material;
-    cs.bucket_vert = S->bucket_vert, cs.bucket_nv = S->bucket_nv;
-    cs.bucket_tri = S->bucket_tri, cs.bucket_nt = S->bucket_nt;
-    cs.borrow_dem = 1;
-    if (S->drum_first_part >= 0) {
-        cs.drum_part[0] = S->drum_first_part + MDL_DRUM_BOOT;
-        cs.drum_part[1] = S->drum_first_part + MDL_DRUM_HEAD;
-    }
+    cpl_settings cs = cmd_case_cpl_settings(S);
+    cs.prescribed_speed_m_s = 0; /* a recording is of the coupled machine */
     rc = cpl_sim_create(mdl_elevator_case_get_dem(ec), drv, &cs, &sim);
     if (!rc) rc = cpl_sim_init(sim);
     if (rc) {

@@ -25,6 +25,7 @@
 #include <drive/ctx.h>
 #include <mdl/elevator.h>
 
+#include "case_setup.h"
 #include "cmd.h"
 
 #ifndef M_PI
@@ -241,16 +242,9 @@ static int run_point(const opts *op, point *pt)
         rc = 1;
     }
     if (!rc) {
-        cpl_settings cs = cpl_settings_default();
-        cs.exchange_every = op->exchange_every > 0 ? op->exchange_every : S->exchange_every;
-        cs.bucket_material = S->bucket_material;
-        cs.bucket_vert = S->bucket_vert, cs.bucket_nv = S->bucket_nv;
-        cs.bucket_tri = S->bucket_tri, cs.bucket_nt = S->bucket_nt;
-        cs.borrow_dem = 1;
-        if (S->drum_first_part >= 0) {
-            cs.drum_part[0] = S->drum_first_part + MDL_DRUM_BOOT;
-            cs.drum_part[1] = S->drum_first_part + MDL_DRUM_HEAD;
-        }
+        cpl_settings cs = cmd_case_cpl_settings(S);
+        cs.prescribed_speed_m_s = 0; /* the bucket rides on the belt of the drive */
+        if (op->exchange_every > 0) cs.exchange_every = op->exchange_every;
         if (cpl_sim_create(d, drv, &cs, &sim) || cpl_sim_init(sim)) {
             fprintf(stderr, "elevsim sweep discharge: %s\n", cpl_sim_errmsg(sim));
             rc = 1;

@@ -1,0 +1,64 @@
+/* case_setup.c: the coupled sim's parts as every subcommand builds them from an elevator case
+ * (case_setup.h). */
+#include "case_setup.h"
+
+#include <stdio.h>
+#include <string.h>
+
+#include <sys/stat.h>
+
+#include <mdl/machine.h>
+
+cpl_settings cmd_case_cpl_settings(const mdl_elevator_settings *S)
+{
+    cpl_settings cs = cpl_settings_default();
+    cs.exchange_every = S->exchange_every;
+    cs.bucket_material = S->bucket_material;
+    cs.bucket_vert = S->bucket_vert, cs.bucket_nv = S->bucket_nv;
+    cs.bucket_tri = S->bucket_tri, cs.bucket_nt = S->bucket_nt;
+    cs.prescribed_speed_m_s = S->prescribed_speed_m_s;
+    cs.borrow_dem = 1;
+    cs.wear_buckets = S->wear_buckets; /* the case's `wear:` section */
+    cs.wear_k_w = S->wear_k_w, cs.wear_hardness_Pa = S->wear_hardness_Pa;
+    if (S->drum_first_part >= 0) {
+        cs.drum_part[0] = S->drum_first_part + MDL_DRUM_BOOT;
+        cs.drum_part[1] = S->drum_first_part + MDL_DRUM_HEAD;
+    }
+    return cs;
+}
+
+int cmd_case_drive(const char *cmd, const char *case_path, mdl_ctx *m,
+                   const mdl_elevator_settings *S, const drive_params *P, double f_Hz,
+                   double v0_m_s, drive_ctx **out)
+{
+    drive_ctx *drv = NULL;
+    int rc = drive_ctx_create(P, &drv);
+    const double t0[1] = {0}, f0[1] = {f_Hz};
+    if (!rc) rc = drive_set_schedule(drv, 1, t0, f0);
+    if (!rc && v0_m_s > 0) rc = drive_set_initial_speed(drv, v0_m_s);
+    int eff = 0; /* the machine effects report through the models context */
+    if (!rc) rc = eff = mdl_machine_effects_apply(m, &S->machine_effects, drv);
+    if (rc) {
+        fprintf(stderr, "%s: %s: drive: %s\n", cmd, case_path,
+                eff || !drv ? mdl_ctx_errmsg(m) : drive_ctx_errmsg(drv));
+        drive_ctx_free(&drv);
+        return 1;
+    }
+    *out = drv;
+    return 0;
+}
+
+void cmd_case_prefix(const mdl_elevator_settings *S, const char *out_prefix, char *prefix,
+                     size_t n)
+{
+    if (out_prefix) snprintf(prefix, n, "%s", out_prefix);
+    else if (S->run->output_prefix) snprintf(prefix, n, "%s", S->run->output_prefix);
+    else snprintf(prefix, n, "%s", S->name);
+    char dir[4096];
+    snprintf(dir, sizeof dir, "%s", prefix);
+    char *sl = strrchr(dir, '/');
+    if (sl && sl != dir) {
+        *sl = 0;
+        mkdir(dir, 0777); /* exists already: fine; other failures show at the first write */
+    }
+}
