@@ -473,7 +473,10 @@ int drive_ctx_init(drive_ctx *ctx)
             return DRIVE_FAIL(c, DRIVE_E_NOMEM, "band preconditioner");
         if (!fl) fl = CVodeSetPreconditioner(c->cv, pc_setup, pc_solve);
     } else { /* DRIVE_LS_KLU */
-        if (drive_jac_create(c)) return DRIVE_FAIL(c, DRIVE_E_NOMEM, "sparse Jacobian workspace");
+        int jrc = drive_jac_create(c);
+        if (jrc)
+            return DRIVE_FAIL(c, jrc, jrc == DRIVE_E_NOMEM ? "sparse Jacobian workspace"
+                                                           : "sparse Jacobian pattern exceeds its computed size");
         c->A = SUNSparseMatrix(c->n_state, c->n_state, 16 * (sunindextype)c->n_state, CSC_MAT, c->sun);
         c->LS = c->A ? SUNLinSol_KLU(c->y, c->A, c->sun) : NULL;
         if (!c->A || !c->LS) return DRIVE_FAIL(c, DRIVE_E_NOMEM, "sparse matrix/KLU");
@@ -714,6 +717,7 @@ int drive_get_solver_stats(const drive_ctx *ctx, drive_solver_stats *o)
     sunrealtype h = 0;
     CVodeGetLastStep(cv, &h);
     o->last_step_s = h;
+    drive_jac_size(ctx, &o->jac_nnz, &o->jac_capacity);
     return DRIVE_OK;
 }
 

@@ -129,6 +129,8 @@ int drive_jac_linsys(double t, N_Vector y, N_Vector fy, SUNMatrix A, sunbooleant
                      sunbooleantype *jcur, double gamma, void *user, N_Vector t1, N_Vector t2,
                      N_Vector t3);
 void drive_jac_free(drive_ctx *ctx);
+/* Entries of the sparse Jacobian's pattern and its allocation (0, 0 without the workspace). */
+void drive_jac_size(const drive_ctx *ctx, long *nnz, long *cap);
 /* Give a serial N_Vector compiled kernels (nvec_fast.c); clones inherit them. */
 void drive_nvec_fast(N_Vector v);
 /* Index of node i's (s, v) pair in the state: folded order keeps loop neighbours close. */

@@ -79,7 +79,7 @@ static int ring_dist(int a, int b, int N)
     return d < N - d ? d : N - d;
 }
 
-static void build_pattern(const drive_ctx *c, struct drive_jac *j);
+static int build_pattern(const drive_ctx *c, struct drive_jac *j);
 
 int drive_jac_create(drive_ctx *ctx)
 {
@@ -88,9 +88,16 @@ int drive_jac_create(drive_ctx *ctx)
     if (!j) return DRIVE_E_NOMEM;
     ctx->jac = j;
     j->n = n;
-    /* 2N node columns: 4 node rows + 3 scalar rows (8 with slack); 4M span columns: 4 rows;
-     * scalar (and dq motor) columns: all rows but the energy flows; energy columns: diagonal */
-    j->cap = 2 * N * 8 + 4 * 4 * ctx->M + (ctx->off_q - ctx->off_s) * ctx->off_q + NQ;
+    /* The pattern's entry count, exactly (build_pattern; N >= 3 and M >= 2, which
+     * drive_ctx_create enforces with N >= 8):
+     *  - 2N node columns of 7: s_i, v_{i-1}, v_i, v_{i+1} and the 3 scalar rows (the s column's
+     *    own row is s_i, the v column's is v_i);
+     *  - 4M span columns, per leg and component 4 rows in the interior (w_j or w_j' row, and the
+     *    accelerations of j-1, j, j+1) and 3 at the two ends: 4 (4M - 2) = 16M - 8;
+     *  - scalar (and dq motor) columns: every row but the energy flows; energy columns: diagonal.
+     * Earlier estimates (8M for the span columns) overran the allocation for N < 4M - 4, i.e.
+     * at N = 40..80 with the default 24 span points. build_pattern checks the count. */
+    j->cap = 14 * N + 16 * ctx->M - 8 + (ctx->off_q - ctx->off_s) * ctx->off_q + NQ;
     j->colour = calloc((size_t)N, sizeof(int));
     j->colptr = calloc((size_t)n + 1, sizeof(int));
     j->rowind = malloc((size_t)j->cap * sizeof(int));
@@ -117,7 +124,7 @@ int drive_jac_create(drive_ctx *ctx)
             }
         }
     }
-    build_pattern(ctx, j);
+    if (build_pattern(ctx, j)) return DRIVE_E_INTERNAL; /* a capacity bug, not an input error */
     return DRIVE_OK;
 }
 
@@ -133,40 +140,56 @@ static void sort_ints(int *a, int n)
     }
 }
 
-/* Append row r to the column being built unless it is there already. */
-static void add_row(struct drive_jac *j, int c0, int r)
+/* Append row r to the column being built unless it is there already; 1 if the allocation is
+ * full (the entry is then not written). */
+static int add_row(struct drive_jac *j, int c0, int r)
 {
     for (int k = c0; k < j->nnz; k++)
-        if (j->rowind[k] == r) return;
+        if (j->rowind[k] == r) return 0;
+    if (j->nnz >= j->cap) return 1;
     j->rowind[j->nnz++] = r;
+    return 0;
 }
 
-static void build_pattern(const drive_ctx *c, struct drive_jac *j)
+/* The fixed CSC pattern. 0, or 1 if it does not fit j->cap (then drive_jac_create fails rather
+ * than writing past the arrays). */
+static int build_pattern(const drive_ctx *c, struct drive_jac *j)
 {
+    int full = 0;
     int N = c->N, M = c->M, ow = c->off_w, os = c->off_s, oq = c->off_q;
     j->nnz = 0;
     for (int col = 0; col < j->n; col++) {
         int c0 = j->colptr[col] = j->nnz;
         if (col < ow) {
             int i = drive_slot_node(N, col / 2);
-            add_row(j, c0, 2 * drive_slot(N, i));
-            add_row(j, c0, col);
-            for (int d = -1; d <= 1; d++) add_row(j, c0, 2 * drive_slot(N, (i + d + N) % N) + 1);
-            add_row(j, c0, os + S_WM);
-            add_row(j, c0, os + S_WB);
-            add_row(j, c0, os + S_UD);
+            full |= add_row(j, c0, 2 * drive_slot(N, i));
+            full |= add_row(j, c0, col);
+            for (int d = -1; d <= 1; d++) full |= add_row(j, c0, 2 * drive_slot(N, (i + d + N) % N) + 1);
+            full |= add_row(j, c0, os + S_WM);
+            full |= add_row(j, c0, os + S_WB);
+            full |= add_row(j, c0, os + S_UD);
         } else if (col < os) {
             int idx = (col - ow) / 2, jj = idx % M;
-            add_row(j, c0, ow + 2 * idx);
+            full |= add_row(j, c0, ow + 2 * idx);
             for (int d = -1; d <= 1; d++)
-                if (jj + d >= 0 && jj + d < M) add_row(j, c0, ow + 2 * (idx + d) + 1);
+                if (jj + d >= 0 && jj + d < M) full |= add_row(j, c0, ow + 2 * (idx + d) + 1);
         } else if (col < oq) {
+            if (j->nnz + oq > j->cap) return 1;
             for (int r = 0; r < oq; r++) j->rowind[j->nnz++] = r;
         } else
-            add_row(j, c0, col);
+            full |= add_row(j, c0, col);
+        if (full) return 1;
         sort_ints(j->rowind + c0, j->nnz - c0);
     }
     j->colptr[j->n] = j->nnz;
+    return 0;
+}
+
+void drive_jac_size(const drive_ctx *ctx, long *nnz, long *cap)
+{
+    const struct drive_jac *j = ctx->jac;
+    *nnz = j ? j->nnz : 0;
+    *cap = j ? j->cap : 0;
 }
 
 /* Position of entry (r, col) in the pattern (it must be there). */

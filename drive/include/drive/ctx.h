@@ -129,6 +129,8 @@ typedef struct {
     long lin_setups;       /* linear solver setups (factorisations) */
     int last_order;        /* BDF order of the last step */
     double last_step_s;    /* size of the last step */
+    long jac_nnz;          /* klu: entries of the sparse Jacobian's fixed pattern (else 0) */
+    long jac_capacity;     /* klu: entries allocated for it (the count is computed exactly) */
 } drive_solver_stats;
 /* Fill *out with the integrator counters. DRIVE_OK, or DRIVE_E_INPUT before drive_ctx_init. */
 int drive_get_solver_stats(const drive_ctx *ctx, drive_solver_stats *out);
