@@ -74,10 +74,24 @@ int mdl_casing_check(mdl_ctx *ctx, const mdl_casing *c, double r, double H, doub
         return MDL_FAIL(ctx, MDL_E_INPUT, "casing: boot_floor_z_m = %g and roof_z_m = %g must "
                         "clear the buckets' sweep (radius %g m about each drum axis)",
                         c->boot_floor_z_m, c->roof_z_m, sweep);
-    if (!(c->boot_floor_half_m > 0 && c->boot_floor_half_m < c->outer_x_m))
+    if (c->boot_clearance_m <= 0 &&
+        !(c->boot_floor_half_m > 0 && c->boot_floor_half_m < c->outer_x_m))
         return MDL_FAIL(ctx, MDL_E_INPUT, "casing.boot_floor_half_m = %g: must be in (0, "
                         "outer_x_m = %g)", c->boot_floor_half_m, c->outer_x_m);
-    {   /* the slopes lie on the lines z -+ x = zf - b: distance |zf - b| / sqrt 2 from the axis */
+    if (!(c->boot_clearance_m >= 0 && c->boot_clearance_m < 0.1))
+        return MDL_FAIL(ctx, MDL_E_INPUT, "casing.boot_clearance_m = %g: must be in [0, 0.1) m "
+                        "(0: flat boot floor)", c->boot_clearance_m);
+    if (c->boot_clearance_m > 0) {
+        /* trough of radius -zf about the boot axis; its slopes start at the rim (+-R, 0), the
+         * point of each slope nearest to the axis, so R > sweep is the whole clearance test */
+        const double R = -c->boot_floor_z_m;
+        if (fabs(R - sweep - c->boot_clearance_m) > 1e-9)
+            return MDL_FAIL(ctx, MDL_E_INPUT, "casing: boot trough radius %g m must be the "
+                            "sweep %g m + boot_clearance_m %g m", R, sweep, c->boot_clearance_m);
+        if (!(c->outer_x_m > R))
+            return MDL_FAIL(ctx, MDL_E_INPUT, "casing.outer_x_m = %g: must lie outside the boot "
+                            "trough (radius %g m)", c->outer_x_m, R);
+    } else {   /* the slopes lie on the lines z -+ x = zf - b: distance |zf - b| / sqrt 2 */
         const double b = c->boot_floor_half_m, zf = c->boot_floor_z_m;
         const double dl = fabs(zf - b) / sqrt(2.0);
         if (dl <= sweep)
@@ -131,6 +145,35 @@ static int slab(dem_ctx *d, const mdl_casing *c, double x0, double z0, double x1
     return rc;
 }
 
+/* The boot trough: the lower half of a cylinder of radius R about the boot drum axis (along
+ * y), across the full width, as a trimesh of TROUGH_N flat strips (chord sag R (1 - cos(pi /
+ * 2N)) = 0.12 mm at R = 0.22 m; the strips meet at 3.75 deg, inside the solver's smooth angle,
+ * so a sphere on a strip edge gets one contact). Normals point to the axis (the particles'
+ * side). */
+enum { TROUGH_N = 48 };
+static int trough(dem_ctx *d, const mdl_casing *c, double R, int mat, int *part)
+{
+    double v[3 * 2 * (TROUGH_N + 1)];
+    int t[3 * 2 * TROUGH_N];
+    const double Y = c->half_width_m + c->wall_m;
+    for (int k = 0; k <= TROUGH_N; k++) { /* phi from pi (x = -R, z = 0) to 2 pi (x = +R) */
+        const double phi = M_PI * (1.0 + (double)k / TROUGH_N);
+        const double x = k == 0 ? -R : k == TROUGH_N ? R : R * cos(phi);
+        const double z = k == 0 || k == TROUGH_N ? 0 : R * sin(phi);
+        const double a[6] = {x, -Y, z, x, Y, z};
+        memcpy(v + 6 * k, a, sizeof a);
+    }
+    for (int k = 0; k < TROUGH_N; k++) { /* (a_k, a_k+1, b_k), (a_k+1, b_k+1, b_k) */
+        const int a0 = 2 * k, b0 = 2 * k + 1, a1 = 2 * k + 2, b1 = 2 * k + 3;
+        const int tri[6] = {a0, a1, b0, a1, b1, b0};
+        memcpy(t + 6 * k, tri, sizeof tri);
+    }
+    const double pos[3] = {0, 0, 0}, I[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+    int rc = dem_part_create_trimesh(d, v, 2 * (TROUGH_N + 1), t, 2 * TROUGH_N, mat, part);
+    if (!rc) rc = dem_part_set_pose(d, *part, pos, I);
+    return rc;
+}
+
 int mdl_casing_build(mdl_ctx *ctx, const mdl_casing *c, dem_ctx *d, int walls, int covers,
                      int *first)
 {
@@ -139,7 +182,11 @@ int mdl_casing_build(mdl_ctx *ctx, const mdl_casing *c, dem_ctx *d, int walls, i
     const double pn[3] = {0, -W, 0}, nn[3] = {0, 1, 0}, pp[3] = {0, W, 0}, np[3] = {0, -1, 0};
     if (!rc) rc = dem_part_create_plane(d, pn, nn, covers, &p[MDL_CASING_COVER_NEG_Y]);
     if (!rc) rc = dem_part_create_plane(d, pp, np, covers, &p[MDL_CASING_COVER_POS_Y]);
-    if (!rc) rc = slab(d, c, -X, zf, X, zf, 0, 1, walls, &p[MDL_CASING_BOOT_FLOOR]);
+    if (c->boot_clearance_m > 0) {
+        if (!rc) rc = trough(d, c, -zf, walls, &p[MDL_CASING_BOOT_FLOOR]);
+    } else if (!rc) {
+        rc = slab(d, c, -X, zf, X, zf, 0, 1, walls, &p[MDL_CASING_BOOT_FLOOR]);
+    }
     if (!rc) rc = slab(d, c, -X, zf, -X, c->feed_opening_z_m[0], 1, 0, walls,
                        &p[MDL_CASING_UP_OUTER_LOW]);
     if (!rc) rc = slab(d, c, -X, c->feed_opening_z_m[1], -X, zr, 1, 0, walls,
@@ -171,11 +218,14 @@ int mdl_casing_build(mdl_ctx *ctx, const mdl_casing *c, dem_ctx *d, int walls, i
         rc = slab(d, c, x0, z0, x1, z1, sin(c->discharge_angle_rad),
                   cos(c->discharge_angle_rad), walls, &p[MDL_CASING_DISCHARGE_CHUTE]);
     }
-    { /* boot slopes at 45 deg from the floor edges up to the outer walls */
-        const double b = c->boot_floor_half_m, zs = zf + (X - b);
+    { /* boot slopes at 45 deg from the floor edges (the trough's rim) up to the outer walls:
+         * material thrown out of the buckets onto them slides back (45 deg > the friction
+         * angle atan 0.44 = 24 deg of Table 6.2's ABS on steel) */
+        const double b = c->boot_clearance_m > 0 ? -zf : c->boot_floor_half_m;
+        const double z0 = c->boot_clearance_m > 0 ? 0 : zf, zs = z0 + (X - b);
         const double s2 = sqrt(0.5);
-        if (!rc) rc = slab(d, c, -X, zs, -b, zf, s2, s2, walls, &p[MDL_CASING_BOOT_SLOPE_NEG_X]);
-        if (!rc) rc = slab(d, c, b, zf, X, zs, -s2, s2, walls, &p[MDL_CASING_BOOT_SLOPE_POS_X]);
+        if (!rc) rc = slab(d, c, -X, zs, -b, z0, s2, s2, walls, &p[MDL_CASING_BOOT_SLOPE_NEG_X]);
+        if (!rc) rc = slab(d, c, b, z0, X, zs, -s2, s2, walls, &p[MDL_CASING_BOOT_SLOPE_POS_X]);
     }
     if (rc) return MDL_FAIL(ctx, MDL_E_INPUT, "casing: %s", dem_ctx_errmsg(d));
     *first = p[0];

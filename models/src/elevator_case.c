@@ -253,6 +253,19 @@ static int read_case(mdl_ctx *m, mdl_elevator_case *c, const char *path, mdl_nod
                                  ? c->s.bucket.rear_offset_m + c->s.bucket.projection_m
                                  : 0.072;
         const double hb = c->s.parametric_bucket ? c->s.bucket.height_m : 0.070;
+        if (cs && (rc = mdl_node_get_double(m, cs, "boot_clearance_m", 0, 0, 0.1,
+                                            &cas.boot_clearance_m)))
+            return rc;
+        if (cas.boot_clearance_m > 0) { /* trough about the boot axis (mdl_casing) */
+            char where[256];
+            if (mdl_node_child(cs, "boot_floor_z_m"))
+                return MDL_FAIL(m, MDL_E_INPUT, "%s: casing.boot_floor_z_m: not with "
+                                "boot_clearance_m (the trough radius sets the floor)",
+                                mdl_node_where(mdl_node_child(cs, "boot_floor_z_m"), where,
+                                               sizeof where));
+            cas.boot_floor_z_m = -(sqrt((r + reach) * (r + reach) + hb * hb) +
+                                   cas.boot_clearance_m);
+        }
         if ((rc = mdl_casing_check(m, &cas, r, H, reach, hb)) ||
             (rc = mdl_casing_build(m, &cas, d, c->s.casing_material, c->s.cover_material,
                                    &c->s.casing_first_part)))

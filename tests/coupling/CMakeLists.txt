@@ -7,6 +7,7 @@ elevsim_add_test(cpl.exchange_interval.m10_matches_m1 exchange_interval.c LIBS e
 elevsim_add_test(cpl.consistency.stiff_belt_loads_equal_prescribed consistency.c
   LIBS elevsim_coupling TIMEOUT 900)
 elevsim_add_test(mdl.casing.buckets_clear_all_walls casing_clearance.c LIBS elevsim_coupling)
+elevsim_add_test(mdl.casing.boot_trough_follows_bucket_sweep scooping_boot.c LIBS elevsim_coupling)
 elevsim_add_test(mdl.elevator_case.reads_default_and_names_errors elevator_case.c
   LIBS elevsim_coupling)
 # Validation against the book (long: hours on 2 cores; ctest -L long).

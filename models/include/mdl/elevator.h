@@ -49,6 +49,12 @@ typedef struct {
     double discharge_length_m;
     double discharge_angle_rad; /* inclination, falling away from the belt */
     double wall_m;            /* wall (box) thickness */
+    double boot_clearance_m;  /* 0: the flat floor and slopes above. > 0: a boot shaped to the
+                                 buckets' path: the floor part is a half-cylinder trough (a
+                                 trimesh) about the boot drum axis, radius = the rim corner's
+                                 sweep + this clearance, and the two slope parts rise at 45 deg
+                                 from its rim (z = 0, x = +-radius) to the outer walls;
+                                 boot_floor_z_m is then -radius and boot_floor_half_m unused */
 } mdl_casing;
 
 /* The [assumed] casing of the validation elevator for drum radius r and head height H (see
