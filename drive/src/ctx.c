@@ -1,13 +1,15 @@
 /* drive_ctx: lifecycle, setters, getters and the CVODE integration (BDF, Newton; linear solver
- * SPGMR with a banded difference-quotient preconditioner, or banded direct).
+ * sparse direct KLU with the coloured Jacobian of jac.c, or SPGMR with a banded
+ * difference-quotient preconditioner).
  *
- * Why a preconditioned Krylov solver by default: the belt nodes are ordered so that loop
- * neighbours are close in the state (bandwidth 5), but the drum speeds couple, through the stiff
- * regularised friction, to whichever nodes are on the wraps at the moment - rows and columns
- * far outside any band. A banded direct solve drops those couplings, and Newton then converges
- * slowly (the stuck belt and its drum move as one, and the dropped entries are what says so).
- * GMRES on the band-preconditioned system recovers them in a few iterations: the preconditioned
- * operator is the identity plus a low-rank part from the few drum/take-up states. */
+ * Why no banded direct solver: the belt nodes are ordered so that loop neighbours are close in
+ * the state (bandwidth 5), but the drum speeds couple, through the stiff regularised friction,
+ * to whichever nodes are on the wraps at the moment - rows and columns far outside any band. A
+ * banded direct solve drops those couplings, and Newton then does not converge in practice (the
+ * stuck belt and its drum move as one, and the dropped entries are what says so): 0.2 s of
+ * start-up did not finish in 60 s, so "band" was removed. GMRES on the band-preconditioned
+ * system recovers them in a few iterations (the preconditioned operator is the identity plus a
+ * low-rank part from the few drum/take-up states); KLU holds them in its pattern. */
 #include "drive_impl.h"
 
 #include <math.h>
@@ -452,12 +454,7 @@ int drive_ctx_init(drive_ctx *ctx)
     char fb[64];
     if (fl) return DRIVE_FAIL(c, DRIVE_E_INTERNAL, "CVODE setup: %s", flag_name(fl, fb, sizeof fb));
     int bw = 5; /* folded node order: neighbours within 2 slots of (s, v) pairs */
-    if (p->linsol == DRIVE_LS_BAND) {
-        c->A = SUNBandMatrix(c->n_state, bw, bw, c->sun);
-        c->LS = SUNLinSol_Band(c->y, c->A, c->sun);
-        if (!c->A || !c->LS) return DRIVE_FAIL(c, DRIVE_E_NOMEM, "band matrix/solver");
-        fl = CVodeSetLinearSolver(c->cv, c->LS, c->A);
-    } else if (p->linsol == DRIVE_LS_GMRES_BANDPRE) {
+    if (p->linsol == DRIVE_LS_GMRES_BANDPRE) {
         c->LS = SUNLinSol_SPGMR(c->y, SUN_PREC_LEFT, 20, c->sun);
         if (!c->LS) return DRIVE_FAIL(c, DRIVE_E_NOMEM, "SPGMR");
         /* classical Gram-Schmidt: one fused dot-product sweep per iteration instead of k */
@@ -709,8 +706,7 @@ int drive_get_solver_stats(const drive_ctx *ctx, drive_solver_stats *o)
     CVodeGetNumLinIters(cv, &o->linear_iters);
     long nj = 0;
     if (ctx->p.linsol == DRIVE_LS_GMRES_BANDPRE) CVodeGetNumPrecEvals(cv, &nj);
-    else if (ctx->p.linsol == DRIVE_LS_KLU) nj = ctx->n_jac;
-    else CVodeGetNumJacEvals(cv, &nj);
+    else nj = ctx->n_jac; /* klu */
     o->jac_evals = nj;
     CVodeGetNumLinSolvSetups(cv, &o->lin_setups);
     CVodeGetLastOrder(cv, &o->last_order);

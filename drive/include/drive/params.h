@@ -15,11 +15,12 @@ typedef enum {
 } drive_takeup_kind;
 
 /* Linear solver inside CVODE's Newton iteration, selected by name (machine file key
- * numerics.linear_solver). One line per solver: enum tag, name, summary. */
+ * numerics.linear_solver). One line per solver: enum tag, name, summary. (A banded direct
+ * solver, "band", was removed: the drum and take-up states couple to whichever nodes are on the
+ * wraps, outside any band, and without those entries Newton did not converge.) */
 #define DRIVE_LINSOL_LIST(X)                                                                     \
     X(GMRES_BANDPRE, "gmres-bandpre",                                                            \
       "SPGMR, banded difference-quotient preconditioner (drum/take-up coupling left to GMRES)")  \
-    X(BAND, "band", "banded direct, difference-quotient Jacobian (drops the drum coupling)")      \
     X(KLU, "klu", "sparse direct (KLU), coloured difference-quotient Jacobian with the drum, "    \
                   "take-up and span-tension couplings (default)")
 typedef enum {
@@ -34,7 +35,7 @@ const char *drive_linsol_name(drive_linsol ls);
 /* One-line summary of linear solver ls ("" if out of range); a static string. */
 const char *drive_linsol_summary(drive_linsol ls);
 /* Look up a linear solver by name: DRIVE_OK and *out set, or DRIVE_E_INPUT (unknown name; the
- * known names are "gmres-bandpre", "band", "klu"). */
+ * known names are "gmres-bandpre", "klu"). */
 int drive_linsol_find(const char *name, drive_linsol *out);
 
 /* Induction motor model, selected by name (machine file key motor.model). One line per model:
