@@ -1,18 +1,21 @@
 /* Validation (long): the extra electric input due to scooping a SETTLED 10 000-sphere boot at
- * 0.39 and 1.58 m/s against the book (ch. 11: about 6 W and 143 W, ratio 23.8).
- *  1. `elevsim run examples/validation-scooping-0.39.yaml --settle 0.6 --save-restart`: the
- *     bed settles for 0.6 s with the machine parked (the loose box of the case is still falling
- *     for ~0.3 s; kinetic energy after 0.6 s: 3e-5 J);
- *  2. from that restart, the coupled run at 0.39 m/s for 3.0 s and at 1.58 m/s for 2.0 s; mean
- *     electric power over whole bucket passages (period t_k / v: 0.565 s and 0.140 s) after the
- *     start: 4 passages at 0.39, 10 at 1.58 (T = argv[1] scales both durations);
+ * 0.39 and 1.58 m/s against the book (ch. 11: about 6 W and 143 W, ratio 23.8), in the boot
+ * SHAPED TO THE BUCKETS' PATH (examples/validation-scooping-boot-*.yaml: casing.boot_clearance_m
+ * 0.012, a half-cylinder trough of radius 0.221 m about the boot axis, [assumed]; the flat boot
+ * of the default casing lets 2 kg spread below the buckets, who then dig 17 mm only):
+ *  1. `elevsim run examples/validation-scooping-boot-0.39.yaml --settle 0.6 --save-restart`:
+ *     the bed settles for 0.6 s with the machine parked (surface z = -0.163 m: the sweep reaches
+ *     46 mm into it, 1.29 kg of the 2.01 kg lie in the swept annulus);
+ *  2. from that restart, the coupled run at 0.39 m/s for 2.4 s and at 1.58 m/s for 1.5 s; mean
+ *     electric power over whole bucket passages (pitch 0.2214 m / belt speed: 0.58 s and 0.144
+ *     s) counted back from the end: 4 at 0.39 (0.07-2.4 s), 6 at 1.58 (0.64-1.5 s); T =
+ *     argv[1] scales the durations and windows;
  *  3. the empty elevator's power at the same converter frequency over the same window (the drive
  *     train alone, same machine, no loads).
- * Asserts what must hold: each run's energy audit closes within 2 % of the electric input and
+ * Asserts what must hold: the settled bed reaches at least 30 mm into the buckets' sweep (what
+ * the shaped boot is for), each run's energy audit closes within 2 % of the electric input and
  * scooping adds input at both speeds, more at 1.58 m/s. The book's 6 W / 143 W / 23.8 are
- * printed, not asserted: our [assumed] boot (20 mm under the sweep, 45-degree slopes to the
- * walls 0.52 m apart) spreads 2 kg into a bed the buckets' sweep enters by ~17 mm only (the
- * summary's "boot bed" line; docs/coupled-run.md gives the figures and the reasons). */
+ * printed, not asserted (docs/coupled-run.md gives our figures and the reasons they differ). */
 #include <stdlib.h>
 #include <string.h>
 
@@ -92,10 +95,10 @@ int main(int argc, char **argv)
     const double scale = argc > 1 ? atof(argv[1]) : 1.0;
     const char *src = getenv("ELEVSIM_SOURCE_DIR"), *bin = getenv("ELEVSIM_BINARY_DIR");
     const double v[2] = {0.39, 1.58}, f[2] = {20, 80}, book[2] = {6, 143};
-    const double T[2] = {3.0 * scale, 2.0 * scale}, t0[2] = {0.74 * scale, 0.6 * scale};
+    const double T[2] = {2.4 * scale, 1.5 * scale}, t0[2] = {0.07 * scale, 0.64 * scale};
     char cmd[8192];
     snprintf(cmd, sizeof cmd,
-             "%s/elevsim run %s/examples/validation-scooping-0.39.yaml --settle 0.6 "
+             "%s/elevsim run %s/examples/validation-scooping-boot-0.39.yaml --settle 0.6 "
              "--save-restart scoop_settled.h5 --duration 0.001 --no-plots --quiet --out "
              "scoop_settle > scoop_settle.txt", bin, src);
     EXPECT_CODE(system(cmd), 0, "settling run");
@@ -105,7 +108,7 @@ int main(int argc, char **argv)
         snprintf(json, sizeof json, "scoop_%.2f_summary.json", v[i]);
         snprintf(csv, sizeof csv, "scoop_%.2f_series.csv", v[i]);
         snprintf(cmd, sizeof cmd,
-                 "%s/elevsim run %s/examples/validation-scooping-%.2f.yaml --restart "
+                 "%s/elevsim run %s/examples/validation-scooping-boot-%.2f.yaml --restart "
                  "scoop_settled.h5 --duration %g --no-plots --quiet --out scoop_%.2f > "
                  "scoop_%.2f.txt", bin, src, v[i], T[i], v[i], v[i]);
         EXPECT_CODE(system(cmd), 0, "elevsim run scooping from the settled bed");
@@ -119,6 +122,8 @@ int main(int argc, char **argv)
                csv_mean(csv, "fill_resistance_N", t0[i], T[i]) +
                    csv_mean(csv, "boot_resistance_N", t0[i], T[i]));
         EXPECT_TRUE(extra[i] > 0, "scooping adds electric input");
+        EXPECT_TRUE(json_num(json, "dig_depth_m") > 0.030,
+                    "the settled bed reaches > 30 mm into the buckets' sweep (shaped boot)");
         EXPECT_ABS(json_num(json, "relative"), 0, 0.02, "energy audit residual / electric in");
     }
     printf("ratio of the extra input 1.58 / 0.39 m/s: %.3g (book 23.8)\n", extra[1] / extra[0]);
