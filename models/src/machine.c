@@ -304,9 +304,15 @@ int mdl_machine_read(mdl_ctx *ctx, mdl_node *root, drive_params *p)
     if (nu) {
         rc = mdl_node_get_string(ctx, nu, "linear_solver", drive_linsol_name(p->linsol), &s);
         if (rc) return rc;
-        if (drive_linsol_find(s, &p->linsol)) /* names: drive/params.h, DRIVE_LINSOL_LIST */
-            return MDL_FAIL(ctx, MDL_E_INPUT, "%s: numerics.linear_solver = '%s': klu, band or gmres-bandpre",
-                            mdl_node_where(mdl_node_child(nu, "linear_solver"), wb, sizeof wb), s);
+        if (drive_linsol_find(s, &p->linsol)) { /* names: drive/params.h, DRIVE_LINSOL_LIST */
+            char known[256] = "";
+            for (int k = 0; k < DRIVE_LS_COUNT; k++)
+                snprintf(known + strlen(known), sizeof known - strlen(known), "%s%s",
+                         k ? ", " : "", drive_linsol_name((drive_linsol)k));
+            return MDL_FAIL(ctx, MDL_E_INPUT, "%s: numerics.linear_solver = '%s': one of %s",
+                            mdl_node_where(mdl_node_child(nu, "linear_solver"), wb, sizeof wb), s,
+                            known);
+        }
     }
     /* effects: checked here so that a bad section stops the load; applied to a drive_ctx by the
      * caller (mdl_machine_load_effects + mdl_machine_effects_apply) */
