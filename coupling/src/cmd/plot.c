@@ -7,6 +7,19 @@
 
 #include <plplot/plplot.h>
 
+void plot_page_open(const char *file, int w_px, int h_px)
+{
+    PLINT strm;
+    plmkstrm(&strm);
+    plsdev("pngcairo");
+    plsfnam(file);
+    plspage(0, 0, w_px, h_px, 0, 0);
+    plscolbg(255, 255, 255);
+    plscol0(15, 0, 0, 0);
+    plinit();
+    plcol0(15);
+}
+
 int plot_png(const char *path, const char *title, const char *xlabel, const char *ylabel,
              const plot_series *s, int ns, char *err, size_t errlen)
 {
@@ -34,15 +47,7 @@ int plot_png(const char *path, const char *title, const char *xlabel, const char
     if (dy <= 0) dy = fabs(y0) > 0 ? 0.1 * fabs(y0) : 1;
     y0 -= 0.05 * dy;
     y1 += 0.05 * dy;
-    PLINT strm;
-    plmkstrm(&strm);
-    plsdev("pngcairo");
-    plsfnam(path);
-    plspage(0, 0, 1000, 700, 0, 0);
-    plscolbg(255, 255, 255);
-    plscol0(15, 0, 0, 0);
-    plinit();
-    plcol0(15);
+    plot_page_open(path, 1000, 700);
     plenv(x0, x1, y0, y1, 0, 2);
     pllab(xlabel, ylabel, title);
     static const int cols[] = {1, 9, 3, 8, 12, 13};

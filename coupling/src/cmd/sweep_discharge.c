@@ -26,6 +26,7 @@
 #include <mdl/elevator.h>
 
 #include "case_setup.h"
+#include "plot.h"
 #include "cmd.h"
 
 #ifndef M_PI
@@ -79,15 +80,7 @@ static int head_png(const char *path, const cpl_discharge_image *im, double r, d
 {
     char tmp[4200];
     snprintf(tmp, sizeof tmp, "%s.tmp.png", path);
-    PLINT strm;
-    plmkstrm(&strm);
-    plsdev("pngcairo");
-    plsfnam(tmp);
-    plspage(0, 0, 800, 700, 0, 0);
-    plscolbg(255, 255, 255);
-    plscol0(15, 0, 0, 0);
-    plinit();
-    plcol0(15);
+    plot_page_open(tmp, 800, 700);
     plenv(-0.30, 0.30, H - 0.25, H + 0.30, 1, 0);
     pllab("x [m]", "z [m]", title);
     PLFLT cx[73], cz[73];
@@ -159,15 +152,7 @@ static int lines_png(const char *path, const char *title, const char *xl, const 
     x0 -= 0.03 * dx, x1 += 0.03 * dx;
     char tmp[4200];
     snprintf(tmp, sizeof tmp, "%s.tmp.png", path);
-    PLINT strm;
-    plmkstrm(&strm);
-    plsdev("pngcairo");
-    plsfnam(tmp);
-    plspage(0, 0, 1000, 700, 0, 0);
-    plscolbg(255, 255, 255);
-    plscol0(15, 0, 0, 0);
-    plinit();
-    plcol0(15);
+    plot_page_open(tmp, 1000, 700);
     plenv(x0, x1, y0, y1, 0, 2);
     pllab(xl, yl, title);
     for (int k = 0; k < nv; k++) {
