@@ -29,3 +29,6 @@ elevsim_add_test(cpl.wear.scooping_front_edge_wears_most_ch12 wear_scooping.c
 add_dependencies(t_cpl_wear_scooping_front_edge_wears_most_ch12 elevsim)
 elevsim_add_test(cpl.directflow.stream_drag_matches_eq_4_11_momentum stream_drag.c
   LIBS elevsim_coupling)
+# issue #4: a sphere squeezed between a driven sheet and a wall stays on its side (dem_part_set_sheet_side)
+elevsim_add_test(cpl.sheet.squeezed_sphere_stays_on_its_side_and_energy_closes sheet_squeeze.c
+  LIBS elevsim_coupling)

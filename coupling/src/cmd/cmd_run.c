@@ -19,6 +19,7 @@
 #include <cpl/output.h>
 #include <cpl/sim.h>
 #include <cpl/wear_map.h>
+#include <dem/diag.h>
 #include <dem/dem.h>
 #include <dem/io.h>
 #include <dem/part.h>
@@ -34,12 +35,14 @@ static void usage(void)
             "usage: elevsim run <case.yaml> [--duration S] [--exchange-every M] [--out PREFIX]\n"
             "                   [--record-every S] [--frequency HZ] [--speed M_S] [--no-plots]\n"
             "                   [--quiet] [--settle S] [--save-restart FILE] [--restart FILE]\n"
-            "                   [--takeup-force N]\n"
+            "                   [--takeup-force N] [--sheet-flip]\n"
             "  --settle S lets the particles settle for S s with the machine parked (buckets and\n"
             "  drums at rest, drive not advanced) before the coupled run; --save-restart writes\n"
             "  the settled DEM state (dem/io.h restart) and --restart starts from such a file\n"
             "  (same DEM case); the run's clock, energy audit and counters start there.\n"
             "  --takeup-force N overrides the machine's take-up force (coupled take-up sweep).\n"
+            "  --sheet-flip: mesh contacts follow the closest point to either side of a sheet\n"
+            "  (the contact before 2026-12-12, dem_part_set_sheet_side; for comparison only).\n"
             "  --frequency and --speed override the case's drive.frequency_Hz and\n"
             "  drive.initial_speed_m_s (speed sweeps); --prescribed V runs the buckets on the\n"
             "  rigid path at V m/s without the drive (the DEM-alone reference).\n"
@@ -303,6 +306,45 @@ static void plot(const char *path, const char *title, const char *ylab, const se
     free(x), free(y1), free(y2);
 }
 
+/* Name of DEM part `part` of the coupled case (casing part, drum, bucket k). */
+static const char *part_label(const mdl_elevator_settings *S, const cpl_sim *sim, int nb,
+                              int part, char *buf, size_t n)
+{
+    if (part < 0) return "none";
+    if (S->casing_first_part >= 0 && part >= S->casing_first_part &&
+        part < S->casing_first_part + MDL_CASING_N)
+        return mdl_casing_part_name(part - S->casing_first_part);
+    if (S->drum_first_part >= 0 && part == S->drum_first_part + MDL_DRUM_BOOT) return "boot drum";
+    if (S->drum_first_part >= 0 && part == S->drum_first_part + MDL_DRUM_HEAD) return "head drum";
+    for (int k = 0; k < nb; k++) {
+        int p = -1;
+        if (!cpl_sim_get_bucket_part(sim, k, &p) && p == part) {
+            snprintf(buf, n, "bucket %d", k);
+            return buf;
+        }
+    }
+    snprintf(buf, n, "part %d", part);
+    return buf;
+}
+
+/* Print the particles lost since *shown (stderr, as they happen). */
+static void report_losses(const mdl_elevator_settings *S, const cpl_sim *sim, int nb,
+                          dem_ctx *d, size_t *shown)
+{
+    const dem_diag_loss *L;
+    size_t n;
+    dem_diag_get_losses(d, &L, &n);
+    for (; *shown < n; (*shown)++) {
+        const dem_diag_loss *l = L + *shown;
+        char b[64];
+        fprintf(stderr, "\nelevsim run: particle %lld left the domain at t = %.5f s from "
+                "(%.4f, %.4f, %.4f) m at (%.3f, %.3f, %.3f) m/s; last touched %s at t = %.5f s\n",
+                (long long)l->id, l->t_s, l->pos_m[0], l->pos_m[1], l->pos_m[2], l->vel_m_s[0],
+                l->vel_m_s[1], l->vel_m_s[2], part_label(S, sim, nb, l->last_part, b, sizeof b),
+                l->last_part_t_s);
+    }
+}
+
 int cmd_run(int argc, char **argv)
 {
     const char *case_path = NULL, *out_prefix = NULL;
@@ -310,7 +352,7 @@ int cmd_run(int argc, char **argv)
            takeup = 0;
     const char *restart_in = NULL, *restart_out = NULL;
     long every = 0;
-    int plots = 1, quiet = 0;
+    int plots = 1, quiet = 0, sheet_flip = 0;
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--duration") && i + 1 < argc) duration = atof(argv[++i]);
         else if (!strcmp(argv[i], "--exchange-every") && i + 1 < argc) every = atol(argv[++i]);
@@ -325,6 +367,7 @@ int cmd_run(int argc, char **argv)
         else if (!strcmp(argv[i], "--restart") && i + 1 < argc) restart_in = argv[++i];
         else if (!strcmp(argv[i], "--save-restart") && i + 1 < argc) restart_out = argv[++i];
         else if (!strcmp(argv[i], "--no-plots")) plots = 0;
+        else if (!strcmp(argv[i], "--sheet-flip")) sheet_flip = 1;
         else if (!strcmp(argv[i], "--quiet")) quiet = 1;
         else if (!strcmp(argv[i], "-h") || !strcmp(argv[i], "--help")) {
             usage();
@@ -378,6 +421,11 @@ int cmd_run(int argc, char **argv)
         return 1;
     }
     dem_ctx *d0 = mdl_elevator_case_get_dem(ec);
+    for (int k = 0; sheet_flip && k < dem_part_count(d0); k++) { /* the contact before the fix */
+        int shape = -1;
+        if (!dem_part_get_shape(d0, k, &shape) && shape == DEM_PART_TRIMESH)
+            dem_part_set_sheet_side(d0, k, 0);
+    }
     if (restart_in) {
         if (dem_io_restart_read(d0, restart_in) || cpl_sim_rebase(sim)) {
             fprintf(stderr, "elevsim run: %s: restart %s: %s %s\n", case_path, restart_in,
@@ -436,6 +484,9 @@ int cmd_run(int argc, char **argv)
         drive_get_bucket_pose(drv, k, pos, NULL, NULL, NULL);
         tk.z_prev[k] = pos[2];
     }
+    size_t losses_shown = 0;
+    dem_energy de0;
+    dem_ctx_get_energy(d, &de0); /* elastic energy held in the contacts at the start */
     double bw_prev = 0, next_snap = 0, t = cpl_sim_get_time(sim);
     const double wall0 = cmd_wall_s();
     const int64_t step0 = dem_ctx_get_step(d);
@@ -493,9 +544,15 @@ int cmd_run(int argc, char **argv)
         const double wall = cmd_wall_s() - wall0;
         const double sps = (double)(dem_ctx_get_step(d) - step0) / fmax(wall, 1e-9);
         const double eta = wall / fmax(t, 1e-12) * (duration - t);
-        if (!quiet)
-            cmd_progress(10.0, "t = %.4f s of %.3f s | %.3g steps/s | %zu particles | P = %.1f W "
-                         "| ETA %.0f s", t, duration, sps, dem_particle_count(d), o.power_W, eta);
+        if (!quiet) {
+            dem_diag_contacts dc;
+            dem_diag_get_contacts(d, &dc);
+            report_losses(S, sim, nb, d, &losses_shown);
+            cmd_progress(10.0, "t = %.4f s of %.3f s | %.3g steps/s | %zu particles, %ld lost | "
+                         "P = %.1f W | overlap/R max %.3f part, %.3f pair | ETA %.0f s", t,
+                         duration, sps, dem_particle_count(d), dem_ctx_get_lost(d, NULL),
+                         o.power_W, dc.part_overlap_R, dc.pair_overlap_R, eta);
+        }
     }
     if (!quiet) fprintf(stderr, "\n");
     if (!rc && snap && (dem_io_snap_write(snap) || cpl_geom_write(geo))) rc = 1;
@@ -581,6 +638,35 @@ int cmd_run(int argc, char **argv)
            e.d_stored_particles_J, e.dissipated_drive_J, e.dissipated_dem_J, e.carried_out_J,
            e.residual_J,
            100 * e.relative, e.exchange_J, e.bucket_work_J);
+    dem_diag_contacts dc;
+    dem_diag_get_contacts(d, &dc);
+    dem_energy de1;
+    dem_ctx_get_energy(d, &de1);
+    printf("   elastic energy held in the contacts: %.4g J at the start, %.4g J at the end (part of "
+           "d(stored particles))\n", de0.elastic_J, de1.elastic_J);
+    const dem_diag_loss *L = NULL;
+    size_t nL = 0;
+    dem_diag_get_losses(d, &L, &nL);
+    char lb[64];
+    printf("   deepest contacts: sphere-part overlap %.4f R (%s, sphere %lld, t = %.5f s, at "
+           "(%.4f, %.4f, %.4f) m); sphere-sphere %.4f R (spheres %lld, %lld, t = %.5f s, at "
+           "(%.4f, %.4f, %.4f) m); contact-steps with a centre behind a sheet %ld\n",
+           dc.part_overlap_R, part_label(S, sim, nb, dc.part, lb, sizeof lb),
+           (long long)dc.part_id, dc.part_t_s, dc.part_pos_m[0], dc.part_pos_m[1],
+           dc.part_pos_m[2], dc.pair_overlap_R, (long long)dc.pair_id[0],
+           (long long)dc.pair_id[1], dc.pair_t_s, dc.pair_pos_m[0], dc.pair_pos_m[1],
+           dc.pair_pos_m[2], dc.behind_steps);
+    if (dc.behind_steps > 0)
+        printf("   first centre behind a sheet: sphere %lld on %s at t = %.5f s, (%.4f, %.4f, "
+               "%.4f) m\n", (long long)dc.behind_first_id,
+               part_label(S, sim, nb, dc.behind_first_part, lb, sizeof lb), dc.behind_first_t_s,
+               dc.behind_first_pos_m[0], dc.behind_first_pos_m[1], dc.behind_first_pos_m[2]);
+    for (size_t k = 0; k < nL; k++)
+        printf("   lost: particle %lld at t = %.5f s from (%.4f, %.4f, %.4f) m at (%.3f, %.3f, "
+               "%.3f) m/s, last touched %s at t = %.5f s\n", (long long)L[k].id, L[k].t_s,
+               L[k].pos_m[0], L[k].pos_m[1], L[k].pos_m[2], L[k].vel_m_s[0], L[k].vel_m_s[1],
+               L[k].vel_m_s[2], part_label(S, sim, nb, L[k].last_part, lb, sizeof lb),
+               L[k].last_part_t_s);
     printf("   wall time: DEM %.1f s, drive %.1f s, exchange %.2f s (%ld exchanges, %ld DEM steps, "
            "%ld neighbour-list builds)\n", tm.dem_s, tm.drive_s, tm.exchange_s, tm.n_exchanges,
            tm.n_dem_steps, dem_ctx_get_rebuilds(d));
@@ -627,13 +713,33 @@ int cmd_run(int argc, char **argv)
                 "\"d_stored_drive\": %.9g, \"d_stored_particles\": %.9g, \"dissipated_drive\": "
                 "%.9g, \"dissipated_dem\": %.9g, \"carried_out\": %.9g, \"bucket_work\": %.9g, "
                 "\"load_work\": %.9g, \"exchange\": %.9g, \"residual\": %.9g, \"relative\": "
-                "%.6g},\n  \"wall_s_split\": {\"dem\": %.6g, \"drive\": %.6g, \"exchange\": "
-                "%.6g},\n  \"cpu_s_split\": {\"dem\": %.6g, \"drive\": %.6g, \"exchange\": "
-                "%.6g},\n  \"cpu_s_loop\": %.6g,\n  \"wall_s_loop\": %.6g\n}\n",
+                "%.6g},\n",
                 e.electric_in_J, e.inserted_J, e.drum_work_J, e.d_stored_drive_J,
                 e.d_stored_particles_J, e.dissipated_drive_J, e.dissipated_dem_J, e.carried_out_J,
                 e.bucket_work_J,
-                e.load_work_J, e.exchange_J, e.residual_J, e.relative, tm.dem_s, tm.drive_s,
+                e.load_work_J, e.exchange_J, e.residual_J, e.relative);
+        fprintf(js, "  \"deepest_part_contact\": {\"overlap_R\": %.6g, \"part\": \"%s\", "
+                "\"sphere\": %lld, \"time_s\": %.9g, \"point_m\": [%.6g, %.6g, %.6g]},\n"
+                "  \"deepest_pair_contact\": {\"overlap_R\": %.6g, \"spheres\": [%lld, %lld], "
+                "\"time_s\": %.9g, \"point_m\": [%.6g, %.6g, %.6g]},\n"
+                "  \"behind_sheet_contact_steps\": %ld,\n  \"lost_particles\": [",
+                dc.part_overlap_R, part_label(S, sim, nb, dc.part, lb, sizeof lb),
+                (long long)dc.part_id, dc.part_t_s, dc.part_pos_m[0], dc.part_pos_m[1],
+                dc.part_pos_m[2], dc.pair_overlap_R, (long long)dc.pair_id[0],
+                (long long)dc.pair_id[1], dc.pair_t_s, dc.pair_pos_m[0], dc.pair_pos_m[1],
+                dc.pair_pos_m[2], dc.behind_steps);
+        for (size_t k = 0; k < nL; k++)
+            fprintf(js, "%s\n    {\"id\": %lld, \"time_s\": %.9g, \"position_m\": [%.6g, %.6g, "
+                    "%.6g], \"velocity_m_s\": [%.6g, %.6g, %.6g], \"last_part\": \"%s\", "
+                    "\"last_part_time_s\": %.9g}", k ? "," : "", (long long)L[k].id, L[k].t_s,
+                    L[k].pos_m[0], L[k].pos_m[1], L[k].pos_m[2], L[k].vel_m_s[0],
+                    L[k].vel_m_s[1], L[k].vel_m_s[2],
+                    part_label(S, sim, nb, L[k].last_part, lb, sizeof lb),
+                    isfinite(L[k].last_part_t_s) ? L[k].last_part_t_s : -1.0);
+        fprintf(js, "],\n  \"wall_s_split\": {\"dem\": %.6g, \"drive\": %.6g, \"exchange\": "
+                "%.6g},\n  \"cpu_s_split\": {\"dem\": %.6g, \"drive\": %.6g, \"exchange\": "
+                "%.6g},\n  \"cpu_s_loop\": %.6g,\n  \"wall_s_loop\": %.6g\n}\n",
+                tm.dem_s, tm.drive_s,
                 tm.exchange_s, tm.dem_cpu_s, tm.drive_cpu_s, tm.exchange_cpu_s, tm.total_cpu_s,
                 tm.total_s);
         fclose(js);

@@ -18,6 +18,7 @@
 #include <time.h>
 
 #include <dem/dem.h>
+#include <dem/diag.h>
 #include <dem/part.h>
 #include <drive/ctx.h>
 
@@ -225,13 +226,18 @@ static int bucket_place(cpl_sim *sim, int k, const bucket_state *b, double tau)
     return rc;
 }
 
+/* Energy stored in the particles: kinetic, rotational, potential and the elastic energy held
+ * in their contacts (with each other and with parts). The DEM's dissipation is what the
+ * contacts took and do not hold (dem_ctx_get_energy: W_parts_in - W_contacts - (U - U0)), so
+ * the held part U belongs to the store; without it the audit has a hole of U(end) - U(start):
+ * small for a loose bed, not for buckets digging a dense one (docs/coupled-run.md). */
 static double stored_particles(const dem_ctx *dem, double *diss, double *removed)
 {
     dem_energy e;
     dem_ctx_get_energy(dem, &e);
     if (diss) *diss = e.dissipated_J;
     if (removed) *removed = e.removed_J;
-    return e.kinetic_J + e.rotational_J + e.potential_J;
+    return e.kinetic_J + e.rotational_J + e.potential_J + e.elastic_J;
 }
 
 static double stored_drive(drive_ctx *d, drive_energy *e)
@@ -340,6 +346,7 @@ int cpl_sim_init(cpl_sim *sim)
      * (inserters fill at init and must see the drum where it will be) */
     if (drums_place(sim)) return fail(sim, CPL_E_INPUT, "drums: %s", dem_ctx_errmsg(sim->dem));
     rc = dem_ctx_init(sim->dem);
+    if (!rc) rc = dem_diag_enable(sim->dem, 1); /* the run's record: lost particles, overlaps */
     if (rc) return fail(sim, CPL_E_INPUT, "dem: %s", dem_ctx_errmsg(sim->dem));
     drive_energy de;
     sim->e0_drive = stored_drive(sim->drive, &de);
@@ -381,7 +388,10 @@ static int exchange(cpl_sim *sim, int m)
         for (int k = 0; k < nb && !rc; k++) rc = bucket_place(sim, k, &bs[k], (i + 1) * dt);
         if (rc) break;
         const double w1 = wall_now(), c1 = sample ? cpu_now() : 0;
-        rc = dem_ctx_step(sim->dem, 1);
+        /* diagnostics (dem/diag.h): lost particles, deepest overlaps; counted as DEM time */
+        rc = dem_diag_before_step(sim->dem);
+        if (!rc) rc = dem_ctx_step(sim->dem, 1);
+        if (!rc) rc = dem_diag_after_step(sim->dem);
         tdem += wall_now() - w1;
         if (sample) cdem += cpu_now() - c1;
         if (rc) break;
@@ -462,6 +472,7 @@ int cpl_sim_rebase(cpl_sim *sim)
     sim->e0_drive = stored_drive(sim->drive, &de);
     sim->e0_part = stored_particles(sim->dem, &sim->e0_diss, &sim->e0_removed);
     sim->bucket_work = sim->drum_work = sim->inserted = 0;
+    dem_diag_reset(sim->dem); /* the record starts with the run, as the audit */
     memset(sim->imp, 0, 6 * (size_t)sim->nb * sizeof *sim->imp);
     memset(sim->load, 0, 6 * (size_t)sim->nb * sizeof *sim->load);
     dem_particle_view v;

@@ -13,7 +13,11 @@
  *
  * Contact: the particle-particle law (dem_pair_set of the two materials) with the part rigid
  * and infinitely massive, R* = particle radius. A mesh is a two-sided surface, not a solid: a
- * sphere is pushed away from its nearest point, on whichever side its centre lies. Contacts of
+ * sphere touching it from either side is pushed away from its nearest point, back to the side
+ * the contact began on. A contact keeps that side while it lasts, so a sphere squeezed against a
+ * sheet until its centre passes the surface (overlap > radius) is still pushed back, as by the
+ * half-space of a plane, instead of being shot out on the far side (dem_part_set_sheet_side).
+ * Contacts of
  * one sphere with the triangles of one smooth or convex patch of a mesh are merged into one
  * (dem_part_set_smooth_angle); a sphere keeps at most 4 contacts with one part (the deepest).
  *
@@ -120,6 +124,18 @@ int dem_part_reset_triangle_work(dem_ctx *ctx, int part);
  * and vertices of a tessellated surface add no stiffness; triangles meeting at a sharper
  * concave edge (an inner corner) each keep a contact. Range [0, pi/2]. */
 int dem_part_set_smooth_angle(dem_ctx *ctx, int part, double angle_rad);
+
+/* Sheet side of a mesh part's contacts: 1 (default) a contact keeps the side of the surface it
+ * began on while it lasts. The closest point of a zero-thickness sheet is continuous as a
+ * sphere centre passes through the surface, but the direction c - q flips there: with keep = 0
+ * (the normal follows c - q, the behaviour before 2026-12-12) a sphere pressed into a sheet
+ * beyond overlap = radius is pushed out on the far side with the elastic energy of a contact
+ * at overlap ~ radius, an unphysical passage through the part (a bucket, a trough). With
+ * keep = 1 the signed distance is continued through the surface (overlap = radius + depth
+ * behind it, the half-space contact of a plane part), chosen each step as the sign that is
+ * continuous with the contact's previous signed distance. Diagnostics of such contacts:
+ * dem/diag.h. DEM_E_INPUT for a bad part or keep not 0/1; no effect on other shapes. */
+int dem_part_set_sheet_side(dem_ctx *ctx, int part, int keep);
 
 #ifdef __cplusplus
 }

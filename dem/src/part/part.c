@@ -71,8 +71,9 @@ void dem_parts_free(dem_ctx *ctx)
     dem_parts_scratch_free(P);
     void *arrs[] = {P->c_i, P->c_part, P->c_id, P->c_t0, P->c_nt, P->c_slot, P->c_act, P->ctri,
                     P->c_start, P->col, P->out, P->nout, P->touch_part, P->touch_tri, P->stash,
-                    P->coef};
+                    P->coef, P->c_sdist};
     for (size_t k = 0; k < sizeof arrs / sizeof arrs[0]; k++) free(arrs[k]);
+    dem_diag_free(&P->diag);
     free(P);
     ctx->parts = NULL;
     dCloseODE();
@@ -492,6 +493,15 @@ int dem_part_set_smooth_angle(dem_ctx *ctx, int part, double a)
     dem_part_rec *r = &ctx->parts->p[part];
     r->smooth_angle = a;
     if (r->shape == DEM_PART_TRIMESH) dem_mesh_join_flags(r);
+    return DEM_OK;
+}
+
+int dem_part_set_sheet_side(dem_ctx *ctx, int part, int keep)
+{
+    CHECK_PART(ctx, part);
+    if (keep != 0 && keep != 1)
+        return DEM_FAIL(ctx, DEM_E_INPUT, "part %d: sheet side %d: must be 0 or 1", part, keep);
+    ctx->parts->p[part].sheet_flip = !keep;
     return DEM_OK;
 }
 

@@ -239,6 +239,9 @@ static int add_cand(struct dem_parts *P, size_t i, int64_t id, int part, const u
         unsigned char *ca = realloc(P->c_act, nc * DEM_PSLOTS);
         if (!ca) return DEM_E_NOMEM;
         P->c_act = ca;
+        double *sd = realloc(P->c_sdist, nc * DEM_PSLOTS * sizeof *sd);
+        if (!sd) return DEM_E_NOMEM;
+        P->c_sdist = sd;
         P->cap_cand = nc;
     }
     if (dem_parts_grow((void **)&P->ctri, &P->cap_ctri, P->nctri + nt, sizeof *P->ctri))
@@ -252,6 +255,7 @@ static int add_cand(struct dem_parts *P, size_t i, int64_t id, int part, const u
     P->nctri += nt;
     memset(P->c_slot + e * DEM_PSLOTS * DEM_PSLOT_D, 0, DEM_PSLOTS * DEM_PSLOT_D * sizeof(double));
     memset(P->c_act + e * DEM_PSLOTS, 0, DEM_PSLOTS);
+    for (int q = 0; q < DEM_PSLOTS; q++) P->c_sdist[e * DEM_PSLOTS + q] = NAN;
     P->ncand = e + 1;
     return DEM_OK;
 }
@@ -271,6 +275,7 @@ static int stash_history(struct dem_parts *P)
         st->id = P->c_id[e];
         st->part = P->c_part[e];
         memcpy(st->act, a, DEM_PSLOTS);
+        memcpy(st->sdist, P->c_sdist + e * DEM_PSLOTS, sizeof st->sdist);
         const double *src = P->c_slot + e * DEM_PSLOTS * DEM_PSLOT_D;
         for (int s = 0; s < DEM_PSLOTS; s++) /* active slots only: memory traffic */
             if (a[s]) memcpy(st->slot + s * DEM_PSLOT_D, src + s * DEM_PSLOT_D,
@@ -403,6 +408,7 @@ int dem_parts_rebuild(dem_ctx *ctx)
         for (size_t e = P->c_start[i]; e < P->c_start[i + 1]; e++) {
             if (P->c_part[e] != f->part) continue;
             memcpy(P->c_act + e * DEM_PSLOTS, f->act, DEM_PSLOTS);
+            memcpy(P->c_sdist + e * DEM_PSLOTS, f->sdist, sizeof f->sdist);
             double *dst = P->c_slot + e * DEM_PSLOTS * DEM_PSLOT_D;
             for (int q = 0; q < DEM_PSLOTS; q++)
                 if (f->act[q]) memcpy(dst + q * DEM_PSLOT_D, f->slot + q * DEM_PSLOT_D,
@@ -597,6 +603,51 @@ static void match_slots(const pcontact *pc, int nc, double *slot, unsigned char 
     for (int k = 0; k < nc; k++) memcpy(slot + use[k] * DEM_PSLOT_D + DEM_HIST, pc[k].n, 3 * sizeof *slot);
 }
 
+/* Sheet side (dem_part_set_sheet_side). A mesh is a zero-thickness, two-sided surface: the
+ * closest point q and |c - q| are continuous as a sphere centre c passes through it, but the
+ * direction (c - q)/|c - q| turns by 180 degrees there. A contact that followed it would push
+ * a sphere that a bucket squeezes into a trough or bed beyond overlap = radius out on the far
+ * side, with the elastic energy of an overlap of about one radius and a normal force that
+ * reverses in one step: energy appears (the DEM's dissipation counter runs negative) and the
+ * sphere passes through the part (docs/coupled-run.md, shaped-boot scooping). A rigid sheet
+ * pushes the sphere back to where it came from, as a plane's half-space does (Cundall and
+ * Strack 1979 contact on the side of first touch; the same rule as the signed distance of a
+ * plane part here): the contact keeps its side.
+ *
+ * Rule, per contact k of this step: its normal matches no active slot (dot < 0.5, a jump of
+ * more than 60 degrees in one step, which only a passage within ~|v| dt of the surface gives)
+ * but is opposite (dot < -0.5) to an active slot that no other contact matches, whose last
+ * signed distance was below R/2 (a deep contact, or one already behind): the centre is behind
+ * the side that contact began on. Then n = -(c - q)/|c - q|, signed distance -|c - q|,
+ * overlap R + |c - q|, lever 0 (a centre behind the surface), continuous with the contact of
+ * the last step. behind[k] is set in either mode; the normal is turned only when the part
+ * keeps sides (sheet_flip 0). */
+static void sheet_sides(pcontact *pc, int nc, const double *slot, const unsigned char *act,
+                        const double *sd, double rad, int flip, unsigned char *behind)
+{
+    int matched[DEM_PSLOTS] = {0};
+    int raw_ok[DEM_PSLOTS] = {0};
+    for (int k = 0; k < nc; k++)
+        for (int s = 0; s < DEM_PSLOTS; s++)
+            if (act[s] && dot3(pc[k].n, slot + s * DEM_PSLOT_D + DEM_HIST) > 0.5)
+                matched[s] = 1, raw_ok[k] = 1;
+    for (int k = 0; k < nc; k++) {
+        behind[k] = 0;
+        if (raw_ok[k]) continue;
+        for (int s = 0; s < DEM_PSLOTS; s++) {
+            if (!act[s] || matched[s] || !(sd[s] < 0.5 * rad)) continue;
+            if (dot3(pc[k].n, slot + s * DEM_PSLOT_D + DEM_HIST) >= -0.5) continue;
+            behind[k] = 1;
+            matched[s] = 1;
+            if (!flip) {
+                for (int m = 0; m < 3; m++) pc[k].n[m] = -pc[k].n[m];
+                pc[k].dist = -pc[k].dist;
+            }
+            break;
+        }
+    }
+}
+
 /* Evaluate candidate e (geometry, history slots, law) into its outputs P->out[e * DEM_PSLOTS
  * + k], k < P->nout[e], and add the forces to its particle. Writes only candidate e's slots and
  * outputs, its particle's force and torque and the scratch w, so candidates can be evaluated on
@@ -664,6 +715,7 @@ static int eval_cand(struct dem_parts *P, dem_store *s, double dt, size_t e, dem
     double *slot = P->c_slot + e * DEM_PSLOTS * DEM_PSLOT_D;
     unsigned char *act = P->c_act + e * DEM_PSLOTS;
     int use[DEM_PSLOTS];
+    unsigned char behind[DEM_PSLOTS] = {0};
     if (r->shape != DEM_PART_TRIMESH) {
         /* one contact at most: slot 0, history cleared when the contact ends */
         use[0] = 0;
@@ -672,7 +724,12 @@ static int eval_cand(struct dem_parts *P, dem_store *s, double dt, size_t e, dem
             act[0] = (unsigned char)nc;
         }
     } else {
+        double *sd = P->c_sdist + e * DEM_PSLOTS;
+        sheet_sides(pc, nc, slot, act, sd, rad, r->sheet_flip, behind);
         match_slots(pc, nc, slot, act, use);
+        for (int s = 0; s < DEM_PSLOTS; s++)
+            if (!act[s]) sd[s] = NAN;
+        for (int k = 0; k < nc; k++) sd[use[k]] = pc[k].dist;
     }
     if (!nc) return 0;
     const dem_hm_coef *cf =
@@ -737,6 +794,9 @@ static int eval_cand(struct dem_parts *P, dem_store *s, double dt, size_t e, dem
         /* wear: friction power |F_t . v_t| (Archard's sliding work, dem/wear.h) */
         out->slide = wear ? fabs(dot3(ft, vt)) : 0.0;
         out->tri = pc[k].tri;
+        out->ovr = g.delta / rad;
+        memcpy(out->q, pc[k].q, sizeof out->q);
+        out->behind = behind[k];
     }
     P->nout[e] = (unsigned char)nc;
     return 0;
@@ -749,6 +809,31 @@ static size_t block_start(const struct dem_parts *P, size_t nc, int t, int nthr)
     size_t e = nc * (size_t)t / (size_t)nthr;
     while (e > 0 && e < nc && P->c_i[e] == P->c_i[e - 1]) e++;
     return e;
+}
+
+/* Diagnostics (dem/diag.h) of candidate (id, part)'s ne contacts o at time t: the part it
+ * touched last, the deepest overlap, contacts with the centre behind a sheet. */
+static void part_diag(dem_diag_state *d, double t, int64_t id, int part, const dem_pout *o,
+                      int ne)
+{
+    if (id >= 0 && (size_t)id < d->cap_last) d->last_part[id] = part, d->last_t[id] = t;
+    for (int k = 0; k < ne; k++) {
+        if (o[k].ovr > d->c.part_overlap_R) {
+            d->c.part_overlap_R = o[k].ovr;
+            d->c.part_t_s = t;
+            d->c.part_id = id;
+            d->c.part = part;
+            memcpy(d->c.part_pos_m, o[k].q, sizeof d->c.part_pos_m);
+        }
+        if (o[k].behind) {
+            if (d->c.behind_steps++ == 0) {
+                d->c.behind_first_t_s = t;
+                d->c.behind_first_id = id;
+                d->c.behind_first_part = part;
+                memcpy(d->c.behind_first_pos_m, o[k].q, sizeof d->c.behind_first_pos_m);
+            }
+        }
+    }
 }
 
 int dem_parts_forces(dem_ctx *ctx)
@@ -797,11 +882,13 @@ int dem_parts_forces(dem_ctx *ctx)
                             P->scr[t].bad, (long long)P->c_id[P->scr[t].bad]);
     /* part loads: sums in candidate order */
     double diss = 0.0, Uel = 0.0, win = 0.0;
+    dem_diag_state *dg = P->diag.on ? &P->diag : NULL;
     for (size_t e = 0; e < nc; e++) {
         const int ne = P->nout[e];
         if (!ne) continue;
         const size_t i = (size_t)P->c_i[e];
         dem_part_rec *r = &P->p[P->c_part[e]];
+        if (dg) part_diag(dg, ctx->t, P->c_id[e], P->c_part[e], P->out + e * DEM_PSLOTS, ne);
         /* reaction on the part: -F at the particle centre and -Ti, i.e. the exact opposite of
          * the contact's moment on the particle about the torque point */
         const double rc[3] = {s->x[i] - r->tpoint[0], s->y[i] - r->tpoint[1],

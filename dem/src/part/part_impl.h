@@ -22,6 +22,7 @@
 
 #include <ode/ode.h>
 
+#include <dem/diag.h>
 #include <dem/part.h>
 
 #include "dem_impl.h"
@@ -54,6 +55,8 @@ typedef struct {
     int32_t *nbr;      /* 3 nt: triangle across edge k (v_k, v_k+1), -1 on a boundary */
     unsigned char *join; /* 3 nt: 1 if contacts across that edge merge (smooth or convex) */
     double smooth_angle;
+    int sheet_flip;    /* 1: the contact normal follows the closest point to either side
+                        * (dem_part_set_sheet_side(.., 0)); 0 (default): a contact keeps its side */
 
     /* pose and motion */
     double pos[3], R[9], v[3], w[3], tpoint[3];
@@ -82,7 +85,10 @@ typedef struct {
     double fn, ftm, vtm;    /* normal force, |tangential force|, |tangential slip velocity| */
     double slide;           /* |F_t . v_t| [W] (only for parts with wear) */
     double diss, U, win;    /* dissipated energy, elastic energy, work of the moving part [J] */
+    double ovr;             /* overlap / sphere radius (diagnostics, dem/diag.h) */
+    double q[3];            /* contact point (world) */
     uint32_t tri;           /* triangle that gets the load */
+    unsigned char behind;   /* sheet: the centre is behind the side the contact began on */
 } dem_pout;
 
 /* Evaluation scratch of one thread: mesh patch finding (sized for the largest candidate
@@ -104,7 +110,25 @@ typedef struct {
     int32_t part;
     unsigned char act[DEM_PSLOTS];
     double slot[DEM_PSLOTS * DEM_PSLOT_D];
+    double sdist[DEM_PSLOTS]; /* signed centre distance per slot (not in restart files) */
 } dem_pstash;
+
+/* Lost-particle and contact diagnostics (dem/diag.h), held with the parts. */
+typedef struct {
+    int on;
+    /* per particle id: the last part it touched and when (-1: none) */
+    int32_t *last_part;
+    double *last_t;
+    size_t cap_last;
+    /* particles that may leave the domain in the coming step (dem_diag_before_step) */
+    int64_t *w_id;
+    double *w_xv;          /* 6 per watched: position, velocity */
+    size_t nw, cap_w, cap_wxv;
+    long lost_seen;        /* ctx->lost at the last look */
+    dem_diag_loss *loss;
+    size_t nloss, cap_loss;
+    dem_diag_contacts c;
+} dem_diag_state;
 
 struct dem_parts {
     int n, cap;
@@ -150,6 +174,12 @@ struct dem_parts {
     /* history carried to the next rebuild (from the old list, or a restart) */
     dem_pstash *stash;
     size_t nstash, cap_stash;
+
+    /* signed centre distance of each slot's contact at the last evaluation (DEM_PSLOTS per
+     * candidate; NAN: unknown, after a restart): a sheet contact keeps its side by it */
+    double *c_sdist;
+
+    dem_diag_state diag;
 };
 
 /* part.c */
@@ -164,6 +194,10 @@ void dem_part_sync_geom(dem_part_rec *r);
 /* part_contact.c */
 /* Free the per-thread evaluation scratch (and its ODE query spheres). */
 void dem_parts_scratch_free(struct dem_parts *P);
+
+/* diag.c */
+/* Free the diagnostics' arrays. */
+void dem_diag_free(dem_diag_state *d);
 
 /* wear.c */
 /* Allocate the zeroed wear arrays of r (nothing if it has them); DEM_E_NOMEM. */

@@ -241,6 +241,7 @@ int dem_parts_state_unpack(dem_ctx *ctx, const void *buf, size_t len)
         get(&r, &st->part, sizeof st->part);
         get(&r, st->act, sizeof st->act);
         get(&r, st->slot, sizeof st->slot);
+        for (int q = 0; q < DEM_PSLOTS; q++) st->sdist[q] = NAN; /* not in the file */
     }
     P->nstash = (size_t)nh;
     /* the histories now live in the stash; a rebuild attaches them by id */

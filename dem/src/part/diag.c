@@ -1,0 +1,181 @@
+/* Contact and lost-particle diagnostics (dem/diag.h). The state lives with the parts (struct
+ * dem_parts, part_impl.h): the sphere-part figures are gathered in dem_parts_forces' serial
+ * pass (part_contact.c); the lost-particle watch and the sphere-sphere scan are here. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "part/part_impl.h"
+
+void dem_diag_free(dem_diag_state *d)
+{
+    free(d->last_part);
+    free(d->last_t);
+    free(d->w_id);
+    free(d->w_xv);
+    free(d->loss);
+    memset(d, 0, sizeof *d);
+}
+
+static void record_clear(dem_diag_state *d)
+{
+    d->nloss = 0;
+    d->nw = 0;
+    memset(&d->c, 0, sizeof d->c);
+    d->c.part = -1;
+    d->c.part_id = d->c.pair_id[0] = d->c.pair_id[1] = -1;
+    d->c.behind_first_id = -1;
+    d->c.behind_first_part = -1;
+    d->c.behind_first_t_s = NAN;
+}
+
+/* Size the last-touch table for every id the ctx has handed out. */
+static int size_last(dem_ctx *ctx, dem_diag_state *d)
+{
+    const size_t need = ctx->id_cap > (size_t)ctx->next_id ? ctx->id_cap : (size_t)ctx->next_id;
+    if (need <= d->cap_last && d->last_part) return DEM_OK;
+    const size_t nc = need > 2 * d->cap_last ? need : 2 * d->cap_last;
+    int32_t *p = realloc(d->last_part, (nc ? nc : 1) * sizeof *p);
+    if (!p) return DEM_E_NOMEM;
+    d->last_part = p;
+    double *t = realloc(d->last_t, (nc ? nc : 1) * sizeof *t);
+    if (!t) return DEM_E_NOMEM;
+    d->last_t = t;
+    for (size_t k = d->cap_last; k < nc; k++) p[k] = -1, t[k] = NAN;
+    d->cap_last = nc;
+    return DEM_OK;
+}
+
+int dem_diag_enable(dem_ctx *ctx, int on)
+{
+    struct dem_parts *P = dem_parts_get(ctx);
+    if (!P) return DEM_FAIL(ctx, DEM_E_NOMEM, "diagnostics");
+    dem_diag_state *d = &P->diag;
+    d->on = on != 0;
+    if (!d->on) return DEM_OK;
+    record_clear(d);
+    d->lost_seen = ctx->lost;
+    if (size_last(ctx, d)) return DEM_FAIL(ctx, DEM_E_NOMEM, "diagnostics: last-touch table");
+    return DEM_OK;
+}
+
+int dem_diag_reset(dem_ctx *ctx)
+{
+    if (!ctx->parts) return DEM_OK;
+    record_clear(&ctx->parts->diag);
+    ctx->parts->diag.lost_seen = ctx->lost;
+    return DEM_OK;
+}
+
+int dem_diag_before_step(dem_ctx *ctx)
+{
+    struct dem_parts *P = ctx->parts;
+    if (!P || !P->diag.on) return DEM_OK;
+    dem_diag_state *d = &P->diag;
+    d->nw = 0;
+    if (!ctx->have_domain) return DEM_OK;
+    const dem_store *s = &ctx->p;
+    const double dt = ctx->dt > 0 ? ctx->dt : 0;
+    for (size_t i = 0; i < s->n; i++) {
+        const double x[3] = {s->x[i], s->y[i], s->z[i]}, v[3] = {s->vx[i], s->vy[i], s->vz[i]};
+        /* reach of the coming step: the drift is v dt after a half kick, so allow 3 |v| dt and
+         * a 5 mm band (a squeezed sphere can gain much speed in the half kick) */
+        const double reach = 3 * dt * sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) + 0.005;
+        int near = 0;
+        for (int k = 0; k < 3; k++)
+            near |= x[k] - reach < ctx->dom_lo[k] || x[k] + reach > ctx->dom_hi[k];
+        if (!near) continue;
+        if (dem_parts_grow((void **)&d->w_id, &d->cap_w, d->nw + 1, sizeof *d->w_id) ||
+            dem_parts_grow((void **)&d->w_xv, &d->cap_wxv, 6 * (d->nw + 1), sizeof *d->w_xv))
+            return DEM_FAIL(ctx, DEM_E_NOMEM, "diagnostics: watch list");
+        d->w_id[d->nw] = s->id[i];
+        memcpy(d->w_xv + 6 * d->nw, x, sizeof x);
+        memcpy(d->w_xv + 6 * d->nw + 3, v, sizeof v);
+        d->nw++;
+    }
+    return DEM_OK;
+}
+
+static int add_loss(dem_ctx *ctx, dem_diag_state *d, const dem_diag_loss *l)
+{
+    if (dem_parts_grow((void **)&d->loss, &d->cap_loss, d->nloss + 1, sizeof *d->loss))
+        return DEM_FAIL(ctx, DEM_E_NOMEM, "diagnostics: loss list");
+    d->loss[d->nloss++] = *l;
+    return DEM_OK;
+}
+
+int dem_diag_after_step(dem_ctx *ctx)
+{
+    struct dem_parts *P = ctx->parts;
+    if (!P || !P->diag.on) return DEM_OK;
+    dem_diag_state *d = &P->diag;
+    if (ctx->lost > d->lost_seen) {
+        long found = 0;
+        for (size_t w = 0; w < d->nw; w++) {
+            const int64_t id = d->w_id[w];
+            if (id >= 0 && (size_t)id < ctx->id_cap && ctx->idx_of_id[id] >= 0) continue;
+            dem_diag_loss l = {.id = id, .t_s = ctx->t, .last_part = -1, .last_part_t_s = NAN};
+            memcpy(l.pos_m, d->w_xv + 6 * w, sizeof l.pos_m);
+            memcpy(l.vel_m_s, d->w_xv + 6 * w + 3, sizeof l.vel_m_s);
+            if (id >= 0 && (size_t)id < d->cap_last) {
+                l.last_part = d->last_part[id];
+                l.last_part_t_s = d->last_t[id];
+            }
+            if (add_loss(ctx, d, &l)) return DEM_E_NOMEM;
+            found++;
+        }
+        for (; found < ctx->lost - d->lost_seen; found++) { /* left faster than the estimate */
+            dem_diag_loss l = {.id = -1, .t_s = ctx->t, .last_part = -1, .last_part_t_s = NAN};
+            for (int k = 0; k < 3; k++) l.pos_m[k] = l.vel_m_s[k] = NAN;
+            if (add_loss(ctx, d, &l)) return DEM_E_NOMEM;
+        }
+        d->lost_seen = ctx->lost;
+    }
+    /* the deepest sphere-sphere overlap, over the pairs in contact at this evaluation */
+    const dem_store *s = &ctx->p;
+    const dem_nlist *nl = &ctx->nl;
+    double best = d->c.pair_overlap_R;
+    size_t bi = 0, bj = 0;
+    int hit = 0;
+    for (size_t i = 0; i < nl->n_listed && i < s->n; i++)
+        for (size_t e = nl->start[i]; e < nl->start[i + 1]; e++) {
+            if (!nl->touch[e]) continue;
+            const size_t j = (size_t)nl->j[e];
+            const double dx = s->x[j] - s->x[i], dy = s->y[j] - s->y[i], dz = s->z[j] - s->z[i];
+            const double ov = s->r[i] + s->r[j] - sqrt(dx * dx + dy * dy + dz * dz);
+            const double rm = s->r[i] < s->r[j] ? s->r[i] : s->r[j];
+            if (ov > best * rm) best = ov / rm, bi = i, bj = j, hit = 1;
+        }
+    if (hit) {
+        d->c.pair_overlap_R = best;
+        d->c.pair_t_s = ctx->t;
+        d->c.pair_id[0] = s->id[bi];
+        d->c.pair_id[1] = s->id[bj];
+        d->c.pair_pos_m[0] = 0.5 * (s->x[bi] + s->x[bj]);
+        d->c.pair_pos_m[1] = 0.5 * (s->y[bi] + s->y[bj]);
+        d->c.pair_pos_m[2] = 0.5 * (s->z[bi] + s->z[bj]);
+    }
+    /* ids handed out by inserters since: the last-touch table follows */
+    if (size_last(ctx, d)) return DEM_FAIL(ctx, DEM_E_NOMEM, "diagnostics: last-touch table");
+    return DEM_OK;
+}
+
+int dem_diag_get_contacts(const dem_ctx *ctx, dem_diag_contacts *out)
+{
+    if (!ctx->parts) {
+        memset(out, 0, sizeof *out);
+        out->part = out->behind_first_part = -1;
+        out->part_id = out->pair_id[0] = out->pair_id[1] = out->behind_first_id = -1;
+        out->behind_first_t_s = NAN;
+        return DEM_OK;
+    }
+    *out = ctx->parts->diag.c;
+    return DEM_OK;
+}
+
+int dem_diag_get_losses(const dem_ctx *ctx, const dem_diag_loss **list, size_t *n)
+{
+    *list = ctx->parts ? ctx->parts->diag.loss : NULL;
+    *n = ctx->parts ? ctx->parts->diag.nloss : 0;
+    return DEM_OK;
+}
