@@ -75,6 +75,7 @@ void dem_ctx_free(dem_ctx **pctx)
     dem_ctx *ctx = *pctx;
     dem_parts_free(ctx);
     dem_inserts_free(ctx);
+    dem_clumps_free(ctx);
     dem_nlist_free(&ctx->nl);
     tbuf_free(&ctx->tb);
     dem_store *s = &ctx->p;
@@ -84,6 +85,7 @@ void dem_ctx_free(dem_ctx **pctx)
     for (size_t i = 0; i < sizeof arrs / sizeof arrs[0]; i++) free(*arrs[i]);
     free(s->mat);
     free(s->id);
+    free(s->clump);
     free(ctx->idx_of_id);
     gsl_rng_free(ctx->rng);
     free(ctx);
@@ -221,10 +223,26 @@ int dem_ctx_get_energy(const dem_ctx *ctx, dem_energy *e)
 {
     const dem_store *s = &ctx->p;
     double k = 0, r = 0, u = 0;
-    for (size_t i = 0; i < s->n; i++) {
-        k += 0.5 * s->m[i] * (s->vx[i] * s->vx[i] + s->vy[i] * s->vy[i] + s->vz[i] * s->vz[i]);
-        r += 0.5 / s->inv_I[i] * (s->wx[i] * s->wx[i] + s->wy[i] * s->wy[i] + s->wz[i] * s->wz[i]);
-        u -= s->m[i] * (ctx->g[0] * s->x[i] + ctx->g[1] * s->y[i] + ctx->g[2] * s->z[i]);
+    if (!dem_has_clumps(ctx)) {
+        for (size_t i = 0; i < s->n; i++) {
+            k += 0.5 * s->m[i] * (s->vx[i] * s->vx[i] + s->vy[i] * s->vy[i] + s->vz[i] * s->vz[i]);
+            r += 0.5 / s->inv_I[i] * (s->wx[i] * s->wx[i] + s->wy[i] * s->wy[i] + s->wz[i] * s->wz[i]);
+            u -= s->m[i] * (ctx->g[0] * s->x[i] + ctx->g[1] * s->y[i] + ctx->g[2] * s->z[i]);
+        }
+    } else {
+        /* a clump's energy is its body's (translation + rotation about the principal axes),
+         * not the sum over its members */
+        for (size_t i = 0; i < s->n; i++) {
+            if (s->clump[i] >= 0) continue;
+            k += 0.5 * s->m[i] * (s->vx[i] * s->vx[i] + s->vy[i] * s->vy[i] + s->vz[i] * s->vz[i]);
+            r += 0.5 / s->inv_I[i] * (s->wx[i] * s->wx[i] + s->wy[i] * s->wy[i] + s->wz[i] * s->wz[i]);
+            u -= s->m[i] * (ctx->g[0] * s->x[i] + ctx->g[1] * s->y[i] + ctx->g[2] * s->z[i]);
+        }
+        double bk, br, bu, bp[3];
+        dem_clumps_energy(ctx, &bk, &br, &bu, bp);
+        k += bk;
+        r += br;
+        u += bu;
     }
     e->kinetic_J = k;
     e->rotational_J = r;
@@ -244,11 +262,18 @@ int dem_ctx_get_energy(const dem_ctx *ctx, dem_energy *e)
 int dem_ctx_get_momentum(const dem_ctx *ctx, double p[3])
 {
     const dem_store *s = &ctx->p;
+    const int cl = dem_has_clumps(ctx);
     p[0] = p[1] = p[2] = 0;
     for (size_t i = 0; i < s->n; i++) {
+        if (cl && s->clump[i] >= 0) continue; /* counted with its body */
         p[0] += s->m[i] * s->vx[i];
         p[1] += s->m[i] * s->vy[i];
         p[2] += s->m[i] * s->vz[i];
+    }
+    if (cl) {
+        double k, r, u, bp[3];
+        dem_clumps_energy(ctx, &k, &r, &u, bp);
+        for (int a = 0; a < 3; a++) p[a] += bp[a];
     }
     return DEM_OK;
 }
@@ -266,6 +291,7 @@ void dem_radius_range(const dem_ctx *ctx, double *rmin, double *rmax)
     }
     double a = INFINITY, b = 0;
     dem_inserts_radius_range(ctx, &a, &b);
+    dem_clumps_radius_range(ctx, &a, &b);
     if (a < lo) lo = a;
     if (b > hi) hi = b;
     *rmin = lo;
@@ -293,6 +319,7 @@ int dem_ctx_init(dem_ctx *ctx)
     /* every pair a particle can take part in must be defined; part-part pairs never touch */
     unsigned char used[DEM_MAX_MATERIALS];
     dem_particle_materials(ctx, used);
+    dem_clumps_materials(ctx, used); /* clump inserters place their members below */
     for (int a = 0; a < ctx->nmat; a++)
         for (int b = 0; b < ctx->nmat; b++)
             if ((used[a] || used[b]) && !dem_pair_of(ctx, a, b)->set)
@@ -303,14 +330,23 @@ int dem_ctx_init(dem_ctx *ctx)
     if (rc) return rc;
     if ((rc = tbuf_init(ctx))) return DEM_FAIL(ctx, rc, "out of memory for thread buffers");
     if ((rc = dem_parts_init(ctx))) return rc;
+    long placed = dem_clumps_insert_init(ctx);
+    if (placed < 0) return (int)placed;
+    /* the clumps' materials are particle materials now: check the step with them */
+    if (placed > 0 && (rc = dem_timestep_check(ctx))) return rc;
     if ((rc = dem_inserts_init(ctx))) return rc;
     ctx->initialised = 1;
     dem_nlist_invalidate(ctx);
     if ((rc = dem_nlist_build(ctx, ctx->sort_every > 0))) return rc;
+    if (dem_has_clumps(ctx)) dem_clumps_filter_list(ctx);
     if ((rc = dem_parts_rebuild(ctx))) return rc;
     /* forces at t so that the first half-kick of velocity Verlet has them */
     if ((rc = dem_forces_pairs(ctx))) return rc;
     if ((rc = dem_parts_forces(ctx))) return rc;
+    if (dem_has_clumps(ctx)) {
+        dem_clumps_gather(ctx);
+        dem_clumps_show_forces(ctx); /* the view shows member forces between steps */
+    }
     /* energy reference: whatever the contacts hold at the start is not dissipation */
     ctx->work_contacts = ctx->work_parts_in = 0.0;
     ctx->U0 = dem_elastic_energy(ctx);
@@ -337,29 +373,42 @@ double dem_elastic_energy(const dem_ctx *ctx)
     return U;
 }
 
-/* Remove particles outside the domain box (swap-remove; forces a list rebuild). */
+static inline int outside(const dem_ctx *ctx, const dem_store *s, size_t k)
+{
+    return s->x[k] < ctx->dom_lo[0] || s->x[k] > ctx->dom_hi[0] || s->y[k] < ctx->dom_lo[1] ||
+           s->y[k] > ctx->dom_hi[1] || s->z[k] < ctx->dom_lo[2] || s->z[k] > ctx->dom_hi[2];
+}
+
+/* Remove particles outside the domain box (swap-remove; forces a list rebuild). A clump with a
+ * member outside leaves as a whole (dem_clumps_escape books its body's energy). */
 static int remove_escaped(dem_ctx *ctx) /* 1 if some removed, -1 out of memory */
 {
     if (!ctx->have_domain) return 0;
     dem_store *s = &ctx->p;
+    const int cl = dem_has_clumps(ctx);
+    long dead = 0;
+    if (cl) {
+        int any = 0;
+        for (size_t k = 0; k < s->n && !any; k++) any = s->clump[k] >= 0 && outside(ctx, s, k);
+        if (any) dead = dem_clumps_escape(ctx);
+    }
     int removed = 0;
     for (size_t k = s->n; k-- > 0;) {
-        if (!removed && (s->x[k] < ctx->dom_lo[0] || s->x[k] > ctx->dom_hi[0] ||
-                         s->y[k] < ctx->dom_lo[1] || s->y[k] > ctx->dom_hi[1] ||
-                         s->z[k] < ctx->dom_lo[2] || s->z[k] > ctx->dom_hi[2])) {
-            if (dem_nlist_stash_history(ctx)) return -1;
-        }
-        if (s->x[k] < ctx->dom_lo[0] || s->x[k] > ctx->dom_hi[0] || s->y[k] < ctx->dom_lo[1] ||
-            s->y[k] > ctx->dom_hi[1] || s->z[k] < ctx->dom_lo[2] || s->z[k] > ctx->dom_hi[2]) {
+        int go;
+        if (cl && s->clump[k] >= 0) go = dead && !ctx->cl->b[s->clump[k]].alive;
+        else go = outside(ctx, s, k);
+        if (!go) continue;
+        if (!removed && dem_nlist_stash_history(ctx)) return -1;
+        if (!cl || s->clump[k] < 0) {
             ctx->lost++;
             ctx->lost_mass += s->m[k];
             ctx->lost_energy +=
                 0.5 * s->m[k] * (s->vx[k] * s->vx[k] + s->vy[k] * s->vy[k] + s->vz[k] * s->vz[k]) +
                 0.5 / s->inv_I[k] * (s->wx[k] * s->wx[k] + s->wy[k] * s->wy[k] + s->wz[k] * s->wz[k]) -
                 s->m[k] * (ctx->g[0] * s->x[k] + ctx->g[1] * s->y[k] + ctx->g[2] * s->z[k]);
-            dem_store_remove(ctx, k);
-            removed = 1;
         }
+        dem_store_remove(ctx, k);
+        removed = 1;
     }
     if (removed) dem_nlist_invalidate(ctx);
     return removed;
@@ -370,7 +419,10 @@ int dem_ctx_step(dem_ctx *ctx, long n_steps)
     if (!ctx->initialised) return DEM_FAIL(ctx, DEM_E_INPUT, "dem_ctx_step before dem_ctx_init");
     for (long s = 0; s < n_steps; s++) {
         int rc;
+        const int cl = dem_has_clumps(ctx);
+        if (cl) dem_clumps_hide_forces(ctx);
         dem_integrate_first(ctx);
+        if (cl && (rc = dem_clumps_first(ctx))) return rc;
         ctx->t += ctx->dt;
         ctx->step++;
         if ((rc = dem_inserts_step(ctx))) return rc;
@@ -378,11 +430,14 @@ int dem_ctx_step(dem_ctx *ctx, long n_steps)
         if (dem_nlist_needs_rebuild(ctx, dem_parts_max_disp(ctx))) {
             int resort = ctx->sort_every > 0 && (ctx->rebuilds % ctx->sort_every) == 0;
             if ((rc = dem_nlist_build(ctx, resort))) return rc;
+            if (cl) dem_clumps_filter_list(ctx);
             if ((rc = dem_parts_rebuild(ctx))) return rc;
         }
         if ((rc = dem_forces_pairs(ctx))) return rc;
         if ((rc = dem_parts_forces(ctx))) return rc;
+        if (cl) dem_clumps_gather(ctx);
         dem_integrate_second(ctx);
+        if (cl) dem_clumps_second(ctx);
     }
     return DEM_OK;
 }

@@ -13,7 +13,9 @@
 
 #include <gsl/gsl_rng.h>
 
+#include <dem/clump.h>
 #include <dem/ctx.h>
+#include <dem/insert.h>
 #include <dem/material.h>
 #include <dem/particle.h>
 
@@ -47,6 +49,7 @@ typedef struct {
     double *x0, *y0, *z0;    /* positions at the last neighbour-list build */
     int *mat;
     int64_t *id;
+    int32_t *clump;          /* body index of a clump member (clump.c), -1 for a free sphere */
 } dem_store;
 
 /* Contact history of one pair: tangential spring (3) and EPSD rolling spring torque (3). */
@@ -81,6 +84,7 @@ typedef struct {
 } dem_tbuf;
 
 struct dem_parts;   /* machine parts via ODE: part/part_impl.h */
+struct dem_clumps;  /* multi-sphere clumps: below, implemented in clump.c */
 struct dem_inserts; /* inserters: insert/insert_impl.h */
 
 struct dem_ctx {
@@ -129,6 +133,7 @@ struct dem_ctx {
     gsl_rng *rng;
     struct dem_parts *parts;
     struct dem_inserts *ins;
+    struct dem_clumps *cl; /* NULL until the first clump type: a clump-free run skips all */
 };
 
 /* Record a failure (message with what, where and the numbers) and return code. */
@@ -203,5 +208,85 @@ int dem_inserts_init(dem_ctx *ctx);
 int dem_inserts_step(dem_ctx *ctx);        /* each step, before the force evaluation */
 void dem_inserts_radius_range(const dem_ctx *ctx, double *r_min, double *r_max);
 void dem_inserts_free(dem_ctx *ctx);
+
+/* ---- clumps (clump.c, clump_mass.c, clump_insert.c) ----
+ * Rigid bodies of member spheres. Bodies are never re-ordered (an index is a body for the
+ * whole run; a body that leaves the domain is marked dead). Members are store particles with
+ * consecutive ids [id0, id0 + n); store.clump[i] is their body index. */
+typedef struct {
+    char name[64];
+    int n, material;
+    double t[DEM_CLUMP_MAX_MEMBERS][3]; /* member centres, template frame [m] */
+    double r[DEM_CLUMP_MAX_MEMBERS];    /* member radii [m] */
+    double b[DEM_CLUMP_MAX_MEMBERS][3]; /* member centres, body (principal) frame about the com */
+    double m[DEM_CLUMP_MAX_MEMBERS];    /* member mass shares (by sphere volume), sum = M */
+    dem_clump_props props;
+    double M, I[3], inv_I[3];            /* body mass, principal moments, their inverses */
+    double qA[4];                        /* rotation body -> template frame (columns: axes) */
+} dem_clump_type_rec;
+
+typedef struct {
+    int type, alive;
+    int64_t id0;                         /* first member id */
+    size_t mo;                           /* offset of the members in the force stash (x6) */
+    double X[3], V[3];                   /* centre of mass, velocity */
+    double q[4];                         /* body frame -> world, unit quaternion (w, x, y, z) */
+    double L[3];                         /* angular momentum about the com, world frame */
+    double F[3], T[3];                   /* contact force and torque of the last evaluation */
+} dem_body;
+
+typedef struct {
+    char name[64];
+    dem_region region;
+    int type, max_attempts;
+    long count, placed;
+    double v[3], w[3];
+} dem_clump_ins;
+
+struct dem_clumps {
+    dem_clump_type_rec *types;
+    int ntypes, cap_types;
+    dem_body *b;
+    long nb, cap_b;
+    double *fstash;   /* member forces/torques of the last evaluation, 6 per member */
+    size_t nmem, cap_fstash;
+    dem_clump_ins *ins;
+    int nins, cap_ins;
+};
+
+static inline int dem_has_clumps(const dem_ctx *ctx) { return ctx->cl && ctx->cl->nb > 0; }
+
+/* Quaternion helpers (clump.c): q = (w, x, y, z); R(q) v = q v q*. */
+void dem_quat_to_matrix(const double q[4], double R[9]);          /* row-major */
+void dem_quat_mul(const double a[4], const double b[4], double out[4]);
+
+/* Mass properties of a union of spheres on a grid of n x n columns (clump_mass.c). */
+int dem_clump_mass_props(size_t n, const double (*c)[3], const double *r, double rho, int grid,
+                         dem_clump_props *out);
+
+/* A member sphere at x with radius r overlaps a particle of the store: its index, else -1
+ * (particle.c; O(n), explicit additions only). */
+long dem_particle_overlap_index(const dem_ctx *ctx, const double x[3], double r);
+
+/* Step hooks (clump.c); each called only when dem_has_clumps(ctx). */
+void dem_clumps_hide_forces(dem_ctx *ctx);   /* before dem_integrate_first */
+int dem_clumps_first(dem_ctx *ctx);          /* after it: kick, drift, rotate; set members */
+void dem_clumps_filter_list(dem_ctx *ctx);   /* after each list build: drop same-body pairs */
+void dem_clumps_gather(dem_ctx *ctx);        /* after the force passes: sum onto the bodies */
+void dem_clumps_second(dem_ctx *ctx);        /* after dem_integrate_second (shows forces) */
+void dem_clumps_show_forces(dem_ctx *ctx);   /* put the gathered member forces back */
+/* Kinetic (translational, rotational) and potential energy and momentum of the live bodies. */
+void dem_clumps_energy(const dem_ctx *ctx, double *k, double *r, double *u, double p[3]);
+/* Mark bodies with a member outside the domain dead, book them as lost; returns how many. */
+long dem_clumps_escape(dem_ctx *ctx);
+/* Materials and radius range of the clump types. */
+void dem_clumps_materials(const dem_ctx *ctx, unsigned char used[DEM_MAX_MATERIALS]);
+void dem_clumps_radius_range(const dem_ctx *ctx, double *r_min, double *r_max);
+/* Clump inserters: place all at init (clump_insert.c); returns bodies placed or < 0 on error. */
+long dem_clumps_insert_init(dem_ctx *ctx);
+/* Restart state (bodies, types for the check, inserter counts), as the part/insert blobs. */
+size_t dem_clumps_state_pack(const dem_ctx *ctx, void *buf, size_t cap);
+int dem_clumps_state_unpack(dem_ctx *ctx, const void *buf, size_t n);
+void dem_clumps_free(dem_ctx *ctx);
 
 #endif

@@ -12,7 +12,7 @@ static int finite3(const double v[3])
 
 /* Overlap of a new sphere with the existing ones: O(n), used for explicit particles only
  * (inserters test against their own cell grid). */
-static long overlapping(const dem_ctx *ctx, const double x[3], double r)
+long dem_particle_overlap_index(const dem_ctx *ctx, const double x[3], double r)
 {
     const dem_store *s = &ctx->p;
     for (size_t k = 0; k < s->n; k++) {
@@ -35,7 +35,7 @@ int dem_particle_add(dem_ctx *ctx, const dem_particle *p, int check_overlap, int
         return DEM_FAIL(ctx, DEM_E_INPUT, "particle %lld: material %d does not exist",
                         (long long)ctx->next_id, p->material);
     if (check_overlap) {
-        long k = overlapping(ctx, p->x_m, p->radius_m);
+        long k = dem_particle_overlap_index(ctx, p->x_m, p->radius_m);
         if (k >= 0)
             return DEM_FAIL(ctx, DEM_E_INPUT,
                             "particle %lld at (%g, %g, %g) m overlaps particle %lld",
@@ -60,7 +60,7 @@ int dem_particle_get_view(const dem_ctx *ctx, dem_particle_view *v)
     *v = (dem_particle_view){.n = s->n, .x = s->x, .y = s->y, .z = s->z, .vx = s->vx,
                              .vy = s->vy, .vz = s->vz, .wx = s->wx, .wy = s->wy, .wz = s->wz,
                              .fx = s->fx, .fy = s->fy, .fz = s->fz, .r = s->r, .m = s->m,
-                             .mat = s->mat, .id = s->id};
+                             .mat = s->mat, .id = s->id, .clump = s->clump};
     return DEM_OK;
 }
 

@@ -28,6 +28,9 @@ int dem_store_reserve(dem_ctx *ctx, size_t cap)
     int64_t *id = realloc(s->id, nc * sizeof *id);
     if (!id) return DEM_E_NOMEM;
     s->id = id;
+    int32_t *cl = realloc(s->clump, nc * sizeof *cl);
+    if (!cl) return DEM_E_NOMEM;
+    s->clump = cl;
     s->cap = nc;
     return DEM_OK;
 }
@@ -69,6 +72,7 @@ long dem_store_append(dem_ctx *ctx, const dem_particle *p)
     s->inv_m[k] = 1.0 / m;
     s->inv_I[k] = 1.0 / (0.4 * m * r * r); /* solid sphere */
     s->mat[k] = p->material;
+    s->clump[k] = -1; /* a free sphere; dem_clump_add sets its members */
     s->id[k] = ctx->next_id;
     ctx->idx_of_id[ctx->next_id] = (int64_t)k;
     ctx->next_id++;
@@ -85,6 +89,7 @@ void dem_store_remove(dem_ctx *ctx, size_t k)
         double **arrs[] = {DOUBLE_ARRAYS(s)};
         for (size_t i = 0; i < sizeof arrs / sizeof arrs[0]; i++) (*arrs[i])[k] = (*arrs[i])[last];
         s->mat[k] = s->mat[last];
+        s->clump[k] = s->clump[last];
         s->id[k] = s->id[last];
         ctx->idx_of_id[s->id[k]] = (int64_t)k;
     }
@@ -112,6 +117,9 @@ int dem_store_permute(dem_ctx *ctx, const size_t *perm)
     int *ti = (int *)tmp; /* n ints fit in n doubles */
     for (size_t k = 0; k < n; k++) ti[k] = s->mat[perm[k]];
     memcpy(s->mat, ti, n * sizeof *ti);
+    int32_t *tc = (int32_t *)tmp;
+    for (size_t k = 0; k < n; k++) tc[k] = s->clump[perm[k]];
+    memcpy(s->clump, tc, n * sizeof *tc);
     int64_t *tl = (int64_t *)tmp;
     for (size_t k = 0; k < n; k++) tl[k] = s->id[perm[k]];
     memcpy(s->id, tl, n * sizeof *tl);

@@ -19,6 +19,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <dem/clump.h>
 #include <dem/dem.h>
 #include <dem/insert.h>
 #include <dem/part.h>
@@ -584,6 +585,115 @@ static int read_parts(parser *P, mdl_node *root)
     return 0;
 }
 
+/* ---- clump types ---- */
+
+static const char *const clump_keys[] = {"material", "preset", "edge_m", "radius_m", "members",
+                                         "grid", NULL};
+static const char *const member_keys[] = {"offset_m", "radius_m", NULL};
+
+/* `clumps:` maps a type name to {material, preset (with edge_m, radius_m) | members, grid}. */
+static int read_clumps(parser *P, mdl_node *root)
+{
+    mdl_node *map = mdl_node_child(root, "clumps");
+    if (!map) return 0;
+    int rc;
+    if ((rc = need_map(P, map, "clumps"))) return rc;
+    for (size_t i = 0; i < mdl_node_len(map); i++) {
+        const char *name;
+        mdl_node *def = mdl_node_at(map, i, &name);
+        char what[96];
+        snprintf(what, sizeof what, "clumps.%s", name);
+        int mat;
+        if ((rc = need_map(P, def, what)) || (rc = unit_check(P, def, what, clump_keys)) ||
+            (rc = material_id(P, def, "material", what, &mat)))
+            return rc;
+        mdl_node *pre = mdl_node_child(def, "preset"), *mem = mdl_node_child(def, "members");
+        if (!pre == !mem)
+            return fail_at(P, def, MDL_E_INPUT, "%s: give either preset or members", what);
+        double o[DEM_CLUMP_MAX_MEMBERS][3], r[DEM_CLUMP_MAX_MEMBERS];
+        size_t n = 0;
+        if (pre) {
+            const char *pn;
+            double edge, rad;
+            if ((rc = mdl_node_get_string(P->m, def, "preset", NULL, &pn)) ||
+                (rc = mdl_node_get_double(P->m, def, "edge_m", 0.0, 0.0, 1e3, &edge)) ||
+                (rc = mdl_node_get_double(P->m, def, "radius_m", 0.0, 0.0, 1e3, &rad)))
+                return rc;
+            const int cube = !strcmp(pn, "cube8");
+            if (cube && !(edge > 0))
+                return fail_at(P, def, MDL_E_INPUT, "%s.edge_m: required for preset cube8 "
+                               "(edge of the cube, > 0)", what);
+            if (!cube && (mdl_node_child(def, "edge_m") || mdl_node_child(def, "radius_m")))
+                return fail_at(P, mdl_node_child(def, "edge_m") ? mdl_node_child(def, "edge_m")
+                                                                : mdl_node_child(def, "radius_m"),
+                               MDL_E_INPUT, "%s: preset '%s' has fixed dimensions (edge_m and "
+                               "radius_m are for cube8)", what, pn);
+            if (dem_clump_preset(pn, edge, rad, o, r, DEM_CLUMP_MAX_MEMBERS, &n)) {
+                const char *const *k = dem_clump_presets();
+                int known = 0;
+                for (size_t q = 0; k[q]; q++) known |= !strcmp(k[q], pn);
+                if (!known)
+                    return fail_at(P, pre, MDL_E_INPUT, "%s.preset: '%s' unknown (known: cube8, "
+                                   "grit_5x5x8, grit_10x10x14)", what, pn);
+                return fail_at(P, mdl_node_child(def, "radius_m"), MDL_E_INPUT,
+                               "%s.radius_m = %g: must be <= edge_m/2 = %g", what, rad,
+                               0.5 * edge);
+            }
+        } else {
+            if ((rc = need_seq(P, mem, "members"))) return rc;
+            n = mdl_node_len(mem);
+            if (n < 1 || n > DEM_CLUMP_MAX_MEMBERS)
+                return fail_at(P, mem, MDL_E_INPUT, "%s.members: %zu members, need 1..%d", what,
+                               n, DEM_CLUMP_MAX_MEMBERS);
+            for (size_t k = 0; k < n; k++) {
+                mdl_node *it = mdl_node_at(mem, k, NULL);
+                char w2[128];
+                snprintf(w2, sizeof w2, "%s.members[%zu]", what, k);
+                if ((rc = need_map(P, it, w2)) || (rc = unit_check(P, it, w2, member_keys)) ||
+                    (rc = mdl_node_get_vec(P->m, it, "offset_m", 3, 1, o[k])) ||
+                    (rc = mdl_node_get_double(P->m, it, "radius_m", MDL_REQUIRED, 1e-9, 1e3,
+                                              &r[k])) ||
+                    (rc = check_keys(P, it, w2, member_keys)))
+                    return rc;
+            }
+        }
+        long grid;
+        if ((rc = mdl_node_get_int(P->m, def, "grid", 0, 0, 0, 20000, &grid)) ||
+            (rc = check_keys(P, def, what, clump_keys)))
+            return rc;
+        dem_clump_template t = {.name = name, .n = n, .offset_m = (const double(*)[3])o,
+                                .radius_m = r, .material = mat, .grid = (int)grid};
+        if ((rc = dem_check(P, dem_clump_type_add(P->c->dem, &t, NULL), def, what))) return rc;
+        if (mat < MAX_MAT) P->particle_mat[mat] = 1;
+    }
+    return 0;
+}
+
+static const char *const body_keys[] = {"clump", "position_m", "orientation", "velocity_m_s",
+                                        "spin_rad_s", NULL};
+
+/* An explicit clump body in `particles`: {clump, position_m (centre of mass), orientation
+ * [w, x, y, z], velocity_m_s, spin_rad_s}. */
+static int read_body(parser *P, mdl_node *it, const char *what)
+{
+    int rc;
+    const char *cn;
+    dem_clump c = {.q = {1, 0, 0, 0}};
+    if ((rc = unit_check(P, it, what, body_keys)) ||
+        (rc = mdl_node_get_string(P->m, it, "clump", NULL, &cn)))
+        return rc;
+    if (dem_clump_type_find(P->c->dem, cn, &c.type))
+        return dem_check(P, DEM_E_INPUT, mdl_node_child(it, "clump"), what);
+    if ((rc = mdl_node_get_vec(P->m, it, "position_m", 3, 1, c.x_m)) ||
+        (rc = mdl_node_get_vec(P->m, it, "orientation", 4, 0, c.q)) ||
+        (rc = mdl_node_get_vec(P->m, it, "velocity_m_s", 3, 0, c.v_m_s)) ||
+        (rc = mdl_node_get_vec(P->m, it, "spin_rad_s", 3, 0, c.w_rad_s)) ||
+        (rc = check_keys(P, it, what, body_keys)))
+        return rc;
+    mdl_node *qn = mdl_node_child(it, "orientation");
+    return dem_check(P, dem_clump_add(P->c->dem, &c, 1, NULL), qn ? qn : it, what);
+}
+
 /* ---- explicit particles ---- */
 
 static const char *const particle_keys[] = {"position_m", "velocity_m_s", "spin_rad_s",
@@ -601,7 +711,12 @@ static int read_particles(parser *P, mdl_node *root)
         snprintf(what, sizeof what, "particles[%zu]", i);
         dem_particle p;
         memset(&p, 0, sizeof p);
-        if ((rc = need_map(P, it, what)) || (rc = unit_check(P, it, what, particle_keys)) ||
+        if ((rc = need_map(P, it, what))) return rc;
+        if (mdl_node_child(it, "clump")) {
+            if ((rc = read_body(P, it, what))) return rc;
+            continue;
+        }
+        if ((rc = unit_check(P, it, what, particle_keys)) ||
             (rc = mdl_node_get_vec(P->m, it, "position_m", 3, 1, p.x_m)) ||
             (rc = mdl_node_get_vec(P->m, it, "velocity_m_s", 3, 0, p.v_m_s)) ||
             (rc = mdl_node_get_vec(P->m, it, "spin_rad_s", 3, 0, p.w_rad_s)) ||
@@ -677,6 +792,65 @@ static int read_radius(parser *P, mdl_node *rad, const char *what, dem_size_dist
     return check_keys(P, rad, w, radius_keys);
 }
 
+static const char *const clump_ins_keys[] = {"name", "type", "clump", "count", "velocity_m_s",
+                                             "spin_rad_s", "max_attempts", "lo_m", "hi_m",
+                                             "base_m", "axis", "radius_m", "length_m", NULL};
+
+/* An inserter entry with `clump: <type>`: random bodies in a box or cylinder, all at once at
+ * init, orientations uniform from the run's seed (dem_clump_insert_add). */
+static int read_clump_insert(parser *P, mdl_node *it, const char *what, const char **name_out)
+{
+    int rc;
+    dem_clump_insert_spec sp;
+    memset(&sp, 0, sizeof sp);
+    const char *cn, *name;
+    static const char *const sphere_only[] = {"material", "radius", "count_per_s",
+                                              "mass_rate_kg_s", "duration_s", "start_s",
+                                              "velocity_spread_m_s", "corner_m", NULL};
+    for (size_t k = 0; sphere_only[k]; k++)
+        if (mdl_node_child(it, sphere_only[k]))
+            return fail_at(P, mdl_node_child(it, sphere_only[k]), MDL_E_INPUT,
+                           "%s.%s: not for a clump inserter (the clump type gives material and "
+                           "sizes; clumps are inserted all at once: keys %s)", what,
+                           sphere_only[k], "name, type, clump, count, velocity_m_s, spin_rad_s, "
+                           "max_attempts and the region's");
+    if ((rc = unit_check(P, it, what, clump_ins_keys)) ||
+        (rc = mdl_node_get_string(P->m, it, "name", what, &name)) ||
+        (rc = mdl_node_get_string(P->m, it, "type", NULL, &sp.region.type)) ||
+        (rc = mdl_node_get_string(P->m, it, "clump", NULL, &cn)))
+        return rc;
+    if (dem_clump_type_find(P->c->dem, cn, &sp.type))
+        return dem_check(P, DEM_E_INPUT, mdl_node_child(it, "clump"), what);
+    dem_region *g = &sp.region;
+    if (!strcmp(g->type, "box")) {
+        if ((rc = mdl_node_get_vec(P->m, it, "lo_m", 3, 1, g->lo_m)) ||
+            (rc = mdl_node_get_vec(P->m, it, "hi_m", 3, 1, g->hi_m)))
+            return rc;
+    } else if (!strcmp(g->type, "cylinder")) {
+        g->axis[2] = 1.0;
+        if ((rc = mdl_node_get_vec(P->m, it, "base_m", 3, 1, g->base_m)) ||
+            (rc = mdl_node_get_vec(P->m, it, "axis", 3, 0, g->axis)) ||
+            (rc = mdl_node_get_double(P->m, it, "radius_m", MDL_REQUIRED, 0, 1e6, &g->radius_m)) ||
+            (rc = mdl_node_get_double(P->m, it, "length_m", MDL_REQUIRED, 0, 1e6, &g->length_m)))
+            return rc;
+    } else {
+        return fail_at(P, mdl_node_child(it, "type"), MDL_E_INPUT, "%s.type: '%s' unknown for a "
+                       "clump inserter (known: box, cylinder)", what, g->type);
+    }
+    long count, attempts;
+    if ((rc = mdl_node_get_int(P->m, it, "count", 0, 1, 1, 1000000000L, &count)) ||
+        (rc = mdl_node_get_vec(P->m, it, "velocity_m_s", 3, 0, sp.v_m_s)) ||
+        (rc = mdl_node_get_vec(P->m, it, "spin_rad_s", 3, 0, sp.w_rad_s)) ||
+        (rc = mdl_node_get_int(P->m, it, "max_attempts", 1000, 0, 1, 100000000L, &attempts)) ||
+        (rc = check_keys(P, it, what, clump_ins_keys)))
+        return rc;
+    sp.name = name;
+    sp.count = count;
+    sp.max_attempts = (int)attempts;
+    *name_out = name;
+    return dem_check(P, dem_clump_insert_add(P->c->dem, &sp, NULL), it, what);
+}
+
 static int read_inserts(parser *P, mdl_node *root)
 {
     mdl_node *list = mdl_node_child(root, "insert");
@@ -691,6 +865,14 @@ static int read_inserts(parser *P, mdl_node *root)
         char what[48];
         snprintf(what, sizeof what, "insert[%zu]", i);
         if ((rc = need_map(P, it, what))) return rc;
+        if (mdl_node_child(it, "clump")) {
+            const char *cname = what;
+            if ((rc = read_clump_insert(P, it, what, &cname))) return rc;
+            snprintf(P->c->ins_lines[i].name, sizeof P->c->ins_lines[i].name, "%s", cname);
+            P->c->ins_lines[i].line = mdl_node_line(it);
+            P->c->n_ins = (int)i + 1;
+            continue;
+        }
         dem_insert_spec sp = dem_insert_spec_default();
         const char *name;
         double radii[64], frac[64];
@@ -830,7 +1012,8 @@ static int read_output(parser *P, mdl_node *root)
 /* ---- the case ---- */
 
 static const char *const top_keys[] = {"elevsim", "materials_file", "materials", "interactions",
-                                       "run", "parts", "particles", "insert", "output", NULL};
+                                       "run", "parts", "clumps", "particles", "insert", "output",
+                                       NULL};
 
 static int build(parser *P, mdl_cfg *cfg)
 {
@@ -847,7 +1030,8 @@ static int build(parser *P, mdl_cfg *cfg)
         return MDL_FAIL(P->m, rc, "%s: cannot create the DEM solver (%s)", P->file,
                         dem_strerror(rc));
     if ((rc = read_materials(P, root)) || (rc = read_run(P, root)) ||
-        (rc = read_parts(P, root)) || (rc = read_particles(P, root)) ||
+        (rc = read_parts(P, root)) || (rc = read_clumps(P, root)) ||
+        (rc = read_particles(P, root)) ||
         (rc = read_inserts(P, root)) || (rc = read_output(P, root)) ||
         (rc = complete_pairs(P, root)))
         return rc;

@@ -10,5 +10,6 @@
 #include <dem/insert.h>
 #include <dem/io.h>
 #include <dem/wear.h>
+#include <dem/clump.h>
 
 #endif

@@ -34,12 +34,17 @@ typedef struct {
     const double *r, *m;
     const int *mat;
     const int64_t *id;
+    /* clump body index of each particle (dem/clump.h), -1 for a free sphere. A member's m is
+     * its share of the body mass (the shares add up to the body's), its v and w are the body's
+     * rigid motion at its centre; its force is the contact force on it (before the body sums) */
+    const int32_t *clump;
 } dem_particle_view;
 int dem_particle_get_view(const dem_ctx *ctx, dem_particle_view *out);
 
 /* Current state of the particle with this id (DEM_E_INPUT if no such particle). */
 int dem_particle_get(const dem_ctx *ctx, int64_t id, dem_particle *out);
-/* Overwrite velocity and spin of a particle (tests, explicit set-up). */
+/* Overwrite velocity and spin of a particle (tests, explicit set-up). For a clump member the
+ * body's motion overwrites it at the next step: set the body instead (dem/clump.h). */
 int dem_particle_set_velocity(dem_ctx *ctx, int64_t id, const double v_m_s[3],
                               const double w_rad_s[3]);
 

@@ -11,7 +11,7 @@
  * steps.
  *
  * Layout (docs/output-format.md): root attributes for the scalars; /materials, /particles,
- * /nlist, /rng, /parts, /inserts groups. Everything is read and checked into scratch first, and
+ * /nlist, /rng, /parts, /inserts, /clumps groups. Everything is read and checked into scratch first, and
  * applied to the ctx only when the whole file is consistent. */
 #include <dem/io.h>
 
@@ -29,7 +29,8 @@
 #include "part/part_state.h"
 
 #define RESTART_FORMAT "elevsim-dem-restart"
-#define RESTART_VERSION 1
+/* 2: adds /clumps (clump bodies); version-1 files (no clumps) are still read */
+#define RESTART_VERSION 2
 
 /* The double arrays of the store, in file order, with their dataset names. */
 #define STORE_DOUBLES(X)                                                                          \
@@ -96,8 +97,8 @@ static int write_file(dem_ctx *ctx, dem_hid f, const char *path)
 {
     int rc = DEM_OK;
     dem_hid g = -1;
-    void *pb = NULL, *ib = NULL;
-    size_t pn = 0, in = 0;
+    void *pb = NULL, *ib = NULL, *cb = NULL;
+    size_t pn = 0, in = 0, cn = 0;
     const dem_store *s = &ctx->p;
     const dem_nlist *nl = &ctx->nl;
     double *mat = NULL, *pairs = NULL;
@@ -218,10 +219,13 @@ static int write_file(dem_ctx *ctx, dem_hid f, const char *path)
     TRY(write_blob(ctx, f, "parts", pb, pn, path));
     TRY(pack(ctx, dem_inserts_state_pack, &ib, &in, "inserters"));
     TRY(write_blob(ctx, f, "inserts", ib, in, path));
+    TRY(pack(ctx, dem_clumps_state_pack, &cb, &cn, "clumps"));
+    TRY(write_blob(ctx, f, "clumps", cb, cn, path));
 done:
     dem_h5_group_close(g);
     free(pb);
     free(ib);
+    free(cb);
     free(mat);
     free(pairs);
     free(names);
@@ -273,8 +277,8 @@ typedef struct {
     unsigned char *touch;
     unsigned char *rng;
     size_t rng_n;
-    unsigned char *parts, *ins;
-    size_t parts_n, ins_n;
+    unsigned char *parts, *ins, *clumps;
+    size_t parts_n, ins_n, clumps_n;
 } rstate;
 
 static void rstate_free(rstate *r)
@@ -291,6 +295,7 @@ static void rstate_free(rstate *r)
     free(r->rng);
     free(r->parts);
     free(r->ins);
+    free(r->clumps);
 }
 
 static void *alloc_n(size_t n, size_t elem) { return malloc((n ? n : 1) * elem); }
@@ -407,9 +412,9 @@ static int read_state(dem_ctx *ctx, dem_hid f, const char *path, rstate *r)
         return DEM_FAIL(ctx, DEM_E_INPUT, "%s: not an elevsim DEM restart (@format = '%s')", path,
                         fmt);
     TRY(dem_h5_read_attr(ctx, f, "version", DEM_H5_I32, 1, &ver, path));
-    if (ver != RESTART_VERSION)
-        return DEM_FAIL(ctx, DEM_E_INPUT, "%s: restart version %d, this build reads %d", path,
-                        (int)ver, RESTART_VERSION);
+    if (ver != RESTART_VERSION && ver != 1)
+        return DEM_FAIL(ctx, DEM_E_INPUT, "%s: restart version %d, this build reads 1..%d",
+                        path, (int)ver, RESTART_VERSION);
     TRY(check_case(ctx, f, path));
     TRY(dem_h5_read_attr(ctx, f, "time_s", DEM_H5_F64, 1, &r->t, path));
     TRY(dem_h5_read_attr(ctx, f, "step", DEM_H5_I64, 1, &r->step, path));
@@ -591,6 +596,12 @@ static int read_state(dem_ctx *ctx, dem_hid f, const char *path, rstate *r)
     g = -1;
     TRY(open_group(ctx, f, "inserts", path, &g));
     TRY(read_any(ctx, g, "state", DEM_H5_U8, 1, (void **)&r->ins, &r->ins_n, path));
+    if (ver >= 2) {
+        dem_h5_group_close(g);
+        g = -1;
+        TRY(open_group(ctx, f, "clumps", path, &g));
+        TRY(read_any(ctx, g, "state", DEM_H5_U8, 1, (void **)&r->clumps, &r->clumps_n, path));
+    }
 done:
     dem_h5_group_close(g);
     return rc;
@@ -657,6 +668,7 @@ static int apply(dem_ctx *ctx, rstate *r, const char *path)
     for (size_t i = 0; i < n; i++) {
         s->mat[i] = r->mat[i];
         s->id[i] = r->id[i];
+        s->clump[i] = -1; /* members are marked from the clump bodies below */
     }
     nl->n_listed = (size_t)r->n_listed;
     nl->n_entries = ne;
@@ -702,6 +714,7 @@ static int apply(dem_ctx *ctx, rstate *r, const char *path)
     if ((rc = dem_parts_state_unpack(ctx, r->parts, r->parts_n))) return rc;
     if ((rc = dem_inserts_state_unpack(ctx, r->ins, r->ins_n)))
         return rc;
+    if ((rc = dem_clumps_state_unpack(ctx, r->clumps, r->clumps_n))) return rc;
     return DEM_OK;
 }
 

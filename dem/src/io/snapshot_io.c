@@ -9,6 +9,8 @@
 #include <dem/io.h>
 
 #include <math.h>
+
+#include <dem/clump.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -141,6 +143,65 @@ static void interleave(size_t n, const double *a, const double *b, const double 
     }
 }
 
+/* Clump runs: the body index of every particle (/clump, -1 for a free sphere) and the pose of
+ * every live body (/clumps/...: centre of mass, template-frame quaternion w x y z, velocities,
+ * type, body index, first member id), so a grain can be drawn from its template. */
+static int write_clumps(dem_ctx *ctx, dem_hid f, const char *path)
+{
+    const dem_store *s = &ctx->p;
+    uint64_t d1 = s->n;
+    int rc = dem_h5_write(ctx, f, "clump", DEM_H5_I32, 1, &d1, s->clump, path);
+    if (rc) return rc;
+    const long nb = dem_clump_count(ctx);
+    long live = 0;
+    for (long b = 0; b < nb; b++) live += ctx->cl->b[b].alive;
+    double *d = malloc((size_t)(live ? live : 1) * 13 * sizeof *d);
+    int32_t *ty = malloc((size_t)(live ? live : 1) * sizeof *ty);
+    int64_t *ix = malloc((size_t)(live ? live : 1) * 2 * sizeof *ix);
+    if (!d || !ty || !ix) {
+        free(d);
+        free(ty);
+        free(ix);
+        return DEM_FAIL(ctx, DEM_E_NOMEM, "%s: out of memory", path);
+    }
+    double *pos = d, *qu = d + 3 * live, *vel = d + 7 * live, *ang = d + 10 * live;
+    int64_t *first = ix + live;
+    long k = 0;
+    for (long b = 0; b < nb; b++) {
+        dem_clump c;
+        if (dem_clump_get(ctx, b, &c) != DEM_OK) continue; /* removed */
+        memcpy(pos + 3 * k, c.x_m, 3 * sizeof *pos);
+        memcpy(qu + 4 * k, c.q, 4 * sizeof *qu);
+        memcpy(vel + 3 * k, c.v_m_s, 3 * sizeof *vel);
+        memcpy(ang + 3 * k, c.w_rad_s, 3 * sizeof *ang);
+        ty[k] = c.type;
+        ix[k] = b;
+        first[k] = ctx->cl->b[b].id0;
+        k++;
+    }
+    dem_hid g;
+    rc = dem_h5_group(ctx, f, "clumps", path, &g);
+    if (!rc) {
+        uint64_t n1 = (uint64_t)live, d3[2] = {n1, 3}, d4[2] = {n1, 4};
+#define TRYC(e)                                                                                   \
+    if (!rc) rc = (e)
+        TRYC(dem_h5_attr(ctx, g, "n_bodies", DEM_H5_U64, 1, &n1, path));
+        TRYC(dem_h5_write(ctx, g, "position_m", DEM_H5_F64, 2, d3, pos, path));
+        TRYC(dem_h5_write(ctx, g, "orientation_wxyz", DEM_H5_F64, 2, d4, qu, path));
+        TRYC(dem_h5_write(ctx, g, "velocity_m_s", DEM_H5_F64, 2, d3, vel, path));
+        TRYC(dem_h5_write(ctx, g, "angular_velocity_rad_s", DEM_H5_F64, 2, d3, ang, path));
+        TRYC(dem_h5_write(ctx, g, "type", DEM_H5_I32, 1, &n1, ty, path));
+        TRYC(dem_h5_write(ctx, g, "index", DEM_H5_I64, 1, &n1, ix, path));
+        TRYC(dem_h5_write(ctx, g, "first_id", DEM_H5_I64, 1, &n1, first, path));
+#undef TRYC
+        dem_h5_group_close(g);
+    }
+    free(d);
+    free(ty);
+    free(ix);
+    return rc;
+}
+
 static int write_h5(dem_ctx *ctx, const char *path, double *buf)
 {
     const dem_store *s = &ctx->p;
@@ -172,6 +233,7 @@ static int write_h5(dem_ctx *ctx, const char *path, double *buf)
     TRYW(dem_h5_write(ctx, f, "mass_kg", DEM_H5_F64, 1, &d1, s->m, path));
     TRYW(dem_h5_write(ctx, f, "material", DEM_H5_I32, 1, &d1, s->mat, path));
     TRYW(dem_h5_write(ctx, f, "id", DEM_H5_I64, 1, &d1, s->id, path));
+    if (!rc && dem_has_clumps(ctx)) rc = write_clumps(ctx, f, path);
 #undef TRYW
     int rc2 = dem_h5_close(ctx, f, path);
     if (!rc) rc = rc2;
@@ -246,6 +308,7 @@ static int write_xdmf(dem_ctx *ctx, const dem_io_snap *s)
         attribute(o, s, k, "mass_kg", 1, "Float", 8);
         attribute(o, s, k, "material", 1, "Int", 4);
         attribute(o, s, k, "id", 1, "Int", 8);
+        if (dem_has_clumps(ctx)) attribute(o, s, k, "clump", 1, "Int", 4);
         fprintf(o, "      </Grid>\n");
     }
     fprintf(o, "    </Grid>\n  </Domain>\n</Xdmf>\n");

@@ -1,0 +1,10 @@
+# Multi-sphere clumps (dem/clump.h, docs/clumps.md): mass properties, the free rigid body,
+# resting on a face with the energy account, same-body exclusion, restart, and the case keys.
+elevsim_add_test(dem.clump.mass_and_inertia_of_sphere_unions_match_analytic_and_monte_carlo
+  clump_mass.c LIBS PkgConfig::GSL)
+elevsim_add_test(dem.clump.free_body_conserves_energy_and_momentum_and_flips_about_the_middle_axis
+  clump_free_body.c LIBS PkgConfig::GSL)
+elevsim_add_test(dem.clump.cube8_dropped_on_a_plane_rests_on_a_face_and_energy_account_closes
+  clump_drop.c)
+elevsim_add_test(dem.clump.members_of_one_body_never_touch clump_exclusion.c)
+elevsim_add_test(dem.clump.restart_with_clumps_continues_bit_identically clump_restart.c)
