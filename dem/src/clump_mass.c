@@ -1,8 +1,8 @@
 /* Mass properties of a union of spheres: volume, centre of mass, inertia tensor, principal axes.
  *
  * Why not the sum of the sphere inertias: overlapping members would count the lens-shaped
- * intersections twice (for the 2 x 2 x 4 grit preset the sum overestimates the volume by
- * about 40 %). The union is integrated instead, by columns: on an n x n grid of (x, y) column
+ * intersections twice (the sum of the spheres overestimates the volume of grit_5x5x8 by 8 %
+ * and of a cube8 with r = 0.35 a by 103 %). The union is integrated instead, by columns: on an n x n grid of (x, y) column
  * centres over the union's bounding box, each column meets the members in chords
  * [z_c - s, z_c + s], s = sqrt(r^2 - rho^2); the chords are merged (union along the column) and
  * the moments int dz, int z dz, int z^2 dz of the merged intervals are exact. The remaining
@@ -10,7 +10,8 @@
  * rims, O(h^1.5) (h the grid step). The estimate reported is the largest relative change of
  * volume and principal moments against the grid at half the resolution, which bounds the
  * error of the fine grid for any convergence order >= 1 (docs/clumps.md gives the figures:
- * default n = 400, rel_error ~1e-4 for the presets).
+ * default n = 400, rel_error 2e-5 .. 2e-4 for the presets, the true error 3 to 10 times
+ * smaller where it is known).
  *
  * Principal axes: eigenvectors of the inertia tensor (GSL, symmetric QR), ascending moments,
  * made right-handed. */

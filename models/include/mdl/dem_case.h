@@ -1,7 +1,8 @@
 /* mdl/dem_case.h: DEM case files (YAML, format tag `elevsim: dem-case-1`, docs/case-format.md)
  * turned into a configured dem_ctx: materials (from a materials file such as the shipped
- * models/data/materials.yaml, or inline), interactions, run settings, machine parts, explicit
- * particles and inserters; plus the run and output settings the caller acts on.
+ * models/data/materials.yaml, or inline), interactions, run settings, machine parts, clump
+ * types (`clumps:`, dem/clump.h), explicit particles and clump bodies, sphere and clump
+ * inserters; plus the run and output settings the caller acts on.
  *
  * Every error names the file, line and key: unknown keys at every level, unit mismatches
  * (`radius_mm` where `radius_m` is read: the message names the expected key), NaN/inf, values
