@@ -329,7 +329,7 @@ static const char *part_label(const mdl_elevator_settings *S, const cpl_sim *sim
 
 /* Print the particles lost since *shown (stderr, as they happen). */
 static void report_losses(const mdl_elevator_settings *S, const cpl_sim *sim, int nb,
-                          dem_ctx *d, size_t *shown)
+                          dem_ctx *d, double t_off, size_t *shown)
 {
     const dem_diag_loss *L;
     size_t n;
@@ -339,9 +339,9 @@ static void report_losses(const mdl_elevator_settings *S, const cpl_sim *sim, in
         char b[64];
         fprintf(stderr, "\nelevsim run: particle %lld left the domain at t = %.5f s from "
                 "(%.4f, %.4f, %.4f) m at (%.3f, %.3f, %.3f) m/s; last touched %s at t = %.5f s\n",
-                (long long)l->id, l->t_s, l->pos_m[0], l->pos_m[1], l->pos_m[2], l->vel_m_s[0],
-                l->vel_m_s[1], l->vel_m_s[2], part_label(S, sim, nb, l->last_part, b, sizeof b),
-                l->last_part_t_s);
+                (long long)l->id, l->t_s - t_off, l->pos_m[0], l->pos_m[1], l->pos_m[2],
+                l->vel_m_s[0], l->vel_m_s[1], l->vel_m_s[2],
+                part_label(S, sim, nb, l->last_part, b, sizeof b), l->last_part_t_s - t_off);
     }
 }
 
@@ -487,6 +487,8 @@ int cmd_run(int argc, char **argv)
     size_t losses_shown = 0;
     dem_energy de0;
     dem_ctx_get_energy(d, &de0); /* elastic energy held in the contacts at the start */
+    /* the diagnostics run on the DEM's clock, which a restart or settling starts late */
+    const double t_off = dem_ctx_get_time(d) - cpl_sim_get_time(sim);
     double bw_prev = 0, next_snap = 0, t = cpl_sim_get_time(sim);
     const double wall0 = cmd_wall_s();
     const int64_t step0 = dem_ctx_get_step(d);
@@ -547,7 +549,7 @@ int cmd_run(int argc, char **argv)
         if (!quiet) {
             dem_diag_contacts dc;
             dem_diag_get_contacts(d, &dc);
-            report_losses(S, sim, nb, d, &losses_shown);
+            report_losses(S, sim, nb, d, t_off, &losses_shown);
             cmd_progress(10.0, "t = %.4f s of %.3f s | %.3g steps/s | %zu particles, %ld lost | "
                          "P = %.1f W | overlap/R max %.3f part, %.3f pair | ETA %.0f s", t,
                          duration, sps, dem_particle_count(d), dem_ctx_get_lost(d, NULL),
@@ -652,21 +654,22 @@ int cmd_run(int argc, char **argv)
            "(%.4f, %.4f, %.4f) m); sphere-sphere %.4f R (spheres %lld, %lld, t = %.5f s, at "
            "(%.4f, %.4f, %.4f) m); contact-steps with a centre behind a sheet %ld\n",
            dc.part_overlap_R, part_label(S, sim, nb, dc.part, lb, sizeof lb),
-           (long long)dc.part_id, dc.part_t_s, dc.part_pos_m[0], dc.part_pos_m[1],
+           (long long)dc.part_id, dc.part_t_s - t_off, dc.part_pos_m[0], dc.part_pos_m[1],
            dc.part_pos_m[2], dc.pair_overlap_R, (long long)dc.pair_id[0],
-           (long long)dc.pair_id[1], dc.pair_t_s, dc.pair_pos_m[0], dc.pair_pos_m[1],
+           (long long)dc.pair_id[1], dc.pair_t_s - t_off, dc.pair_pos_m[0], dc.pair_pos_m[1],
            dc.pair_pos_m[2], dc.behind_steps);
     if (dc.behind_steps > 0)
         printf("   first centre behind a sheet: sphere %lld on %s at t = %.5f s, (%.4f, %.4f, "
                "%.4f) m\n", (long long)dc.behind_first_id,
-               part_label(S, sim, nb, dc.behind_first_part, lb, sizeof lb), dc.behind_first_t_s,
+               part_label(S, sim, nb, dc.behind_first_part, lb, sizeof lb),
+               dc.behind_first_t_s - t_off,
                dc.behind_first_pos_m[0], dc.behind_first_pos_m[1], dc.behind_first_pos_m[2]);
     for (size_t k = 0; k < nL; k++)
         printf("   lost: particle %lld at t = %.5f s from (%.4f, %.4f, %.4f) m at (%.3f, %.3f, "
-               "%.3f) m/s, last touched %s at t = %.5f s\n", (long long)L[k].id, L[k].t_s,
-               L[k].pos_m[0], L[k].pos_m[1], L[k].pos_m[2], L[k].vel_m_s[0], L[k].vel_m_s[1],
-               L[k].vel_m_s[2], part_label(S, sim, nb, L[k].last_part, lb, sizeof lb),
-               L[k].last_part_t_s);
+               "%.3f) m/s, last touched %s at t = %.5f s\n", (long long)L[k].id,
+               L[k].t_s - t_off, L[k].pos_m[0], L[k].pos_m[1], L[k].pos_m[2], L[k].vel_m_s[0],
+               L[k].vel_m_s[1], L[k].vel_m_s[2],
+               part_label(S, sim, nb, L[k].last_part, lb, sizeof lb), L[k].last_part_t_s - t_off);
     printf("   wall time: DEM %.1f s, drive %.1f s, exchange %.2f s (%ld exchanges, %ld DEM steps, "
            "%ld neighbour-list builds)\n", tm.dem_s, tm.drive_s, tm.exchange_s, tm.n_exchanges,
            tm.n_dem_steps, dem_ctx_get_rebuilds(d));
@@ -722,20 +725,28 @@ int cmd_run(int argc, char **argv)
                 "\"sphere\": %lld, \"time_s\": %.9g, \"point_m\": [%.6g, %.6g, %.6g]},\n"
                 "  \"deepest_pair_contact\": {\"overlap_R\": %.6g, \"spheres\": [%lld, %lld], "
                 "\"time_s\": %.9g, \"point_m\": [%.6g, %.6g, %.6g]},\n"
-                "  \"behind_sheet_contact_steps\": %ld,\n  \"lost_particles\": [",
+                "  \"behind_sheet_contact_steps\": %ld,\n"
+                "  \"contact_elastic_J\": {\"start\": %.9g, \"end\": %.9g},\n"
+                "  \"lost_particles\": [",
                 dc.part_overlap_R, part_label(S, sim, nb, dc.part, lb, sizeof lb),
-                (long long)dc.part_id, dc.part_t_s, dc.part_pos_m[0], dc.part_pos_m[1],
+                (long long)dc.part_id, dc.part_t_s - t_off, dc.part_pos_m[0], dc.part_pos_m[1],
                 dc.part_pos_m[2], dc.pair_overlap_R, (long long)dc.pair_id[0],
-                (long long)dc.pair_id[1], dc.pair_t_s, dc.pair_pos_m[0], dc.pair_pos_m[1],
-                dc.pair_pos_m[2], dc.behind_steps);
-        for (size_t k = 0; k < nL; k++)
+                (long long)dc.pair_id[1], dc.pair_t_s - t_off, dc.pair_pos_m[0], dc.pair_pos_m[1],
+                dc.pair_pos_m[2], dc.behind_steps, de0.elastic_J, de1.elastic_J);
+        for (size_t k = 0; k < nL; k++) { /* a particle that left unwatched: id -1, zeros */
+            double xv[6];
+            for (int q = 0; q < 3; q++) {
+                xv[q] = isfinite(L[k].pos_m[q]) ? L[k].pos_m[q] : 0.0;
+                xv[3 + q] = isfinite(L[k].vel_m_s[q]) ? L[k].vel_m_s[q] : 0.0;
+            }
             fprintf(js, "%s\n    {\"id\": %lld, \"time_s\": %.9g, \"position_m\": [%.6g, %.6g, "
                     "%.6g], \"velocity_m_s\": [%.6g, %.6g, %.6g], \"last_part\": \"%s\", "
-                    "\"last_part_time_s\": %.9g}", k ? "," : "", (long long)L[k].id, L[k].t_s,
-                    L[k].pos_m[0], L[k].pos_m[1], L[k].pos_m[2], L[k].vel_m_s[0],
-                    L[k].vel_m_s[1], L[k].vel_m_s[2],
+                    "\"last_part_time_s\": %.9g}", k ? "," : "", (long long)L[k].id,
+                    L[k].t_s - t_off,
+                    xv[0], xv[1], xv[2], xv[3], xv[4], xv[5],
                     part_label(S, sim, nb, L[k].last_part, lb, sizeof lb),
-                    isfinite(L[k].last_part_t_s) ? L[k].last_part_t_s : -1.0);
+                    isfinite(L[k].last_part_t_s) ? L[k].last_part_t_s - t_off : -1.0);
+        }
         fprintf(js, "],\n  \"wall_s_split\": {\"dem\": %.6g, \"drive\": %.6g, \"exchange\": "
                 "%.6g},\n  \"cpu_s_split\": {\"dem\": %.6g, \"drive\": %.6g, \"exchange\": "
                 "%.6g},\n  \"cpu_s_loop\": %.6g,\n  \"wall_s_loop\": %.6g\n}\n",

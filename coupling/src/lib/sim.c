@@ -24,6 +24,8 @@
 
 typedef struct {
     double pos[3], vel[3], a, om;
+    double acc[3], alpha;   /* acceleration and angular acceleration over the interval */
+    double vd[3], omd;      /* velocity given to the DEM part for the current step */
 } bucket_state;
 
 struct cpl_sim {
@@ -51,6 +53,8 @@ struct cpl_sim {
     double *s0;               /* prescribed mode: initial path coordinate of each bucket */
     double t0;
     bucket_state *bs;        /* per bucket: state at the start of the interval */
+    double *vprev;           /* per bucket: velocity (3) and omega at the previous exchange */
+    int have_prev;           /* vprev holds the previous exchange's (not at the first) */
     cpl_timing tm;           /* wall times; the CPU times are estimated in get_timing */
     double smp_wall[3], smp_cpu[3]; /* sampled intervals: DEM, drive, exchange */
     char msg[1024];
@@ -130,6 +134,7 @@ void cpl_sim_free(cpl_sim **psim)
     free(sim->imp);
     free(sim->s0);
     free(sim->bs);
+    free(sim->vprev);
     free(sim);
     *psim = NULL;
 }
@@ -212,16 +217,35 @@ static int bucket_get(cpl_sim *sim, int k, bucket_state *b)
     return drive_get_bucket_pose(sim->drive, k, b->pos, &b->a, b->vel, &b->om);
 }
 
-/* Place bucket k at the pose extrapolated by tau from state b. The drive reports omega about
- * +y (right-hand), under which the tangent angle a (from +x towards +z) decreases: a rotation
- * about +y by phi turns +z towards +x (tests/coupling: finite-difference check). */
-static int bucket_place(cpl_sim *sim, int k, const bucket_state *b, double tau)
+/* Place bucket k at the pose extrapolated by tau from state b, for the DEM step that ends at
+ * tau (of length dt). The drive reports omega about +y (right-hand), under which the tangent
+ * angle a (from +x towards +z) decreases: a rotation about +y by phi turns +z towards +x
+ * (tests/coupling: finite-difference check).
+ *
+ * Second order in the interval: p + v tau + a tau^2 / 2 with the acceleration a of the last
+ * interval, and the part's velocity is that of the middle of the step, v + a (tau - dt/2),
+ * which is exactly its displacement over the step divided by dt. Why: the DEM books the
+ * buckets' work on the particles with the velocity the part is given (and its dissipation
+ * counter with the same velocity), the drive the held load's work with its own motion over the
+ * interval, v + a dt/2 on average. With the start-of-interval velocity (first order) the two
+ * differ by F . a dt^2 / 2 per step, and under impulsive loads F and a are correlated (the load
+ * decelerates the bucket): a systematic error, 9.0 J of 58.6 J bucket work in 1.5 s of shaped-
+ * boot scooping at 1.58 m/s (docs/coupled-run.md). With a from the last interval the error
+ * per step is F . (a_k - a_{k-1}) dt^2 / 2, whose sum over an impact telescopes up to the
+ * (dF)^2 terms. */
+static int bucket_place(cpl_sim *sim, int k, bucket_state *b, double tau, double dt)
 {
-    double pos[3], R[9], w[3] = {0, b->om, 0};
-    for (int q = 0; q < 3; q++) pos[q] = b->pos[q] + tau * b->vel[q];
-    cpl_bucket_rotation(b->a - tau * b->om, R);
+    double pos[3], R[9];
+    const double tm = tau - 0.5 * dt;
+    for (int q = 0; q < 3; q++) {
+        pos[q] = b->pos[q] + tau * b->vel[q] + 0.5 * tau * tau * b->acc[q];
+        b->vd[q] = b->vel[q] + tm * b->acc[q];
+    }
+    b->omd = b->om + tm * b->alpha;
+    const double w[3] = {0, b->omd, 0};
+    cpl_bucket_rotation(b->a - tau * b->om - 0.5 * tau * tau * b->alpha, R);
     int rc = dem_part_set_pose(sim->dem, sim->part[k], pos, R);
-    if (!rc) rc = dem_part_set_velocity(sim->dem, sim->part[k], b->vel, w);
+    if (!rc) rc = dem_part_set_velocity(sim->dem, sim->part[k], b->vd, w);
     if (!rc) rc = dem_part_set_torque_point(sim->dem, sim->part[k], pos);
     return rc;
 }
@@ -320,7 +344,8 @@ int cpl_sim_init(cpl_sim *sim)
     sim->imp = calloc(6 * (size_t)sim->nb + 1, sizeof *sim->imp);
     sim->s0 = calloc((size_t)sim->nb + 1, sizeof *sim->s0);
     sim->bs = calloc((size_t)sim->nb + 1, sizeof *sim->bs);
-    if (!sim->part || !sim->load || !sim->acc || !sim->s0 || !sim->bs || !sim->imp)
+    sim->vprev = calloc(4 * (size_t)sim->nb + 1, sizeof *sim->vprev);
+    if (!sim->part || !sim->load || !sim->acc || !sim->s0 || !sim->bs || !sim->imp || !sim->vprev)
         return fail(sim, CPL_E_NOMEM, "out of memory");
     sim->t = sim->t0 = drive_get_time(sim->drive);
     if (sim->s.prescribed_speed_m_s > 0) {
@@ -337,9 +362,9 @@ int cpl_sim_init(cpl_sim *sim)
         if (!rc && sim->s.wear_buckets) /* wear: the bucket's account (dem/wear.h) */
             rc = dem_part_set_wear(sim->dem, sim->part[k], sim->s.wear_k_w,
                                    sim->s.wear_hardness_Pa);
-        bucket_state b;
+        bucket_state b = {0};
         if (!rc) rc = bucket_get(sim, k, &b) ? DEM_E_INPUT : DEM_OK;
-        if (!rc) rc = bucket_place(sim, k, &b, 0.0);
+        if (!rc) rc = bucket_place(sim, k, &b, 0.0, 0.0);
         if (rc) return fail(sim, CPL_E_INPUT, "bucket %d: %s", k, dem_ctx_errmsg(sim->dem));
     }
     /* the drums at the drive's initial take-up travel before the DEM places its particles
@@ -380,12 +405,22 @@ static int exchange(cpl_sim *sim, int m)
     const int sample = sim->tm.n_exchanges % CPU_SAMPLE == CPU_SAMPLE - 1; /* not the first */
     double w0 = wall_now(), c0 = sample ? cpu_now() : 0, tdem = 0, cdem = 0;
     int rc = 0;
-    for (int k = 0; k < nb && !rc; k++) rc = bucket_get(sim, k, &bs[k]);
+    for (int k = 0; k < nb && !rc; k++) {
+        rc = bucket_get(sim, k, &bs[k]);
+        double *vp = sim->vprev + 4 * k;
+        for (int q = 0; q < 3; q++) {
+            bs[k].acc[q] = sim->have_prev ? (bs[k].vel[q] - vp[q]) / (m * dt) : 0.0;
+            vp[q] = bs[k].vel[q];
+        }
+        bs[k].alpha = sim->have_prev ? (bs[k].om - vp[3]) / (m * dt) : 0.0;
+        vp[3] = bs[k].om;
+    }
+    sim->have_prev = nb > 0;
     if (!rc && drums_place(sim))
         return fail(sim, CPL_E_INPUT, "drums: %s", dem_ctx_errmsg(sim->dem));
     memset(sim->acc, 0, 6 * (size_t)sim->nb * sizeof *sim->acc);
     for (int i = 0; i < m && !rc; i++) {
-        for (int k = 0; k < nb && !rc; k++) rc = bucket_place(sim, k, &bs[k], (i + 1) * dt);
+        for (int k = 0; k < nb && !rc; k++) rc = bucket_place(sim, k, &bs[k], (i + 1) * dt, dt);
         if (rc) break;
         const double w1 = wall_now(), c1 = sample ? cpu_now() : 0;
         /* diagnostics (dem/diag.h): lost particles, deepest overlaps; counted as DEM time */
@@ -407,9 +442,9 @@ static int exchange(cpl_sim *sim, int m)
             double F[3], M[3];
             dem_part_get_load(sim->dem, sim->part[k], F, M);
             /* work of the bucket on the particles over this step: -(F . v + M . w) dt, with the
-             * velocity the part had in the DEM (held over the interval) */
-            sim->bucket_work -= (F[0] * bs[k].vel[0] + F[1] * bs[k].vel[1] +
-                                 F[2] * bs[k].vel[2] + M[1] * bs[k].om) * dt;
+             * velocity the part had in the DEM over the step (bucket_place) */
+            sim->bucket_work -= (F[0] * bs[k].vd[0] + F[1] * bs[k].vd[1] +
+                                 F[2] * bs[k].vd[2] + M[1] * bs[k].omd) * dt;
             for (int q = 0; q < 3; q++) {
                 sim->acc[6 * k + q] += F[q];
                 sim->acc[6 * k + 3 + q] += M[q];
@@ -496,10 +531,10 @@ int cpl_sim_settle(cpl_sim *sim, double duration_s, double *kinetic_J)
     const int nb = sim->s.buckets_in_dem ? sim->nb : 0;
     const double v0[3] = {0, 0, 0};
     for (int k = 0; k < nb; k++) {
-        bucket_state b;
+        bucket_state b = {0};
         if (bucket_get(sim, k, &b)) return fail(sim, CPL_E_INPUT, "bucket %d pose", k);
         b.vel[0] = b.vel[1] = b.vel[2] = b.om = 0;
-        if (bucket_place(sim, k, &b, 0.0))
+        if (bucket_place(sim, k, &b, 0.0, 0.0))
             return fail(sim, CPL_E_INPUT, "bucket %d: %s", k, dem_ctx_errmsg(sim->dem));
     }
     for (int k = 0; k < 2; k++)
