@@ -417,11 +417,12 @@ static int remove_escaped(dem_ctx *ctx) /* 1 if some removed, -1 out of memory *
 int dem_ctx_step(dem_ctx *ctx, long n_steps)
 {
     if (!ctx->initialised) return DEM_FAIL(ctx, DEM_E_INPUT, "dem_ctx_step before dem_ctx_init");
+    int fused = 0; /* this step's first half-kick and drift are made already */
     for (long s = 0; s < n_steps; s++) {
         int rc;
         const int cl = dem_has_clumps(ctx);
         if (cl) dem_clumps_hide_forces(ctx);
-        dem_integrate_first(ctx);
+        if (!fused) dem_integrate_first(ctx); /* else made by the last dem_integrate_second_first */
         if (cl && (rc = dem_clumps_first(ctx))) return rc;
         ctx->t += ctx->dt;
         ctx->step++;
@@ -436,7 +437,10 @@ int dem_ctx_step(dem_ctx *ctx, long n_steps)
         if ((rc = dem_forces_pairs(ctx))) return rc;
         if ((rc = dem_parts_forces(ctx))) return rc;
         if (cl) dem_clumps_gather(ctx);
-        dem_integrate_second(ctx);
+        /* both half-kicks in one pass, unless the clumps' work comes between them */
+        fused = !cl && s + 1 < n_steps;
+        if (fused) dem_integrate_second_first(ctx);
+        else dem_integrate_second(ctx);
         if (cl) dem_clumps_second(ctx);
     }
     return DEM_OK;

@@ -72,6 +72,12 @@ typedef struct {
     size_t *cell_start; /* ncells + 1 */
     size_t *cell_idx;   /* particle indices sorted by cell */
     size_t cap_cells, cap_cellidx;
+    /* per-thread particle blocks of the step (force.c): thread t of own_nt owns particles
+     * [own[t], own[t+1]) in the force loop, the part contacts and the kicks; valid while
+     * own_nt > 0 and own_n is the store's n (reset at every list or part-candidate rebuild) */
+    size_t own[257];
+    int own_nt;
+    size_t own_n;
 } dem_nlist;
 
 /* Per-thread force/torque buffers for the half-list pair loop (deterministic reduction). */
@@ -175,6 +181,9 @@ int dem_forces_pairs(dem_ctx *ctx);
 /* integrate.c: velocity Verlet half-kick + drift, and the closing half-kick. */
 void dem_integrate_first(dem_ctx *ctx);
 void dem_integrate_second(dem_ctx *ctx);
+/* dem_integrate_second, then dem_integrate_first of the next step, in one pass (bit-identical
+ * to the two calls; dem_ctx_step uses it between the steps of one call). */
+void dem_integrate_second_first(dem_ctx *ctx);
 
 /* timestep.c: Rayleigh step, Hertz contact time, and the stability check of init. */
 int dem_timestep_check(dem_ctx *ctx);
@@ -197,6 +206,16 @@ void dem_radius_range(const dem_ctx *ctx, double *r_min, double *r_max);
 int dem_parts_init(dem_ctx *ctx);          /* at dem_ctx_init */
 int dem_parts_rebuild(dem_ctx *ctx);       /* after each neighbour-list build */
 int dem_parts_forces(dem_ctx *ctx);        /* each step, after the pair forces */
+/* The part contacts on the threads of the pair loop (force.c; one parallel region and one
+ * particle partition for both): dem_parts_begin_on_threads zeroes the part loads and returns
+ * 1 when the caller's nt threads shall each call dem_parts_eval_range for their particle
+ * block, with thread number t (dem_parts_forces then only sums the part loads), 0 when
+ * dem_parts_forces is to do it all. dem_parts_cands_below: candidates of particles < i. */
+int dem_parts_begin_on_threads(dem_ctx *ctx, int nt);
+void dem_parts_eval_range(dem_ctx *ctx, size_t i0, size_t i1, int t);
+size_t dem_parts_cands_below(const dem_ctx *ctx, size_t i);
+/* The candidates' particle indices (non-decreasing), *n of them (NULL, 0: none). */
+const int32_t *dem_parts_cand_index(const dem_ctx *ctx, size_t *n);
 double dem_parts_max_disp(const dem_ctx *ctx); /* largest displacement of any part point since
                                                   the last rebuild [m] */
 /* 1 if a sphere at x with radius r overlaps any part. */

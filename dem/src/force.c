@@ -10,7 +10,8 @@
  * contact pays no square root of a material constant.
  *
  * Threads: thread t owns a static block [b_t, b_{t+1}) of i, chosen so that each block holds
- * an equal share of the listed pairs. Since the list is a half list (j > i), thread t writes
+ * an equal share of the work (listed pairs, contacts, part candidates: own_blocks), fixed
+ * between rebuilds and used by the kicks (integrate.c) and the part contacts too. Since the list is a half list (j > i), thread t writes
  * forces only to particles >= b_t. Those inside its own block go straight into the store
  * (no other thread writes there); those beyond it (j >= b_{t+1}, the "spill") go into the
  * thread's buffer, of which only the touched range is zeroed. After a barrier every thread adds
@@ -394,6 +395,63 @@ static size_t touched_hi(const dem_nlist *nl, size_t i0, size_t i1)
     return hi;
 }
 
+/* Cost model of the thread blocks, in units of one listed pair's overlap test (pass 1 of
+ * pair_block): a pair in contact adds the law (pass 2), about 8.5 of those; a part-contact
+ * candidate costs about 18 (geometry, load triangle, the law, outputs); a particle about 1
+ * (zeroing its force, the spill sums). Measured with perf on the boot-fill bench, 1 thread
+ * (bench/README.md). Only the balance depends on these, never the results' determinism. */
+#define W_CONTACT 8.5
+#define W_CAND 18.0
+#define W_PART 1.0
+
+/* Work of particle i: its listed pairs, those of them overlapping now, its part candidates
+ * (ci: candidates' particle indices, sorted, *e the first one not below i). */
+static double work_of(const dem_ctx *ctx, size_t i, const int32_t *ci, size_t nci, size_t *e)
+{
+    const dem_store *s = &ctx->p;
+    const dem_nlist *nl = &ctx->nl;
+    const double xi = s->x[i], yi = s->y[i], zi = s->z[i], ri = s->r[i];
+    size_t in = 0;
+    for (size_t q = nl->start[i]; q < nl->start[i + 1]; q++) {
+        const size_t j = (size_t)nl->j[q];
+        const double dx = s->x[j] - xi, dy = s->y[j] - yi, dz = s->z[j] - zi, rs = ri + s->r[j];
+        in += dx * dx + dy * dy + dz * dz < rs * rs;
+    }
+    size_t nc = 0;
+    while (*e < nci && (size_t)ci[*e] == i) {
+        nc++;
+        (*e)++;
+    }
+    return (double)(nl->start[i + 1] - nl->start[i]) + W_CONTACT * (double)in +
+           W_CAND * (double)nc + W_PART;
+}
+
+/* Cut [0, n) into nt blocks of equal work (work_of): block t starts at the first particle
+ * where the work below reaches t/nt of the total. The cuts depend only on the state, so they
+ * are the same in every run with this thread count; they hold until the next list or
+ * candidate rebuild (which reset dem_nlist.own_nt). Two passes over the list per rebuild. */
+static void own_blocks(dem_ctx *ctx, int nt)
+{
+    dem_nlist *nl = &ctx->nl;
+    const size_t n = ctx->p.n;
+    size_t nci, e = 0;
+    const int32_t *ci = dem_parts_cand_index(ctx, &nci);
+    double total = 0.0;
+    for (size_t i = 0; i < n; i++) total += work_of(ctx, i, ci, nci, &e);
+    nl->own[0] = 0;
+    int t = 1;
+    double acc = 0.0;
+    e = 0;
+    for (size_t i = 0; i < n && t < nt; i++) {
+        while (t < nt && acc >= total * t / nt) nl->own[t++] = i;
+        acc += work_of(ctx, i, ci, nci, &e);
+    }
+    while (t < nt) nl->own[t++] = n;
+    nl->own[nt] = n;
+    nl->own_nt = nt;
+    nl->own_n = n;
+}
+
 int dem_forces_pairs(dem_ctx *ctx)
 {
     dem_store *s = &ctx->p;
@@ -416,7 +474,7 @@ int dem_forces_pairs(dem_ctx *ctx)
     block_ctx base = {.s = s, .nl = &ctx->nl, .coef = coef, .nmat = nmat,
                       .any_epsd = any_epsd, .dt = ctx->dt, .own_hi = n, .spill = NULL,
                       .spill_hi = n};
-    const int nt = ctx->n_threads;
+    const int nt = ctx->n_threads > 256 ? 256 : ctx->n_threads;
     if (nt <= 1 || n < 256) {
         memset(s->fx, 0, n * sizeof *s->fx);
         memset(s->fy, 0, n * sizeof *s->fy);
@@ -431,16 +489,13 @@ int dem_forces_pairs(dem_ctx *ctx)
     }
     if (ensure_tbuf(ctx)) return DEM_FAIL(ctx, DEM_E_NOMEM, "thread force buffers");
     dem_tbuf *tb = &ctx->tb;
-    /* Blocks split the pair work (not the particles) evenly; boundaries depend only on the
-     * list, so they are the same in every run with this thread count. */
-    size_t bounds[257];
-    bounds[0] = 0;
-    for (int t = 1; t < nt; t++) {
-        size_t target = ctx->nl.n_entries * (size_t)t / (size_t)nt, i = bounds[t - 1];
-        while (i < n && ctx->nl.start[i] < target) i++;
-        bounds[t] = i;
-    }
-    bounds[nt] = n;
+    if (ctx->nl.own_nt != nt || ctx->nl.own_n != n) own_blocks(ctx, nt);
+    const size_t *bounds = ctx->nl.own;
+    /* The part contacts run in this region too, each thread for the particles of its block
+     * (their forces go straight into the store), so that one cut balances both and each
+     * particle's force is summed by one thread: own pairs, its part contacts, then the spills
+     * of lower threads. dem_parts_forces adds the part loads afterwards. */
+    const int with_parts = dem_parts_begin_on_threads(ctx, nt);
     size_t spill_hi[256];
 #pragma omp parallel num_threads(nt)
     {
@@ -459,6 +514,7 @@ int dem_forces_pairs(dem_ctx *ctx)
         memset(s->ty + lo, 0, (hi - lo) * sizeof *s->ty);
         memset(s->tz + lo, 0, (hi - lo) * sizeof *s->tz);
         tb->dissip[t] = pair_block(&b, lo, hi, &tb->contacts[t]);
+        if (with_parts) dem_parts_eval_range(ctx, lo, hi, t);
 #pragma omp barrier
         /* add the spills of the lower threads into this block, in thread order */
         for (int q = 0; q < t; q++) {

@@ -275,6 +275,7 @@ int dem_nlist_build(dem_ctx *ctx, int resort)
     }
     nl->n_entries = ne;
     nl->n_listed = s->n;
+    nl->own_nt = 0; /* new list, new thread blocks (force.c) */
     /* carry history over */
     for (size_t i = 0; i < s->n; i++)
         for (size_t e = nl->start[i]; e < nl->start[i + 1]; e++) {

@@ -29,7 +29,12 @@
  * per-triangle sums in candidate order (particle index, then part), fixed between rebuilds.
  * So the result does not depend on the thread count at all, and the part loads
  * need no per-thread copies of the triangle arrays. The serial pass is a few additions per
- * contact; the contact evaluation (about 50 ns each) is what runs in parallel. */
+ * contact; the contact evaluation (about 50 ns each) is what runs in parallel.
+ * When the pair loop runs threaded (force.c), the candidates are evaluated in its parallel
+ * region instead (dem_parts_begin_on_threads, dem_parts_eval_range): each thread takes the
+ * candidates of the particles of its force block, so that one cut balances pairs and walls,
+ * every particle's force is summed on one thread, and the step has one parallel region less.
+ * The per-particle order (candidates in order) and the serial load pass are the same. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -443,6 +448,7 @@ int dem_parts_rebuild(dem_ctx *ctx)
         memcpy(r->R0, r->R, sizeof r->R);
         r->plane_reach += skin;
     }
+    ctx->nl.own_nt = 0; /* the thread blocks weigh the candidates (force.c): cut them anew */
     return DEM_OK;
 }
 
@@ -836,12 +842,30 @@ static void part_diag(dem_diag_state *d, double t, int64_t id, int part, const d
     }
 }
 
-int dem_parts_forces(dem_ctx *ctx)
+const int32_t *dem_parts_cand_index(const dem_ctx *ctx, size_t *n)
 {
-    struct dem_parts *P = ctx->parts;
-    if (!P || P->n == 0) return DEM_OK;
-    dem_store *s = &ctx->p;
-    const double dt = ctx->dt;
+    const struct dem_parts *P = ctx->parts;
+    *n = P && P->n ? P->ncand : 0;
+    return *n ? P->c_i : NULL;
+}
+
+size_t dem_parts_cands_below(const dem_ctx *ctx, size_t i)
+{
+    const struct dem_parts *P = ctx->parts;
+    if (!P || P->n == 0) return 0;
+    size_t lo = 0, hi = P->ncand; /* c_i is non-decreasing (the rebuild walks particles) */
+    while (lo < hi) {
+        const size_t mid = lo + (hi - lo) / 2;
+        if ((size_t)P->c_i[mid] < i) lo = mid + 1;
+        else hi = mid;
+    }
+    return lo;
+}
+
+/* Per step, before any candidate is evaluated: zero the part loads and the per-triangle force
+ * sums of the last step, and bring the planes' world form up to date. */
+static void parts_prepare(struct dem_parts *P)
+{
     for (size_t k = 0; k < P->ntouch; k++) {
         dem_part_rec *r = &P->p[P->touch_part[k]];
         r->tri_fn[P->touch_tri[k]] = 0;
@@ -855,28 +879,65 @@ int dem_parts_forces(dem_ctx *ctx)
         r->ncontacts = 0;
         if (r->shape == DEM_PART_PLANE) plane_world(r, r->R, r->pos, r->wn, r->wp, &r->wd);
     }
+    for (int t = 0; t < P->nscr; t++) P->scr[t].fail = 0;
+}
+
+/* Evaluate candidates [e0, e1) with scratch w (eval_cand); a stale one is noted in w. */
+static void eval_block(struct dem_parts *P, dem_store *s, double dt, size_t e0, size_t e1,
+                       dem_pscr *w)
+{
+    for (size_t e = e0; e < e1; e++)
+        if (eval_cand(P, s, dt, e, w)) {
+            w->fail = 1;
+            w->bad = e;
+            break;
+        }
+}
+
+int dem_parts_begin_on_threads(dem_ctx *ctx, int nt)
+{
+    struct dem_parts *P = ctx->parts;
+    if (!P || P->n == 0 || P->nscr < nt) return 0;
+    parts_prepare(P);
+    P->on_pair_threads = 1;
+    return 1;
+}
+
+void dem_parts_eval_range(dem_ctx *ctx, size_t i0, size_t i1, int t)
+{
+    struct dem_parts *P = ctx->parts;
+    eval_block(P, &ctx->p, ctx->dt, dem_parts_cands_below(ctx, i0),
+               dem_parts_cands_below(ctx, i1), &P->scr[t]);
+}
+
+int dem_parts_forces(dem_ctx *ctx)
+{
+    struct dem_parts *P = ctx->parts;
+    if (!P || P->n == 0) return DEM_OK;
+    dem_store *s = &ctx->p;
+    const double dt = ctx->dt;
     const size_t nc = P->ncand;
+    if (P->on_pair_threads) { /* evaluated by force.c's threads, each for its particles */
+        P->on_pair_threads = 0;
+    } else {
+        parts_prepare(P);
+        /* the scratch was sized at the rebuild for the thread count of then */
+        int nthr = ctx->n_threads < P->nscr ? ctx->n_threads : P->nscr;
+        if (nc < 64 || nthr < 1) nthr = 1;
+        if (nc > 0) {
+#pragma omp parallel num_threads(nthr) if (nthr > 1)
+            {
+                const int t = nthr > 1 ? omp_get_thread_num() : 0;
+                eval_block(P, s, dt, block_start(P, nc, t, nthr), block_start(P, nc, t + 1, nthr),
+                           &P->scr[t]);
+            }
+        }
+    }
     if (nc == 0) {
         ctx->U_parts = 0.0;
         return DEM_OK;
     }
-    /* the scratch was sized at the rebuild for the thread count of then */
-    int nthr = ctx->n_threads < P->nscr ? ctx->n_threads : P->nscr;
-    if (nc < 64 || nthr < 1) nthr = 1;
-#pragma omp parallel num_threads(nthr) if (nthr > 1)
-    {
-        const int t = nthr > 1 ? omp_get_thread_num() : 0;
-        dem_pscr *w = &P->scr[t];
-        const size_t e0 = block_start(P, nc, t, nthr), e1 = block_start(P, nc, t + 1, nthr);
-        w->fail = 0;
-        for (size_t e = e0; e < e1; e++)
-            if (eval_cand(P, s, dt, e, w)) {
-                w->fail = 1;
-                w->bad = e;
-                break;
-            }
-    }
-    for (int t = 0; t < nthr; t++)
+    for (int t = 0; t < P->nscr; t++)
         if (P->scr[t].fail)
             return DEM_FAIL(ctx, DEM_E_INTERNAL, "part candidate %zu is stale (particle %lld)",
                             P->scr[t].bad, (long long)P->c_id[P->scr[t].bad]);

@@ -180,6 +180,10 @@ struct dem_parts {
     double *c_sdist;
 
     dem_diag_state diag;
+
+    /* 1 between dem_parts_begin_on_threads and dem_parts_forces: the pair loop's threads
+     * evaluate the candidates this step (part_contact.c) */
+    int on_pair_threads;
 };
 
 /* part.c */
