@@ -7,7 +7,10 @@
  * times (springs build up, many contacts slide, some separate). Then one force evaluation is
  * done twice from the same state: by the library (SIMD path) and by a second copy of force.c
  * compiled here with DEM_NO_SIMD; every output array must match bit for bit (== on doubles is
- * the claim here: same operations in the same order). */
+ * the claim here: same operations in the same order). Twice: with one material (the kernel
+ * broadcasts the one pair's constants) and with two materials placed at random, three
+ * different pairs, one without rolling resistance (constants gathered per contact, per-lane
+ * rolling mask). */
 #define DEM_NO_SIMD
 #define dem_forces_pairs dem_forces_pairs_scalar
 #include "force.c"
@@ -30,12 +33,12 @@ static double urand(unsigned long *s)
 
 static int same(const double *a, const double *b, size_t n) { return !memcmp(a, b, n * sizeof *a); }
 
-static void run(int threads)
+static void run(int threads, int mixed)
 {
     dem_ctx *ctx;
     dem_ctx_create(&ctx);
     dem_material m = {.name = "abs", .density_kg_m3 = 1780, .G_Pa = 8.89e8, .nu = 0.35};
-    int id;
+    int id, id2;
     dem_material_add(ctx, &m, &id);
     dem_pair p = dem_pair_default();
     p.restitution = 0.49;
@@ -43,6 +46,19 @@ static void run(int threads)
     p.mu_r = 0.02;
     p.rolling = "cdt";
     dem_pair_set(ctx, id, id, &p);
+    id2 = id;
+    if (mixed) {
+        dem_material m2 = {.name = "pa", .density_kg_m3 = 1140, .G_Pa = 1.1e9, .nu = 0.4};
+        dem_material_add(ctx, &m2, &id2);
+        p.restitution = 0.6;
+        p.mu_s = 0.35;
+        p.mu_r = 0.03;
+        dem_pair_set(ctx, id, id2, &p);
+        p.restitution = 0.7;
+        p.mu_s = 0.25;
+        p.rolling = "none";
+        dem_pair_set(ctx, id2, id2, &p);
+    }
     double g0[3] = {0, 0, 0};
     dem_ctx_set_gravity(ctx, g0);
     dem_ctx_set_threads(ctx, threads);
@@ -51,7 +67,8 @@ static void run(int threads)
     for (int i = 0; i < 7; i++)
         for (int j = 0; j < 7; j++)
             for (int k = 0; k < 7; k++) {
-                dem_particle q = {.x_m = {i * a, j * a, k * a}, .radius_m = R, .material = id};
+                dem_particle q = {.x_m = {i * a, j * a, k * a}, .radius_m = R,
+                                  .material = urand(&seed) < 0.5 ? id2 : id};
                 for (int c = 0; c < 3; c++) {
                     q.x_m[c] += 2e-5 * (urand(&seed) - 0.5);
                     q.v_m_s[c] = 0.4 * (urand(&seed) - 0.5);
@@ -87,19 +104,20 @@ static void run(int threads)
     const double diss_scalar = ctx->dissipated - diss0;
 
     char what[160];
-    printf("threads %d: %zu particles, %zu listed pairs, %ld contacts (%ld with history before)\n",
-           threads, n, ne, contacts_simd, springs);
+    printf("%s, threads %d: %zu particles, %zu listed pairs, %ld contacts (%ld with history "
+           "before)\n", mixed ? "two materials" : "one material", threads, n, ne, contacts_simd,
+           springs);
     EXPECT_TRUE(contacts_simd > 600 && contacts_simd == ctx->contacts,
                 "dense cluster, same contact count on both paths");
     const char *names[6] = {"fx", "fy", "fz", "tx", "ty", "tz"};
     for (int k = 0; k < 6; k++) {
-        snprintf(what, sizeof what, "%d threads: %s bit-identical", threads, names[k]);
+        snprintf(what, sizeof what, "%s, %d threads: %s bit-identical", mixed ? "2 mat" : "1 mat", threads, names[k]);
         EXPECT_TRUE(same(f1 + k * n, arr[k], n), what);
     }
-    snprintf(what, sizeof what, "%d threads: spring histories bit-identical", threads);
+    snprintf(what, sizeof what, "%s, %d threads: spring histories bit-identical", mixed ? "2 mat" : "1 mat", threads);
     EXPECT_TRUE(same(h1, ctx->nl.hist, ne * DEM_HIST) && !memcmp(t1, ctx->nl.touch, ne), what);
-    snprintf(what, sizeof what, "%d threads: dissipated energy bit-identical (%.17g J)", threads,
-             diss_simd);
+    snprintf(what, sizeof what, "%s, %d threads: dissipated energy bit-identical (%.17g J)",
+             mixed ? "2 mat" : "1 mat", threads, diss_simd);
     EXPECT_TRUE(diss_simd == diss_scalar, what);
     free(h0);
     free(h1);
@@ -111,7 +129,9 @@ static void run(int threads)
 
 int main(void)
 {
-    run(1);
-    run(2);
+    for (int mixed = 0; mixed <= 1; mixed++) {
+        run(1, mixed);
+        run(2, mixed);
+    }
     return check_summary();
 }

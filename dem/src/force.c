@@ -40,6 +40,7 @@ typedef struct {
     dem_nlist *nl;
     const dem_hm_coef *coef; /* [nmat * nmat] */
     int nmat, any_epsd;
+    const dem_hm_coef *cf_one; /* the material pair of every contact, or NULL (mixed) */
     double dt;
     size_t own_hi;  /* particles < own_hi are written into the store, the rest into spill */
     double *spill;  /* 6 per particle (fx fy fz tx ty tz), valid on [own_hi, spill_hi) */
@@ -150,7 +151,11 @@ static inline v2 vsel(v2 mask, v2 a, v2 b) /* mask ? a : b, per lane */
 static inline double lane0(v2 a) { return _mm_cvtsd_f64(a); }
 static inline double lane1(v2 a) { return _mm_cvtsd_f64(_mm_unpackhi_pd(a, a)); }
 
-static double eval_sse2(const block_ctx *b, const contact_chunk *restrict c, int m)
+/* `uni`: every contact of the call has the material pair b->cf_one (a compile-time constant
+ * in the two instances below), so its constants are broadcast once instead of gathered per
+ * contact from two coefficient records: the pass is bound by such scattered loads. */
+static inline __attribute__((always_inline)) double
+eval_sse2_body(const block_ctx *b, const contact_chunk *restrict c, int m, const int uni)
 {
     const dem_store *s = b->s;
     const double *restrict vx = s->vx, *restrict vy = s->vy, *restrict vz = s->vz;
@@ -163,13 +168,20 @@ static double eval_sse2(const block_ctx *b, const contact_chunk *restrict c, int
     const v2 dt = _mm_set1_pd(b->dt), zero = _mm_setzero_pd(), one = _mm_set1_pd(1.0);
     const v2 half = _mm_set1_pd(0.5), two3 = _mm_set1_pd(2.0 / 3.0);
     const v2 sign = _mm_set1_pd(-0.0);
+    const dem_hm_coef *co = uni ? b->cf_one : b->coef;
+    const v2 kn1 = _mm_set1_pd(co->kn), cn1 = _mm_set1_pd(co->cn), kt1 = _mm_set1_pd(co->kt);
+    const v2 ct1 = _mm_set1_pd(co->ct), mu_s1 = _mm_set1_pd(co->mu_s);
+    const v2 mu_r1 = _mm_set1_pd(co->mu_r);
+    const v2 cdt1 = _mm_castsi128_pd(_mm_set1_epi64x(co->rolling == DEM_ROLL_CDT ? -1 : 0));
+/* constant `f` of the two contacts' material pairs */
+#define CF2(f) (uni ? f##1 : V2(cf0->f, cf1->f))
     double diss = 0.0;
     int k = 0;
     for (; k + 1 < m; k += 2) {
         const size_t i0 = (size_t)c->i[k], j0 = (size_t)c->j[k], e0 = c->e[k];
         const size_t i1 = (size_t)c->i[k + 1], j1 = (size_t)c->j[k + 1], e1 = c->e[k + 1];
-        const dem_hm_coef *cf0 = b->coef + mat[i0] * b->nmat + mat[j0];
-        const dem_hm_coef *cf1 = b->coef + mat[i1] * b->nmat + mat[j1];
+        const dem_hm_coef *cf0 = uni ? co : b->coef + mat[i0] * b->nmat + mat[j0];
+        const dem_hm_coef *cf1 = uni ? co : b->coef + mat[i1] * b->nmat + mat[j1];
         /* geometry (eval_scalar) */
         const v2 ri = V2(r[i0], r[i1]), rj = V2(r[j0], r[j1]), rs = VADD(ri, rj);
         const v2 d = _mm_sqrt_pd(_mm_loadu_pd(c->d2 + k)), inv_d = VDIV(one, d);
@@ -202,8 +214,8 @@ static double eval_sse2(const block_ctx *b, const contact_chunk *restrict c, int
         const v2 vn = VADD(VADD(VMUL(vr0, n0), VMUL(vr1, n1)), VMUL(vr2, n2));
         const v2 vt0 = VSUB(vr0, VMUL(vn, n0)), vt1 = VSUB(vr1, VMUL(vn, n1));
         const v2 vt2 = VSUB(vr2, VMUL(vn, n2));
-        const v2 Sn = VMUL(V2(cf0->kn, cf1->kn), sRd);
-        const v2 gn = VMUL(V2(cf0->cn, cf1->cn), sq);
+        const v2 Sn = VMUL(CF2(kn), sRd);
+        const v2 gn = VMUL(CF2(cn), sq);
         const v2 fe = VMUL(VMUL(two3, Sn), delta);
         v2 fn = VADD(fe, VMUL(gn, vn));
         fn = vsel(_mm_cmplt_pd(fn, zero), zero, fn);
@@ -233,14 +245,14 @@ static double eval_sse2(const block_ctx *b, const contact_chunk *restrict c, int
         x0 = VADD(x0, VMUL(vt0, dt));
         x1 = VADD(x1, VMUL(vt1, dt));
         x2 = VADD(x2, VMUL(vt2, dt));
-        const v2 St = VMUL(V2(cf0->kt, cf1->kt), sRd);
-        const v2 gt = VMUL(V2(cf0->ct, cf1->ct), sq);
+        const v2 St = VMUL(CF2(kt), sRd);
+        const v2 gt = VMUL(CF2(ct), sq);
         const v2 nSt = _mm_xor_pd(St, sign);
         v2 ft0 = VSUB(VMUL(nSt, x0), VMUL(gt, vt0));
         v2 ft1 = VSUB(VMUL(nSt, x1), VMUL(gt, vt1));
         v2 ft2 = VSUB(VMUL(nSt, x2), VMUL(gt, vt2));
         const v2 ftt = VADD(VADD(VMUL(ft0, ft0), VMUL(ft1, ft1)), VMUL(ft2, ft2));
-        const v2 fmax = VMUL(V2(cf0->mu_s, cf1->mu_s), fn);
+        const v2 fmax = VMUL(CF2(mu_s), fn);
         const v2 sl = _mm_cmpgt_pd(ftt, VMUL(fmax, fmax));
         const v2 Pst = VADD(P, VMUL(gt, VADD(VADD(VMUL(vt0, vt0), VMUL(vt1, vt1)),
                                              VMUL(vt2, vt2))));
@@ -279,11 +291,12 @@ static double eval_sse2(const block_ctx *b, const contact_chunk *restrict c, int
         v2 tj0 = VMUL(lj, c0), tj1 = VMUL(lj, c1), tj2 = VMUL(lj, c2);
         /* rolling, cdt: lanes with rolling on and w_rel != 0 */
         const v2 ww = VADD(VADD(VMUL(w0, w0), VMUL(w1, w1)), VMUL(w2, w2));
-        const v2 cdt = _mm_castsi128_pd(_mm_set_epi64x(cf1->rolling == DEM_ROLL_CDT ? -1 : 0,
-                                                       cf0->rolling == DEM_ROLL_CDT ? -1 : 0));
+        const v2 cdt = uni ? cdt1
+                           : _mm_castsi128_pd(_mm_set_epi64x(cf1->rolling == DEM_ROLL_CDT ? -1 : 0,
+                                                             cf0->rolling == DEM_ROLL_CDT ? -1 : 0));
         const v2 on = _mm_and_pd(cdt, _mm_cmpgt_pd(ww, zero));
         if (_mm_movemask_pd(on)) {
-            const v2 f = VDIV(VMUL(V2(cf0->mu_r, cf1->mu_r), fn), _mm_sqrt_pd(ww));
+            const v2 f = VDIV(VMUL(CF2(mu_r), fn), _mm_sqrt_pd(ww));
             const v2 ci = VMUL(f, ri), cj = VMUL(f, rj);
             ti0 = vsel(on, VSUB(ti0, VMUL(ci, w0)), ti0);
             ti1 = vsel(on, VSUB(ti1, VMUL(ci, w1)), ti1);
@@ -308,14 +321,25 @@ static double eval_sse2(const block_ctx *b, const contact_chunk *restrict c, int
         add_ft(b, fx, fy, fz, tx, ty, tz, i1, 1.0, Fb, Tib);
         add_ft(b, fx, fy, fz, tx, ty, tz, j1, -1.0, Fb, Tjb);
     }
+#undef CF2
     return diss + eval_scalar(b, c, k, m) ; /* the odd one */
+}
+
+static double eval_sse2_one(const block_ctx *b, const contact_chunk *restrict c, int m)
+{
+    return eval_sse2_body(b, c, m, 1);
+}
+
+static double eval_sse2(const block_ctx *b, const contact_chunk *restrict c, int m)
+{
+    return eval_sse2_body(b, c, m, 0);
 }
 #endif
 
 static double eval_chunk(const block_ctx *b, const contact_chunk *restrict c, int m)
 {
 #if defined(__SSE2__) && !defined(DEM_NO_SIMD)
-    if (!b->any_epsd) return eval_sse2(b, c, m);
+    if (!b->any_epsd) return b->cf_one ? eval_sse2_one(b, c, m) : eval_sse2(b, c, m);
 #endif
     return eval_scalar(b, c, 0, m);
 }
@@ -471,9 +495,11 @@ int dem_forces_pairs(dem_ctx *ctx)
             dem_hm_coef_of(dem_pair_of(ctx, a, q), &coef[a * nmat + q]);
             any_epsd |= coef[a * nmat + q].rolling == DEM_ROLL_EPSD;
         }
+    const int mo = ctx->nl.mat_one;
     block_ctx base = {.s = s, .nl = &ctx->nl, .coef = coef, .nmat = nmat,
                       .any_epsd = any_epsd, .dt = ctx->dt, .own_hi = n, .spill = NULL,
-                      .spill_hi = n};
+                      .spill_hi = n,
+                      .cf_one = mo >= 0 && mo < nmat ? coef + mo * nmat + mo : NULL};
     const int nt = ctx->n_threads > 256 ? 256 : ctx->n_threads;
     if (nt <= 1 || n < 256) {
         memset(s->fx, 0, n * sizeof *s->fx);

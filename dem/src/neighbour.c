@@ -276,6 +276,9 @@ int dem_nlist_build(dem_ctx *ctx, int resort)
     nl->n_entries = ne;
     nl->n_listed = s->n;
     nl->own_nt = 0; /* new list, new thread blocks (force.c) */
+    nl->mat_one = s->n ? s->mat[0] : -1; /* one material pair for all contacts? (force.c) */
+    for (size_t i = 1; i < s->n && nl->mat_one >= 0; i++)
+        if (s->mat[i] != nl->mat_one) nl->mat_one = -1;
     /* carry history over */
     for (size_t i = 0; i < s->n; i++)
         for (size_t e = nl->start[i]; e < nl->start[i + 1]; e++) {
