@@ -214,6 +214,9 @@ int dem_parts_forces(dem_ctx *ctx);        /* each step, after the pair forces *
  * dem_parts_forces is to do it all. dem_parts_cands_below: candidates of particles < i. */
 int dem_parts_begin_on_threads(dem_ctx *ctx, int nt);
 void dem_parts_eval_range(dem_ctx *ctx, size_t i0, size_t i1, int t);
+/* After all dem_parts_eval_range calls of the step, on one thread: the part loads (status of a
+ * stale candidate; dem_parts_forces then only books the energy terms). */
+int dem_parts_sum_on_thread(dem_ctx *ctx);
 size_t dem_parts_cands_below(const dem_ctx *ctx, size_t i);
 /* The candidates' particle indices (non-decreasing), *n of them (NULL, 0: none). */
 const int32_t *dem_parts_cand_index(const dem_ctx *ctx, size_t *n);

@@ -520,8 +520,10 @@ int dem_forces_pairs(dem_ctx *ctx)
     /* The part contacts run in this region too, each thread for the particles of its block
      * (their forces go straight into the store), so that one cut balances both and each
      * particle's force is summed by one thread: own pairs, its part contacts, then the spills
-     * of lower threads. dem_parts_forces adds the part loads afterwards. */
+     * of lower threads. Thread 0 sums the part loads after the barrier; dem_parts_forces books
+     * their energy terms afterwards. */
     const int with_parts = dem_parts_begin_on_threads(ctx, nt);
+    int parts_rc = DEM_OK;
     size_t spill_hi[256];
 #pragma omp parallel num_threads(nt)
     {
@@ -542,6 +544,9 @@ int dem_forces_pairs(dem_ctx *ctx)
         tb->dissip[t] = pair_block(&b, lo, hi, &tb->contacts[t]);
         if (with_parts) dem_parts_eval_range(ctx, lo, hi, t);
 #pragma omp barrier
+        /* thread 0, which has no lower threads' spills to add, sums the part loads meanwhile
+         * (they read the evaluated contacts and positions, and write only part records) */
+        if (t == 0 && with_parts) parts_rc = dem_parts_sum_on_thread(ctx);
         /* add the spills of the lower threads into this block, in thread order */
         for (int q = 0; q < t; q++) {
             const size_t a0 = bounds[q + 1] > lo ? bounds[q + 1] : lo;
@@ -564,5 +569,5 @@ int dem_forces_pairs(dem_ctx *ctx)
         nc += tb->contacts[t];
     }
     ctx->contacts = nc;
-    return DEM_OK;
+    return parts_rc; /* a stale part candidate (dem_parts_forces then books nothing twice) */
 }

@@ -6,8 +6,9 @@
  * re-sorted into cell order, so that particles near in space are near in memory.
  *
  * Contact history travels with the pair ids: before a build every pair in contact is saved
- * as (id_lo, id_hi, history), sorted, and looked up by the new list. Swapping the roles of i
- * and j negates the history vectors (they are displacements/torques of i relative to j). */
+ * as (id_lo, id_hi, history); after it, each saved pair finds its two particles by id
+ * (idx_of_id) and its entry in the row of the lower index. Swapping the roles of i and j
+ * negates the history vectors (they are displacements/torques of i relative to j). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -18,14 +19,6 @@ typedef struct {
     int64_t a, b;
     double h[DEM_HIST];
 } saved_hist;
-
-static int cmp_saved(const void *pa, const void *pb)
-{
-    const saved_hist *x = pa, *y = pb;
-    if (x->a != y->a) return x->a < y->a ? -1 : 1;
-    if (x->b != y->b) return x->b < y->b ? -1 : 1;
-    return 0;
-}
 
 static int grow(void **p, size_t *cap, size_t need, size_t elem)
 {
@@ -148,7 +141,6 @@ static void *save_history(const dem_ctx *ctx, size_t *count)
             k++;
         }
     }
-    qsort(sv, k, sizeof *sv, cmp_saved);
     *count = k;
     return sv;
 }
@@ -279,26 +271,31 @@ int dem_nlist_build(dem_ctx *ctx, int resort)
     nl->mat_one = s->n ? s->mat[0] : -1; /* one material pair for all contacts? (force.c) */
     for (size_t i = 1; i < s->n && nl->mat_one >= 0; i++)
         if (s->mat[i] != nl->mat_one) nl->mat_one = -1;
-    /* carry history over */
-    for (size_t i = 0; i < s->n; i++)
-        for (size_t e = nl->start[i]; e < nl->start[i + 1]; e++) {
+    /* carry history over: a saved pair finds its particles by id and then its entry among the
+     * few of the lower index's row (no sort, no search over all saved pairs) */
+    memset(nl->touch, 0, ne);
+    memset(nl->hist, 0, ne * DEM_HIST * sizeof *nl->hist);
+    for (size_t k = 0; k < nsaved; k++) {
+        const saved_hist *f = &sv[k];
+        if (f->a < 0 || f->b < 0 || (size_t)f->a >= ctx->id_cap || (size_t)f->b >= ctx->id_cap)
+            continue;
+        int64_t ia = ctx->idx_of_id[f->a], ib = ctx->idx_of_id[f->b];
+        if (ia < 0 || ib < 0 || (size_t)ia >= s->n || (size_t)ib >= s->n) continue; /* gone */
+        double sg = 1.0; /* saved as i = lower id: negated when that is the higher index */
+        if (ia > ib) {
+            const int64_t t = ia;
+            ia = ib;
+            ib = t;
+            sg = -1.0;
+        }
+        for (size_t e = nl->start[ia]; e < nl->start[ia + 1]; e++) {
+            if (nl->j[e] != (int32_t)ib) continue;
             double *h = nl->hist + e * DEM_HIST;
-            nl->touch[e] = 0;
-            for (int q = 0; q < DEM_HIST; q++) h[q] = 0.0;
-            if (!nsaved) continue;
-            saved_hist key = {.a = s->id[i], .b = s->id[nl->j[e]]};
-            double sg = 1.0;
-            if (key.a > key.b) {
-                int64_t t = key.a;
-                key.a = key.b;
-                key.b = t;
-                sg = -1.0;
-            }
-            const saved_hist *f = bsearch(&key, sv, nsaved, sizeof *sv, cmp_saved);
-            if (!f) continue;
             for (int q = 0; q < DEM_HIST; q++) h[q] = sg * f->h[q];
             nl->touch[e] = 1;
+            break;
         }
+    }
     for (size_t i = 0; i < s->n; i++) {
         s->x0[i] = s->x[i];
         s->y0[i] = s->y[i];

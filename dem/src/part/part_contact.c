@@ -910,33 +910,15 @@ void dem_parts_eval_range(dem_ctx *ctx, size_t i0, size_t i1, int t)
                dem_parts_cands_below(ctx, i1), &P->scr[t]);
 }
 
-int dem_parts_forces(dem_ctx *ctx)
+/* The part loads of the evaluated candidates: sums in candidate order (particle, then part),
+ * so independent of the threads that evaluated them. The energy terms go to P->sum_*. */
+static int parts_sum(dem_ctx *ctx)
 {
     struct dem_parts *P = ctx->parts;
-    if (!P || P->n == 0) return DEM_OK;
     dem_store *s = &ctx->p;
     const double dt = ctx->dt;
     const size_t nc = P->ncand;
-    if (P->on_pair_threads) { /* evaluated by force.c's threads, each for its particles */
-        P->on_pair_threads = 0;
-    } else {
-        parts_prepare(P);
-        /* the scratch was sized at the rebuild for the thread count of then */
-        int nthr = ctx->n_threads < P->nscr ? ctx->n_threads : P->nscr;
-        if (nc < 64 || nthr < 1) nthr = 1;
-        if (nc > 0) {
-#pragma omp parallel num_threads(nthr) if (nthr > 1)
-            {
-                const int t = nthr > 1 ? omp_get_thread_num() : 0;
-                eval_block(P, s, dt, block_start(P, nc, t, nthr), block_start(P, nc, t + 1, nthr),
-                           &P->scr[t]);
-            }
-        }
-    }
-    if (nc == 0) {
-        ctx->U_parts = 0.0;
-        return DEM_OK;
-    }
+    P->sum_diss = P->sum_U = P->sum_win = 0.0;
     for (int t = 0; t < P->nscr; t++)
         if (P->scr[t].fail)
             return DEM_FAIL(ctx, DEM_E_INTERNAL, "part candidate %zu is stale (particle %lld)",
@@ -983,9 +965,55 @@ int dem_parts_forces(dem_ctx *ctx)
             }
         }
     }
-    ctx->dissipated += diss;
-    ctx->U_parts = Uel;
-    ctx->work_parts_in += win;
+    P->sum_diss = diss;
+    P->sum_U = Uel;
+    P->sum_win = win;
+    return DEM_OK;
+}
+
+
+int dem_parts_sum_on_thread(dem_ctx *ctx)
+{
+    struct dem_parts *P = ctx->parts;
+    const int rc = parts_sum(ctx);
+    P->on_pair_threads = 2;
+    return rc;
+}
+
+int dem_parts_forces(dem_ctx *ctx)
+{
+    struct dem_parts *P = ctx->parts;
+    if (!P || P->n == 0) return DEM_OK;
+    dem_store *s = &ctx->p;
+    const double dt = ctx->dt;
+    const size_t nc = P->ncand;
+    const int done = P->on_pair_threads;
+    P->on_pair_threads = 0;
+    if (!done) {
+        parts_prepare(P);
+        /* the scratch was sized at the rebuild for the thread count of then */
+        int nthr = ctx->n_threads < P->nscr ? ctx->n_threads : P->nscr;
+        if (nc < 64 || nthr < 1) nthr = 1;
+        if (nc > 0) {
+#pragma omp parallel num_threads(nthr) if (nthr > 1)
+            {
+                const int t = nthr > 1 ? omp_get_thread_num() : 0;
+                eval_block(P, s, dt, block_start(P, nc, t, nthr), block_start(P, nc, t + 1, nthr),
+                           &P->scr[t]);
+            }
+        }
+    }
+    if (done < 2) { /* else summed on the pair loop's thread 0 (force.c returned its status) */
+        const int rc = parts_sum(ctx);
+        if (rc) return rc;
+    }
+    if (nc == 0) {
+        ctx->U_parts = 0.0;
+        return DEM_OK;
+    }
+    ctx->dissipated += P->sum_diss;
+    ctx->U_parts = P->sum_U;
+    ctx->work_parts_in += P->sum_win;
     return DEM_OK;
 }
 

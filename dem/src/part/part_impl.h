@@ -181,9 +181,11 @@ struct dem_parts {
 
     dem_diag_state diag;
 
-    /* 1 between dem_parts_begin_on_threads and dem_parts_forces: the pair loop's threads
-     * evaluate the candidates this step (part_contact.c) */
+    /* between dem_parts_begin_on_threads and dem_parts_forces: 1 the pair loop's threads
+     * evaluate the candidates this step, 2 its thread 0 has also summed the part loads, whose
+     * energy terms wait in sum_* for dem_parts_forces to book (part_contact.c) */
     int on_pair_threads;
+    double sum_diss, sum_U, sum_win;
 };
 
 /* part.c */
