@@ -73,6 +73,7 @@ void drive_params_default(drive_params *p)
     p->max_step_s = 0;
     p->linsol = DRIVE_LS_KLU;
     p->motor_model = DRIVE_MOTOR_QUASI_STATIC;
+    p->bucket_height_m = 0;
 }
 
 /* Range check of one parameter: finite and in [lo, hi]. */
@@ -135,6 +136,7 @@ static int check_params(drive_ctx *tmp, const drive_params *p)
     CHK(max_step_s, 0, 1e6);
     CHK(linsol, 0, DRIVE_LS_COUNT - 1);
     CHK(motor_model, 0, DRIVE_MOTOR_MODEL_COUNT - 1);
+    CHK(bucket_height_m, 0, p->head_height_m);
     if (p->motor_model == DRIVE_MOTOR_DQ && !(p->motor_Xls_ohm > 0 && p->motor_Xlr_ohm > 0))
         return drive_fail(tmp, DRIVE_E_INPUT, "drive_ctx_create",
                           "motor model dq needs motor_Xls_ohm > 0 and motor_Xlr_ohm > 0 (got %g, %g)",
@@ -586,6 +588,25 @@ int drive_get_bucket_pose(const drive_ctx *ctx, int k, double pos_m[3], double *
         wd = (1 - fr) * d0 + fr * d1;
         slope = (w1 - w0) / h;
         sloped = (d1 - d0) / h;
+        if (c->p.bucket_height_m > 0) {
+            /* the back plate follows the chord of the span between its ends z and z1 (one plate
+             * length on in the running direction); the rates are material derivatives, the
+             * attachment points moving along the span at zdot: D/Dt = d/dt + zdot d/dz */
+            const double Lb = c->p.bucket_height_m, zdot = pt.dzds * vb;
+            const double z1 = pt.z + (pt.tz > 0 ? Lb : -Lb);
+            const double f1 = z1 / h;
+            const int g1 = (int)floor(f1);
+            const double r1 = f1 - g1;
+            double a0 = g1 >= 1 && g1 <= M ? yw[2 * (g1 - 1)] : 0;
+            double a1 = g1 + 1 >= 1 && g1 + 1 <= M ? yw[2 * g1] : 0;
+            double b0 = g1 >= 1 && g1 <= M ? yw[2 * (g1 - 1) + 1] : 0;
+            double b1 = g1 + 1 >= 1 && g1 + 1 <= M ? yw[2 * g1 + 1] : 0;
+            const double wz1 = (1 - r1) * a0 + r1 * a1, wt1 = (1 - r1) * b0 + r1 * b1;
+            const double wd_mat = wd + zdot * slope, wt1_mat = wt1 + zdot * (a1 - a0) / h;
+            sloped = (wt1_mat - wd_mat) / (z1 - pt.z);
+            slope = (wz1 - w) / (z1 - pt.z);
+            wd = wd_mat;
+        }
         om = sloped; /* tilt of the span rotates the bucket about +y */
     } else {
         om = vb / c->p.drum_radius_m; /* on a wrap the bucket turns with the belt (both drums +y) */

@@ -291,6 +291,12 @@ int drive_model_eval(drive_ctx *ctx, double t, const double *y, double *ydot, do
             double zz = leg == 0 ? p0 - pa->a3 : H - (p0 - pa->a1);
             double zs[3] = {zz, zz - 0.5 * h, zz + 0.5 * h};
             double fs[3] = {sp * F[0], -sp * Mm[1] / h, sp * Mm[1] / h};
+            const double Lb = P->bucket_height_m;
+            if (Lb > 0) { /* the couple at the back plate's ends (drive_get_bucket_pose) */
+                const double z1 = zz + (leg == 0 ? Lb : -Lb);
+                zs[1] = fmin(zz, z1), zs[2] = fmax(zz, z1);
+                fs[1] = -sp * Mm[1] / Lb, fs[2] = sp * Mm[1] / Lb;
+            }
             for (int q = 0; q < 3; q++) {
                 double f = zs[q] / h;
                 int g0 = (int)floor(f);

@@ -12,6 +12,8 @@ elevsim_add_test(ana.discharge.regimes_at_3_speeds_vs_book_and_eq_4_8 discharge_
   LIBS elevsim_coupling)
 elevsim_add_test(ana.discharge.speed_field_rigid_speed_and_hdf5_round_trip discharge_field_io.c
   LIBS elevsim_coupling PkgConfig::HDF5)
+elevsim_add_test(ana.discharge.bucket_tilt_continuous_across_span_grid discharge_bucket_tilt.c
+  LIBS elevsim_coupling)
 # Long: the full sweep over Table 8.1 through `elevsim sweep discharge` (~10 CPU min).
 elevsim_add_test(ana.discharge.sweep_17_speeds_vs_book discharge_sweep.c
   LABELS long TIMEOUT 14400)

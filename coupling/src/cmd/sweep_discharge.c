@@ -186,11 +186,56 @@ static int lines_png(const char *path, const char *title, const char *xl, const 
 
 typedef struct {
     const char *case_path, *out;
-    int bucket, field, exchange_every, quiet;
+    int bucket, field, exchange_every, quiet, trace;
     double observe_every, settle_s;
     int nimg;
     double img[32];
 } opts;
+
+/* --trace: one row per look of the bucket's motion as the drive reports it (what the DEM is
+ * given), the drive's state, and the bed's agitation in the bucket's frame (cpl_bucket_rotation:
+ * local z along the running direction, so "height" is above the bucket floor on the up leg):
+ * kinetic energy of the spheres relative to the bucket's rigid motion, the highest sphere
+ * centre, their mean height, and how many are more than a radius above the rim. Which spheres
+ * count: all of the case's (the discharge case inserts only the fill). */
+static void trace_row(FILE *f, const dem_ctx *d, drive_ctx *drv, const cpl_sim *sim, int k,
+                      double rim_m)
+{
+    double p[3], v[3], a, om;
+    drive_outputs o;
+    if (drive_get_bucket_pose(drv, k, p, &a, v, &om) || drive_get_outputs(drv, &o)) return;
+    double R[9];
+    cpl_bucket_rotation(a, R);
+    dem_particle_view pv;
+    dem_particle_get_view(d, &pv);
+    double ke = 0, top = -INFINITY, zsum = 0;
+    long above = 0, away = 0;
+    for (size_t i = 0; i < pv.n; i++) {
+        const double dx[3] = {pv.x[i] - p[0], pv.y[i] - p[1], pv.z[i] - p[2]};
+        /* rigid velocity of the bucket at the sphere: v + omega e_y x dx */
+        const double vr[3] = {pv.vx[i] - v[0] - om * dx[2], pv.vy[i] - v[1],
+                              pv.vz[i] - v[2] + om * dx[0]};
+        const double m = pv.m[i];
+        ke += 0.5 * m * (vr[0] * vr[0] + vr[1] * vr[1] + vr[2] * vr[2]);
+        const double lz = R[2] * dx[0] + R[5] * dx[1] + R[8] * dx[2]; /* (R^T dx)_z */
+        top = fmax(top, lz), zsum += lz;
+        if (lz > rim_m + pv.r[i]) above++;
+        if (dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2] > 0.15 * 0.15) away++;
+    }
+    /* the largest DEM load on any other bucket (a sphere lost from the fill, struck elsewhere) */
+    double fmax_ = 0;
+    int kmax = -1;
+    for (int j = 0; j < drive_get_n_buckets(drv); j++) {
+        double F[3], M[3];
+        if (j == k || cpl_sim_get_bucket_load(sim, j, F, M)) continue;
+        const double fn = sqrt(F[0] * F[0] + F[1] * F[1] + F[2] * F[2]);
+        if (fn > fmax_) fmax_ = fn, kmax = j;
+    }
+    fprintf(f, "%.6f,%.6g,%.6g,%.6g,%.6g,%.4f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%ld,%ld,%.6g,%d\n",
+            o.time_s, p[0], p[2], v[0], v[2], a * 180 / M_PI, om, o.belt_speed_m_s,
+            o.head_speed_rad_s, o.motor_torque_N_m, o.tension_tight_N, o.takeup_travel_m,
+            o.deflection_max_m, ke, top, pv.n ? zsum / (double)pv.n : NAN, above, away, fmax_, kmax);
+}
 
 /* One coupled run of the discharge case at (f, v) under gravity g. */
 static int run_point(const opts *op, point *pt)
@@ -212,6 +257,11 @@ static int run_point(const opts *op, point *pt)
     const mdl_elevator_settings *S = mdl_elevator_case_get_settings(ec);
     drive_params P = *mdl_elevator_case_get_machine(ec);
     P.gravity_m_s2 = pt->g; /* the drive train feels the same gravity (belt, buckets, take-up) */
+    /* the bucket tilts with the belt's chord over its back plate (a rigid plate bolted to the
+     * belt), not with the span's slope at one point: that slope is piecewise constant on the
+     * drive's span grid and jumped at every grid point, shaking the bed at 1.87 m/s
+     * (docs/analyses.md, Discharge, "1.87 m/s") */
+    P.bucket_height_m = S->bucket.height_m;
     dem_ctx *d = mdl_elevator_case_get_dem(ec);
     const double t0[1] = {0}, f0[1] = {pt->f};
     if (!S->parametric_bucket) {
@@ -267,7 +317,20 @@ static int run_point(const opts *op, point *pt)
         const double s1 = P.head_height_m + P.drum_radius_m * 250 * M_PI / 180;
         tmax = (s1 - s0) / pt->v + op->settle_s + 1.0;
     }
+    FILE *tr = NULL;
+    char trpath[4096], trtmp[4200];
+    if (!rc && op->trace) {
+        snprintf(trpath, sizeof trpath, "%s/trace-%s-%.2f.csv", op->out, pt->gname, pt->v);
+        snprintf(trtmp, sizeof trtmp, "%s.tmp", trpath);
+        if ((tr = fopen(trtmp, "w")))
+            fprintf(tr, "time_s,bucket_x_m,bucket_z_m,bucket_vx_m_s,bucket_vz_m_s,"
+                        "bucket_angle_deg,bucket_omega_rad_s,belt_speed_m_s,head_speed_rad_s,"
+                        "motor_torque_N_m,tension_tight_N,takeup_travel_m,deflection_max_m,"
+                        "bed_rel_kinetic_J,bed_top_m,bed_mean_height_m,n_above_rim,n_away,"
+                        "other_load_max_N,other_load_bucket\n");
+    }
     while (!rc) {
+        if (tr) trace_row(tr, d, drv, sim, op->bucket, S->bucket.height_m);
         const double t = cpl_sim_get_time(sim) + op->observe_every;
         if (cpl_sim_advance_to(sim, t)) {
             fprintf(stderr, "elevsim sweep discharge: t = %g s: %s\n", t, cpl_sim_errmsg(sim));
@@ -284,6 +347,7 @@ static int run_point(const opts *op, point *pt)
             cmd_progress(10.0, "  %s %.2f m/s: t = %.3f s of <= %.2f s", pt->gname, pt->v,
                          cpl_sim_get_time(sim), tmax);
     }
+    if (tr && (fclose(tr) || rename(trtmp, trpath))) fprintf(stderr, "%s: write failed\n", trpath);
     pt->ok = !rc && cpl_discharge_count(ob) > 0 &&
              !cpl_discharge_get_result(ob, 0, &pt->r) && pt->r.mass_kg > 0;
     if (!rc && !pt->ok) fprintf(stderr, "elevsim sweep discharge: %.2f m/s: bucket %d took no "
@@ -475,6 +539,7 @@ int sweep_discharge(int argc, char **argv)
         else if (!strcmp(a, "--field")) op.field = 1;
         else if (!strcmp(a, "--replot") && nx) replot = argv[++i];
         else if (!strcmp(a, "--quiet")) op.quiet = 1;
+        else if (!strcmp(a, "--trace")) op.trace = 1;
         else if (!strcmp(a, "--images") && nx) {
             op.nimg = parse_list(argv[++i], op.img, 32);
             if (op.nimg < 0) return usage(), 2;

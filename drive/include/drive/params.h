@@ -110,6 +110,13 @@ typedef struct {
     double max_step_s;                 /* CVODE maximum step (0: none) */
     drive_linsol linsol;
     drive_motor_model motor_model;     /* default quasi-static */
+    /* > 0: length of each bucket's back plate along the belt [m] (the span between its bolts).
+     * On a leg the bucket then tilts with the chord of the span over that length, and its
+     * moment enters the span as a couple of forces at the plate's ends: continuous in the
+     * bucket's position (the slope of the piecewise-linear span at one point jumps at every
+     * grid point, and so did the bucket's tilt: docs/analyses.md, Discharge). 0 (default): the
+     * span slope at the attachment point and a couple over one grid spacing. */
+    double bucket_height_m;
 } drive_params;
 
 /* Fill p with NaN for every physical value (so a forgotten one is caught by drive_ctx_create)
