@@ -27,3 +27,6 @@ add_test(NAME mdl.labtest.tilting_plane_roll_plate_on_spheres_recovers_mu_r
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(mdl.labtest.tilting_plane_roll_plate_on_spheres_recovers_mu_r
   PROPERTIES LABELS long TIMEOUT 1200 ENVIRONMENT "OMP_NUM_THREADS=1")
+
+# The pile reading (sectors of visible sphere tops) on constructed cones: exact angle known.
+elevsim_add_test(mdl.labtest.repose_reading_recovers_cone_angle_within_half_degree repose_read.c)

@@ -65,6 +65,26 @@ int cmd_calibrate_material(int argc, char **argv)
                    p.material_a, p.material_b ? p.material_b : "-", p.name, p.value, p.sd,
                    p.measured, p.meas, p.meas_sd, p.virt, p.residual, p.runs);
         }
+        /* the particle pair: the bootstrap's interval beside the Jacobian's sd */
+        for (size_t i = 0; i < mdl_labfit_get_count(f); i++) {
+            mdl_labfit_param p;
+            mdl_labfit_get_param(f, i, &p);
+            if (p.ci95_lo == p.ci95_lo) /* not NaN */
+                printf("  %s-%s %s: bootstrap over the seeds: sd %.3g, 95 %% interval "
+                       "[%.6g, %.6g]\n", p.material_a, p.material_b ? p.material_b : "-",
+                       p.name, p.sd_bootstrap, p.ci95_lo, p.ci95_hi);
+        }
+        mdl_labfit_pp_model pm;
+        if (!mdl_labfit_get_pp_model(f, &pm))
+            printf("  pours: repose %.2f deg %+.2f deg per unit mu_s (se %.2f) %+.2f per unit mu_r "
+                   "(se %.2f), one pour's scatter %.2f deg; bulk %.1f kg/m3 %+.1f (se %.1f) "
+                   "%+.1f (se %.1f), scatter %.1f kg/m3; %d designs x 5 points x %d seeds = %d "
+                   "pours of each test\n", pm.repose_rad * 57.29577951308232,
+                   pm.d_repose_d_mus * 57.29577951308232, pm.d_repose_sd[0] * 57.29577951308232,
+                   pm.d_repose_d_mur * 57.29577951308232, pm.d_repose_sd[1] * 57.29577951308232,
+                   pm.repose_scatter_rad * 57.29577951308232, pm.bulk_kg_m3, pm.d_bulk_d_mus,
+                   pm.d_bulk_sd[0], pm.d_bulk_d_mur, pm.d_bulk_sd[1], pm.bulk_scatter_kg_m3,
+                   pm.n_designs, pm.n_seeds, pm.n_pours);
         rc = mdl_labfit_write_materials(m, f, out);
         if (!rc) printf("fitted materials in %s\n", out);
     }

@@ -116,24 +116,58 @@ typedef struct {
                                  spheres, so that the fill stands >= 20 R high) */
     double pour_rate_kg_s;    /* default 0.2 (1000 spheres of 6 mm per second) */
     double settle_s;          /* after the pour (default 0.3) */
+    int n_sectors;            /* repose: azimuthal sectors the pile is read in (0: 8) */
 } mdl_lab_pour_opts;
 /* 1500 spheres, tray and cylinder radius 0 (from the count), 0.2 kg/s, 0.3 s settling. */
 mdl_lab_pour_opts mdl_lab_pour_default(void);
 
+#define MDL_LAB_MAX_SECTORS 32
+
 typedef struct {
-    double angle_rad;      /* angle of repose fitted to the pile surface */
-    double angle_sd_rad;   /* standard error of the fitted slope, as an angle */
-    double height_m;       /* pile height */
+    double angle_rad;      /* angle of repose: mean of the sectors' flank angles */
+    double angle_sd_rad;   /* its standard error: sector_sd_rad / sqrt(n_sectors) */
+    double height_m;       /* pile height (highest sphere top) */
     long n_on_tray;        /* spheres left on the tray */
-    double sim_s;          /* simulated time [s] */
+    double sim_s;          /* simulated time [s] (0 from mdl_labtest_repose_read) */
+    double sector_sd_rad;  /* spread (sample sd) of the sectors' angles: the reading's scatter */
+    int n_sectors;         /* sectors with a flank fit */
+    double sector_angle_rad[MDL_LAB_MAX_SECTORS]; /* each sector's angle (NaN: too few points) */
+    double pooled_angle_rad, pooled_sd_rad; /* one line through all sectors' flank points, and
+                                               the standard error of its slope as an angle */
+    long n_surface;        /* visible sphere tops on the flank band, all sectors */
+    double bed_m;          /* bed level: median visible top in the tray's outer tenth */
 } mdl_lab_repose_result;
+
+/* Options of the pile reading (mdl_lab_repose_read_default: 8 sectors, band 0.2 .. 0.8,
+ * cover radius 1.25). */
+typedef struct {
+    int n_sectors;         /* azimuthal sectors, 3 .. MDL_LAB_MAX_SECTORS */
+    double band_lo, band_hi; /* the flank: visible tops between these fractions of the way
+                                from the bed to the apex (off the foot and the rounded top) */
+    double cover_radius;   /* a sphere is hidden when another centre lies within this many of
+                              its radii horizontally and more than one radius higher */
+} mdl_lab_repose_read_opts;
+mdl_lab_repose_read_opts mdl_lab_repose_read_default(void);
+
+/* Read the angle of repose from a pile of n spheres (centres x, y, z and radii r [m], tray
+ * surface at z = 0 centred on the z axis, radius tray_radius_m), as from photographs taken all
+ * round the pile: the visible sphere tops (see cover_radius) are split into o->n_sectors
+ * azimuthal sectors; in each, a least-squares line z = a - b r through the tops on the flank
+ * band gives the sector's angle atan(b). The angle is the sectors' mean, its standard error their
+ * spread over sqrt(n_sectors) (the sectors see different grains: their scatter is the reading's
+ * uncertainty; neighbouring sectors share the apex, so this is a lower bound when the pile is
+ * lopsided). o NULL: defaults. Spheres below z = 0 or beyond the tray are ignored.
+ * MDL_E_INPUT on bad options, MDL_E_NOCONV when fewer than 3 sectors have >= 5 flank points,
+ * MDL_E_NOMEM. The arrays are read only. */
+int mdl_labtest_repose_read(mdl_ctx *ctx, const double *x, const double *y, const double *z,
+                            const double *r, size_t n, double tray_radius_m,
+                            const mdl_lab_repose_read_opts *o, mdl_lab_repose_result *out);
 
 /* Angle of repose: spheres poured at pour_rate_kg_s from a funnel outlet (a cylinder of radius
  * 5 R above the tray's centre) onto a round tray of the wall material with a rim 2 R high, which
- * holds a bed of spheres (spheres falling off the tray are removed). The surface is the highest
- * sphere top in each of 16 rings; a least-squares line through the rings between 20 % and 80 %
- * of the height from the bed to the apex gives the slope (pour.c). MDL_E_INPUT on bad options,
- * MDL_E_NOCONV when fewer than 3 rings lie on the slope. */
+ * holds a bed of spheres (spheres falling off the tray are removed), read by
+ * mdl_labtest_repose_read in o->n_sectors sectors. MDL_E_INPUT on bad options, MDL_E_NOCONV
+ * when the pile cannot be read (too flat: fewer than 3 sectors with a flank). */
 int mdl_labtest_repose_eval(mdl_ctx *ctx, const mdl_lab_setup *s, const mdl_lab_pour_opts *o,
                             mdl_lab_repose_result *out);
 
@@ -171,8 +205,10 @@ int mdl_labfit_set_progress(mdl_labfit *f, void (*fn)(const char *line, void *us
  * the sliding test, mu_r from the rolling test, each by a 1-D root (Brent) of virtual = measured,
  * since each virtual test depends on its parameter alone (see fit.c); the particle's G from the
  * drop test's contact time if asked; the particle-particle mu_s and mu_r from the angle of repose
- * and the bulk density together, by weighted nonlinear least squares (GSL multifit_nlinear,
- * Levenberg-Marquardt), as both tests depend on both. MDL_E_NOCONV when a root cannot be
+ * and the bulk density together, by weighted least squares (GSL multifit_nlinear,
+ * Levenberg-Marquardt) on planes fitted over star designs of pours with the file's seed list
+ * (particle_particle.seeds, default 1..4), with a bootstrap over the seeds
+ * (particle_particle.bootstrap resamples, default 400) for the 95 % interval. MDL_E_NOCONV when a root cannot be
  * bracketed in the parameter's range (the message gives the virtual values at the ends). */
 int mdl_labfit_eval(mdl_ctx *ctx, mdl_labfit *f);
 
@@ -188,7 +224,27 @@ typedef struct {
     double virt;            /* the virtual test's value at the fitted parameter */
     double residual;        /* (virt - meas) / meas_sd, dimensionless */
     int runs;               /* virtual tests run for this parameter */
+    /* particle-particle mu_s, mu_r (NaN for the others): the bootstrap over the seed list and
+     * the measurements -- its sd and its 95 % percentile interval. sd above is then the
+     * Jacobian's, (J^T J)^-1 with the measurement and the virtual mean's variance. */
+    double sd_bootstrap, ci95_lo, ci95_hi;
 } mdl_labfit_param;
+
+/* The particle-particle fit's local model (after mdl_labfit_eval with repose and bulk density):
+ * planes fitted by least squares over the last star design of pours, y = y0 + dy/dmu_s (mu_s -
+ * centre_s) + dy/dmu_r (mu_r - centre_r), with the standard errors of the slopes and the
+ * scatter of one pour about the plane (the virtual test's own noise). Angles in rad. */
+typedef struct {
+    double centre[2], step[2];                 /* (mu_s, mu_r) of the design and half-widths */
+    double repose_rad, d_repose_d_mus, d_repose_d_mur, d_repose_sd[2];
+    double bulk_kg_m3, d_bulk_d_mus, d_bulk_d_mur, d_bulk_sd[2];
+    double repose_scatter_rad, bulk_scatter_kg_m3;
+    int n_designs, n_seeds, n_pours;           /* designs run, seeds per point, pours in all */
+    int n_boot, n_boot_at_bound;               /* bootstrap fits, how many hit the trust region */
+    int at_bound;                              /* the solution lies on the trust region's edge */
+} mdl_labfit_pp_model;
+/* Fill *out; MDL_E_INPUT when no particle-particle fit was made. */
+int mdl_labfit_get_pp_model(const mdl_labfit *f, mdl_labfit_pp_model *out);
 
 /* Number of fitted parameters after mdl_labfit_eval (0 before). */
 size_t mdl_labfit_get_count(const mdl_labfit *f);

@@ -20,12 +20,14 @@
  *     t_c ~ E*^(-2/5)), together with that wall's e (the contact time depends on e, the bounce
  *     on G through the step): a 2 x 2 Gauss-Newton (fit_drop_G); none of the other tests sees G.
  *   - the particle-particle mu_s and mu_r from the angle of repose and the bulk density
- *     together: both depend on both, so this is a 2 x 2 weighted nonlinear least-squares
- *     problem, solved by Levenberg-Marquardt (gsl_multifit_nlinear_trust, forward-difference
- *     Jacobian with a 15 % step: a pile of ~1000 spheres reads its angle to 1-2 deg, and a
- *     smaller step would difference that noise); the covariance is (J^T W J)^-1
- *     (gsl_multifit_nlinear_covar), i.e. the sd from the measurements' uncertainty only --
- *     the virtual pile's own scatter is not in it (docs).
+ *     together: both depend on both, so this is a 2 x 2 weighted least-squares problem, after
+ *     the wall pairs (the tray and the cylinder are of the first wall's material, with its
+ *     fitted pair: the wall tests' parameters enter the pours, not the other way round, so
+ *     the joint problem's Jacobian is block-triangular and is solved block by block). The pours
+ *     are noisy and chaotic in the parameters, so the residuals are taken from planes fitted
+ *     over a star design of pours with a fixed list of seeds, re-centred in a trust region;
+ *     Levenberg-Marquardt (gsl_multifit_nlinear) on the planes; uncertainty from the
+ *     Jacobian and from a bootstrap over the seeds (see fit_pp below, and docs).
  * The fit is for DEM runs at the file's dt_fraction: the virtual tests run at that step, so a
  * discretisation error of the contact (the drop test restitutes ~1 % above e at 0.25 T_R) is
  * calibrated out instead of being carried into the machine runs.
@@ -45,7 +47,10 @@
 #include <gsl/gsl_blas.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_matrix.h>
+#include <gsl/gsl_multifit.h>
 #include <gsl/gsl_multifit_nlinear.h>
+#include <gsl/gsl_randist.h>
+#include <gsl/gsl_rng.h>
 #include <gsl/gsl_roots.h>
 #include <gsl/gsl_vector.h>
 
@@ -62,6 +67,7 @@
 #define LF_MAX_WALLS 8
 #define LF_MAX_READ 64
 #define LF_MAX_PAR 40
+#define LF_MAX_SEEDS 16
 #define DEG (M_PI / 180.0)
 
 typedef struct {
@@ -97,6 +103,10 @@ struct mdl_labfit {
     int pp_in_file;
     lf_meas repose, bulk;
     long pour_n;         /* spheres per pouring test */
+    unsigned long pp_seeds[LF_MAX_SEEDS]; /* pours per design point: one per seed */
+    int pp_nseeds, pp_boot;
+    mdl_labfit_pp_model ppm;
+    int has_ppm;
     int fit_e, fit_mus, fit_mur, fit_G, fit_given;
     mdl_labfit_param par[LF_MAX_PAR];
     char par_a[LF_MAX_PAR][64], par_b[LF_MAX_PAR][64];
@@ -375,9 +385,35 @@ static int read_lab(mdl_ctx *m, mdl_labfit *f, mdl_cfg *cfg, const char *base_di
     }
     mdl_node *pp = mdl_node_child(root, "particle_particle");
     f->pour_n = mdl_lab_pour_default().n_particles;
+    f->pp_nseeds = 4;
+    for (int k = 0; k < 4; k++) f->pp_seeds[k] = (unsigned long)(k + 1);
+    f->pp_boot = 400;
     if (pp) {
-        if ((rc = mdl_node_get_int(m, pp, "n_particles", f->pour_n, 0, 50, 200000, &f->pour_n)))
+        long nboot = f->pp_boot;
+        if ((rc = mdl_node_get_int(m, pp, "n_particles", f->pour_n, 0, 50, 200000, &f->pour_n)) ||
+            (rc = mdl_node_get_int(m, pp, "bootstrap", nboot, 0, 0, 100000, &nboot)))
             goto out;
+        f->pp_boot = (int)nboot;
+        mdl_node *sd = mdl_node_child(pp, "seeds");
+        if (sd) {
+            const size_t ns = mdl_node_get_kind(sd) == MDL_NODE_SEQ ? mdl_node_len(sd) : 0;
+            if (ns < 2 || ns > LF_MAX_SEEDS) {
+                rc = where_fail(m, sd, f->file, MDL_E_INPUT, "seeds: give a list of 2..%d "
+                                "seeds (the pours per design point)", LF_MAX_SEEDS);
+                goto out;
+            }
+            for (size_t k = 0; k < ns; k++) {
+                double v;
+                if ((rc = mdl_node_as_double(m, mdl_node_at(sd, k, NULL), "seeds", &v))) goto out;
+                if (!(v >= 1 && v <= 4e9 && v == floor(v))) {
+                    rc = where_fail(m, sd, f->file, MDL_E_INPUT, "seeds = %g: must be whole "
+                                    "numbers in [1, 4e9]", v);
+                    goto out;
+                }
+                f->pp_seeds[k] = (unsigned long)v;
+            }
+            f->pp_nseeds = (int)ns;
+        }
         mdl_node *r = mdl_node_child(pp, "repose");
         if (r && ((rc = read_meas(m, r, "angles_deg", "uncertainty_deg", 1.0, 80.0, DEG,
                                   &f->repose)) ||
@@ -613,6 +649,7 @@ static mdl_labfit_param *new_par(mdl_labfit *f, const char *a, const char *b, co
     P->material_b = b ? f->par_b[i] : NULL;
     P->name = name;
     P->measured = measured;
+    P->sd_bootstrap = P->ci95_lo = P->ci95_hi = NAN;
     return P;
 }
 
@@ -761,17 +798,46 @@ static int fit_one(mdl_ctx *m, mdl_labfit *f, lf_wall *w, int which)
     return MDL_OK;
 }
 
-/* ---- particle-particle: repose + bulk density, 2 x 2 LSQ ---- */
+/* ---- particle-particle: repose + bulk density, 2 x 2 weighted least squares ----
+ *
+ * A pile of ~1000 spheres is chaotic in the parameters at a fixed seed (700-sphere LM run:
+ * 12.8 deg at (0.3725, 0.0164), 4.4 deg at (0.3749, 0.0165); docs), so neither a finite
+ * difference Jacobian nor a single pour per point can be fitted. Instead (a response surface,
+ * Box & Wilson 1951, in a trust region):
+ *   1. around a centre c, a star design of 5 points (c, c +- h_s e_s, c +- h_r e_r), each poured
+ *      with every seed of the fixed list (deterministic): 5 K repose and 5 K bulk runs;
+ *   2. per output a plane y = b0 + b_s (mu_s - c_s) + b_r (mu_r - c_r) fitted by ordinary least
+ *      squares over the 5 K pours (gsl_multifit_linear): the pours' scatter about it is the
+ *      virtual test's own noise, and the coefficients' covariance says how well it is known;
+ *   3. the weighted residuals r_j = (y_j(mu) - y_meas_j) / sigma_j, sigma_j^2 = sd_meas_j^2 +
+ *      var(b0_j) (the measurement and the model's mean at the centre), minimised by
+ *      Levenberg-Marquardt (gsl_multifit_nlinear, trs_lm, analytic Jacobian), within 2 h of c;
+ *   4. re-centred on the solution with h halved, up to 3 designs, until the solution lies in
+ *      the design's box.
+ * Uncertainty: (J^T J)^-1 of the weighted problem (gsl_multifit_nlinear_covar: measurement and
+ * model-mean variance), and a bootstrap: B resamples of the K seeds with replacement (each
+ * takes all design points of the seeds drawn, keeping their pairing) with the measured values
+ * drawn from N(mean, sd_meas), each refitted through steps 2-3; the 2.5 and 97.5 % points of
+ * the B solutions are the 95 % interval (percentile bootstrap, Efron & Tibshirani 1993, ch. 13;
+ * with K = 4 seeds it underestimates the seeds' variance by (K - 1)/K). RNG: mt19937, fixed
+ * seed: the interval is deterministic. */
+
+#define PP_MAXK 16
+#define PP_NPT 5
 
 typedef struct {
     mdl_ctx *m;
     mdl_labfit *f;
     int runs, rc;
     char msg[600];
-    double repose_v, bulk_v;
+    int K;
+    double c[2], h[2];
+    double pt[PP_NPT][2];
+    double th[PP_NPT][PP_MAXK], rho[PP_NPT][PP_MAXK]; /* per point and seed */
 } lf_pp;
 
-static int pp_virtual(lf_pp *P, double mus, double mur, double *rep, double *rho)
+/* one pour of each test at (mus, mur) with seed index k */
+static int pp_pour(lf_pp *P, double mus, double mur, int k, double *rep, double *rho)
 {
     mdl_labfit *f = P->f;
     mdl_lab_setup s = setup_for(f, NULL);
@@ -785,6 +851,7 @@ static int pp_virtual(lf_pp *P, double mus, double mur, double *rep, double *rho
     s.pp.mu_s = mus;
     s.pp.mu_r = mur;
     if (f->n_walls == 0) s.pw = s.pp;
+    s.seed = f->pp_seeds[k];
     mdl_lab_pour_opts o = mdl_lab_pour_default();
     o.n_particles = f->pour_n;
     mdl_lab_repose_result r;
@@ -800,73 +867,284 @@ static int pp_virtual(lf_pp *P, double mus, double mur, double *rep, double *rho
     }
     *rep = r.angle_rad;
     *rho = b.density_kg_m3;
-    progress(f, "  pour mu_s = %.4f mu_r = %.4f -> repose %.2f deg, bulk %.1f kg/m3 (%.1f s)", mus,
-             mur, r.angle_rad / DEG, b.density_kg_m3, wall_s() - t0);
+    progress(f, "  pour mu_s = %.4f mu_r = %.4f seed %lu -> repose %.2f +- %.2f deg (8 sectors), "
+             "bulk %.1f kg/m3 (%.1f s)", mus, mur, s.seed, r.angle_rad / DEG,
+             r.angle_sd_rad / DEG, b.density_kg_m3, wall_s() - t0);
     return MDL_OK;
 }
 
-static int pp_f(const gsl_vector *x, void *arg, gsl_vector *res)
+/* the star design around P->c with half-widths P->h, every point with every seed */
+static int pp_design(lf_pp *P)
 {
-    lf_pp *P = arg;
-    double mus = gsl_vector_get(x, 0), mur = gsl_vector_get(x, 1);
-    /* keep the search in the physical range: a step outside is answered with a large residual */
-    if (!(mus > 0.01 && mus < 2.0 && mur >= 0.0 && mur < 0.5)) {
-        gsl_vector_set(res, 0, 1e3);
-        gsl_vector_set(res, 1, 1e3);
-        return GSL_SUCCESS;
+    const double d[PP_NPT][2] = {{0, 0}, {1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+    for (int i = 0; i < PP_NPT; i++) {
+        P->pt[i][0] = P->c[0] + d[i][0] * P->h[0];
+        P->pt[i][1] = P->c[1] + d[i][1] * P->h[1];
+        for (int k = 0; k < P->K; k++)
+            if (pp_pour(P, P->pt[i][0], P->pt[i][1], k, &P->th[i][k], &P->rho[i][k]))
+                return P->rc;
     }
-    double rep, rho;
-    if (pp_virtual(P, mus, mur, &rep, &rho)) return GSL_EFAILED;
-    gsl_vector_set(res, 0, (rep - P->f->repose.mean) / P->f->repose.sd);
-    gsl_vector_set(res, 1, (rho - P->f->bulk.mean) / P->f->bulk.sd);
-    P->repose_v = rep;
-    P->bulk_v = rho;
+    return MDL_OK;
+}
+
+/* the planes through the pours of the seeds sel[0..K-1] (indices, repeats allowed) */
+typedef struct {
+    double b[2][3];      /* [output][b0, b_s, b_r] */
+    double cov[2][3][3];
+    double scatter[2];   /* residual sd of one pour */
+} pp_plane;
+
+static int pp_fit_planes(const lf_pp *P, const int *sel, pp_plane *out)
+{
+    const size_t n = (size_t)PP_NPT * (size_t)P->K;
+    gsl_matrix *X = gsl_matrix_alloc(n, 3), *C = gsl_matrix_alloc(3, 3);
+    gsl_vector *y = gsl_vector_alloc(n), *b = gsl_vector_alloc(3);
+    gsl_multifit_linear_workspace *w = gsl_multifit_linear_alloc(n, 3);
+    int rc = !X || !C || !y || !b || !w;
+    for (int o = 0; !rc && o < 2; o++) {
+        size_t r = 0;
+        for (int i = 0; i < PP_NPT; i++)
+            for (int k = 0; k < P->K; k++, r++) {
+                gsl_matrix_set(X, r, 0, 1.0);
+                gsl_matrix_set(X, r, 1, P->pt[i][0] - P->c[0]);
+                gsl_matrix_set(X, r, 2, P->pt[i][1] - P->c[1]);
+                gsl_vector_set(y, r, o == 0 ? P->th[i][sel[k]] : P->rho[i][sel[k]]);
+            }
+        double chisq;
+        rc = gsl_multifit_linear(X, y, b, C, &chisq, w);
+        for (int j = 0; j < 3; j++) {
+            out->b[o][j] = gsl_vector_get(b, j);
+            for (int q = 0; q < 3; q++) out->cov[o][j][q] = gsl_matrix_get(C, j, q);
+        }
+        out->scatter[o] = sqrt(chisq / (double)(n - 3));
+    }
+    gsl_multifit_linear_free(w);
+    gsl_matrix_free(X), gsl_matrix_free(C);
+    gsl_vector_free(y), gsl_vector_free(b);
+    return rc;
+}
+
+/* extra residuals: tilting-plane results of the particle pair itself (a wall entry naming the
+ * particle material), each on one parameter: (mu_j - value) / sd */
+#define PP_MAXX 4
+typedef struct {
+    int j;              /* 0 mu_s, 1 mu_r */
+    double value, sd;
+} pp_extra;
+
+typedef struct {
+    const pp_plane *pl;
+    double c[2], meas[2], sig[2];
+    int nx;
+    pp_extra x[PP_MAXX];
+} pp_problem;
+
+static int pp_res(const gsl_vector *x, void *arg, gsl_vector *r)
+{
+    const pp_problem *Q = arg;
+    const double ds = gsl_vector_get(x, 0) - Q->c[0], dr = gsl_vector_get(x, 1) - Q->c[1];
+    for (int o = 0; o < 2; o++) {
+        const double *b = Q->pl->b[o];
+        gsl_vector_set(r, o, (b[0] + b[1] * ds + b[2] * dr - Q->meas[o]) / Q->sig[o]);
+    }
+    for (int e = 0; e < Q->nx; e++)
+        gsl_vector_set(r, 2 + e, (gsl_vector_get(x, Q->x[e].j) - Q->x[e].value) / Q->x[e].sd);
     return GSL_SUCCESS;
+}
+
+static int pp_jac(const gsl_vector *x, void *arg, gsl_matrix *J)
+{
+    (void)x;
+    const pp_problem *Q = arg;
+    for (int o = 0; o < 2; o++)
+        for (int j = 0; j < 2; j++) gsl_matrix_set(J, o, j, Q->pl->b[o][j + 1] / Q->sig[o]);
+    for (int e = 0; e < Q->nx; e++)
+        for (int j = 0; j < 2; j++)
+            gsl_matrix_set(J, 2 + e, j, j == Q->x[e].j ? 1.0 / Q->x[e].sd : 0.0);
+    return GSL_SUCCESS;
+}
+
+/* Solve the weighted problem on the planes; the solution is kept within 2 h of the centre
+ * (the planes are local) and in the physical range. *cov (may be NULL) gets (J^T J)^-1. */
+static int pp_solve(const lf_pp *P, const pp_plane *pl, const double meas[2],
+                    const double sdm[2], int nx, const pp_extra *xm, double x_out[2],
+                    double cov[4], int *at_bound)
+{
+    pp_problem Q = {.pl = pl, .c = {P->c[0], P->c[1]}, .meas = {meas[0], meas[1]}, .nx = nx};
+    for (int o = 0; o < 2; o++) Q.sig[o] = sqrt(sdm[o] * sdm[o] + pl->cov[o][0][0]);
+    for (int e = 0; e < nx; e++) Q.x[e] = xm[e];
+    gsl_multifit_nlinear_parameters fp = gsl_multifit_nlinear_default_parameters();
+    fp.trs = gsl_multifit_nlinear_trs_lm;
+    gsl_multifit_nlinear_workspace *w =
+        gsl_multifit_nlinear_alloc(gsl_multifit_nlinear_trust, &fp, (size_t)(2 + nx), 2);
+    if (!w) return GSL_ENOMEM;
+    gsl_multifit_nlinear_fdf fdf = {.f = pp_res, .df = pp_jac, .fvv = NULL,
+                                    .n = (size_t)(2 + nx), .p = 2, .params = &Q};
+    double x0[2] = {P->c[0], P->c[1]};
+    gsl_vector_view xv = gsl_vector_view_array(x0, 2);
+    int info = 0, st = gsl_multifit_nlinear_init(&xv.vector, &fdf, w);
+    if (!st) st = gsl_multifit_nlinear_driver(50, 1e-10, 1e-10, 1e-12, NULL, NULL, &info, w);
+    const gsl_vector *x = gsl_multifit_nlinear_position(w);
+    const double lo[2] = {0.02, 0.0}, hi[2] = {1.5, 0.5};
+    int bound = 0;
+    for (int j = 0; j < 2; j++) {
+        double v = gsl_vector_get(x, j);
+        const double a = fmax(lo[j], P->c[j] - 2 * P->h[j]), b = fmin(hi[j], P->c[j] + 2 * P->h[j]);
+        if (!(v >= a)) v = a, bound = 1;
+        if (!(v <= b)) v = b, bound = 1;
+        x_out[j] = v;
+    }
+    if (at_bound) *at_bound = bound;
+    if (cov) {
+        gsl_matrix *C = gsl_matrix_alloc(2, 2);
+        int cs = C ? gsl_multifit_nlinear_covar(gsl_multifit_nlinear_jac(w), 1e-12, C) : GSL_ENOMEM;
+        for (int i = 0; i < 4; i++) cov[i] = cs ? GSL_NAN : gsl_matrix_get(C, i / 2, i % 2);
+        gsl_matrix_free(C);
+    }
+    gsl_multifit_nlinear_free(w);
+    return st == GSL_EMAXITER ? GSL_SUCCESS : st;
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+    const double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
 }
 
 static int fit_pp(mdl_ctx *m, mdl_labfit *f)
 {
-    lf_pp P = {.m = m, .f = f};
-    const gsl_multifit_nlinear_type *T = gsl_multifit_nlinear_trust;
-    gsl_multifit_nlinear_parameters fp = gsl_multifit_nlinear_default_parameters();
-    fp.trs = gsl_multifit_nlinear_trs_lm;
-    fp.h_df = 0.15; /* forward-difference step, relative (see the file comment) */
-    gsl_multifit_nlinear_workspace *w = gsl_multifit_nlinear_alloc(T, &fp, 2, 2);
-    if (!w) return MDL_FAIL(m, MDL_E_NOMEM, "least squares: out of memory");
-    gsl_multifit_nlinear_fdf fdf = {.f = pp_f, .df = NULL, .fvv = NULL, .n = 2, .p = 2,
-                                    .params = &P};
-    double x0[2] = {f->pp.mu_s > 0.05 ? f->pp.mu_s : 0.4, f->pp.mu_r > 0.001 ? f->pp.mu_r : 0.01};
-    gsl_vector_view xv = gsl_vector_view_array(x0, 2);
-    int st = gsl_multifit_nlinear_init(&xv.vector, &fdf, w), info = 0;
-    if (!st) st = gsl_multifit_nlinear_driver(12, 2e-3, 1e-6, 1e-6, NULL, NULL, &info, w);
-    if (P.rc) {
-        gsl_multifit_nlinear_free(w);
-        return MDL_FAIL(m, P.rc, "%s", P.msg);
+    lf_pp P = {.m = m, .f = f, .K = f->pp_nseeds};
+    const double meas[2] = {f->repose.mean, f->bulk.mean}, sdm[2] = {f->repose.sd, f->bulk.sd};
+    P.c[0] = f->pp.mu_s > 0.05 ? f->pp.mu_s : 0.4;
+    P.c[1] = f->pp.mu_r > 0.001 ? f->pp.mu_r : 0.01;
+    P.h[0] = 0.3 * P.c[0];
+    P.h[1] = fmax(0.6 * P.c[1], 0.005);
+    /* the particle pair's own tilting-plane results (a wall entry of the particle material),
+     * fitted before as 1-D roots: tan(alpha) = mu within the tilt test's 0.1 %, so each is a
+     * residual on its parameter with the root's sd. They separate mu_s from mu_r, which the
+     * repose angle and the bulk density hardly do (both rise with either: docs). */
+    pp_extra xm[PP_MAXX];
+    int nx = 0;
+    for (size_t i = 0; i < f->np && nx < PP_MAXX; i++) {
+        const mdl_labfit_param *q = &f->par[i];
+        if (!q->material_b || strcmp(q->material_a, f->pname) || strcmp(q->material_b, f->pname))
+            continue;
+        const int j = !strcmp(q->name, "static_friction") ? 0 :
+                      !strcmp(q->name, "rolling_friction") ? 1 : -1;
+        if (j < 0 || !(q->sd > 0)) continue;
+        xm[nx++] = (pp_extra){.j = j, .value = q->value, .sd = q->sd};
+        progress(f, "  with the tilting plane on %s: %s = %.5f +- %.5f", f->pname, q->name,
+                 q->value, q->sd);
+        P.c[j] = q->value; /* the first design is centred on the direct measurement */
     }
-    gsl_matrix *cov = gsl_matrix_alloc(2, 2);
-    gsl_matrix *J = gsl_multifit_nlinear_jac(w);
-    int cst = cov ? gsl_multifit_nlinear_covar(J, 1e-10, cov) : GSL_ENOMEM;
-    const gsl_vector *x = gsl_multifit_nlinear_position(w);
-    const gsl_vector *r = gsl_multifit_nlinear_residual(w);
-    f->pp.mu_s = gsl_vector_get(x, 0);
-    f->pp.mu_r = gsl_vector_get(x, 1);
+    P.h[0] = 0.3 * P.c[0];
+    P.h[1] = fmax(0.6 * P.c[1], 0.005);
+    int all[PP_MAXK];
+    for (int k = 0; k < P.K; k++) all[k] = k;
+    pp_plane pl;
+    double x[2] = {P.c[0], P.c[1]}, cov[4] = {GSL_NAN, GSL_NAN, GSL_NAN, GSL_NAN};
+    int rounds = 0, bound = 0, st = 0;
+    for (rounds = 1; rounds <= 3; rounds++) {
+        /* the mu_r star keeps a usable width (0.005: a plane over less is the pours' noise);
+         * near mu_r = 0 the design moves up so that its lower point stays at mu_r >= 0 */
+        P.h[1] = fmax(P.h[1], 0.005);
+        P.c[1] = fmax(P.c[1], P.h[1]);
+        P.h[0] = fmax(P.h[0], 0.02);
+        P.c[0] = fmax(P.c[0], 0.02 + P.h[0]);
+        progress(f, " design %d: centre (mu_s, mu_r) = (%.4f, %.4f), half-widths (%.4f, %.4f), "
+                 "%d seeds", rounds, P.c[0], P.c[1], P.h[0], P.h[1], P.K);
+        if (pp_design(&P)) return MDL_FAIL(m, P.rc, "%s", P.msg);
+        if (pp_fit_planes(&P, all, &pl))
+            return MDL_FAIL(m, MDL_E_NOCONV, "particle-particle: plane fit failed");
+        st = pp_solve(&P, &pl, meas, sdm, nx, xm, x, cov, &bound);
+        if (st) return MDL_FAIL(m, MDL_E_NOCONV, "particle-particle least squares: %s",
+                                gsl_strerror(st));
+        progress(f, "  planes: repose %.2f deg %+.2f deg/mu_s %+.2f deg/mu_r (scatter %.2f deg), "
+                 "bulk %.1f %+.1f/mu_s %+.1f/mu_r kg/m3 (scatter %.1f) -> (%.4f, %.4f)%s",
+                 pl.b[0][0] / DEG, pl.b[0][1] / DEG, pl.b[0][2] / DEG, pl.scatter[0] / DEG,
+                 pl.b[1][0], pl.b[1][1], pl.b[1][2], pl.scatter[1], x[0], x[1],
+                 bound ? " (at the trust region's edge)" : "");
+        const int inside = fabs(x[0] - P.c[0]) <= P.h[0] && fabs(x[1] - P.c[1]) <= P.h[1];
+        if (inside && rounds > 1) break;
+        if (rounds == 3) break;
+        if (!bound) P.h[0] *= 0.5, P.h[1] *= 0.5;
+        P.c[0] = x[0], P.c[1] = x[1];
+    }
+    /* the model at the solution */
+    const double ds = x[0] - P.c[0], dr = x[1] - P.c[1];
+    double virt[2], sig[2];
+    for (int o = 0; o < 2; o++) {
+        virt[o] = pl.b[o][0] + pl.b[o][1] * ds + pl.b[o][2] * dr;
+        sig[o] = sqrt(sdm[o] * sdm[o] + pl.cov[o][0][0]);
+    }
+    /* bootstrap over the seeds (and the measurements) */
+    const int B = f->pp_boot;
+    double *bs = B > 0 ? malloc(2 * (size_t)B * sizeof *bs) : NULL;
+    int nb = 0, nbound = 0;
+    gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+    if (rng) gsl_rng_set(rng, 20261212UL);
+    for (int b = 0; bs && rng && b < B; b++) {
+        int sel[PP_MAXK];
+        for (int k = 0; k < P.K; k++) sel[k] = (int)gsl_rng_uniform_int(rng, (unsigned long)P.K);
+        double mb[2] = {meas[0] + gsl_ran_gaussian(rng, sdm[0]),
+                        meas[1] + gsl_ran_gaussian(rng, sdm[1])};
+        pp_extra xb_m[PP_MAXX];
+        for (int e = 0; e < nx; e++)
+            xb_m[e] = xm[e], xb_m[e].value += gsl_ran_gaussian(rng, xm[e].sd);
+        pp_plane pb;
+        double xb[2];
+        int bd = 0;
+        if (pp_fit_planes(&P, sel, &pb) || pp_solve(&P, &pb, mb, sdm, nx, xb_m, xb, NULL, &bd))
+            continue;
+        bs[2 * nb] = xb[0], bs[2 * nb + 1] = xb[1];
+        nbound += bd;
+        nb++;
+    }
+    gsl_rng_free(rng);
+    double ci[2][2] = {{GSL_NAN, GSL_NAN}, {GSL_NAN, GSL_NAN}}, sdb[2] = {GSL_NAN, GSL_NAN};
+    if (nb >= 20) {
+        double *col = malloc((size_t)nb * sizeof *col);
+        for (int j = 0; col && j < 2; j++) {
+            double s1 = 0, s2 = 0;
+            for (int b = 0; b < nb; b++) col[b] = bs[2 * b + j], s1 += col[b], s2 += col[b] * col[b];
+            qsort(col, (size_t)nb, sizeof *col, cmp_double);
+            ci[j][0] = col[(int)floor(0.025 * (nb - 1))];
+            ci[j][1] = col[(int)ceil(0.975 * (nb - 1))];
+            sdb[j] = sqrt(fmax(0, (s2 - s1 * s1 / nb) / (nb - 1)));
+        }
+        free(col);
+    }
+    free(bs);
+    f->pp.mu_s = x[0];
+    f->pp.mu_r = x[1];
+    f->ppm = (mdl_labfit_pp_model){
+        .centre = {P.c[0], P.c[1]}, .step = {P.h[0], P.h[1]},
+        .repose_rad = pl.b[0][0], .d_repose_d_mus = pl.b[0][1], .d_repose_d_mur = pl.b[0][2],
+        .d_repose_sd = {sqrt(pl.cov[0][1][1]), sqrt(pl.cov[0][2][2])},
+        .bulk_kg_m3 = pl.b[1][0], .d_bulk_d_mus = pl.b[1][1], .d_bulk_d_mur = pl.b[1][2],
+        .d_bulk_sd = {sqrt(pl.cov[1][1][1]), sqrt(pl.cov[1][2][2])},
+        .repose_scatter_rad = pl.scatter[0], .bulk_scatter_kg_m3 = pl.scatter[1],
+        .n_designs = rounds > 3 ? 3 : rounds, .n_seeds = P.K, .n_pours = P.runs / 2,
+        .n_boot = nb, .n_boot_at_bound = nbound, .at_bound = bound};
+    f->has_ppm = 1;
     const char *names[2] = {"static_friction", "rolling_friction"};
-    const char *meas[2] = {"repose_angle_deg", "bulk_density_kg_m3"};
+    const char *mnames[2] = {"repose_angle_deg", "bulk_density_kg_m3"};
     for (int i = 0; i < 2; i++) {
-        mdl_labfit_param *Q = new_par(f, f->pname, f->pname, names[i], meas[i]);
+        mdl_labfit_param *Q = new_par(f, f->pname, f->pname, names[i], mnames[i]);
         if (!Q) break;
-        Q->value = gsl_vector_get(x, i);
-        Q->sd = cst == GSL_SUCCESS ? sqrt(gsl_matrix_get(cov, i, i)) : GSL_NAN;
-        Q->meas = i == 0 ? f->repose.mean / DEG : f->bulk.mean;
-        Q->meas_sd = i == 0 ? f->repose.sd / DEG : f->bulk.sd;
-        Q->residual = gsl_vector_get(r, i);
-        Q->virt = Q->meas + Q->residual * Q->meas_sd;
+        Q->value = x[i];
+        Q->sd = sqrt(cov[3 * i]);
+        Q->meas = i == 0 ? meas[0] / DEG : meas[1];
+        Q->meas_sd = i == 0 ? sdm[0] / DEG : sdm[1];
+        Q->virt = i == 0 ? virt[0] / DEG : virt[1];
+        Q->residual = (virt[i] - meas[i]) / sig[i];
         Q->runs = P.runs;
+        Q->sd_bootstrap = sdb[i];
+        Q->ci95_lo = ci[i][0], Q->ci95_hi = ci[i][1];
     }
-    gsl_matrix_free(cov);
-    gsl_multifit_nlinear_free(w);
-    if (st && st != GSL_EMAXITER)
-        return MDL_FAIL(m, MDL_E_NOCONV, "particle-particle least squares: %s", gsl_strerror(st));
+    progress(f, "  mu_s = %.4f (sd %.4f, bootstrap 95 %% [%.4f, %.4f]), mu_r = %.4f (sd %.4f, "
+             "[%.4f, %.4f]); %d pours, %d bootstrap fits (%d at a bound)", x[0], sqrt(cov[0]),
+             ci[0][0], ci[0][1], x[1], sqrt(cov[3]), ci[1][0], ci[1][1], P.runs / 2, nb, nbound);
     return MDL_OK;
 }
 
@@ -1000,6 +1278,13 @@ int mdl_labfit_eval(mdl_ctx *m, mdl_labfit *f)
     }
     f->fitted = !rc;
     return rc;
+}
+
+int mdl_labfit_get_pp_model(const mdl_labfit *f, mdl_labfit_pp_model *out)
+{
+    if (!f->has_ppm) return MDL_E_INPUT;
+    *out = f->ppm;
+    return MDL_OK;
 }
 
 size_t mdl_labfit_get_count(const mdl_labfit *f)

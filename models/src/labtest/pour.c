@@ -8,13 +8,18 @@
  * book's spheres, mu_r ~ 0.01-0.02, roll away: a first try kept 51 of 500). Once the pile's
  * foot reaches the rim, further spheres roll over it and leave the domain, so the slope is set
  * by the material, not by the amount poured. The tray radius by default is that of a 27 deg
- * cone holding n_particles at a solid fraction 0.6. The surface is read as the lab reads a
- * photograph: the highest sphere top in each of 16 rings out to the farthest sphere on the
- * tray; a least-squares line through the rings whose surface lies between 20 % and 80 % of the
- * way from the bed (the lowest ring) to the apex (off the rounded top and the foot) gives the
- * slope b and its standard error;
- * angle = atan(b). A pile of 1000-2000 spheres is 10-15 diameters across: the angle's
- * run-to-run scatter is about a degree (docs/material-calibration.md).
+ * cone holding n_particles at a solid fraction 0.6. The pile is read as the lab reads
+ * photographs taken all round it (mdl_labtest_repose_read): the sphere tops visible from above,
+ * split into azimuthal sectors (8 by default); in each sector a least-squares line through the
+ * tops on the flank (between 20 % and 80 % of the way from the bed to the apex: off the rounded
+ * top and the foot) gives that sector's angle; the angle is the sectors' mean and its standard
+ * error their spread / sqrt(n). Why sectors and visible tops instead of one line through the
+ * highest sphere of each ring (the first reading): a ring's maximum is one grain, so each point
+ * carried a grain's scatter (~ R) and a 1000-sphere pile read to ~2 deg; the visible tops are
+ * a few hundred points, and the sectors' spread measures the reading's own uncertainty.
+ * A pile of 1000-2000 spheres is 10-15 diameters across: its angle still differs from pour to
+ * pour (seed) by more than the reading's error, so the calibration averages seeds
+ * (docs/material-calibration.md).
  *
  * Bulk density: spheres placed at random in a tall cylinder region inside a tube (a two-sided
  * triangle mesh, radius 10 R by default -- less for few spheres, so that the fill stands >= 20 R
@@ -36,7 +41,6 @@
 
 #include "labtest_impl.h"
 
-#define N_RINGS 16
 #define N_SEG 48
 
 mdl_lab_pour_opts mdl_lab_pour_default(void)
@@ -159,69 +163,171 @@ int mdl_labtest_repose_eval(mdl_ctx *m, const mdl_lab_setup *s, const mdl_lab_po
         return rc;
     }
     const double t_sim = dem_ctx_get_time(d);
-    /* the surface */
     dem_particle_view v;
     dem_particle_get_view(d, &v);
-    double r_foot = 0, z_top = 0;
-    long n_on = 0;
-    for (size_t i = 0; i < v.n; i++) {
-        if (v.z[i] < 0) continue;
-        double r = hypot(v.x[i], v.y[i]);
-        if (r > Rt) continue;
-        n_on++;
-        if (r > r_foot) r_foot = r;
-        if (v.z[i] + v.r[i] > z_top) z_top = v.z[i] + v.r[i];
-    }
-    double zmax[N_RINGS];
-    for (int k = 0; k < N_RINGS; k++) zmax[k] = -1;
-    for (size_t i = 0; i < v.n; i++) {
-        if (v.z[i] < 0) continue;
-        double r = hypot(v.x[i], v.y[i]);
-        if (r > Rt) continue;
-        int k = (int)(r / r_foot * N_RINGS);
-        if (k >= N_RINGS) k = N_RINGS - 1;
-        if (v.z[i] + v.r[i] > zmax[k]) zmax[k] = v.z[i] + v.r[i];
-    }
-    /* the slope: rings whose surface lies between 20 % and 80 % of the way from the bed (the
-     * lowest ring: the layer the rim holds) up to the apex -- off the rounded top and the
-     * foot's transition into the bed; least squares z = a - b r through them */
-    double z_bed = INFINITY, z_apex = -INFINITY;
-    for (int k = 0; k < N_RINGS; k++)
-        if (zmax[k] > 0) z_bed = fmin(z_bed, zmax[k]), z_apex = fmax(z_apex, zmax[k]);
-    const double dz = z_apex - z_bed;
-    double sx = 0, sy = 0, sxx = 0, sxy = 0;
-    int n = 0;
-    double xs[N_RINGS], ys[N_RINGS];
-    for (int k = 0; k < N_RINGS; k++) {
-        double rc_ = (k + 0.5) / N_RINGS * r_foot;
-        if (zmax[k] < z_bed + 0.2 * dz || zmax[k] > z_bed + 0.8 * dz) continue;
-        xs[n] = rc_;
-        ys[n] = zmax[k];
-        sx += rc_;
-        sy += zmax[k];
-        sxx += rc_ * rc_;
-        sxy += rc_ * zmax[k];
-        n++;
-    }
+    mdl_lab_repose_read_opts ro = mdl_lab_repose_read_default();
+    if (o.n_sectors > 0) ro.n_sectors = o.n_sectors;
+    rc = mdl_labtest_repose_read(m, v.x, v.y, v.z, v.r, v.n, Rt, &ro, out);
     dem_ctx_free(&d);
-    if (n < 3)
-        return MDL_FAIL(m, MDL_E_NOCONV, "repose test: only %d rings on the pile's slope (%ld "
-                        "spheres on the tray)", n, n_on);
-    double den = n * sxx - sx * sx;
-    double b = -(n * sxy - sx * sy) / den, a = (sy + b * sx) / n;
-    double ss = 0;
-    for (int k = 0; k < n; k++) ss += pow(ys[k] - (a - b * xs[k]), 2);
-    double se_b = n > 2 ? sqrt(ss / (n - 2) * n / den) : 0.0;
-    out->angle_rad = atan(b);
-    out->angle_sd_rad = se_b / (1 + b * b);
-    out->height_m = z_top;
-    out->n_on_tray = n_on;
-    out->sim_s = t_sim;
-    return MDL_OK;
+    if (!rc) out->sim_s = t_sim;
+    return rc;
 fail:
     rc = lab_dem_fail(m, d, rc, "repose", "set-up");
     dem_ctx_free(&d);
     return rc;
+}
+
+mdl_lab_repose_read_opts mdl_lab_repose_read_default(void)
+{
+    mdl_lab_repose_read_opts o = {.n_sectors = 8, .band_lo = 0.2, .band_hi = 0.8,
+                                  .cover_radius = 1.25};
+    return o;
+}
+
+/* Least squares z = a - b r through (r_i, z_i); slope b and its standard error. */
+static int line_fit(const double *r, const double *z, int n, double *b, double *se)
+{
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    for (int i = 0; i < n; i++) sx += r[i], sy += z[i], sxx += r[i] * r[i], sxy += r[i] * z[i];
+    const double den = n * sxx - sx * sx;
+    if (n < 3 || !(den > 0)) return -1;
+    *b = -(n * sxy - sx * sy) / den;
+    const double a = (sy + *b * sx) / n;
+    double ss = 0;
+    for (int i = 0; i < n; i++) ss += (z[i] - (a - *b * r[i])) * (z[i] - (a - *b * r[i]));
+    *se = sqrt(ss / (n - 2) * n / den);
+    return 0;
+}
+
+int mdl_labtest_repose_read(mdl_ctx *m, const double *x, const double *y, const double *z,
+                            const double *rad, size_t n, double tray_radius_m,
+                            const mdl_lab_repose_read_opts *oin, mdl_lab_repose_result *out)
+{
+    mdl_lab_repose_read_opts o = oin ? *oin : mdl_lab_repose_read_default();
+    if (o.n_sectors < 3 || o.n_sectors > MDL_LAB_MAX_SECTORS || !(o.band_lo >= 0) ||
+        !(o.band_hi <= 1) || !(o.band_lo < o.band_hi) || !(o.cover_radius > 0) ||
+        !(tray_radius_m > 0))
+        return MDL_FAIL(m, MDL_E_INPUT, "repose reading: n_sectors = %d (3..%d), band [%g, %g] "
+                        "(0 <= lo < hi <= 1), cover_radius %g (> 0), tray_radius_m %g (> 0)",
+                        o.n_sectors, MDL_LAB_MAX_SECTORS, o.band_lo, o.band_hi, o.cover_radius,
+                        tray_radius_m);
+    /* the spheres on the tray, and which of them are visible from above: no other sphere's
+     * centre within cover_radius R horizontally and more than R higher. A sphere of the layer
+     * above rests in a hollow (horizontal offset 2R/sqrt 3 = 1.15 R): it covers; the uphill
+     * neighbour on the slope (offset 2R cos(angle) >= 1.7 R below 30 deg) does not. */
+    long *on = malloc((n + 1) * sizeof *on);
+    char *vis = calloc(n + 1, 1);
+    double *pr = malloc((n + 1) * sizeof *pr), *pz = malloc((n + 1) * sizeof *pz);
+    int *ps = malloc((n + 1) * sizeof *ps);
+    if (!on || !vis || !pr || !pz || !ps) {
+        free(on), free(vis), free(pr), free(pz), free(ps);
+        return MDL_FAIL(m, MDL_E_NOMEM, "repose reading: out of memory (%zu spheres)", n);
+    }
+    long non = 0;
+    double z_top = 0;
+    for (size_t i = 0; i < n; i++)
+        if (z[i] >= 0 && hypot(x[i], y[i]) <= tray_radius_m) {
+            on[non++] = (long)i;
+            z_top = fmax(z_top, z[i] + rad[i]);
+        }
+    long nvis = 0;
+    for (long a = 0; a < non; a++) {
+        const long i = on[a];
+        int covered = 0;
+        for (long b = 0; b < non && !covered; b++) {
+            const long j = on[b];
+            const double c = o.cover_radius * rad[i];
+            covered = j != i && z[j] > z[i] + rad[i] && fabs(x[j] - x[i]) < c &&
+                      fabs(y[j] - y[i]) < c && hypot(x[j] - x[i], y[j] - y[i]) < c;
+        }
+        if (covered) continue;
+        vis[i] = 1;
+        pr[nvis] = hypot(x[i], y[i]);
+        pz[nvis] = z[i] + rad[i];
+        double az = atan2(y[i], x[i]) + M_PI; /* [0, 2 pi] */
+        int s = (int)(az / (2 * M_PI) * o.n_sectors);
+        ps[nvis++] = s >= o.n_sectors ? o.n_sectors - 1 : s;
+    }
+    /* bed: the median visible top in the outer tenth of the tray (the layer the rim holds);
+     * apex: the highest top */
+    double *tmp = malloc((size_t)(nvis + 1) * sizeof *tmp);
+    long nb = 0;
+    double z_apex = 0;
+    for (long k = 0; tmp && k < nvis; k++) {
+        z_apex = fmax(z_apex, pz[k]);
+        if (pr[k] > 0.9 * tray_radius_m) tmp[nb++] = pz[k];
+    }
+    double z_bed = 0;
+    if (tmp && nb > 0) { /* median by insertion sort: a few dozen values */
+        for (long a = 1; a < nb; a++)
+            for (long b = a; b > 0 && tmp[b - 1] > tmp[b]; b--) {
+                double t = tmp[b];
+                tmp[b] = tmp[b - 1], tmp[b - 1] = t;
+            }
+        z_bed = tmp[nb / 2];
+    }
+    const double lo = z_bed + o.band_lo * (z_apex - z_bed), hi = z_bed + o.band_hi * (z_apex - z_bed);
+    double rmax_ = 0;
+    for (long q = 0; q < non; q++) rmax_ = fmax(rmax_, rad[on[q]]);
+    /* per sector: a least-squares line through the visible tops on the flank band. The band is
+     * chosen in r, not in z: selecting points by the fitted variable (z) cuts off the jitter's
+     * tails unequally at both ends and flattens the slope (a 20 deg cone read 19.5 deg); so a
+     * first line through all tops in the z band gives the radii at which the flank crosses
+     * lo and hi, and the fits use the tops between those radii. */
+    memset(out, 0, sizeof *out);
+    int nsec = 0;
+    double sum = 0, sum2 = 0, pooled_b = 0, pooled_se = 0;
+    double *sr = tmp ? malloc((size_t)(nvis + 1) * sizeof *sr) : NULL;
+    double *sz = sr ? malloc((size_t)(nvis + 1) * sizeof *sz) : NULL;
+    long npool = 0;
+    double r_in = 0, r_out = -1;
+    if (sz && z_apex - z_bed > 4 * rmax_) { /* a pile at least two diameters above its bed */
+        int k = 0;
+        for (long q = 0; q < nvis; q++)
+            if (pz[q] >= lo && pz[q] <= hi) sr[k] = pr[q], sz[k++] = pz[q];
+        double b, se;
+        if (!line_fit(sr, sz, k, &b, &se) && b > 0) {
+            double a = 0;
+            for (int q = 0; q < k; q++) a += sz[q] + b * sr[q];
+            a /= k;
+            r_in = (a - hi) / b, r_out = (a - lo) / b;
+        }
+    }
+    for (int s = 0; r_out > r_in && s <= o.n_sectors; s++) { /* s == n_sectors: pooled */
+        int k = 0;
+        for (long q = 0; q < nvis; q++)
+            if ((s == o.n_sectors || ps[q] == s) && pr[q] >= r_in && pr[q] <= r_out)
+                sr[k] = pr[q], sz[k++] = pz[q];
+        double b, se;
+        if (s == o.n_sectors) {
+            npool = k;
+            if (!line_fit(sr, sz, k, &b, &se)) pooled_b = b, pooled_se = se;
+            continue;
+        }
+        out->sector_angle_rad[s] = NAN;
+        if (k < 5 || line_fit(sr, sz, k, &b, &se)) continue;
+        out->sector_angle_rad[s] = atan(b);
+        sum += atan(b), sum2 += atan(b) * atan(b);
+        nsec++;
+    }
+    free(sr), free(sz), free(tmp), free(on), free(vis), free(pr), free(pz), free(ps);
+    if (nsec < 3)
+        return MDL_FAIL(m, MDL_E_NOCONV, "repose reading: only %d of %d sectors have >= 5 "
+                        "visible spheres on the pile's flank (%ld spheres on the tray, apex %.4f m, "
+                        "bed %.4f m: a pile must stand >= 2 diameters above its bed)", nsec,
+                        o.n_sectors, non, z_apex, z_bed);
+    const double mean = sum / nsec, var = nsec > 1 ? (sum2 - nsec * mean * mean) / (nsec - 1) : 0;
+    out->angle_rad = mean;
+    out->sector_sd_rad = sqrt(fmax(var, 0.0));
+    out->angle_sd_rad = out->sector_sd_rad / sqrt((double)nsec);
+    out->n_sectors = nsec;
+    out->pooled_angle_rad = atan(pooled_b);
+    out->pooled_sd_rad = pooled_se / (1 + pooled_b * pooled_b);
+    out->n_surface = npool;
+    out->height_m = z_top;
+    out->bed_m = z_bed;
+    out->n_on_tray = non;
+    return MDL_OK;
 }
 
 /* Volume of a sphere (centre zc, radius r) between the planes z1 < z2. */

@@ -92,7 +92,22 @@ static int tilt_trial(mdl_ctx *m, const mdl_lab_setup *s, const mdl_lab_tilt_opt
     const double g0 = DEM_GRAVITY_EARTH_M_S2, R = s->radius_m;
     const double a_target = atan(tan_a);
     const int n = o->n_spheres;
-    const double slip = o->slip_m > 0 ? o->slip_m : (kind == TILT_SLIDE ? 1e-3 : 1e-4) * R;
+    double slip = o->slip_m > 0 ? o->slip_m : (kind == TILT_SLIDE ? 1e-3 : 1e-4) * R;
+    if (o->slip_m <= 0 && kind == TILT_SLIDE) {
+        /* A soft sphere (G scaled down, as the machine cases run) deflects elastically by
+         * delta_t = mu F_n / k_t at the Coulomb limit, k_t = 8 G* sqrt(R delta_n) (Mindlin),
+         * delta_t ~ G^(-2/3): at G/100 more than 1e-3 R, and the plate was read as sliding
+         * at three quarters of mu_s. The threshold is kept at >= 12 delta_t (measured: 2e-3 R
+         * at G/100 reads mu_s = 0.40 as 0.40039, as at full G; 1e-2 R reads 0.40352). */
+        const dem_material *a = &s->particle, *b = &s->wall;
+        const double Ga = a->G_Pa > 0 ? a->G_Pa : a->E_Pa / (2.0 * (1.0 + a->nu));
+        const double Gb = b->G_Pa > 0 ? b->G_Pa : b->E_Pa / (2.0 * (1.0 + b->nu));
+        const double Gs = 1.0 / ((2.0 - a->nu) / Ga + (2.0 - b->nu) / Gb);
+        const double mp = s->particle.density_kg_m3 * 4.0 / 3.0 * M_PI * R * R * R;
+        const double Fn = mp * g0, dn = hertz_overlap(a, b, R, Fn);
+        const double kt = 8.0 * Gs * sqrt(R * dn);
+        slip = fmax(slip, 12.0 * o->tan_hi * Fn / kt);
+    }
     dem_ctx *d = NULL;
     lab_mats mt;
     int rc = lab_ctx_create(m, s, 0.5, &d, &mt);
