@@ -117,9 +117,11 @@ int dem_store_permute(dem_ctx *ctx, const size_t *perm)
     int *ti = (int *)tmp; /* n ints fit in n doubles */
     for (size_t k = 0; k < n; k++) ti[k] = s->mat[perm[k]];
     memcpy(s->mat, ti, n * sizeof *ti);
-    int32_t *tc = (int32_t *)tmp;
-    for (size_t k = 0; k < n; k++) tc[k] = s->clump[perm[k]];
-    memcpy(s->clump, tc, n * sizeof *tc);
+    if (ctx->cl) { /* without clump types every entry is -1: nothing to move */
+        int32_t *tc = (int32_t *)tmp;
+        for (size_t k = 0; k < n; k++) tc[k] = s->clump[perm[k]];
+        memcpy(s->clump, tc, n * sizeof *tc);
+    }
     int64_t *tl = (int64_t *)tmp;
     for (size_t k = 0; k < n; k++) tl[k] = s->id[perm[k]];
     memcpy(s->id, tl, n * sizeof *tl);

@@ -59,6 +59,7 @@ typedef struct {
     unsigned char pset[MAX_MAT][MAX_MAT];
     unsigned char particle_mat[MAX_MAT];
     int materials_line;
+    double cg;             /* run.coarse_grain: lengths of particles x cg, counts / cg^3 */
 } parser;
 
 /* ---- messages ---- */
@@ -378,7 +379,7 @@ static int complete_pairs(parser *P, mdl_node *root)
 static const char *const run_keys[] = {
     "duration_s", "dt_s", "dt_fraction", "gravity", "gravity_m_s2", "threads", "seed",
     "max_impact_speed_m_s", "skin_m", "domain", "radius_range_m", "sort_every",
-    "progress_every_s", NULL};
+    "progress_every_s", "coarse_grain", NULL};
 static const char *const domain_keys[] = {"lo_m", "hi_m", NULL};
 
 static int read_run(parser *P, mdl_node *root)
@@ -392,7 +393,8 @@ static int read_run(parser *P, mdl_node *root)
     double dt, frac, vmax, skin, prog;
     long threads, seed, sort;
     if ((rc = mdl_node_get_double(P->m, run, "duration_s", MDL_REQUIRED, 0.0, 1e9,
-                                  &R->duration_s)))
+                                  &R->duration_s)) ||
+        (rc = mdl_node_get_double(P->m, run, "coarse_grain", 1.0, 1.0, 100.0, &P->cg)))
         return rc;
     if (!(R->duration_s > 0))
         return fail_at(P, mdl_node_child(run, "duration_s"), MDL_E_INPUT,
@@ -405,7 +407,7 @@ static int read_run(parser *P, mdl_node *root)
         (rc = dem_check(P, dem_ctx_set_max_impact_speed(d, vmax), run,
                         "run.max_impact_speed_m_s")) ||
         (rc = mdl_node_get_double(P->m, run, "skin_m", 0.0, 0.0, 1e3, &skin)) ||
-        (rc = dem_check(P, dem_ctx_set_skin(d, skin), run, "run.skin_m")) ||
+        (rc = dem_check(P, dem_ctx_set_skin(d, skin * P->cg), run, "run.skin_m")) ||
         (rc = mdl_node_get_int(P->m, run, "threads", 1, 0, 1, 256, &threads)) ||
         (rc = dem_check(P, dem_ctx_set_threads(d, (int)threads), run, "run.threads")) ||
         (rc = mdl_node_get_int(P->m, run, "seed", 1, 0, 0, 2147483647L, &seed)) ||
@@ -450,8 +452,10 @@ static int read_run(parser *P, mdl_node *root)
     mdl_node *rr = mdl_node_child(run, "radius_range_m");
     if (rr) {
         double r[2];
-        if ((rc = mdl_node_get_vec(P->m, run, "radius_range_m", 2, 1, r)) ||
-            (rc = dem_check(P, dem_ctx_set_radius_range(d, r[0], r[1]), rr,
+        if ((rc = mdl_node_get_vec(P->m, run, "radius_range_m", 2, 1, r))) return rc;
+        r[0] *= P->cg; /* the range of the coarse-grained particles */
+        r[1] *= P->cg;
+        if ((rc = dem_check(P, dem_ctx_set_radius_range(d, r[0], r[1]), rr,
                             "run.radius_range_m")))
             return rc;
     }
@@ -657,6 +661,10 @@ static int read_clumps(parser *P, mdl_node *root)
                     return rc;
             }
         }
+        for (size_t k = 0; k < n; k++) { /* coarse graining: the grain x cg */
+            for (int q = 0; q < 3; q++) o[k][q] *= P->cg;
+            r[k] *= P->cg;
+        }
         long grid;
         if ((rc = mdl_node_get_int(P->m, def, "grid", 0, 0, 0, 20000, &grid)) ||
             (rc = check_keys(P, def, what, clump_keys)))
@@ -724,6 +732,7 @@ static int read_particles(parser *P, mdl_node *root)
                                       &p.radius_m)) ||
             (rc = material_id(P, it, "material", what, &p.material)) ||
             (rc = check_keys(P, it, what, particle_keys)) ||
+            ((p.radius_m *= P->cg), 0) || /* coarse graining: the sphere x cg in place */
             (rc = dem_check(P, dem_particle_add(P->c->dem, &p, 1, NULL), it, what)))
             return rc;
         if (p.material < MAX_MAT) P->particle_mat[p.material] = 1;
@@ -786,10 +795,25 @@ static int read_radius(parser *P, mdl_node *rad, const char *what, dem_size_dist
                        w, s->type);
     }
     if (rc) return rc;
+    /* coarse graining: every radius of the distribution x cg (number fractions unchanged) */
+    s->radius_m *= P->cg;
+    s->min_m *= P->cg;
+    s->max_m *= P->cg;
+    s->mean_m *= P->cg;
+    s->sd_m *= P->cg;
+    for (size_t k = 0; k < s->n; k++) radii[k] *= P->cg;
     double a, b;
     if ((rc = dem_check(P, dem_size_dist_get_range(P->c->dem, s, &a, &b, NULL), rad, w)))
         return rc;
     return check_keys(P, rad, w, radius_keys);
+}
+
+/* A particle count under coarse graining: the same mass in particles cg^3 times heavier. */
+static long cg_count(const parser *P, long count)
+{
+    if (P->cg == 1.0 || count <= 0) return count;
+    long n = lround((double)count / (P->cg * P->cg * P->cg));
+    return n > 0 ? n : 1;
 }
 
 static const char *const clump_ins_keys[] = {"name", "type", "clump", "count", "velocity_m_s",
@@ -845,7 +869,7 @@ static int read_clump_insert(parser *P, mdl_node *it, const char *what, const ch
         (rc = check_keys(P, it, what, clump_ins_keys)))
         return rc;
     sp.name = name;
-    sp.count = count;
+    sp.count = cg_count(P, count);
     sp.max_attempts = (int)attempts;
     *name_out = name;
     return dem_check(P, dem_clump_insert_add(P->c->dem, &sp, NULL), it, what);
@@ -942,7 +966,8 @@ static int read_inserts(parser *P, mdl_node *root)
             (rc = mdl_node_get_vec(P->m, it, "spin_rad_s", 3, 0, sp.w_rad_s)) ||
             (rc = mdl_node_get_int(P->m, it, "max_attempts", 1000, 0, 1, 100000000L, &attempts)))
             return rc;
-        sp.count = count;
+        sp.count = cg_count(P, count);
+        sp.count_per_s /= P->cg * P->cg * P->cg;
         sp.max_attempts = (int)attempts;
         if ((rc = check_keys(P, it, what, common))) return rc;
         if ((rc = dem_check(P, dem_insert_add(P->c->dem, &sp, NULL), it, what))) return rc;

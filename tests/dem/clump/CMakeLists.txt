@@ -9,3 +9,5 @@ elevsim_add_test(dem.clump.cube8_dropped_on_a_plane_rests_on_a_face_and_energy_a
 elevsim_add_test(dem.clump.members_of_one_body_never_touch clump_exclusion.c)
 elevsim_add_test(dem.clump.restart_with_clumps_continues_bit_identically clump_restart.c)
 elevsim_add_test(dem.clump.case_keys_load_clumps_and_errors_name_file_line_key clump_case.c)
+elevsim_add_test(dem.clump.coarse_graining_keeps_the_beverloo_hopper_flow_s1_vs_s2 clump_cg_hopper.c
+  LABELS long TIMEOUT 3600)

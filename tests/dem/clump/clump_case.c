@@ -4,7 +4,8 @@
  * seed others). The loaded bodies have the preset's mass; the run steps. Bad input is refused
  * with file:line and the key: unknown key, unit mismatch, unknown preset, preset and members
  * both, cube8 without edge_m, radius too large, an unknown clump name, a sphere-only key on a
- * clump inserter, a zero quaternion. Public API only. */
+ * clump inserter, a zero quaternion. run.coarse_grain: 2 doubles the grains and the spheres and
+ * divides the inserters' counts by 8. Public API only. */
 #include <mdl/dem_case.h>
 
 #include <math.h>
@@ -117,6 +118,36 @@ int main(void)
     }
     mdl_dem_case_close(&c);
     mdl_ctx_free(&m);
+    /* coarse graining x2: grains x2 in size (mass x8), inserter counts / 8 (rounded), the
+     * explicit sphere's radius x2 */
+    {
+        double mass1 = 0;
+        load(good, x2, &d, &c, &m);
+        int ty;
+        dem_clump_props p;
+        dem_clump_type_find(d, "cube", &ty);
+        dem_clump_type_get_props(d, ty, &p);
+        mass1 = p.mass_kg;
+        mdl_dem_case_close(&c);
+        mdl_ctx_free(&m);
+        EXPECT_CODE(load(variant(3, "run: {duration_s: 0.01, dt_fraction: 0.2, "
+                                    "max_impact_speed_m_s: 2, seed: 3, coarse_grain: 2}\n"),
+                         x3, &d, &c, &m), MDL_OK, "coarse_grain: 2 loads");
+        if (d) {
+            dem_clump_type_find(d, "cube", &ty);
+            dem_clump_type_get_props(d, ty, &p);
+            EXPECT_REL(p.mass_kg, 8 * mass1, 1e-3, "coarse grained cube: 8 x the mass");
+            EXPECT_TRUE(dem_clump_count(d) == 1 + 3 + 1, "counts / 8: 1 + round(20/8) + round(5/8)");
+            dem_particle_view v;
+            dem_particle_get_view(d, &v);
+            double rs = 0;
+            for (size_t i = 0; i < v.n; i++)
+                if (v.clump[i] < 0) rs = v.r[i];
+            EXPECT_REL(rs, 0.006, 1e-12, "coarse grained sphere radius x2 [m]");
+        }
+        mdl_dem_case_close(&c);
+        mdl_ctx_free(&m);
+    }
     load(good, x2, &d, &c, &m);
     mdl_dem_case_close(&c);
     mdl_ctx_free(&m);
