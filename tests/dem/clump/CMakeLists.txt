@@ -11,3 +11,4 @@ elevsim_add_test(dem.clump.restart_with_clumps_continues_bit_identically clump_r
 elevsim_add_test(dem.clump.case_keys_load_clumps_and_errors_name_file_line_key clump_case.c)
 elevsim_add_test(dem.clump.coarse_graining_keeps_the_beverloo_hopper_flow_s1_vs_s2 clump_cg_hopper.c
   LABELS long TIMEOUT 3600)
+elevsim_add_test(dem.clump.snapshots_write_body_poses clump_snapshot_io.c LIBS PkgConfig::HDF5)
