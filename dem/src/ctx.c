@@ -318,8 +318,11 @@ int dem_ctx_init(dem_ctx *ctx)
     if (ctx->nmat == 0) return DEM_FAIL(ctx, DEM_E_INPUT, "no material defined");
     /* every pair a particle can take part in must be defined; part-part pairs never touch */
     unsigned char used[DEM_MAX_MATERIALS];
-    dem_particle_materials(ctx, used);
-    dem_clumps_materials(ctx, used); /* clump inserters place their members below */
+    /* clump inserters place their members below: their materials are particle materials
+     * (and when nothing else is known yet, the only ones) */
+    if (!dem_particle_materials(ctx, used) && dem_clump_type_count(ctx))
+        memset(used, 0, sizeof used);
+    dem_clumps_materials(ctx, used);
     for (int a = 0; a < ctx->nmat; a++)
         for (int b = 0; b < ctx->nmat; b++)
             if ((used[a] || used[b]) && !dem_pair_of(ctx, a, b)->set)

@@ -5,11 +5,13 @@
  * inserter (random poses from the RNG stream) and 40 free spheres by a sphere inserter (456
  * particles: the 2-thread pair loop with its per-thread buffers runs). Every
  * particle array, every body's pose, velocity and angular velocity, and the energies must be
- * equal with == (bit identity is the claim); the run is checked to be non-trivial at the
+ * equal with == (bit identity is the claim), and the energy account of the pile closes to 1e-3
+ * of the energy involved; the run is checked to be non-trivial at the
  * restart point (contacts, rebuilds before and after), else the test could not fail. */
 #include <dem/dem.h>
 #include <dem/clump.h>
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -125,6 +127,8 @@ int main(void)
         char what[128];
         dem_ctx *A = setup(th);
         EXPECT_CODE(dem_ctx_init(A), DEM_OK, "init straight run");
+        dem_energy e0;
+        dem_ctx_get_energy(A, &e0);
         if (dem_ctx_errmsg(A)[0]) printf("message: %s\n", dem_ctx_errmsg(A));
         long placed;
         dem_clump_insert_get_placed(A, 0, &placed);
@@ -135,6 +139,19 @@ int main(void)
         dem_ctx_step(A, N_HALF);
         state sa;
         grab(A, &sa);
+        {
+            /* the energy account of the pile (many bodies, walls, friction, rolling): the
+             * balance within 1e-3 of the energy involved, as for spheres */
+            const dem_energy *e = &sa.e;
+            const double bal = e->kinetic_J + e->rotational_J + e->potential_J + e->elastic_J +
+                               e->dissipated_J -
+                               (e0.kinetic_J + e0.rotational_J + e0.potential_J + e0.elastic_J);
+            const double inv = e0.kinetic_J + e0.rotational_J + fabs(e->potential_J - e0.potential_J);
+            printf("threads %d: dissipated %.4g J, balance error %.3g J of %.4g J involved\n", th,
+                   e->dissipated_J, bal, inv);
+            snprintf(what, sizeof what, "threads %d: energy account of the pile closes", th);
+            EXPECT_ABS(bal / inv, 0.0, 1e-3, what);
+        }
         long rb_end = dem_ctx_get_rebuilds(A);
 
         dem_ctx *B = setup(th);
