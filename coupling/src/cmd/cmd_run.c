@@ -54,6 +54,8 @@ static void usage(void)
 typedef struct {
     double t, P, T_head, T_mat, T1, T2, F_takeup, u, w_feed, w_max, v, slip_margin;
     double F_fill, F_boot; /* filling resistance below z_ref: up leg, boot (see fill_drag) */
+    double D_dem, U_el, resid; /* DEM dissipation and contact elastic energy since the start,
+                                * audit residual [J] (where an account goes wrong, and when) */
 } rec;
 
 typedef struct {
@@ -531,7 +533,12 @@ int cmd_run(int argc, char **argv)
         rec x = {t, o.power_W, o.head_shaft_torque_N_m,
                  fabs(o.head_speed_rad_s) > 1e-9 ? Pm / o.head_speed_rad_s : 0, o.tension_tight_N,
                  o.tension_slack_N, o.takeup_force_N, o.takeup_travel_m, wf, o.deflection_max_m,
-                 o.belt_speed_m_s, o.slip_margin, 0, 0};
+                 o.belt_speed_m_s, o.slip_margin, 0, 0, e.dissipated_dem_J, 0, e.residual_J};
+        {
+            dem_energy du;
+            dem_ctx_get_energy(d, &du);
+            x.U_el = du.elastic_J;
+        }
         if (cs.prescribed_speed_m_s > 0) x.v = cs.prescribed_speed_m_s;
         track(&tk, sim, S, H);
         {
@@ -550,10 +557,13 @@ int cmd_run(int argc, char **argv)
             dem_diag_contacts dc;
             dem_diag_get_contacts(d, &dc);
             report_losses(S, sim, nb, d, t_off, &losses_shown);
+            char pl[64];
             cmd_progress(10.0, "t = %.4f s of %.3f s | %.3g steps/s | %zu particles, %ld lost | "
-                         "P = %.1f W | overlap/R max %.3f part, %.3f pair | ETA %.0f s", t,
-                         duration, sps, dem_particle_count(d), dem_ctx_get_lost(d, NULL),
-                         o.power_W, dc.part_overlap_R, dc.pair_overlap_R, eta);
+                         "P = %.1f W | audit %.3g J | overlap/R max %.3f part (%s, t = %.4f s), "
+                         "%.3f pair | ETA %.0f s", t, duration, sps, dem_particle_count(d),
+                         dem_ctx_get_lost(d, NULL), o.power_W, e.residual_J, dc.part_overlap_R,
+                         part_label(S, sim, nb, dc.part, pl, sizeof pl), dc.part_t_s - t_off,
+                         dc.pair_overlap_R, eta);
         }
     }
     if (!quiet) fprintf(stderr, "\n");
@@ -764,12 +774,14 @@ int cmd_run(int argc, char **argv)
         fprintf(cv, "time_s,power_W,head_torque_N_m,material_torque_N_m,tension_tight_N,"
                     "tension_slack_N,takeup_force_N,takeup_travel_m,deflection_feed_m,"
                     "deflection_max_m,belt_speed_m_s,slip_margin,fill_resistance_N,"
-                    "boot_resistance_N\n");
+                    "boot_resistance_N,dissipated_dem_J,contact_elastic_J,audit_residual_J\n");
         for (size_t i = 0; i < ser.n; i++) {
             const rec *q = &ser.r[i];
-            fprintf(cv, "%.9g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n",
+            fprintf(cv, "%.9g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,"
+                        "%.6g,%.6g,%.6g\n",
                     q->t, q->P, q->T_head, q->T_mat, q->T1, q->T2, q->F_takeup, q->u, q->w_feed,
-                    q->w_max, q->v, q->slip_margin, q->F_fill, q->F_boot);
+                    q->w_max, q->v, q->slip_margin, q->F_fill, q->F_boot, q->D_dem, q->U_el,
+                    q->resid);
         }
         fclose(cv);
     }
