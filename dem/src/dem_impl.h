@@ -78,7 +78,6 @@ typedef struct {
     size_t own[257];
     int own_nt;
     size_t own_n;
-    int mat_one;        /* the material of every listed particle, or -1 (several; force.c) */
 } dem_nlist;
 
 /* Per-thread force/torque buffers for the half-list pair loop (deterministic reduction). */

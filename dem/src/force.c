@@ -394,6 +394,20 @@ static double pair_block(const block_ctx *b, size_t i0, size_t i1, long *ncont)
     return diss;
 }
 
+/* The material pair of every contact among particles [i0, i1) if they all have one material,
+ * else NULL. A pass over the materials per call (an OR of differences, no branch): the pair
+ * loop then broadcasts that pair's constants (eval_sse2_one). Kept out of the list state, so
+ * that no path which changes particles (insertion, removal, a restart) can leave it stale. */
+static const dem_hm_coef *one_pair(const block_ctx *b, size_t i0, size_t i1)
+{
+    const int *restrict mat = b->s->mat;
+    if (i1 <= i0) return NULL;
+    const int m0 = mat[i0];
+    int d = 0;
+    for (size_t i = i0 + 1; i < i1; i++) d |= mat[i] ^ m0;
+    return d || m0 < 0 || m0 >= b->nmat ? NULL : b->coef + m0 * b->nmat + m0;
+}
+
 static int ensure_tbuf(dem_ctx *ctx)
 {
     dem_tbuf *tb = &ctx->tb;
@@ -495,11 +509,9 @@ int dem_forces_pairs(dem_ctx *ctx)
             dem_hm_coef_of(dem_pair_of(ctx, a, q), &coef[a * nmat + q]);
             any_epsd |= coef[a * nmat + q].rolling == DEM_ROLL_EPSD;
         }
-    const int mo = ctx->nl.mat_one;
     block_ctx base = {.s = s, .nl = &ctx->nl, .coef = coef, .nmat = nmat,
                       .any_epsd = any_epsd, .dt = ctx->dt, .own_hi = n, .spill = NULL,
-                      .spill_hi = n,
-                      .cf_one = mo >= 0 && mo < nmat ? coef + mo * nmat + mo : NULL};
+                      .spill_hi = n, .cf_one = NULL};
     const int nt = ctx->n_threads > 256 ? 256 : ctx->n_threads;
     if (nt <= 1 || n < 256) {
         memset(s->fx, 0, n * sizeof *s->fx);
@@ -509,6 +521,7 @@ int dem_forces_pairs(dem_ctx *ctx)
         memset(s->ty, 0, n * sizeof *s->ty);
         memset(s->tz, 0, n * sizeof *s->tz);
         long nc;
+        base.cf_one = one_pair(&base, 0, n);
         ctx->dissipated += pair_block(&base, 0, n, &nc);
         ctx->contacts = nc;
         return DEM_OK;
@@ -534,6 +547,7 @@ int dem_forces_pairs(dem_ctx *ctx)
         b.spill = tb->f[t];
         b.spill_hi = touched_hi(&ctx->nl, lo, hi);
         spill_hi[t] = b.spill_hi;
+        b.cf_one = one_pair(&b, lo, b.spill_hi);
         memset(b.spill, 0, 6 * (b.spill_hi - hi) * sizeof *b.spill);
         memset(s->fx + lo, 0, (hi - lo) * sizeof *s->fx);
         memset(s->fy + lo, 0, (hi - lo) * sizeof *s->fy);

@@ -268,9 +268,6 @@ int dem_nlist_build(dem_ctx *ctx, int resort)
     nl->n_entries = ne;
     nl->n_listed = s->n;
     nl->own_nt = 0; /* new list, new thread blocks (force.c) */
-    nl->mat_one = s->n ? s->mat[0] : -1; /* one material pair for all contacts? (force.c) */
-    for (size_t i = 1; i < s->n && nl->mat_one >= 0; i++)
-        if (s->mat[i] != nl->mat_one) nl->mat_one = -1;
     /* carry history over: a saved pair finds its particles by id and then its entry among the
      * few of the lower index's row (no sort, no search over all saved pairs) */
     memset(nl->touch, 0, ne);
