@@ -30,3 +30,10 @@ set_tests_properties(mdl.labtest.tilting_plane_roll_plate_on_spheres_recovers_mu
 
 # The pile reading (sectors of visible sphere tops) on constructed cones: exact angle known.
 elevsim_add_test(mdl.labtest.repose_reading_recovers_cone_angle_within_half_degree repose_read.c)
+# The repose angle rises with mu_s and with mu_r (12 pours of 1000 spheres, G/100).
+elevsim_add_test(mdl.labtest.repose_angle_rises_with_mu_s_and_mu_r repose_sensitivity.c
+  LABELS long TIMEOUT 3000)
+# The particle-particle fit (planes over star designs of pours, 4 seeds, bootstrap) recovers
+# mu_s = 0.40, mu_r = 0.05 from synthetic repose + bulk values inside its 95 % intervals.
+elevsim_add_test(mdl.labtest.calibrate_recovers_particle_pair_from_repose_and_bulk pp_fit.c
+  LABELS long TIMEOUT 7200)

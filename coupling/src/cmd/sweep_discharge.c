@@ -5,7 +5,8 @@
  *   <out>/discharge-sweep.csv, discharge-sweep.json, discharge-angles-<g>.png (with the
  *   pole-method boundaries), discharge-mass-<g>.png; per speed throw-<g>-<v>.csv (centre of
  *   mass and spread of the thrown spheres every look); with --field: per speed the speed field (CSV and HDF5,
- *   windows CSV) and PNG pictures of the head at the chosen angles (docs/analyses.md). */
+ *   windows CSV) and PNG pictures of the head at the chosen angles; with --trace: per speed
+ *   trace-<g>-<v>.csv, the bucket's motion and the bed's agitation every look (docs/analyses.md). */
 #include "sweep_discharge.h"
 
 #include <math.h>
@@ -59,12 +60,14 @@ static void usage(void)
             "usage: elevsim sweep discharge [--case FILE] [--speeds all|3|V,V,...] [--bucket K]\n"
             "         [--gravity earth|mars|moon|all|LIST] [--out DIR] [--field]\n"
             "         [--images DEG,DEG,...] [--observe-every S] [--settle-s S]\n"
-            "         [--exchange-every M] [--quiet] [--replot SWEEP.csv]\n"
+            "         [--exchange-every M] [--quiet] [--replot SWEEP.csv] [--trace]\n"
             "  The single-bucket discharge test over the speeds of Table 8.1 (all 17, the 3 of\n"
             "  the default check 0.59/0.79/1.19, or a list of belt speeds from the table).\n"
             "  --settle-s: how long a pass waits after 250 deg for thrown particles to land\n"
             "  (default 0.5 s; longer under Mars or Moon gravity). --replot redraws the PNGs\n"
-            "  of an earlier sweep from its CSV into --out.\n");
+            "  of an earlier sweep from its CSV into --out. --trace writes trace-<g>-<v>.csv:\n"
+            "  the bucket's pose and velocity, the drive's state and the bed's agitation\n"
+            "  (kinetic energy relative to the bucket, highest sphere) at every look.\n");
 }
 
 static double gravity_of(const char *name)
