@@ -110,7 +110,8 @@ int cpl_sim_get_bucket_impulse(const cpl_sim *sim, int k, double J_N_s[3], doubl
 typedef struct {
     double electric_in_J;
     double d_stored_drive_J;     /* kinetic + potential + elastic of belt, buckets, drums, motor */
-    double d_stored_particles_J; /* kinetic + rotational + potential of the particles */
+    double d_stored_particles_J; /* kinetic + rotational + potential of the particles and the
+                                    elastic energy held in their contacts */
     double dissipated_drive_J;   /* motor, gear, belt damping, slip, effects, stops */
     double dissipated_dem_J;     /* contact damping, sliding, rolling resistance */
     double carried_out_J;        /* kinetic + potential energy of particles that left the domain */
@@ -122,6 +123,9 @@ typedef struct {
     double exchange_J;           /* bucket_work + load_work: energy the staggered exchange
                                     creates (> 0) or destroys; 0 for an exact exchange */
     double residual_J, relative;
+    double exchange_correction_J; /* work of the exchange's energy correction (part of
+                                     load_work): the error the staggered exchange would have
+                                     made without it (sim.c, exchange_correct) */
 } cpl_energy;
 int cpl_sim_get_energy(cpl_sim *sim, cpl_energy *out);
 

@@ -645,11 +645,12 @@ int cmd_run(int argc, char **argv)
     printf("   energy audit [J]: electric in %.6g + inserted %.4g + drum work %.4g = "
            "d(stored drive) %.6g + "
            "d(stored particles) %.4g + dissipated drive %.6g + dissipated DEM %.4g + carried out "
-           "%.4g; residual %.3g J (%.3g %%); exchange error %.3g J of bucket work %.4g J\n",
+           "%.4g; residual %.3g J (%.3g %%); exchange error %.3g J of bucket work %.4g J (after the "
+           "exchange's energy correction, whose work was %.3g J)\n",
            e.electric_in_J, e.inserted_J, e.drum_work_J, e.d_stored_drive_J,
            e.d_stored_particles_J, e.dissipated_drive_J, e.dissipated_dem_J, e.carried_out_J,
            e.residual_J,
-           100 * e.relative, e.exchange_J, e.bucket_work_J);
+           100 * e.relative, e.exchange_J, e.bucket_work_J, e.exchange_correction_J);
     dem_diag_contacts dc;
     dem_diag_get_contacts(d, &dc);
     dem_energy de1;
@@ -726,11 +727,11 @@ int cmd_run(int argc, char **argv)
                 "\"d_stored_drive\": %.9g, \"d_stored_particles\": %.9g, \"dissipated_drive\": "
                 "%.9g, \"dissipated_dem\": %.9g, \"carried_out\": %.9g, \"bucket_work\": %.9g, "
                 "\"load_work\": %.9g, \"exchange\": %.9g, \"residual\": %.9g, \"relative\": "
-                "%.6g},\n",
+                "%.6g, \"exchange_correction\": %.9g},\n",
                 e.electric_in_J, e.inserted_J, e.drum_work_J, e.d_stored_drive_J,
                 e.d_stored_particles_J, e.dissipated_drive_J, e.dissipated_dem_J, e.carried_out_J,
                 e.bucket_work_J,
-                e.load_work_J, e.exchange_J, e.residual_J, e.relative);
+                e.load_work_J, e.exchange_J, e.residual_J, e.relative, e.exchange_correction_J);
         fprintf(js, "  \"deepest_part_contact\": {\"overlap_R\": %.6g, \"part\": \"%s\", "
                 "\"sphere\": %lld, \"time_s\": %.9g, \"point_m\": [%.6g, %.6g, %.6g]},\n"
                 "  \"deepest_pair_contact\": {\"overlap_R\": %.6g, \"spheres\": [%lld, %lld], "

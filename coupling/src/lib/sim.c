@@ -24,8 +24,6 @@
 
 typedef struct {
     double pos[3], vel[3], a, om;
-    double acc[3], alpha;   /* acceleration and angular acceleration over the interval */
-    double vd[3], omd;      /* velocity given to the DEM part for the current step */
 } bucket_state;
 
 struct cpl_sim {
@@ -53,8 +51,8 @@ struct cpl_sim {
     double *s0;               /* prescribed mode: initial path coordinate of each bucket */
     double t0;
     bucket_state *bs;        /* per bucket: state at the start of the interval */
-    double *vprev;           /* per bucket: velocity (3) and omega at the previous exchange */
-    int have_prev;           /* vprev holds the previous exchange's (not at the first) */
+    double corr_work;        /* work of the exchange's energy correction (exchange_correct) */
+    double ext0;             /* the drive's external_J at init or the last rebase */
     cpl_timing tm;           /* wall times; the CPU times are estimated in get_timing */
     double smp_wall[3], smp_cpu[3]; /* sampled intervals: DEM, drive, exchange */
     char msg[1024];
@@ -134,7 +132,6 @@ void cpl_sim_free(cpl_sim **psim)
     free(sim->imp);
     free(sim->s0);
     free(sim->bs);
-    free(sim->vprev);
     free(sim);
     *psim = NULL;
 }
@@ -217,35 +214,20 @@ static int bucket_get(cpl_sim *sim, int k, bucket_state *b)
     return drive_get_bucket_pose(sim->drive, k, b->pos, &b->a, b->vel, &b->om);
 }
 
-/* Place bucket k at the pose extrapolated by tau from state b, for the DEM step that ends at
- * tau (of length dt). The drive reports omega about +y (right-hand), under which the tangent
- * angle a (from +x towards +z) decreases: a rotation about +y by phi turns +z towards +x
- * (tests/coupling: finite-difference check).
- *
- * Second order in the interval: p + v tau + a tau^2 / 2 with the acceleration a of the last
- * interval, and the part's velocity is that of the middle of the step, v + a (tau - dt/2),
- * which is exactly its displacement over the step divided by dt. Why: the DEM books the
- * buckets' work on the particles with the velocity the part is given (and its dissipation
- * counter with the same velocity), the drive the held load's work with its own motion over the
- * interval, v + a dt/2 on average. With the start-of-interval velocity (first order) the two
- * differ by F . a dt^2 / 2 per step, and under impulsive loads F and a are correlated (the load
- * decelerates the bucket): a systematic error, 9.0 J of 58.6 J bucket work in 1.5 s of shaped-
- * boot scooping at 1.58 m/s (docs/coupled-run.md). With a from the last interval the error
- * per step is F . (a_k - a_{k-1}) dt^2 / 2, whose sum over an impact telescopes up to the
- * (dF)^2 terms. */
-static int bucket_place(cpl_sim *sim, int k, bucket_state *b, double tau, double dt)
+/* Place bucket k at the pose extrapolated by tau from state b. The drive reports omega about
+ * +y (right-hand), under which the tangent angle a (from +x towards +z) decreases: a rotation
+ * about +y by phi turns +z towards +x (tests/coupling: finite-difference check). First order
+ * in the interval (p + v tau, the velocity held): a second-order extrapolation with the last
+ * interval's acceleration made the DEM/drive loop unstable in shaped-boot scooping at 0.39 m/s
+ * (a sphere crushed at the boot drum, the audit running away to -700 J in 0.2 s); the
+ * exchange's energy error is corrected instead (exchange_correct). */
+static int bucket_place(cpl_sim *sim, int k, const bucket_state *b, double tau)
 {
-    double pos[3], R[9];
-    const double tm = tau - 0.5 * dt;
-    for (int q = 0; q < 3; q++) {
-        pos[q] = b->pos[q] + tau * b->vel[q] + 0.5 * tau * tau * b->acc[q];
-        b->vd[q] = b->vel[q] + tm * b->acc[q];
-    }
-    b->omd = b->om + tm * b->alpha;
-    const double w[3] = {0, b->omd, 0};
-    cpl_bucket_rotation(b->a - tau * b->om - 0.5 * tau * tau * b->alpha, R);
+    double pos[3], R[9], w[3] = {0, b->om, 0};
+    for (int q = 0; q < 3; q++) pos[q] = b->pos[q] + tau * b->vel[q];
+    cpl_bucket_rotation(b->a - tau * b->om, R);
     int rc = dem_part_set_pose(sim->dem, sim->part[k], pos, R);
-    if (!rc) rc = dem_part_set_velocity(sim->dem, sim->part[k], b->vd, w);
+    if (!rc) rc = dem_part_set_velocity(sim->dem, sim->part[k], b->vel, w);
     if (!rc) rc = dem_part_set_torque_point(sim->dem, sim->part[k], pos);
     return rc;
 }
@@ -344,8 +326,7 @@ int cpl_sim_init(cpl_sim *sim)
     sim->imp = calloc(6 * (size_t)sim->nb + 1, sizeof *sim->imp);
     sim->s0 = calloc((size_t)sim->nb + 1, sizeof *sim->s0);
     sim->bs = calloc((size_t)sim->nb + 1, sizeof *sim->bs);
-    sim->vprev = calloc(4 * (size_t)sim->nb + 1, sizeof *sim->vprev);
-    if (!sim->part || !sim->load || !sim->acc || !sim->s0 || !sim->bs || !sim->imp || !sim->vprev)
+    if (!sim->part || !sim->load || !sim->acc || !sim->s0 || !sim->bs || !sim->imp)
         return fail(sim, CPL_E_NOMEM, "out of memory");
     sim->t = sim->t0 = drive_get_time(sim->drive);
     if (sim->s.prescribed_speed_m_s > 0) {
@@ -364,7 +345,7 @@ int cpl_sim_init(cpl_sim *sim)
                                    sim->s.wear_hardness_Pa);
         bucket_state b = {0};
         if (!rc) rc = bucket_get(sim, k, &b) ? DEM_E_INPUT : DEM_OK;
-        if (!rc) rc = bucket_place(sim, k, &b, 0.0, 0.0);
+        if (!rc) rc = bucket_place(sim, k, &b, 0.0);
         if (rc) return fail(sim, CPL_E_INPUT, "bucket %d: %s", k, dem_ctx_errmsg(sim->dem));
     }
     /* the drums at the drive's initial take-up travel before the DEM places its particles
@@ -375,6 +356,7 @@ int cpl_sim_init(cpl_sim *sim)
     if (rc) return fail(sim, CPL_E_INPUT, "dem: %s", dem_ctx_errmsg(sim->dem));
     drive_energy de;
     sim->e0_drive = stored_drive(sim->drive, &de);
+    sim->ext0 = de.external_J;
     sim->e0_part = stored_particles(sim->dem, NULL, NULL);
     /* the particles present at init are the reference, not "inserted" */
     dem_particle_view v;
@@ -384,6 +366,58 @@ int cpl_sim_init(cpl_sim *sim)
     sim->n_seen = v.n;
     sim->initialised = 1;
     return CPL_OK;
+}
+
+/* Hand the interval's mean loads to the drive, with the exchange's energy error put back.
+ *
+ * The DEM books the buckets' work on the particles with the velocity each part was given over
+ * the interval (v at its start: bucket_place), the drive the held loads' work along the motion
+ * CVODE integrates (v + a tau, and its own map of a bucket load onto the belt, which differs
+ * from the bucket pose's rates by ~1 %: measured with constant loads). Their sum, the exchange
+ * error X = bucket_work + load_work, is energy the staggered scheme creates; under impulsive
+ * loads it is systematic, F . a dt^2 / 2 per step with F and a correlated (the load
+ * decelerates the bucket): 9.0 J of 58.6 J bucket work in 1.5 s of shaped-boot scooping at
+ * 1.58 m/s (docs/coupled-run.md). As in the nearly energy-preserving coupling element of
+ * Benedikt, Watzenig and Hofer (2013, Math. Comput. Model. Dyn. Syst. 19: 451-470), the error
+ * so far is returned in the next interval: each loaded bucket k gets, on top of its mean load,
+ * a force c_k along its velocity v_k with c_k . v_k T = -X w_k (T the interval, w_k its share
+ * of sum |F_k . v_k|), at most half its load's magnitude (the rest waits for the next
+ * interval). The correction is a force of order F a T / v, it acts along the belt (whose
+ * inertia is the whole drive's), and it changes no pose: no new feedback through the
+ * geometry. Its work is reported (cpl_energy.exchange_correction_J) so that the size of the
+ * error it hides stays visible. */
+static int exchange_correct(cpl_sim *sim, int nb, double T, double bw0)
+{
+    drive_energy de;
+    drive_get_energy(sim->drive, &de);
+    /* the error of the intervals completed on both sides: the DEM's bucket work before this
+     * interval (bw0) and the drive's load work so far (it has not run this one yet) */
+    const double X = bw0 + de.external_J - sim->ext0;
+    double wsum = 0;
+    for (int k = 0; k < nb; k++) {
+        const double *F = sim->load + 6 * k, *v = sim->bs[k].vel;
+        wsum += fabs(F[0] * v[0] + F[1] * v[1] + F[2] * v[2]);
+    }
+    for (int k = 0; k < nb; k++) {
+        double F[3], M[3];
+        memcpy(F, sim->load + 6 * k, sizeof F);
+        memcpy(M, sim->load + 6 * k + 3, sizeof M);
+        const double *v = sim->bs[k].vel;
+        const double v2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+        const double Fm = sqrt(F[0] * F[0] + F[1] * F[1] + F[2] * F[2]);
+        const double pw = fabs(F[0] * v[0] + F[1] * v[1] + F[2] * v[2]);
+        if (wsum > 0 && pw > 0 && v2 > 1e-12 && X != 0) {
+            double c = -X * (pw / wsum) / (v2 * T); /* c v: the force, c v . v T its work */
+            const double cmax = 0.5 * Fm / sqrt(v2);
+            if (c > cmax) c = cmax;
+            if (c < -cmax) c = -cmax;
+            for (int q = 0; q < 3; q++) F[q] += c * v[q];
+            sim->corr_work += c * v2 * T;
+        }
+        int rc = drive_set_bucket_load(sim->drive, k, F, M);
+        if (rc) return rc;
+    }
+    return 0;
 }
 
 /* Where the time goes, cheaply. The process CPU clock is a system call (measured 2-20 us on
@@ -405,22 +439,13 @@ static int exchange(cpl_sim *sim, int m)
     const int sample = sim->tm.n_exchanges % CPU_SAMPLE == CPU_SAMPLE - 1; /* not the first */
     double w0 = wall_now(), c0 = sample ? cpu_now() : 0, tdem = 0, cdem = 0;
     int rc = 0;
-    for (int k = 0; k < nb && !rc; k++) {
-        rc = bucket_get(sim, k, &bs[k]);
-        double *vp = sim->vprev + 4 * k;
-        for (int q = 0; q < 3; q++) {
-            bs[k].acc[q] = sim->have_prev ? (bs[k].vel[q] - vp[q]) / (m * dt) : 0.0;
-            vp[q] = bs[k].vel[q];
-        }
-        bs[k].alpha = sim->have_prev ? (bs[k].om - vp[3]) / (m * dt) : 0.0;
-        vp[3] = bs[k].om;
-    }
-    sim->have_prev = nb > 0;
+    for (int k = 0; k < nb && !rc; k++) rc = bucket_get(sim, k, &bs[k]);
     if (!rc && drums_place(sim))
         return fail(sim, CPL_E_INPUT, "drums: %s", dem_ctx_errmsg(sim->dem));
     memset(sim->acc, 0, 6 * (size_t)sim->nb * sizeof *sim->acc);
+    const double bw0 = sim->bucket_work;
     for (int i = 0; i < m && !rc; i++) {
-        for (int k = 0; k < nb && !rc; k++) rc = bucket_place(sim, k, &bs[k], (i + 1) * dt, dt);
+        for (int k = 0; k < nb && !rc; k++) rc = bucket_place(sim, k, &bs[k], (i + 1) * dt);
         if (rc) break;
         const double w1 = wall_now(), c1 = sample ? cpu_now() : 0;
         /* diagnostics (dem/diag.h): lost particles, deepest overlaps; counted as DEM time */
@@ -443,8 +468,8 @@ static int exchange(cpl_sim *sim, int m)
             dem_part_get_load(sim->dem, sim->part[k], F, M);
             /* work of the bucket on the particles over this step: -(F . v + M . w) dt, with the
              * velocity the part had in the DEM over the step (bucket_place) */
-            sim->bucket_work -= (F[0] * bs[k].vd[0] + F[1] * bs[k].vd[1] +
-                                 F[2] * bs[k].vd[2] + M[1] * bs[k].omd) * dt;
+            sim->bucket_work -= (F[0] * bs[k].vel[0] + F[1] * bs[k].vel[1] +
+                                 F[2] * bs[k].vel[2] + M[1] * bs[k].om) * dt;
             for (int q = 0; q < 3; q++) {
                 sim->acc[6 * k + q] += F[q];
                 sim->acc[6 * k + 3 + q] += M[q];
@@ -454,13 +479,13 @@ static int exchange(cpl_sim *sim, int m)
     if (rc) return fail(sim, CPL_E_UNSTABLE, "dem at t = %.6g s: %s", sim->t,
                         dem_ctx_errmsg(sim->dem));
     const int coupled = !(sim->s.prescribed_speed_m_s > 0);
-    for (int k = 0; k < nb; k++) {
+    for (int k = 0; k < nb; k++)
         for (int q = 0; q < 6; q++) {
             sim->load[6 * k + q] = sim->acc[6 * k + q] / m;
             sim->imp[6 * k + q] += sim->acc[6 * k + q] * dt;
         }
-        if (!coupled) continue;
-        rc = drive_set_bucket_load(sim->drive, k, sim->load + 6 * k, sim->load + 6 * k + 3);
+    if (coupled && nb > 0) {
+        rc = exchange_correct(sim, nb, m * dt, bw0);
         if (rc) return fail(sim, CPL_E_INPUT, "drive: %s", drive_ctx_errmsg(sim->drive));
     }
     const double t1 = sim->t + m * dt;
@@ -506,7 +531,8 @@ int cpl_sim_rebase(cpl_sim *sim)
     drive_energy de;
     sim->e0_drive = stored_drive(sim->drive, &de);
     sim->e0_part = stored_particles(sim->dem, &sim->e0_diss, &sim->e0_removed);
-    sim->bucket_work = sim->drum_work = sim->inserted = 0;
+    sim->bucket_work = sim->drum_work = sim->inserted = sim->corr_work = 0;
+    sim->ext0 = de.external_J;
     dem_diag_reset(sim->dem); /* the record starts with the run, as the audit */
     memset(sim->imp, 0, 6 * (size_t)sim->nb * sizeof *sim->imp);
     memset(sim->load, 0, 6 * (size_t)sim->nb * sizeof *sim->load);
@@ -534,7 +560,7 @@ int cpl_sim_settle(cpl_sim *sim, double duration_s, double *kinetic_J)
         bucket_state b = {0};
         if (bucket_get(sim, k, &b)) return fail(sim, CPL_E_INPUT, "bucket %d pose", k);
         b.vel[0] = b.vel[1] = b.vel[2] = b.om = 0;
-        if (bucket_place(sim, k, &b, 0.0, 0.0))
+        if (bucket_place(sim, k, &b, 0.0))
             return fail(sim, CPL_E_INPUT, "bucket %d: %s", k, dem_ctx_errmsg(sim->dem));
     }
     for (int k = 0; k < 2; k++)
@@ -599,7 +625,8 @@ int cpl_sim_get_energy(cpl_sim *sim, cpl_energy *e)
     e->inserted_J = sim->inserted;
     e->bucket_work_J = sim->bucket_work;
     e->drum_work_J = sim->drum_work;
-    e->load_work_J = de.external_J;
+    e->load_work_J = de.external_J - sim->ext0;
+    e->exchange_correction_J = sim->corr_work;
     e->exchange_J = e->bucket_work_J + e->load_work_J;
     e->residual_J = e->electric_in_J + e->inserted_J + e->drum_work_J -
                     (e->d_stored_drive_J + e->d_stored_particles_J + e->dissipated_drive_J +
