@@ -313,6 +313,38 @@ static int tbuf_init(dem_ctx *ctx)
     return DEM_OK;
 }
 
+/* The step check of timestep.c takes a sphere's mass at the smallest radius; a clump member
+ * carries only its share of the body mass (less than its sphere's where members overlap), so
+ * its contacts are shorter: check >= 10 steps per Hertz contact with the members' own masses,
+ * member on part of any material (m* = m, R* = r) and on a member of its own material
+ * (m* = m/2, R* = r/2). */
+static int clump_contact_time_check(dem_ctx *ctx)
+{
+    const struct dem_clumps *C = ctx->cl;
+    for (int t = 0; t < C->ntypes; t++) {
+        const dem_clump_type_rec *T = &C->types[t];
+        for (int k = 0; k < T->n; k++)
+            for (int b = 0; b < ctx->nmat; b++) {
+                const dem_pair_rec *pp = dem_pair_of(ctx, T->material, b);
+                if (!pp->set) continue;
+                const double ms[2] = {T->m[k], 0.5 * T->m[k]}, rs[2] = {T->r[k], 0.5 * T->r[k]};
+                for (int q = 0; q < (b == T->material ? 2 : 1); q++) {
+                    const double tc = dem_hertz_contact_time(ms[q], rs[q], pp->E_star,
+                                                             ctx->v_impact_max);
+                    if (tc < 10.0 * ctx->dt)
+                        return DEM_FAIL(ctx, DEM_E_UNSTABLE,
+                                        "dt_s = %g gives %.1f steps per Hertz contact (t_c = %g "
+                                        "s, member %d of clump type '%s' (mass share %g kg) %s "
+                                        "'%s', impact %g m/s): need >= 10", ctx->dt,
+                                        tc / ctx->dt, tc, k, T->name, T->m[k],
+                                        q ? "on a member of" : "on a part of",
+                                        ctx->mat[b].name, ctx->v_impact_max);
+                }
+            }
+    }
+    return DEM_OK;
+}
+
 int dem_ctx_init(dem_ctx *ctx)
 {
     if (ctx->nmat == 0) return DEM_FAIL(ctx, DEM_E_INPUT, "no material defined");
@@ -337,6 +369,7 @@ int dem_ctx_init(dem_ctx *ctx)
     if (placed < 0) return (int)placed;
     /* the clumps' materials are particle materials now: check the step with them */
     if (placed > 0 && (rc = dem_timestep_check(ctx))) return rc;
+    if (dem_clump_type_count(ctx) && (rc = clump_contact_time_check(ctx))) return rc;
     if ((rc = dem_inserts_init(ctx))) return rc;
     ctx->initialised = 1;
     dem_nlist_invalidate(ctx);

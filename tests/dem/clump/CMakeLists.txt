@@ -12,3 +12,4 @@ elevsim_add_test(dem.clump.case_keys_load_clumps_and_errors_name_file_line_key c
 elevsim_add_test(dem.clump.coarse_graining_keeps_the_beverloo_hopper_flow_s1_vs_s2 clump_cg_hopper.c
   LABELS long TIMEOUT 3600)
 elevsim_add_test(dem.clump.snapshots_write_body_poses clump_snapshot_io.c LIBS PkgConfig::HDF5)
+elevsim_add_test(dem.clump.step_check_uses_the_members_mass_share clump_timestep.c)
