@@ -655,8 +655,12 @@ int cmd_run(int argc, char **argv)
     dem_diag_get_contacts(d, &dc);
     dem_energy de1;
     dem_ctx_get_energy(d, &de1);
+    char lb0[64];
     printf("   elastic energy held in the contacts: %.4g J at the start, %.4g J at the end (part of "
-           "d(stored particles))\n", de0.elastic_J, de1.elastic_J);
+           "d(stored particles)): sphere-sphere %.4g J, sphere-part %.4g J, most on %s (%.4g J)\n",
+           de0.elastic_J, de1.elastic_J, dc.pair_elastic_J, dc.part_elastic_J,
+           part_label(S, sim, nb, dc.part_elastic_max_part, lb0, sizeof lb0),
+           dc.part_elastic_max_J);
     const dem_diag_loss *L = NULL;
     size_t nL = 0;
     dem_diag_get_losses(d, &L, &nL);
@@ -737,13 +741,17 @@ int cmd_run(int argc, char **argv)
                 "  \"deepest_pair_contact\": {\"overlap_R\": %.6g, \"spheres\": [%lld, %lld], "
                 "\"time_s\": %.9g, \"point_m\": [%.6g, %.6g, %.6g]},\n"
                 "  \"behind_sheet_contact_steps\": %ld,\n"
-                "  \"contact_elastic_J\": {\"start\": %.9g, \"end\": %.9g},\n"
+                "  \"contact_elastic_J\": {\"start\": %.9g, \"end\": %.9g, \"pair\": %.9g, "
+                "\"part\": %.9g, \"most_on\": \"%s\", \"most_on_J\": %.9g},\n"
                 "  \"lost_particles\": [",
                 dc.part_overlap_R, part_label(S, sim, nb, dc.part, lb, sizeof lb),
                 (long long)dc.part_id, dc.part_t_s - t_off, dc.part_pos_m[0], dc.part_pos_m[1],
                 dc.part_pos_m[2], dc.pair_overlap_R, (long long)dc.pair_id[0],
                 (long long)dc.pair_id[1], dc.pair_t_s - t_off, dc.pair_pos_m[0], dc.pair_pos_m[1],
-                dc.pair_pos_m[2], dc.behind_steps, de0.elastic_J, de1.elastic_J);
+                dc.pair_pos_m[2], dc.behind_steps, de0.elastic_J, de1.elastic_J,
+                dc.pair_elastic_J, dc.part_elastic_J,
+                part_label(S, sim, nb, dc.part_elastic_max_part, lb0, sizeof lb0),
+                dc.part_elastic_max_J);
         for (size_t k = 0; k < nL; k++) { /* a particle that left unwatched: id -1, zeros */
             double xv[6];
             for (int q = 0; q < 3; q++) {

@@ -60,6 +60,10 @@ typedef struct {
     int64_t behind_first_id;
     int behind_first_part;
     double behind_first_pos_m[3];
+    /* elastic energy held in the contacts at the last evaluation (where it sits): sphere-sphere
+     * (dem_diag_after_step), sphere-part, the part holding most and how much */
+    double pair_elastic_J, part_elastic_J, part_elastic_max_J;
+    int part_elastic_max_part;
 } dem_diag_contacts;
 
 /* Turn the diagnostics on (1) or off (0). Turning them on resets the record and sizes the

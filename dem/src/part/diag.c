@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "contact/hertz_mindlin.h"
 #include "part/part_impl.h"
 
 void dem_diag_free(dem_diag_state *d)
@@ -14,6 +15,7 @@ void dem_diag_free(dem_diag_state *d)
     free(d->w_id);
     free(d->w_xv);
     free(d->loss);
+    free(d->part_U);
     memset(d, 0, sizeof *d);
 }
 
@@ -56,6 +58,13 @@ int dem_diag_enable(dem_ctx *ctx, int on)
     record_clear(d);
     d->lost_seen = ctx->lost;
     if (size_last(ctx, d)) return DEM_FAIL(ctx, DEM_E_NOMEM, "diagnostics: last-touch table");
+    if (d->cap_part_U < P->n) {
+        double *u = realloc(d->part_U, (size_t)P->n * sizeof *u);
+        if (!u) return DEM_FAIL(ctx, DEM_E_NOMEM, "diagnostics: part energies");
+        d->part_U = u;
+        d->cap_part_U = P->n;
+    }
+    memset(d->part_U, 0, (size_t)P->n * sizeof *d->part_U);
     return DEM_OK;
 }
 
@@ -134,7 +143,7 @@ int dem_diag_after_step(dem_ctx *ctx)
     /* the deepest sphere-sphere overlap, over the pairs in contact at this evaluation */
     const dem_store *s = &ctx->p;
     const dem_nlist *nl = &ctx->nl;
-    double best = d->c.pair_overlap_R;
+    double best = d->c.pair_overlap_R, Upair = 0;
     size_t bi = 0, bj = 0;
     int hit = 0;
     for (size_t i = 0; i < nl->n_listed && i < s->n; i++)
@@ -145,7 +154,20 @@ int dem_diag_after_step(dem_ctx *ctx)
             const double ov = s->r[i] + s->r[j] - sqrt(dx * dx + dy * dy + dz * dz);
             const double rm = s->r[i] < s->r[j] ? s->r[i] : s->r[j];
             if (ov > best * rm) best = ov / rm, bi = i, bj = j, hit = 1;
+            if (ov > 0) {
+                dem_hm_coef c;
+                dem_hm_coef_of(&ctx->pair[s->mat[i] * DEM_MAX_MATERIALS + s->mat[j]], &c);
+                Upair += dem_hm_elastic_energy(&c, s->r[i] * s->r[j] / (s->r[i] + s->r[j]), ov,
+                                               nl->hist + e * DEM_HIST);
+            }
         }
+    d->c.pair_elastic_J = Upair;
+    d->c.part_elastic_J = ctx->U_parts;
+    d->c.part_elastic_max_J = 0;
+    d->c.part_elastic_max_part = -1;
+    for (int k = 0; k < P->n && k < d->cap_part_U; k++)
+        if (d->part_U[k] > d->c.part_elastic_max_J)
+            d->c.part_elastic_max_J = d->part_U[k], d->c.part_elastic_max_part = k;
     if (hit) {
         d->c.pair_overlap_R = best;
         d->c.pair_t_s = ctx->t;

@@ -824,6 +824,7 @@ static void part_diag(dem_diag_state *d, double t, int64_t id, int part, const d
 {
     if (id >= 0 && (size_t)id < d->cap_last) d->last_part[id] = part, d->last_t[id] = t;
     for (int k = 0; k < ne; k++) {
+        if (part < d->cap_part_U) d->part_U[part] += o[k].U;
         if (o[k].ovr > d->c.part_overlap_R) {
             d->c.part_overlap_R = o[k].ovr;
             d->c.part_t_s = t;
@@ -926,6 +927,8 @@ static int parts_sum(dem_ctx *ctx)
     /* part loads: sums in candidate order */
     double diss = 0.0, Uel = 0.0, win = 0.0;
     dem_diag_state *dg = P->diag.on ? &P->diag : NULL;
+    if (dg)
+        for (int k = 0; k < P->n && k < dg->cap_part_U; k++) dg->part_U[k] = 0;
     for (size_t e = 0; e < nc; e++) {
         const int ne = P->nout[e];
         if (!ne) continue;

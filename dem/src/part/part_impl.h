@@ -128,6 +128,8 @@ typedef struct {
     dem_diag_loss *loss;
     size_t nloss, cap_loss;
     dem_diag_contacts c;
+    double *part_U;        /* per part: elastic energy of its contacts (last evaluation) */
+    int cap_part_U;
 } dem_diag_state;
 
 struct dem_parts {
