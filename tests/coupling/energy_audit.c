@@ -5,7 +5,10 @@
  * and the two sides of the exchange separately, each within 2 % of the bucket work (which is
  * much smaller than the electric input, so this is the sharper check):
  *   DEM side:   bucket_work = d_stored_particles + dissipated_dem (+ carried_out - inserted)
- *   exchange:   bucket_work + load_work = 0 (the drive receives the work the DEM gave). */
+ *   exchange:   bucket_work + load_work = 0 (the drive receives the work the DEM gave), and
+ *               the exchange's energy correction (sim.c exchange_correct, part of load_work)
+ *               stays below 2 % of the bucket work too: with the correction the first check
+ *               holds by construction, this one says how large the uncorrected error was. */
 #include "check.h"
 #include "cpl_fixture.h"
 
@@ -32,6 +35,8 @@ int main(void)
                             (e.d_stored_particles_J + e.dissipated_dem_J + e.carried_out_J);
     EXPECT_ABS(dem_side / e.bucket_work_J, 0, 0.02, "DEM-side balance / bucket work");
     EXPECT_ABS(e.exchange_J / e.bucket_work_J, 0, 0.02, "exchange error / bucket work");
+    EXPECT_ABS(e.exchange_correction_J / e.bucket_work_J, 0, 0.02,
+               "exchange energy correction / bucket work");
     cpl_timing tm;
     cpl_sim_get_timing(sim, &tm);
     printf("timing: dem %.3f s, drive %.3f s, exchange %.3f s, %ld exchanges, %ld steps\n",
