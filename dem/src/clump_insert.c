@@ -27,7 +27,23 @@ int dem_clump_insert_add(dem_ctx *ctx, const dem_clump_insert_spec *sp, int *id)
     char name[64];
     snprintf(name, sizeof name, "%s", sp->name ? sp->name : "");
     if (!*name) snprintf(name, sizeof name, "clump insert %d", k);
-    if (!ctx->cl || sp->type < 0 || sp->type >= ctx->cl->ntypes)
+    const size_t nt = sp->n_types;
+    if (nt > DEM_CLUMP_MAX_TYPES_PER_INSERT || (nt && (!sp->types || !sp->mass_fraction)))
+        return DEM_FAIL(ctx, DEM_E_INPUT, "%s: %zu types: need 1..%d with their mass fractions",
+                        name, nt, DEM_CLUMP_MAX_TYPES_PER_INSERT);
+    double fsum = 0;
+    for (size_t k = 0; k < nt; k++) {
+        if (!ctx->cl || sp->types[k] < 0 || sp->types[k] >= ctx->cl->ntypes)
+            return DEM_FAIL(ctx, DEM_E_INPUT, "%s: clump type %d does not exist", name,
+                            sp->types[k]);
+        if (!(sp->mass_fraction[k] >= 0) || !isfinite(sp->mass_fraction[k]))
+            return DEM_FAIL(ctx, DEM_E_INPUT, "%s: mass_fraction[%zu] = %g: must be >= 0", name,
+                            k, sp->mass_fraction[k]);
+        fsum += sp->mass_fraction[k];
+    }
+    if (nt && !(fsum > 0))
+        return DEM_FAIL(ctx, DEM_E_INPUT, "%s: the mass fractions sum to 0", name);
+    if (!nt && (!ctx->cl || sp->type < 0 || sp->type >= ctx->cl->ntypes))
         return DEM_FAIL(ctx, DEM_E_INPUT, "%s: clump type %d does not exist", name, sp->type);
     if (sp->count < 1)
         return DEM_FAIL(ctx, DEM_E_INPUT, "%s: count = %ld: must be > 0", name, sp->count);
@@ -72,7 +88,19 @@ int dem_clump_insert_add(dem_ctx *ctx, const dem_clump_insert_spec *sp, int *id)
         double *a = I->region.axis, n = sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
         for (int q = 0; q < 3; q++) a[q] /= n;
     }
-    I->type = sp->type;
+    I->type = nt ? sp->types[0] : sp->type;
+    I->ntypes = (int)nt;
+    if (nt) { /* number fractions ~ mass fraction / body mass */
+        double c = 0, tot = 0;
+        for (size_t k = 0; k < nt; k++)
+            tot += sp->mass_fraction[k] / C->types[sp->types[k]].M;
+        for (size_t k = 0; k < nt; k++) {
+            I->types[k] = sp->types[k];
+            c += sp->mass_fraction[k] / C->types[sp->types[k]].M / tot;
+            I->cum[k] = c;
+        }
+        I->cum[nt - 1] = 1.0;
+    }
     I->count = sp->count;
     I->max_attempts = sp->max_attempts ? sp->max_attempts : 1000;
     memcpy(I->v, sp->v_m_s, sizeof I->v);
@@ -230,12 +258,49 @@ static void sample_rotation(gsl_rng *rng, double q[4])
 
 static long place(dem_ctx *ctx, dem_clump_ins *I)
 {
-    const dem_clump_type_rec *T = &ctx->cl->types[I->type];
     const dem_store *s = &ctx->p;
     double lo[3], hi[3], rmax = 0;
     region_box(&I->region, lo, hi);
     for (size_t i = 0; i < s->n; i++) rmax = fmax(rmax, s->r[i]);
-    for (int k = 0; k < T->n; k++) rmax = fmax(rmax, T->r[k]);
+    const int nty = I->ntypes ? I->ntypes : 1;
+    for (int q = 0; q < nty; q++) {
+        const dem_clump_type_rec *Tq = &ctx->cl->types[I->ntypes ? I->types[q] : I->type];
+        for (int k = 0; k < Tq->n; k++) rmax = fmax(rmax, Tq->r[k]);
+    }
+    /* the type of every body, drawn first (one number per body) and sorted heaviest first */
+    int *order = malloc((size_t)(I->count > 0 ? I->count : 1) * sizeof *order);
+    if (!order) return DEM_FAIL(ctx, DEM_E_NOMEM, "%s: out of memory", I->name);
+    for (long b = 0; b < I->count; b++) {
+        order[b] = I->type;
+        if (!I->ntypes) continue;
+        const double u = gsl_rng_uniform(ctx->rng);
+        int q = 0;
+        while (q < I->ntypes - 1 && u >= I->cum[q]) q++;
+        order[b] = I->types[q];
+    }
+    if (I->ntypes) { /* heaviest type first (ties by index): a counting sort over the types */
+        long cnt[DEM_CLUMP_MAX_TYPES_PER_INSERT] = {0};
+        int rank[DEM_CLUMP_MAX_TYPES_PER_INSERT];
+        for (long b = 0; b < I->count; b++)
+            for (int q = 0; q < I->ntypes; q++)
+                if (order[b] == I->types[q]) {
+                    cnt[q]++;
+                    break;
+                }
+        for (int q = 0; q < I->ntypes; q++) rank[q] = q;
+        for (int q = 1; q < I->ntypes; q++)
+            for (int p = q; p > 0; p--) {
+                const double ma = ctx->cl->types[I->types[rank[p - 1]]].M;
+                const double mb = ctx->cl->types[I->types[rank[p]]].M;
+                if (mb <= ma) break;
+                const int t = rank[p];
+                rank[p] = rank[p - 1];
+                rank[p - 1] = t;
+            }
+        long b = 0;
+        for (int q = 0; q < I->ntypes; q++)
+            for (long k = 0; k < cnt[rank[q]]; k++) order[b++] = I->types[rank[q]];
+    }
     grid G;
     memset(&G, 0, sizeof G);
     G.cell = 2.0 * rmax;
@@ -257,17 +322,22 @@ static long place(dem_ctx *ctx, dem_clump_ins *I)
         }
     }
     G.head = malloc(ncell * sizeof *G.head);
-    if (!G.head) return DEM_FAIL(ctx, DEM_E_NOMEM, "%s: out of memory for the grid", I->name);
+    if (!G.head) {
+        free(order);
+        return DEM_FAIL(ctx, DEM_E_NOMEM, "%s: out of memory for the grid", I->name);
+    }
     for (size_t c = 0; c < ncell; c++) G.head[c] = -1;
     for (size_t i = 0; i < s->n; i++)
         if (grid_add(&G, s, i)) {
             grid_free(&G);
+            free(order);
             return DEM_FAIL(ctx, DEM_E_NOMEM, "%s: out of memory for the grid", I->name);
         }
     long placed = 0;
     for (long b = 0; b < I->count; b++) {
         int ok = 0;
-        dem_clump c = {.type = I->type};
+        const dem_clump_type_rec *T = &ctx->cl->types[order[b]];
+        dem_clump c = {.type = order[b]};
         memcpy(c.v_m_s, I->v, sizeof c.v_m_s);
         memcpy(c.w_rad_s, I->w, sizeof c.w_rad_s);
         for (int att = 0; att < I->max_attempts && !ok; att++) {
@@ -291,17 +361,20 @@ static long place(dem_ctx *ctx, dem_clump_ins *I)
         int rc = dem_clump_add(ctx, &c, 0, NULL);
         if (rc) {
             grid_free(&G);
+            free(order);
             return rc;
         }
         s = &ctx->p;
         for (size_t i = n0; i < s->n; i++)
             if (grid_add(&G, s, i)) {
                 grid_free(&G);
+                free(order);
                 return DEM_FAIL(ctx, DEM_E_NOMEM, "%s: out of memory for the grid", I->name);
             }
         placed++;
     }
     grid_free(&G);
+    free(order);
     I->placed = placed;
     return placed;
 }

@@ -261,6 +261,9 @@ typedef struct {
     char name[64];
     dem_region region;
     int type, max_attempts;
+    int ntypes;                          /* > 0: a distribution over types[] by number */
+    int types[DEM_CLUMP_MAX_TYPES_PER_INSERT];
+    double cum[DEM_CLUMP_MAX_TYPES_PER_INSERT]; /* cumulative number fractions */
     long count, placed;
     double v[3], w[3];
 } dem_clump_ins;

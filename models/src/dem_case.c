@@ -816,9 +816,10 @@ static long cg_count(const parser *P, long count)
     return n > 0 ? n : 1;
 }
 
-static const char *const clump_ins_keys[] = {"name", "type", "clump", "count", "velocity_m_s",
-                                             "spin_rad_s", "max_attempts", "lo_m", "hi_m",
-                                             "base_m", "axis", "radius_m", "length_m", NULL};
+static const char *const clump_ins_keys[] = {"name", "type", "clump", "mass_fraction", "count",
+                                             "velocity_m_s", "spin_rad_s", "max_attempts",
+                                             "lo_m", "hi_m", "base_m", "axis", "radius_m",
+                                             "length_m", NULL};
 
 /* An inserter entry with `clump: <type>`: random bodies in a box or cylinder, all at once at
  * init, orientations uniform from the run's seed (dem_clump_insert_add). */
@@ -840,11 +841,38 @@ static int read_clump_insert(parser *P, mdl_node *it, const char *what, const ch
                            "max_attempts and the region's");
     if ((rc = unit_check(P, it, what, clump_ins_keys)) ||
         (rc = mdl_node_get_string(P->m, it, "name", what, &name)) ||
-        (rc = mdl_node_get_string(P->m, it, "type", NULL, &sp.region.type)) ||
-        (rc = mdl_node_get_string(P->m, it, "clump", NULL, &cn)))
+        (rc = mdl_node_get_string(P->m, it, "type", NULL, &sp.region.type)))
         return rc;
-    if (dem_clump_type_find(P->c->dem, cn, &sp.type))
-        return dem_check(P, DEM_E_INPUT, mdl_node_child(it, "clump"), what);
+    mdl_node *cl = mdl_node_child(it, "clump");
+    int types[DEM_CLUMP_MAX_TYPES_PER_INSERT];
+    double frac[DEM_CLUMP_MAX_TYPES_PER_INSERT];
+    if (mdl_node_get_kind(cl) == MDL_NODE_SEQ) {
+        /* a size (type) distribution: clump: [a, b], mass_fraction: [fa, fb] */
+        const size_t nt = mdl_node_len(cl);
+        size_t nf = 0;
+        if (nt < 1 || nt > DEM_CLUMP_MAX_TYPES_PER_INSERT)
+            return fail_at(P, cl, MDL_E_INPUT, "%s.clump: %zu types, need 1..%d", what, nt,
+                           DEM_CLUMP_MAX_TYPES_PER_INSERT);
+        for (size_t k = 0; k < nt; k++) {
+            const char *tn = mdl_node_text(mdl_node_at(cl, k, NULL));
+            if (!tn) return fail_at(P, cl, MDL_E_INPUT, "%s.clump: names must be strings", what);
+            if (dem_clump_type_find(P->c->dem, tn, &types[k])) return dem_check(P, DEM_E_INPUT, cl, what);
+        }
+        if ((rc = read_list(P, it, "mass_fraction", frac, DEM_CLUMP_MAX_TYPES_PER_INSERT, &nf)))
+            return rc;
+        if (nf != nt)
+            return fail_at(P, mdl_node_child(it, "mass_fraction"), MDL_E_INPUT,
+                           "%s.mass_fraction: %zu values for %zu clump types", what, nf, nt);
+        sp.n_types = nt;
+        sp.types = types;
+        sp.mass_fraction = frac;
+    } else {
+        if ((rc = mdl_node_get_string(P->m, it, "clump", NULL, &cn))) return rc;
+        if (dem_clump_type_find(P->c->dem, cn, &sp.type)) return dem_check(P, DEM_E_INPUT, cl, what);
+        if (mdl_node_child(it, "mass_fraction"))
+            return fail_at(P, mdl_node_child(it, "mass_fraction"), MDL_E_INPUT,
+                           "%s.mass_fraction: only with a list of clump types", what);
+    }
     dem_region *g = &sp.region;
     if (!strcmp(g->type, "box")) {
         if ((rc = mdl_node_get_vec(P->m, it, "lo_m", 3, 1, g->lo_m)) ||

@@ -129,12 +129,21 @@ int dem_clump_of_particle(const dem_ctx *ctx, int64_t id, long *index);
 typedef struct {
     const char *name;              /* label for messages (copied); NULL: "clump insert <i>" */
     dem_region region;             /* "box" or "cylinder" (dem/insert.h) */
-    int type;                      /* clump type index */
+    int type;                      /* clump type index (unless n_types > 0, below) */
     long count;                    /* bodies to insert, > 0 */
     double v_m_s[3];               /* initial velocity of every body */
     double w_rad_s[3];             /* initial angular velocity */
     int max_attempts;              /* trial poses per body (0: 1000) */
+    /* A distribution over several types instead of `type` (n_types > 0): the types (up to
+     * DEM_CLUMP_MAX_TYPES_PER_INSERT, copied) with their mass fractions (copied, normalised to
+     * sum 1; the number fraction of a type follows as fraction / mass). Each body's type is
+     * drawn from the RNG stream; bodies are placed heaviest first (as the sphere inserters
+     * place the largest first: the small fill the gaps). */
+    size_t n_types;
+    const int *types;
+    const double *mass_fraction;
 } dem_clump_insert_spec;
+#define DEM_CLUMP_MAX_TYPES_PER_INSERT 16
 /* Register a clump inserter (before dem_ctx_init; DEM_E_INPUT names the inserter and field). */
 int dem_clump_insert_add(dem_ctx *ctx, const dem_clump_insert_spec *spec, int *id);
 /* Bodies placed by inserter `id` (valid after init); DEM_E_INPUT for a bad id. */

@@ -4,7 +4,8 @@
  * seed others). The loaded bodies have the preset's mass; the run steps. Bad input is refused
  * with file:line and the key: unknown key, unit mismatch, unknown preset, preset and members
  * both, cube8 without edge_m, radius too large, an unknown clump name, a sphere-only key on a
- * clump inserter, a zero quaternion. run.coarse_grain: 2 doubles the grains and the spheres and
+ * clump inserter, a zero quaternion. A type distribution (clump: [a, b] with mass_fraction)
+ * gives the number fractions its mass fractions imply. run.coarse_grain: 2 doubles the grains and the spheres and
  * divides the inserters' counts by 8. Public API only. */
 #include <mdl/dem_case.h>
 
@@ -118,6 +119,40 @@ int main(void)
     }
     mdl_dem_case_close(&c);
     mdl_ctx_free(&m);
+    /* a type distribution: clump: [grit, cube] by mass fraction 1:1, 60 bodies; the number
+     * fraction of grit is (1/M_grit)/(1/M_grit + 1/M_cube); placed heaviest first */
+    EXPECT_CODE(load(variant(18, "  - {name: grains, type: box, clump: [grit, cube], mass_fraction: [0.5, 0.5], "
+                                 "count: 60, lo_m: [-0.05, -0.05, 0.1], hi_m: [0.05, 0.05, 0.15]}\n"),
+                     x3, &d, &c, &m), MDL_OK, "a clump type distribution loads");
+    if (d) {
+        int tg, tc;
+        dem_clump_type_find(d, "grit", &tg);
+        dem_clump_type_find(d, "cube", &tc);
+        dem_clump_props pg, pc;
+        dem_clump_type_get_props(d, tg, &pg);
+        dem_clump_type_get_props(d, tc, &pc);
+        const double fg = (1 / pg.mass_kg) / (1 / pg.mass_kg + 1 / pc.mass_kg);
+        long ng = 0, first_grit = -1, cube_after = 0;
+        for (long b = 1; b <= 60; b++) {
+            dem_clump cb;
+            dem_clump_get(d, b, &cb);
+            if (cb.type == tg) {
+                ng++;
+                if (first_grit < 0) first_grit = b;
+            } else if (first_grit >= 0) {
+                cube_after++;
+            }
+        }
+        const double sd = sqrt(60 * fg * (1 - fg));
+        printf("type distribution: %ld grit of 60 (expected %.1f, sd %.1f)\n", ng, 60 * fg, sd);
+        EXPECT_ABS((double)ng, 60 * fg, 4 * sd, "grit count: number fraction from the mass fractions (4 sd)");
+        EXPECT_TRUE(ng > 0 && ng < 60 && cube_after == 0, "both types, the heavier placed first");
+    }
+    mdl_dem_case_close(&c);
+    mdl_ctx_free(&m);
+    refused(variant(18, "  - {name: grains, type: box, clump: [grit, cube], mass_fraction: [1], count: 6, "
+                        "lo_m: [-0.05, -0.05, 0.1], hi_m: [0.05, 0.05, 0.15]}\n"),
+            "c.yaml:18: insert[0].mass_fraction: 1 values for 2 clump types", "fraction count");
     /* coarse graining x2: grains x2 in size (mass x8), inserter counts / 8 (rounded), the
      * explicit sphere's radius x2 */
     {
