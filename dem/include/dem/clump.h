@@ -64,7 +64,7 @@ typedef struct {
 
 /* Add a clump type; *type (if non-NULL) gets its index (0, 1, ...). DEM_E_INPUT names the type
  * and the field (bad count, non-finite or non-positive radius, unknown material, duplicate
- * name, a member not touching or overlapping the others -- a clump must be connected). */
+ * name). Members need not touch (a cube8 with r < a/4 is a rigid set of separate spheres). */
 int dem_clump_type_add(dem_ctx *ctx, const dem_clump_template *t, int *type);
 /* Index of the type with this name; DEM_E_INPUT (message lists the known names) if none. */
 int dem_clump_type_find(dem_ctx *ctx, const char *name, int *type);
