@@ -38,9 +38,19 @@
  * here, so integrate.c needs no branch and a clump-free run pays nothing. The forces are put
  * back after the step so that the particle view and snapshots show each member's contact force.
  *
- * Members' contact mass: the member's share of the body mass (by sphere volume), the store's
- * m, which part contacts (part_contact.c) read as well -- one rule for pair and wall contacts.
- * EDEM uses the whole body mass; the damping differs by sqrt(share) (docs/clumps.md). */
+ * Members' contact mass: the whole body's mass M, in the store's m (and inv_m, inv_I of a
+ * sphere of the member's radius and mass M), which the pair kernel (force.c) and the part
+ * contacts (part_contact.c) read as m* -- one rule for pair and wall contacts. This is the
+ * convention of LAMMPS/LIGGGHTS granular pair styles on rigid bodies (mass_rigid[i] replaces
+ * the atom's mass in the effective mass) and of the multi-sphere DEM of Kruggel-Emden, Rickelt,
+ * Wirtz & Scherer (2008), "A study on the validity of the multi-sphere Discrete Element
+ * Method", Powder Technol. 188, 153-165, so Tsuji's damping -2 sqrt(5/6) beta sqrt(S_n m*) v_n
+ * of a member is that of the body: a body hit along a line through its centre of mass
+ * rebounds with e (test dem.clump.member_contact_mass_is_the_body_mass_...). The member's own
+ * share of M (by sphere volume) is the store's `mass`: the particle view, snapshots and every
+ * mass sum count that; the body integrator and the energy account use the type's M and I and
+ * never a member's m. The step check (ctx.c) keeps the share: the mass a contact point of a
+ * turning body really moves, 1/(1/M + |b x n|^2 / I), lies between the share and M. */
 #include <dem/clump.h>
 
 #include <math.h>
@@ -383,6 +393,19 @@ static void set_members(dem_ctx *ctx, const dem_body *B, int pos, double *disp2)
     if (disp2 && m2 > *disp2) *disp2 = m2;
 }
 
+/* Masses of member k of type T at store index i. The contact laws read m (force.c's pair
+ * kernel through inv_m, part_contact.c directly) as the particle's m* and 1/inv_I + m r^2 as
+ * its rolling inertia: a member is seen as a sphere of its radius with the whole body's mass
+ * M (see the file comment, "Members' contact mass"). Its own share of M (by sphere volume) is
+ * `mass`, which mass sums count. */
+static void member_masses(dem_store *s, size_t i, const dem_clump_type_rec *T, int k)
+{
+    s->m[i] = T->M;
+    s->inv_m[i] = 1.0 / T->M;
+    s->inv_I[i] = 1.0 / (0.4 * T->M * T->r[k] * T->r[k]);
+    s->mass[i] = T->m[k];
+}
+
 int dem_clump_add(dem_ctx *ctx, const dem_clump *c, int check_overlap, long *index)
 {
     if (!ctx->cl || c->type < 0 || c->type >= ctx->cl->ntypes)
@@ -438,9 +461,7 @@ int dem_clump_add(dem_ctx *ctx, const dem_clump *c, int check_overlap, long *ind
                           .material = T->material};
         long i = dem_store_append(ctx, &p);
         if (i < 0) return DEM_FAIL(ctx, DEM_E_NOMEM, "clump %ld: out of memory", bi);
-        s->m[i] = T->m[k];
-        s->inv_m[i] = 1.0 / T->m[k];
-        s->inv_I[i] = 1.0 / (0.4 * T->m[k] * T->r[k] * T->r[k]);
+        member_masses(s, (size_t)i, T, k);
         s->clump[i] = (int32_t)bi;
     }
     memset(C->fstash + 6 * C->nmem, 0, 6 * (size_t)T->n * sizeof *C->fstash);
@@ -706,6 +727,25 @@ void dem_clumps_energy(const dem_ctx *ctx, double *k, double *r, double *u, doub
     memcpy(p, P, sizeof P);
 }
 
+void dem_clumps_energy_above(const dem_ctx *ctx, int64_t id_after, double *k, double *r,
+                             double *u)
+{
+    const struct dem_clumps *C = ctx->cl;
+    double K = 0, Rr = 0, U = 0;
+    for (long b = 0; C && b < C->nb; b++) {
+        const dem_body *B = &C->b[b];
+        if (!B->alive || B->id0 <= id_after) continue;
+        double a, c, d;
+        body_energy(ctx, B, &a, &c, &d);
+        K += a;
+        Rr += c;
+        U += d;
+    }
+    *k = K;
+    *r = Rr;
+    *u = U;
+}
+
 long dem_clumps_escape(dem_ctx *ctx)
 {
     struct dem_clumps *C = ctx->cl;
@@ -782,7 +822,7 @@ size_t dem_clumps_state_pack(const dem_ctx *ctx, void *buf, size_t cap)
     const struct dem_clumps *C = ctx->cl;
     if (!C) return 0;
     wbuf w = {buf, 0, cap};
-    const uint32_t magic = CL_MAGIC, ver = 1;
+    const uint32_t magic = CL_MAGIC, ver = 2;
     const int32_t nt = C->ntypes, ni = C->nins;
     const int64_t nb = C->nb;
     put(&w, &magic, sizeof magic);
@@ -813,9 +853,15 @@ size_t dem_clumps_state_pack(const dem_ctx *ctx, void *buf, size_t cap)
         put(&w, B->T, sizeof B->T);
     }
     put(&w, &ni, sizeof ni);
-    for (int k = 0; k < C->nins; k++) {
-        const int64_t pl = C->ins[k].placed;
+    for (int k = 0; k < C->nins; k++) { /* version 2: the schedules' state after placed */
+        const dem_clump_ins *I = &C->ins[k];
+        const int64_t pl = I->placed, fl = I->failed;
+        const int32_t nt = I->next_type, dn = I->done;
         put(&w, &pl, sizeof pl);
+        put(&w, &I->mass, sizeof I->mass);
+        put(&w, &fl, sizeof fl);
+        put(&w, &nt, sizeof nt);
+        put(&w, &dn, sizeof dn);
     }
     return w.n;
 }
@@ -840,6 +886,9 @@ static void get(rbuf *r, void *dst, size_t len)
 int dem_clumps_state_unpack(dem_ctx *ctx, const void *buf, size_t n)
 {
     struct dem_clumps *C = ctx->cl;
+    /* the restart's store has no `mass` (the file keeps m): a free sphere's is its m, the
+     * members' are set from their types below */
+    for (size_t i = 0; i < ctx->p.n; i++) ctx->p.mass[i] = ctx->p.m[i];
     if (n == 0) {
         if (C && C->nb)
             return DEM_FAIL(ctx, DEM_E_INPUT, "restart: the case has %ld clump bodies, the "
@@ -853,7 +902,7 @@ int dem_clumps_state_unpack(dem_ctx *ctx, const void *buf, size_t n)
     get(&r, &magic, sizeof magic);
     get(&r, &ver, sizeof ver);
     get(&r, &nt, sizeof nt);
-    if (r.bad || magic != CL_MAGIC || ver != 1)
+    if (r.bad || magic != CL_MAGIC || (ver != 1 && ver != 2))
         return DEM_FAIL(ctx, DEM_E_INPUT, "restart: clump state is not readable (magic %08x, "
                         "version %u)", magic, ver);
     if (nt != C->ntypes)
@@ -922,33 +971,67 @@ int dem_clumps_state_unpack(dem_ctx *ctx, const void *buf, size_t n)
         return DEM_FAIL(ctx, DEM_E_INPUT, "restart has %d clump inserters, the case %d",
                         (int)ni, C->nins);
     }
-    int64_t placed[64];
+    typedef struct {
+        int64_t placed, failed;
+        double mass;
+        int32_t next_type, done;
+    } ins_state;
+    ins_state *ist = calloc((size_t)(ni > 0 ? ni : 1), sizeof *ist);
+    if (!ist) {
+        free(nbv);
+        return DEM_FAIL(ctx, DEM_E_NOMEM, "restart: out of memory for clumps");
+    }
     for (int k = 0; k < ni; k++) {
-        int64_t pl;
-        get(&r, &pl, sizeof pl);
-        if (k < 64) placed[k] = pl;
+        ins_state *q = &ist[k];
+        get(&r, &q->placed, sizeof q->placed);
+        if (ver == 1) { /* all at once at init only: placed then */
+            q->next_type = -1;
+            q->done = 1;
+            continue;
+        }
+        get(&r, &q->mass, sizeof q->mass);
+        get(&r, &q->failed, sizeof q->failed);
+        get(&r, &q->next_type, sizeof q->next_type);
+        get(&r, &q->done, sizeof q->done);
+        if (q->next_type < -1 || q->next_type >= nt) r.bad = 1;
     }
     if (r.bad || r.at != n) {
         free(nbv);
+        free(ist);
         return DEM_FAIL(ctx, DEM_E_INPUT, "restart: clump state has %zu bytes, %zu read", n, r.at);
     }
     /* apply */
     if (reserve_bodies(ctx, (long)nb, nmem)) {
         free(nbv);
+        free(ist);
         return DEM_FAIL(ctx, DEM_E_NOMEM, "restart: out of memory for clumps");
     }
     if (nb) memcpy(C->b, nbv, (size_t)nb * sizeof *nbv);
     free(nbv);
     C->nb = (long)nb;
     C->nmem = nmem;
-    for (int k = 0; k < ni && k < 64; k++) C->ins[k].placed = (long)placed[k];
+    for (int k = 0; k < ni; k++) {
+        dem_clump_ins *I = &C->ins[k];
+        I->placed = (long)ist[k].placed;
+        I->failed = (long)ist[k].failed;
+        I->next_type = ist[k].next_type;
+        I->done = ist[k].done != 0;
+        /* version 1 kept no mass: the placed bodies' mass is the types' (one type each) */
+        I->mass = ver == 1 ? (double)I->placed * C->types[I->type].M : ist[k].mass;
+    }
+    free(ist);
     dem_store *s = &ctx->p;
     for (size_t i = 0; i < s->n; i++) s->clump[i] = -1;
     for (long b = 0; b < C->nb; b++) {
         const dem_body *B = &C->b[b];
         if (!B->alive) continue;
-        for (int k = 0; k < C->types[B->type].n; k++)
-            s->clump[ctx->idx_of_id[B->id0 + k]] = (int32_t)b;
+        for (int k = 0; k < C->types[B->type].n; k++) {
+            const size_t i = (size_t)ctx->idx_of_id[B->id0 + k];
+            s->clump[i] = (int32_t)b;
+            /* from the type: a restart written before the members' m was the body's carries
+             * the share there */
+            member_masses(s, i, &C->types[B->type], k);
+        }
     }
     /* the member forces of the last evaluation are in the store (put back after the step) */
     for (long b = 0; b < C->nb; b++) {

@@ -81,7 +81,7 @@ void dem_ctx_free(dem_ctx **pctx)
     dem_store *s = &ctx->p;
     double **arrs[] = {&s->x, &s->y, &s->z, &s->vx, &s->vy, &s->vz, &s->wx, &s->wy, &s->wz,
                        &s->fx, &s->fy, &s->fz, &s->tx, &s->ty, &s->tz, &s->r, &s->m,
-                       &s->inv_m, &s->inv_I, &s->x0, &s->y0, &s->z0};
+                       &s->inv_m, &s->inv_I, &s->x0, &s->y0, &s->z0, &s->mass};
     for (size_t i = 0; i < sizeof arrs / sizeof arrs[0]; i++) free(*arrs[i]);
     free(s->mat);
     free(s->id);
@@ -259,6 +259,28 @@ int dem_ctx_get_energy(const dem_ctx *ctx, dem_energy *e)
     return DEM_OK;
 }
 
+int dem_ctx_get_energy_above_id(const dem_ctx *ctx, int64_t id_after, dem_energy *e)
+{
+    const dem_store *s = &ctx->p;
+    const int cl = dem_has_clumps(ctx);
+    double k = 0, r = 0, u = 0;
+    for (size_t i = 0; i < s->n; i++) {
+        if (s->id[i] <= id_after || (cl && s->clump[i] >= 0)) continue; /* bodies: below */
+        k += 0.5 * s->m[i] * (s->vx[i] * s->vx[i] + s->vy[i] * s->vy[i] + s->vz[i] * s->vz[i]);
+        r += 0.5 / s->inv_I[i] * (s->wx[i] * s->wx[i] + s->wy[i] * s->wy[i] + s->wz[i] * s->wz[i]);
+        u -= s->m[i] * (ctx->g[0] * s->x[i] + ctx->g[1] * s->y[i] + ctx->g[2] * s->z[i]);
+    }
+    if (cl) {
+        double bk, br, bu;
+        dem_clumps_energy_above(ctx, id_after, &bk, &br, &bu);
+        k += bk;
+        r += br;
+        u += bu;
+    }
+    *e = (dem_energy){.kinetic_J = k, .rotational_J = r, .potential_J = u};
+    return DEM_OK;
+}
+
 int dem_ctx_get_momentum(const dem_ctx *ctx, double p[3])
 {
     const dem_store *s = &ctx->p;
@@ -368,7 +390,8 @@ int dem_ctx_init(dem_ctx *ctx)
     long placed = dem_clumps_insert_init(ctx);
     if (placed < 0) return (int)placed;
     /* the clumps' materials are particle materials now: check the step with them */
-    if (placed > 0 && (rc = dem_timestep_check(ctx))) return rc;
+    if ((placed > 0 || (ctx->cl && ctx->cl->nins)) && (rc = dem_timestep_check(ctx)))
+        return rc;
     if (dem_clump_type_count(ctx) && (rc = clump_contact_time_check(ctx))) return rc;
     if ((rc = dem_inserts_init(ctx))) return rc;
     ctx->initialised = 1;
@@ -456,13 +479,18 @@ int dem_ctx_step(dem_ctx *ctx, long n_steps)
     int fused = 0; /* this step's first half-kick and drift are made already */
     for (long s = 0; s < n_steps; s++) {
         int rc;
-        const int cl = dem_has_clumps(ctx);
+        int cl = dem_has_clumps(ctx);
         if (cl) dem_clumps_hide_forces(ctx);
         if (!fused) dem_integrate_first(ctx); /* else made by the last dem_integrate_second_first */
         if (cl && (rc = dem_clumps_first(ctx))) return rc;
         ctx->t += ctx->dt;
         ctx->step++;
         if ((rc = dem_inserts_step(ctx))) return rc;
+        if (ctx->cl && ctx->cl->nins) {
+            /* bodies inserted now are gathered and kicked with the others from here on */
+            if ((rc = dem_clumps_insert_step(ctx))) return rc;
+            cl = dem_has_clumps(ctx);
+        }
         if (remove_escaped(ctx) < 0) return DEM_FAIL(ctx, DEM_E_NOMEM, "removing particles");
         if (dem_nlist_needs_rebuild(ctx, dem_parts_max_disp(ctx))) {
             int resort = ctx->sort_every > 0 && (ctx->rebuilds % ctx->sort_every) == 0;

@@ -45,8 +45,12 @@ typedef struct {
     size_t n, cap;
     double *x, *y, *z, *vx, *vy, *vz, *wx, *wy, *wz;
     double *fx, *fy, *fz, *tx, *ty, *tz;
-    double *r, *m, *inv_m, *inv_I;
+    double *r, *m, *inv_m, *inv_I; /* contact mass (what the contact laws read as m*: a clump
+                                      member's is its whole body's, clump.c) and inverses */
     double *x0, *y0, *z0;    /* positions at the last neighbour-list build */
+    double *mass;            /* the particle's own mass: m for a free sphere, a clump member's
+                                share of its body (shares add up to the body mass); what mass
+                                sums (particle view, snapshots) count */
     int *mat;
     int64_t *id;
     int32_t *clump;          /* body index of a clump member (clump.c), -1 for a free sphere */
@@ -266,6 +270,11 @@ typedef struct {
     double cum[DEM_CLUMP_MAX_TYPES_PER_INSERT]; /* cumulative number fractions */
     long count, placed;
     double v[3], w[3];
+    double count_per_s, mass_rate, duration, start; /* schedule (duration INFINITY: open) */
+    double mass;                         /* mass placed [kg] */
+    long failed;
+    int next_type;                       /* rate schedules: type of the body due, -1 none */
+    int done;                            /* schedule ended (all at once: placed) */
 } dem_clump_ins;
 
 struct dem_clumps {
@@ -302,13 +311,20 @@ void dem_clumps_second(dem_ctx *ctx);        /* after dem_integrate_second (show
 void dem_clumps_show_forces(dem_ctx *ctx);   /* put the gathered member forces back */
 /* Kinetic (translational, rotational) and potential energy and momentum of the live bodies. */
 void dem_clumps_energy(const dem_ctx *ctx, double *k, double *r, double *u, double p[3]);
+/* The same for the live bodies whose first member id is > id_after (momentum not summed). */
+void dem_clumps_energy_above(const dem_ctx *ctx, int64_t id_after, double *k, double *r,
+                             double *u);
 /* Mark bodies with a member outside the domain dead, book them as lost; returns how many. */
 long dem_clumps_escape(dem_ctx *ctx);
 /* Materials and radius range of the clump types. */
 void dem_clumps_materials(const dem_ctx *ctx, unsigned char used[DEM_MAX_MATERIALS]);
 void dem_clumps_radius_range(const dem_ctx *ctx, double *r_min, double *r_max);
-/* Clump inserters: place all at init (clump_insert.c); returns bodies placed or < 0 on error. */
+/* Clump inserters: place the all-at-once ones due at init (clump_insert.c); returns bodies
+ * placed or < 0 on error. */
 long dem_clumps_insert_init(dem_ctx *ctx);
+/* Each step, after the sphere inserters: what the rate schedules (and late all-at-once ones)
+ * have due now. DEM_OK or an error status. */
+int dem_clumps_insert_step(dem_ctx *ctx);
 /* Restart state (bodies, types for the check, inserter counts), as the part/insert blobs. */
 size_t dem_clumps_state_pack(const dem_ctx *ctx, void *buf, size_t cap);
 int dem_clumps_state_unpack(dem_ctx *ctx, const void *buf, size_t n);

@@ -54,12 +54,14 @@ int dem_particle_add(dem_ctx *ctx, const dem_particle *p, int check_overlap, int
 
 size_t dem_particle_count(const dem_ctx *ctx) { return ctx->p.n; }
 
+int64_t dem_particle_max_id(const dem_ctx *ctx) { return ctx->next_id - 1; }
+
 int dem_particle_get_view(const dem_ctx *ctx, dem_particle_view *v)
 {
     const dem_store *s = &ctx->p;
     *v = (dem_particle_view){.n = s->n, .x = s->x, .y = s->y, .z = s->z, .vx = s->vx,
                              .vy = s->vy, .vz = s->vz, .wx = s->wx, .wy = s->wy, .wz = s->wz,
-                             .fx = s->fx, .fy = s->fy, .fz = s->fz, .r = s->r, .m = s->m,
+                             .fx = s->fx, .fy = s->fy, .fz = s->fz, .r = s->r, .m = s->mass,
                              .mat = s->mat, .id = s->id, .clump = s->clump};
     return DEM_OK;
 }

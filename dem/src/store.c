@@ -8,7 +8,7 @@
 #define DOUBLE_ARRAYS(s)                                                                         \
     &(s)->x, &(s)->y, &(s)->z, &(s)->vx, &(s)->vy, &(s)->vz, &(s)->wx, &(s)->wy, &(s)->wz,         \
         &(s)->fx, &(s)->fy, &(s)->fz, &(s)->tx, &(s)->ty, &(s)->tz, &(s)->r, &(s)->m,             \
-        &(s)->inv_m, &(s)->inv_I, &(s)->x0, &(s)->y0, &(s)->z0
+        &(s)->inv_m, &(s)->inv_I, &(s)->x0, &(s)->y0, &(s)->z0, &(s)->mass
 
 int dem_store_reserve(dem_ctx *ctx, size_t cap)
 {
@@ -68,7 +68,7 @@ long dem_store_append(dem_ctx *ctx, const dem_particle *p)
     s->wz[k] = p->w_rad_s[2];
     s->fx[k] = s->fy[k] = s->fz[k] = s->tx[k] = s->ty[k] = s->tz[k] = 0.0;
     s->r[k] = r;
-    s->m[k] = m;
+    s->m[k] = s->mass[k] = m;
     s->inv_m[k] = 1.0 / m;
     s->inv_I[k] = 1.0 / (0.4 * m * r * r); /* solid sphere */
     s->mat[k] = p->material;

@@ -9,9 +9,11 @@
  *
  * The members are ordinary particles of the store (they appear in dem_particle_get_view, in
  * snapshots, in part contacts), so the contact law and the neighbour search are those of free
- * spheres; pairs of members of one body are never in contact. Each member carries its share of
- * the body's mass (by member sphere volume; the shares add up to the body mass, so mass sums
- * over the particle view stay right), and that share is the mass the contact law sees.
+ * spheres; pairs of members of one body are never in contact. The contact law sees a member
+ * as a sphere of its radius with the whole body's mass (m* of its contacts, as in LAMMPS /
+ * LIGGGHTS multisphere; docs/clumps.md "Contact mass"); its m in the particle view and in
+ * snapshots is its share of the body's mass (by member sphere volume; the shares add up to
+ * the body mass, so mass sums over the particle view stay right).
  * The body moves as a rigid body: member forces and torques are summed onto it (F, r x F +
  * member torques), it is integrated by velocity Verlet for the translation and a kick / free
  * rotation / kick splitting with an energy- and momentum-conserving free rotation for the
@@ -121,11 +123,21 @@ int dem_clump_get_angular_momentum(const dem_ctx *ctx, long index, double L_kg_m
  * DEM_E_INPUT if no such particle. */
 int dem_clump_of_particle(const dem_ctx *ctx, int64_t id, long *index);
 
-/* Random insertion of clumps into a volume region, all at once at dem_ctx_init (after the
- * explicit particles and bodies, before the sphere inserters): positions uniform in the
- * region with every member wholly inside it, orientations uniform on SO(3) (Shoemake 1992),
- * both from the context's RNG stream, so a run is a function of its seed; no member may
- * overlap a particle, another member or a part. */
+/* Random insertion of clumps into a volume region: positions uniform in the region with every
+ * member wholly inside it, orientations uniform on SO(3) (Shoemake 1992), both from the
+ * context's RNG stream, so a run is a function of its seed; no member may overlap a particle,
+ * another member or a part. Schedules, as the sphere inserters' (dem/insert.h):
+ *   all at once (count_per_s = mass_rate_kg_s = 0): `count` bodies at dem_ctx_init (after the
+ *     explicit particles and bodies, before the sphere inserters), or in the first step at or
+ *     after start_s > 0;
+ *   count rate (count_per_s > 0): one body due at start_s and count_per_s per second after,
+ *     until `count` are placed;
+ *   mass rate (mass_rate_kg_s > 0, count 0): from start_s for duration_s (0: to the end of the
+ *     run); a body is due once rate * time has reached the mass placed + half its mass, so the
+ *     placed mass stays within half a body of the schedule.
+ * Rate schedules insert in dem_ctx_step (after the sphere inserters, before the forces); each
+ * body's type is drawn from the stream when it is due and kept until it is placed; a body that
+ * finds no room in max_attempts is counted in `failed` and tried again at the next step. */
 typedef struct {
     const char *name;              /* label for messages (copied); NULL: "clump insert <i>" */
     dem_region region;             /* "box" or "cylinder" (dem/insert.h) */
@@ -142,12 +154,26 @@ typedef struct {
     size_t n_types;
     const int *types;
     const double *mass_fraction;
+    /* Schedule (all zero: all at once at init). */
+    double count_per_s;            /* > 0: a count rate [1/s] */
+    double mass_rate_kg_s;         /* > 0: a mass rate (count must be 0, count_per_s 0) */
+    double duration_s;             /* mass rate only: 0 = to the end of the run */
+    double start_s;                /* >= 0 */
 } dem_clump_insert_spec;
 #define DEM_CLUMP_MAX_TYPES_PER_INSERT 16
 /* Register a clump inserter (before dem_ctx_init; DEM_E_INPUT names the inserter and field). */
 int dem_clump_insert_add(dem_ctx *ctx, const dem_clump_insert_spec *spec, int *id);
 /* Bodies placed by inserter `id` (valid after init); DEM_E_INPUT for a bad id. */
 int dem_clump_insert_get_placed(const dem_ctx *ctx, int id, long *placed);
+/* Progress of clump inserter `id`. */
+typedef struct {
+    long placed;                   /* bodies placed */
+    double mass_kg;                /* their mass */
+    long failed;                   /* placement failures (rate schedules: retried next step) */
+    int done;                      /* 1 when the schedule has ended */
+} dem_clump_insert_stats;
+int dem_clump_insert_get_stats(const dem_ctx *ctx, int id, dem_clump_insert_stats *out);
+
 
 #ifdef __cplusplus
 }

@@ -88,6 +88,14 @@ typedef struct {
     double kinetic_J, rotational_J, potential_J, dissipated_J, removed_J, elastic_J;
 } dem_energy;
 int dem_ctx_get_energy(const dem_ctx *ctx, dem_energy *out);
+/* Energy now of the particles with id > id_after (kinetic_J, rotational_J, potential_J; the
+ * other fields 0), each clump body counted once as a rigid body -- translation of its centre
+ * of mass 1/2 M V^2, rotation 1/2 L.w with its union's inertia, potential -M g.X -- when its
+ * first member's id is > id_after (a body's ids are consecutive: it is wholly above or below),
+ * free spheres as in dem_ctx_get_energy (1/2 m v^2, 1/2 I w^2 with I = 0.4 m r^2, -m g.x).
+ * With id_after = dem_particle_max_id() taken at some moment it is the energy the particles
+ * inserted since then have now (e.g. at their insertion: the energy inserters brought in). */
+int dem_ctx_get_energy_above_id(const dem_ctx *ctx, int64_t id_after, dem_energy *out);
 /* Total linear momentum of the particles [kg m/s]. */
 int dem_ctx_get_momentum(const dem_ctx *ctx, double p_kg_m_s[3]);
 /* Number of particle-particle contacts (overlap > 0) at the last force evaluation. */

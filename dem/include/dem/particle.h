@@ -22,6 +22,9 @@ typedef struct {
 int dem_particle_add(dem_ctx *ctx, const dem_particle *p, int check_overlap, int64_t *id);
 /* Number of particles now. */
 size_t dem_particle_count(const dem_ctx *ctx);
+/* The largest particle id issued so far (0 before the first particle). Ids are issued in
+ * increasing order (explicit particles, clump members, inserters alike) and never reused. */
+int64_t dem_particle_max_id(const dem_ctx *ctx);
 
 /* A read-only view of the store, valid until the next step, add or removal. Particle order is
  * the solver's (cell-sorted); use id[] to identify particles. */
@@ -35,7 +38,8 @@ typedef struct {
     const int *mat;
     const int64_t *id;
     /* clump body index of each particle (dem/clump.h), -1 for a free sphere. A member's m is
-     * its share of the body mass (the shares add up to the body's), its v and w are the body's
+     * its share of the body mass (the shares add up to the body's; its contacts see the whole
+     * body's mass, dem/clump.h), its v and w are the body's
      * rigid motion at its centre; its force is the contact force on it (before the body sums) */
     const int32_t *clump;
 } dem_particle_view;

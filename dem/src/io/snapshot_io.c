@@ -230,7 +230,7 @@ static int write_h5(dem_ctx *ctx, const char *path, double *buf)
     interleave(n, s->fx, s->fy, s->fz, buf);
     TRYW(dem_h5_write(ctx, f, "force_N", DEM_H5_F64, 2, d3, buf, path));
     TRYW(dem_h5_write(ctx, f, "radius_m", DEM_H5_F64, 1, &d1, s->r, path));
-    TRYW(dem_h5_write(ctx, f, "mass_kg", DEM_H5_F64, 1, &d1, s->m, path));
+    TRYW(dem_h5_write(ctx, f, "mass_kg", DEM_H5_F64, 1, &d1, s->mass, path));
     TRYW(dem_h5_write(ctx, f, "material", DEM_H5_I32, 1, &d1, s->mat, path));
     TRYW(dem_h5_write(ctx, f, "id", DEM_H5_I64, 1, &d1, s->id, path));
     if (!rc && dem_has_clumps(ctx)) rc = write_clumps(ctx, f, path);

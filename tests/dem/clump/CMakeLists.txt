@@ -13,3 +13,6 @@ elevsim_add_test(dem.clump.coarse_graining_keeps_the_beverloo_hopper_flow_s1_vs_
   LABELS long TIMEOUT 3600)
 elevsim_add_test(dem.clump.snapshots_write_body_poses clump_snapshot_io.c LIBS PkgConfig::HDF5)
 elevsim_add_test(dem.clump.step_check_uses_the_members_mass_share clump_timestep.c)
+
+elevsim_add_test(dem.clump.member_contact_mass_is_the_body_mass_rebounds_of_dumbbell_and_face_down_cube8
+  clump_rebound.c)

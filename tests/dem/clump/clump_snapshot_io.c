@@ -86,6 +86,17 @@ int main(void)
             ok &= cl[i] == want;
         }
         EXPECT_TRUE(ok, "/clump: -1 for the sphere, the body index for members");
+        /* /mass_kg: a member's share of its body (its contact mass is the body's) */
+        size_t nm;
+        double *mk = h5r_doubles(f, "/mass_kg", &nm);
+        dem_particle_view v;
+        dem_particle_get_view(ctx, &v);
+        double msnap = 0, mview = 0;
+        for (size_t i = 0; mk && i < nm; i++) msnap += mk[i];
+        for (size_t i = 0; i < v.n; i++) mview += v.m[i];
+        EXPECT_TRUE(mk && nm == v.n, "/mass_kg present, one per particle");
+        EXPECT_REL(msnap, mview, 1e-12, "/mass_kg sums to the view's mass (members' shares)");
+        free(mk);
     }
     free(pos), free(q), free(vel), free(ang), free(idx), free(first), free(cl), free(ids);
     if (f >= 0) H5Fclose(f);
