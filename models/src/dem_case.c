@@ -819,25 +819,27 @@ static long cg_count(const parser *P, long count)
 static const char *const clump_ins_keys[] = {"name", "type", "clump", "mass_fraction", "count",
                                              "velocity_m_s", "spin_rad_s", "max_attempts",
                                              "lo_m", "hi_m", "base_m", "axis", "radius_m",
-                                             "length_m", NULL};
+                                             "length_m", "count_per_s", "mass_rate_kg_s",
+                                             "duration_s", "start_s", NULL};
 
-/* An inserter entry with `clump: <type>`: random bodies in a box or cylinder, all at once at
- * init, orientations uniform from the run's seed (dem_clump_insert_add). */
+/* An inserter entry with `clump: <type>`: random bodies in a box or cylinder, all at once, at
+ * a count rate or at a mass rate (the sphere inserters' schedule keys), orientations uniform
+ * from the run's seed (dem_clump_insert_add). */
 static int read_clump_insert(parser *P, mdl_node *it, const char *what, const char **name_out)
 {
     int rc;
     dem_clump_insert_spec sp;
     memset(&sp, 0, sizeof sp);
     const char *cn, *name;
-    static const char *const sphere_only[] = {"material", "radius", "count_per_s",
-                                              "mass_rate_kg_s", "duration_s", "start_s",
-                                              "velocity_spread_m_s", "corner_m", NULL};
+    static const char *const sphere_only[] = {"material", "radius", "velocity_spread_m_s",
+                                              "corner_m", NULL};
     for (size_t k = 0; sphere_only[k]; k++)
         if (mdl_node_child(it, sphere_only[k]))
             return fail_at(P, mdl_node_child(it, sphere_only[k]), MDL_E_INPUT,
                            "%s.%s: not for a clump inserter (the clump type gives material and "
-                           "sizes; clumps are inserted all at once: keys %s)", what,
-                           sphere_only[k], "name, type, clump, count, velocity_m_s, spin_rad_s, "
+                           "sizes: keys %s)", what, sphere_only[k],
+                           "name, type, clump, mass_fraction, count, count_per_s, "
+                           "mass_rate_kg_s, duration_s, start_s, velocity_m_s, spin_rad_s, "
                            "max_attempts and the region's");
     if ((rc = unit_check(P, it, what, clump_ins_keys)) ||
         (rc = mdl_node_get_string(P->m, it, "name", what, &name)) ||
@@ -890,7 +892,14 @@ static int read_clump_insert(parser *P, mdl_node *it, const char *what, const ch
                        "clump inserter (known: box, cylinder)", what, g->type);
     }
     long count, attempts;
-    if ((rc = mdl_node_get_int(P->m, it, "count", 0, 1, 1, 1000000000L, &count)) ||
+    double dur;
+    if ((rc = mdl_node_get_double(P->m, it, "mass_rate_kg_s", 0.0, 0.0, 1e9,
+                                  &sp.mass_rate_kg_s)) ||
+        (rc = mdl_node_get_int(P->m, it, "count", 0, sp.mass_rate_kg_s > 0 ? 0 : 1,
+                               sp.mass_rate_kg_s > 0 ? 0 : 1, 1000000000L, &count)) ||
+        (rc = mdl_node_get_double(P->m, it, "count_per_s", 0.0, 0.0, 1e12, &sp.count_per_s)) ||
+        (rc = mdl_node_get_double(P->m, it, "duration_s", INFINITY, 0.0, INFINITY, &dur)) ||
+        (rc = mdl_node_get_double(P->m, it, "start_s", 0.0, 0.0, 1e9, &sp.start_s)) ||
         (rc = mdl_node_get_vec(P->m, it, "velocity_m_s", 3, 0, sp.v_m_s)) ||
         (rc = mdl_node_get_vec(P->m, it, "spin_rad_s", 3, 0, sp.w_rad_s)) ||
         (rc = mdl_node_get_int(P->m, it, "max_attempts", 1000, 0, 1, 100000000L, &attempts)) ||
@@ -898,6 +907,8 @@ static int read_clump_insert(parser *P, mdl_node *it, const char *what, const ch
         return rc;
     sp.name = name;
     sp.count = cg_count(P, count);
+    sp.count_per_s /= P->cg * P->cg * P->cg; /* coarse graining: the same mass rate */
+    sp.duration_s = isinf(dur) ? 0.0 : dur;  /* dem: 0 = to the end of the run */
     sp.max_attempts = (int)attempts;
     *name_out = name;
     return dem_check(P, dem_clump_insert_add(P->c->dem, &sp, NULL), it, what);

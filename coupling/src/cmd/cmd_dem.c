@@ -16,6 +16,7 @@
 #include <unistd.h>
 
 #include <dem/dem.h>
+#include <dem/clump.h>
 #include <dem/insert.h>
 #include <dem/io.h>
 #include <dem/part.h>
@@ -70,6 +71,19 @@ typedef struct {
     char restart_path[4096];
     double next_snap, next_restart, next_parts, next_state;
 } outputs;
+
+/* Live clump bodies and their member spheres now (members: particles with a body index). */
+static void clump_counts(const dem_ctx *d, long *bodies, long *members)
+{
+    dem_particle_view v;
+    dem_particle_get_view(d, &v);
+    long m = 0, b = 0;
+    for (size_t i = 0; v.clump && i < v.n; i++) m += v.clump[i] >= 0;
+    dem_clump c;
+    for (long k = 0; k < dem_clump_count(d); k++) b += dem_clump_get(d, k, &c) == 0;
+    *bodies = b;
+    *members = m;
+}
 
 static void fmt_eta(double s, char *buf, size_t len)
 {
@@ -217,8 +231,14 @@ int cmd_dem(int argc, char **argv)
         fprintf(stderr, "elevsim dem: output: %s\n", dem_ctx_errmsg(d));
         goto done;
     }
-    fprintf(stderr, "elevsim dem: %s: %zu particles, %d parts, %d inserters, dt = %.4g s "
-            "(%.3g of the Rayleigh step), %ld steps\n", case_path, dem_particle_count(d),
+    long nbody, nmember;
+    clump_counts(d, &nbody, &nmember);
+    char cl[96] = "";
+    if (dem_clump_type_count(d))
+        snprintf(cl, sizeof cl, " (%ld clump bodies of %ld member spheres, %zu free spheres)",
+                 nbody, nmember, dem_particle_count(d) - (size_t)nmember);
+    fprintf(stderr, "elevsim dem: %s: %zu particles%s, %d parts, %d inserters, dt = %.4g s "
+            "(%.3g of the Rayleigh step), %ld steps\n", case_path, dem_particle_count(d), cl,
             dem_part_count(d), dem_insert_count(d), dt, dt / dem_ctx_get_rayleigh_dt(d), total);
     const double w0 = cmd_wall_s();
     long done_steps = 0;
@@ -245,9 +265,14 @@ int cmd_dem(int argc, char **argv)
         const double wall = cmd_wall_s() - w0, rate = wall > 0 ? done_steps / wall : 0;
         char eta[32];
         fmt_eta(rate > 0 ? (total - done_steps) / rate : NAN, eta, sizeof eta);
-        cmd_progress(R->progress_every_s, "t = %.4f s of %.4f s | %.3g steps/s | %zu particles "
+        cl[0] = '\0';
+        if (dem_clump_type_count(d)) {
+            clump_counts(d, &nbody, &nmember);
+            snprintf(cl, sizeof cl, " (%ld bodies)", nbody);
+        }
+        cmd_progress(R->progress_every_s, "t = %.4f s of %.4f s | %.3g steps/s | %zu particles%s "
                      "| %ld contacts | ETA %s", dem_ctx_get_time(d), t0 + total * dt, rate,
-                     dem_particle_count(d), dem_ctx_get_contacts(d), eta);
+                     dem_particle_count(d), cl, dem_ctx_get_contacts(d), eta);
     }
     if (isatty(2)) fputc('\n', stderr);
     if (o.restart_path[0] && (rc = dem_io_restart_write(d, o.restart_path))) {
@@ -270,6 +295,18 @@ int cmd_dem(int argc, char **argv)
            wall > 0 ? done_steps / wall : 0.0,
            wall > 0 ? (double)done_steps * (double)dem_particle_count(d) / wall : 0.0);
     printf("particles      %zu (lost %ld, %.4g kg)\n", dem_particle_count(d), lost, lost_kg);
+    if (dem_clump_type_count(d)) {
+        clump_counts(d, &nbody, &nmember);
+        printf("clumps         %ld bodies (%ld added, %ld removed), %ld member spheres, %zu free "
+               "spheres\n", nbody, dem_clump_count(d), dem_clump_count(d) - nbody, nmember,
+               dem_particle_count(d) - (size_t)nmember);
+        for (int i = 0;; i++) {
+            dem_clump_insert_stats st;
+            if (dem_clump_insert_get_stats(d, i, &st)) break;
+            printf("clump_insert[%d] placed %ld (%.4g kg), failed %ld%s\n", i, st.placed,
+                   st.mass_kg, st.failed, st.done ? ", done" : "");
+        }
+    }
     printf("contacts       %ld\n", dem_ctx_get_contacts(d));
     printf("energy_J       kinetic %.6g, rotational %.6g, potential %.6g, dissipated %.6g\n",
            e.kinetic_J, e.rotational_J, e.potential_J, e.dissipated_J);

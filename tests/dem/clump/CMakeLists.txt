@@ -16,3 +16,5 @@ elevsim_add_test(dem.clump.step_check_uses_the_members_mass_share clump_timestep
 
 elevsim_add_test(dem.clump.member_contact_mass_is_the_body_mass_rebounds_of_dumbbell_and_face_down_cube8
   clump_rebound.c)
+elevsim_add_test(dem.clump.rate_inserters_follow_mass_and_count_schedules_without_overlap
+  clump_rate_insert.c)

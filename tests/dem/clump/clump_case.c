@@ -150,6 +150,31 @@ int main(void)
     }
     mdl_dem_case_close(&c);
     mdl_ctx_free(&m);
+    /* a mass-rate clump inserter: 0.5 kg/s of grit from t = 0 for 0.02 s: a body is due when the
+     * schedule reaches the placed mass + half a body, so 0.01 kg in bodies of M at the end */
+    EXPECT_CODE(load(variant(18, "  - {name: grains, type: box, clump: grit, mass_rate_kg_s: 0.5, "
+                                 "duration_s: 0.02, lo_m: [-0.05, -0.05, 0.1], hi_m: [0.05, 0.05, 0.15]}\n"),
+                     x3, &d, &c, &m), MDL_OK, "a mass-rate clump inserter loads");
+    if (d) {
+        int tg;
+        dem_clump_type_find(d, "grit", &tg);
+        dem_clump_props pg;
+        dem_clump_type_get_props(d, tg, &pg);
+        const long before = dem_clump_count(d);
+        EXPECT_CODE(dem_ctx_step(d, (long)ceil(0.025 / dem_ctx_get_dt(d))), DEM_OK, "steps");
+        dem_clump_insert_stats st;
+        EXPECT_CODE(dem_clump_insert_get_stats(d, 0, &st), DEM_OK, "stats");
+        printf("mass rate from the case: %ld bodies before the steps, %ld placed, %.5g kg, done %d\n",
+               before, st.placed, st.mass_kg, st.done);
+        EXPECT_ABS(st.mass_kg, 0.01, 0.5 * pg.mass_kg, "0.5 kg/s x 0.02 s placed, within half a body [kg]");
+        EXPECT_TRUE(st.done && dem_clump_count(d) == before + st.placed, "done, bodies added in the steps");
+    }
+    mdl_dem_case_close(&c);
+    mdl_ctx_free(&m);
+    refused(variant(18, "  - {name: grains, type: box, clump: grit, count: 5, mass_rate_kg_s: 0.5, "
+                        "lo_m: [-0.05, -0.05, 0.1], hi_m: [0.05, 0.05, 0.15]}\n"),
+            "c.yaml:18: insert[0]: grains: a mass rate (mass_rate_kg_s = 0.5) takes no count (5)",
+            "count with a mass rate");
     refused(variant(18, "  - {name: grains, type: box, clump: [grit, cube], mass_fraction: [1], count: 6, "
                         "lo_m: [-0.05, -0.05, 0.1], hi_m: [0.05, 0.05, 0.15]}\n"),
             "c.yaml:18: insert[0].mass_fraction: 1 values for 2 clump types", "fraction count");
