@@ -233,10 +233,15 @@ int cmd_dem(int argc, char **argv)
     }
     long nbody, nmember;
     clump_counts(d, &nbody, &nmember);
-    char cl[96] = "";
-    if (dem_clump_type_count(d))
-        snprintf(cl, sizeof cl, " (%ld clump bodies of %ld member spheres, %zu free spheres)",
-                 nbody, nmember, dem_particle_count(d) - (size_t)nmember);
+    char cl[128] = "";
+    if (dem_clump_type_count(d)) {
+        int nci = 0;
+        dem_clump_insert_stats cs;
+        while (!dem_clump_insert_get_stats(d, nci, &cs)) nci++;
+        snprintf(cl, sizeof cl, " (%ld clump bodies of %ld member spheres, %zu free spheres; "
+                 "%d clump inserters)", nbody, nmember, dem_particle_count(d) - (size_t)nmember,
+                 nci);
+    }
     fprintf(stderr, "elevsim dem: %s: %zu particles%s, %d parts, %d inserters, dt = %.4g s "
             "(%.3g of the Rayleigh step), %ld steps\n", case_path, dem_particle_count(d), cl,
             dem_part_count(d), dem_insert_count(d), dt, dt / dem_ctx_get_rayleigh_dt(d), total);
