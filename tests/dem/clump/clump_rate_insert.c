@@ -13,9 +13,12 @@
  *    members: a per-member sphere sum with I = 0.4 m r^2 is not their energy) inserted at a count
  *    rate: the energy of the bodies inserted after t1 equals the sum of 1/2 M V^2 + 1/2 L.w -
  *    M g.X over those bodies (from dem_clump_get and the angular momentum) to 1e-12, excludes a
- *    free sphere added first, and with id_after = 0 equals dem_ctx_get_energy's sum. */
+ *    free sphere added first, and with id_after = 0 equals dem_ctx_get_energy's sum.
+ * 4. A restart in the middle of a mass-rate insertion of two types continues bit-identically
+ *    (restart state version 2: placed, mass, failures, the pending type). */
 #include <dem/dem.h>
 #include <dem/clump.h>
+#include <dem/io.h>
 
 #include <math.h>
 #include <stdio.h>
@@ -203,6 +206,62 @@ static void energy_above(void)
     dem_ctx_free(&ctx);
 }
 
+/* A mass-rate inserter of two types into a box with a floor, with gravity: returns a ctx
+ * after init. */
+static dem_ctx *restart_setup(void)
+{
+    int a, s;
+    dem_ctx *ctx = setup(1, 5, &a, &s);
+    const double pt[3] = {0, 0, 0}, nn[3] = {0, 0, 1};
+    dem_part_create_plane(ctx, pt, nn, s, NULL);
+    const int types[2] = {add_type(ctx, "cube8", a), add_type(ctx, "grit_5x5x8", s)};
+    const double frac[2] = {0.3, 0.7};
+    dem_clump_insert_spec sp = {.name = "pour", .region = box40, .mass_rate_kg_s = 0.2,
+                                .n_types = 2, .types = types, .mass_fraction = frac,
+                                .v_m_s = {0, 0, -0.3}, .w_rad_s = {0, 4, 0}};
+    dem_clump_insert_add(ctx, &sp, NULL);
+    return ctx;
+}
+
+/* 4. Restart in the middle of a mass-rate insertion (a drawn type pending): 2N steps straight
+ *    vs N -> restart file -> fresh ctx -> N gives the same bodies (==) and inserter stats. */
+static void restart_mid_insert(void)
+{
+    dem_ctx *A = restart_setup();
+    EXPECT_CODE(dem_ctx_init(A), DEM_OK, "init");
+    const long N = (long)(0.06 / dem_ctx_get_dt(A));
+    dem_ctx_step(A, 2 * N);
+    dem_ctx *B = restart_setup();
+    dem_ctx_init(B);
+    dem_ctx_step(B, N);
+    dem_clump_insert_stats sh;
+    dem_clump_insert_get_stats(B, 0, &sh);
+    EXPECT_CODE(dem_io_restart_write(B, "clump_rate_restart.h5"), DEM_OK, "restart write");
+    dem_ctx_free(&B);
+    dem_ctx *C = restart_setup();
+    EXPECT_CODE(dem_io_restart_read(C, "clump_rate_restart.h5"), DEM_OK, "restart read");
+    dem_ctx_step(C, N);
+    dem_clump_insert_stats sa, sc;
+    dem_clump_insert_get_stats(A, 0, &sa);
+    dem_clump_insert_get_stats(C, 0, &sc);
+    printf("restart: %ld bodies at the restart point, %ld / %ld at the end (%.5g / %.5g kg)\n",
+           sh.placed, sa.placed, sc.placed, sa.mass_kg, sc.mass_kg);
+    EXPECT_TRUE(sh.placed >= 3 && sa.placed > sh.placed + 3, "bodies before and after the restart");
+    EXPECT_TRUE(sa.placed == sc.placed && sa.mass_kg == sc.mass_kg && sa.failed == sc.failed,
+                "inserter stats equal (==)");
+    int same = dem_clump_count(A) == dem_clump_count(C);
+    for (long b = 0; same && b < dem_clump_count(A); b++) {
+        dem_clump x, y;
+        dem_clump_get(A, b, &x);
+        dem_clump_get(C, b, &y);
+        same = !memcmp(&x, &y, sizeof x);
+    }
+    EXPECT_TRUE(same, "every body bit-identical after the restart");
+    dem_ctx_free(&A);
+    dem_ctx_free(&C);
+    remove("clump_rate_restart.h5");
+}
+
 int main(void)
 {
     mass_rate();
@@ -223,5 +282,6 @@ int main(void)
     const double mzn = sqrt(mz[0] * mz[0] + mz[1] * mz[1] + mz[2] * mz[2]);
     EXPECT_ABS(mzn, 0.0, 0.35, "orientations spread: |mean of R e_z| over 40 bodies");
     energy_above();
+    restart_mid_insert();
     return check_summary();
 }
