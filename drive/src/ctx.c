@@ -582,8 +582,12 @@ int drive_get_bucket_pose(const drive_ctx *ctx, int k, double pos_m[3], double *
         int g0 = (int)floor(f);
         double fr = f - g0;
         const double *yw = y + c->off_w + 2 * leg * M;
-        double w0 = g0 >= 1 && g0 <= M ? yw[2 * (g0 - 1)] : 0, w1 = g0 + 1 <= M ? yw[2 * g0] : 0;
-        double d0 = g0 >= 1 && g0 <= M ? yw[2 * (g0 - 1) + 1] : 0, d1 = g0 + 1 <= M ? yw[2 * g0 + 1] : 0;
+        /* grid points 1..M are states, 0 and M + 1 the fixed ends; with take-up travel u the
+         * legs reach below z = 0 (the extensions of drive_path_eval_u, g0 = -1), where the
+         * span is straight at its end: w = 0 (reading yw[-2] there made the bucket jump) */
+        const int in0 = g0 >= 1 && g0 <= M, in1 = g0 + 1 >= 1 && g0 + 1 <= M;
+        double w0 = in0 ? yw[2 * (g0 - 1)] : 0, w1 = in1 ? yw[2 * g0] : 0;
+        double d0 = in0 ? yw[2 * (g0 - 1) + 1] : 0, d1 = in1 ? yw[2 * g0 + 1] : 0;
         w = (1 - fr) * w0 + fr * w1;
         wd = (1 - fr) * d0 + fr * d1;
         slope = (w1 - w0) / h;

@@ -15,3 +15,4 @@ elevsim_add_test(drive.solver.klu_agrees_with_gmres_bandpre_on_startup solver_ag
 elevsim_add_test(drive.motor.dq_steady_state_matches_circuit_within_1pct motor_dq.c)
 elevsim_add_test(drive.belt.takeup_travel_gives_no_boot_slip_drag takeup_slip.c)
 elevsim_add_test(drive.solver.klu_workspace_fits_every_belt_size jac_sizes.c)
+elevsim_add_test(drive.bucket.pose_continuous_through_boot_with_takeup_travel bucket_pose_boot_exit.c)
