@@ -24,9 +24,6 @@
 
 typedef struct {
     double pos[3], vel[3], a, om;
-    double vd[3], omd;      /* velocity given to the DEM part for the current step */
-    double lp[3], la;       /* pose given to the DEM part at the last step */
-    int have_l;
 } bucket_state;
 
 struct cpl_sim {
@@ -223,53 +220,14 @@ static int bucket_get(cpl_sim *sim, int k, bucket_state *b)
  * in the interval (p + v tau, the velocity held): a second-order extrapolation with the last
  * interval's acceleration made the DEM/drive loop unstable in shaped-boot scooping at 0.39 m/s
  * (a sphere crushed at the boot drum, the audit running away to -700 J in 0.2 s); the
- * exchange's energy error is corrected instead (exchange_correct).
- *
- * The part follows that pose at a bounded rate, and its velocity is its displacement over the
- * step / dt. Why: the drive's bucket pose jumps where the belt leaves the boot wrap with the
- * take-up travel u > 0 (measured, drive alone at 0.39 m/s: in the last u = 2 mm of the wrap the
- * angle stands still while omega = 6.14 rad/s is reported, then it jumps by 0.0345 rad and the
- * position by 2.2 mm in one step). Placed as given, a full bucket moved its ~300 spheres by
- * 2.2 mm without work: 3.7-6.8 J of elastic energy appeared in 1 ms, once per bucket passage,
- * and the DEM's dissipation ran negative (-10 J in 2.4 s, docs/coupled-run.md). The gap between
- * the drive's pose and the part's (beyond what the velocity explains) is closed at up to
- * 0.1 m/s and 2 rad/s; that motion enters the part's velocity, so the DEM books its work
- * (bucket_work) and the drive side's share of it is returned by exchange_correct. Where the
- * drive's pose is continuous the gap is O(a dt^2) and closed at once. */
-static int bucket_place(cpl_sim *sim, int k, bucket_state *b, double tau, double dt)
+ * exchange's energy error is corrected instead (exchange_correct). */
+static int bucket_place(cpl_sim *sim, int k, const bucket_state *b, double tau)
 {
-    const double vmax = 0.1, wmax = 2.0;
-    double pos[3], R[9], ang;
+    double pos[3], R[9], w[3] = {0, b->om, 0};
     for (int q = 0; q < 3; q++) pos[q] = b->pos[q] + tau * b->vel[q];
-    ang = b->a - tau * b->om;
-    memcpy(b->vd, b->vel, sizeof b->vd);
-    b->omd = b->om;
-    if (b->have_l && dt > 0) {
-        double g[3], gn = 0;
-        for (int q = 0; q < 3; q++) {
-            g[q] = pos[q] - (b->lp[q] + dt * b->vel[q]);
-            gn += g[q] * g[q];
-        }
-        gn = sqrt(gn);
-        const double f = gn > vmax * dt ? vmax * dt / gn : 1.0;
-        for (int q = 0; q < 3; q++) {
-            pos[q] = b->lp[q] + dt * b->vel[q] + f * g[q];
-            b->vd[q] = b->vel[q] + f * g[q] / dt;
-        }
-        double ga = ang - (b->la - dt * b->om);
-        ga = remainder(ga, 2 * M_PI);
-        if (ga > wmax * dt) ga = wmax * dt;
-        if (ga < -wmax * dt) ga = -wmax * dt;
-        ang = b->la - dt * b->om + ga;
-        b->omd = b->om - ga / dt; /* the angle falls at omega */
-    }
-    memcpy(b->lp, pos, sizeof b->lp);
-    b->la = ang;
-    b->have_l = 1;
-    const double w[3] = {0, b->omd, 0};
-    cpl_bucket_rotation(ang, R);
+    cpl_bucket_rotation(b->a - tau * b->om, R);
     int rc = dem_part_set_pose(sim->dem, sim->part[k], pos, R);
-    if (!rc) rc = dem_part_set_velocity(sim->dem, sim->part[k], b->vd, w);
+    if (!rc) rc = dem_part_set_velocity(sim->dem, sim->part[k], b->vel, w);
     if (!rc) rc = dem_part_set_torque_point(sim->dem, sim->part[k], pos);
     return rc;
 }
@@ -387,7 +345,7 @@ int cpl_sim_init(cpl_sim *sim)
                                    sim->s.wear_hardness_Pa);
         bucket_state b = {0};
         if (!rc) rc = bucket_get(sim, k, &b) ? DEM_E_INPUT : DEM_OK;
-        if (!rc) rc = bucket_place(sim, k, &b, 0.0, 0.0);
+        if (!rc) rc = bucket_place(sim, k, &b, 0.0);
         if (rc) return fail(sim, CPL_E_INPUT, "bucket %d: %s", k, dem_ctx_errmsg(sim->dem));
     }
     /* the drums at the drive's initial take-up travel before the DEM places its particles
@@ -481,13 +439,13 @@ static int exchange(cpl_sim *sim, int m)
     const int sample = sim->tm.n_exchanges % CPU_SAMPLE == CPU_SAMPLE - 1; /* not the first */
     double w0 = wall_now(), c0 = sample ? cpu_now() : 0, tdem = 0, cdem = 0;
     int rc = 0;
-    for (int k = 0; k < nb && !rc; k++) rc = bucket_get(sim, k, &bs[k]); /* keeps lp, la */
+    for (int k = 0; k < nb && !rc; k++) rc = bucket_get(sim, k, &bs[k]);
     if (!rc && drums_place(sim))
         return fail(sim, CPL_E_INPUT, "drums: %s", dem_ctx_errmsg(sim->dem));
     memset(sim->acc, 0, 6 * (size_t)sim->nb * sizeof *sim->acc);
     const double bw0 = sim->bucket_work;
     for (int i = 0; i < m && !rc; i++) {
-        for (int k = 0; k < nb && !rc; k++) rc = bucket_place(sim, k, &bs[k], (i + 1) * dt, dt);
+        for (int k = 0; k < nb && !rc; k++) rc = bucket_place(sim, k, &bs[k], (i + 1) * dt);
         if (rc) break;
         const double w1 = wall_now(), c1 = sample ? cpu_now() : 0;
         /* diagnostics (dem/diag.h): lost particles, deepest overlaps; counted as DEM time */
@@ -510,8 +468,8 @@ static int exchange(cpl_sim *sim, int m)
             dem_part_get_load(sim->dem, sim->part[k], F, M);
             /* work of the bucket on the particles over this step: -(F . v + M . w) dt, with the
              * velocity the part had in the DEM over the step (bucket_place) */
-            sim->bucket_work -= (F[0] * bs[k].vd[0] + F[1] * bs[k].vd[1] +
-                                 F[2] * bs[k].vd[2] + M[1] * bs[k].omd) * dt;
+            sim->bucket_work -= (F[0] * bs[k].vel[0] + F[1] * bs[k].vel[1] +
+                                 F[2] * bs[k].vel[2] + M[1] * bs[k].om) * dt;
             for (int q = 0; q < 3; q++) {
                 sim->acc[6 * k + q] += F[q];
                 sim->acc[6 * k + 3 + q] += M[q];
@@ -602,7 +560,7 @@ int cpl_sim_settle(cpl_sim *sim, double duration_s, double *kinetic_J)
         bucket_state b = {0};
         if (bucket_get(sim, k, &b)) return fail(sim, CPL_E_INPUT, "bucket %d pose", k);
         b.vel[0] = b.vel[1] = b.vel[2] = b.om = 0;
-        if (bucket_place(sim, k, &b, 0.0, 0.0))
+        if (bucket_place(sim, k, &b, 0.0))
             return fail(sim, CPL_E_INPUT, "bucket %d: %s", k, dem_ctx_errmsg(sim->dem));
     }
     for (int k = 0; k < 2; k++)
