@@ -19,6 +19,8 @@
 #include <dem/material.h>
 #include <dem/particle.h>
 
+#include "phase_timers.h"
+
 #define DEM_MAX_MATERIALS 32
 
 /* Rolling models: index into the rolling registry (contact/rolling_list.h). */
@@ -77,9 +79,10 @@ typedef struct {
     size_t *cell_idx;   /* particle indices sorted by cell */
     size_t cap_cells, cap_cellidx;
     /* per-thread particle blocks of the step (force.c): thread t of own_nt owns particles
-     * [own[t], own[t+1]) in the force loop, the part contacts and the kicks; valid while
+     * [own[t], own[t+1]) in the force loop and the part contacts; valid while
      * own_nt > 0 and own_n is the store's n (reset at every list or part-candidate rebuild) */
     size_t own[257];
+    size_t own_touch[256]; /* end of the range block t's pairs touch (force.c: the spill) */
     int own_nt;
     size_t own_n;
 } dem_nlist;
@@ -91,6 +94,11 @@ typedef struct {
     double **f;         /* [thread][6 * cap]: fx fy fz tx ty tz interleaved per particle */
     double *dissip;     /* [thread] dissipated power * dt of the current step */
     long *contacts;
+#ifdef DEM_PHASE_TIMERS
+    double ph[DEM_PH_MAXT][DEM_PH_N]; /* phase_timers.h: bench-only build */
+    double ph_mark;                   /* end of the last timed region */
+    long ph_calls;
+#endif
 } dem_tbuf;
 
 struct dem_parts;   /* machine parts via ODE: part/part_impl.h */

@@ -11,7 +11,7 @@
  *
  * Threads: thread t owns a static block [b_t, b_{t+1}) of i, chosen so that each block holds
  * an equal share of the work (listed pairs, contacts, part candidates: own_blocks), fixed
- * between rebuilds and used by the kicks (integrate.c) and the part contacts too. Since the list is a half list (j > i), thread t writes
+ * between rebuilds and used by the part contacts too (the kicks, integrate.c, split by count). Since the list is a half list (j > i), thread t writes
  * forces only to particles >= b_t. Those inside its own block go straight into the store
  * (no other thread writes there); those beyond it (j >= b_{t+1}, the "spill") go into the
  * thread's buffer, of which only the touched range is zeroed. After a barrier every thread adds
@@ -467,7 +467,7 @@ static double work_of(const dem_ctx *ctx, size_t i, const int32_t *ci, size_t nc
 /* Cut [0, n) into nt blocks of equal work (work_of): block t starts at the first particle
  * where the work below reaches t/nt of the total. The cuts depend only on the state, so they
  * are the same in every run with this thread count; they hold until the next list or
- * candidate rebuild (which reset dem_nlist.own_nt). Two passes over the list per rebuild. */
+ * candidate rebuild (which reset dem_nlist.own_nt). Three passes over the list per rebuild. */
 static void own_blocks(dem_ctx *ctx, int nt)
 {
     dem_nlist *nl = &ctx->nl;
@@ -486,12 +486,18 @@ static void own_blocks(dem_ctx *ctx, int nt)
     }
     while (t < nt) nl->own[t++] = n;
     nl->own[nt] = n;
+    /* the spill range of each block: a scan of its list, so once per cut, not every step */
+    for (t = 0; t < nt; t++) nl->own_touch[t] = touched_hi(nl, nl->own[t], nl->own[t + 1]);
     nl->own_nt = nt;
     nl->own_n = n;
 }
 
 int dem_forces_pairs(dem_ctx *ctx)
 {
+#ifdef DEM_PHASE_TIMERS
+    double ph_f0 = dem_ph_now();
+    if (ctx->tb.ph_mark > 0) ctx->tb.ph[0][DEM_PH_GAP_B] += ph_f0 - ctx->tb.ph_mark;
+#endif
     dem_store *s = &ctx->p;
     const size_t n = s->n;
     if (ctx->nl.n_listed != n)
@@ -524,6 +530,17 @@ int dem_forces_pairs(dem_ctx *ctx)
         base.cf_one = one_pair(&base, 0, n);
         ctx->dissipated += pair_block(&base, 0, n, &nc);
         ctx->contacts = nc;
+#ifdef DEM_PHASE_TIMERS
+        {
+            dem_tbuf *tb = &ctx->tb;
+            const double ph_after = dem_ph_now();
+            tb->ph[0][DEM_PH_PAIR] += ph_after - ph_f0;
+            tb->ph[0][DEM_PH_FWALL] += ph_after - ph_f0;
+            tb->ph_mark = ph_after;
+            if (++tb->ph_calls % DEM_PH_EVERY == 0)
+                dem_ph_print((const double(*)[DEM_PH_N])tb->ph, 1, tb->ph_calls);
+        }
+#endif
         return DEM_OK;
     }
     if (ensure_tbuf(ctx)) return DEM_FAIL(ctx, DEM_E_NOMEM, "thread force buffers");
@@ -538,14 +555,22 @@ int dem_forces_pairs(dem_ctx *ctx)
     const int with_parts = dem_parts_begin_on_threads(ctx, nt);
     int parts_rc = DEM_OK;
     size_t spill_hi[256];
+#ifdef DEM_PHASE_TIMERS
+    double ph_done[256];
+    const double ph_fork = dem_ph_now();
+#endif
 #pragma omp parallel num_threads(nt)
     {
         const int t = omp_get_thread_num();
+#ifdef DEM_PHASE_TIMERS
+        double ph_t = ph_fork;
+        DEM_PH_ADD(tb, t, DEM_PH_FORK, ph_t);
+#endif
         const size_t lo = bounds[t], hi = bounds[t + 1];
         block_ctx b = base;
         b.own_hi = hi;
         b.spill = tb->f[t];
-        b.spill_hi = touched_hi(&ctx->nl, lo, hi);
+        b.spill_hi = ctx->nl.own_touch[t];
         spill_hi[t] = b.spill_hi;
         b.cf_one = one_pair(&b, lo, b.spill_hi);
         memset(b.spill, 0, 6 * (b.spill_hi - hi) * sizeof *b.spill);
@@ -555,9 +580,13 @@ int dem_forces_pairs(dem_ctx *ctx)
         memset(s->tx + lo, 0, (hi - lo) * sizeof *s->tx);
         memset(s->ty + lo, 0, (hi - lo) * sizeof *s->ty);
         memset(s->tz + lo, 0, (hi - lo) * sizeof *s->tz);
+        DEM_PH_ADD(tb, t, DEM_PH_ZERO, ph_t);
         tb->dissip[t] = pair_block(&b, lo, hi, &tb->contacts[t]);
+        DEM_PH_ADD(tb, t, DEM_PH_PAIR, ph_t);
         if (with_parts) dem_parts_eval_range(ctx, lo, hi, t);
+        DEM_PH_ADD(tb, t, DEM_PH_WALL, ph_t);
 #pragma omp barrier
+        DEM_PH_ADD(tb, t, DEM_PH_BAR, ph_t);
         /* thread 0, which has no lower threads' spills to add, sums the part loads meanwhile
          * (they read the evaluated contacts and positions, and write only part records) */
         if (t == 0 && with_parts) parts_rc = dem_parts_sum_on_thread(ctx);
@@ -576,7 +605,23 @@ int dem_forces_pairs(dem_ctx *ctx)
                 s->tz[i] += p[5];
             }
         }
+        DEM_PH_ADD(tb, t, DEM_PH_POST, ph_t);
+        DEM_PH_SET(ph_done[t], ph_t);
     }
+#ifdef DEM_PHASE_TIMERS
+    {
+        const double ph_after = dem_ph_now();
+        for (int t = 0; t < nt && t < DEM_PH_MAXT; t++)
+            tb->ph[t][DEM_PH_END] += ph_after - ph_done[t];
+        tb->ph[0][DEM_PH_FWALL] += ph_after - ph_f0;
+        tb->ph_mark = ph_after;
+        if (++tb->ph_calls % DEM_PH_EVERY == 0)
+        {
+            dem_ph_print((const double(*)[DEM_PH_N])tb->ph, nt, tb->ph_calls);
+            fprintf(stderr, "  blocks n=%zu own[1]=%zu spill_hi[0]=%zu\n", n, bounds[1], spill_hi[0]);
+        }
+    }
+#endif
     long nc = 0;
     for (int t = 0; t < nt; t++) {
         ctx->dissipated += tb->dissip[t];

@@ -173,19 +173,15 @@ static inline double kick_block(dem_store *s, long i0, long i1, double dt, const
 #endif
 }
 
-/* Particles of thread t of nt: the force loop's blocks (force.c, balanced by work and the
- * same in every phase of the step, so that each thread keeps reading and writing the particles
- * whose forces it summed, in its own cache) when they describe this store, else equal shares. */
-static void block_of(const dem_ctx *ctx, long n, int t, int nt, long *i0, long *i1)
+/* Particles of thread t of nt: equal shares. Not the force loop's blocks (force.c), which are
+ * cut by the pair and wall work: on the boot-fill bed they give thread 1 15 % more particles
+ * than thread 0, and a kick costs the same per particle, so thread 0 waited at the region's end
+ * (phase timers, bench/README.md "fourth session": 0.1-0.24 ms of a 1.5 ms step). Equal shares
+ * read some forces the other core summed, but measured faster (2-4 %, A/B, 3000 steps). */
+static void block_of(long n, int t, int nt, long *i0, long *i1)
 {
-    const dem_nlist *nl = &ctx->nl;
-    if (nl->own_nt == nt && nl->own_n == (size_t)n) {
-        *i0 = (long)nl->own[t];
-        *i1 = (long)nl->own[t + 1];
-    } else {
-        *i0 = n * t / nt;
-        *i1 = n * (t + 1) / nt;
-    }
+    *i0 = n * t / nt;
+    *i1 = n * (t + 1) / nt;
 }
 
 /* A half-kick over the store on the context's threads (fixed blocks, partial work sums added
@@ -197,17 +193,42 @@ static void kick(dem_ctx *ctx, int drift, int twice)
     const long n = (long)s->n;
     const int nt = kick_threads(ctx, n);
     double part[256], part1[256], m2[256];
+#ifdef DEM_PHASE_TIMERS
+    dem_tbuf *tb = &ctx->tb;
+    const double ph_k0 = dem_ph_now();
+    if (tb->ph_mark > 0) tb->ph[0][DEM_PH_GAP_A] += ph_k0 - tb->ph_mark;
+    double ph_done[256];
+#endif
     if (nt == 1) { /* no region at all: libgomp would allocate a team of one per call */
+#ifdef DEM_PHASE_TIMERS
+        double ph_t = ph_k0;
+#endif
         part[0] = kick_block(s, 0, n, ctx->dt, ctx->g, drift, twice, &m2[0], &part1[0]);
+        DEM_PH_ADD(tb, 0, DEM_PH_KICK, ph_t);
+        DEM_PH_SET(ph_done[0], ph_t);
     } else {
 #pragma omp parallel num_threads(nt)
         {
             const int t = omp_get_thread_num();
+#ifdef DEM_PHASE_TIMERS
+            double ph_t = dem_ph_now();
+#endif
             long i0, i1;
-            block_of(ctx, n, t, nt, &i0, &i1);
+            block_of(n, t, nt, &i0, &i1);
             part[t] = kick_block(s, i0, i1, ctx->dt, ctx->g, drift, twice, &m2[t], &part1[t]);
+            DEM_PH_ADD(tb, t, DEM_PH_KICK, ph_t);
+            DEM_PH_SET(ph_done[t], ph_t);
         }
     }
+#ifdef DEM_PHASE_TIMERS
+    {
+        const double ph_after = dem_ph_now();
+        for (int t = 0; t < nt && t < DEM_PH_MAXT; t++) {
+            tb->ph[t][DEM_PH_KEND] += ph_after - ph_done[t];
+        }
+        tb->ph_mark = ph_after;
+    }
+#endif
     double w = 0.0;
     for (int t = 0; t < nt; t++) w += part[t];
     ctx->work_contacts += 0.25 * ctx->dt * w;
