@@ -32,7 +32,12 @@ int cmd_case_drive(const char *cmd, const char *case_path, mdl_ctx *m,
                    double v0_m_s, drive_ctx **out)
 {
     drive_ctx *drv = NULL;
-    int rc = drive_ctx_create(P, &drv);
+    /* a rigid bucket bolted to the belt tilts with the belt's chord over its back plate, not
+     * with the span's slope at one point, which jumps at every grid point of the drive's span
+     * (docs/analyses.md, Discharge, "1.87 m/s"); a machine that sets the plate keeps its own */
+    drive_params Q = *P;
+    if (Q.bucket_height_m <= 0 && S->parametric_bucket) Q.bucket_height_m = S->bucket.height_m;
+    int rc = drive_ctx_create(&Q, &drv);
     const double t0[1] = {0}, f0[1] = {f_Hz};
     if (!rc) rc = drive_set_schedule(drv, 1, t0, f0);
     if (!rc && v0_m_s > 0) rc = drive_set_initial_speed(drv, v0_m_s);

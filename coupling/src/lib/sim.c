@@ -253,29 +253,19 @@ static double stored_drive(drive_ctx *d, drive_energy *e)
 }
 
 /* Energy of the particles with id > max_id (inserted since the last look), the new max id.
- * Potential about z = 0 as dem_ctx_get_energy: -m g . x. Runs only when the count grew. */
+ * Potential about z = 0 as dem_ctx_get_energy: -m g . x. Runs only when the largest id grew. */
 static void account_inserted(cpl_sim *sim)
 {
-    size_t n = dem_particle_count(sim->dem);
-    if (n <= sim->n_seen) {
-        sim->n_seen = n;
-        return;
+    /* by id, not by count: removals can keep the count flat while insertions go on; and the
+     * DEM's own account, which knows clumps (a member is not a sphere of I = 0.4 m r^2) */
+    const int64_t mx = dem_particle_max_id(sim->dem);
+    if (mx > sim->max_id) {
+        dem_energy e;
+        dem_ctx_get_energy_above_id(sim->dem, sim->max_id, &e);
+        sim->inserted += e.kinetic_J + e.rotational_J + e.potential_J;
+        sim->max_id = mx;
     }
-    dem_particle_view v;
-    double g[3];
-    dem_particle_get_view(sim->dem, &v);
-    dem_ctx_get_gravity(sim->dem, g);
-    int64_t mx = sim->max_id;
-    for (size_t i = 0; i < v.n; i++) {
-        if (v.id[i] <= sim->max_id) continue;
-        const double m = v.m[i], r = v.r[i], I = 0.4 * m * r * r;
-        sim->inserted += 0.5 * m * (v.vx[i] * v.vx[i] + v.vy[i] * v.vy[i] + v.vz[i] * v.vz[i]) +
-                         0.5 * I * (v.wx[i] * v.wx[i] + v.wy[i] * v.wy[i] + v.wz[i] * v.wz[i]) -
-                         m * (g[0] * v.x[i] + g[1] * v.y[i] + g[2] * v.z[i]);
-        if (v.id[i] > mx) mx = v.id[i];
-    }
-    sim->max_id = mx;
-    sim->n_seen = n;
+    sim->n_seen = dem_particle_count(sim->dem);
 }
 
 /* Turn the drum parts at the drive's drum speeds (the belt on them moves with the drum), the
@@ -359,11 +349,8 @@ int cpl_sim_init(cpl_sim *sim)
     sim->ext0 = de.external_J;
     sim->e0_part = stored_particles(sim->dem, NULL, NULL);
     /* the particles present at init are the reference, not "inserted" */
-    dem_particle_view v;
-    dem_particle_get_view(sim->dem, &v);
-    for (size_t i = 0; i < v.n; i++)
-        if (v.id[i] > sim->max_id) sim->max_id = v.id[i];
-    sim->n_seen = v.n;
+    sim->max_id = dem_particle_max_id(sim->dem);
+    sim->n_seen = dem_particle_count(sim->dem);
     sim->initialised = 1;
     return CPL_OK;
 }
@@ -536,12 +523,8 @@ int cpl_sim_rebase(cpl_sim *sim)
     dem_diag_reset(sim->dem); /* the record starts with the run, as the audit */
     memset(sim->imp, 0, 6 * (size_t)sim->nb * sizeof *sim->imp);
     memset(sim->load, 0, 6 * (size_t)sim->nb * sizeof *sim->load);
-    dem_particle_view v;
-    dem_particle_get_view(sim->dem, &v);
-    sim->max_id = 0;
-    for (size_t i = 0; i < v.n; i++)
-        if (v.id[i] > sim->max_id) sim->max_id = v.id[i];
-    sim->n_seen = v.n;
+    sim->max_id = dem_particle_max_id(sim->dem);
+    sim->n_seen = dem_particle_count(sim->dem);
     return CPL_OK;
 }
 
