@@ -781,6 +781,7 @@ static int eval_cand(struct dem_parts *P, dem_store *s, double dt, size_t e, dem
         }
         memcpy(out->F, o.F, sizeof out->F);
         memcpy(out->Ti, o.Ti, sizeof out->Ti);
+        memcpy(out->c, c, sizeof out->c);
         /* the particle's own sum: all its candidates are in this thread's block, in order */
         s->fx[i] += o.F[0];
         s->fy[i] += o.F[1];
@@ -916,7 +917,6 @@ void dem_parts_eval_range(dem_ctx *ctx, size_t i0, size_t i1, int t)
 static int parts_sum(dem_ctx *ctx)
 {
     struct dem_parts *P = ctx->parts;
-    dem_store *s = &ctx->p;
     const double dt = ctx->dt;
     const size_t nc = P->ncand;
     P->sum_diss = P->sum_U = P->sum_win = 0.0;
@@ -932,13 +932,12 @@ static int parts_sum(dem_ctx *ctx)
     for (size_t e = 0; e < nc; e++) {
         const int ne = P->nout[e];
         if (!ne) continue;
-        const size_t i = (size_t)P->c_i[e];
         dem_part_rec *r = &P->p[P->c_part[e]];
         if (dg) part_diag(dg, ctx->t, P->c_id[e], P->c_part[e], P->out + e * DEM_PSLOTS, ne);
         /* reaction on the part: -F at the particle centre and -Ti, i.e. the exact opposite of
          * the contact's moment on the particle about the torque point */
-        const double rc[3] = {s->x[i] - r->tpoint[0], s->y[i] - r->tpoint[1],
-                              s->z[i] - r->tpoint[2]};
+        const double *ce = P->out[e * DEM_PSLOTS].c; /* = s->x[i], ...: set by the eval */
+        const double rc[3] = {ce[0] - r->tpoint[0], ce[1] - r->tpoint[1], ce[2] - r->tpoint[2]};
         for (int k = 0; k < ne; k++) {
             const dem_pout *o = P->out + e * DEM_PSLOTS + k;
             diss += o->diss;

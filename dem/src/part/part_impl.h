@@ -89,6 +89,9 @@ typedef struct {
     double q[3];            /* contact point (world) */
     uint32_t tri;           /* triangle that gets the load */
     unsigned char behind;   /* sheet: the centre is behind the side the contact began on */
+    double c[3];            /* particle centre at evaluation: the part-load pass's torque arm
+                             * without reading the store rows that the owning thread's kick
+                             * writes next (force.c: thread 0 sums the loads of all threads) */
 } dem_pout;
 
 /* Evaluation scratch of one thread: mesh patch finding (sized for the largest candidate
