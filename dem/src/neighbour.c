@@ -270,8 +270,10 @@ int dem_nlist_build(dem_ctx *ctx, int resort)
     nl->own_nt = 0; /* new list, new thread blocks (force.c) */
     /* carry history over: a saved pair finds its particles by id and then its entry among the
      * few of the lower index's row (no sort, no search over all saved pairs) */
-    memset(nl->touch, 0, ne);
-    memset(nl->hist, 0, ne * DEM_HIST * sizeof *nl->hist);
+    if (ne) { /* an empty list may have no arrays yet (memset(NULL, ...) is undefined) */
+        memset(nl->touch, 0, ne);
+        memset(nl->hist, 0, ne * DEM_HIST * sizeof *nl->hist);
+    }
     for (size_t k = 0; k < nsaved; k++) {
         const saved_hist *f = &sv[k];
         if (f->a < 0 || f->b < 0 || (size_t)f->a >= ctx->id_cap || (size_t)f->b >= ctx->id_cap)
