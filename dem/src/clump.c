@@ -58,6 +58,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "blob.h"
 #include "dem_impl.h"
 
 /* ---- quaternions ---- */
@@ -806,81 +807,53 @@ void dem_clumps_free(dem_ctx *ctx)
  * wholesale; the store's clump[] is rebuilt from the bodies' member ids. */
 #define CL_MAGIC 0x504d4c43u /* "CLMP" */
 
-typedef struct {
-    unsigned char *p;
-    size_t n, cap;
-} wbuf;
-
-static void put(wbuf *w, const void *src, size_t len)
-{
-    if (w->p && w->n + len <= w->cap) memcpy(w->p + w->n, src, len);
-    w->n += len;
-}
-
 size_t dem_clumps_state_pack(const dem_ctx *ctx, void *buf, size_t cap)
 {
     const struct dem_clumps *C = ctx->cl;
     if (!C) return 0;
-    wbuf w = {buf, 0, cap};
+    dem_blob_w w = {buf, 0, cap};
     const uint32_t magic = CL_MAGIC, ver = 2;
     const int32_t nt = C->ntypes, ni = C->nins;
     const int64_t nb = C->nb;
-    put(&w, &magic, sizeof magic);
-    put(&w, &ver, sizeof ver);
-    put(&w, &nt, sizeof nt);
+    dem_blob_put(&w, &magic, sizeof magic);
+    dem_blob_put(&w, &ver, sizeof ver);
+    dem_blob_put(&w, &nt, sizeof nt);
     for (int k = 0; k < C->ntypes; k++) {
         const dem_clump_type_rec *T = &C->types[k];
         const int32_t n = T->n, mat = T->material;
-        put(&w, &n, sizeof n);
-        put(&w, &mat, sizeof mat);
-        put(&w, T->t, (size_t)T->n * sizeof T->t[0]);
-        put(&w, T->r, (size_t)T->n * sizeof T->r[0]);
+        dem_blob_put(&w, &n, sizeof n);
+        dem_blob_put(&w, &mat, sizeof mat);
+        dem_blob_put(&w, T->t, (size_t)T->n * sizeof T->t[0]);
+        dem_blob_put(&w, T->r, (size_t)T->n * sizeof T->r[0]);
     }
-    put(&w, &nb, sizeof nb);
+    dem_blob_put(&w, &nb, sizeof nb);
     for (long b = 0; b < C->nb; b++) {
         const dem_body *B = &C->b[b];
         const int32_t ty = B->type, al = B->alive;
         const uint64_t mo = B->mo;
-        put(&w, &ty, sizeof ty);
-        put(&w, &al, sizeof al);
-        put(&w, &B->id0, sizeof B->id0);
-        put(&w, &mo, sizeof mo);
-        put(&w, B->X, sizeof B->X);
-        put(&w, B->V, sizeof B->V);
-        put(&w, B->q, sizeof B->q);
-        put(&w, B->L, sizeof B->L);
-        put(&w, B->F, sizeof B->F);
-        put(&w, B->T, sizeof B->T);
+        dem_blob_put(&w, &ty, sizeof ty);
+        dem_blob_put(&w, &al, sizeof al);
+        dem_blob_put(&w, &B->id0, sizeof B->id0);
+        dem_blob_put(&w, &mo, sizeof mo);
+        dem_blob_put(&w, B->X, sizeof B->X);
+        dem_blob_put(&w, B->V, sizeof B->V);
+        dem_blob_put(&w, B->q, sizeof B->q);
+        dem_blob_put(&w, B->L, sizeof B->L);
+        dem_blob_put(&w, B->F, sizeof B->F);
+        dem_blob_put(&w, B->T, sizeof B->T);
     }
-    put(&w, &ni, sizeof ni);
+    dem_blob_put(&w, &ni, sizeof ni);
     for (int k = 0; k < C->nins; k++) { /* version 2: the schedules' state after placed */
         const dem_clump_ins *I = &C->ins[k];
         const int64_t pl = I->placed, fl = I->failed;
         const int32_t nt = I->next_type, dn = I->done;
-        put(&w, &pl, sizeof pl);
-        put(&w, &I->mass, sizeof I->mass);
-        put(&w, &fl, sizeof fl);
-        put(&w, &nt, sizeof nt);
-        put(&w, &dn, sizeof dn);
+        dem_blob_put(&w, &pl, sizeof pl);
+        dem_blob_put(&w, &I->mass, sizeof I->mass);
+        dem_blob_put(&w, &fl, sizeof fl);
+        dem_blob_put(&w, &nt, sizeof nt);
+        dem_blob_put(&w, &dn, sizeof dn);
     }
     return w.n;
-}
-
-typedef struct {
-    const unsigned char *p;
-    size_t n, at;
-    int bad;
-} rbuf;
-
-static void get(rbuf *r, void *dst, size_t len)
-{
-    if (r->bad || r->at + len > r->n) {
-        r->bad = 1;
-        memset(dst, 0, len);
-        return;
-    }
-    memcpy(dst, r->p + r->at, len);
-    r->at += len;
 }
 
 int dem_clumps_state_unpack(dem_ctx *ctx, const void *buf, size_t n)
@@ -896,12 +869,12 @@ int dem_clumps_state_unpack(dem_ctx *ctx, const void *buf, size_t n)
         return DEM_OK;
     }
     if (!C) return DEM_FAIL(ctx, DEM_E_INPUT, "restart has clumps, the case defines none");
-    rbuf r = {buf, n, 0, 0};
+    dem_blob_r r = {.p = buf, .len = n};
     uint32_t magic, ver;
     int32_t nt;
-    get(&r, &magic, sizeof magic);
-    get(&r, &ver, sizeof ver);
-    get(&r, &nt, sizeof nt);
+    dem_blob_get(&r, &magic, sizeof magic);
+    dem_blob_get(&r, &ver, sizeof ver);
+    dem_blob_get(&r, &nt, sizeof nt);
     if (r.bad || magic != CL_MAGIC || (ver != 1 && ver != 2))
         return DEM_FAIL(ctx, DEM_E_INPUT, "restart: clump state is not readable (magic %08x, "
                         "version %u)", magic, ver);
@@ -912,20 +885,20 @@ int dem_clumps_state_unpack(dem_ctx *ctx, const void *buf, size_t n)
         const dem_clump_type_rec *T = &C->types[k];
         int32_t m, mat;
         double t[DEM_CLUMP_MAX_MEMBERS][3], rr[DEM_CLUMP_MAX_MEMBERS];
-        get(&r, &m, sizeof m);
-        get(&r, &mat, sizeof mat);
+        dem_blob_get(&r, &m, sizeof m);
+        dem_blob_get(&r, &mat, sizeof mat);
         if (r.bad || m != T->n || mat != T->material)
             return DEM_FAIL(ctx, DEM_E_INPUT, "restart: clump type %d ('%s') differs from the "
                             "case (members %d vs %d)", k, T->name, (int)m, T->n);
-        get(&r, t, (size_t)m * sizeof t[0]);
-        get(&r, rr, (size_t)m * sizeof rr[0]);
+        dem_blob_get(&r, t, (size_t)m * sizeof t[0]);
+        dem_blob_get(&r, rr, (size_t)m * sizeof rr[0]);
         if (r.bad || memcmp(t, T->t, (size_t)m * sizeof t[0]) ||
             memcmp(rr, T->r, (size_t)m * sizeof rr[0]))
             return DEM_FAIL(ctx, DEM_E_INPUT, "restart: clump type %d ('%s'): member offsets "
                             "or radii differ from the case", k, T->name);
     }
     int64_t nb;
-    get(&r, &nb, sizeof nb);
+    dem_blob_get(&r, &nb, sizeof nb);
     if (r.bad || nb < 0 || (uint64_t)nb > ctx->p.n)
         return DEM_FAIL(ctx, DEM_E_INPUT, "restart: %lld clump bodies for %zu particles",
                         (long long)nb, ctx->p.n);
@@ -936,16 +909,16 @@ int dem_clumps_state_unpack(dem_ctx *ctx, const void *buf, size_t n)
         dem_body *B = &nbv[b];
         int32_t ty, al;
         uint64_t mo;
-        get(&r, &ty, sizeof ty);
-        get(&r, &al, sizeof al);
-        get(&r, &B->id0, sizeof B->id0);
-        get(&r, &mo, sizeof mo);
-        get(&r, B->X, sizeof B->X);
-        get(&r, B->V, sizeof B->V);
-        get(&r, B->q, sizeof B->q);
-        get(&r, B->L, sizeof B->L);
-        get(&r, B->F, sizeof B->F);
-        get(&r, B->T, sizeof B->T);
+        dem_blob_get(&r, &ty, sizeof ty);
+        dem_blob_get(&r, &al, sizeof al);
+        dem_blob_get(&r, &B->id0, sizeof B->id0);
+        dem_blob_get(&r, &mo, sizeof mo);
+        dem_blob_get(&r, B->X, sizeof B->X);
+        dem_blob_get(&r, B->V, sizeof B->V);
+        dem_blob_get(&r, B->q, sizeof B->q);
+        dem_blob_get(&r, B->L, sizeof B->L);
+        dem_blob_get(&r, B->F, sizeof B->F);
+        dem_blob_get(&r, B->T, sizeof B->T);
         if (r.bad || ty < 0 || ty >= nt || mo != nmem) {
             free(nbv);
             return DEM_FAIL(ctx, DEM_E_INPUT, "restart: clump body %lld is damaged", (long long)b);
@@ -965,7 +938,7 @@ int dem_clumps_state_unpack(dem_ctx *ctx, const void *buf, size_t n)
         }
     }
     int32_t ni;
-    get(&r, &ni, sizeof ni);
+    dem_blob_get(&r, &ni, sizeof ni);
     if (r.bad || ni != C->nins) {
         free(nbv);
         return DEM_FAIL(ctx, DEM_E_INPUT, "restart has %d clump inserters, the case %d",
@@ -983,22 +956,22 @@ int dem_clumps_state_unpack(dem_ctx *ctx, const void *buf, size_t n)
     }
     for (int k = 0; k < ni; k++) {
         ins_state *q = &ist[k];
-        get(&r, &q->placed, sizeof q->placed);
+        dem_blob_get(&r, &q->placed, sizeof q->placed);
         if (ver == 1) { /* all at once at init only: placed then */
             q->next_type = -1;
             q->done = 1;
             continue;
         }
-        get(&r, &q->mass, sizeof q->mass);
-        get(&r, &q->failed, sizeof q->failed);
-        get(&r, &q->next_type, sizeof q->next_type);
-        get(&r, &q->done, sizeof q->done);
+        dem_blob_get(&r, &q->mass, sizeof q->mass);
+        dem_blob_get(&r, &q->failed, sizeof q->failed);
+        dem_blob_get(&r, &q->next_type, sizeof q->next_type);
+        dem_blob_get(&r, &q->done, sizeof q->done);
         if (q->next_type < -1 || q->next_type >= nt) r.bad = 1;
     }
-    if (r.bad || r.at != n) {
+    if (r.bad || r.n != n) {
         free(nbv);
         free(ist);
-        return DEM_FAIL(ctx, DEM_E_INPUT, "restart: clump state has %zu bytes, %zu read", n, r.at);
+        return DEM_FAIL(ctx, DEM_E_INPUT, "restart: clump state has %zu bytes, %zu read", n, r.n);
     }
     /* apply */
     if (reserve_bodies(ctx, (long)nb, nmem)) {

@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "blob.h"
 #include "part/part_impl.h"
 
 static const char MAGIC[8] = {'D', 'E', 'M', 'P', 'A', 'R', 'T', 'S'};
@@ -13,68 +14,40 @@ static const char MAGIC[8] = {'D', 'E', 'M', 'P', 'A', 'R', 'T', 'S'};
  * still read. */
 enum { STATE_VERSION = 2 };
 
-typedef struct {
-    unsigned char *p;
-    size_t n, cap;
-} wbuf;
-
-static void put(wbuf *w, const void *src, size_t len)
-{
-    if (w->p && w->n + len <= w->cap) memcpy(w->p + w->n, src, len);
-    w->n += len;
-}
-
-typedef struct {
-    const unsigned char *p;
-    size_t n, len;
-    int bad;
-} rbuf;
-
-static void get(rbuf *r, void *dst, size_t len)
-{
-    if (r->bad || r->n + len > r->len) {
-        r->bad = 1;
-        memset(dst, 0, len);
-        return;
-    }
-    memcpy(dst, r->p + r->n, len);
-    r->n += len;
-}
-
-static void pack_into(const dem_ctx *ctx, wbuf *w)
+static void pack_into(const dem_ctx *ctx, dem_blob_w *w)
 {
     const struct dem_parts *P = ctx->parts;
     const uint32_t ver = STATE_VERSION;
     const int32_t n = P ? P->n : 0;
-    put(w, MAGIC, sizeof MAGIC);
-    put(w, &ver, sizeof ver);
-    put(w, &n, sizeof n);
+    dem_blob_put(w, MAGIC, sizeof MAGIC);
+    dem_blob_put(w, &ver, sizeof ver);
+    dem_blob_put(w, &n, sizeof n);
     for (int k = 0; k < n; k++) {
         const dem_part_rec *r = &P->p[k];
         const int32_t shape = r->shape;
         const uint64_t nt = r->nt;
-        put(w, &shape, sizeof shape);
-        put(w, &nt, sizeof nt);
-        put(w, r->pos, sizeof r->pos);
-        put(w, r->R, sizeof r->R);
-        put(w, r->v, sizeof r->v);
-        put(w, r->w, sizeof r->w);
-        put(w, r->tpoint, sizeof r->tpoint);
-        put(w, r->pos0, sizeof r->pos0);
-        put(w, r->R0, sizeof r->R0);
-        put(w, &r->plane_reach, sizeof r->plane_reach);
-        put(w, &r->smooth_angle, sizeof r->smooth_angle);
-        put(w, r->tri_shear, r->nt * sizeof *r->tri_shear);
-        put(w, r->tri_archard, r->nt * sizeof *r->tri_archard);
-        put(w, r->tri_imp, r->nt * sizeof *r->tri_imp);
+        dem_blob_put(w, &shape, sizeof shape);
+        dem_blob_put(w, &nt, sizeof nt);
+        dem_blob_put(w, r->pos, sizeof r->pos);
+        dem_blob_put(w, r->R, sizeof r->R);
+        dem_blob_put(w, r->v, sizeof r->v);
+        dem_blob_put(w, r->w, sizeof r->w);
+        dem_blob_put(w, r->tpoint, sizeof r->tpoint);
+        dem_blob_put(w, r->pos0, sizeof r->pos0);
+        dem_blob_put(w, r->R0, sizeof r->R0);
+        dem_blob_put(w, &r->plane_reach, sizeof r->plane_reach);
+        dem_blob_put(w, &r->smooth_angle, sizeof r->smooth_angle);
+        dem_blob_put(w, r->tri_shear, r->nt * sizeof *r->tri_shear);
+        dem_blob_put(w, r->tri_archard, r->nt * sizeof *r->tri_archard);
+        dem_blob_put(w, r->tri_imp, r->nt * sizeof *r->tri_imp);
         const int32_t wear = r->wear_W != NULL;
-        put(w, &wear, sizeof wear);
+        dem_blob_put(w, &wear, sizeof wear);
         if (wear) {
-            put(w, &r->wear_k, sizeof r->wear_k);
-            put(w, &r->wear_H, sizeof r->wear_H);
-            put(w, r->wear_W, r->nt * sizeof *r->wear_W);
-            put(w, r->wear_L, r->nt * sizeof *r->wear_L);
-            put(w, r->wear_J, r->nt * sizeof *r->wear_J);
+            dem_blob_put(w, &r->wear_k, sizeof r->wear_k);
+            dem_blob_put(w, &r->wear_H, sizeof r->wear_H);
+            dem_blob_put(w, r->wear_W, r->nt * sizeof *r->wear_W);
+            dem_blob_put(w, r->wear_L, r->nt * sizeof *r->wear_L);
+            dem_blob_put(w, r->wear_J, r->nt * sizeof *r->wear_J);
         }
     }
     /* histories: active slots of the candidate list, and any not yet attached (a restart
@@ -88,7 +61,7 @@ static void pack_into(const dem_ctx *ctx, wbuf *w)
         }
         nh += P->nstash;
     }
-    put(w, &nh, sizeof nh);
+    dem_blob_put(w, &nh, sizeof nh);
     if (!P) return;
     for (size_t e = 0; e < P->ncand; e++) {
         int any = 0;
@@ -100,29 +73,29 @@ static void pack_into(const dem_ctx *ctx, wbuf *w)
         st.part = P->c_part[e];
         memcpy(st.act, P->c_act + e * DEM_PSLOTS, DEM_PSLOTS);
         memcpy(st.slot, P->c_slot + e * DEM_PSLOTS * DEM_PSLOT_D, sizeof st.slot);
-        put(w, &st.id, sizeof st.id);
-        put(w, &st.part, sizeof st.part);
-        put(w, st.act, sizeof st.act);
-        put(w, st.slot, sizeof st.slot);
+        dem_blob_put(w, &st.id, sizeof st.id);
+        dem_blob_put(w, &st.part, sizeof st.part);
+        dem_blob_put(w, st.act, sizeof st.act);
+        dem_blob_put(w, st.slot, sizeof st.slot);
     }
     for (size_t k = 0; k < P->nstash; k++) {
         /* a stashed record holds only its active slots: write zeros for the others */
         dem_pstash st = P->stash[k];
         for (int s = 0; s < DEM_PSLOTS; s++)
             if (!st.act[s]) memset(st.slot + s * DEM_PSLOT_D, 0, DEM_PSLOT_D * sizeof(double));
-        put(w, &st.id, sizeof st.id);
-        put(w, &st.part, sizeof st.part);
-        put(w, st.act, sizeof st.act);
-        put(w, st.slot, sizeof st.slot);
+        dem_blob_put(w, &st.id, sizeof st.id);
+        dem_blob_put(w, &st.part, sizeof st.part);
+        dem_blob_put(w, st.act, sizeof st.act);
+        dem_blob_put(w, st.slot, sizeof st.slot);
     }
 }
 
 size_t dem_parts_state_pack(const dem_ctx *ctx, void *buf, size_t cap)
 {
-    wbuf sz = {0};
+    dem_blob_w sz = {0};
     pack_into(ctx, &sz);
     if (buf && cap >= sz.n) {
-        wbuf w = {.p = buf, .cap = cap};
+        dem_blob_w w = {.p = buf, .cap = cap};
         pack_into(ctx, &w);
     }
     return sz.n;
@@ -130,13 +103,13 @@ size_t dem_parts_state_pack(const dem_ctx *ctx, void *buf, size_t cap)
 
 int dem_parts_state_unpack(dem_ctx *ctx, const void *buf, size_t len)
 {
-    rbuf r = {.p = buf, .len = len};
+    dem_blob_r r = {.p = buf, .len = len};
     char magic[8];
     uint32_t ver;
     int32_t n;
-    get(&r, magic, sizeof magic);
-    get(&r, &ver, sizeof ver);
-    get(&r, &n, sizeof n);
+    dem_blob_get(&r, magic, sizeof magic);
+    dem_blob_get(&r, &ver, sizeof ver);
+    dem_blob_get(&r, &n, sizeof n);
     if (r.bad || memcmp(magic, MAGIC, sizeof MAGIC))
         return DEM_FAIL(ctx, DEM_E_INPUT, "part state: not a part state blob");
     if (ver != 1 && ver != STATE_VERSION)
@@ -148,7 +121,7 @@ int dem_parts_state_unpack(dem_ctx *ctx, const void *buf, size_t len)
     struct dem_parts *P = ctx->parts;
     if (!P) {
         uint64_t nh0 = 1;
-        get(&r, &nh0, sizeof nh0);
+        dem_blob_get(&r, &nh0, sizeof nh0);
         if (r.bad || nh0 != 0 || r.n != len)
             return DEM_FAIL(ctx, DEM_E_INPUT, "part state: malformed (no parts, %zu bytes)", len);
         return DEM_OK;
@@ -158,8 +131,8 @@ int dem_parts_state_unpack(dem_ctx *ctx, const void *buf, size_t len)
     for (int k = 0; k < n; k++) {
         int32_t shape;
         uint64_t nt;
-        get(&r, &shape, sizeof shape);
-        get(&r, &nt, sizeof nt);
+        dem_blob_get(&r, &shape, sizeof shape);
+        dem_blob_get(&r, &nt, sizeof nt);
         if (r.bad) break;
         if (shape != P->p[k].shape || nt != P->p[k].nt)
             return DEM_FAIL(ctx, DEM_E_INPUT,
@@ -169,14 +142,14 @@ int dem_parts_state_unpack(dem_ctx *ctx, const void *buf, size_t len)
         r.n += (3 * 5 + 9 * 2 + 2) * sizeof(double) /* 5 vectors, 2 matrices, 2 scalars */ + 3 * nt * sizeof(double);
         if (ver >= 2) {
             int32_t wear = 0;
-            get(&r, &wear, sizeof wear);
+            dem_blob_get(&r, &wear, sizeof wear);
             if (r.bad || (wear != 0 && wear != 1))
                 return DEM_FAIL(ctx, DEM_E_INPUT, "part state: part %d: truncated, or a bad wear flag", k);
             if (wear) {
                 /* A part that has wear in the file gets it here (the account is overwritten
                  * below); the case's own constants win when it set some. */
                 double kH[2];
-                get(&r, kH, sizeof kH);
+                dem_blob_get(&r, kH, sizeof kH);
                 if (r.bad || !(isfinite(kH[0]) && kH[0] >= 0 && isfinite(kH[1]) && kH[1] > 0))
                     return DEM_FAIL(ctx, DEM_E_INPUT, "part state: part %d: bad wear constants",
                                     k);
@@ -192,7 +165,7 @@ int dem_parts_state_unpack(dem_ctx *ctx, const void *buf, size_t len)
         }
     }
     uint64_t nh = 0;
-    get(&r, &nh, sizeof nh);
+    dem_blob_get(&r, &nh, sizeof nh);
     const size_t rec = sizeof(int64_t) + sizeof(int32_t) + DEM_PSLOTS +
                        DEM_PSLOTS * DEM_PSLOT_D * sizeof(double);
     if (r.bad || r.n > len || (len - r.n) / rec < nh || len - r.n != nh * rec)
@@ -204,28 +177,28 @@ int dem_parts_state_unpack(dem_ctx *ctx, const void *buf, size_t len)
         dem_part_rec *p = &P->p[k];
         int32_t shape;
         uint64_t nt;
-        get(&r, &shape, sizeof shape);
-        get(&r, &nt, sizeof nt);
-        get(&r, p->pos, sizeof p->pos);
-        get(&r, p->R, sizeof p->R);
-        get(&r, p->v, sizeof p->v);
-        get(&r, p->w, sizeof p->w);
-        get(&r, p->tpoint, sizeof p->tpoint);
-        get(&r, p->pos0, sizeof p->pos0);
-        get(&r, p->R0, sizeof p->R0);
-        get(&r, &p->plane_reach, sizeof p->plane_reach);
-        get(&r, &p->smooth_angle, sizeof p->smooth_angle);
-        get(&r, p->tri_shear, p->nt * sizeof *p->tri_shear);
-        get(&r, p->tri_archard, p->nt * sizeof *p->tri_archard);
-        get(&r, p->tri_imp, p->nt * sizeof *p->tri_imp);
+        dem_blob_get(&r, &shape, sizeof shape);
+        dem_blob_get(&r, &nt, sizeof nt);
+        dem_blob_get(&r, p->pos, sizeof p->pos);
+        dem_blob_get(&r, p->R, sizeof p->R);
+        dem_blob_get(&r, p->v, sizeof p->v);
+        dem_blob_get(&r, p->w, sizeof p->w);
+        dem_blob_get(&r, p->tpoint, sizeof p->tpoint);
+        dem_blob_get(&r, p->pos0, sizeof p->pos0);
+        dem_blob_get(&r, p->R0, sizeof p->R0);
+        dem_blob_get(&r, &p->plane_reach, sizeof p->plane_reach);
+        dem_blob_get(&r, &p->smooth_angle, sizeof p->smooth_angle);
+        dem_blob_get(&r, p->tri_shear, p->nt * sizeof *p->tri_shear);
+        dem_blob_get(&r, p->tri_archard, p->nt * sizeof *p->tri_archard);
+        dem_blob_get(&r, p->tri_imp, p->nt * sizeof *p->tri_imp);
         int32_t wear = 0;
-        if (ver >= 2) get(&r, &wear, sizeof wear);
+        if (ver >= 2) dem_blob_get(&r, &wear, sizeof wear);
         if (wear) { /* arrays allocated by the check above */
             double kH[2];
-            get(&r, kH, sizeof kH);
-            get(&r, p->wear_W, p->nt * sizeof *p->wear_W);
-            get(&r, p->wear_L, p->nt * sizeof *p->wear_L);
-            get(&r, p->wear_J, p->nt * sizeof *p->wear_J);
+            dem_blob_get(&r, kH, sizeof kH);
+            dem_blob_get(&r, p->wear_W, p->nt * sizeof *p->wear_W);
+            dem_blob_get(&r, p->wear_L, p->nt * sizeof *p->wear_L);
+            dem_blob_get(&r, p->wear_J, p->nt * sizeof *p->wear_J);
         } else if (p->wear_W) { /* the file has no account for it: it starts here, at zero */
             memset(p->wear_W, 0, p->nt * sizeof *p->wear_W);
             memset(p->wear_L, 0, p->nt * sizeof *p->wear_L);
@@ -234,13 +207,13 @@ int dem_parts_state_unpack(dem_ctx *ctx, const void *buf, size_t len)
         dem_part_sync_geom(p);
         if (p->shape == DEM_PART_TRIMESH) dem_mesh_join_flags(p);
     }
-    get(&r, &nh, sizeof nh);
+    dem_blob_get(&r, &nh, sizeof nh);
     for (uint64_t h = 0; h < nh; h++) {
         dem_pstash *st = &P->stash[h];
-        get(&r, &st->id, sizeof st->id);
-        get(&r, &st->part, sizeof st->part);
-        get(&r, st->act, sizeof st->act);
-        get(&r, st->slot, sizeof st->slot);
+        dem_blob_get(&r, &st->id, sizeof st->id);
+        dem_blob_get(&r, &st->part, sizeof st->part);
+        dem_blob_get(&r, st->act, sizeof st->act);
+        dem_blob_get(&r, st->slot, sizeof st->slot);
         for (int q = 0; q < DEM_PSLOTS; q++) st->sdist[q] = NAN; /* not in the file */
     }
     P->nstash = (size_t)nh;
