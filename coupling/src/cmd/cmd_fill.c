@@ -13,6 +13,7 @@
 #include <cpl/filling.h>
 #include <cpl/sim.h>
 #include <dem/dem.h>
+#include <dem/io.h>
 #include <drive/ctx.h>
 #include <mdl/elevator.h>
 
@@ -26,6 +27,7 @@ static void usage(void)
             "                    [--exchange-every M] [--frequency HZ] [--speed M_S]\n"
             "                    [--prescribed M_S] [--bulk-density KG_M3] [--zone FROM_M TO_M]\n"
             "                    [--heap M] [--fall-height M] [--measure-from S] [--circulate]\n"
+            "                    [--settle S] [--save-restart FILE] [--restart FILE]\n"
             "                    [--no-plots] [--quiet]\n"
             "  Runs the coupled case (as elevsim run) with the filling observer and writes\n"
             "  <prefix>_fill_passes.csv, _fill_force.csv, _fill_summary.json and PNG plots.\n"
@@ -34,13 +36,49 @@ static void usage(void)
             "  leg). --fall-height: h1 of eq 4.12 for the eq 4.11 direct-flow drag.\n"
             "  --circulate: particles leaving the domain (past the discharge chute) re-enter at\n"
             "  rest in the down shaft above the boot (x from drum radius + 0.08 m to the outer\n"
-            "  wall - 0.01 m, |y| < 0.07 m, z 0.05 .. 0.30 m), as the book's circulation runs.\n");
+            "  wall - 0.01 m, |y| < 0.07 m, z 0.05 .. 0.30 m), as the book's circulation runs.\n"
+            "  --settle, --save-restart, --restart: as elevsim run (a settled bed for scooping;\n"
+            "  the observer starts after them).\n");
+}
+
+/* The bed the observer starts from, as `elevsim run` makes it: a restart file (a settled bed),
+ * then settling with the machine parked, then the state saved. */
+static int bed_start(cpl_sim *sim, dem_ctx *d, const char *case_path, const char *restart_in,
+                     double settle, const char *restart_out, int quiet)
+{
+    if (restart_in) {
+        if (dem_io_restart_read(d, restart_in) || cpl_sim_rebase(sim)) {
+            fprintf(stderr, "elevsim fill: %s: restart %s: %s %s\n", case_path, restart_in,
+                    dem_ctx_errmsg(d), cpl_sim_errmsg(sim));
+            return 1;
+        }
+        if (!quiet)
+            fprintf(stderr, "elevsim fill: %zu particles from %s (DEM time %.4f s)\n",
+                    dem_particle_count(d), restart_in, dem_ctx_get_time(d));
+    }
+    if (settle > 0) {
+        double ke = 0;
+        const double c0 = cmd_wall_s();
+        if (cpl_sim_settle(sim, settle, &ke)) {
+            fprintf(stderr, "elevsim fill: %s: %s\n", case_path, cpl_sim_errmsg(sim));
+            return 1;
+        }
+        if (!quiet)
+            fprintf(stderr, "elevsim fill: settled %.3f s (machine parked) in %.0f s wall: "
+                    "particle kinetic energy %.3g J\n", settle, cmd_wall_s() - c0, ke);
+    }
+    if (restart_out && dem_io_restart_write(d, restart_out)) {
+        fprintf(stderr, "elevsim fill: %s: %s\n", restart_out, dem_ctx_errmsg(d));
+        return 1;
+    }
+    return 0;
 }
 
 int cmd_fill(int argc, char **argv)
 {
     const char *case_path = NULL, *out_prefix = NULL;
-    double duration = 0, obs_every = 1e-3, freq = 0, speed = -1, prescribed = -1;
+    double duration = 0, obs_every = 1e-3, freq = 0, speed = -1, prescribed = -1, settle = 0;
+    const char *restart_in = NULL, *restart_out = NULL;
     long every = 0;
     int plots = 1, quiet = 0, circulate = 0;
     cpl_filling_settings fs = cpl_filling_settings_default();
@@ -63,6 +101,9 @@ int cmd_fill(int argc, char **argv)
         else if (!strcmp(argv[i], "--measure-from") && i + 1 < argc)
             fs.measure_from_s = atof(argv[++i]);
         else if (!strcmp(argv[i], "--circulate")) circulate = 1;
+        else if (!strcmp(argv[i], "--settle") && i + 1 < argc) settle = atof(argv[++i]);
+        else if (!strcmp(argv[i], "--restart") && i + 1 < argc) restart_in = argv[++i];
+        else if (!strcmp(argv[i], "--save-restart") && i + 1 < argc) restart_out = argv[++i];
         else if (!strcmp(argv[i], "--no-plots")) plots = 0;
         else if (!strcmp(argv[i], "--quiet")) quiet = 1;
         else if (!strcmp(argv[i], "-h") || !strcmp(argv[i], "--help")) {
@@ -74,7 +115,7 @@ int cmd_fill(int argc, char **argv)
             return 2;
         }
     }
-    if (!case_path || duration < 0 || every < 0 || !(obs_every > 0)) {
+    if (!case_path || duration < 0 || every < 0 || !(obs_every > 0) || !(settle >= 0)) {
         usage();
         return 2;
     }
@@ -109,6 +150,12 @@ int cmd_fill(int argc, char **argv)
     if (!rc) rc = cpl_sim_init(sim);
     if (rc) {
         fprintf(stderr, "elevsim fill: %s: %s\n", case_path, cpl_sim_errmsg(sim));
+        cpl_sim_free(&sim);
+        mdl_elevator_case_close(&ec);
+        mdl_ctx_free(&m);
+        return 1;
+    }
+    if (bed_start(sim, d, case_path, restart_in, settle, restart_out, quiet)) {
         cpl_sim_free(&sim);
         mdl_elevator_case_close(&ec);
         mdl_ctx_free(&m);
