@@ -225,7 +225,8 @@ int dem_parts_forces(dem_ctx *ctx);        /* each step, after the pair forces *
  * dem_parts_forces is to do it all. dem_parts_cands_below: candidates of particles < i. */
 int dem_parts_begin_on_threads(dem_ctx *ctx, int nt);
 void dem_parts_eval_range(dem_ctx *ctx, size_t i0, size_t i1, int t);
-/* After all dem_parts_eval_range calls of the step, on one thread: the part loads (status of a
+/* After all dem_parts_eval_range calls of the step (each of which also sums its block's part
+ * loads), on one thread: those sums added in thread order into the part loads (status of a
  * stale candidate; dem_parts_forces then only books the energy terms). */
 int dem_parts_sum_on_thread(dem_ctx *ctx);
 size_t dem_parts_cands_below(const dem_ctx *ctx, size_t i);

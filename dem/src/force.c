@@ -550,8 +550,9 @@ int dem_forces_pairs(dem_ctx *ctx)
     /* The part contacts run in this region too, each thread for the particles of its block
      * (their forces go straight into the store), so that one cut balances both and each
      * particle's force is summed by one thread: own pairs, its part contacts, then the spills
-     * of lower threads. Thread 0 sums the part loads after the barrier; dem_parts_forces books
-     * their energy terms afterwards. */
+     * of lower threads. Each thread sums the part loads of its block's contacts (in
+     * dem_parts_eval_range), thread 0 adds those sums after the barrier; dem_parts_forces
+     * books their energy terms afterwards. */
     const int with_parts = dem_parts_begin_on_threads(ctx, nt);
     int parts_rc = DEM_OK;
     size_t spill_hi[256];
@@ -587,8 +588,8 @@ int dem_forces_pairs(dem_ctx *ctx)
         DEM_PH_ADD(tb, t, DEM_PH_WALL, ph_t);
 #pragma omp barrier
         DEM_PH_ADD(tb, t, DEM_PH_BAR, ph_t);
-        /* thread 0, which has no lower threads' spills to add, sums the part loads meanwhile
-         * (they read the evaluated contacts and positions, and write only part records) */
+        /* thread 0, which has no lower threads' spills to add, adds the threads' part-load
+         * sums meanwhile (in thread order; it writes only part records) */
         if (t == 0 && with_parts) parts_rc = dem_parts_sum_on_thread(ctx);
         /* add the spills of the lower threads into this block, in thread order */
         for (int q = 0; q < t; q++) {

@@ -34,7 +34,13 @@
  * region instead (dem_parts_begin_on_threads, dem_parts_eval_range): each thread takes the
  * candidates of the particles of its force block, so that one cut balances pairs and walls,
  * every particle's force is summed on one thread, and the step has one parallel region less.
- * The per-particle order (candidates in order) and the serial load pass are the same. */
+ * The per-particle order (candidates in order) is the same. There the part loads are summed on
+ * the threads too: each thread sums its block's contacts in candidate order into accumulators
+ * of its own (per part F and T, per touched triangle one record: dem_pscr), and after the pair
+ * loop's barrier one thread adds them in thread order (dem_parts_sum_on_thread; a few records
+ * per thread and part for planes). Deterministic for a given thread count; the loads differ
+ * from the serial pass's in the last bits (sums of partial sums), and this path needs as many
+ * particles as the threaded pair loop (force.c), so small runs keep the serial pass. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -327,6 +333,41 @@ static int ensure_scratch(struct dem_parts *P, int nthr, size_t max_nt)
     return DEM_OK;
 }
 
+/* The per-thread part-load sums (dem_pscr.pl, pn, rec, tmap) for the parts of now and
+ * DEM_PSLOTS contacts per candidate, on every scratch; the triangle map is cleared. Grows
+ * only (a rebuild with the same parts and no more candidates allocates nothing). */
+static int ensure_sums(struct dem_parts *P)
+{
+    if (grow_exact((void **)&P->tri_off, P->sum_np ? (size_t)P->sum_np + 1 : 0,
+                   (size_t)P->n + 1, sizeof *P->tri_off))
+        return DEM_E_NOMEM;
+    const size_t old_ntri = P->sum_np ? P->tri_off[P->sum_np] : 0;
+    P->tri_off[0] = 0;
+    for (int k = 0; k < P->n; k++) P->tri_off[k + 1] = P->tri_off[k] + P->p[k].nt;
+    const size_t ntri = P->tri_off[P->n];
+    /* records: one per (part, triangle) touched by the block, at most one per contact */
+    const size_t need_rec = DEM_PSLOTS * P->ncand < ntri ? DEM_PSLOTS * P->ncand : ntri;
+    for (int t = 0; t < P->nscr; t++) {
+        dem_pscr *w = &P->scr[t];
+        const size_t have_np = w->pl ? (size_t)P->sum_np : 0, have_tri = w->tmap ? old_ntri : 0;
+        if (!w->rec) w->cap_rec = 0;
+        /* geometric growth (up to all triangles): rebuilds rarely reallocate */
+        size_t cap_rec = w->cap_rec;
+        if (need_rec > cap_rec) cap_rec = need_rec > 2 * cap_rec || 2 * cap_rec > ntri ? need_rec
+                                                                                   : 2 * cap_rec;
+        if (grow_exact((void **)&w->pl, 6 * have_np, 6 * (size_t)P->n, sizeof *w->pl) ||
+            grow_exact((void **)&w->pn, have_np, (size_t)P->n, sizeof *w->pn) ||
+            grow_exact((void **)&w->tmap, have_tri, ntri, sizeof *w->tmap) ||
+            grow_exact((void **)&w->rec, w->cap_rec, cap_rec, sizeof *w->rec))
+            return DEM_E_NOMEM;
+        w->cap_rec = cap_rec;
+        for (size_t k = 0; k < ntri; k++) w->tmap[k] = -1;
+        w->nrec = 0;
+    }
+    P->sum_np = P->n;
+    return DEM_OK;
+}
+
 void dem_parts_scratch_free(struct dem_parts *P)
 {
     for (int t = 0; t < P->nscr; t++) {
@@ -336,11 +377,18 @@ void dem_parts_scratch_free(struct dem_parts *P)
         free(w->t);
         free(w->up);
         free(w->best);
+        free(w->pl);
+        free(w->pn);
+        free(w->rec);
+        free(w->tmap);
         if (w->sphere) dGeomDestroy(w->sphere);
     }
     free(P->scr);
     P->scr = NULL;
     P->nscr = 0;
+    free(P->tri_off);
+    P->tri_off = NULL;
+    P->sum_np = 0;
 }
 
 int dem_parts_rebuild(dem_ctx *ctx)
@@ -428,7 +476,7 @@ int dem_parts_rebuild(dem_ctx *ctx)
         for (int b = 0; b < ctx->nmat; b++)
             dem_hm_coef_of(dem_pair_of(ctx, a, b), (dem_hm_coef *)P->coef + a * DEM_MAX_MATERIALS + b);
     /* scratch and outputs for the step, per thread: no allocation until the next rebuild */
-    if (ensure_scratch(P, ctx->n_threads, max_nt))
+    if (ensure_scratch(P, ctx->n_threads, max_nt) || ensure_sums(P))
         return DEM_FAIL(ctx, DEM_E_NOMEM, "part contact scratch");
     if (P->ncand > P->cap_out || !P->out) { /* geometric growth: rebuilds rarely reallocate */
         const size_t nc = P->ncand > 2 * P->cap_out ? P->ncand : 2 * P->cap_out;
@@ -899,17 +947,78 @@ static void eval_block(struct dem_parts *P, dem_store *s, double dt, size_t e0, 
 int dem_parts_begin_on_threads(dem_ctx *ctx, int nt)
 {
     struct dem_parts *P = ctx->parts;
-    if (!P || P->n == 0 || P->nscr < nt) return 0;
+    /* the scratch and the load sums were sized at the rebuild (for the parts of then) */
+    if (!P || P->n == 0 || P->nscr < nt || P->sum_np != P->n) return 0;
     parts_prepare(P);
     P->on_pair_threads = 1;
+    P->sum_nt = nt;
     return 1;
+}
+
+/* The part loads of the evaluated candidates [e0, e1) into the thread's sums w (see dem_pscr):
+ * the operations of parts_sum, in candidate order, on per-thread accumulators. */
+static void sum_block(struct dem_parts *P, double dt, size_t e0, size_t e1, dem_pscr *w)
+{
+    for (size_t k = 0; k < w->nrec; k++) /* last step's triangles */
+        w->tmap[P->tri_off[w->rec[k].part] + w->rec[k].tri] = -1;
+    w->nrec = 0;
+    memset(w->pl, 0, 6 * (size_t)P->n * sizeof *w->pl);
+    memset(w->pn, 0, (size_t)P->n * sizeof *w->pn);
+    double diss = 0.0, Uel = 0.0, win = 0.0;
+    for (size_t e = e0; e < e1 && !w->fail; e++) {
+        const int ne = P->nout[e];
+        if (!ne) continue;
+        const int32_t part = P->c_part[e];
+        const dem_part_rec *r = &P->p[part];
+        double *pl = w->pl + 6 * part;
+        int32_t *tmap = w->tmap + P->tri_off[part];
+        const double *ce = P->out[e * DEM_PSLOTS].c;
+        const double rc[3] = {ce[0] - r->tpoint[0], ce[1] - r->tpoint[1], ce[2] - r->tpoint[2]};
+        for (int k = 0; k < ne; k++) {
+            const dem_pout *o = P->out + e * DEM_PSLOTS + k;
+            diss += o->diss;
+            Uel += o->U;
+            win += o->win;
+            double m1[3];
+            dem_cross(rc, o->F, m1);
+            for (int m = 0; m < 3; m++) {
+                pl[m] -= o->F[m];
+                pl[3 + m] -= m1[m] + o->Ti[m];
+            }
+            w->pn[part]++;
+            const uint32_t t = o->tri;
+            dem_ptri *q;
+            if (tmap[t] >= 0) {
+                q = w->rec + tmap[t];
+            } else {
+                if (w->nrec == w->cap_rec) { /* cannot happen: cap_rec >= contacts, triangles */
+                    w->fail = 1;
+                    w->bad = e;
+                    break;
+                }
+                tmap[t] = (int32_t)w->nrec;
+                q = w->rec + w->nrec++;
+                *q = (dem_ptri){.part = part, .tri = t};
+            }
+            q->fn += o->fn;
+            q->ft += o->ftm;
+            q->shear += o->ftm * o->vtm * dt;
+            q->archard += o->fn * o->vtm * dt;
+            q->imp += o->fn * dt;
+            q->slide += o->slide * dt;
+        }
+    }
+    w->diss = diss;
+    w->U = Uel;
+    w->win = win;
 }
 
 void dem_parts_eval_range(dem_ctx *ctx, size_t i0, size_t i1, int t)
 {
     struct dem_parts *P = ctx->parts;
-    eval_block(P, &ctx->p, ctx->dt, dem_parts_cands_below(ctx, i0),
-               dem_parts_cands_below(ctx, i1), &P->scr[t]);
+    const size_t e0 = dem_parts_cands_below(ctx, i0), e1 = dem_parts_cands_below(ctx, i1);
+    eval_block(P, &ctx->p, ctx->dt, e0, e1, &P->scr[t]);
+    sum_block(P, ctx->dt, e0, e1, &P->scr[t]);
 }
 
 /* The part loads of the evaluated candidates: sums in candidate order (particle, then part),
@@ -977,9 +1086,63 @@ static int parts_sum(dem_ctx *ctx)
 int dem_parts_sum_on_thread(dem_ctx *ctx)
 {
     struct dem_parts *P = ctx->parts;
-    const int rc = parts_sum(ctx);
     P->on_pair_threads = 2;
-    return rc;
+    P->sum_diss = P->sum_U = P->sum_win = 0.0;
+    for (int t = 0; t < P->nscr; t++)
+        if (P->scr[t].fail)
+            return DEM_FAIL(ctx, DEM_E_INTERNAL, "part candidate %zu is stale (particle %lld)",
+                            P->scr[t].bad, (long long)P->c_id[P->scr[t].bad]);
+    dem_diag_state *dg = P->diag.on ? &P->diag : NULL;
+    if (dg) { /* diagnostics only (no load): in candidate order, as parts_sum */
+        for (int k = 0; k < P->n && k < dg->cap_part_U; k++) dg->part_U[k] = 0;
+        for (size_t e = 0; e < P->ncand; e++)
+            if (P->nout[e])
+                part_diag(dg, ctx->t, P->c_id[e], P->c_part[e], P->out + e * DEM_PSLOTS,
+                          P->nout[e]);
+    }
+    /* the threads' sums in thread order (parts_prepare zeroed the loads): deterministic for
+     * a given thread count, though not the bits of parts_sum (the per-triangle and wear sums
+     * get each thread's total of the step, not each contact) */
+    double diss = 0.0, Uel = 0.0, win = 0.0;
+    for (int t = 0; t < P->sum_nt; t++) {
+        const dem_pscr *w = &P->scr[t];
+        diss += w->diss;
+        Uel += w->U;
+        win += w->win;
+        for (int k = 0; k < P->n; k++) {
+            if (!w->pn[k]) continue;
+            dem_part_rec *r = &P->p[k];
+            const double *pl = w->pl + 6 * k;
+            for (int m = 0; m < 3; m++) {
+                r->F[m] += pl[m];
+                r->T[m] += pl[3 + m];
+            }
+            r->ncontacts += w->pn[k];
+        }
+        for (size_t q = 0; q < w->nrec; q++) {
+            const dem_ptri *a = w->rec + q;
+            dem_part_rec *r = &P->p[a->part];
+            const uint32_t tr = a->tri;
+            if (r->tri_fn[tr] == 0 && r->tri_ft[tr] == 0 && P->ntouch < P->cap_touch) {
+                P->touch_part[P->ntouch] = a->part;
+                P->touch_tri[P->ntouch++] = tr;
+            }
+            r->tri_fn[tr] += a->fn;
+            r->tri_ft[tr] += a->ft;
+            r->tri_shear[tr] += a->shear;
+            r->tri_archard[tr] += a->archard;
+            r->tri_imp[tr] += a->imp;
+            if (r->wear_W) {
+                r->wear_W[tr] += a->slide;
+                r->wear_L[tr] += a->archard;
+                r->wear_J[tr] += a->imp;
+            }
+        }
+    }
+    P->sum_diss = diss;
+    P->sum_U = Uel;
+    P->sum_win = win;
+    return DEM_OK;
 }
 
 int dem_parts_forces(dem_ctx *ctx)

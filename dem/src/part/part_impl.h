@@ -91,8 +91,17 @@ typedef struct {
     unsigned char behind;   /* sheet: the centre is behind the side the contact began on */
     double c[3];            /* particle centre at evaluation: the part-load pass's torque arm
                              * without reading the store rows that the owning thread's kick
-                             * writes next (force.c: thread 0 sums the loads of all threads) */
+                             * writes next (the serial pass reads every thread's contacts) */
 } dem_pout;
+
+/* One thread's sums over its block for one triangle of one part (dem_parts_eval_range). */
+typedef struct {
+    int32_t part;
+    uint32_t tri;
+    double fn, ft;             /* sums of F_n and |F_t| [N] */
+    double shear, archard;     /* sums of |F_t| |v_t| dt [J] and F_n |v_t| dt [N m] */
+    double imp, slide;         /* sums of F_n dt [N s] and |F_t . v_t| dt [J] (wear) */
+} dem_ptri;
 
 /* Evaluation scratch of one thread: mesh patch finding (sized for the largest candidate
  * triangle count) and a query sphere for ODE's sphere-cylinder test. */
@@ -104,6 +113,17 @@ typedef struct {
     dGeomID sphere;
     int fail;            /* a stale candidate was met (index of it + 1 in bad) */
     size_t bad;
+    /* the part loads of the thread's block, summed in candidate order on the thread that
+     * evaluated them (dem_parts_eval_range) and added in thread order by
+     * dem_parts_sum_on_thread: per part F, T (pl: 6 per part) and contacts (pn); per touched
+     * triangle a record rec[0, nrec), found by tmap[P->tri_off[part] + triangle] (-1: none);
+     * the energy terms. Sized at the rebuild for sum_np parts (part_contact.c). */
+    double *pl;
+    long *pn;
+    dem_ptri *rec;
+    size_t nrec, cap_rec;
+    int32_t *tmap;
+    double diss, U, win;
 } dem_pscr;
 
 /* A candidate's saved history, keyed by particle id (rebuilds, restarts); at most one per
@@ -191,6 +211,11 @@ struct dem_parts {
      * energy terms wait in sum_* for dem_parts_forces to book (part_contact.c) */
     int on_pair_threads;
     double sum_diss, sum_U, sum_win;
+    /* the per-thread load sums (dem_pscr.pl ...): sized at the last rebuild for sum_np parts
+     * with tri_off[sum_np] triangles in all (tri_off[k]: the first of part k); sum_nt threads
+     * summed this step */
+    size_t *tri_off;
+    int sum_np, sum_nt;
 };
 
 /* part.c */
