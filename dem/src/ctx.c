@@ -175,6 +175,9 @@ int dem_ctx_set_radius_range(dem_ctx *ctx, double rmin, double rmax)
     return DEM_OK;
 }
 
+/* Also between steps after dem_ctx_init: the pair loop's per-thread buffers grow at the next
+ * step (force.c, ensure_tbuf), the part contacts' scratch at the next rebuild (until then
+ * dem_parts_forces evaluates them on the threads it has scratch for). */
 int dem_ctx_set_threads(dem_ctx *ctx, int n)
 {
     if (n < 1 || n > 256) return DEM_FAIL(ctx, DEM_E_INPUT, "threads = %d: must be 1..256", n);

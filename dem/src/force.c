@@ -408,10 +408,28 @@ static const dem_hm_coef *one_pair(const block_ctx *b, size_t i0, size_t i1)
     return d || m0 < 0 || m0 >= b->nmat ? NULL : b->coef + m0 * b->nmat + m0;
 }
 
-static int ensure_tbuf(dem_ctx *ctx)
+/* Spill buffers of nt threads for the store's n particles. dem_ctx_init sizes the per-thread
+ * arrays for the thread count of then; dem_ctx_set_threads may raise it afterwards, so they
+ * grow here (new threads' buffers are NULL with cap 0 until the loop below gives them all
+ * the same capacity). A failure leaves a consistent state (tb->n counts every pointer). */
+static int ensure_tbuf(dem_ctx *ctx, int nt)
 {
     dem_tbuf *tb = &ctx->tb;
     size_t n = ctx->p.n;
+    if (tb->n < nt) {
+        double **f = realloc(tb->f, (size_t)nt * sizeof *f);
+        if (!f) return DEM_E_NOMEM;
+        tb->f = f;
+        double *d = realloc(tb->dissip, (size_t)nt * sizeof *d);
+        if (!d) return DEM_E_NOMEM;
+        tb->dissip = d;
+        long *c = realloc(tb->contacts, (size_t)nt * sizeof *c);
+        if (!c) return DEM_E_NOMEM;
+        tb->contacts = c;
+        for (int t = tb->n; t < nt; t++) f[t] = NULL;
+        tb->n = nt;
+        tb->cap = 0; /* every buffer is (re)allocated to one capacity below */
+    }
     if (n <= tb->cap) return DEM_OK;
     size_t nc = tb->cap ? tb->cap : 1024;
     while (nc < n) nc *= 2;
@@ -543,7 +561,9 @@ int dem_forces_pairs(dem_ctx *ctx)
 #endif
         return DEM_OK;
     }
-    if (ensure_tbuf(ctx)) return DEM_FAIL(ctx, DEM_E_NOMEM, "thread force buffers");
+    if (ensure_tbuf(ctx, nt))
+        return DEM_FAIL(ctx, DEM_E_NOMEM, "thread force buffers (%d threads, %zu particles)", nt,
+                        n);
     dem_tbuf *tb = &ctx->tb;
     if (ctx->nl.own_nt != nt || ctx->nl.own_n != n) own_blocks(ctx, nt);
     const size_t *bounds = ctx->nl.own;
