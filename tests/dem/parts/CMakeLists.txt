@@ -13,3 +13,7 @@ elevsim_add_test(dem.parts.warm_step_with_part_contacts_allocates_nothing warm.c
 elevsim_add_test(dem.parts.wear_sliding_work_mu_m_g_distance_on_crossed_triangles_within_1pct wear.c)
 elevsim_add_test(dem.parts.part_contacts_bit_identical_on_1_and_2_threads threads.c)
 elevsim_add_test(dem.parts.threaded_part_loads_weight_coulomb_wear_and_deterministic loads_threads.c)
+# 2 threads: spinning OpenMP threads crawl on a loaded machine (26 s instead of 0.3 s at load
+# 4.6); passive waiting changes no result (as tests/dem/verification)
+set_tests_properties(dem.parts.threaded_part_loads_weight_coulomb_wear_and_deterministic PROPERTIES
+  ENVIRONMENT "ELEVSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR};ELEVSIM_BINARY_DIR=${PROJECT_BINARY_DIR};OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
