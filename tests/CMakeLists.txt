@@ -16,7 +16,9 @@ function(elevsim_add_test name src)
     set(T_TIMEOUT 300)
   endif()
   set_tests_properties(${name} PROPERTIES LABELS "${labels}" TIMEOUT ${T_TIMEOUT}
-    ENVIRONMENT "ELEVSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR};ELEVSIM_BINARY_DIR=${PROJECT_BINARY_DIR};OMP_NUM_THREADS=1")
+    ENVIRONMENT "ELEVSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR};ELEVSIM_BINARY_DIR=${PROJECT_BINARY_DIR};OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
+  # OMP_WAIT_POLICY=passive: a test that sets 2 threads itself spins at every barrier while the
+  # other thread waits for a core; on a loaded machine that made dem.energy 250 s instead of 0.7 s.
   # VALGRIND: the same test once more under memcheck (plain builds only; ASan and valgrind
   # do not mix). Any error or definite leak fails it.
   if(T_VALGRIND AND VALGRIND_EXE AND NOT ELEVSIM_SANITIZE)
@@ -25,7 +27,7 @@ function(elevsim_add_test name src)
               --quiet $<TARGET_FILE:${exe}> ${T_ARGS}
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     set_tests_properties(${name}.valgrind PROPERTIES LABELS "valgrind" TIMEOUT 600
-      ENVIRONMENT "ELEVSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR};ELEVSIM_BINARY_DIR=${PROJECT_BINARY_DIR};OMP_NUM_THREADS=1")
+      ENVIRONMENT "ELEVSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR};ELEVSIM_BINARY_DIR=${PROJECT_BINARY_DIR};OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
   endif()
 endfunction()
 find_program(VALGRIND_EXE valgrind)

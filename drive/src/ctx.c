@@ -304,6 +304,16 @@ int drive_set_head_load(drive_ctx *ctx, double torque_N_m)
     return DRIVE_OK;
 }
 
+int drive_set_drum_loads(drive_ctx *ctx, double head_N_m, double boot_N_m)
+{
+    if (!isfinite(head_N_m) || !isfinite(boot_N_m))
+        return DRIVE_FAIL(ctx, DRIVE_E_INPUT, "drum loads head %g, boot %g N m: must be finite",
+                          head_N_m, boot_N_m);
+    ctx->drum_load_N_m[0] = head_N_m;
+    ctx->drum_load_N_m[1] = boot_N_m;
+    return DRIVE_OK;
+}
+
 int drive_set_initial_speed(drive_ctx *ctx, double v_m_s)
 {
     if (ctx->initialised || !isfinite(v_m_s))

@@ -62,6 +62,7 @@ struct drive_ctx {
     double *sch_t, *sch_f;
     size_t sch_n;
     double head_load_N_m;
+    double drum_load_N_m[2]; /* drive_set_drum_loads: [0] head drum, [1] boot drum; > 0 brakes */
     double v_init;
     long max_steps;
     /* effects */

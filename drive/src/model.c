@@ -384,12 +384,15 @@ int drive_model_eval(drive_ctx *ctx, double t, const double *y, double *ydot, do
     } else
         drive_motor_eval(P, f, V, wm, &mp);
     double Jm = P->motor_inertia_kg_m2, Jh = P->head_inertia_kg_m2;
-    double A = (Jh * mp.torque_N_m + n * Jm * (tq_head - ctx->head_load_N_m)) / (Jh + n * n * Jm);
+    /* the resisting torques on the head shaft from outside: the analytic head load and the
+     * load on the head drum's surface (drive_set_drum_loads) */
+    const double Lh = ctx->head_load_N_m + ctx->drum_load_N_m[0];
+    double A = (Jh * mp.torque_N_m + n * Jm * (tq_head - Lh)) / (Jh + n * n * Jm);
     double B = 0, Lg = 0, Leff = 0;
     for (int it = 0; it < 20; it++) {
         es.gear_torque_N_m = A;
         effects_eval(ctx, &es, &eo);
-        B = tq_head - ctx->head_load_N_m + eo.head_torque_N_m;
+        B = tq_head - Lh + eo.head_torque_N_m;
         double hA = Jh * (mp.torque_N_m - A) - n * Jm * (n * (A - gear_loss(ctx, A, wm, eo.gear_loss_torque_N_m)) + B);
         double dA = 1e-7 * (1 + fabs(A));
         es.gear_torque_N_m = A + dA;
@@ -407,7 +410,7 @@ int drive_model_eval(drive_ctx *ctx, double t, const double *y, double *ydot, do
     effects_eval(ctx, &es, &eo);
     Lg = gear_loss(ctx, A, wm, 0);
     Leff = gear_loss(ctx, A, wm, eo.gear_loss_torque_N_m) - Lg;
-    B = tq_head - ctx->head_load_N_m + eo.head_torque_N_m;
+    B = tq_head - Lh + eo.head_torque_N_m;
     double wm_dot = (mp.torque_N_m - A) / Jm;
     double Tshaft = n * (A - Lg - Leff);
 
@@ -466,7 +469,7 @@ int drive_model_eval(drive_ctx *ctx, double t, const double *y, double *ydot, do
     if (ydot) {
         double *sd = ydot + ctx->off_s;
         sd[S_WM] = wm_dot;
-        sd[S_WB] = (tq_boot + eo.boot_torque_N_m) / P->boot_inertia_kg_m2;
+        sd[S_WB] = (tq_boot + eo.boot_torque_N_m - ctx->drum_load_N_m[1]) / P->boot_inertia_kg_m2;
         sd[S_U] = ud;
         sd[S_UD] = udd;
         sd[S_X] = r * wh;
@@ -475,7 +478,7 @@ int drive_model_eval(drive_ctx *ctx, double t, const double *y, double *ydot, do
     Pw[Q_MOTOR] = mp.loss_stator_W + mp.loss_rotor_W + mp.loss_iron_W;
     Pw[Q_GEAR] = Lg * wm;
     Pw[Q_EFF] += Leff * wm - eo.head_torque_N_m * wh - eo.boot_torque_N_m * wb;
-    Pw[Q_EXT] -= ctx->head_load_N_m * wh;
+    Pw[Q_EXT] -= Lh * wh + ctx->drum_load_N_m[1] * wb;
     if (q) memcpy(q, Pw, sizeof Pw);
     /* the energy flows are integrated with the state (not as CVODES quadratures, which cost one
      * more rhs evaluation per step) */

@@ -28,14 +28,14 @@ typedef struct {
     unsigned long seed;
 } fix_opts;
 
-static fix_opts fix_defaults(void)
+static inline fix_opts fix_defaults(void)
 {
     fix_opts o = {.f_Hz = 40, .v0_m_s = 0.79, .G_scale = 0.01, .n_particles = 60,
                   .fill_bucket = 12, .exchange_every = 1, .EA_scale = 1, .seed = 7};
     return o;
 }
 
-static int fix_drive(mdl_ctx *m, const fix_opts *o, drive_ctx **out)
+static inline int fix_drive(mdl_ctx *m, const fix_opts *o, drive_ctx **out)
 {
     char path[4096];
     drive_params p;
@@ -59,7 +59,7 @@ static int fix_drive(mdl_ctx *m, const fix_opts *o, drive_ctx **out)
 }
 
 /* Fill: spheres on a cubic lattice inside the cavity of bucket k at its initial pose. */
-static int fix_fill(dem_ctx *d, mdl_ctx *m, const fix_opts *o, int mat, const mdl_bucket *b)
+static inline int fix_fill(dem_ctx *d, mdl_ctx *m, const fix_opts *o, int mat, const mdl_bucket *b)
 {
     if (o->n_particles <= 0) return 0;
     drive_ctx *tmp = NULL;
@@ -96,7 +96,7 @@ static int fix_fill(dem_ctx *d, mdl_ctx *m, const fix_opts *o, int mat, const md
 }
 
 /* The coupled sim of the fixture. */
-static int fix_sim(const fix_opts *o, cpl_sim **out)
+static inline int fix_sim(const fix_opts *o, cpl_sim **out)
 {
     *out = NULL;
     mdl_ctx *m = NULL;

@@ -16,3 +16,4 @@ elevsim_add_test(drive.motor.dq_steady_state_matches_circuit_within_1pct motor_d
 elevsim_add_test(drive.belt.takeup_travel_gives_no_boot_slip_drag takeup_slip.c)
 elevsim_add_test(drive.solver.klu_workspace_fits_every_belt_size jac_sizes.c)
 elevsim_add_test(drive.bucket.pose_continuous_through_boot_with_takeup_travel bucket_pose_boot_exit.c)
+elevsim_add_test(drive.drums.boot_drum_load_reaches_head_shaft_through_belt drum_loads.c)

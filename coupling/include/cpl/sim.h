@@ -34,9 +34,15 @@ typedef struct {
     int borrow_dem;            /* 1: the caller keeps the dem ctx (e.g. a case owns it) */
     /* DEM parts of the boot and head drum (cylinders about y through the drum axes, the belt
      * on them), or -1. Each exchange turns them at the drive's drum speeds and moves the boot
-     * drum with the take-up travel. Their loads are not fed back to the drive (the drive has
-     * no boot-drum load input): their work on the particles is reported as drum_work_J. */
+     * drum with the take-up travel. The particles' torque on each drum part (the mean over the
+     * interval, as the bucket loads) is fed back to the drive as a resisting torque on that
+     * drum (drive_set_drum_loads): the drum parts stand for the belt on the drums, so a
+     * particle that the bucket lips drive along the wrap faster than the belt pushes the belt
+     * on. Their work on the particles is reported as drum_work_J. */
     int drum_part[2];
+    /* 1: do not feed the drum parts' loads to the drive (the coupling before 2026-12-13; the
+     * drive then never pays or gets their work, which enters the audit as an input). */
+    int drum_loads_reported_only;
     /* wear: 1 switches the Archard wear account (dem/wear.h) on for every bucket part with
      * these constants (default 0: no account, no cost) */
     int wear_buckets;
@@ -101,11 +107,12 @@ int cpl_sim_get_bucket_load(const cpl_sim *sim, int k, double F_N[3], double M_N
 int cpl_sim_get_bucket_impulse(const cpl_sim *sim, int k, double J_N_s[3], double H_N_m_s[3]);
 
 /* Energy audit since init [J]. The balance closes when
- *   electric_in + inserted + drum_work = d_stored_drive + d_stored_particles +
+ *   electric_in + inserted = d_stored_drive + d_stored_particles +
  *                            dissipated_drive + dissipated_dem + carried_out
- * The two sides meet through the buckets: the drive sees the held loads' work load_work, the
- * DEM the buckets' work bucket_work; their sum exchange_J is the coupling's own error and is
- * part of residual_J.
+ * The two sides meet through the buckets and the drums: the drive sees the held loads' work
+ * load_work, the DEM the buckets' and drums' work bucket_work + drum_work; their sum exchange_J
+ * is the coupling's own error and is part of residual_J. With drum_loads_reported_only (or a
+ * prescribed run) drum_work is not seen by the drive and is an input on the left instead.
  * `residual_J` is left minus right; `relative` is residual / electric_in. */
 typedef struct {
     double electric_in_J;
@@ -117,15 +124,16 @@ typedef struct {
     double carried_out_J;        /* kinetic + potential energy of particles that left the domain */
     double inserted_J;           /* kinetic + potential energy of particles inserted since init */
     double bucket_work_J;        /* work of the buckets on the particles (DEM side) */
-    double load_work_J;          /* work of the held bucket loads on the belt (drive side) */
-    double drum_work_J;          /* work of the drum parts on the particles (not seen by the
-                                    drive: an input on the DEM side of the balance) */
-    double exchange_J;           /* bucket_work + load_work: energy the staggered exchange
-                                    creates (> 0) or destroys; 0 for an exact exchange */
+    double load_work_J;          /* work of the held bucket and drum loads on the belt and
+                                    drums (drive side) */
+    double drum_work_J;          /* work of the drum parts on the particles (DEM side) */
+    double exchange_J;           /* bucket_work + drum_work + load_work: energy the staggered
+                                    exchange creates (> 0) or destroys; 0 for an exact one */
     double residual_J, relative;
     double exchange_correction_J; /* work of the exchange's energy correction (part of
                                      load_work): the error the staggered exchange would have
                                      made without it (sim.c, exchange_correct) */
+    int drum_work_is_input;       /* 1: drum_work was not fed to the drive (an input above) */
 } cpl_energy;
 int cpl_sim_get_energy(cpl_sim *sim, cpl_energy *out);
 

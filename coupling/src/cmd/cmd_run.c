@@ -35,7 +35,7 @@ static void usage(void)
             "usage: elevsim run <case.yaml> [--duration S] [--exchange-every M] [--out PREFIX]\n"
             "                   [--record-every S] [--frequency HZ] [--speed M_S] [--no-plots]\n"
             "                   [--quiet] [--settle S] [--save-restart FILE] [--restart FILE]\n"
-            "                   [--takeup-force N] [--sheet-flip]\n"
+            "                   [--takeup-force N] [--sheet-flip] [--no-drum-loads]\n"
             "  --settle S lets the particles settle for S s with the machine parked (buckets and\n"
             "  drums at rest, drive not advanced) before the coupled run; --save-restart writes\n"
             "  the settled DEM state (dem/io.h restart) and --restart starts from such a file\n"
@@ -43,6 +43,8 @@ static void usage(void)
             "  --takeup-force N overrides the machine's take-up force (coupled take-up sweep).\n"
             "  --sheet-flip: mesh contacts follow the closest point to either side of a sheet\n"
             "  (the contact before 2026-12-12, dem_part_set_sheet_side; for comparison only).\n"
+            "  --no-drum-loads: the particles' torques on the drum parts are not fed to the\n"
+            "  drive (the coupling before 2026-12-13; for comparison only).\n"
             "  --frequency and --speed override the case's drive.frequency_Hz and\n"
             "  drive.initial_speed_m_s (speed sweeps); --prescribed V runs the buckets on the\n"
             "  rigid path at V m/s without the drive (the DEM-alone reference).\n"
@@ -354,7 +356,7 @@ int cmd_run(int argc, char **argv)
            takeup = 0;
     const char *restart_in = NULL, *restart_out = NULL;
     long every = 0;
-    int plots = 1, quiet = 0, sheet_flip = 0;
+    int plots = 1, quiet = 0, sheet_flip = 0, no_drum_loads = 0;
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--duration") && i + 1 < argc) duration = atof(argv[++i]);
         else if (!strcmp(argv[i], "--exchange-every") && i + 1 < argc) every = atol(argv[++i]);
@@ -370,6 +372,7 @@ int cmd_run(int argc, char **argv)
         else if (!strcmp(argv[i], "--save-restart") && i + 1 < argc) restart_out = argv[++i];
         else if (!strcmp(argv[i], "--no-plots")) plots = 0;
         else if (!strcmp(argv[i], "--sheet-flip")) sheet_flip = 1;
+        else if (!strcmp(argv[i], "--no-drum-loads")) no_drum_loads = 1;
         else if (!strcmp(argv[i], "--quiet")) quiet = 1;
         else if (!strcmp(argv[i], "-h") || !strcmp(argv[i], "--help")) {
             usage();
@@ -409,6 +412,7 @@ int cmd_run(int argc, char **argv)
         return 1;
     }
     cpl_settings cs = cmd_case_cpl_settings(S);
+    cs.drum_loads_reported_only = no_drum_loads;
     if (every > 0) cs.exchange_every = (int)every;
     if (prescribed >= 0) cs.prescribed_speed_m_s = prescribed;
     dem_ctx *d = mdl_elevator_case_get_dem(ec);
@@ -642,15 +646,18 @@ int cmd_run(int argc, char **argv)
            "lower down leg %.4g N; eq 4.11 with the run's content %.4g kg per bucket and entry "
            "speed v_1 = %.3g m/s: %.4g N\n",
            S->feed_height_m + 0.30, Ffill, Fboot, mb, v1, F411);
-    printf("   energy audit [J]: electric in %.6g + inserted %.4g + drum work %.4g = "
+    printf("   energy audit [J]: electric in %.6g + inserted %.4g%s = "
            "d(stored drive) %.6g + "
            "d(stored particles) %.4g + dissipated drive %.6g + dissipated DEM %.4g + carried out "
-           "%.4g; residual %.3g J (%.3g %%); exchange error %.3g J of bucket work %.4g J (after the "
-           "exchange's energy correction, whose work was %.3g J)\n",
-           e.electric_in_J, e.inserted_J, e.drum_work_J, e.d_stored_drive_J,
+           "%.4g; residual %.3g J (%.3g %%); exchange error %.3g J of bucket work %.4g J and drum "
+           "work %.4g J (%s; after the exchange's energy correction, whose work was %.3g J)\n",
+           e.electric_in_J, e.inserted_J, e.drum_work_is_input ? " + drum work" : "",
+           e.d_stored_drive_J,
            e.d_stored_particles_J, e.dissipated_drive_J, e.dissipated_dem_J, e.carried_out_J,
-           e.residual_J,
-           100 * e.relative, e.exchange_J, e.bucket_work_J, e.exchange_correction_J);
+           e.residual_J, 100 * e.relative, e.exchange_J, e.bucket_work_J, e.drum_work_J,
+           e.drum_work_is_input ? "drum loads not fed to the drive: an input"
+                                : "drum loads fed to the drive",
+           e.exchange_correction_J);
     dem_diag_contacts dc;
     dem_diag_get_contacts(d, &dc);
     dem_energy de1;
@@ -731,11 +738,12 @@ int cmd_run(int argc, char **argv)
                 "\"d_stored_drive\": %.9g, \"d_stored_particles\": %.9g, \"dissipated_drive\": "
                 "%.9g, \"dissipated_dem\": %.9g, \"carried_out\": %.9g, \"bucket_work\": %.9g, "
                 "\"load_work\": %.9g, \"exchange\": %.9g, \"residual\": %.9g, \"relative\": "
-                "%.6g, \"exchange_correction\": %.9g},\n",
+                "%.6g, \"exchange_correction\": %.9g, \"drum_work_is_input\": %s},\n",
                 e.electric_in_J, e.inserted_J, e.drum_work_J, e.d_stored_drive_J,
                 e.d_stored_particles_J, e.dissipated_drive_J, e.dissipated_dem_J, e.carried_out_J,
                 e.bucket_work_J,
-                e.load_work_J, e.exchange_J, e.residual_J, e.relative, e.exchange_correction_J);
+                e.load_work_J, e.exchange_J, e.residual_J, e.relative, e.exchange_correction_J,
+                e.drum_work_is_input ? "true" : "false");
         fprintf(js, "  \"deepest_part_contact\": {\"overlap_R\": %.6g, \"part\": \"%s\", "
                 "\"sphere\": %lld, \"time_s\": %.9g, \"point_m\": [%.6g, %.6g, %.6g]},\n"
                 "  \"deepest_pair_contact\": {\"overlap_R\": %.6g, \"spheres\": [%lld, %lld], "

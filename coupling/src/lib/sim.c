@@ -45,6 +45,8 @@ struct cpl_sim {
     double inserted;          /* energy of particles inserted since init */
     double drum_work;         /* work of the drum parts on the particles */
     double drum_w[2];         /* drum angular velocities over the current interval */
+    double drum_acc[2];       /* sum over the interval's steps of the particles' torque about
+                                 each drum's axis (world y) */
     double drum_u, drum_next; /* take-up travel; next time the drive outputs are read */
     int64_t max_id;           /* largest particle id seen (new ids are larger) */
     size_t n_seen;            /* particle count after the last step */
@@ -377,8 +379,8 @@ static int exchange_correct(cpl_sim *sim, int nb, double T, double bw0)
 {
     drive_energy de;
     drive_get_energy(sim->drive, &de);
-    /* the error of the intervals completed on both sides: the DEM's bucket work before this
-     * interval (bw0) and the drive's load work so far (it has not run this one yet) */
+    /* the error of the intervals completed on both sides: the DEM's bucket (and fed drum) work
+     * before this interval (bw0) and the drive's load work so far (it has not run this one) */
     const double X = bw0 + de.external_J - sim->ext0;
     double wsum = 0;
     for (int k = 0; k < nb; k++) {
@@ -430,7 +432,10 @@ static int exchange(cpl_sim *sim, int m)
     if (!rc && drums_place(sim))
         return fail(sim, CPL_E_INPUT, "drums: %s", dem_ctx_errmsg(sim->dem));
     memset(sim->acc, 0, 6 * (size_t)sim->nb * sizeof *sim->acc);
-    const double bw0 = sim->bucket_work;
+    const int coupled = !(sim->s.prescribed_speed_m_s > 0);
+    const int drums_fed = coupled && !sim->s.drum_loads_reported_only;
+    sim->drum_acc[0] = sim->drum_acc[1] = 0;
+    const double bw0 = sim->bucket_work + (drums_fed ? sim->drum_work : 0);
     for (int i = 0; i < m && !rc; i++) {
         for (int k = 0; k < nb && !rc; k++) rc = bucket_place(sim, k, &bs[k], (i + 1) * dt);
         if (rc) break;
@@ -449,6 +454,7 @@ static int exchange(cpl_sim *sim, int m)
             double F[3], M[3];
             dem_part_get_load(sim->dem, sim->s.drum_part[k], F, M);
             sim->drum_work -= M[1] * sim->drum_w[k] * dt; /* the drum axle does not move */
+            sim->drum_acc[k] += M[1];
         }
         for (int k = 0; k < nb; k++) {
             double F[3], M[3];
@@ -465,7 +471,11 @@ static int exchange(cpl_sim *sim, int m)
     }
     if (rc) return fail(sim, CPL_E_UNSTABLE, "dem at t = %.6g s: %s", sim->t,
                         dem_ctx_errmsg(sim->dem));
-    const int coupled = !(sim->s.prescribed_speed_m_s > 0);
+    /* the drums turn about world +y at the drive's speeds (drums_place): the particles' power
+     * on drum k is M_y w, i.e. a resisting torque -M_y in the drive's sense; [0] is the boot
+     * part, the drive's order is head, boot */
+    if (drums_fed && drive_set_drum_loads(sim->drive, -sim->drum_acc[1] / m, -sim->drum_acc[0] / m))
+        return fail(sim, CPL_E_INPUT, "drive: %s", drive_ctx_errmsg(sim->drive));
     for (int k = 0; k < nb; k++)
         for (int q = 0; q < 6; q++) {
             sim->load[6 * k + q] = sim->acc[6 * k + q] / m;
@@ -610,8 +620,10 @@ int cpl_sim_get_energy(cpl_sim *sim, cpl_energy *e)
     e->drum_work_J = sim->drum_work;
     e->load_work_J = de.external_J - sim->ext0;
     e->exchange_correction_J = sim->corr_work;
-    e->exchange_J = e->bucket_work_J + e->load_work_J;
-    e->residual_J = e->electric_in_J + e->inserted_J + e->drum_work_J -
+    e->drum_work_is_input = sim->s.prescribed_speed_m_s > 0 || sim->s.drum_loads_reported_only;
+    const double drum_in = e->drum_work_is_input ? e->drum_work_J : 0;
+    e->exchange_J = e->bucket_work_J + e->load_work_J + (e->drum_work_J - drum_in);
+    e->residual_J = e->electric_in_J + e->inserted_J + drum_in -
                     (e->d_stored_drive_J + e->d_stored_particles_J + e->dissipated_drive_J +
                      e->dissipated_dem_J + e->carried_out_J);
     e->relative = e->electric_in_J != 0 ? e->residual_J / e->electric_in_J : 0.0;

@@ -72,6 +72,13 @@ int drive_set_schedule(drive_ctx *ctx, size_t n, const double *t_s, const double
 /* A constant resisting torque on the head shaft (N m, >= 0 brakes), e.g. an analytic material
  * load; held until changed. */
 int drive_set_head_load(drive_ctx *ctx, double torque_N_m);
+/* Resisting torques on the head and the boot drum about their axes (N m, > 0 brakes), from a
+ * load found outside the drive, e.g. the particles a DEM finds on the drums' surfaces (which
+ * stand for the belt wrapped on them); held until changed. The head one acts with the head
+ * load on the head shaft, the boot one on the boot drum's rotation (which the belt's wrap
+ * friction couples to the belt); their work is counted in drive_energy.external_J, as the
+ * bucket loads'. May be called at any time. DRIVE_OK or DRIVE_E_INPUT (not finite). */
+int drive_set_drum_loads(drive_ctx *ctx, double head_N_m, double boot_N_m);
 /* Start with the belt running at speed v_m_s and the motor at the matching speed (no start-up
  * transient); call before drive_ctx_init. Default 0 (at rest). */
 int drive_set_initial_speed(drive_ctx *ctx, double v_m_s);
