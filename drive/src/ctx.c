@@ -694,6 +694,18 @@ int drive_get_node(const drive_ctx *ctx, int i, double *s_m, double *v_m_s)
     return DRIVE_OK;
 }
 
+int drive_get_drum_state(const drive_ctx *ctx, double *w_head_rad_s, double *w_boot_rad_s,
+                         double *takeup_m)
+{
+    if (!ctx->initialised)
+        return drive_fail((drive_ctx *)ctx, DRIVE_E_INPUT, __func__, "drum state before init");
+    const double *sc = N_VGetArrayPointer(ctx->y) + ctx->off_s;
+    if (w_head_rad_s) *w_head_rad_s = sc[S_WM] / ctx->p.gear_ratio;
+    if (w_boot_rad_s) *w_boot_rad_s = sc[S_WB];
+    if (takeup_m) *takeup_m = sc[S_U];
+    return DRIVE_OK;
+}
+
 int drive_get_energy(drive_ctx *ctx, drive_energy *e)
 {
     if (!ctx->initialised) return DRIVE_FAIL(ctx, DRIVE_E_INPUT, "energy before drive_ctx_init");

@@ -47,7 +47,6 @@ struct cpl_sim {
     double drum_w[2];         /* drum angular velocities over the current interval */
     double drum_acc[2];       /* sum over the interval's steps of the particles' torque about
                                  each drum's axis (world y) */
-    double drum_u, drum_next; /* take-up travel; next time the drive outputs are read */
     int64_t max_id;           /* largest particle id seen (new ids are larger) */
     size_t n_seen;            /* particle count after the last step */
     double *s0;               /* prescribed mode: initial path coordinate of each bucket */
@@ -275,23 +274,17 @@ static void account_inserted(cpl_sim *sim)
 static int drums_place(cpl_sim *sim)
 {
     if (sim->s.drum_part[0] < 0 && sim->s.drum_part[1] < 0) return 0;
-    /* The full outputs cost a model evaluation: the drum speeds are taken from them only every
-     * millisecond (and the take-up travel, which moves slowly); in between the drums turn with
-     * the belt speed at node 0 (the belt sticks on the drums unless it slips). */
-    double wb = 0, wh = 0, u = sim->drum_u;
+    /* The drums turn at the drive's own drum speeds, read from its state every interval: the
+     * DEM books the drums' work with these, the drive the drum loads' work with its own, and
+     * with the drum loads fed back the two must agree (before, the drums turned with the belt
+     * speed at node 0 between millisecond reads of the outputs, and where the belt slipped or
+     * the boot drum crept the difference went into the exchange error). */
+    double wb = 0, wh = 0, u = 0;
     const double r = drive_get_params(sim->drive)->drum_radius_m;
     if (sim->s.prescribed_speed_m_s > 0) {
         wb = wh = sim->s.prescribed_speed_m_s / r;
-        u = 0;
-    } else if (sim->t >= sim->drum_next) {
-        drive_outputs o;
-        if (drive_get_outputs(sim->drive, &o)) return -1;
-        wb = o.boot_speed_rad_s, wh = o.head_speed_rad_s, u = sim->drum_u = o.takeup_travel_m;
-        sim->drum_next = sim->t + 1e-3;
-    } else {
-        double sn, vn;
-        if (drive_get_node(sim->drive, 0, &sn, &vn)) return -1;
-        wb = wh = vn / r;
+    } else if (drive_get_drum_state(sim->drive, &wh, &wb, &u)) {
+        return -1;
     }
     const double H = drive_get_params(sim->drive)->head_height_m;
     const double R[9] = {1, 0, 0, 0, 0, 1, 0, -1, 0}, v0[3] = {0, 0, 0};

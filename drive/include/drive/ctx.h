@@ -79,6 +79,12 @@ int drive_set_head_load(drive_ctx *ctx, double torque_N_m);
  * friction couples to the belt); their work is counted in drive_energy.external_J, as the
  * bucket loads'. May be called at any time. DRIVE_OK or DRIVE_E_INPUT (not finite). */
 int drive_set_drum_loads(drive_ctx *ctx, double head_N_m, double boot_N_m);
+/* The drums' angular velocities (rad/s, head = motor speed / gear ratio) and the take-up travel
+ * (m, positive down) of the present state, read from the state vector (no model evaluation:
+ * cheap enough for every DEM step). Any pointer may be NULL. DRIVE_OK, DRIVE_E_INPUT before
+ * init. */
+int drive_get_drum_state(const drive_ctx *ctx, double *w_head_rad_s, double *w_boot_rad_s,
+                         double *takeup_m);
 /* Start with the belt running at speed v_m_s and the motor at the matching speed (no start-up
  * transient); call before drive_ctx_init. Default 0 (at rest). */
 int drive_set_initial_speed(drive_ctx *ctx, double v_m_s);
