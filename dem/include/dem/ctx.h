@@ -51,7 +51,9 @@ int dem_ctx_set_skin(dem_ctx *ctx, double skin_m);
  * this widens the range for particles added later by the caller). */
 int dem_ctx_set_radius_range(dem_ctx *ctx, double r_min_m, double r_max_m);
 /* OpenMP threads for the force and integration loops (>= 1). Results are bit-identical for a
- * given seed and thread count. */
+ * given seed and thread count. May be called between steps, also after init (the per-thread
+ * buffers grow; the thread blocks are cut anew): a run stays deterministic for a given sequence
+ * of thread counts. */
 int dem_ctx_set_threads(dem_ctx *ctx, int n_threads);
 /* Seed of the context's RNG stream (insertion). */
 int dem_ctx_set_seed(dem_ctx *ctx, unsigned long seed);
