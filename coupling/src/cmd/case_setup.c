@@ -1,12 +1,16 @@
 /* case_setup.c: the coupled sim's parts as every subcommand builds them from an elevator case
  * (case_setup.h). */
 #include "case_setup.h"
+#include "cmd.h"
 
 #include <stdio.h>
 #include <string.h>
 
 #include <sys/stat.h>
 
+#include <cpl/wear_map.h>
+#include <dem/dem.h>
+#include <dem/io.h>
 #include <mdl/machine.h>
 
 cpl_settings cmd_case_cpl_settings(const mdl_elevator_settings *S)
@@ -66,4 +70,38 @@ void cmd_case_prefix(const mdl_elevator_settings *S, const char *out_prefix, cha
         *sl = 0;
         mkdir(dir, 0777); /* exists already: fine; other failures show at the first write */
     }
+}
+
+int cmd_case_bed(const char *cmd, const char *case_path, cpl_sim *sim, const char *restart_in,
+                 double settle_s, const char *restart_out, int quiet)
+{
+    dem_ctx *d = cpl_sim_get_dem(sim);
+    if (restart_in) {
+        if (dem_io_restart_read(d, restart_in) || cpl_sim_rebase(sim)) {
+            fprintf(stderr, "%s: %s: restart %s: %s %s\n", cmd, case_path, restart_in,
+                    dem_ctx_errmsg(d), cpl_sim_errmsg(sim));
+            return 1;
+        }
+        if (!quiet)
+            fprintf(stderr, "%s: %zu particles from %s (DEM time %.4f s)\n", cmd,
+                    dem_particle_count(d), restart_in, dem_ctx_get_time(d));
+    }
+    if (settle_s > 0) {
+        double ke = 0;
+        const double c0 = cmd_wall_s();
+        if (cpl_sim_settle(sim, settle_s, &ke)) {
+            fprintf(stderr, "%s: %s: %s\n", cmd, case_path, cpl_sim_errmsg(sim));
+            return 1;
+        }
+        if (!quiet)
+            fprintf(stderr, "%s: settled %.3f s (machine parked) in %.0f s wall: particle kinetic "
+                    "energy %.3g J\n", cmd, settle_s,
+                    cmd_wall_s() - c0, ke);
+        cpl_wear_reset_all(d); /* wear: the account counts the run, not the settling */
+    }
+    if (restart_out && dem_io_restart_write(d, restart_out)) {
+        fprintf(stderr, "%s: %s: %s\n", cmd, restart_out, dem_ctx_errmsg(d));
+        return 1;
+    }
+    return 0;
 }

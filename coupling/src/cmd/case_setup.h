@@ -22,6 +22,14 @@ int cmd_case_drive(const char *cmd, const char *case_path, mdl_ctx *m,
                    const mdl_elevator_settings *S, const drive_params *P, double f_Hz,
                    double v0_m_s, drive_ctx **out);
 
+/* The bed a coupled run starts from: the DEM state of restart_in (NULL: the case's own
+ * insertion) with the audit rebased on it, then settle_s of settling with the machine parked
+ * (0: none; the wear account then restarts: it counts the run), then the state written to
+ * restart_out (NULL: not). Progress on stderr unless quiet. 0, or 1 with
+ * "<cmd>: <case>: <why>" on stderr. */
+int cmd_case_bed(const char *cmd, const char *case_path, cpl_sim *sim, const char *restart_in,
+                 double settle_s, const char *restart_out, int quiet);
+
 /* The output prefix: out_prefix if given, else the case's run.output_prefix, else its name;
  * the directory of the prefix (one level, e.g. out/) is made when missing. */
 void cmd_case_prefix(const mdl_elevator_settings *S, const char *out_prefix, char *prefix,

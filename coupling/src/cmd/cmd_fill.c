@@ -13,7 +13,6 @@
 #include <cpl/filling.h>
 #include <cpl/sim.h>
 #include <dem/dem.h>
-#include <dem/io.h>
 #include <drive/ctx.h>
 #include <mdl/elevator.h>
 
@@ -39,39 +38,6 @@ static void usage(void)
             "  wall - 0.01 m, |y| < 0.07 m, z 0.05 .. 0.30 m), as the book's circulation runs.\n"
             "  --settle, --save-restart, --restart: as elevsim run (a settled bed for scooping;\n"
             "  the observer starts after them).\n");
-}
-
-/* The bed the observer starts from, as `elevsim run` makes it: a restart file (a settled bed),
- * then settling with the machine parked, then the state saved. */
-static int bed_start(cpl_sim *sim, dem_ctx *d, const char *case_path, const char *restart_in,
-                     double settle, const char *restart_out, int quiet)
-{
-    if (restart_in) {
-        if (dem_io_restart_read(d, restart_in) || cpl_sim_rebase(sim)) {
-            fprintf(stderr, "elevsim fill: %s: restart %s: %s %s\n", case_path, restart_in,
-                    dem_ctx_errmsg(d), cpl_sim_errmsg(sim));
-            return 1;
-        }
-        if (!quiet)
-            fprintf(stderr, "elevsim fill: %zu particles from %s (DEM time %.4f s)\n",
-                    dem_particle_count(d), restart_in, dem_ctx_get_time(d));
-    }
-    if (settle > 0) {
-        double ke = 0;
-        const double c0 = cmd_wall_s();
-        if (cpl_sim_settle(sim, settle, &ke)) {
-            fprintf(stderr, "elevsim fill: %s: %s\n", case_path, cpl_sim_errmsg(sim));
-            return 1;
-        }
-        if (!quiet)
-            fprintf(stderr, "elevsim fill: settled %.3f s (machine parked) in %.0f s wall: "
-                    "particle kinetic energy %.3g J\n", settle, cmd_wall_s() - c0, ke);
-    }
-    if (restart_out && dem_io_restart_write(d, restart_out)) {
-        fprintf(stderr, "elevsim fill: %s: %s\n", restart_out, dem_ctx_errmsg(d));
-        return 1;
-    }
-    return 0;
 }
 
 int cmd_fill(int argc, char **argv)
@@ -155,7 +121,7 @@ int cmd_fill(int argc, char **argv)
         mdl_ctx_free(&m);
         return 1;
     }
-    if (bed_start(sim, d, case_path, restart_in, settle, restart_out, quiet)) {
+    if (cmd_case_bed("elevsim fill", case_path, sim, restart_in, settle, restart_out, quiet)) {
         cpl_sim_free(&sim);
         mdl_elevator_case_close(&ec);
         mdl_ctx_free(&m);

@@ -432,30 +432,8 @@ int cmd_run(int argc, char **argv)
         if (!dem_part_get_shape(d0, k, &shape) && shape == DEM_PART_TRIMESH)
             dem_part_set_sheet_side(d0, k, 0);
     }
-    if (restart_in) {
-        if (dem_io_restart_read(d0, restart_in) || cpl_sim_rebase(sim)) {
-            fprintf(stderr, "elevsim run: %s: restart %s: %s %s\n", case_path, restart_in,
-                    dem_ctx_errmsg(d0), cpl_sim_errmsg(sim));
-            rc = 1;
-        } else if (!quiet)
-            fprintf(stderr, "elevsim run: %zu particles from %s (DEM time %.4f s)\n",
-                    dem_particle_count(d0), restart_in, dem_ctx_get_time(d0));
-    }
-    if (!rc && settle > 0) {
-        double ke = 0;
-        const double c0 = cmd_wall_s();
-        if (cpl_sim_settle(sim, settle, &ke)) {
-            fprintf(stderr, "elevsim run: %s: %s\n", case_path, cpl_sim_errmsg(sim));
-            rc = 1;
-        } else if (!quiet)
-            fprintf(stderr, "elevsim run: settled %.3f s (machine parked) in %.0f s wall: "
-                    "particle kinetic energy %.3g J\n", settle, cmd_wall_s() - c0, ke);
-        if (!rc) cpl_wear_reset_all(d0); /* wear: the account counts the run, not the settling */
-    }
-    if (!rc && restart_out && dem_io_restart_write(d0, restart_out)) {
-        fprintf(stderr, "elevsim run: %s: %s\n", restart_out, dem_ctx_errmsg(d0));
+    if (!rc && cmd_case_bed("elevsim run", case_path, sim, restart_in, settle, restart_out, quiet))
         rc = 1;
-    }
     dem_io_snap *snap = NULL;
     cpl_geom_out *geo = NULL;
     const double snap_every = S->run->snapshot_every_s;
