@@ -1021,6 +1021,37 @@ void dem_parts_eval_range(dem_ctx *ctx, size_t i0, size_t i1, int t)
     sum_block(P, ctx->dt, e0, e1, &P->scr[t]);
 }
 
+/* The first thread scratch whose evaluation met a stale candidate, or -1. */
+static int stale_scratch(const struct dem_parts *P)
+{
+    for (int t = 0; t < P->nscr; t++)
+        if (P->scr[t].fail) return t;
+    return -1;
+}
+
+/* Book one triangle's share of a step on part `part` (the per-triangle sums and, when the part
+ * keeps a wear account, its energy-form terms), listing the triangle as touched when this is
+ * its first load of the step. Both summing paths use it, per contact or per thread total. */
+static void tri_book(struct dem_parts *P, int32_t part, uint32_t t, double fn, double ft,
+                     double shear, double archard, double imp, double slide)
+{
+    dem_part_rec *r = &P->p[part];
+    if (r->tri_fn[t] == 0 && r->tri_ft[t] == 0 && P->ntouch < P->cap_touch) {
+        P->touch_part[P->ntouch] = part;
+        P->touch_tri[P->ntouch++] = t;
+    }
+    r->tri_fn[t] += fn;
+    r->tri_ft[t] += ft;
+    r->tri_shear[t] += shear;
+    r->tri_archard[t] += archard;
+    r->tri_imp[t] += imp;
+    if (r->wear_W) {
+        r->wear_W[t] += slide;
+        r->wear_L[t] += archard;
+        r->wear_J[t] += imp;
+    }
+}
+
 /* The part loads of the evaluated candidates: sums in candidate order (particle, then part),
  * so independent of the threads that evaluated them. The energy terms go to P->sum_*. */
 static int parts_sum(dem_ctx *ctx)
@@ -1029,10 +1060,10 @@ static int parts_sum(dem_ctx *ctx)
     const double dt = ctx->dt;
     const size_t nc = P->ncand;
     P->sum_diss = P->sum_U = P->sum_win = 0.0;
-    for (int t = 0; t < P->nscr; t++)
-        if (P->scr[t].fail)
-            return DEM_FAIL(ctx, DEM_E_INTERNAL, "part candidate %zu is stale (particle %lld)",
-                            P->scr[t].bad, (long long)P->c_id[P->scr[t].bad]);
+    const int bad = stale_scratch(P);
+    if (bad >= 0)
+        return DEM_FAIL(ctx, DEM_E_INTERNAL, "part candidate %zu is stale (particle %lld)",
+                        P->scr[bad].bad, (long long)P->c_id[P->scr[bad].bad]);
     /* part loads: sums in candidate order */
     double diss = 0.0, Uel = 0.0, win = 0.0;
     dem_diag_state *dg = P->diag.on ? &P->diag : NULL;
@@ -1059,21 +1090,8 @@ static int parts_sum(dem_ctx *ctx)
                 r->T[m] -= m1[m] + o->Ti[m];
             }
             r->ncontacts++;
-            const uint32_t t = o->tri;
-            if (r->tri_fn[t] == 0 && r->tri_ft[t] == 0 && P->ntouch < P->cap_touch) {
-                P->touch_part[P->ntouch] = P->c_part[e];
-                P->touch_tri[P->ntouch++] = t;
-            }
-            r->tri_fn[t] += o->fn;
-            r->tri_ft[t] += o->ftm;
-            r->tri_shear[t] += o->ftm * o->vtm * dt;
-            r->tri_archard[t] += o->fn * o->vtm * dt;
-            r->tri_imp[t] += o->fn * dt;
-            if (r->wear_W) {
-                r->wear_W[t] += o->slide * dt;
-                r->wear_L[t] += o->fn * o->vtm * dt;
-                r->wear_J[t] += o->fn * dt;
-            }
+            tri_book(P, P->c_part[e], o->tri, o->fn, o->ftm, o->ftm * o->vtm * dt,
+                     o->fn * o->vtm * dt, o->fn * dt, o->slide * dt);
         }
     }
     P->sum_diss = diss;
@@ -1088,10 +1106,10 @@ int dem_parts_sum_on_thread(dem_ctx *ctx)
     struct dem_parts *P = ctx->parts;
     P->on_pair_threads = 2;
     P->sum_diss = P->sum_U = P->sum_win = 0.0;
-    for (int t = 0; t < P->nscr; t++)
-        if (P->scr[t].fail)
-            return DEM_FAIL(ctx, DEM_E_INTERNAL, "part candidate %zu is stale (particle %lld)",
-                            P->scr[t].bad, (long long)P->c_id[P->scr[t].bad]);
+    const int bad = stale_scratch(P);
+    if (bad >= 0)
+        return DEM_FAIL(ctx, DEM_E_INTERNAL, "part candidate %zu is stale (particle %lld)",
+                        P->scr[bad].bad, (long long)P->c_id[P->scr[bad].bad]);
     dem_diag_state *dg = P->diag.on ? &P->diag : NULL;
     if (dg) { /* diagnostics only (no load): in candidate order, as parts_sum */
         for (int k = 0; k < P->n && k < dg->cap_part_U; k++) dg->part_U[k] = 0;
@@ -1121,22 +1139,7 @@ int dem_parts_sum_on_thread(dem_ctx *ctx)
         }
         for (size_t q = 0; q < w->nrec; q++) {
             const dem_ptri *a = w->rec + q;
-            dem_part_rec *r = &P->p[a->part];
-            const uint32_t tr = a->tri;
-            if (r->tri_fn[tr] == 0 && r->tri_ft[tr] == 0 && P->ntouch < P->cap_touch) {
-                P->touch_part[P->ntouch] = a->part;
-                P->touch_tri[P->ntouch++] = tr;
-            }
-            r->tri_fn[tr] += a->fn;
-            r->tri_ft[tr] += a->ft;
-            r->tri_shear[tr] += a->shear;
-            r->tri_archard[tr] += a->archard;
-            r->tri_imp[tr] += a->imp;
-            if (r->wear_W) {
-                r->wear_W[tr] += a->slide;
-                r->wear_L[tr] += a->archard;
-                r->wear_J[tr] += a->imp;
-            }
+            tri_book(P, a->part, a->tri, a->fn, a->ft, a->shear, a->archard, a->imp, a->slide);
         }
     }
     P->sum_diss = diss;
