@@ -24,6 +24,7 @@
 #include <string.h>
 
 #include "check.h"
+#include "dem_mats.h"
 
 #define NX 6
 #define NZ 8
@@ -47,13 +48,8 @@ static double mech(const dem_ctx *ctx, double *diss)
 /* Run the pile with threads[k] for steps[k] steps, k < nsched (threads[0] set before init). */
 static void run(const int *threads, const long *steps, int nsched, result *out)
 {
-    dem_ctx *ctx;
-    dem_ctx_create(&ctx);
-    dem_material m = {.name = "abs", .density_kg_m3 = 1780, .G_Pa = 8.89e8, .nu = 0.35};
-    dem_material w = {.name = "steel", .density_kg_m3 = 7850, .E_Pa = 2.1e11, .nu = 0.3};
     int a, b;
-    dem_material_add(ctx, &m, &a);
-    dem_material_add(ctx, &w, &b);
+    dem_ctx *ctx = test_ctx_abs_steel(&a, &b);
     dem_pair p = dem_pair_default();
     p.restitution = 0.5;
     p.mu_s = 0.4;

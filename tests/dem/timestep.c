@@ -6,14 +6,12 @@
 #include <stdio.h>
 
 #include "check.h"
+#include "dem_mats.h"
 
 static dem_ctx *abs_bed(void)
 {
-    dem_ctx *ctx;
-    dem_ctx_create(&ctx);
-    dem_material m = {.name = "abs", .density_kg_m3 = 1780, .G_Pa = 8.89e8, .nu = 0.35};
     int id;
-    dem_material_add(ctx, &m, &id);
+    dem_ctx *ctx = test_ctx_abs(&id);
     dem_pair p = dem_pair_default();
     dem_pair_set(ctx, id, id, &p);
     dem_particle a = {.x_m = {0, 0, 0}, .radius_m = 0.003};

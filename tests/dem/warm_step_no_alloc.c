@@ -7,6 +7,7 @@
 #include <stdio.h>
 
 #include "check.h"
+#include "dem_mats.h"
 
 static size_t heap_in_use(void)
 {
@@ -16,11 +17,8 @@ static size_t heap_in_use(void)
 
 int main(void)
 {
-    dem_ctx *ctx;
-    dem_ctx_create(&ctx);
-    dem_material m = {.name = "abs", .density_kg_m3 = 1780, .G_Pa = 8.89e8, .nu = 0.35};
     int id;
-    dem_material_add(ctx, &m, &id);
+    dem_ctx *ctx = test_ctx_abs(&id);
     dem_pair p = dem_pair_default();
     p.restitution = 0.3;
     dem_pair_set(ctx, id, id, &p);

@@ -14,16 +14,12 @@
 #include <stdio.h>
 
 #include "check.h"
+#include "dem_mats.h"
 
 int main(void)
 {
-    dem_ctx *ctx;
-    dem_ctx_create(&ctx);
-    dem_material m = {.name = "abs", .density_kg_m3 = 1780, .G_Pa = 8.89e8, .nu = 0.35};
-    dem_material w = {.name = "steel", .density_kg_m3 = 7850, .E_Pa = 2.1e11, .nu = 0.3};
     int a, b;
-    dem_material_add(ctx, &m, &a);
-    dem_material_add(ctx, &w, &b);
+    dem_ctx *ctx = test_ctx_abs_steel(&a, &b);
     dem_pair p = dem_pair_default();
     p.restitution = 0.3;
     p.mu_s = 0.5;

@@ -23,6 +23,7 @@
 #include <stdio.h>
 
 #include "check.h"
+#include "dem_mats.h"
 
 /* Restitution of x'' = -x^1.5 - c x^0.25 x' from x = 0, x' = 1 (the force clipped at 0, as the
  * law's: the contact ends when the force vanishes or the overlap closes). */
@@ -48,15 +49,10 @@ static double restitution_1dof(double c)
  * -Vz(after)/Vz(before) and the largest |w| seen. */
 static double drop(int members, double *wmax)
 {
-    dem_ctx *ctx;
-    dem_ctx_create(&ctx);
+    int a, b;
+    dem_ctx *ctx = test_ctx_abs_steel(&a, &b);
     const double g0[3] = {0, 0, 0};
     dem_ctx_set_gravity(ctx, g0);
-    dem_material m = {.name = "abs", .density_kg_m3 = 1780, .G_Pa = 8.89e8, .nu = 0.35};
-    dem_material w = {.name = "steel", .density_kg_m3 = 7850, .E_Pa = 2.1e11, .nu = 0.3};
-    int a, b;
-    dem_material_add(ctx, &m, &a);
-    dem_material_add(ctx, &w, &b);
     dem_pair p = dem_pair_default();
     p.restitution = 0.5;
     p.mu_s = 0.5;

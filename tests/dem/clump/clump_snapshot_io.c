@@ -13,15 +13,13 @@
 #include <sys/stat.h>
 
 #include "check.h"
+#include "dem_mats.h"
 #include "../io/h5read_io.h"
 
 static dem_ctx *setup(int with_clumps)
 {
-    dem_ctx *ctx;
-    dem_ctx_create(&ctx);
-    dem_material m = {.name = "abs", .density_kg_m3 = 1780, .G_Pa = 8.89e8, .nu = 0.35};
     int id;
-    dem_material_add(ctx, &m, &id);
+    dem_ctx *ctx = test_ctx_abs(&id);
     dem_pair p = dem_pair_default();
     p.restitution = 0.5;
     dem_pair_set(ctx, id, id, &p);
