@@ -41,6 +41,25 @@ static inline drive_ctx *dt_create(const drive_params *p)
     return c;
 }
 
+/* The empty drive of p with every effect off, started at the synchronous speed of f_Hz and
+ * held there (the steady-running checks); exits the test on failure. */
+static inline drive_ctx *dt_empty_at_sync(const drive_params *p, double f_Hz)
+{
+    drive_ctx *c = NULL;
+    int rc = drive_ctx_create(p, &c);
+    for (const drive_effect_type *const *t = drive_effect_types(); !rc && *t; t++)
+        drive_set_effect(c, (*t)->name, 0);
+    const double n_sync = 60 * f_Hz / (p->motor_poles / 2.0) / p->gear_ratio;
+    const double ts[1] = {0}, fs[1] = {f_Hz};
+    if (!rc) rc = drive_set_initial_speed(c, n_sync / 60 * 2 * M_PI * p->drum_radius_m) ||
+                  drive_ctx_init(c) || drive_set_schedule(c, 1, ts, fs);
+    if (rc) {
+        fprintf(stderr, "drive at %g Hz: %s\n", f_Hz, c ? drive_ctx_errmsg(c) : "out of memory");
+        exit(1);
+    }
+    return c;
+}
+
 static inline void dt_advance(drive_ctx *c, double t)
 {
     if (drive_advance_to(c, t)) {

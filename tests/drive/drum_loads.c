@@ -29,15 +29,8 @@ static int run(double head_load, double head_drum, double boot_drum, steady *out
     drive_params p = dt_machine();
     p.takeup = DRIVE_TAKEUP_GRAVITY;
     p.takeup_force_N = 200;
-    drive_ctx *c = NULL;
-    if (drive_ctx_create(&p, &c)) return 1;
-    for (const drive_effect_type *const *t = drive_effect_types(); *t; t++)
-        drive_set_effect(c, (*t)->name, 0);
-    const double f = 60, n_sync = 60 * f / (p.motor_poles / 2.0) / p.gear_ratio;
-    drive_set_initial_speed(c, n_sync / 60 * 2 * M_PI * p.drum_radius_m);
-    const double ts[1] = {0}, fs[1] = {f};
-    if (drive_ctx_init(c) || drive_set_schedule(c, 1, ts, fs) ||
-        drive_set_head_load(c, head_load) || drive_set_drum_loads(c, head_drum, boot_drum)) {
+    drive_ctx *c = dt_empty_at_sync(&p, 60);
+    if (drive_set_head_load(c, head_load) || drive_set_drum_loads(c, head_drum, boot_drum)) {
         printf("set-up: %s\n", drive_ctx_errmsg(c));
         drive_ctx_free(&c);
         return 1;

@@ -22,21 +22,7 @@ static void run(double F_takeup_N)
     drive_params p = dt_machine();
     p.takeup = DRIVE_TAKEUP_GRAVITY;
     p.takeup_force_N = F_takeup_N;
-    drive_ctx *c = NULL;
-    if (drive_ctx_create(&p, &c)) {
-        EXPECT_TRUE(0, "drive_ctx_create");
-        return;
-    }
-    for (const drive_effect_type *const *t = drive_effect_types(); *t; t++) drive_set_effect(c, (*t)->name, 0);
-    double f = 60, n_sync = 60 * f / (p.motor_poles / 2.0) / p.gear_ratio;
-    drive_set_initial_speed(c, n_sync / 60 * 2 * M_PI * p.drum_radius_m);
-    if (drive_ctx_init(c)) {
-        EXPECT_TRUE(0, drive_ctx_errmsg(c));
-        drive_ctx_free(&c);
-        return;
-    }
-    double ts[1] = {0}, fs[1] = {f};
-    drive_set_schedule(c, 1, ts, fs);
+    drive_ctx *c = dt_empty_at_sync(&p, 60);
     dt_advance(c, 1.0);
     drive_energy e0, e1;
     drive_get_energy(c, &e0);
