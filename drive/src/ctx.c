@@ -186,6 +186,7 @@ int drive_ctx_create(const drive_params *p, drive_ctx **out)
     c->fx = calloc(N, sizeof(double));
     c->fz = calloc(N, sizeof(double));
     c->fq = calloc(2 * (size_t)c->M, sizeof(double));
+    c->span_normal_N = calloc(2 * (size_t)c->M, sizeof(double));
     c->c_head = calloc(N, sizeof(double));
     c->c_boot = calloc(N, sizeof(double));
     c->c_fu = calloc(N, sizeof(double));
@@ -244,6 +245,7 @@ void drive_ctx_free(drive_ctx **ctx)
     free(c->fx);
     free(c->fz);
     free(c->fq);
+    free(c->span_normal_N);
     free(c->c_head);
     free(c->c_boot);
     free(c->c_fu);
@@ -311,6 +313,25 @@ int drive_set_drum_loads(drive_ctx *ctx, double head_N_m, double boot_N_m)
                           head_N_m, boot_N_m);
     ctx->drum_load_N_m[0] = head_N_m;
     ctx->drum_load_N_m[1] = boot_N_m;
+    return DRIVE_OK;
+}
+
+int drive_set_span_loads(drive_ctx *ctx, const double along_N[2], const double *normal_N)
+{
+    if (!ctx->initialised || !ctx->span_normal_N)
+        return DRIVE_FAIL(ctx, DRIVE_E_INPUT, "span loads before drive_ctx_init");
+    const int n = 2 * ctx->M;
+    for (int k = 0; k < 2; k++)
+        if (!isfinite(along_N[k]))
+            return DRIVE_FAIL(ctx, DRIVE_E_INPUT, "span load along leg %d = %g N: must be finite",
+                              k, along_N[k]);
+    for (int j = 0; normal_N && j < n; j++)
+        if (!isfinite(normal_N[j]))
+            return DRIVE_FAIL(ctx, DRIVE_E_INPUT, "span load on leg %d at grid point %d = %g N: "
+                              "must be finite", j / ctx->M, j % ctx->M + 1, normal_N[j]);
+    ctx->span_along_N[0] = along_N[0];
+    ctx->span_along_N[1] = along_N[1];
+    for (int j = 0; j < n; j++) ctx->span_normal_N[j] = normal_N ? normal_N[j] : 0;
     return DRIVE_OK;
 }
 
@@ -703,6 +724,38 @@ int drive_get_drum_state(const drive_ctx *ctx, double *w_head_rad_s, double *w_b
     if (w_head_rad_s) *w_head_rad_s = sc[S_WM] / ctx->p.gear_ratio;
     if (w_boot_rad_s) *w_boot_rad_s = sc[S_WB];
     if (takeup_m) *takeup_m = sc[S_U];
+    return DRIVE_OK;
+}
+
+int drive_get_span_state(const drive_ctx *ctx, int leg, double *z_m, double *w_m,
+                         double *wd_m_s, double *v_along_m_s)
+{
+    if (!ctx->initialised)
+        return drive_fail((drive_ctx *)ctx, DRIVE_E_INPUT, __func__, "span state before init");
+    if (leg < 0 || leg > 1)
+        return drive_fail((drive_ctx *)ctx, DRIVE_E_INPUT, __func__, "leg %d: 0 (up) or 1 (down)",
+                          leg);
+    const double *y = N_VGetArrayPointer(ctx->y);
+    const int M = ctx->M, N = ctx->N;
+    const double *yw = y + ctx->off_w + 2 * leg * M, h = ctx->path.H / (M + 1);
+    for (int g = 0; g <= M + 1; g++) { /* the ends (g = 0, M + 1) are fixed: w = 0 */
+        const int in = g >= 1 && g <= M;
+        if (z_m) z_m[g] = g * h;
+        if (w_m) w_m[g] = in ? yw[2 * (g - 1)] : 0;
+        if (wd_m_s) wd_m_s[g] = in ? yw[2 * (g - 1) + 1] : 0;
+    }
+    if (v_along_m_s) { /* mean speed of the nodes on that leg (all nodes if none is) */
+        const drive_path *pa = &ctx->path;
+        const double X = y[ctx->off_s + S_X];
+        double sum = 0, all = 0;
+        int n = 0;
+        for (int i = 0; i < N; i++) {
+            const double v = y[2 * drive_slot(N, i) + 1];
+            all += v;
+            if (drive_node_leg(pa, X + i * ctx->l_ref + y[2 * drive_slot(N, i)]) == leg) sum += v, n++;
+        }
+        *v_along_m_s = n ? sum / n : all / N;
+    }
     return DRIVE_OK;
 }
 

@@ -63,6 +63,8 @@ struct drive_ctx {
     size_t sch_n;
     double head_load_N_m;
     double drum_load_N_m[2]; /* drive_set_drum_loads: [0] head drum, [1] boot drum; > 0 brakes */
+    double span_along_N[2];  /* drive_set_span_loads: along each leg (0 up, 1 down); > 0 brakes */
+    double *span_normal_N;   /* ... and +x at the 2 M interior grid points (allocated at init) */
     double v_init;
     long max_steps;
     /* effects */
@@ -115,6 +117,8 @@ void drive_path_eval(const drive_path *pa, double p, drive_path_pt *o);
 void drive_path_eval_u(const drive_path *pa, double s, double u, drive_path_pt *o);
 /* Phi: smooth step (0 -> 1 per lap) where the take-up's extra belt length enters. */
 void drive_phi_eval(const drive_path *pa, double s, double *Phi, double *dPhi);
+/* Which free span the reference arc length s lies on: 0 up leg, 1 down leg, -1 a wrap. */
+int drive_node_leg(const drive_path *pa, double s);
 double drive_frequency_at(const drive_ctx *ctx, double t);
 /* The right-hand side; q (may be NULL) receives the energy flows (NQ powers, W) and out (may be
  * NULL) the outputs. Returns 0, or >0 for a recoverable failure (non-finite value). */

@@ -113,6 +113,12 @@ void drive_path_eval_u(const drive_path *pa, double s, double u, drive_path_pt *
     }
 }
 
+int drive_node_leg(const drive_path *pa, double s)
+{
+    const double p = path_reduce(pa, s);
+    return p >= pa->a1 && p < pa->a2 ? 1 : p >= pa->a3 && p < pa->a4 ? 0 : -1;
+}
+
 /* Share of a node's length l (centred at p) on the head (which 0) or boot (1) wrap. */
 static double wrap_share(const drive_path *pa, double p, double l, int which)
 {
@@ -306,6 +312,22 @@ int drive_model_eval(drive_ctx *ctx, double t, const double *y, double *ydot, do
             }
         }
     }
+
+    /* loads on the free spans from outside (drive_set_span_loads): along each leg spread evenly
+     * over its nodes (they move together to within the belt's strain rate), across at the grid
+     * points; their work is external, as the buckets' */
+    if (ctx->span_along_N[0] != 0 || ctx->span_along_N[1] != 0) {
+        int n_leg[2] = {0, 0};
+        for (int i = 0; i < N; i++) {
+            const int lg = drive_node_leg(pa, X + i * lr + SV(y, N, i));
+            if (lg >= 0) n_leg[lg]++;
+        }
+        for (int i = 0; i < N; i++) {
+            const int lg = drive_node_leg(pa, X + i * lr + SV(y, N, i));
+            if (lg >= 0) fx[i] -= ctx->span_along_N[lg] / n_leg[lg];
+        }
+    }
+    for (int j = 0; j < 2 * M; j++) fq[j] += ctx->span_normal_N[j];
 
     /* nodes: gravity, tension, friction */
     double vreg = P->slip_velocity_m_s, mu = P->belt_drum_friction;

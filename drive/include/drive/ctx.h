@@ -79,6 +79,19 @@ int drive_set_head_load(drive_ctx *ctx, double torque_N_m);
  * friction couples to the belt); their work is counted in drive_energy.external_J, as the
  * bucket loads'. May be called at any time. DRIVE_OK or DRIVE_E_INPUT (not finite). */
 int drive_set_drum_loads(drive_ctx *ctx, double head_N_m, double boot_N_m);
+/* Loads on the belt's free spans from outside the drive, e.g. the particles a DEM finds on the
+ * belt between the drums; held until changed. along_N[leg] (leg 0 up, 1 down): the force along
+ * the belt, > 0 brakes (against the running direction), spread evenly over the nodes on that
+ * leg. normal_N (NULL: none): 2 * n_span_points transverse forces (+x, N) at the interior grid
+ * points 1..M of the up leg, then of the down leg (drive_get_span_state). Their work is
+ * counted in drive_energy.external_J. DRIVE_E_INPUT before init or on a non-finite value. */
+int drive_set_span_loads(drive_ctx *ctx, const double along_N[2], const double *normal_N);
+/* The free span of leg (0 up, 1 down) at its M + 2 grid points g = 0 .. M + 1 (g = 0 at the
+ * boot tangent point z = 0, g = M + 1 at the head, both fixed): height z_m, transverse
+ * deflection w_m (+x) and its rate wd_m_s; *v_along_m_s the mean speed of the belt nodes on that
+ * leg. Read from the state (no model evaluation). Any pointer may be NULL. DRIVE_E_INPUT. */
+int drive_get_span_state(const drive_ctx *ctx, int leg, double *z_m, double *w_m,
+                         double *wd_m_s, double *v_along_m_s);
 /* The drums' angular velocities (rad/s, head = motor speed / gear ratio) and the take-up travel
  * (m, positive down) of the present state, read from the state vector (no model evaluation:
  * cheap enough for every DEM step). Any pointer may be NULL. DRIVE_OK, DRIVE_E_INPUT before
