@@ -293,6 +293,15 @@ static int read_case(mdl_ctx *m, mdl_elevator_case *c, const char *path, mdl_nod
         }
         if (rc) return rc;
         c->s.drum_outer_radius_m = r + 0.5 * th;
+        c->s.belt_width_m = wd, c->s.belt_face_m = 0.5 * th;
+        /* the belt on the legs (cpl_settings.belt_legs), opt-in: without it a sphere can cross
+         * the belt's plane between the drums and be crushed at the boot drum; with it the
+         * string-shaped span and the rigid plate's chord can pinch a sphere where the span
+         * bends under a bucket (docs/coupled-run.md, "The belt on the legs") */
+        c->s.belt_legs = 0;
+        if (mdl_node_child(root, "belt_legs_in_dem") &&
+            (rc = mdl_node_get_bool(m, root, "belt_legs_in_dem", 0, &c->s.belt_legs)))
+            return rc;
         if ((rc = mdl_drums_build(m, d, r, H, 0.5 * th, wd, c->s.bucket_material,
                                   &c->s.drum_first_part)))
             return rc;

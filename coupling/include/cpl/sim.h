@@ -18,6 +18,17 @@ typedef struct cpl_sim cpl_sim;
 struct dem_ctx;
 struct drive_ctx;
 
+/* The belt on the legs as DEM parts (coupling/src/lib/belt_legs.h): each free span as boxes on
+ * the chords of the drive's span grid, moving with the belt; their loads go to the drive as
+ * span loads (drive_set_span_loads) unless drum_loads_reported_only. Off by default. */
+typedef struct {
+    int on;
+    int material;              /* DEM material of the belt face */
+    double width_m;            /* belt width: the parts span |y| <= width / 2 */
+    double face_m;             /* outer face outward of the pitch line (half the belt thickness) */
+    double back_m;             /* depth of the parts inward of the face */
+} cpl_belt_legs;
+
 typedef struct {
     int exchange_every;        /* DEM steps per exchange, >= 1 (default 1) */
     int bucket_material;       /* DEM material index of the buckets */
@@ -40,9 +51,19 @@ typedef struct {
      * particle that the bucket lips drive along the wrap faster than the belt pushes the belt
      * on. Their work on the particles is reported as drum_work_J. */
     int drum_part[2];
-    /* 1: do not feed the drum parts' loads to the drive (the coupling before 2026-12-13; the
-     * drive then never pays or gets their work, which enters the audit as an input). */
+    /* 1: do not feed the drum parts' (and belt legs') loads to the drive (the coupling before
+     * 2026-12-13; the drive then never pays or gets their work, which enters the audit as an
+     * input). */
     int drum_loads_reported_only;
+    cpl_belt_legs belt_legs;   /* the belt between the drums in the DEM (default off) */
+    /* The belt under each bucket's back plate, as a box part moving with the bucket: centre
+     * (x, y, z) and half extents (x, y, z) in the bucket frame [m]; off while the x half
+     * extent is 0 (default). On a wrap the bucket's plate is tangent to the belt at its
+     * attachment point (drive_get_bucket_pose), so its leading end stands off the drum part
+     * (by 19.6 mm for the sheet's 0.070 m plate on the 0.125 m drums): a sphere that enters
+     * that wedge is crushed when the plate comes back onto the straight leg. The box fills the
+     * wedge. Its loads are the bucket's (same torque point). */
+    double bucket_backing[6];
     /* wear: 1 switches the Archard wear account (dem/wear.h) on for every bucket part with
      * these constants (default 0: no account, no cost) */
     int wear_buckets;
@@ -97,6 +118,11 @@ struct dem_ctx *cpl_sim_get_dem(cpl_sim *sim);
 struct drive_ctx *cpl_sim_get_drive(cpl_sim *sim);
 /* DEM part index of bucket k. */
 int cpl_sim_get_bucket_part(const cpl_sim *sim, int k, int *part);
+/* DEM part index of the belt box under bucket k (cpl_settings.bucket_backing), -1 without. */
+int cpl_sim_get_bucket_backing_part(const cpl_sim *sim, int k, int *part);
+/* The belt's leg parts (cpl_settings.belt_legs): first part index and parts per leg (the up
+ * leg's from the boot up, then the down leg's); -1 and 0 without them. */
+void cpl_sim_get_leg_parts(const cpl_sim *sim, int *first, int *per_leg);
 /* Mean load of the particles on bucket k over the last interval (world frame, moment about the
  * bucket's attachment point). */
 int cpl_sim_get_bucket_load(const cpl_sim *sim, int k, double F_N[3], double M_N_m[3]);
@@ -109,10 +135,11 @@ int cpl_sim_get_bucket_impulse(const cpl_sim *sim, int k, double J_N_s[3], doubl
 /* Energy audit since init [J]. The balance closes when
  *   electric_in + inserted = d_stored_drive + d_stored_particles +
  *                            dissipated_drive + dissipated_dem + carried_out
- * The two sides meet through the buckets and the drums: the drive sees the held loads' work
- * load_work, the DEM the buckets' and drums' work bucket_work + drum_work; their sum exchange_J
- * is the coupling's own error and is part of residual_J. With drum_loads_reported_only (or a
- * prescribed run) drum_work is not seen by the drive and is an input on the left instead.
+ * The two sides meet through the buckets, the drums and the belt's leg parts: the drive sees
+ * the held loads' work load_work, the DEM the parts' work bucket_work + drum_work + leg_work;
+ * their sum exchange_J is the coupling's own error and is part of residual_J. With
+ * drum_loads_reported_only (or a prescribed run) drum_work and leg_work are not seen by the
+ * drive and are an input on the left instead.
  * `residual_J` is left minus right; `relative` is residual / electric_in. */
 typedef struct {
     double electric_in_J;
@@ -127,13 +154,15 @@ typedef struct {
     double load_work_J;          /* work of the held bucket and drum loads on the belt and
                                     drums (drive side) */
     double drum_work_J;          /* work of the drum parts on the particles (DEM side) */
-    double exchange_J;           /* bucket_work + drum_work + load_work: energy the staggered
+    double leg_work_J;           /* work of the belt's leg parts on the particles (DEM side) */
+    double exchange_J;           /* bucket + drum + leg + load work: energy the staggered
                                     exchange creates (> 0) or destroys; 0 for an exact one */
     double residual_J, relative;
     double exchange_correction_J; /* work of the exchange's energy correction (part of
                                      load_work): the error the staggered exchange would have
                                      made without it (sim.c, exchange_correct) */
-    int drum_work_is_input;       /* 1: drum_work was not fed to the drive (an input above) */
+    int drum_work_is_input;       /* 1: drum_work and leg_work were not fed to the drive (an
+                                     input above) */
 } cpl_energy;
 int cpl_sim_get_energy(cpl_sim *sim, cpl_energy *out);
 

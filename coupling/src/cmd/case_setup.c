@@ -27,6 +27,22 @@ cpl_settings cmd_case_cpl_settings(const mdl_elevator_settings *S)
     if (S->drum_first_part >= 0) {
         cs.drum_part[0] = S->drum_first_part + MDL_DRUM_BOOT;
         cs.drum_part[1] = S->drum_first_part + MDL_DRUM_HEAD;
+        /* the belt on the legs: the drums' belt face, as wide as the belt, 30 mm deep (the
+         * casing's divider lies 15 mm inside the belt's pitch line: the parts reach past it
+         * while the span deflects outward by up to 13 mm, as at 1.58 m/s scooping) */
+        cs.belt_legs = (cpl_belt_legs){.on = S->belt_legs, .material = S->bucket_material,
+                                       .width_m = S->belt_width_m,
+                                       .face_m = S->belt_face_m,
+                                       .back_m = 0.030};
+        /* the belt under each parametric bucket's plate: 25 mm deep behind the rear face
+         * (the plate's leading end stands 19.6 mm off the drum on a wrap), the plate's length
+         * and the bucket's width; inside the leg parts on the legs */
+        if (S->belt_legs && S->parametric_bucket) {
+            const double dep = 0.025, w0 = S->bucket.rear_offset_m;
+            const double bb[6] = {w0 - 0.5 * dep, 0, 0.5 * S->bucket.height_m,
+                                  0.5 * dep, 0.5 * S->bucket.width_m, 0.5 * S->bucket.height_m};
+            memcpy(cs.bucket_backing, bb, sizeof bb);
+        }
     }
     return cs;
 }

@@ -320,10 +320,21 @@ static const char *part_label(const mdl_elevator_settings *S, const cpl_sim *sim
         return mdl_casing_part_name(part - S->casing_first_part);
     if (S->drum_first_part >= 0 && part == S->drum_first_part + MDL_DRUM_BOOT) return "boot drum";
     if (S->drum_first_part >= 0 && part == S->drum_first_part + MDL_DRUM_HEAD) return "head drum";
+    int lf = -1, ln = 0;
+    cpl_sim_get_leg_parts(sim, &lf, &ln);
+    if (lf >= 0 && part >= lf && part < lf + 2 * ln) {
+        const int j = part - lf, leg = j / ln, g = j % ln;
+        snprintf(buf, n, "%s-leg belt %d of %d", leg ? "down" : "up", g + 1, ln);
+        return buf;
+    }
     for (int k = 0; k < nb; k++) {
         int p = -1;
         if (!cpl_sim_get_bucket_part(sim, k, &p) && p == part) {
             snprintf(buf, n, "bucket %d", k);
+            return buf;
+        }
+        if (!cpl_sim_get_bucket_backing_part(sim, k, &p) && p == part) {
+            snprintf(buf, n, "belt under bucket %d", k);
             return buf;
         }
     }
@@ -627,14 +638,16 @@ int cmd_run(int argc, char **argv)
     printf("   energy audit [J]: electric in %.6g + inserted %.4g%s = "
            "d(stored drive) %.6g + "
            "d(stored particles) %.4g + dissipated drive %.6g + dissipated DEM %.4g + carried out "
-           "%.4g; residual %.3g J (%.3g %%); exchange error %.3g J of bucket work %.4g J and drum "
-           "work %.4g J (%s; after the exchange's energy correction, whose work was %.3g J)\n",
-           e.electric_in_J, e.inserted_J, e.drum_work_is_input ? " + drum work" : "",
+           "%.4g; residual %.3g J (%.3g %%); exchange error %.3g J of bucket work %.4g J, drum "
+           "work %.4g J and belt-leg work %.4g J (%s; after the exchange's energy correction, "
+           "whose work was %.3g J)\n",
+           e.electric_in_J, e.inserted_J, e.drum_work_is_input ? " + drum and leg work" : "",
            e.d_stored_drive_J,
            e.d_stored_particles_J, e.dissipated_drive_J, e.dissipated_dem_J, e.carried_out_J,
            e.residual_J, 100 * e.relative, e.exchange_J, e.bucket_work_J, e.drum_work_J,
-           e.drum_work_is_input ? "drum loads not fed to the drive: an input"
-                                : "drum loads fed to the drive",
+           e.leg_work_J,
+           e.drum_work_is_input ? "drum and leg loads not fed to the drive: an input"
+                                : "drum and leg loads fed to the drive",
            e.exchange_correction_J);
     dem_diag_contacts dc;
     dem_diag_get_contacts(d, &dc);
@@ -712,12 +725,12 @@ int cmd_run(int argc, char **argv)
                     i ? ", " : "", tk.fill_k[i], tk.fill_t[i], tk.fill_kg[i],
                     S->bucket_cavity_m3 > 0 ? tk.fill_kg[i] / (rho_bulk * S->bucket_cavity_m3) : 0);
         fprintf(js, "],\n  \"energy_J\": {\"electric_in\": %.9g, \"inserted\": %.9g, "
-                "\"drum_work\": %.9g, "
+                "\"drum_work\": %.9g, \"leg_work\": %.9g, "
                 "\"d_stored_drive\": %.9g, \"d_stored_particles\": %.9g, \"dissipated_drive\": "
                 "%.9g, \"dissipated_dem\": %.9g, \"carried_out\": %.9g, \"bucket_work\": %.9g, "
                 "\"load_work\": %.9g, \"exchange\": %.9g, \"residual\": %.9g, \"relative\": "
                 "%.6g, \"exchange_correction\": %.9g, \"drum_work_is_input\": %s},\n",
-                e.electric_in_J, e.inserted_J, e.drum_work_J, e.d_stored_drive_J,
+                e.electric_in_J, e.inserted_J, e.drum_work_J, e.leg_work_J, e.d_stored_drive_J,
                 e.d_stored_particles_J, e.dissipated_drive_J, e.dissipated_dem_J, e.carried_out_J,
                 e.bucket_work_J,
                 e.load_work_J, e.exchange_J, e.residual_J, e.relative, e.exchange_correction_J,

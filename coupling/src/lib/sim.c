@@ -9,6 +9,8 @@
  * measured (tests, docs), not assumed. */
 #include <cpl/sim.h>
 
+#include "belt_legs.h"
+
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -34,6 +36,7 @@ struct cpl_sim {
     int *tri;
     int nb;
     int *part;       /* DEM part of each bucket */
+    int *back;       /* DEM part of the belt box under each bucket (bucket_backing), or -1 */
     double *load;    /* 6 per bucket: mean F and M over the last interval */
     double *acc;     /* 6 per bucket: impulse accumulator */
     double *imp;     /* 6 per bucket: impulse since init */
@@ -47,6 +50,7 @@ struct cpl_sim {
     double drum_w[2];         /* drum angular velocities over the current interval */
     double drum_acc[2];       /* sum over the interval's steps of the particles' torque about
                                  each drum's axis (world y) */
+    cpl_legs *legs;           /* the belt's leg parts (belt_legs.h), or NULL */
     int64_t max_id;           /* largest particle id seen (new ids are larger) */
     size_t n_seen;            /* particle count after the last step */
     double *s0;               /* prescribed mode: initial path coordinate of each bucket */
@@ -125,9 +129,11 @@ void cpl_sim_free(cpl_sim **psim)
     cpl_sim *sim = *psim;
     if (!sim->s.borrow_dem) dem_ctx_free(&sim->dem);
     drive_ctx_free(&sim->drive);
+    cpl_legs_free(&sim->legs);
     free(sim->vert);
     free(sim->tri);
     free(sim->part);
+    free(sim->back);
     free(sim->load);
     free(sim->acc);
     free(sim->imp);
@@ -230,6 +236,16 @@ static int bucket_place(cpl_sim *sim, int k, const bucket_state *b, double tau)
     int rc = dem_part_set_pose(sim->dem, sim->part[k], pos, R);
     if (!rc) rc = dem_part_set_velocity(sim->dem, sim->part[k], b->vel, w);
     if (!rc) rc = dem_part_set_torque_point(sim->dem, sim->part[k], pos);
+    if (!rc && sim->back && sim->back[k] >= 0) { /* the belt box: rigidly with the bucket */
+        const double *c = sim->s.bucket_backing;
+        double o[3], pb[3], vb[3];
+        for (int q = 0; q < 3; q++) o[q] = R[3 * q] * c[0] + R[3 * q + 1] * c[1] + R[3 * q + 2] * c[2];
+        for (int q = 0; q < 3; q++) pb[q] = pos[q] + o[q];
+        vb[0] = b->vel[0] + b->om * o[2], vb[1] = b->vel[1], vb[2] = b->vel[2] - b->om * o[0];
+        rc = dem_part_set_pose(sim->dem, sim->back[k], pb, R);
+        if (!rc) rc = dem_part_set_velocity(sim->dem, sim->back[k], vb, w);
+        if (!rc) rc = dem_part_set_torque_point(sim->dem, sim->back[k], pos);
+    }
     return rc;
 }
 
@@ -306,12 +322,15 @@ int cpl_sim_init(cpl_sim *sim)
     if (rc) return fail(sim, CPL_E_INPUT, "drive: %s", drive_ctx_errmsg(sim->drive));
     sim->nb = drive_get_n_buckets(sim->drive);
     sim->part = calloc((size_t)sim->nb + 1, sizeof *sim->part);
+    sim->back = malloc(((size_t)sim->nb + 1) * sizeof *sim->back);
+    if (sim->back)
+        for (int k = 0; k <= sim->nb; k++) sim->back[k] = -1;
     sim->load = calloc(6 * (size_t)sim->nb + 1, sizeof *sim->load);
     sim->acc = calloc(6 * (size_t)sim->nb + 1, sizeof *sim->acc);
     sim->imp = calloc(6 * (size_t)sim->nb + 1, sizeof *sim->imp);
     sim->s0 = calloc((size_t)sim->nb + 1, sizeof *sim->s0);
     sim->bs = calloc((size_t)sim->nb + 1, sizeof *sim->bs);
-    if (!sim->part || !sim->load || !sim->acc || !sim->s0 || !sim->bs || !sim->imp)
+    if (!sim->part || !sim->back || !sim->load || !sim->acc || !sim->s0 || !sim->bs || !sim->imp)
         return fail(sim, CPL_E_NOMEM, "out of memory");
     sim->t = sim->t0 = drive_get_time(sim->drive);
     if (sim->s.prescribed_speed_m_s > 0) {
@@ -328,13 +347,26 @@ int cpl_sim_init(cpl_sim *sim)
         if (!rc && sim->s.wear_buckets) /* wear: the bucket's account (dem/wear.h) */
             rc = dem_part_set_wear(sim->dem, sim->part[k], sim->s.wear_k_w,
                                    sim->s.wear_hardness_Pa);
+        if (rc) return fail(sim, CPL_E_INPUT, "bucket %d: %s", k, dem_ctx_errmsg(sim->dem));
+    }
+    for (int k = 0; k < sim->nb && sim->s.buckets_in_dem && sim->s.bucket_backing[3] > 0; k++) {
+        rc = dem_part_create_box(sim->dem, sim->s.bucket_backing + 3, sim->s.bucket_material,
+                                 &sim->back[k]);
+        if (rc) return fail(sim, CPL_E_INPUT, "belt box under bucket %d: %s", k,
+                            dem_ctx_errmsg(sim->dem));
+    }
+    for (int k = 0; k < sim->nb && sim->s.buckets_in_dem; k++) {
         bucket_state b = {0};
-        if (!rc) rc = bucket_get(sim, k, &b) ? DEM_E_INPUT : DEM_OK;
+        rc = bucket_get(sim, k, &b) ? DEM_E_INPUT : DEM_OK;
         if (!rc) rc = bucket_place(sim, k, &b, 0.0);
         if (rc) return fail(sim, CPL_E_INPUT, "bucket %d: %s", k, dem_ctx_errmsg(sim->dem));
     }
-    /* the drums at the drive's initial take-up travel before the DEM places its particles
-     * (inserters fill at init and must see the drum where it will be) */
+    /* the belt's legs, then the drums at the drive's initial take-up travel, before the DEM
+     * places its particles (inserters fill at init and must see the belt where it will be) */
+    rc = cpl_legs_create(sim->dem, sim->drive, &sim->s.belt_legs, &sim->legs);
+    if (!rc && sim->legs)
+        rc = cpl_legs_place(sim->legs, sim->dem, sim->drive, sim->s.prescribed_speed_m_s, 0);
+    if (rc) return fail(sim, CPL_E_INPUT, "belt legs: %s", dem_ctx_errmsg(sim->dem));
     if (drums_place(sim)) return fail(sim, CPL_E_INPUT, "drums: %s", dem_ctx_errmsg(sim->dem));
     rc = dem_ctx_init(sim->dem);
     if (!rc) rc = dem_diag_enable(sim->dem, 1); /* the run's record: lost particles, overlaps */
@@ -424,11 +456,15 @@ static int exchange(cpl_sim *sim, int m)
     for (int k = 0; k < nb && !rc; k++) rc = bucket_get(sim, k, &bs[k]);
     if (!rc && drums_place(sim))
         return fail(sim, CPL_E_INPUT, "drums: %s", dem_ctx_errmsg(sim->dem));
+    if (!rc && sim->legs &&
+        cpl_legs_place(sim->legs, sim->dem, sim->drive, sim->s.prescribed_speed_m_s, 0))
+        return fail(sim, CPL_E_INPUT, "belt legs: %s", dem_ctx_errmsg(sim->dem));
     memset(sim->acc, 0, 6 * (size_t)sim->nb * sizeof *sim->acc);
     const int coupled = !(sim->s.prescribed_speed_m_s > 0);
     const int drums_fed = coupled && !sim->s.drum_loads_reported_only;
     sim->drum_acc[0] = sim->drum_acc[1] = 0;
-    const double bw0 = sim->bucket_work + (drums_fed ? sim->drum_work : 0);
+    const double bw0 = sim->bucket_work +
+                       (drums_fed ? sim->drum_work + cpl_legs_work(sim->legs) : 0);
     for (int i = 0; i < m && !rc; i++) {
         for (int k = 0; k < nb && !rc; k++) rc = bucket_place(sim, k, &bs[k], (i + 1) * dt);
         if (rc) break;
@@ -449,9 +485,15 @@ static int exchange(cpl_sim *sim, int m)
             sim->drum_work -= M[1] * sim->drum_w[k] * dt; /* the drum axle does not move */
             sim->drum_acc[k] += M[1];
         }
+        if (sim->legs) cpl_legs_step(sim->legs, sim->dem, dt);
         for (int k = 0; k < nb; k++) {
             double F[3], M[3];
             dem_part_get_load(sim->dem, sim->part[k], F, M);
+            if (sim->back[k] >= 0) { /* the belt under the bucket: same torque point */
+                double Fb[3], Mb[3];
+                dem_part_get_load(sim->dem, sim->back[k], Fb, Mb);
+                for (int q = 0; q < 3; q++) F[q] += Fb[q], M[q] += Mb[q];
+            }
             /* work of the bucket on the particles over this step: -(F . v + M . w) dt, with the
              * velocity the part had in the DEM over the step (bucket_place) */
             sim->bucket_work -= (F[0] * bs[k].vel[0] + F[1] * bs[k].vel[1] +
@@ -468,6 +510,8 @@ static int exchange(cpl_sim *sim, int m)
      * on drum k is M_y w, i.e. a resisting torque -M_y in the drive's sense; [0] is the boot
      * part, the drive's order is head, boot */
     if (drums_fed && drive_set_drum_loads(sim->drive, -sim->drum_acc[1] / m, -sim->drum_acc[0] / m))
+        return fail(sim, CPL_E_INPUT, "drive: %s", drive_ctx_errmsg(sim->drive));
+    if (drums_fed && sim->legs && cpl_legs_feed(sim->legs, sim->drive, m))
         return fail(sim, CPL_E_INPUT, "drive: %s", drive_ctx_errmsg(sim->drive));
     for (int k = 0; k < nb; k++)
         for (int q = 0; q < 6; q++) {
@@ -522,6 +566,7 @@ int cpl_sim_rebase(cpl_sim *sim)
     sim->e0_drive = stored_drive(sim->drive, &de);
     sim->e0_part = stored_particles(sim->dem, &sim->e0_diss, &sim->e0_removed);
     sim->bucket_work = sim->drum_work = sim->inserted = sim->corr_work = 0;
+    cpl_legs_reset_work(sim->legs);
     sim->ext0 = de.external_J;
     dem_diag_reset(sim->dem); /* the record starts with the run, as the audit */
     memset(sim->imp, 0, 6 * (size_t)sim->nb * sizeof *sim->imp);
@@ -552,6 +597,8 @@ int cpl_sim_settle(cpl_sim *sim, double duration_s, double *kinetic_J)
     for (int k = 0; k < 2; k++)
         if (sim->s.drum_part[k] >= 0 && dem_part_set_velocity(sim->dem, sim->s.drum_part[k], v0, v0))
             return fail(sim, CPL_E_INPUT, "drum %d: %s", k, dem_ctx_errmsg(sim->dem));
+    if (sim->legs && cpl_legs_place(sim->legs, sim->dem, sim->drive, sim->s.prescribed_speed_m_s, 1))
+        return fail(sim, CPL_E_INPUT, "belt legs: %s", dem_ctx_errmsg(sim->dem));
     const double dt = dem_ctx_get_dt(sim->dem);
     const long n = (long)floor(duration_s / dt + 1e-9);
     double c0 = cpu_now(), w0 = wall_now();
@@ -575,6 +622,18 @@ int cpl_sim_get_bucket_part(const cpl_sim *sim, int k, int *part)
 {
     if (k < 0 || k >= sim->nb || !sim->s.buckets_in_dem) return CPL_E_INPUT;
     *part = sim->part[k];
+    return CPL_OK;
+}
+
+void cpl_sim_get_leg_parts(const cpl_sim *sim, int *first, int *per_leg)
+{
+    cpl_legs_parts(sim->legs, first, per_leg);
+}
+
+int cpl_sim_get_bucket_backing_part(const cpl_sim *sim, int k, int *part)
+{
+    if (k < 0 || k >= sim->nb || !sim->back) return CPL_E_INPUT;
+    *part = sim->back[k];
     return CPL_OK;
 }
 
@@ -611,11 +670,13 @@ int cpl_sim_get_energy(cpl_sim *sim, cpl_energy *e)
     e->inserted_J = sim->inserted;
     e->bucket_work_J = sim->bucket_work;
     e->drum_work_J = sim->drum_work;
+    e->leg_work_J = cpl_legs_work(sim->legs);
     e->load_work_J = de.external_J - sim->ext0;
     e->exchange_correction_J = sim->corr_work;
     e->drum_work_is_input = sim->s.prescribed_speed_m_s > 0 || sim->s.drum_loads_reported_only;
-    const double drum_in = e->drum_work_is_input ? e->drum_work_J : 0;
-    e->exchange_J = e->bucket_work_J + e->load_work_J + (e->drum_work_J - drum_in);
+    const double belt_J = e->drum_work_J + e->leg_work_J;
+    const double drum_in = e->drum_work_is_input ? belt_J : 0;
+    e->exchange_J = e->bucket_work_J + e->load_work_J + (belt_J - drum_in);
     e->residual_J = e->electric_in_J + e->inserted_J + drum_in -
                     (e->d_stored_drive_J + e->d_stored_particles_J + e->dissipated_drive_J +
                      e->dissipated_dem_J + e->carried_out_J);

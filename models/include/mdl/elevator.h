@@ -122,6 +122,10 @@ typedef struct {
     int casing_first_part;
     int drum_first_part;          /* boot drum part, head drum next (-1: none) */
     double drum_outer_radius_m;   /* pitch radius + half the belt thickness */
+    int belt_legs;                /* 1: the belt between the drums in the DEM too (with the
+                                     drums; key belt_legs_in_dem, default false) */
+    double belt_width_m;          /* the machine's belt width */
+    double belt_face_m;           /* half its thickness: the belt face outward of the pitch line */
     double feed_height_m;         /* where the deflection is read (sheet: 0.35) */
     double discharge_x_m;         /* particles leaving beyond this x over the chute count as
                                      discharged (throughput) */
