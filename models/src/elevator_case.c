@@ -302,6 +302,13 @@ static int read_case(mdl_ctx *m, mdl_elevator_case *c, const char *path, mdl_nod
         if (mdl_node_child(root, "belt_legs_in_dem") &&
             (rc = mdl_node_get_bool(m, root, "belt_legs_in_dem", 0, &c->s.belt_legs)))
             return rc;
+        /* how far the leg parts' face lies behind the belt face (the buckets' plates and the
+         * belt under them keep the belt face) */
+        c->s.belt_legs_recess_m = 0;
+        if (mdl_node_child(root, "belt_legs_recess_m") &&
+            (rc = mdl_node_get_double(m, root, "belt_legs_recess_m", 0, 0, 0.02,
+                                      &c->s.belt_legs_recess_m)))
+            return rc;
         if ((rc = mdl_drums_build(m, d, r, H, 0.5 * th, wd, c->s.bucket_material,
                                   &c->s.drum_first_part)))
             return rc;

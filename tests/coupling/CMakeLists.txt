@@ -5,6 +5,8 @@ elevsim_add_test(cpl.energy.audit_closes_within_2_percent energy_audit.c LIBS el
 elevsim_add_test(cpl.drums.particle_torque_on_drums_reaches_drive drum_loads.c LIBS elevsim_coupling)
 elevsim_add_test(cpl.belt_legs.sphere_on_moving_leg_rolls_at_two_sevenths_and_work_reaches_drive
   belt_legs.c LIBS elevsim_coupling)
+elevsim_add_test(cpl.belt_legs.belt_under_bucket_fills_wedge_on_wraps bucket_backing.c
+  LIBS elevsim_coupling)
 elevsim_add_test(cpl.exchange_interval.m10_matches_m1 exchange_interval.c LIBS elevsim_coupling
   TIMEOUT 600)
 elevsim_add_test(cpl.consistency.stiff_belt_loads_equal_prescribed consistency.c

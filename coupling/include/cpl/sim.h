@@ -70,6 +70,16 @@ typedef struct {
     double wear_k_w, wear_hardness_Pa;
 } cpl_settings;
 
+/* The belt box under a bucket's back plate (cpl_settings.bucket_backing) for a parametric bucket
+ * whose rear face lies rear_offset_m outward of the pitch line, width_m wide, its plate
+ * plate_m long (the bucket's height): depth_m deep behind the rear face. The wedge between the
+ * plate and the drum's belt face on a wrap is (r + w0) - sqrt((r + w0)^2 - plate^2) deep at
+ * the plate's leading end: 21.0 mm for the sheet's bucket on the 0.125 m drums, so
+ * CPL_BUCKET_BACKING_DEPTH_M = 25 mm covers it (tests/coupling/bucket_backing.c). */
+#define CPL_BUCKET_BACKING_DEPTH_M 0.025
+void cpl_bucket_backing_box(double rear_offset_m, double width_m, double plate_m,
+                            double depth_m, double box[6]);
+
 /* Bucket frame -> world rotation R (row-major, world = p + R local) for the belt tangent angle
  * a (from +x towards +z): local z along the running direction (cos a, 0, sin a), local x
  * outward (-sin a, 0, cos a), local y = -world y (right-handed). The frame of mdl/bucket.h. */

@@ -32,17 +32,15 @@ cpl_settings cmd_case_cpl_settings(const mdl_elevator_settings *S)
          * while the span deflects outward by up to 13 mm, as at 1.58 m/s scooping) */
         cs.belt_legs = (cpl_belt_legs){.on = S->belt_legs, .material = S->bucket_material,
                                        .width_m = S->belt_width_m,
-                                       .face_m = S->belt_face_m,
+                                       .face_m = S->belt_face_m - S->belt_legs_recess_m,
                                        .back_m = 0.030};
         /* the belt under each parametric bucket's plate: 25 mm deep behind the rear face
          * (the plate's leading end stands 19.6 mm off the drum on a wrap), the plate's length
          * and the bucket's width; inside the leg parts on the legs */
-        if (S->belt_legs && S->parametric_bucket) {
-            const double dep = 0.025, w0 = S->bucket.rear_offset_m;
-            const double bb[6] = {w0 - 0.5 * dep, 0, 0.5 * S->bucket.height_m,
-                                  0.5 * dep, 0.5 * S->bucket.width_m, 0.5 * S->bucket.height_m};
-            memcpy(cs.bucket_backing, bb, sizeof bb);
-        }
+        if (S->belt_legs && S->parametric_bucket)
+            cpl_bucket_backing_box(S->bucket.rear_offset_m, S->bucket.width_m,
+                                   S->bucket.height_m, CPL_BUCKET_BACKING_DEPTH_M,
+                                   cs.bucket_backing);
     }
     return cs;
 }

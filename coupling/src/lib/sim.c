@@ -162,6 +162,12 @@ static double cpu_now(void)
     return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
+void cpl_bucket_backing_box(double w0, double width, double plate, double depth, double box[6])
+{
+    const double b[6] = {w0 - 0.5 * depth, 0, 0.5 * plate, 0.5 * depth, 0.5 * width, 0.5 * plate};
+    memcpy(box, b, sizeof b);
+}
+
 void cpl_bucket_rotation(double a, double R[9])
 {
     const double c = cos(a), s = sin(a);

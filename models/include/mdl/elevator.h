@@ -126,6 +126,8 @@ typedef struct {
                                      drums; key belt_legs_in_dem, default false) */
     double belt_width_m;          /* the machine's belt width */
     double belt_face_m;           /* half its thickness: the belt face outward of the pitch line */
+    double belt_legs_recess_m;    /* the leg parts' face this far behind it (key
+                                     belt_legs_recess_m, default 0, at most 0.02 m) */
     double feed_height_m;         /* where the deflection is read (sheet: 0.35) */
     double discharge_x_m;         /* particles leaving beyond this x over the chute count as
                                      discharged (throughput) */
