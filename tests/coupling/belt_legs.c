@@ -39,16 +39,8 @@ static int run(int reported_only, result *out)
     const drive_params *P = drv ? drive_get_params(drv) : NULL;
     if (!rc) rc = dem_ctx_create(&d);
     int mp = 0, mb = 0;
-    const dem_material abs_p = {"ABS particles", 1780, 0, 8.89e6, 0.35};
-    const dem_material abs_b = {"ABS printed", 2180, 0, 8.89e6, 0.35};
-    if (!rc) rc = dem_material_add(d, &abs_p, &mp) || dem_material_add(d, &abs_b, &mb);
-    dem_pair pp = dem_pair_default(), pb = dem_pair_default();
-    pp.restitution = 0.49, pp.mu_s = 0.40, pp.mu_r = 0;
-    pb.restitution = 0.34, pb.mu_s = 0.54, pb.mu_r = 0;
     const double g[3] = {-9.81, 0, 0};
-    if (!rc) rc = dem_pair_set(d, mp, mp, &pp) || dem_pair_set(d, mp, mb, &pb) ||
-                  dem_ctx_set_seed(d, 3) || dem_ctx_set_radius_range(d, 0.003, 0.003) ||
-                  dem_ctx_set_max_impact_speed(d, 3.0) || dem_ctx_set_gravity(d, g);
+    if (!rc) rc = fix_abs_dem(d, 0.01, 2180, 0, 3, &mp, &mb) || dem_ctx_set_gravity(d, g);
     const double face = 0.002, rad = 0.003;
     const double x = P ? P->drum_radius_m + face + rad + 1e-5 : 0;
     for (int row = 0; !rc && row < 2; row++)
@@ -70,10 +62,7 @@ static int run(int reported_only, result *out)
     s.belt_legs = (cpl_belt_legs){.on = 1, .material = mb, .width_m = 0.12, .face_m = face,
                                   .back_m = 0.030};
     cpl_sim *sim = NULL;
-    rc = cpl_sim_create(d, drv, &s, &sim);
-    if (!rc) rc = cpl_sim_init(sim);
-    if (!rc) rc = cpl_sim_advance_to(sim, 0.12);
-    if (rc) fprintf(stderr, "cpl: %s\n", cpl_sim_errmsg(sim));
+    rc = fix_run_sim(d, drv, &s, 0.12, &sim);
     if (!rc) {
         cpl_sim_get_energy(sim, &out->e);
         drive_get_span_state(cpl_sim_get_drive(sim), 1, NULL, NULL, NULL, &out->V);

@@ -58,6 +58,37 @@ static inline int fix_drive(mdl_ctx *m, const fix_opts *o, drive_ctx **out)
     return 0;
 }
 
+/* The ABS spheres (Table 6.1, G scaled by G_scale) and the printed ABS of buckets and belt face
+ * (density rho_printed_kg_m3) with Table 6.2's pairs (rolling friction only when `rolling`), 3 mm
+ * spheres, impacts up to 3 m/s, seed `seed`: material indices in *mp, *mb. */
+static inline int fix_abs_dem(dem_ctx *d, double G_scale, double rho_printed_kg_m3, int rolling,
+                              unsigned long seed, int *mp, int *mb)
+{
+    const dem_material abs_p = {"ABS particles", 1780, 0, 8.89e8 * G_scale, 0.35};
+    const dem_material abs_b = {"ABS printed", rho_printed_kg_m3, 0, 8.89e8 * G_scale, 0.35};
+    int rc = dem_material_add(d, &abs_p, mp) || dem_material_add(d, &abs_b, mb);
+    dem_pair pp = dem_pair_default(), pb = dem_pair_default(), bb = dem_pair_default();
+    pp.restitution = 0.49, pp.mu_s = 0.40, pp.mu_r = rolling ? 0.021 : 0;
+    pb.restitution = 0.34, pb.mu_s = 0.54, pb.mu_r = rolling ? 0.024 : 0;
+    if (!rc) rc = dem_pair_set(d, *mp, *mp, &pp) || dem_pair_set(d, *mp, *mb, &pb) ||
+                  dem_pair_set(d, *mb, *mb, &bb);
+    if (!rc) rc = dem_ctx_set_seed(d, seed) || dem_ctx_set_radius_range(d, 0.003, 0.003) ||
+                  dem_ctx_set_max_impact_speed(d, 3.0);
+    return rc;
+}
+
+/* Create, init and run the coupled sim of d and drv (both handed over) to t_end_s; prints the
+ * coupling's message on failure. The caller frees *sim in any case. */
+static inline int fix_run_sim(dem_ctx *d, drive_ctx *drv, const cpl_settings *s, double t_end_s,
+                          cpl_sim **sim)
+{
+    int rc = cpl_sim_create(d, drv, s, sim);
+    if (!rc) rc = cpl_sim_init(*sim);
+    if (!rc) rc = cpl_sim_advance_to(*sim, t_end_s);
+    if (rc) fprintf(stderr, "cpl: %s\n", cpl_sim_errmsg(*sim));
+    return rc;
+}
+
 /* Fill: spheres on a cubic lattice inside the cavity of bucket k at its initial pose. */
 static inline int fix_fill(dem_ctx *d, mdl_ctx *m, const fix_opts *o, int mat, const mdl_bucket *b)
 {
@@ -106,16 +137,7 @@ static inline int fix_sim(const fix_opts *o, cpl_sim **out)
     int rc = fix_drive(m, o, &drv);
     if (!rc) rc = dem_ctx_create(&d);
     int mp = 0, mb = 0;
-    const dem_material abs_p = {"ABS particles", 1780, 0, 8.89e8 * o->G_scale, 0.35};
-    const dem_material abs_b = {"ABS printed", 1780, 0, 8.89e8 * o->G_scale, 0.35};
-    if (!rc) rc = dem_material_add(d, &abs_p, &mp) || dem_material_add(d, &abs_b, &mb);
-    dem_pair pp = dem_pair_default(), pb = dem_pair_default(), bb = dem_pair_default();
-    pp.restitution = 0.49, pp.mu_s = 0.40, pp.mu_r = 0.021;
-    pb.restitution = 0.34, pb.mu_s = 0.54, pb.mu_r = 0.024;
-    if (!rc) rc = dem_pair_set(d, mp, mp, &pp) || dem_pair_set(d, mp, mb, &pb) ||
-                  dem_pair_set(d, mb, mb, &bb);
-    if (!rc) rc = dem_ctx_set_seed(d, o->seed) || dem_ctx_set_radius_range(d, 0.003, 0.003) ||
-                  dem_ctx_set_max_impact_speed(d, 3.0);
+    if (!rc) rc = fix_abs_dem(d, o->G_scale, 1780, 1, o->seed, &mp, &mb);
     mdl_bucket b = mdl_bucket_default();
     double vert[3 * MDL_BUCKET_NV];
     int tri[3 * MDL_BUCKET_NT];

@@ -4,6 +4,7 @@
 
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #ifndef M_PI /* not in strict C11 <math.h> */
 #define M_PI 3.14159265358979323846
@@ -66,6 +67,30 @@ static inline void dt_advance(drive_ctx *c, double t)
         fprintf(stderr, "advance: %s\n", drive_ctx_errmsg(c));
         exit(1);
     }
+}
+
+/* Advance c from t0_s in K steps of dt_s and return the mean of every output over them (each
+ * read at a step's end); the drive's external work over the window in *ext_J (may be NULL). */
+static inline drive_outputs dt_mean_outputs(drive_ctx *c, double t0_s, int K, double dt_s,
+                                            double *ext_J)
+{
+    _Static_assert(sizeof(drive_outputs) % sizeof(double) == 0, "drive_outputs: doubles only");
+    enum { NF = sizeof(drive_outputs) / sizeof(double) };
+    double sum[NF] = {0};
+    drive_energy e0, e1;
+    drive_get_energy(c, &e0);
+    for (int k = 1; k <= K; k++) {
+        dt_advance(c, t0_s + dt_s * k);
+        drive_outputs o;
+        drive_get_outputs(c, &o);
+        const double *f = (const double *)&o;
+        for (int i = 0; i < NF; i++) sum[i] += f[i] / K;
+    }
+    drive_get_energy(c, &e1);
+    if (ext_J) *ext_J = e1.external_J - e0.external_J;
+    drive_outputs m;
+    memcpy(&m, sum, sizeof m);
+    return m;
 }
 
 #endif

@@ -36,20 +36,11 @@ static int run(double head_load, double head_drum, double boot_drum, steady *out
         return 1;
     }
     dt_advance(c, 1.0);
-    drive_energy e0, e1;
-    drive_get_energy(c, &e0);
-    *out = (steady){0};
-    const int K = 40;
-    for (int k = 1; k <= K; k++) {
-        dt_advance(c, 1.0 + 0.01 * k);
-        drive_outputs o;
-        drive_get_outputs(c, &o);
-        out->torque += o.head_shaft_torque_N_m / K;
-        out->w_boot += o.boot_speed_rad_s / K;
-        out->w_head += o.head_speed_rad_s / K;
-    }
+    const drive_outputs o = dt_mean_outputs(c, 1.0, 40, 0.01, &out->ext_window);
+    out->torque = o.head_shaft_torque_N_m;
+    out->w_boot = o.boot_speed_rad_s, out->w_head = o.head_speed_rad_s;
+    drive_energy e1;
     drive_get_energy(c, &e1);
-    out->ext_window = e1.external_J - e0.external_J;
     const double stored = e1.kinetic_J + e1.potential_J + e1.elastic_J - e1.stored_initial_J;
     const double diss = e1.motor_loss_J + e1.gear_loss_J + e1.belt_damping_J + e1.slip_J +
                         e1.effects_J + e1.stop_J;

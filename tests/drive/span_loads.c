@@ -65,19 +65,11 @@ static int run(const double along[2], int g_load, double P, steady *out)
         return 1;
     }
     dt_advance(c, 1.0);
-    drive_energy e0, e1;
-    drive_get_energy(c, &e0);
     memset(out, 0, sizeof *out);
-    const int K = 40;
-    for (int k = 1; k <= K; k++) {
-        dt_advance(c, 1.0 + 0.01 * k);
-        drive_outputs o;
-        drive_get_outputs(c, &o);
-        out->torque += o.head_shaft_torque_N_m / K;
-        out->v += o.belt_speed_m_s / K;
-    }
+    const drive_outputs o = dt_mean_outputs(c, 1.0, 40, 0.01, &out->ext_window);
+    out->torque = o.head_shaft_torque_N_m, out->v = o.belt_speed_m_s;
+    drive_energy e1;
     drive_get_energy(c, &e1);
-    out->ext_window = e1.external_J - e0.external_J;
     drive_get_span_state(c, 0, out->z, out->w, NULL, NULL);
     leg_tensions(c, &p, &out->T_bot, &out->T_top);
     const double stored = e1.kinetic_J + e1.potential_J + e1.elastic_J - e1.stored_initial_J;
