@@ -7,6 +7,8 @@ elevsim_add_test(cpl.belt_legs.sphere_on_moving_leg_rolls_at_two_sevenths_and_wo
   belt_legs.c LIBS elevsim_coupling)
 elevsim_add_test(cpl.belt_legs.belt_under_bucket_fills_wedge_on_wraps bucket_backing.c
   LIBS elevsim_coupling)
+elevsim_add_test(cpl.belt_legs.end_segment_leaves_drum_tangentially_when_span_bends_in
+  belt_legs_ends.c LIBS elevsim_coupling)
 elevsim_add_test(cpl.exchange_interval.m10_matches_m1 exchange_interval.c LIBS elevsim_coupling
   TIMEOUT 600)
 elevsim_add_test(cpl.consistency.stiff_belt_loads_equal_prescribed consistency.c

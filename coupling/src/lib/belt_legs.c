@@ -104,9 +104,37 @@ static int seg_place(cpl_legs *L, dem_ctx *d, int part, seg *S, double x0, doubl
     return e;
 }
 
+/* The end segment next to a drum where the span deflects inward. The drive's span ends at the
+ * drum's tangent point whatever its deflection, so there the chord cuts into the drum's belt
+ * face and meets it at a thin re-entrant wedge, which both surfaces run into (a sphere carried
+ * in was pressed 1.47 R deep at 1.58 m/s, the span 15 mm inward 64 mm above the boot drum).
+ * The belt itself leaves the drum tangentially: the segment goes on the tangent from its inner
+ * grid point P = (px, pz) to the belt-face circle (centre (0, zc), radius rho), its length h
+ * from P (past the tangent point by what is left). o: the leg's outward sign; head: the segment
+ * reaches up to the head drum (else down to the boot). Chord ends in *x0, *z0 (lower) and *x1,
+ * *z1 (upper). */
+static void end_on_tangent(double px, double pz, double zc, double rho, double o, double h,
+                           int head, double *x0, double *z0, double *x1, double *z1)
+{
+    const double dx = px, dz = pz - zc, Ld = hypot(dx, dz);
+    if (Ld <= rho) return; /* P on the drum: keep the chord */
+    const double c = rho / Ld, sn = sqrt(1 - c * c), ux = dx / Ld, uz = dz / Ld;
+    double tx = 0, tz = 0, best = -1e9;
+    for (int k = -1; k <= 1; k += 2) { /* the two tangent points; the one on the leg's side */
+        const double x = rho * (c * ux - k * sn * uz), z = zc + rho * (c * uz + k * sn * ux);
+        if (o * x > best) best = o * x, tx = x, tz = z;
+    }
+    const double lx = head ? tx - px : px - tx, lz = head ? tz - pz : pz - tz, l = hypot(lx, lz);
+    if (!(l > 0)) return;
+    if (head) *x0 = px, *z0 = pz, *x1 = px + h * lx / l, *z1 = pz + h * lz / l;
+    else *x1 = px, *z1 = pz, *x0 = px - h * lx / l, *z0 = pz - h * lz / l;
+}
+
 int cpl_legs_place(cpl_legs *L, dem_ctx *d, const drive_ctx *drive, double prescribed_v,
                    int at_rest)
 {
+    double u = 0; /* the boot drum's take-up travel (down) */
+    if (!(prescribed_v > 0) && drive_get_drum_state(drive, NULL, NULL, &u)) return DEM_E_INPUT;
     const double face = L->cfg.face_m;
     for (int leg = 0; leg < 2; leg++) {
         double v = prescribed_v;
@@ -122,11 +150,17 @@ int cpl_legs_place(cpl_legs *L, dem_ctx *d, const drive_ctx *drive, double presc
             memset(L->wd, 0, ((size_t)L->M + 2) * sizeof *L->wd);
         }
         const double o = leg == 0 ? -1 : 1, dir = leg == 0 ? 1 : -1, xp = o * L->r;
+        const double rho = L->r + face, h = L->H / (L->M + 1);
         for (int g = 0; g < L->nseg; g++) {
             const int k = leg * L->nseg + g;
-            int e = seg_place(L, d, L->first + k, &L->s[k], xp + L->w[g] + o * face, L->z[g],
-                              xp + L->w[g + 1] + o * face, L->z[g + 1], L->wd[g], L->wd[g + 1],
-                              o, dir, v);
+            double x0 = xp + L->w[g] + o * face, z0 = L->z[g];
+            double x1 = xp + L->w[g + 1] + o * face, z1 = L->z[g + 1];
+            if (g == 0 && o * L->w[1] < 0) /* inward at the boot end */
+                end_on_tangent(x1, z1, -u, rho, o, h, 0, &x0, &z0, &x1, &z1);
+            if (g == L->nseg - 1 && o * L->w[g] < 0) /* inward at the head end */
+                end_on_tangent(x0, z0, L->H, rho, o, h, 1, &x0, &z0, &x1, &z1);
+            int e = seg_place(L, d, L->first + k, &L->s[k], x0, z0, x1, z1, L->wd[g],
+                              L->wd[g + 1], o, dir, v);
             if (e) return e;
         }
     }
