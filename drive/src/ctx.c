@@ -74,6 +74,7 @@ void drive_params_default(drive_params *p)
     p->linsol = DRIVE_LS_KLU;
     p->motor_model = DRIVE_MOTOR_QUASI_STATIC;
     p->bucket_height_m = 0;
+    p->span_drum_stiffness_N_m = 1e5;
 }
 
 /* Range check of one parameter: finite and in [lo, hi]. */
@@ -137,6 +138,7 @@ static int check_params(drive_ctx *tmp, const drive_params *p)
     CHK(linsol, 0, DRIVE_LS_COUNT - 1);
     CHK(motor_model, 0, DRIVE_MOTOR_MODEL_COUNT - 1);
     CHK(bucket_height_m, 0, p->head_height_m);
+    CHK(span_drum_stiffness_N_m, 0, 1e9);
     if (p->motor_model == DRIVE_MOTOR_DQ && !(p->motor_Xls_ohm > 0 && p->motor_Xlr_ohm > 0))
         return drive_fail(tmp, DRIVE_E_INPUT, "drive_ctx_create",
                           "motor model dq needs motor_Xls_ohm > 0 and motor_Xlr_ohm > 0 (got %g, %g)",

@@ -117,6 +117,11 @@ void drive_path_eval(const drive_path *pa, double p, drive_path_pt *o);
 void drive_path_eval_u(const drive_path *pa, double s, double u, drive_path_pt *o);
 /* Phi: smooth step (0 -> 1 per lap) where the take-up's extra belt length enters. */
 void drive_phi_eval(const drive_path *pa, double s, double *Phi, double *dPhi);
+/* Contact of span grid point jj (0-based, z = (jj + 1) h) of leg (0 up, 1 down) at deflection w
+ * with the drum beside it (take-up travel u): the penalty's force on w (+x) and on the take-up
+ * (+ down), its energy and d(force on w)/dw; all 0 out of contact. Returns 1 in contact. */
+int drive_span_drum_contact(const drive_ctx *ctx, int leg, int jj, double w, double u,
+                            double *f_w, double *f_u, double *energy, double *dfw_dw);
 /* Which free span the reference arc length s lies on: 0 up leg, 1 down leg, -1 a wrap. */
 int drive_node_leg(const drive_path *pa, double s);
 double drive_frequency_at(const drive_ctx *ctx, double t);

@@ -236,6 +236,9 @@ static int jac_eval(drive_ctx *c, double t, N_Vector yv, N_Vector t1)
             *entry(j, rw, rw + 1) = 1;
             *entry(j, ra, rw) = (-(Tr + Tl) + 2 * rho * Vz * Vz) / (h * h * rt);
             *entry(j, ra, rw + 1) = -ct / rt;
+            double fw, fu, e, dfw; /* the drum under the span (model.c) */
+            if (drive_span_drum_contact(c, leg, jj, y[rw], y[os + S_U], &fw, &fu, &e, &dfw))
+                *entry(j, ra, rw) += dfw / (h * rt);
             if (jj > 0) {
                 *entry(j, ra, rw - 2) = (Tl - rho * Vz * Vz) / (h * h * rt);
                 *entry(j, ra, rw - 1) = rho * Vz / (h * rt);

@@ -113,6 +113,26 @@ void drive_path_eval_u(const drive_path *pa, double s, double u, drive_path_pt *
     }
 }
 
+int drive_span_drum_contact(const drive_ctx *ctx, int leg, int jj, double w, double u,
+                            double *f_w, double *f_u, double *energy, double *dfw_dw)
+{
+    *f_w = *f_u = *energy = *dfw_dw = 0;
+    const double k = ctx->p.span_drum_stiffness_N_m, r = ctx->path.r, H = ctx->path.H;
+    const double h = H / (ctx->M + 1), z = (jj + 1) * h;
+    if (!(k > 0) || (z >= r && z <= H - r)) return 0;
+    const int boot = z < r;
+    const double zc = boot ? -u : H, x = (leg == 0 ? -r : r) + w, dz = z - zc;
+    const double d = sqrt(x * x + dz * dz), p = r - d;
+    if (!(p > 0) || !(d > 0)) return 0;
+    /* U = k p^2 / 2 with p = r - d(w, u): f_w = -dU/dw = k p x / d; the boot drum's centre
+     * moves down with u, f_u = -dU/du = k p dz / d (pushes the carriage down) */
+    *energy = 0.5 * k * p * p;
+    *f_w = k * p * x / d;
+    *f_u = boot ? k * p * dz / d : 0;
+    *dfw_dw = k * (-(x * x) / (d * d) + p * dz * dz / (d * d * d));
+    return 1;
+}
+
 int drive_node_leg(const drive_path *pa, double s)
 {
     const double p = path_reduce(pa, s);
@@ -458,7 +478,16 @@ int drive_model_eval(drive_ctx *ctx, double t, const double *y, double *ydot, do
     double cs = 2 * sqrt(ks * P->takeup_mass_kg) * fmin(1.0, fabs(pen) / 1e-4);
     double Fstop = -ks * pen - cs * ud;
     Pw[Q_STOP] = cs * ud * ud;
-    double udd = (Ftu + Fu_belt + Fu_grav + Fstop) / P->takeup_mass_kg;
+    /* the drums under the spans (drive_span_drum_contact): their push on the take-up */
+    double Fu_span = 0;
+    if (P->span_drum_stiffness_N_m > 0)
+        for (int idx = 0; idx < 2 * M; idx++) {
+            double fw, fu, e, dfw;
+            if (drive_span_drum_contact(ctx, idx / M, idx % M, y[ctx->off_w + 2 * idx], u, &fw,
+                                        &fu, &e, &dfw))
+                Fu_span += fu;
+        }
+    double udd = (Ftu + Fu_belt + Fu_grav + Fstop + Fu_span) / P->takeup_mass_kg;
 
     /* transverse spans */
     double Tspan[2][2] = {{T4, T1}, {T3, T2}}; /* [leg][bottom, top] */
@@ -479,6 +508,10 @@ int drive_model_eval(drive_ctx *ctx, double t, const double *y, double *ydot, do
             double acc = (Tr * (wr - w) - Tl * (w - wl)) / (h * h) -
                          rho * Vz * Vz * (wr - 2 * w + wl) / (h * h) -
                          2 * rho * Vz * (wdr - wdl) / (2 * h) + fq[idx] / h - ct * wd;
+            double fw, fu, e, dfw;
+            if (P->span_drum_stiffness_N_m > 0 &&
+                drive_span_drum_contact(ctx, leg, jj, w, u, &fw, &fu, &e, &dfw))
+                acc += fw / h;
             if (ydot) {
                 ydot[ctx->off_w + 2 * idx] = wd;
                 ydot[ctx->off_w + 2 * idx + 1] = acc / rt;
@@ -583,7 +616,26 @@ void drive_model_energy(const drive_ctx *ctx, const double *y, double *kin, doub
     E += 0.5 * P->takeup_stop_stiffness_N_m * pen * pen;
     const double *yw = y + ctx->off_w;
     double h = pa->H / (M + 1);
-    for (int idx = 0; idx < 2 * M; idx++) K += 0.5 * ctx->rho_t * h * yw[2 * idx + 1] * yw[2 * idx + 1];
+    /* the spans' strain energy as strings: (T - rho V^2) w'^2 / 2 over each grid interval (T
+     * linear between the span's end tensions, rho V^2 of the moving belt, both from the last
+     * model evaluation), the ends fixed; without it the work of transverse loads had nowhere to
+     * go (0.43 J of a 40 N point load in the drive's balance) */
+    for (int leg = 0; leg < 2; leg++) {
+        const double Tb = ctx->Tsp[leg][0], Tt = ctx->Tsp[leg][1];
+        const double rv2 = P->belt_mass_kg_m * ctx->vbar * ctx->vbar;
+        for (int jj = 0; jj <= M; jj++) {
+            const double wl = jj > 0 ? yw[2 * (leg * M + jj - 1)] : 0;
+            const double wr = jj < M ? yw[2 * (leg * M + jj)] : 0;
+            const double Ti = Tb + (Tt - Tb) * (jj + 0.5) * h / pa->H;
+            E += 0.5 * (Ti - rv2) * (wr - wl) * (wr - wl) / h;
+        }
+    }
+    for (int idx = 0; idx < 2 * M; idx++) {
+        K += 0.5 * ctx->rho_t * h * yw[2 * idx + 1] * yw[2 * idx + 1];
+        double fw, fu, e, dfw;
+        if (drive_span_drum_contact(ctx, idx / M, idx % M, yw[2 * idx], u, &fw, &fu, &e, &dfw))
+            E += e;
+    }
     if (ctx->n_m) E += drive_motor_dq_energy(P, y + ctx->off_m); /* magnetic, dq motor */
     *kin = K;
     *pot = U;

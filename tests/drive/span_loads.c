@@ -15,6 +15,11 @@
  *    T(z) only nearly linear; the spans get transverse damping, about critical, to settle:
  *    the machine's are undamped). The other points of the leg follow the same Green's function
  *    (the shape: within 1 % at a / 2).
+ *  - The drum under the span (drive_params.span_drum_stiffness_N_m): 40 N inward at the first
+ *    grid point of the up leg (z = 64 mm) would put it 20 mm inward, inside the boot drum's
+ *    pitch circle (by 3.6 mm with the penalty off); with the default penalty it stays on the
+ *    circle to within the load / stiffness (0.4 mm) and outside it, and the energy balance
+ *    (the penalty's energy counted as elastic) holds as below.
  *  - The energy balance over each run within 0.5 % of the electric input; a non-finite load
  *    and a leg other than 0, 1 are refused. */
 #include "drive_test.h"
@@ -46,9 +51,10 @@ static void leg_tensions(drive_ctx *c, const drive_params *p, double *bot, doubl
     free(s), free(T);
 }
 
-static int run(const double along[2], int g_load, double P, steady *out)
+static int run_k(const double along[2], int g_load, double P, double k_drum, steady *out)
 {
     drive_params p = dt_machine();
+    if (k_drum >= 0) p.span_drum_stiffness_N_m = k_drum;
     p.takeup = DRIVE_TAKEUP_GRAVITY;
     p.takeup_force_N = 200;
     /* the machine's spans are undamped across; damping (about critical for the first mode,
@@ -84,6 +90,11 @@ static int run(const double along[2], int g_load, double P, steady *out)
     drive_ctx_free(&c);
     free(fn);
     return 0;
+}
+
+static int run(const double along[2], int g_load, double P, steady *out)
+{
+    return run_k(along, g_load, P, -1, out);
 }
 
 /* int dz / (T(z) - rho v^2) over [z0, z1], T linear from Tb at 0 to Tt at H (exact) */
@@ -125,5 +136,27 @@ int main(void)
     EXPECT_REL(sn.w[g] - s0.w[g], w_an, 0.01, "deflection under a point load vs taut string (m)");
     EXPECT_REL(sn.w[gh] - s0.w[gh], w_half_an, 0.01,
                "deflection half way to the load vs taut string (m)");
+    /* the drum under the span: the first grid point of the up leg pushed inward */
+    steady sp, so;
+    if (run_k(zero, 1, 40, -1, &sp) || run_k(zero, 1, 40, 0, &so)) {
+        EXPECT_TRUE(0, "drive runs, drum under the span");
+        return check_summary();
+    }
+    double u = 0; /* the boot axis sits u below z = 0; u is ~2 mm, read as the drive reports it */
+    {
+        drive_params q = p;
+        q.takeup = DRIVE_TAKEUP_GRAVITY, q.takeup_force_N = 200;
+        drive_ctx *c = dt_empty_at_sync(&q, 60);
+        dt_advance(c, 0.5);
+        drive_get_drum_state(c, NULL, NULL, &u);
+        drive_ctx_free(&c);
+    }
+    const double dp = hypot(-r + sp.w[1], sp.z[1] + u), d0 = hypot(-r + so.w[1], so.z[1] + u);
+    printf("40 N inward at z = %.3f m on the up leg: w = %.2f mm, %.3f mm from the boot axis "
+           "(pitch radius %.3f mm); penalty off: w = %.2f mm, %.3f mm\n", sp.z[1], 1e3 * sp.w[1],
+           1e3 * dp, 1e3 * r, 1e3 * so.w[1], 1e3 * d0);
+    EXPECT_TRUE(d0 < r - 0.002, "without the drum the span point goes > 2 mm inside the drum");
+    EXPECT_ABS(dp, r, 40 / p.span_drum_stiffness_N_m * 1.5,
+               "with the drum it stays on the drum's pitch circle (m)");
     return check_summary();
 }

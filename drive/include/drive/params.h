@@ -117,6 +117,11 @@ typedef struct {
      * grid point, and so did the bucket's tilt: docs/analyses.md, Discharge). 0 (default): the
      * span slope at the attachment point and a couple over one grid spacing. */
     double bucket_height_m;
+    /* The drums under the spans: a span grid point next to a drum that would go inside the
+     * drum's pitch circle (the belt would wrap the drum there) is pushed out by this penalty
+     * stiffness [N/m], a conservative contact counted in the elastic energy. 0: off (the span
+     * passes through the drum, as before 2026-12-13). Default 1e5. */
+    double span_drum_stiffness_N_m;
 } drive_params;
 
 /* Fill p with NaN for every physical value (so a forgotten one is caught by drive_ctx_create)
