@@ -14,13 +14,25 @@
  *  - its line is tangent to the drum's belt-face circle (distance from the drum axis = r + face
  *    within 1 um), and the tangent point lies on the leg's side, between the drum's axis height
  *    and the grid point (the other tangent from the same point runs inside the loop);
- *  - the plain chord would have cut into the drum (by more than 0.2 mm). */
+ *  - the plain chord would have cut into the drum (by more than 0.2 mm);
+ *  - and with 120 N at the boot end of the down leg, which presses the span's first grid point
+ *    onto the drum (the drive's drum support holds it on the pitch circle to within load /
+ *    stiffness), the end segment's face still stays outside the drum's belt face (its nearest
+ *    approach to the axis >= r + face - 1 um); the chord from the pressed point cut 0.8 mm in. */
 #include "check.h"
 #include "cpl_fixture.h"
 
 #include <math.h>
 
+static int scenario(double load_N, int pressed);
+
 int main(void)
+{
+    if (scenario(20, 0) || scenario(120, 1)) EXPECT_TRUE(0, "coupled runs");
+    return check_summary();
+}
+
+static int scenario(double load_N, int pressed)
 {
     mdl_ctx *m = NULL;
     mdl_ctx_create(&m);
@@ -35,10 +47,7 @@ int main(void)
     if (!rc) rc = fix_abs_dem(d, 0.01, 2180, 1, 3, &mp, &mb) || dem_ctx_set_gravity(d, g0);
     const dem_particle idle = {.x_m = {1, 0, -1}, .radius_m = 0.003, .material = mp};
     if (!rc) rc = dem_particle_add(d, &idle, 0, NULL);
-    if (rc || !drv) {
-        EXPECT_TRUE(0, "set-up");
-        return check_summary();
-    }
+    if (rc || !drv) return -1;
     const drive_params *P = drive_get_params(drv);
     const double r = P->drum_radius_m, H = P->head_height_m, face = 0.002, back = 0.030;
     const int M = P->n_span_points;
@@ -53,14 +62,14 @@ int main(void)
     if (!rc) rc = cpl_sim_init(sim);
     double fn[2 * 64] = {0}, along[2] = {0, 0};
     /* +x on the up leg (x = -r) and -x on the down leg (x = +r) is inward */
-    fn[0] = fn[M - 1] = 20, fn[M] = fn[2 * M - 1] = -20;
+    if (pressed) fn[M] = -load_N; /* the down leg's first grid point only */
+    else fn[0] = fn[M - 1] = load_N, fn[M] = fn[2 * M - 1] = -load_N;
     if (!rc) rc = drive_set_span_loads(cpl_sim_get_drive(sim), along, fn);
     if (!rc) rc = cpl_sim_advance_to(sim, 0.3);
     if (rc) {
         fprintf(stderr, "cpl: %s\n", cpl_sim_errmsg(sim));
-        EXPECT_TRUE(0, "coupled run");
         cpl_sim_free(&sim);
-        return check_summary();
+        return -1;
     }
     int first = -1, per = 0;
     cpl_sim_get_leg_parts(sim, &first, &per);
@@ -68,11 +77,11 @@ int main(void)
     double u = 0;
     drive_get_drum_state(cpl_sim_get_drive(sim), NULL, NULL, &u);
     const double rho = r + face;
-    for (int leg = 0; leg < 2; leg++) {
+    for (int leg = pressed ? 1 : 0; leg < 2; leg++) {
         double z[66], w[66];
         drive_get_span_state(cpl_sim_get_drive(sim), leg, z, w, NULL, NULL);
         const double osgn = leg == 0 ? -1 : 1;
-        for (int end = 0; end < 2; end++) {
+        for (int end = 0; end < (pressed ? 1 : 2); end++) {
             const int g = end == 0 ? 1 : M, seg = end == 0 ? 0 : M;
             const double zc = end == 0 ? -u : H;
             const double px = osgn * r + w[g] + osgn * face, pz = z[g];
@@ -100,6 +109,21 @@ int main(void)
                    "into the drum (chord length %.4f m)\n", leg ? "down" : "up",
                    end ? "head" : "boot", 1e3 * w[g], dP, dA, rho, xT, zT, 1e3 * (rho - dmin),
                    el);
+            /* the face segment's nearest approach to the drum axis */
+            double fmin_d = 1e9;
+            for (int k = -100; k <= 100; k++) {
+                const double q = 0.5 * H / (M + 1) * k / 100.0;
+                fmin_d = fmin(fmin_d, hypot(fx + q * t[0], fz + q * t[1] - zc));
+            }
+            if (pressed) {
+                const double dP0 = hypot(osgn * r + w[g], pz - zc);
+                printf("pressed: the grid point %.4f mm from the axis (pitch radius %.4f mm); the "
+                       "face's nearest approach %.4f mm (belt face %.4f mm)\n", 1e3 * dP0,
+                       1e3 * r, 1e3 * fmin_d, 1e3 * rho);
+                EXPECT_TRUE(dP0 < r + 1e-4, "the grid point is pressed onto the drum");
+                EXPECT_TRUE(fmin_d > rho - 1e-6, "the end segment stays outside the drum");
+                continue;
+            }
             EXPECT_TRUE(osgn * w[g] < -0.002, "the span is bent inward next to the drum");
             EXPECT_ABS(dP, 0, 2e-5, "the end segment's face passes through its grid point (m)");
             EXPECT_ABS(dA, rho, 1e-6, "the face line is tangent to the drum's belt face (m)");
@@ -110,5 +134,5 @@ int main(void)
         }
     }
     cpl_sim_free(&sim);
-    return check_summary();
+    return 0;
 }

@@ -110,14 +110,22 @@ static int seg_place(cpl_legs *L, dem_ctx *d, int part, seg *S, double x0, doubl
  * in was pressed 1.47 R deep at 1.58 m/s, the span 15 mm inward 64 mm above the boot drum).
  * The belt itself leaves the drum tangentially: the segment goes on the tangent from its inner
  * grid point P = (px, pz) to the belt-face circle (centre (0, zc), radius rho), its length h
- * from P (past the tangent point by what is left). o: the leg's outward sign; head: the segment
+ * from P (past the tangent point by what is left); a P on or inside the circle is first moved
+ * out onto it (the chord from there cut 0.8 mm into the drum and pressed a sphere 1.18 R deep). o: the leg's outward sign; head: the segment
  * reaches up to the head drum (else down to the boot). Chord ends in *x0, *z0 (lower) and *x1,
  * *z1 (upper). */
 static void end_on_tangent(double px, double pz, double zc, double rho, double o, double h,
                            int head, double *x0, double *z0, double *x1, double *z1)
 {
-    const double dx = px, dz = pz - zc, Ld = hypot(dx, dz);
-    if (Ld <= rho) return; /* P on the drum: keep the chord */
+    double dx = px, dz = pz - zc, Ld = hypot(dx, dz);
+    if (!(Ld > 0)) return;
+    if (Ld < rho * (1 + 1e-6)) { /* P pressed onto the drum (the drive's drum support holds it
+                                  * there to within load / stiffness): start from its radial
+                                  * projection, whose tangent is the circle's own */
+        const double f = rho * (1 + 1e-6) / Ld;
+        dx *= f, dz *= f, Ld *= f;
+        px = dx, pz = zc + dz;
+    }
     const double c = rho / Ld, sn = sqrt(1 - c * c), ux = dx / Ld, uz = dz / Ld;
     double tx = 0, tz = 0, best = -1e9;
     for (int k = -1; k <= 1; k += 2) { /* the two tangent points; the one on the leg's side */
