@@ -14,6 +14,8 @@
  *  - its line is tangent to the drum's belt-face circle (distance from the drum axis = r + face
  *    within 1 um), and the tangent point lies on the leg's side, between the drum's axis height
  *    and the grid point (the other tangent from the same point runs inside the loop);
+ *  - the segment's end at the drum is the tangent point (within 20 um), so its end face lies
+ *    along the drum's radius, inside the drum;
  *  - the plain chord would have cut into the drum (by more than 0.2 mm);
  *  - and with 120 N at the boot end of the down leg, which presses the span's first grid point
  *    onto the drum (the drive's drum support holds it on the pitch circle to within load /
@@ -130,6 +132,10 @@ static int scenario(double load_N, int pressed)
             EXPECT_TRUE(osgn * xT > 0, "the tangent point is on the leg's side");
             EXPECT_TRUE(end == 0 ? zT > zc && zT < pz : zT < zc && zT > pz,
                         "the tangent point lies between the drum axis and the grid point");
+            const double hs = 0.5 * H / (M + 1), sgn = end == 0 ? -1 : 1; /* the drum's end */
+            const double endx = fx + sgn * hs * t[0], endz = fz + sgn * hs * t[1];
+            EXPECT_ABS(hypot(endx - xT, endz - zT), 0, 2e-5,
+                       "the segment ends at the tangent point (m)");
             EXPECT_TRUE(rho - dmin > 2e-4, "the plain chord would cut into the drum");
         }
     }

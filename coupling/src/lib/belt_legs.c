@@ -110,7 +110,7 @@ static int seg_place(cpl_legs *L, dem_ctx *d, int part, seg *S, double x0, doubl
  * in was pressed 1.47 R deep at 1.58 m/s, the span 15 mm inward 64 mm above the boot drum).
  * The belt itself leaves the drum tangentially: the segment goes on the tangent from its inner
  * grid point P = (px, pz) to the belt-face circle (centre (0, zc), radius rho), its length h
- * from P (past the tangent point by what is left); a P on or inside the circle is first moved
+ * from the tangent point; a P on or inside the circle is first moved
  * out onto it (the chord from there cut 0.8 mm into the drum and pressed a sphere 1.18 R deep). o: the leg's outward sign; head: the segment
  * reaches up to the head drum (else down to the boot). Chord ends in *x0, *z0 (lower) and *x1,
  * *z1 (upper). */
@@ -134,8 +134,18 @@ static void end_on_tangent(double px, double pz, double zc, double rho, double o
     }
     const double lx = head ? tx - px : px - tx, lz = head ? tz - pz : pz - tz, l = hypot(lx, lz);
     if (!(l > 0)) return;
-    if (head) *x0 = px, *z0 = pz, *x1 = px + h * lx / l, *z1 = pz + h * lz / l;
-    else *x1 = px, *z1 = pz, *x0 = px - h * lx / l, *z0 = pz - h * lz / l;
+    /* the box ends at the tangent point, its end face along the drum's radius there and so
+     * inside the drum, and reaches past P into the next segment (behind its face where the span
+     * bends there as it does under a load). Ending at P instead put the far end past the
+     * tangent point, 0.8 mm proud of the drum, an end face moving along its own normal. */
+    if (l <= h) {
+        if (head) *x1 = tx, *z1 = tz, *x0 = tx - h * lx / l, *z0 = tz - h * lz / l;
+        else *x0 = tx, *z0 = tz, *x1 = tx + h * lx / l, *z1 = tz + h * lz / l;
+    } else if (head) {
+        *x0 = px, *z0 = pz, *x1 = px + h * lx / l, *z1 = pz + h * lz / l;
+    } else {
+        *x1 = px, *z1 = pz, *x0 = px - h * lx / l, *z0 = pz - h * lz / l;
+    }
 }
 
 int cpl_legs_place(cpl_legs *L, dem_ctx *d, const drive_ctx *drive, double prescribed_v,
