@@ -29,18 +29,12 @@ typedef struct {
 
 static int run(int reported_only, result *out)
 {
-    mdl_ctx *m = NULL;
-    mdl_ctx_create(&m);
-    fix_opts o = fix_defaults();
     drive_ctx *drv = NULL;
     dem_ctx *d = NULL;
-    int rc = fix_drive(m, &o, &drv);
-    mdl_ctx_free(&m);
-    const drive_params *P = drv ? drive_get_params(drv) : NULL;
-    if (!rc) rc = dem_ctx_create(&d);
     int mp = 0, mb = 0;
     const double g[3] = {-9.81, 0, 0};
-    if (!rc) rc = fix_abs_dem(d, 0.01, 2180, 0, 3, &mp, &mb) || dem_ctx_set_gravity(d, g);
+    int rc = fix_drive_dem(0, &drv, &d, &mp, &mb) || dem_ctx_set_gravity(d, g);
+    const drive_params *P = drv ? drive_get_params(drv) : NULL;
     const double face = 0.002, rad = 0.003;
     const double x = P ? P->drum_radius_m + face + rad + 1e-5 : 0;
     for (int row = 0; !rc && row < 2; row++)

@@ -36,17 +36,11 @@ int main(void)
 
 static int scenario(double load_N, int pressed)
 {
-    mdl_ctx *m = NULL;
-    mdl_ctx_create(&m);
-    fix_opts o = fix_defaults();
     drive_ctx *drv = NULL;
     dem_ctx *d = NULL;
-    int rc = fix_drive(m, &o, &drv);
-    mdl_ctx_free(&m);
-    if (!rc) rc = dem_ctx_create(&d);
     int mp = 0, mb = 0;
     const double g0[3] = {0, 0, 0};
-    if (!rc) rc = fix_abs_dem(d, 0.01, 2180, 1, 3, &mp, &mb) || dem_ctx_set_gravity(d, g0);
+    int rc = fix_drive_dem(1, &drv, &d, &mp, &mb) || dem_ctx_set_gravity(d, g0);
     const dem_particle idle = {.x_m = {1, 0, -1}, .radius_m = 0.003, .material = mp};
     if (!rc) rc = dem_particle_add(d, &idle, 0, NULL);
     if (rc || !drv) return -1;

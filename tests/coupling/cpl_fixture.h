@@ -77,6 +77,22 @@ static inline int fix_abs_dem(dem_ctx *d, double G_scale, double rho_printed_kg_
     return rc;
 }
 
+/* The fixture's drive (fix_defaults) and a new DEM of the ABS spheres and the printed ABS of
+ * buckets and belt face (2180 kg/m3, G / 100; fix_abs_dem, seed 3): the set-up of the drum and
+ * belt-leg tests. Both are handed over on success; on failure the caller frees what is set. */
+static inline int fix_drive_dem(int rolling, drive_ctx **drv, dem_ctx **d, int *mp, int *mb)
+{
+    mdl_ctx *m = NULL;
+    mdl_ctx_create(&m);
+    const fix_opts o = fix_defaults();
+    *drv = NULL, *d = NULL;
+    int rc = fix_drive(m, &o, drv);
+    mdl_ctx_free(&m);
+    if (!rc) rc = dem_ctx_create(d);
+    if (!rc) rc = fix_abs_dem(*d, 0.01, 2180, rolling, 3, mp, mb);
+    return rc;
+}
+
 /* Create, init and run the coupled sim of d and drv (both handed over) to t_end_s; prints the
  * coupling's message on failure. The caller frees *sim in any case. */
 static inline int fix_run_sim(dem_ctx *d, drive_ctx *drv, const cpl_settings *s, double t_end_s,

@@ -21,16 +21,13 @@
 
 static int run(int reported_only, cpl_energy *e)
 {
-    mdl_ctx *m = NULL;
-    mdl_ctx_create(&m);
-    fix_opts o = fix_defaults();
     drive_ctx *drv = NULL;
     dem_ctx *d = NULL;
-    int rc = fix_drive(m, &o, &drv);
-    const drive_params *P = drv ? drive_get_params(drv) : NULL;
-    if (!rc) rc = dem_ctx_create(&d);
     int mp = 0, mb = 0, first = -1;
-    if (!rc) rc = fix_abs_dem(d, 0.01, 2180, 1, 3, &mp, &mb);
+    int rc = fix_drive_dem(1, &drv, &d, &mp, &mb);
+    const drive_params *P = drv ? drive_get_params(drv) : NULL;
+    mdl_ctx *m = NULL; /* the drums' builder */
+    mdl_ctx_create(&m);
     const double cover = 0.002, rad = 0.003;
     if (!rc) rc = mdl_drums_build(m, d, P->drum_radius_m, P->head_height_m, cover, 0.12, mb,
                                   &first);
