@@ -591,6 +591,23 @@ int drive_advance_to(drive_ctx *ctx, double t_s)
     return DRIVE_OK;
 }
 
+/* Deflection w, its rate w_t and slope w_z of one leg's span at height z, linear between the
+ * grid points; the fixed ends (grid 0 and M + 1) and anything beyond them give 0. yw: the
+ * leg's (w, w_t) pairs of grid points 1..M. */
+static void span_at(const double *yw, int M, double h, double z, double *w, double *wt,
+                    double *wz)
+{
+    const double f = z / h;
+    const int g0 = (int)floor(f);
+    const double fr = f - g0;
+    const int in0 = g0 >= 1 && g0 <= M, in1 = g0 + 1 >= 1 && g0 + 1 <= M;
+    const double w0 = in0 ? yw[2 * (g0 - 1)] : 0, w1 = in1 ? yw[2 * g0] : 0;
+    const double d0 = in0 ? yw[2 * (g0 - 1) + 1] : 0, d1 = in1 ? yw[2 * g0 + 1] : 0;
+    *w = (1 - fr) * w0 + fr * w1;
+    *wt = (1 - fr) * d0 + fr * d1;
+    *wz = (w1 - w0) / h;
+}
+
 int drive_get_bucket_pose(const drive_ctx *ctx, int k, double pos_m[3], double *angle_rad,
                           double vel_m_s[3], double *omega_rad_s)
 {
@@ -607,7 +624,7 @@ int drive_get_bucket_pose(const drive_ctx *ctx, int k, double pos_m[3], double *
     double vb = (1 - a) * y[2 * drive_slot(N, j) + 1] + a * y[2 * drive_slot(N, j1) + 1];
     drive_path_pt pt;
     drive_path_eval_u(&c->path, sb, sc[S_U], &pt);
-    double z = pt.z, x = pt.x, w = 0, wd = 0, slope = 0, sloped = 0;
+    double z = pt.z, x = pt.x, w = 0, wd = 0, slope = 0, sloped = 0, tilt = 0;
     double om = 0;
     if (pt.region == 1 || pt.region == 3) {
         int leg = pt.region == 3 ? 0 : 1, M = c->M;
@@ -647,6 +664,26 @@ int drive_get_bucket_pose(const drive_ctx *ctx, int k, double pos_m[3], double *
         om = sloped; /* tilt of the span rotates the bucket about +y */
     } else {
         om = vb / c->p.drum_radius_m; /* on a wrap the bucket turns with the belt (both drums +y) */
+        /* The back plate's leading end (one plate length on) may already lie on the next
+         * span: the plate then tilts with that span's deflection there, as it does on the leg
+         * (chord from w = 0 at the attachment, which is on the drum). Without this the bucket
+         * jumped by w(z1)/Lb in angle as it crossed the tangent point -- 6 mm at the lip, which
+         * crushed a sphere 1.32 R at the head-wrap exit (docs/coupled-run.md). */
+        int leg;
+        double z1;
+        if (c->p.bucket_height_m > 0 &&
+            drive_plate_end_on_leg(&c->path, sb, sc[S_U], c->p.bucket_height_m, &leg, &z1)) {
+            const int M = c->M;
+            const double h = c->path.H / (M + 1), Lb = c->p.bucket_height_m;
+            double w1, wt1, wz1;
+            span_at(y + c->off_w + 2 * leg * M, M, h, z1, &w1, &wt1, &wz1);
+            const double zdot1 = leg == 0 ? vb : -vb; /* the leading end runs along its leg */
+            const double del = w1 / Lb, deld = (wt1 + zdot1 * wz1) / Lb;
+            /* direction (t_x + del, t_z), as on a leg, and its exact rate: the tangent turns
+             * at om = vb / r, (t_x, t_z)' = om (t_z, -t_x) */
+            tilt = del;
+            om = (om * (1 + del * pt.tx) + pt.tz * deld) / (1 + 2 * del * pt.tx + del * del);
+        }
     }
     if (pos_m) {
         pos_m[0] = x + w;
@@ -654,7 +691,7 @@ int drive_get_bucket_pose(const drive_ctx *ctx, int k, double pos_m[3], double *
         pos_m[2] = z;
     }
     /* on a leg the tangent (0, t_z) tilts to (w' t_z, t_z) with the span slope w' = dw/dz */
-    if (angle_rad) *angle_rad = atan2(pt.tz, pt.tx + slope * pt.tz);
+    if (angle_rad) *angle_rad = atan2(pt.tz, pt.tx + slope * pt.tz + tilt);
     if (vel_m_s) {
         vel_m_s[0] = pt.tx * vb + wd;
         vel_m_s[1] = 0;

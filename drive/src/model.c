@@ -139,6 +139,19 @@ int drive_node_leg(const drive_path *pa, double s)
     return p >= pa->a1 && p < pa->a2 ? 1 : p >= pa->a3 && p < pa->a4 ? 0 : -1;
 }
 
+int drive_plate_end_on_leg(const drive_path *pa, double s, double u, double Lb, int *leg,
+                           double *z1)
+{
+    drive_path_pt p0, p1;
+    drive_path_eval_u(pa, s, u, &p0);
+    if (p0.region == 1 || p0.region == 3) return 0;
+    drive_path_eval_u(pa, s + Lb, u, &p1);
+    if (p1.region != 1 && p1.region != 3) return 0;
+    *leg = p1.region == 3 ? 0 : 1;
+    *z1 = p1.z;
+    return 1;
+}
+
 /* Share of a node's length l (centred at p) on the head (which 0) or boot (1) wrap. */
 static double wrap_share(const drive_path *pa, double p, double l, int which)
 {
@@ -308,6 +321,18 @@ int drive_model_eval(drive_ctx *ctx, double t, const double *y, double *ydot, do
         fx[j1] += a * Ft;
         fz[j] += wrap * (1 - a) * Fn;
         fz[j1] += wrap * a * Fn;
+        int leg1;
+        double z1;
+        if (wrap > 0 && P->bucket_height_m > 0 &&
+            drive_plate_end_on_leg(pa, sb, u, P->bucket_height_m, &leg1, &z1)) {
+            /* the plate's leading end on the next span (drive_get_bucket_pose): the moment's
+             * share that tilts the plate, t_z M / Lb, acts on the span there */
+            const double f = wrap * pt.tz * Mm[1] / P->bucket_height_m, g = z1 / h;
+            const int g0 = (int)floor(g);
+            const double fr = g - g0;
+            if (g0 >= 1 && g0 <= M) fq[leg1 * M + g0 - 1] += (1 - fr) * f;
+            if (g0 + 1 >= 1 && g0 + 1 <= M) fq[leg1 * M + g0] += fr * f;
+        }
         if (wrap < 1) {
             /* on a leg: the x force and the moment (as a couple of forces -+M/h at z -+ h/2)
              * onto the grid by hat functions, continuous as the bucket moves */
