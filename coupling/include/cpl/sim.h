@@ -157,6 +157,9 @@ typedef struct {
     double d_stored_particles_J; /* kinetic + rotational + potential of the particles and the
                                     elastic energy held in their contacts */
     double dissipated_drive_J;   /* motor, gear, belt damping, slip, effects, stops */
+    struct {                     /* dissipated_drive_J by channel (drive_energy) */
+        double motor_J, gear_J, belt_damping_J, slip_J, effects_J, stop_J;
+    } drive_loss;
     double dissipated_dem_J;     /* contact damping, sliding, rolling resistance */
     double carried_out_J;        /* kinetic + potential energy of particles that left the domain */
     double inserted_J;           /* kinetic + potential energy of particles inserted since init */

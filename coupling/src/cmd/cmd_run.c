@@ -649,6 +649,10 @@ int cmd_run(int argc, char **argv)
            e.drum_work_is_input ? "drum and leg loads not fed to the drive: an input"
                                 : "drum and leg loads fed to the drive",
            e.exchange_correction_J);
+    printf("   drive losses [J]: motor %.5g, gear %.5g, belt damping %.5g, belt-drum slip %.5g, "
+           "effects %.5g, take-up stop %.5g\n",
+           e.drive_loss.motor_J, e.drive_loss.gear_J, e.drive_loss.belt_damping_J,
+           e.drive_loss.slip_J, e.drive_loss.effects_J, e.drive_loss.stop_J);
     dem_diag_contacts dc;
     dem_diag_get_contacts(d, &dc);
     dem_energy de1;
@@ -735,6 +739,11 @@ int cmd_run(int argc, char **argv)
                 e.bucket_work_J,
                 e.load_work_J, e.exchange_J, e.residual_J, e.relative, e.exchange_correction_J,
                 e.drum_work_is_input ? "true" : "false");
+        fprintf(js, "  \"drive_loss_J\": {\"motor\": %.9g, \"gear\": %.9g, "
+                "\"belt_damping\": %.9g, \"slip\": %.9g, \"effects\": %.9g, "
+                "\"stop\": %.9g},\n",
+                e.drive_loss.motor_J, e.drive_loss.gear_J, e.drive_loss.belt_damping_J,
+                e.drive_loss.slip_J, e.drive_loss.effects_J, e.drive_loss.stop_J);
         fprintf(js, "  \"deepest_part_contact\": {\"overlap_R\": %.6g, \"part\": \"%s\", "
                 "\"sphere\": %lld, \"time_s\": %.9g, \"point_m\": [%.6g, %.6g, %.6g]},\n"
                 "  \"deepest_pair_contact\": {\"overlap_R\": %.6g, \"spheres\": [%lld, %lld], "
