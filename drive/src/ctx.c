@@ -591,11 +591,11 @@ int drive_advance_to(drive_ctx *ctx, double t_s)
     return DRIVE_OK;
 }
 
-/* Deflection w, its rate w_t and slope w_z of one leg's span at height z, linear between the
- * grid points; the fixed ends (grid 0 and M + 1) and anything beyond them give 0. yw: the
- * leg's (w, w_t) pairs of grid points 1..M. */
+/* Deflection w, its rate w_t, slope w_z and w_tz (wtz may be NULL) of one leg's span at
+ * height z, linear between the grid points; the fixed ends (grid 0 and M + 1) and anything
+ * beyond them give 0. yw: the leg's (w, w_t) pairs of grid points 1..M. */
 static void span_at(const double *yw, int M, double h, double z, double *w, double *wt,
-                    double *wz)
+                    double *wz, double *wtz)
 {
     const double f = z / h;
     const int g0 = (int)floor(f);
@@ -606,6 +606,7 @@ static void span_at(const double *yw, int M, double h, double z, double *w, doub
     *w = (1 - fr) * w0 + fr * w1;
     *wt = (1 - fr) * d0 + fr * d1;
     *wz = (w1 - w0) / h;
+    if (wtz) *wtz = (d1 - d0) / h;
 }
 
 int drive_get_bucket_pose(const drive_ctx *ctx, int k, double pos_m[3], double *angle_rad,
@@ -627,36 +628,22 @@ int drive_get_bucket_pose(const drive_ctx *ctx, int k, double pos_m[3], double *
     double z = pt.z, x = pt.x, w = 0, wd = 0, slope = 0, sloped = 0, tilt = 0;
     double om = 0;
     if (pt.region == 1 || pt.region == 3) {
-        int leg = pt.region == 3 ? 0 : 1, M = c->M;
-        double h = c->path.H / (M + 1), f = pt.z / h;
-        int g0 = (int)floor(f);
-        double fr = f - g0;
+        const int leg = pt.region == 3 ? 0 : 1, M = c->M;
+        const double h = c->path.H / (M + 1);
         const double *yw = y + c->off_w + 2 * leg * M;
         /* grid points 1..M are states, 0 and M + 1 the fixed ends; with take-up travel u the
-         * legs reach below z = 0 (the extensions of drive_path_eval_u, g0 = -1), where the
-         * span is straight at its end: w = 0 (reading yw[-2] there made the bucket jump) */
-        const int in0 = g0 >= 1 && g0 <= M, in1 = g0 + 1 >= 1 && g0 + 1 <= M;
-        double w0 = in0 ? yw[2 * (g0 - 1)] : 0, w1 = in1 ? yw[2 * g0] : 0;
-        double d0 = in0 ? yw[2 * (g0 - 1) + 1] : 0, d1 = in1 ? yw[2 * g0 + 1] : 0;
-        w = (1 - fr) * w0 + fr * w1;
-        wd = (1 - fr) * d0 + fr * d1;
-        slope = (w1 - w0) / h;
-        sloped = (d1 - d0) / h;
+         * legs reach below z = 0 (the extensions of drive_path_eval_u), where the span is
+         * straight at its end: w = 0 (span_at; reading yw[-2] there made the bucket jump) */
+        span_at(yw, M, h, pt.z, &w, &wd, &slope, &sloped);
         if (c->p.bucket_height_m > 0) {
             /* the back plate follows the chord of the span between its ends z and z1 (one plate
              * length on in the running direction); the rates are material derivatives, the
              * attachment points moving along the span at zdot: D/Dt = d/dt + zdot d/dz */
             const double Lb = c->p.bucket_height_m, zdot = pt.dzds * vb;
             const double z1 = pt.z + (pt.tz > 0 ? Lb : -Lb);
-            const double f1 = z1 / h;
-            const int g1 = (int)floor(f1);
-            const double r1 = f1 - g1;
-            double a0 = g1 >= 1 && g1 <= M ? yw[2 * (g1 - 1)] : 0;
-            double a1 = g1 + 1 >= 1 && g1 + 1 <= M ? yw[2 * g1] : 0;
-            double b0 = g1 >= 1 && g1 <= M ? yw[2 * (g1 - 1) + 1] : 0;
-            double b1 = g1 + 1 >= 1 && g1 + 1 <= M ? yw[2 * g1 + 1] : 0;
-            const double wz1 = (1 - r1) * a0 + r1 * a1, wt1 = (1 - r1) * b0 + r1 * b1;
-            const double wd_mat = wd + zdot * slope, wt1_mat = wt1 + zdot * (a1 - a0) / h;
+            double wz1, wt1, wzz1;
+            span_at(yw, M, h, z1, &wz1, &wt1, &wzz1, NULL);
+            const double wd_mat = wd + zdot * slope, wt1_mat = wt1 + zdot * wzz1;
             sloped = (wt1_mat - wd_mat) / (z1 - pt.z);
             slope = (wz1 - w) / (z1 - pt.z);
             wd = wd_mat;
@@ -676,7 +663,7 @@ int drive_get_bucket_pose(const drive_ctx *ctx, int k, double pos_m[3], double *
             const int M = c->M;
             const double h = c->path.H / (M + 1), Lb = c->p.bucket_height_m;
             double w1, wt1, wz1;
-            span_at(y + c->off_w + 2 * leg * M, M, h, z1, &w1, &wt1, &wz1);
+            span_at(y + c->off_w + 2 * leg * M, M, h, z1, &w1, &wt1, &wz1, NULL);
             const double zdot1 = leg == 0 ? vb : -vb; /* the leading end runs along its leg */
             const double del = w1 / Lb, deld = (wt1 + zdot1 * wz1) / Lb;
             /* direction (t_x + del, t_z), as on a leg, and its exact rate: the tangent turns
