@@ -152,6 +152,17 @@ int drive_plate_end_on_leg(const drive_path *pa, double s, double u, double Lb, 
     return 1;
 }
 
+/* A transverse force f at height z of a span onto its interior grid points 1..M (fq[0..M-1],
+ * spacing h) by hat functions; the fixed ends and beyond take nothing. */
+static void span_spread(double *fq, int M, double h, double z, double f)
+{
+    const double g = z / h;
+    const int g0 = (int)floor(g);
+    const double fr = g - g0;
+    if (g0 >= 1 && g0 <= M) fq[g0 - 1] += (1 - fr) * f;
+    if (g0 + 1 >= 1 && g0 + 1 <= M) fq[g0] += fr * f;
+}
+
 /* Share of a node's length l (centred at p) on the head (which 0) or boot (1) wrap. */
 static double wrap_share(const drive_path *pa, double p, double l, int which)
 {
@@ -327,11 +338,7 @@ int drive_model_eval(drive_ctx *ctx, double t, const double *y, double *ydot, do
             drive_plate_end_on_leg(pa, sb, u, P->bucket_height_m, &leg1, &z1)) {
             /* the plate's leading end on the next span (drive_get_bucket_pose): the moment's
              * share that tilts the plate, t_z M / Lb, acts on the span there */
-            const double f = wrap * pt.tz * Mm[1] / P->bucket_height_m, g = z1 / h;
-            const int g0 = (int)floor(g);
-            const double fr = g - g0;
-            if (g0 >= 1 && g0 <= M) fq[leg1 * M + g0 - 1] += (1 - fr) * f;
-            if (g0 + 1 >= 1 && g0 + 1 <= M) fq[leg1 * M + g0] += fr * f;
+            span_spread(fq + leg1 * M, M, h, z1, wrap * pt.tz * Mm[1] / P->bucket_height_m);
         }
         if (wrap < 1) {
             /* on a leg: the x force and the moment (as a couple of forces -+M/h at z -+ h/2)
@@ -348,13 +355,7 @@ int drive_model_eval(drive_ctx *ctx, double t, const double *y, double *ydot, do
                 zs[1] = fmin(zz, z1), zs[2] = fmax(zz, z1);
                 fs[1] = -sp * Mm[1] / Lb, fs[2] = sp * Mm[1] / Lb;
             }
-            for (int q = 0; q < 3; q++) {
-                double f = zs[q] / h;
-                int g0 = (int)floor(f);
-                double fr = f - g0;
-                if (g0 >= 1 && g0 <= M) fq[leg * M + g0 - 1] += (1 - fr) * fs[q];
-                if (g0 + 1 >= 1 && g0 + 1 <= M) fq[leg * M + g0] += fr * fs[q];
-            }
+            for (int q = 0; q < 3; q++) span_spread(fq + leg * M, M, h, zs[q], fs[q]);
         }
     }
 
