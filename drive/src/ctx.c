@@ -656,10 +656,11 @@ int drive_get_bucket_pose(const drive_ctx *ctx, int k, double pos_m[3], double *
          * (chord from w = 0 at the attachment, which is on the drum). Without this the bucket
          * jumped by w(z1)/Lb in angle as it crossed the tangent point -- 6 mm at the lip, which
          * crushed a sphere 1.32 R at the head-wrap exit (docs/coupled-run.md). */
-        int leg;
         double z1;
-        if (c->p.bucket_height_m > 0 &&
-            drive_plate_end_on_leg(&c->path, sb, sc[S_U], c->p.bucket_height_m, &leg, &z1)) {
+        const int leg = c->p.bucket_height_m > 0
+                            ? drive_path_leg_at(&c->path, sb + c->p.bucket_height_m, sc[S_U], &z1)
+                            : -1;
+        if (leg >= 0) {
             const int M = c->M;
             const double h = c->path.H / (M + 1), Lb = c->p.bucket_height_m;
             double w1, wt1, wz1;

@@ -124,12 +124,10 @@ int drive_span_drum_contact(const drive_ctx *ctx, int leg, int jj, double w, dou
                             double *f_w, double *f_u, double *energy, double *dfw_dw);
 /* Which free span the reference arc length s lies on: 0 up leg, 1 down leg, -1 a wrap. */
 int drive_node_leg(const drive_path *pa, double s);
-/* The leading end of a bucket's back plate: the point one plate length Lb on in the running
- * direction from the attachment at reference arc length s (take-up travel u). Returns 1 and its
- * leg (0 up, 1 down) and height z1 when the attachment is on a wrap and that end on a span;
- * 0 otherwise (the leg branch of the pose takes z +- Lb itself). */
-int drive_plate_end_on_leg(const drive_path *pa, double s, double u, double Lb, int *leg,
-                           double *z1);
+/* The free span the point at reference arc length s lies on with take-up travel u (the real
+ * path, drive_path_eval_u): 0 up leg, 1 down leg (its height in *z), -1 a wrap. Used for the
+ * leading end of a bucket's back plate, one plate length on from an attachment on a wrap. */
+int drive_path_leg_at(const drive_path *pa, double s, double u, double *z);
 double drive_frequency_at(const drive_ctx *ctx, double t);
 /* The right-hand side; q (may be NULL) receives the energy flows (NQ powers, W) and out (may be
  * NULL) the outputs. Returns 0, or >0 for a recoverable failure (non-finite value). */

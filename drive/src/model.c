@@ -139,17 +139,13 @@ int drive_node_leg(const drive_path *pa, double s)
     return p >= pa->a1 && p < pa->a2 ? 1 : p >= pa->a3 && p < pa->a4 ? 0 : -1;
 }
 
-int drive_plate_end_on_leg(const drive_path *pa, double s, double u, double Lb, int *leg,
-                           double *z1)
+int drive_path_leg_at(const drive_path *pa, double s, double u, double *z)
 {
-    drive_path_pt p0, p1;
-    drive_path_eval_u(pa, s, u, &p0);
-    if (p0.region == 1 || p0.region == 3) return 0;
-    drive_path_eval_u(pa, s + Lb, u, &p1);
-    if (p1.region != 1 && p1.region != 3) return 0;
-    *leg = p1.region == 3 ? 0 : 1;
-    *z1 = p1.z;
-    return 1;
+    drive_path_pt p;
+    drive_path_eval_u(pa, s, u, &p);
+    if (p.region != 1 && p.region != 3) return -1;
+    *z = p.z;
+    return p.region == 3 ? 0 : 1;
 }
 
 /* A transverse force f at height z of a span onto its interior grid points 1..M (fq[0..M-1],
@@ -332,10 +328,11 @@ int drive_model_eval(drive_ctx *ctx, double t, const double *y, double *ydot, do
         fx[j1] += a * Ft;
         fz[j] += wrap * (1 - a) * Fn;
         fz[j1] += wrap * a * Fn;
-        int leg1;
+        int leg1 = -1;
         double z1;
-        if (wrap > 0 && P->bucket_height_m > 0 &&
-            drive_plate_end_on_leg(pa, sb, u, P->bucket_height_m, &leg1, &z1)) {
+        if (wrap > 0 && P->bucket_height_m > 0 && (pt.region == 0 || pt.region == 2))
+            leg1 = drive_path_leg_at(pa, sb + P->bucket_height_m, u, &z1);
+        if (leg1 >= 0) {
             /* the plate's leading end on the next span (drive_get_bucket_pose): the moment's
              * share that tilts the plate, t_z M / Lb, acts on the span there */
             span_spread(fq + leg1 * M, M, h, z1, wrap * pt.tz * Mm[1] / P->bucket_height_m);
@@ -504,18 +501,9 @@ int drive_model_eval(drive_ctx *ctx, double t, const double *y, double *ydot, do
     double cs = 2 * sqrt(ks * P->takeup_mass_kg) * fmin(1.0, fabs(pen) / 1e-4);
     double Fstop = -ks * pen - cs * ud;
     Pw[Q_STOP] = cs * ud * ud;
-    /* the drums under the spans (drive_span_drum_contact): their push on the take-up */
+    /* transverse spans; the drums under them (drive_span_drum_contact) also push on the
+     * take-up (Fu_span) */
     double Fu_span = 0;
-    if (P->span_drum_stiffness_N_m > 0)
-        for (int idx = 0; idx < 2 * M; idx++) {
-            double fw, fu, e, dfw;
-            if (drive_span_drum_contact(ctx, idx / M, idx % M, y[ctx->off_w + 2 * idx], u, &fw,
-                                        &fu, &e, &dfw))
-                Fu_span += fu;
-        }
-    double udd = (Ftu + Fu_belt + Fu_grav + Fstop + Fu_span) / P->takeup_mass_kg;
-
-    /* transverse spans */
     double Tspan[2][2] = {{T4, T1}, {T3, T2}}; /* [leg][bottom, top] */
     memcpy(ctx->Tsp, Tspan, sizeof Tspan);
     ctx->vbar = vbar;
@@ -537,7 +525,7 @@ int drive_model_eval(drive_ctx *ctx, double t, const double *y, double *ydot, do
             double fw, fu, e, dfw;
             if (P->span_drum_stiffness_N_m > 0 &&
                 drive_span_drum_contact(ctx, leg, jj, w, u, &fw, &fu, &e, &dfw))
-                acc += fw / h;
+                acc += fw / h, Fu_span += fu;
             if (ydot) {
                 ydot[ctx->off_w + 2 * idx] = wd;
                 ydot[ctx->off_w + 2 * idx + 1] = acc / rt;
@@ -546,6 +534,7 @@ int drive_model_eval(drive_ctx *ctx, double t, const double *y, double *ydot, do
             Pw[Q_DAMP] += ct * wd * wd * h;
         }
     }
+    const double udd = (Ftu + Fu_belt + Fu_grav + Fstop + Fu_span) / P->takeup_mass_kg;
 
     if (ydot) {
         double *sd = ydot + ctx->off_s;

@@ -110,10 +110,10 @@ static int seg_place(cpl_legs *L, dem_ctx *d, int part, seg *S, double x0, doubl
  * in was pressed 1.47 R deep at 1.58 m/s, the span 15 mm inward 64 mm above the boot drum).
  * The belt itself leaves the drum tangentially: the segment goes on the tangent from its inner
  * grid point P = (px, pz) to the belt-face circle (centre (0, zc), radius rho), its length h
- * from the tangent point; a P on or inside the circle is first moved
- * out onto it (the chord from there cut 0.8 mm into the drum and pressed a sphere 1.18 R deep). o: the leg's outward sign; head: the segment
- * reaches up to the head drum (else down to the boot). Chord ends in *x0, *z0 (lower) and *x1,
- * *z1 (upper). */
+ * from the tangent point; a P on or inside the circle is first moved out onto it (the chord
+ * from there cut 0.8 mm into the drum and pressed a sphere 1.18 R deep). o: the leg's outward
+ * sign; head: the segment reaches up to the head drum (else down to the boot). Chord ends in
+ * *x0, *z0 (lower) and *x1, *z1 (upper). */
 static void end_on_tangent(double px, double pz, double zc, double rho, double o, double h,
                            int head, double *x0, double *z0, double *x1, double *z1)
 {

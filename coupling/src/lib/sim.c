@@ -669,11 +669,11 @@ int cpl_sim_get_energy(cpl_sim *sim, cpl_energy *e)
     e->electric_in_J = de.electric_J;
     e->d_stored_drive_J = sd - sim->e0_drive;
     e->d_stored_particles_J = sp - sim->e0_part;
-    e->dissipated_drive_J = de.motor_loss_J + de.gear_loss_J + de.belt_damping_J + de.slip_J +
-                            de.effects_J + de.stop_J;
     e->drive_loss.motor_J = de.motor_loss_J, e->drive_loss.gear_J = de.gear_loss_J;
     e->drive_loss.belt_damping_J = de.belt_damping_J, e->drive_loss.slip_J = de.slip_J;
     e->drive_loss.effects_J = de.effects_J, e->drive_loss.stop_J = de.stop_J;
+    e->dissipated_drive_J = de.motor_loss_J + de.gear_loss_J + de.belt_damping_J + de.slip_J +
+                            de.effects_J + de.stop_J;
     e->dissipated_dem_J = diss - sim->e0_diss;
     e->carried_out_J = removed - sim->e0_removed;
     e->inserted_J = sim->inserted;
