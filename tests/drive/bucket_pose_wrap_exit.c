@@ -42,16 +42,15 @@ static int follow(double My, crossing *out)
     drive_ctx *c = dt_empty_at_sync(&p, 80);
     const int M = p.n_span_points;
     double *fn = calloc(2 * M, sizeof *fn), along[2] = {0, 0};
-    fn[2 * M - 1] = 12.0; /* down leg, grid point M: z = M h, next to the head */
+    if (fn) fn[2 * M - 1] = 12.0; /* down leg, grid point M: z = M h, next to the head */
     if (!fn || drive_set_span_loads(c, along, fn)) {
         free(fn);
         drive_ctx_free(&c);
         return 1;
     }
     free(fn);
-    double t = 0, pos[3], vel[3], ang, om;
-    dt_advance(c, 0.5); /* the span takes its static shape */
-    t = 0.5;
+    double t = 0.5, pos[3], vel[3], ang, om;
+    dt_advance(c, t); /* the span takes its static shape */
     double *w = malloc((M + 2) * sizeof *w);
     drive_get_span_state(c, 1, NULL, w, NULL, NULL);
     out->w_top = w[M];
