@@ -39,3 +39,7 @@ elevsim_add_test(cpl.directflow.stream_drag_matches_eq_4_11_momentum stream_drag
 # issue #4: a sphere squeezed between a driven sheet and a wall stays on its side (dem_part_set_sheet_side)
 elevsim_add_test(cpl.sheet.squeezed_sphere_stays_on_its_side_and_energy_closes sheet_squeeze.c
   LIBS elevsim_coupling)
+# book ch. 11 Fig. 11.3: the force on a filling bucket, scooping against direct flow
+elevsim_add_test(cpl.validation.fill_force_scooping_vs_directflow validation_fill_methods.c
+  LIBS elevsim_coupling LABELS long TIMEOUT 7200)
+add_dependencies(t_cpl_validation_fill_force_scooping_vs_directflow elevsim)
