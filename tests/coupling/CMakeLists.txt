@@ -43,3 +43,9 @@ elevsim_add_test(cpl.sheet.squeezed_sphere_stays_on_its_side_and_energy_closes s
 elevsim_add_test(cpl.validation.fill_force_scooping_vs_directflow validation_fill_methods.c
   LIBS elevsim_coupling LABELS long TIMEOUT 7200)
 add_dependencies(t_cpl_validation_fill_force_scooping_vs_directflow elevsim)
+# the coupled subcommands' command line: a bad value or option is named, exit 2, nothing written
+add_test(NAME cmd.run_fill.bad_options_name_option_and_text_exit_2
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cmd_options.sh $<TARGET_FILE:elevsim>
+          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cmd_options)
+set_tests_properties(cmd.run_fill.bad_options_name_option_and_text_exit_2
+  PROPERTIES LABELS unit TIMEOUT 120)

@@ -18,6 +18,7 @@
 
 #include "case_setup.h"
 #include "cmd.h"
+#include "cmd_opts.h"
 
 static void usage(void)
 {
@@ -40,51 +41,73 @@ static void usage(void)
             "  the observer starts after them).\n");
 }
 
+/* `elevsim fill`'s own options (cmd_opts.h gives the shared ones) */
+enum {
+    OPT_OBSERVE_EVERY = CMD_OPT_OWN,
+    OPT_BULK_DENSITY,
+    OPT_ZONE,
+    OPT_HEAP,
+    OPT_FALL_HEIGHT,
+    OPT_MEASURE_FROM,
+    OPT_CIRCULATE
+};
+static const cmd_opt_spec fill_opts[] = {
+    {{"observe-every", required_argument, NULL, OPT_OBSERVE_EVERY}, 1e-9, 1e3},
+    {{"bulk-density", required_argument, NULL, OPT_BULK_DENSITY}, 1e-9, 1e5},
+    {{"zone", required_argument, NULL, OPT_ZONE}, -100, 100},
+    {{"heap", required_argument, NULL, OPT_HEAP}, 0, 10},
+    {{"fall-height", required_argument, NULL, OPT_FALL_HEIGHT}, 0, 100},
+    {{"measure-from", required_argument, NULL, OPT_MEASURE_FROM}, 0, 1e7},
+    {{"circulate", no_argument, NULL, OPT_CIRCULATE}, 0, 0},
+};
+
+typedef struct {
+    double obs_every;
+    int circulate;
+    cpl_filling_settings fs;
+} fill_own;
+
+static int fill_opt(void *user, int code, double v, const char *text, int argc, char **argv,
+                    int *next)
+{
+    (void)text;
+    fill_own *f = user;
+    switch (code) {
+    case OPT_OBSERVE_EVERY: f->obs_every = v; break;
+    case OPT_BULK_DENSITY: f->fs.bulk_density_kg_m3 = v; break;
+    case OPT_ZONE: /* two values: FROM_M (read) and TO_M, the next argument */
+        f->fs.zone_from_m = v;
+        if (cmd_opt_number("elevsim fill", "--zone TO_M", *next < argc ? argv[*next] : NULL, -100,
+                           100, &f->fs.zone_to_m))
+            return -1;
+        ++*next;
+        break;
+    case OPT_HEAP: f->fs.heap_m = v; break;
+    case OPT_FALL_HEIGHT: f->fs.fall_height_m = v; break;
+    case OPT_MEASURE_FROM: f->fs.measure_from_s = v; break;
+    case OPT_CIRCULATE: f->circulate = 1; break;
+    }
+    return 0;
+}
+
 int cmd_fill(int argc, char **argv)
 {
-    const char *case_path = NULL, *out_prefix = NULL;
-    double duration = 0, obs_every = 1e-3, freq = 0, speed = -1, prescribed = -1, settle = 0;
-    const char *restart_in = NULL, *restart_out = NULL;
-    long every = 0;
-    int plots = 1, quiet = 0, circulate = 0;
-    cpl_filling_settings fs = cpl_filling_settings_default();
-    for (int i = 1; i < argc; i++) {
-        if (!strcmp(argv[i], "--duration") && i + 1 < argc) duration = atof(argv[++i]);
-        else if (!strcmp(argv[i], "--observe-every") && i + 1 < argc) obs_every = atof(argv[++i]);
-        else if (!strcmp(argv[i], "--out") && i + 1 < argc) out_prefix = argv[++i];
-        else if (!strcmp(argv[i], "--exchange-every") && i + 1 < argc) every = atol(argv[++i]);
-        else if (!strcmp(argv[i], "--frequency") && i + 1 < argc) freq = atof(argv[++i]);
-        else if (!strcmp(argv[i], "--speed") && i + 1 < argc) speed = atof(argv[++i]);
-        else if (!strcmp(argv[i], "--prescribed") && i + 1 < argc) prescribed = atof(argv[++i]);
-        else if (!strcmp(argv[i], "--bulk-density") && i + 1 < argc)
-            fs.bulk_density_kg_m3 = atof(argv[++i]);
-        else if (!strcmp(argv[i], "--zone") && i + 2 < argc) {
-            fs.zone_from_m = atof(argv[++i]);
-            fs.zone_to_m = atof(argv[++i]);
-        } else if (!strcmp(argv[i], "--heap") && i + 1 < argc) fs.heap_m = atof(argv[++i]);
-        else if (!strcmp(argv[i], "--fall-height") && i + 1 < argc)
-            fs.fall_height_m = atof(argv[++i]);
-        else if (!strcmp(argv[i], "--measure-from") && i + 1 < argc)
-            fs.measure_from_s = atof(argv[++i]);
-        else if (!strcmp(argv[i], "--circulate")) circulate = 1;
-        else if (!strcmp(argv[i], "--settle") && i + 1 < argc) settle = atof(argv[++i]);
-        else if (!strcmp(argv[i], "--restart") && i + 1 < argc) restart_in = argv[++i];
-        else if (!strcmp(argv[i], "--save-restart") && i + 1 < argc) restart_out = argv[++i];
-        else if (!strcmp(argv[i], "--no-plots")) plots = 0;
-        else if (!strcmp(argv[i], "--quiet")) quiet = 1;
-        else if (!strcmp(argv[i], "-h") || !strcmp(argv[i], "--help")) {
-            usage();
-            return 0;
-        } else if (argv[i][0] != '-' && !case_path) case_path = argv[i];
-        else {
-            usage();
-            return 2;
-        }
-    }
-    if (!case_path || duration < 0 || every < 0 || !(obs_every > 0) || !(settle >= 0)) {
+    cmd_coupled_opts o;
+    fill_own own = {.obs_every = 1e-3, .fs = cpl_filling_settings_default()};
+    const int prc = cmd_coupled_parse("elevsim fill", argc, argv, fill_opts,
+                                      (int)(sizeof fill_opts / sizeof *fill_opts), fill_opt, &own,
+                                      &o);
+    if (prc) {
         usage();
-        return 2;
+        return prc == 1 ? 0 : 2;
     }
+    const char *case_path = o.case_path, *out_prefix = o.out_prefix;
+    const char *restart_in = o.restart_in, *restart_out = o.restart_out;
+    double duration = o.duration_s, freq = o.frequency_Hz, speed = o.speed_m_s;
+    const double prescribed = o.prescribed_m_s, settle = o.settle_s, obs_every = own.obs_every;
+    long every = o.exchange_every;
+    const int plots = o.plots, quiet = o.quiet, circulate = own.circulate;
+    cpl_filling_settings fs = own.fs;
     mdl_ctx *m = NULL;
     if (mdl_ctx_create(&m)) return 1;
     mdl_elevator_case *ec = NULL;

@@ -28,6 +28,7 @@
 
 #include "case_setup.h"
 #include "cmd.h"
+#include "cmd_opts.h"
 
 static void usage(void)
 {
@@ -35,7 +36,7 @@ static void usage(void)
             "usage: elevsim run <case.yaml> [--duration S] [--exchange-every M] [--out PREFIX]\n"
             "                   [--record-every S] [--frequency HZ] [--speed M_S] [--no-plots]\n"
             "                   [--quiet] [--settle S] [--save-restart FILE] [--restart FILE]\n"
-            "                   [--takeup-force N] [--sheet-flip] [--no-drum-loads]\n"
+            "                   [--takeup-force N] [--prescribed M_S] [--sheet-flip] [--no-drum-loads]\n"
             "  --settle S lets the particles settle for S s with the machine parked (buckets and\n"
             "  drums at rest, drive not advanced) before the coupled run; --save-restart writes\n"
             "  the settled DEM state (dem/io.h restart) and --restart starts from such a file\n"
@@ -360,44 +361,50 @@ static void report_losses(const mdl_elevator_settings *S, const cpl_sim *sim, in
     }
 }
 
+/* `elevsim run`'s own options (cmd_opts.h gives the shared ones) */
+enum { OPT_RECORD_EVERY = CMD_OPT_OWN, OPT_TAKEUP_FORCE, OPT_SHEET_FLIP, OPT_NO_DRUM_LOADS };
+static const cmd_opt_spec run_opts[] = {
+    {{"record-every", required_argument, NULL, OPT_RECORD_EVERY}, 1e-9, 1e3},
+    {{"takeup-force", required_argument, NULL, OPT_TAKEUP_FORCE}, 1e-9, 1e7},
+    {{"sheet-flip", no_argument, NULL, OPT_SHEET_FLIP}, 0, 0},
+    {{"no-drum-loads", no_argument, NULL, OPT_NO_DRUM_LOADS}, 0, 0},
+};
+
+typedef struct {
+    double record_every, takeup;
+    int sheet_flip, no_drum_loads;
+} run_own;
+
+static int run_opt(void *user, int code, double v, const char *text, int argc, char **argv,
+                   int *next)
+{
+    (void)text, (void)argc, (void)argv, (void)next;
+    run_own *r = user;
+    if (code == OPT_RECORD_EVERY) r->record_every = v;
+    else if (code == OPT_TAKEUP_FORCE) r->takeup = v;
+    else if (code == OPT_SHEET_FLIP) r->sheet_flip = 1;
+    else if (code == OPT_NO_DRUM_LOADS) r->no_drum_loads = 1;
+    return 0;
+}
+
 int cmd_run(int argc, char **argv)
 {
-    const char *case_path = NULL, *out_prefix = NULL;
-    double duration = 0, record_every = 1e-3, freq = 0, speed = -1, prescribed = -1, settle = 0,
-           takeup = 0;
-    const char *restart_in = NULL, *restart_out = NULL;
-    long every = 0;
-    int plots = 1, quiet = 0, sheet_flip = 0, no_drum_loads = 0;
-    for (int i = 1; i < argc; i++) {
-        if (!strcmp(argv[i], "--duration") && i + 1 < argc) duration = atof(argv[++i]);
-        else if (!strcmp(argv[i], "--exchange-every") && i + 1 < argc) every = atol(argv[++i]);
-        else if (!strcmp(argv[i], "--out") && i + 1 < argc) out_prefix = argv[++i];
-        else if (!strcmp(argv[i], "--frequency") && i + 1 < argc) freq = atof(argv[++i]);
-        else if (!strcmp(argv[i], "--speed") && i + 1 < argc) speed = atof(argv[++i]);
-        else if (!strcmp(argv[i], "--prescribed") && i + 1 < argc) prescribed = atof(argv[++i]);
-        else if (!strcmp(argv[i], "--record-every") && i + 1 < argc)
-            record_every = atof(argv[++i]);
-        else if (!strcmp(argv[i], "--settle") && i + 1 < argc) settle = atof(argv[++i]);
-        else if (!strcmp(argv[i], "--takeup-force") && i + 1 < argc) takeup = atof(argv[++i]);
-        else if (!strcmp(argv[i], "--restart") && i + 1 < argc) restart_in = argv[++i];
-        else if (!strcmp(argv[i], "--save-restart") && i + 1 < argc) restart_out = argv[++i];
-        else if (!strcmp(argv[i], "--no-plots")) plots = 0;
-        else if (!strcmp(argv[i], "--sheet-flip")) sheet_flip = 1;
-        else if (!strcmp(argv[i], "--no-drum-loads")) no_drum_loads = 1;
-        else if (!strcmp(argv[i], "--quiet")) quiet = 1;
-        else if (!strcmp(argv[i], "-h") || !strcmp(argv[i], "--help")) {
-            usage();
-            return 0;
-        } else if (argv[i][0] != '-' && !case_path) case_path = argv[i];
-        else {
-            usage();
-            return 2;
-        }
-    }
-    if (!case_path || duration < 0 || every < 0 || !(record_every > 0) || !(settle >= 0)) {
+    cmd_coupled_opts o;
+    run_own own = {.record_every = 1e-3};
+    const int prc = cmd_coupled_parse("elevsim run", argc, argv, run_opts,
+                                      (int)(sizeof run_opts / sizeof *run_opts), run_opt, &own, &o);
+    if (prc) {
         usage();
-        return 2;
+        return prc == 1 ? 0 : 2;
     }
+    const char *case_path = o.case_path, *out_prefix = o.out_prefix;
+    const char *restart_in = o.restart_in, *restart_out = o.restart_out;
+    double duration = o.duration_s, freq = o.frequency_Hz, speed = o.speed_m_s;
+    const double prescribed = o.prescribed_m_s, settle = o.settle_s, takeup = own.takeup;
+    const double record_every = own.record_every;
+    long every = o.exchange_every;
+    const int plots = o.plots, quiet = o.quiet, sheet_flip = own.sheet_flip;
+    const int no_drum_loads = own.no_drum_loads;
     mdl_ctx *m = NULL;
     if (mdl_ctx_create(&m)) return 1;
     mdl_elevator_case *ec = NULL;

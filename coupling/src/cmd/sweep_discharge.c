@@ -29,6 +29,7 @@
 #include "case_setup.h"
 #include "plot.h"
 #include "cmd.h"
+#include "cmd_opts.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -527,6 +528,22 @@ static int parse_list(const char *s, double *x, int nmax)
     return n;
 }
 
+
+#define SWEEP "elevsim sweep discharge"
+
+/* A whole number option value in [lo, hi] (cmd_opt_number, then integral). */
+static int sweep_int(const char *opt, const char *text, double lo, double hi, int *out)
+{
+    double v;
+    if (cmd_opt_number(SWEEP, opt, text, lo, hi, &v)) return -1;
+    if (v != floor(v)) {
+        fprintf(stderr, "%s: %s %s: not a whole number\n", SWEEP, opt, text);
+        return -1;
+    }
+    *out = (int)v;
+    return 0;
+}
+
 int sweep_discharge(int argc, char **argv)
 {
     opts op = {.case_path = "examples/validation-discharge.yaml", .out = "out/discharge",
@@ -538,7 +555,9 @@ int sweep_discharge(int argc, char **argv)
         else if (!strcmp(a, "--speeds") && nx) speeds = argv[++i];
         else if (!strcmp(a, "--gravity") && nx) grav = argv[++i];
         else if (!strcmp(a, "--out") && nx) op.out = argv[++i];
-        else if (!strcmp(a, "--bucket") && nx) op.bucket = atoi(argv[++i]);
+        else if (!strcmp(a, "--bucket") && nx) {
+            if (sweep_int(a, argv[++i], 0, 1e4, &op.bucket)) return usage(), 2;
+        }
         else if (!strcmp(a, "--field")) op.field = 1;
         else if (!strcmp(a, "--replot") && nx) replot = argv[++i];
         else if (!strcmp(a, "--quiet")) op.quiet = 1;
@@ -546,9 +565,14 @@ int sweep_discharge(int argc, char **argv)
         else if (!strcmp(a, "--images") && nx) {
             op.nimg = parse_list(argv[++i], op.img, 32);
             if (op.nimg < 0) return usage(), 2;
-        } else if (!strcmp(a, "--observe-every") && nx) op.observe_every = atof(argv[++i]);
-        else if (!strcmp(a, "--settle-s") && nx) op.settle_s = atof(argv[++i]);
-        else if (!strcmp(a, "--exchange-every") && nx) op.exchange_every = atoi(argv[++i]);
+        } else if (!strcmp(a, "--observe-every") && nx) {
+            if (cmd_opt_number(SWEEP, a, argv[++i], 1e-9, 1e3, &op.observe_every))
+                return usage(), 2;
+        } else if (!strcmp(a, "--settle-s") && nx) {
+            if (cmd_opt_number(SWEEP, a, argv[++i], 0, 1e3, &op.settle_s)) return usage(), 2;
+        } else if (!strcmp(a, "--exchange-every") && nx) {
+            if (sweep_int(a, argv[++i], 1, 1e9, &op.exchange_every)) return usage(), 2;
+        }
         else if (!strcmp(a, "-h") || !strcmp(a, "--help")) return usage(), 0;
         else return usage(), 2;
     }
