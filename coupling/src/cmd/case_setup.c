@@ -119,3 +119,47 @@ int cmd_case_bed(const char *cmd, const char *case_path, cpl_sim *sim, const cha
     }
     return 0;
 }
+
+int cmd_coupled_open(const char *cmd, const cmd_coupled_opts *o, double takeup_N,
+                     int drum_loads_reported_only, cmd_coupled *c)
+{
+    memset(c, 0, sizeof *c);
+    if (mdl_ctx_create(&c->m)) return 1;
+    if (mdl_elevator_case_open(c->m, o->case_path, &c->ec)) {
+        fprintf(stderr, "%s: %s\n", cmd, mdl_ctx_errmsg(c->m));
+        cmd_coupled_close(c);
+        return 1;
+    }
+    const mdl_elevator_settings *S = c->S = mdl_elevator_case_get_settings(c->ec);
+    c->P = *mdl_elevator_case_get_machine(c->ec);
+    if (takeup_N > 0) c->P.takeup_force_N = takeup_N;
+    c->duration_s = o->duration_s > 0 ? o->duration_s : S->duration_s;
+    cmd_case_prefix(S, o->out_prefix, c->prefix, sizeof c->prefix);
+    c->f_Hz = o->frequency_Hz > 0 ? o->frequency_Hz : S->frequency_Hz;
+    const double v0 = o->speed_m_s >= 0 ? o->speed_m_s : S->initial_speed_m_s;
+    if (cmd_case_drive(cmd, o->case_path, c->m, S, &c->P, c->f_Hz, v0, &c->drv)) {
+        cmd_coupled_close(c);
+        return 1;
+    }
+    c->cs = cmd_case_cpl_settings(S);
+    c->cs.drum_loads_reported_only = drum_loads_reported_only;
+    if (o->exchange_every > 0) c->cs.exchange_every = (int)o->exchange_every;
+    if (o->prescribed_m_s >= 0) c->cs.prescribed_speed_m_s = o->prescribed_m_s;
+    c->d = mdl_elevator_case_get_dem(c->ec);
+    int rc = cpl_sim_create(c->d, c->drv, &c->cs, &c->sim);
+    if (!rc) rc = cpl_sim_init(c->sim);
+    if (rc) {
+        fprintf(stderr, "%s: %s: %s\n", cmd, o->case_path, cpl_sim_errmsg(c->sim));
+        cmd_coupled_close(c);
+        return 1;
+    }
+    return 0;
+}
+
+void cmd_coupled_close(cmd_coupled *c)
+{
+    cpl_sim_free(&c->sim); /* and the drive it owns */
+    c->drv = NULL;
+    mdl_elevator_case_close(&c->ec);
+    mdl_ctx_free(&c->m);
+}

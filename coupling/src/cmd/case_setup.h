@@ -11,6 +11,8 @@
 #include <mdl/ctx.h>
 #include <mdl/elevator.h>
 
+#include "cmd_opts.h"
+
 /* The coupling settings of case S: bucket mesh and material, the case's exchange interval,
  * wear on the buckets, the boot and head drum parts; the case keeps the DEM (borrow_dem). */
 cpl_settings cmd_case_cpl_settings(const mdl_elevator_settings *S);
@@ -34,5 +36,31 @@ int cmd_case_bed(const char *cmd, const char *case_path, cpl_sim *sim, const cha
  * the directory of the prefix (one level, e.g. out/) is made when missing. */
 void cmd_case_prefix(const mdl_elevator_settings *S, const char *out_prefix, char *prefix,
                      size_t n);
+
+/* A coupled case opened for a subcommand (run, fill): the case, its machine, the drive train,
+ * the coupled sim (which owns the drive once created), its DEM and settings, the converter
+ * frequency, the run's duration and the output prefix. */
+typedef struct {
+    mdl_ctx *m;
+    mdl_elevator_case *ec;
+    const mdl_elevator_settings *S;
+    drive_params P; /* the case's machine, its take-up force overridden when asked */
+    drive_ctx *drv;
+    cpl_sim *sim;
+    dem_ctx *d;
+    cpl_settings cs;
+    double f_Hz, duration_s;
+    char prefix[2048];
+} cmd_coupled;
+
+/* Open o->case_path for `cmd` with the shared options applied (duration, frequency, speed,
+ * exchange interval, prescribed path, output prefix), takeup_N (> 0: the machine's take-up
+ * force) and drum_loads_reported_only (cpl_settings): the case, the drive and the initialised
+ * coupled sim; the bed is the caller's (cmd_case_bed). 0, or 1 with "<cmd>: <case>: <why>" on
+ * stderr and nothing left open. */
+int cmd_coupled_open(const char *cmd, const cmd_coupled_opts *o, double takeup_N,
+                     int drum_loads_reported_only, cmd_coupled *c);
+/* Free what cmd_coupled_open made (safe on a zeroed or closed one). */
+void cmd_coupled_close(cmd_coupled *c);
 
 #endif

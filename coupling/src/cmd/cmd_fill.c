@@ -101,53 +101,24 @@ int cmd_fill(int argc, char **argv)
         usage();
         return prc == 1 ? 0 : 2;
     }
-    const char *case_path = o.case_path, *out_prefix = o.out_prefix;
-    const char *restart_in = o.restart_in, *restart_out = o.restart_out;
-    double duration = o.duration_s, freq = o.frequency_Hz, speed = o.speed_m_s;
-    const double prescribed = o.prescribed_m_s, settle = o.settle_s, obs_every = own.obs_every;
-    long every = o.exchange_every;
-    const int plots = o.plots, quiet = o.quiet, circulate = own.circulate;
+    const char *case_path = o.case_path;
+    const double obs_every = own.obs_every;
+    const int quiet = o.quiet, plots = o.plots, circulate = own.circulate;
     cpl_filling_settings fs = own.fs;
-    mdl_ctx *m = NULL;
-    if (mdl_ctx_create(&m)) return 1;
-    mdl_elevator_case *ec = NULL;
-    if (mdl_elevator_case_open(m, case_path, &ec)) {
-        fprintf(stderr, "elevsim fill: %s\n", mdl_ctx_errmsg(m));
-        mdl_ctx_free(&m);
-        return 1;
-    }
-    const mdl_elevator_settings *S = mdl_elevator_case_get_settings(ec);
-    const drive_params *P = mdl_elevator_case_get_machine(ec);
-    if (duration <= 0) duration = S->duration_s;
-    char prefix[2048];
-    cmd_case_prefix(S, out_prefix, prefix, sizeof prefix);
-    drive_ctx *drv = NULL;
-    const double f_Hz = freq > 0 ? freq : S->frequency_Hz;
-    const double v0 = speed >= 0 ? speed : S->initial_speed_m_s;
-    int rc = cmd_case_drive("elevsim fill", case_path, m, S, P, f_Hz, v0, &drv);
-    if (rc) {
-        mdl_elevator_case_close(&ec);
-        mdl_ctx_free(&m);
-        return 1;
-    }
-    cpl_settings cs = cmd_case_cpl_settings(S);
-    if (every > 0) cs.exchange_every = (int)every;
-    if (prescribed >= 0) cs.prescribed_speed_m_s = prescribed;
-    dem_ctx *d = mdl_elevator_case_get_dem(ec);
-    cpl_sim *sim = NULL;
-    rc = cpl_sim_create(d, drv, &cs, &sim);
-    if (!rc) rc = cpl_sim_init(sim);
-    if (rc) {
-        fprintf(stderr, "elevsim fill: %s: %s\n", case_path, cpl_sim_errmsg(sim));
-        cpl_sim_free(&sim);
-        mdl_elevator_case_close(&ec);
-        mdl_ctx_free(&m);
-        return 1;
-    }
-    if (cmd_case_bed("elevsim fill", case_path, sim, restart_in, settle, restart_out, quiet)) {
-        cpl_sim_free(&sim);
-        mdl_elevator_case_close(&ec);
-        mdl_ctx_free(&m);
+    cmd_coupled c;
+    if (cmd_coupled_open("elevsim fill", &o, 0, 0, &c)) return 1;
+    const mdl_elevator_settings *S = c.S;
+    const drive_params *P = &c.P;
+    const double duration = c.duration_s, f_Hz = c.f_Hz;
+    const char *prefix = c.prefix;
+    drive_ctx *drv = c.drv;
+    const cpl_settings cs = c.cs;
+    dem_ctx *d = c.d;
+    cpl_sim *sim = c.sim;
+    int rc = 0;
+    if (cmd_case_bed("elevsim fill", case_path, sim, o.restart_in, o.settle_s, o.restart_out,
+                     quiet)) {
+        cmd_coupled_close(&c);
         return 1;
     }
     fs.bucket_vert = S->bucket_vert, fs.bucket_nv = S->bucket_nv;
@@ -169,9 +140,7 @@ int cmd_fill(int argc, char **argv)
     char msg[1024];
     if (cpl_filling_create(sim, &fs, &f, msg, sizeof msg)) {
         fprintf(stderr, "elevsim fill: %s: %s\n", case_path, msg);
-        cpl_sim_free(&sim);
-        mdl_elevator_case_close(&ec);
-        mdl_ctx_free(&m);
+        cmd_coupled_close(&c);
         return 1;
     }
     const double dt = dem_ctx_get_dt(d);
@@ -245,8 +214,6 @@ int cmd_fill(int argc, char **argv)
                plots ? ", _fill_force_bNN.png, _fill_kphi.png" : "");
     }
     cpl_filling_free(&f);
-    cpl_sim_free(&sim);
-    mdl_elevator_case_close(&ec);
-    mdl_ctx_free(&m);
+    cmd_coupled_close(&c);
     return rc ? 1 : 0;
 }

@@ -397,60 +397,26 @@ int cmd_run(int argc, char **argv)
         usage();
         return prc == 1 ? 0 : 2;
     }
-    const char *case_path = o.case_path, *out_prefix = o.out_prefix;
-    const char *restart_in = o.restart_in, *restart_out = o.restart_out;
-    double duration = o.duration_s, freq = o.frequency_Hz, speed = o.speed_m_s;
-    const double prescribed = o.prescribed_m_s, settle = o.settle_s, takeup = own.takeup;
+    const char *case_path = o.case_path;
     const double record_every = own.record_every;
-    long every = o.exchange_every;
-    const int plots = o.plots, quiet = o.quiet, sheet_flip = own.sheet_flip;
-    const int no_drum_loads = own.no_drum_loads;
-    mdl_ctx *m = NULL;
-    if (mdl_ctx_create(&m)) return 1;
-    mdl_elevator_case *ec = NULL;
-    if (mdl_elevator_case_open(m, case_path, &ec)) {
-        fprintf(stderr, "elevsim run: %s\n", mdl_ctx_errmsg(m));
-        mdl_ctx_free(&m);
-        return 1;
-    }
-    const mdl_elevator_settings *S = mdl_elevator_case_get_settings(ec);
-    drive_params Pq = *mdl_elevator_case_get_machine(ec);
-    if (takeup > 0) Pq.takeup_force_N = takeup;
-    const drive_params *P = &Pq;
-    if (duration <= 0) duration = S->duration_s;
-    char prefix[2048];
-    cmd_case_prefix(S, out_prefix, prefix, sizeof prefix);
-    drive_ctx *drv = NULL;
-    const double f_Hz = freq > 0 ? freq : S->frequency_Hz;
-    const double v0 = speed >= 0 ? speed : S->initial_speed_m_s;
-    int rc = cmd_case_drive("elevsim run", case_path, m, S, P, f_Hz, v0, &drv);
-    if (rc) {
-        mdl_elevator_case_close(&ec);
-        mdl_ctx_free(&m);
-        return 1;
-    }
-    cpl_settings cs = cmd_case_cpl_settings(S);
-    cs.drum_loads_reported_only = no_drum_loads;
-    if (every > 0) cs.exchange_every = (int)every;
-    if (prescribed >= 0) cs.prescribed_speed_m_s = prescribed;
-    dem_ctx *d = mdl_elevator_case_get_dem(ec);
-    cpl_sim *sim = NULL;
-    rc = cpl_sim_create(d, drv, &cs, &sim);
-    if (!rc) rc = cpl_sim_init(sim);
-    if (rc) {
-        fprintf(stderr, "elevsim run: %s: %s\n", case_path, cpl_sim_errmsg(sim));
-        cpl_sim_free(&sim);
-        mdl_elevator_case_close(&ec);
-        mdl_ctx_free(&m);
-        return 1;
-    }
-    dem_ctx *d0 = mdl_elevator_case_get_dem(ec);
-    for (int k = 0; sheet_flip && k < dem_part_count(d0); k++) { /* the contact before the fix */
+    const int plots = o.plots, quiet = o.quiet;
+    cmd_coupled c;
+    if (cmd_coupled_open("elevsim run", &o, own.takeup, own.no_drum_loads, &c)) return 1;
+    const mdl_elevator_settings *S = c.S;
+    const drive_params *P = &c.P;
+    const double duration = c.duration_s, f_Hz = c.f_Hz;
+    const char *prefix = c.prefix;
+    drive_ctx *drv = c.drv;
+    const cpl_settings cs = c.cs;
+    dem_ctx *d = c.d;
+    cpl_sim *sim = c.sim;
+    int rc = 0;
+    for (int k = 0; own.sheet_flip && k < dem_part_count(d); k++) { /* the contact before the fix */
         int shape = -1;
-        if (!dem_part_get_shape(d0, k, &shape) && shape == DEM_PART_TRIMESH)
-            dem_part_set_sheet_side(d0, k, 0);
+        if (!dem_part_get_shape(d, k, &shape) && shape == DEM_PART_TRIMESH)
+            dem_part_set_sheet_side(d, k, 0);
     }
-    if (!rc && cmd_case_bed("elevsim run", case_path, sim, restart_in, settle, restart_out, quiet))
+    if (cmd_case_bed("elevsim run", case_path, sim, o.restart_in, o.settle_s, o.restart_out, quiet))
         rc = 1;
     dem_io_snap *snap = NULL;
     cpl_geom_out *geo = NULL;
@@ -729,7 +695,7 @@ int cmd_run(int argc, char **argv)
                 S->name, t, wall, hours > 0 ? t / hours : 0, S->G_scale, cs.exchange_every, dt,
                 dem_particle_count(d), lost, lost_kg, tk.spilled_kg, Pmean, Ppk, Tmean, Tpk, Tm,
                 Tmin, Tmax, umin, umax, smin, wmax, wfmax, S->feed_height_m, vmean, Qh, kphi,
-                Ffill, Fboot, mb, v1, F411, tkp, restart_in ? -1.0 : settle, bed_kg,
+                Ffill, Fboot, mb, v1, F411, tkp, o.restart_in ? -1.0 : o.settle_s, bed_kg,
                 bed_kg > 0 ? bed_top : 0, bed_kg > 0 ? bed_depth : 0, bed_swept);
         for (size_t i = 0; i < tk.nfill; i++)
             fprintf(js, "%s{\"bucket\": %d, \"time_s\": %.6g, \"mass_kg\": %.6g, \"k_phi\": %.6g}",
@@ -839,8 +805,6 @@ int cmd_run(int argc, char **argv)
     free(tk.z_prev), free(tk.J_prev);
     dem_io_snap_close(&snap);
     cpl_geom_close(&geo);
-    cpl_sim_free(&sim);
-    mdl_elevator_case_close(&ec);
-    mdl_ctx_free(&m);
+    cmd_coupled_close(&c);
     return rc ? 1 : 0;
 }
