@@ -107,30 +107,22 @@ int cmd_fill(int argc, char **argv)
     cpl_filling_settings fs = own.fs;
     cmd_coupled c;
     if (cmd_coupled_open("elevsim fill", &o, 0, 0, &c)) return 1;
-    const mdl_elevator_settings *S = c.S;
-    const drive_params *P = &c.P;
-    const double duration = c.duration_s, f_Hz = c.f_Hz;
-    const char *prefix = c.prefix;
-    drive_ctx *drv = c.drv;
-    const cpl_settings cs = c.cs;
-    dem_ctx *d = c.d;
-    cpl_sim *sim = c.sim;
     int rc = 0;
-    if (cmd_case_bed("elevsim fill", case_path, sim, o.restart_in, o.settle_s, o.restart_out,
+    if (cmd_case_bed("elevsim fill", case_path, c.sim, o.restart_in, o.settle_s, o.restart_out,
                      quiet)) {
         cmd_coupled_close(&c);
         return 1;
     }
-    fs.bucket_vert = S->bucket_vert, fs.bucket_nv = S->bucket_nv;
-    fs.bucket_tri = S->bucket_tri, fs.bucket_nt = S->bucket_nt;
-    if (isnan(fs.discharge_x_m)) fs.discharge_x_m = S->discharge_x_m;
+    fs.bucket_vert = c.S->bucket_vert, fs.bucket_nv = c.S->bucket_nv;
+    fs.bucket_tri = c.S->bucket_tri, fs.bucket_nt = c.S->bucket_nt;
+    if (isnan(fs.discharge_x_m)) fs.discharge_x_m = c.S->discharge_x_m;
     if (circulate) {
         /* the down shaft between the down-leg buckets' reach and the outer wall, above the boot:
          * the particles slide down the boot slope into the trough, as from a return chute */
         dem_particle_view v;
-        dem_particle_get_view(d, &v);
-        const double lo[3] = {P->drum_radius_m + 0.08, -0.07, 0.05},
-                     hi[3] = {S->discharge_x_m - 0.01, 0.07, 0.30};
+        dem_particle_get_view(c.d, &v);
+        const double lo[3] = {c.P.drum_radius_m + 0.08, -0.07, 0.05},
+                     hi[3] = {c.S->discharge_x_m - 0.01, 0.07, 0.30};
         for (int q = 0; q < 3; q++) fs.return_lo_m[q] = lo[q], fs.return_hi_m[q] = hi[q];
         fs.return_radius_m = v.n ? v.r[0] : 0.003;
         fs.return_material = v.n ? v.mat[0] : 0;
@@ -138,29 +130,29 @@ int cmd_fill(int argc, char **argv)
     }
     cpl_filling *f = NULL;
     char msg[1024];
-    if (cpl_filling_create(sim, &fs, &f, msg, sizeof msg)) {
+    if (cpl_filling_create(c.sim, &fs, &f, msg, sizeof msg)) {
         fprintf(stderr, "elevsim fill: %s: %s\n", case_path, msg);
         cmd_coupled_close(&c);
         return 1;
     }
-    const double dt = dem_ctx_get_dt(d);
+    const double dt = dem_ctx_get_dt(c.d);
     if (!quiet)
         fprintf(stderr, "elevsim fill %s: %zu particles, %d buckets, dt = %.3g s, %.3f s at %.1f "
-                "Hz, observing every %.3g s\n", S->name, dem_particle_count(d),
-                drive_get_n_buckets(drv), dt, duration, f_Hz, obs_every);
+                "Hz, observing every %.3g s\n", c.S->name, dem_particle_count(c.d),
+                drive_get_n_buckets(c.drv), dt, c.duration_s, c.f_Hz, obs_every);
     const double wall0 = cmd_wall_s();
-    double t = cpl_sim_get_time(sim);
-    while (!rc && t < duration - 0.5 * dt) {
-        const double t1 = fmin(duration, t + obs_every);
-        if (cpl_sim_advance_to(sim, t1) ||
-            (cpl_sim_get_time(sim) <= t &&
-             cpl_sim_advance_to(sim, t + cs.exchange_every * dt))) {
-            fprintf(stderr, "\nelevsim fill: t = %.6f s: %s\n", t, cpl_sim_errmsg(sim));
+    double t = cpl_sim_get_time(c.sim);
+    while (!rc && t < c.duration_s - 0.5 * dt) {
+        const double t1 = fmin(c.duration_s, t + obs_every);
+        if (cpl_sim_advance_to(c.sim, t1) ||
+            (cpl_sim_get_time(c.sim) <= t &&
+             cpl_sim_advance_to(c.sim, t + c.cs.exchange_every * dt))) {
+            fprintf(stderr, "\nelevsim fill: t = %.6f s: %s\n", t, cpl_sim_errmsg(c.sim));
             rc = 1;
             break;
         }
-        t = cpl_sim_get_time(sim);
-        if (cpl_filling_observe(f, sim)) {
+        t = cpl_sim_get_time(c.sim);
+        if (cpl_filling_observe(f, c.sim)) {
             fprintf(stderr, "\nelevsim fill: %s\n", cpl_filling_errmsg(f));
             rc = 1;
             break;
@@ -170,15 +162,15 @@ int cmd_fill(int argc, char **argv)
             cpl_filling_get_results(f, &r);
             const double wall = cmd_wall_s() - wall0;
             cmd_progress(10.0, "t = %.4f s of %.3f s | %zu particles | %zu passes, k_phi %.3f | "
-                         "ETA %.0f s", t, duration, dem_particle_count(d), r.n_passes,
-                         r.k_phi_mean, wall / fmax(t, 1e-12) * (duration - t));
+                         "ETA %.0f s", t, c.duration_s, dem_particle_count(c.d), r.n_passes,
+                         r.k_phi_mean, wall / fmax(t, 1e-12) * (c.duration_s - t));
         }
     }
     if (!quiet) fprintf(stderr, "\n");
     const double wall = cmd_wall_s() - wall0;
     cpl_filling_results r;
     cpl_filling_get_results(f, &r);
-    printf("== elevsim fill %s: %.4f s simulated in %.1f s wall\n", S->name, t, wall);
+    printf("== elevsim fill %s: %.4f s simulated in %.1f s wall\n", c.S->name, t, wall);
     printf("   bucket V_k %.4g m^3 (%.4f L, brim %.4f m); bulk density %.0f kg/m3; pitch t_k "
            "%.4f m; bucket speed %.4f m/s\n", r.V_k_m3, 1e3 * r.V_k_m3, r.brim_m,
            r.bulk_density_kg_m3, r.pitch_m, r.belt_speed_m_s);
@@ -203,14 +195,14 @@ int cmd_fill(int argc, char **argv)
     if (fs.fall_height_m > 0) printf("   eq 4.11 direct-flow drag (h1 = %.3f m): %.4g N\n",
                                      fs.fall_height_m, r.F_s_eq411_N);
     cpl_timing tm;
-    cpl_sim_get_timing(sim, &tm);
+    cpl_sim_get_timing(c.sim, &tm);
     printf("   CPU time: DEM %.1f s, drive %.1f s, exchange %.2f s (%ld DEM steps); wall %.1f s\n",
            tm.dem_cpu_s, tm.drive_cpu_s, tm.exchange_cpu_s, tm.n_dem_steps, wall);
-    if (cpl_filling_write(f, prefix) || (plots && cpl_filling_plot(f, prefix))) {
+    if (cpl_filling_write(f, c.prefix) || (plots && cpl_filling_plot(f, c.prefix))) {
         fprintf(stderr, "elevsim fill: %s\n", cpl_filling_errmsg(f));
         rc = 1;
     } else {
-        printf("   outputs: %s_fill_passes.csv, _fill_force.csv, _fill_summary.json%s\n", prefix,
+        printf("   outputs: %s_fill_passes.csv, _fill_force.csv, _fill_summary.json%s\n", c.prefix,
                plots ? ", _fill_force_bNN.png, _fill_kphi.png" : "");
     }
     cpl_filling_free(&f);

@@ -80,12 +80,8 @@ int cmd_coupled_parse(const char *cmd, int argc, char **argv, const cmd_opt_spec
     *o = (cmd_coupled_opts){.speed_m_s = -1, .prescribed_m_s = -1, .plots = 1};
     const int n = N_SHARED + n_own;
     struct option *lo = calloc((size_t)n + 1, sizeof *lo);
-    const cmd_opt_spec **spec = calloc((size_t)n, sizeof *spec);
-    int rc = lo && spec ? 0 : 2;
-    for (int i = 0; !rc && i < n; i++) {
-        spec[i] = i < N_SHARED ? shared + i : own + (i - N_SHARED);
-        lo[i] = spec[i]->opt;
-    }
+    int rc = lo ? 0 : 2;
+    for (int i = 0; !rc && i < n; i++) lo[i] = i < N_SHARED ? shared[i].opt : own[i - N_SHARED].opt;
     /* '+': stop at the case path (no permutation), so that an option with two values can take
      * its second from argv; ':': report a missing value as ':' instead of printing; -h = --help */
     opterr = 0;
@@ -120,7 +116,8 @@ int cmd_coupled_parse(const char *cmd, int argc, char **argv, const cmd_opt_spec
             break;
         }
         double v;
-        if (idx < 0 || read_value(cmd, spec[idx], optarg, &v)) {
+        if (idx < 0 || read_value(cmd, idx < N_SHARED ? shared + idx : own + (idx - N_SHARED),
+                                  optarg, &v)) {
             rc = 2;
             break;
         }
@@ -132,6 +129,5 @@ int cmd_coupled_parse(const char *cmd, int argc, char **argv, const cmd_opt_spec
         rc = 2;
     }
     free(lo);
-    free(spec);
     return rc;
 }
