@@ -227,6 +227,13 @@ int mdl_casing_build(mdl_ctx *ctx, const mdl_casing *c, dem_ctx *d, int walls, i
         if (!rc) rc = slab(d, c, -X, zs, -b, z0, s2, s2, walls, &p[MDL_CASING_BOOT_SLOPE_NEG_X]);
         if (!rc) rc = slab(d, c, b, z0, X, zs, -s2, s2, walls, &p[MDL_CASING_BOOT_SLOPE_POS_X]);
     }
+    for (int k = 0; k < MDL_CASING_N && !rc; k++)
+        rc = dem_part_set_name(d, p[k], mdl_casing_part_name(k));
+    { /* the covers close the casing: drawn over its outline, walls included */
+        const double e = c->wall_m, lo[3] = {-X - e, -W, zf - e}, hi[3] = {X + e, W, zr + e};
+        if (!rc) rc = dem_part_set_display_box(d, p[MDL_CASING_COVER_NEG_Y], lo, hi);
+        if (!rc) rc = dem_part_set_display_box(d, p[MDL_CASING_COVER_POS_Y], lo, hi);
+    }
     if (rc) return MDL_FAIL(ctx, MDL_E_INPUT, "casing: %s", dem_ctx_errmsg(d));
     *first = p[0];
     return MDL_OK;
@@ -285,6 +292,7 @@ int mdl_drums_build(mdl_ctx *ctx, dem_ctx *d, double r, double H, double cover, 
         const double pos[3] = {0, 0, k == MDL_DRUM_HEAD ? H : 0};
         rc = dem_part_create_cylinder(d, r + cover, width, material, &p[k]);
         if (!rc) rc = dem_part_set_pose(d, p[k], pos, R);
+        if (!rc) rc = dem_part_set_name(d, p[k], k == MDL_DRUM_HEAD ? "head drum" : "boot drum");
     }
     if (rc) return MDL_FAIL(ctx, MDL_E_INPUT, "drums: %s", dem_ctx_errmsg(d));
     *first = p[0];

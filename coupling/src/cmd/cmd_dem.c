@@ -131,7 +131,8 @@ static int write_due(dem_ctx *d, const mdl_dem_run *R, outputs *o)
     const double t = dem_ctx_get_time(d), eps = 0.5 * dem_ctx_get_dt(d);
     int rc;
     if (o->snap && t >= o->next_snap - eps) {
-        if ((rc = dem_io_snap_write(o->snap))) return rc;
+        /* no snapshot of an empty box: ParaView's readers fail on a grid without points */
+        if (dem_particle_count(d) > 0 && (rc = dem_io_snap_write(o->snap))) return rc;
         while (o->next_snap <= t + eps) o->next_snap += R->snapshot_every_s;
     }
     if (o->parts && t >= o->next_parts - eps) {

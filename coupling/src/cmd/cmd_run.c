@@ -462,7 +462,10 @@ int cmd_run(int argc, char **argv)
     const int64_t step0 = dem_ctx_get_step(d);
     while (!rc && t < duration - 0.5 * dt) {
         if (snap && t >= next_snap - 0.5 * dt) {
-            if (dem_io_snap_write(snap) || cpl_geom_write(geo) ||
+            /* particles and machine together, from the first particle on: ParaView's readers
+             * fail on a grid without points, and the two series keep the same times */
+            const int any = dem_particle_count(d) > 0;
+            if ((any && (dem_io_snap_write(snap) || cpl_geom_write(geo))) ||
                 ((S->wear_buckets || S->wear_casing) && dem_io_wear_write(d, prefix))) {
                 fprintf(stderr, "elevsim run: snapshot: %s %s\n", dem_ctx_errmsg(d),
                         cpl_geom_errmsg(geo));
@@ -533,7 +536,9 @@ int cmd_run(int argc, char **argv)
         }
     }
     if (!quiet) fprintf(stderr, "\n");
-    if (!rc && snap && (dem_io_snap_write(snap) || cpl_geom_write(geo))) rc = 1;
+    if (!rc && snap && dem_particle_count(d) > 0 &&
+        (dem_io_snap_write(snap) || cpl_geom_write(geo)))
+        rc = 1;
     const double wall = cmd_wall_s() - wall0;
 
     /* summary */

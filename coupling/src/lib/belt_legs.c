@@ -2,6 +2,7 @@
 #include "belt_legs.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -56,6 +57,12 @@ int cpl_legs_create(dem_ctx *d, const drive_ctx *drive, const cpl_belt_legs *cfg
         int part = 0;
         rc = dem_part_create_box(d, half, cfg->material, &part);
         if (!rc && k == 0) L->first = part;
+        if (!rc) {
+            char nm[48];
+            snprintf(nm, sizeof nm, "%s-leg belt %d of %d", k < L->nseg ? "up" : "down",
+                     k % L->nseg + 1, L->nseg);
+            rc = dem_part_set_name(d, part, nm);
+        }
     }
     if (rc) {
         cpl_legs_free(&L);

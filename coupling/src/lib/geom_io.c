@@ -1,9 +1,12 @@
 /* Geometry snapshots of a coupled run: part surfaces as triangles and the belt as a polyline,
  * one HDF5 file per snapshot and a temporal XDMF collection (Xdmf 2, "XDMF Model and Format",
- * xdmf.org; ParaView's XDMF Reader). Each time step is a spatial collection of two grids:
- * "parts" (Triangle topology, cell attribute `part`) and "belt" (Polyline topology, nodes per
- * element = belt points + 1, closed by repeating the first point). Written atomically
- * (tmp + rename). */
+ * xdmf.org). Each time step is a spatial collection of one grid per part, named by the part's
+ * name (dem_part_set_name; "part K" without one), and the grid "belt" (Polyline, nodes per
+ * element = belt points + 1, closed by repeating the first point). Every topology carries its
+ * connectivity: ParaView's Xdmf3 readers make no cells without it (the legacy reader guesses).
+ * The time of a step is the DEM clock written with %.17g, the value the particle series
+ * (dem/io.h) writes for the same instant, so ParaView's time keeper pairs the two exactly.
+ * Written atomically (tmp + rename). */
 #include <cpl/output.h>
 
 #include <math.h>
@@ -24,8 +27,7 @@ struct cpl_geom_out {
     const char *base;
     int n_belt;
     long count, cap;
-    double *time;
-    long *ntri;
+    char **step; /* the XDMF text of every step written, kept to rewrite the collection */
     char msg[1200];
 };
 
@@ -60,8 +62,8 @@ int cpl_geom_open(cpl_sim *sim, const char *prefix, int n_belt, cpl_geom_out **o
 void cpl_geom_close(cpl_geom_out **pg)
 {
     if (!pg || !*pg) return;
-    free((*pg)->time);
-    free((*pg)->ntri);
+    for (long i = 0; i < (*pg)->count; i++) free((*pg)->step[i]);
+    free((*pg)->step);
     free(*pg);
     *pg = NULL;
 }
@@ -77,6 +79,87 @@ static int write_ds(hid_t f, const char *name, hid_t type, int rank, const hsize
     return e < 0 || ds < 0 ? -1 : 0;
 }
 
+/* XML-escape a name or file name into attribute- and text-safe form. */
+static void put_escaped(FILE *o, const char *s)
+{
+    for (; *s; s++) switch (*s) {
+        case '&': fputs("&amp;", o); break;
+        case '<': fputs("&lt;", o); break;
+        case '>': fputs("&gt;", o); break;
+        case '"': fputs("&quot;", o); break;
+        default: fputc(*s, o);
+        }
+}
+
+static void data_item(FILE *o, const char *dims, const char *type, int prec, const char *h5,
+                      const char *ds)
+{
+    fprintf(o, "            <DataItem Dimensions=\"%s\" NumberType=\"%s\" Precision=\"%d\" "
+               "Format=\"HDF\">", dims, type, prec);
+    put_escaped(o, h5);
+    fprintf(o, ":%s</DataItem>\n", ds);
+}
+
+/* The XDMF text of snapshot i (parts with triangles; nt[p] per part). */
+static char *step_xml(const cpl_geom_out *g, long i, double t, const dem_ctx *d, const size_t *nt)
+{
+    char *buf = NULL, h5[1100], dims[64], ds[64];
+    size_t len = 0;
+    FILE *o = open_memstream(&buf, &len);
+    if (!o) return NULL;
+    snprintf(h5, sizeof h5, "%s_geom_%06ld.h5", g->base, i);
+    fprintf(o, "      <Grid Name=\"t%ld\" GridType=\"Collection\" CollectionType=\"Spatial\">\n"
+               "        <Time Value=\"%.17g\"/>\n", i, t);
+    const int np = dem_part_count(d), nb = g->n_belt;
+    for (int p = 0; p < np; p++) {
+        if (!nt[p]) continue;
+        const char *name = "";
+        dem_part_get_name(d, p, &name);
+        fprintf(o, "        <Grid Name=\"");
+        if (*name) put_escaped(o, name);
+        else fprintf(o, "part %d", p);
+        fprintf(o, "\" GridType=\"Uniform\">\n"
+                   "          <Topology TopologyType=\"Triangle\" NumberOfElements=\"%zu\">\n",
+                nt[p]);
+        snprintf(dims, sizeof dims, "%zu 3", nt[p]);
+        snprintf(ds, sizeof ds, "/part_%d/triangle", p);
+        data_item(o, dims, "Int", 4, h5, ds);
+        fprintf(o, "          </Topology>\n          <Geometry GeometryType=\"XYZ\">\n");
+        snprintf(dims, sizeof dims, "%zu 3", 3 * nt[p]);
+        snprintf(ds, sizeof ds, "/part_%d/xyz_m", p);
+        data_item(o, dims, "Float", 8, h5, ds);
+        fprintf(o, "          </Geometry>\n"
+                   "          <Attribute Name=\"part\" AttributeType=\"Scalar\" Center=\"Cell\">\n");
+        snprintf(dims, sizeof dims, "%zu", nt[p]);
+        snprintf(ds, sizeof ds, "/part_%d/part", p);
+        data_item(o, dims, "Int", 4, h5, ds);
+        fprintf(o, "          </Attribute>\n"
+                   "          <Attribute Name=\"part_index\" AttributeType=\"Scalar\" "
+                   "Center=\"Grid\">\n"
+                   "            <DataItem Dimensions=\"1\" NumberType=\"Int\" Precision=\"4\" "
+                   "Format=\"XML\">%d</DataItem>\n"
+                   "          </Attribute>\n        </Grid>\n", p);
+    }
+    fprintf(o, "        <Grid Name=\"belt\" GridType=\"Uniform\">\n"
+               "          <Topology TopologyType=\"Polyline\" NodesPerElement=\"%d\" "
+               "NumberOfElements=\"1\">\n", nb + 1);
+    snprintf(dims, sizeof dims, "1 %d", nb + 1);
+    data_item(o, dims, "Int", 4, h5, "/belt/connectivity");
+    fprintf(o, "          </Topology>\n          <Geometry GeometryType=\"XYZ\">\n");
+    snprintf(dims, sizeof dims, "%d 3", nb + 1);
+    data_item(o, dims, "Float", 8, h5, "/belt/xyz_m");
+    fprintf(o, "          </Geometry>\n"
+               "          <Attribute Name=\"tension_N\" AttributeType=\"Scalar\" Center=\"Node\">\n");
+    snprintf(dims, sizeof dims, "%d", nb + 1);
+    data_item(o, dims, "Float", 8, h5, "/belt/tension_N");
+    fprintf(o, "          </Attribute>\n        </Grid>\n      </Grid>\n");
+    if (fclose(o)) {
+        free(buf);
+        return NULL;
+    }
+    return buf;
+}
+
 static int write_xdmf(cpl_geom_out *g)
 {
     char path[1100], tmp[1110];
@@ -87,44 +170,72 @@ static int write_xdmf(cpl_geom_out *g)
     fprintf(o, "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
                "<Xdmf Version=\"2.0\">\n  <Domain>\n"
                "    <Grid Name=\"geometry\" GridType=\"Collection\" CollectionType=\"Temporal\">\n");
-    const int nb = g->n_belt;
-    for (long i = 0; i < g->count; i++) {
-        char h5[1100];
-        snprintf(h5, sizeof h5, "%s_geom_%06ld.h5", g->base, i);
-        const long nt = g->ntri[i];
-        fprintf(o,
-                "      <Grid Name=\"t%ld\" GridType=\"Collection\" CollectionType=\"Spatial\">\n"
-                "        <Time Value=\"%.9g\"/>\n"
-                "        <Grid Name=\"parts\" GridType=\"Uniform\">\n"
-                "          <Topology TopologyType=\"Triangle\" NumberOfElements=\"%ld\"/>\n"
-                "          <Geometry GeometryType=\"XYZ\">\n"
-                "            <DataItem Dimensions=\"%ld 3\" NumberType=\"Float\" Precision=\"8\" "
-                "Format=\"HDF\">%s:/parts/xyz_m</DataItem>\n"
-                "          </Geometry>\n"
-                "          <Attribute Name=\"part\" AttributeType=\"Scalar\" Center=\"Cell\">\n"
-                "            <DataItem Dimensions=\"%ld\" NumberType=\"Int\" Format=\"HDF\">"
-                "%s:/parts/part</DataItem>\n"
-                "          </Attribute>\n"
-                "        </Grid>\n"
-                "        <Grid Name=\"belt\" GridType=\"Uniform\">\n"
-                "          <Topology TopologyType=\"Polyline\" NodesPerElement=\"%d\" "
-                "NumberOfElements=\"1\"/>\n"
-                "          <Geometry GeometryType=\"XYZ\">\n"
-                "            <DataItem Dimensions=\"%d 3\" NumberType=\"Float\" Precision=\"8\" "
-                "Format=\"HDF\">%s:/belt/xyz_m</DataItem>\n"
-                "          </Geometry>\n"
-                "          <Attribute Name=\"tension_N\" AttributeType=\"Scalar\" "
-                "Center=\"Node\">\n"
-                "            <DataItem Dimensions=\"%d\" NumberType=\"Float\" Precision=\"8\" "
-                "Format=\"HDF\">%s:/belt/tension_N</DataItem>\n"
-                "          </Attribute>\n"
-                "        </Grid>\n"
-                "      </Grid>\n",
-                i, g->time[i], nt, 3 * nt, h5, nt, h5, nb + 1, nb + 1, h5, nb + 1, h5);
-    }
+    for (long i = 0; i < g->count; i++) fputs(g->step[i], o);
     fprintf(o, "    </Grid>\n  </Domain>\n</Xdmf>\n");
-    if (fclose(o) || rename(tmp, path)) return gfail(g, CPL_E_IO, "%s: write failed", path);
+    const int bad = ferror(o);
+    if (fclose(o) || bad || rename(tmp, path)) {
+        remove(tmp);
+        return gfail(g, CPL_E_IO, "%s: write failed", path);
+    }
     return CPL_OK;
+}
+
+/* The snapshot's HDF5 file: per part with triangles a group part_K (attribute `name`; xyz_m
+ * 3 n x 3, the vertices of every triangle in turn; triangle n x 3, their indices; part n, K
+ * per triangle), and the group belt (xyz_m, tension_N, connectivity). */
+static int write_h5(cpl_geom_out *g, const char *tmp, double t, const dem_ctx *d,
+                    const size_t *nt, size_t nt_max, const double *belt, const double *ten)
+{
+    const int np = dem_part_count(d), nb = g->n_belt;
+    double *xyz = malloc((9 * nt_max + 1) * sizeof *xyz);
+    int *idx = malloc((3 * nt_max + (size_t)nb + 2) * sizeof *idx);
+    int *pid = malloc((nt_max + 1) * sizeof *pid);
+    hid_t f = xyz && idx && pid ? H5Fcreate(tmp, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT) : -1;
+    int e = f < 0;
+    if (!e) {
+        hid_t sp = H5Screate(H5S_SCALAR);
+        hid_t a = H5Acreate2(f, "time_s", H5T_NATIVE_DOUBLE, sp, H5P_DEFAULT, H5P_DEFAULT);
+        e = a < 0 || H5Awrite(a, H5T_NATIVE_DOUBLE, &t) < 0;
+        if (a >= 0) H5Aclose(a);
+        H5Sclose(sp);
+    }
+    for (int p = 0; p < np && !e; p++) {
+        if (!nt[p]) continue;
+        const size_t n = nt[p];
+        char gn[32];
+        snprintf(gn, sizeof gn, "part_%d", p);
+        hid_t gp = H5Gcreate2(f, gn, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+        e = gp < 0 || dem_part_get_triangles(d, p, xyz, n);
+        for (size_t k = 0; k < 3 * n; k++) idx[k] = (int)k;
+        for (size_t k = 0; k < n; k++) pid[k] = p;
+        hsize_t d2[2] = {3 * n, 3}, t2[2] = {n, 3}, d1 = n;
+        if (!e) e = write_ds(gp, "xyz_m", H5T_NATIVE_DOUBLE, 2, d2, xyz) ||
+                    write_ds(gp, "triangle", H5T_NATIVE_INT, 2, t2, idx) ||
+                    write_ds(gp, "part", H5T_NATIVE_INT, 1, &d1, pid);
+        const char *name = "";
+        dem_part_get_name(d, p, &name);
+        if (!e && *name) { /* fixed-length string attribute: readable by h5dump and h5py */
+            hid_t st = H5Tcopy(H5T_C_S1), sp = H5Screate(H5S_SCALAR);
+            H5Tset_size(st, strlen(name) + 1);
+            hid_t a = H5Acreate2(gp, "name", st, sp, H5P_DEFAULT, H5P_DEFAULT);
+            e = a < 0 || H5Awrite(a, st, name) < 0;
+            if (a >= 0) H5Aclose(a);
+            H5Sclose(sp), H5Tclose(st);
+        }
+        if (gp >= 0) H5Gclose(gp);
+    }
+    if (!e) {
+        hid_t gb = H5Gcreate2(f, "belt", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+        for (int k = 0; k <= nb; k++) idx[k] = k;
+        hsize_t b2[2] = {(hsize_t)nb + 1, 3}, b1 = nb + 1, c2[2] = {1, (hsize_t)nb + 1};
+        e = gb < 0 || write_ds(gb, "xyz_m", H5T_NATIVE_DOUBLE, 2, b2, belt) ||
+            write_ds(gb, "tension_N", H5T_NATIVE_DOUBLE, 1, &b1, ten) ||
+            write_ds(gb, "connectivity", H5T_NATIVE_INT, 2, c2, idx);
+        if (gb >= 0) H5Gclose(gb);
+    }
+    if (f >= 0 && H5Fclose(f) < 0) e = 1;
+    free(xyz), free(idx), free(pid);
+    return e;
 }
 
 int cpl_geom_write(cpl_geom_out *g)
@@ -132,34 +243,25 @@ int cpl_geom_write(cpl_geom_out *g)
     dem_ctx *d = cpl_sim_get_dem(g->sim);
     drive_ctx *drv = cpl_sim_get_drive(g->sim);
     const int np = dem_part_count(d), nb = g->n_belt;
-    size_t nt = 0;
-    for (int p = 0; p < np; p++) {
-        size_t n;
-        if (dem_part_get_triangle_count(d, p, &n)) return gfail(g, CPL_E_INTERNAL, "part %d", p);
-        nt += n;
-    }
-    double *xyz = malloc((9 * nt + 1) * sizeof *xyz), *belt = malloc(3 * (nb + 1) * sizeof *belt);
-    double *ten = malloc((nb + 1) * sizeof *ten);
-    int *pid = malloc((nt + 1) * sizeof *pid);
+    size_t nt_max = 0;
+    size_t *nt = malloc(((size_t)np + 1) * sizeof *nt);
+    double *belt = malloc(3 * ((size_t)nb + 1) * sizeof *belt);
+    double *ten = malloc(((size_t)nb + 1) * sizeof *ten);
     if (g->count == g->cap) {
         long cap = g->cap ? 2 * g->cap : 64;
-        double *t = realloc(g->time, cap * sizeof *t);
-        if (t) g->time = t;
-        long *n = realloc(g->ntri, cap * sizeof *n);
-        if (n) g->ntri = n;
-        if (t && n) g->cap = cap;
+        char **s = realloc(g->step, (size_t)cap * sizeof *s);
+        if (s) g->step = s, g->cap = cap;
     }
-    if (!xyz || !belt || !ten || !pid || g->count == g->cap) {
-        free(xyz), free(belt), free(ten), free(pid);
+    if (!nt || !belt || !ten || g->count == g->cap) {
+        free(nt), free(belt), free(ten);
         return gfail(g, CPL_E_NOMEM, "geometry snapshot: out of memory");
     }
-    size_t off = 0;
     for (int p = 0; p < np; p++) {
-        size_t n;
-        dem_part_get_triangle_count(d, p, &n);
-        dem_part_get_triangles(d, p, xyz + 9 * off, n);
-        for (size_t k = 0; k < n; k++) pid[off + k] = p;
-        off += n;
+        if (dem_part_get_triangle_count(d, p, &nt[p])) {
+            free(nt), free(belt), free(ten);
+            return gfail(g, CPL_E_INTERNAL, "part %d", p);
+        }
+        if (nt[p] > nt_max) nt_max = nt[p];
     }
     /* belt: the pitch line through the buckets' attachment points is not enough (18 points);
      * sample the loop from the drive's tension grid positions along the nominal path, moved by
@@ -186,6 +288,7 @@ int cpl_geom_write(cpl_geom_out *g)
         }
     }
     free(sT), free(TT);
+    const double t = dem_ctx_get_time(d);
     char path[1100], tmp[1110];
     snprintf(path, sizeof path, "%s_geom_%06ld.h5", g->prefix, g->count);
     snprintf(tmp, sizeof tmp, "%s.tmp", path);
@@ -194,28 +297,15 @@ int cpl_geom_write(cpl_geom_out *g)
     void *cd;
     H5Eget_auto2(H5E_DEFAULT, &fn, &cd);
     H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
-    hid_t f = H5Fcreate(tmp, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-    if (f < 0) {
-        rc = gfail(g, CPL_E_IO, "%s: cannot create", tmp);
-    } else {
-        hid_t gp = H5Gcreate2(f, "parts", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-        hid_t gb = H5Gcreate2(f, "belt", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-        hsize_t d2[2] = {3 * nt, 3}, d1 = nt, b2[2] = {(hsize_t)nb + 1, 3}, b1 = nb + 1;
-        int e = gp < 0 || gb < 0;
-        if (!e && nt) e = write_ds(f, "/parts/xyz_m", H5T_NATIVE_DOUBLE, 2, d2, xyz) ||
-                          write_ds(f, "/parts/part", H5T_NATIVE_INT, 1, &d1, pid);
-        if (!e) e = write_ds(f, "/belt/xyz_m", H5T_NATIVE_DOUBLE, 2, b2, belt) ||
-                    write_ds(f, "/belt/tension_N", H5T_NATIVE_DOUBLE, 1, &b1, ten);
-        if (gp >= 0) H5Gclose(gp);
-        if (gb >= 0) H5Gclose(gb);
-        if (H5Fclose(f) < 0 || e || rename(tmp, path))
-            rc = gfail(g, CPL_E_IO, "%s: write failed", path);
+    if (write_h5(g, tmp, t, d, nt, nt_max, belt, ten) || rename(tmp, path)) {
+        remove(tmp);
+        rc = gfail(g, CPL_E_IO, "%s: write failed", path);
     }
     H5Eset_auto2(H5E_DEFAULT, fn, cd);
-    free(xyz), free(belt), free(ten), free(pid);
+    char *x = rc ? NULL : step_xml(g, g->count, t, d, nt);
+    free(nt), free(belt), free(ten);
     if (rc) return rc;
-    g->time[g->count] = cpl_sim_get_time(g->sim);
-    g->ntri[g->count] = (long)nt;
-    g->count++;
+    if (!x) return gfail(g, CPL_E_NOMEM, "geometry snapshot: out of memory");
+    g->step[g->count++] = x;
     return write_xdmf(g);
 }

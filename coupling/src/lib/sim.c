@@ -350,6 +350,11 @@ int cpl_sim_init(cpl_sim *sim)
     for (int k = 0; k < sim->nb && sim->s.buckets_in_dem; k++) {
         rc = dem_part_create_trimesh(sim->dem, sim->vert, sim->s.bucket_nv, sim->tri,
                                      sim->s.bucket_nt, sim->s.bucket_material, &sim->part[k]);
+        if (!rc) {
+            char nm[32];
+            snprintf(nm, sizeof nm, "bucket %d", k);
+            rc = dem_part_set_name(sim->dem, sim->part[k], nm);
+        }
         if (!rc && sim->s.wear_buckets) /* wear: the bucket's account (dem/wear.h) */
             rc = dem_part_set_wear(sim->dem, sim->part[k], sim->s.wear_k_w,
                                    sim->s.wear_hardness_Pa);
@@ -358,6 +363,11 @@ int cpl_sim_init(cpl_sim *sim)
     for (int k = 0; k < sim->nb && sim->s.buckets_in_dem && sim->s.bucket_backing[3] > 0; k++) {
         rc = dem_part_create_box(sim->dem, sim->s.bucket_backing + 3, sim->s.bucket_material,
                                  &sim->back[k]);
+        if (!rc) {
+            char nm[40];
+            snprintf(nm, sizeof nm, "belt under bucket %d", k);
+            rc = dem_part_set_name(sim->dem, sim->back[k], nm);
+        }
         if (rc) return fail(sim, CPL_E_INPUT, "belt box under bucket %d: %s", k,
                             dem_ctx_errmsg(sim->dem));
     }

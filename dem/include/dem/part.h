@@ -92,6 +92,15 @@ int dem_part_set_velocity(dem_ctx *ctx, int part, const double v_m_s[3], const d
 int dem_part_set_torque_point(dem_ctx *ctx, int part, const double p_m[3]);
 /* Side of the display square of a plane [m] (output and per-triangle loads only), > 0. */
 int dem_part_set_display_size(dem_ctx *ctx, int part, double size_m);
+/* Display rectangle of a plane (output and per-triangle loads only): the smallest rectangle in
+ * the plane that covers the projection of the box lo_m..hi_m (local axes), so a cover is drawn
+ * at the size of the casing it closes. lo_m <= hi_m componentwise, finite; DEM_E_INPUT for a
+ * part that is not a plane. */
+int dem_part_set_display_box(dem_ctx *ctx, int part, const double lo_m[3], const double hi_m[3]);
+/* Name of a part for output (geometry snapshots and wear maps show it): copied, at most 63
+ * bytes kept; NULL or "" clears it. dem_part_get_name gives "" for a part without a name. */
+int dem_part_set_name(dem_ctx *ctx, int part, const char *name);
+int dem_part_get_name(const dem_ctx *ctx, int part, const char **name);
 
 /* Force [N] and torque about the torque point [N m] of the particles on the part, at the last
  * force evaluation (the last step, or dem_ctx_init). */

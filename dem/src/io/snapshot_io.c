@@ -5,7 +5,10 @@
  * atomically (tmp + rename): rewriting a growing file each time would cost O(run) per snapshot,
  * while the XDMF sidecar rewritten each time is a few hundred bytes per snapshot. XDMF:
  * Xdmf 2 Model and Format (xdmf.org, "XDMF Model and Format"), read by ParaView's "XDMF Reader"
- * and "Xdmf3 Reader". */
+ * and "Xdmf3 Reader". The topology names its connectivity (dataset `connectivity`, 0 .. n-1):
+ * the Xdmf3 readers give points without cells when it is missing. Times are written with %.17g
+ * so that a series written beside this one for the same instants (the coupled run's geometry)
+ * carries the same values. */
 #include <dem/io.h>
 
 #include <math.h>
@@ -233,6 +236,11 @@ static int write_h5(dem_ctx *ctx, const char *path, double *buf)
     TRYW(dem_h5_write(ctx, f, "mass_kg", DEM_H5_F64, 1, &d1, s->mass, path));
     TRYW(dem_h5_write(ctx, f, "material", DEM_H5_I32, 1, &d1, s->mat, path));
     TRYW(dem_h5_write(ctx, f, "id", DEM_H5_I64, 1, &d1, s->id, path));
+    if (!rc) { /* 0 .. n-1: the Polyvertex connectivity, without which Xdmf3 makes no cells */
+        int32_t *c = (int32_t *)buf; /* buf holds 3 n doubles: room for n int32 */
+        for (size_t i = 0; i < n; i++) c[i] = (int32_t)i;
+        rc = dem_h5_write(ctx, f, "connectivity", DEM_H5_I32, 1, &d1, c, path);
+    }
     if (!rc && dem_has_clumps(ctx)) rc = write_clumps(ctx, f, path);
 #undef TRYW
     int rc2 = dem_h5_close(ctx, f, path);
@@ -297,7 +305,9 @@ static int write_xdmf(dem_ctx *ctx, const dem_io_snap *s)
         fprintf(o, "      <Grid Name=\"step_%lld\" GridType=\"Uniform\">\n", (long long)s->step[k]);
         fprintf(o, "        <Time Value=\"%.17g\"/>\n", s->time[k]);
         fprintf(o, "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"%llu\" "
-                   "NodesPerElement=\"1\"/>\n", n);
+                   "NodesPerElement=\"1\">\n", n);
+        data_item(o, s, k, "connectivity", s->n[k], 1, "Int", 4);
+        fprintf(o, "        </Topology>\n");
         fprintf(o, "        <Geometry GeometryType=\"XYZ\">\n");
         data_item(o, s, k, "position_m", s->n[k], 3, "Float", 8);
         fprintf(o, "        </Geometry>\n");

@@ -145,7 +145,14 @@ static int write_xdmf(dem_ctx *ctx, const char *path, const char *h5base)
         const dem_part_rec *r = &P->p[k];
         if (!r->wear_W) continue;
         const unsigned long long nt = r->nt, nv = r->nv;
-        fprintf(o, "      <Grid Name=\"part_%d\" GridType=\"Uniform\">\n", k);
+        /* named like the part (dem_part_set_name): ParaView shows it as the block name */
+        if (r->name[0]) {
+            fprintf(o, "      <Grid Name=\"");
+            put_escaped(o, r->name);
+            fprintf(o, "\" GridType=\"Uniform\">\n");
+        } else {
+            fprintf(o, "      <Grid Name=\"part_%d\" GridType=\"Uniform\">\n", k);
+        }
         fprintf(o, "        <Topology TopologyType=\"Triangle\" NumberOfElements=\"%llu\">\n"
                    "          <DataItem Format=\"HDF\" NumberType=\"Int\" Precision=\"4\" "
                    "Dimensions=\"%llu 3\">", nt, nt);

@@ -9,6 +9,7 @@
 
 #include <math.h>
 #include <stdint.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -481,6 +482,45 @@ int dem_part_set_display_size(dem_ctx *ctx, int part, double s)
         return DEM_FAIL(ctx, DEM_E_INPUT, "part %d: display size %g m: must be > 0", part, s);
     r->display_size = s;
     plane_display(r);
+    return DEM_OK;
+}
+
+int dem_part_set_display_box(dem_ctx *ctx, int part, const double lo[3], const double hi[3])
+{
+    CHECK_PART(ctx, part);
+    dem_part_rec *r = &ctx->parts->p[part];
+    if (r->shape != DEM_PART_PLANE)
+        return DEM_FAIL(ctx, DEM_E_INPUT, "part %d: display box applies to planes only", part);
+    if (!lo || !hi || !finite3(lo) || !finite3(hi) || !(lo[0] <= hi[0]) || !(lo[1] <= hi[1]) ||
+        !(lo[2] <= hi[2]))
+        return DEM_FAIL(ctx, DEM_E_INPUT, "part %d: display box must be finite with lo <= hi",
+                        part);
+    /* the box's corners in the plane's (u, w) axes: their extremes bound the rectangle */
+    const double *p = r->plane_p, *u = r->plane_u, *w = r->plane_w;
+    double a0 = INFINITY, a1 = -INFINITY, b0 = INFINITY, b1 = -INFINITY;
+    for (int c = 0; c < 8; c++) {
+        const double x[3] = {c & 1 ? hi[0] : lo[0], c & 2 ? hi[1] : lo[1], c & 4 ? hi[2] : lo[2]};
+        double a = 0, b = 0;
+        for (int k = 0; k < 3; k++) a += (x[k] - p[k]) * u[k], b += (x[k] - p[k]) * w[k];
+        a0 = fmin(a0, a), a1 = fmax(a1, a), b0 = fmin(b0, b), b1 = fmax(b1, b);
+    }
+    const double su[4] = {a0, a1, a1, a0}, sw[4] = {b0, b0, b1, b1};
+    for (int v = 0; v < 4; v++)
+        for (int k = 0; k < 3; k++) r->vert[3 * v + k] = p[k] + su[v] * u[k] + sw[v] * w[k];
+    return DEM_OK;
+}
+
+int dem_part_set_name(dem_ctx *ctx, int part, const char *name)
+{
+    CHECK_PART(ctx, part);
+    snprintf(ctx->parts->p[part].name, sizeof ctx->parts->p[part].name, "%s", name ? name : "");
+    return DEM_OK;
+}
+
+int dem_part_get_name(const dem_ctx *ctx, int part, const char **name)
+{
+    CHECK_PART(ctx, part);
+    *name = ctx->parts->p[part].name;
     return DEM_OK;
 }
 

@@ -37,6 +37,7 @@
 
 typedef struct {
     int shape, material;
+    char name[64];     /* for output (dem_part_set_name); "" until set */
     dGeomID geom;
     dTriMeshDataID tmdata;
 

@@ -9,12 +9,13 @@ set_tests_properties(dem.io.snapshot_xdmf_datasets_shapes_values PROPERTIES
 
 # ParaView opens the series (only where pvpython is installed; it is not a build dependency).
 find_program(PVPYTHON_EXE pvpython)
-if(PVPYTHON_EXE)
+find_program(XVFB_RUN_EXE xvfb-run)
+if(PVPYTHON_EXE AND XVFB_RUN_EXE)
   add_test(NAME dem.io.snapshot_series_opens_in_paraview
-    COMMAND ${PVPYTHON_EXE} --force-offscreen-rendering ${CMAKE_CURRENT_SOURCE_DIR}/paraview_open.py
+    COMMAND ${XVFB_RUN_EXE} -a ${PVPYTHON_EXE} ${CMAKE_CURRENT_SOURCE_DIR}/paraview_open.py
             ${CMAKE_CURRENT_BINARY_DIR}/snapxdmf)
   set_tests_properties(dem.io.snapshot_series_opens_in_paraview PROPERTIES
-    FIXTURES_REQUIRED dem_io_snapshots LABELS unit TIMEOUT 300)
+    FIXTURES_REQUIRED dem_io_snapshots LABELS "unit;paraview" TIMEOUT 300)
 endif()
 elevsim_add_test(dem.io.same_seed_and_threads_give_identical_snapshots determinism_io.c
   LIBS PkgConfig::HDF5)
@@ -32,10 +33,10 @@ set_property(TEST dem.io.restart_with_a_flipped_byte_is_refused_or_harmless APPE
   ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 elevsim_add_test(dem.io.wear_maps_h5_xdmf_cell_fields wear_io.c LIBS PkgConfig::HDF5)
 set_tests_properties(dem.io.wear_maps_h5_xdmf_cell_fields PROPERTIES FIXTURES_SETUP dem_io_wear)
-if(PVPYTHON_EXE)
+if(PVPYTHON_EXE AND XVFB_RUN_EXE)
   add_test(NAME dem.io.wear_maps_open_in_paraview_with_cell_fields
-    COMMAND ${PVPYTHON_EXE} --force-offscreen-rendering ${CMAKE_CURRENT_SOURCE_DIR}/paraview_wear.py
+    COMMAND ${XVFB_RUN_EXE} -a ${PVPYTHON_EXE} ${CMAKE_CURRENT_SOURCE_DIR}/paraview_wear.py
             ${CMAKE_CURRENT_BINARY_DIR}/wearmap)
   set_tests_properties(dem.io.wear_maps_open_in_paraview_with_cell_fields PROPERTIES
-    FIXTURES_REQUIRED dem_io_wear LABELS unit TIMEOUT 300)
+    FIXTURES_REQUIRED dem_io_wear LABELS "unit;paraview" TIMEOUT 300)
 endif()

@@ -172,9 +172,12 @@ int main(void)
         EXPECT_TRUE(grids == 3 && tmatch == 3, what);
         long items = 0, bad = 0;
         check_items(xml, &items, &bad);
-        snprintf(what, sizeof what, "XDMF: %ld DataItems (want 3 x 8), %ld not matching their "
+        /* 8 per grid and the topology's connectivity (the Xdmf3 readers need it for cells) */
+        snprintf(what, sizeof what, "XDMF: %ld DataItems (want 3 x 9), %ld not matching their "
                  "dataset", items, bad);
-        EXPECT_TRUE(items == 24 && bad == 0, what);
+        EXPECT_TRUE(items == 27 && bad == 0, what);
+        EXPECT_TRUE(strstr(xml, ":/connectivity</DataItem>") != NULL,
+                    "XDMF: the Polyvertex topology names its connectivity");
         free(xml);
     }
 

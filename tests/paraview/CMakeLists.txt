@@ -1,0 +1,17 @@
+# ParaView opens what the solver writes (label `paraview`). pvpython needs a display: it runs
+# under xvfb-run (Debian's build crashes with --force-offscreen-rendering). Without ParaView the
+# test reports itself skipped with the packages to install.
+#   apt-get install -y paraview python3-paraview xvfb
+find_program(PVPYTHON_EXE pvpython)
+find_program(XVFB_RUN_EXE xvfb-run)
+if(PVPYTHON_EXE AND XVFB_RUN_EXE)
+  add_test(NAME paraview.coupled_run_opens_with_cells_times_names_and_renders
+    COMMAND ${XVFB_RUN_EXE} -a ${PVPYTHON_EXE} ${CMAKE_CURRENT_SOURCE_DIR}/coupled_run.py
+            $<TARGET_FILE:elevsim> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/coupled_run)
+else()
+  add_test(NAME paraview.coupled_run_opens_with_cells_times_names_and_renders
+    COMMAND sh -c "echo 'skipped: pvpython or xvfb-run not found (apt-get install -y paraview python3-paraview xvfb, then re-run cmake)'; exit 77")
+endif()
+set_tests_properties(paraview.coupled_run_opens_with_cells_times_names_and_renders PROPERTIES
+  LABELS paraview TIMEOUT 300 SKIP_RETURN_CODE 77
+  ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
