@@ -52,7 +52,18 @@ if(NOT OpenMP_C_FOUND)
 endif()
 find_library(MATH_LIB m REQUIRED)
 
+include(GNUInstallDirs)
+# an installed elevsim finds its shared libraries next to it (static by default)
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 enable_testing()
+
+# `elevsim --version`: the project version and the git revision of the tree built, refreshed at
+# every build (the script rewrites the header only when the revision changed)
+add_custom_target(elevsim_version
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${PROJECT_BINARY_DIR}/elevsim_version.h
+          -DVERSION=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/cmake/version.cmake
+  BYPRODUCTS ${PROJECT_BINARY_DIR}/elevsim_version.h
+  COMMENT "" VERBATIM)
 
 add_subdirectory(dem)
 add_subdirectory(drive)
@@ -60,3 +71,4 @@ add_subdirectory(models)
 add_subdirectory(coupling)
 add_subdirectory(tests)
 add_subdirectory(bench)
+include(cmake/install.cmake)

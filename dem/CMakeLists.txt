@@ -1,7 +1,9 @@
 # dem/: the particle solver. Depends on ODE (geometry), HDF5 (output/restart), GSL (RNG).
 file(GLOB_RECURSE DEM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.c)
 add_library(elevsim_dem ${DEM_SOURCES})
-target_include_directories(elevsim_dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+target_include_directories(elevsim_dem PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                       $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/elevsim>
+                                      
                                        PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(elevsim_dem PRIVATE PkgConfig::ODE PkgConfig::HDF5 PkgConfig::GSL
                                   PUBLIC OpenMP::OpenMP_C ${MATH_LIB})

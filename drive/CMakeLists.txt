@@ -13,7 +13,9 @@ if(NOT KLU_INCLUDE_DIR OR NOT KLU_LIBRARY)
 endif()
 file(GLOB_RECURSE DRIVE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.c)
 add_library(elevsim_drive ${DRIVE_SOURCES})
-target_include_directories(elevsim_drive PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+target_include_directories(elevsim_drive PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                       $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/elevsim>
+                                      
                                          PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${KLU_INCLUDE_DIR})
 # CVODES, not CVODE: same integrator and API (the energy flows used to be its quadratures; they
 # are states now, see ctx.c).

@@ -24,10 +24,8 @@
 #include <dem/insert.h>
 #include <dem/part.h>
 #include <mdl/cfg.h>
+#include <mdl/data.h>
 
-#ifndef ELEVSIM_MODELS_DIR
-#define ELEVSIM_MODELS_DIR "models/data"
-#endif
 
 #define CASE_TAG "dem-case-1"
 #define MATERIALS_TAG "materials-1"
@@ -255,7 +253,7 @@ static int open_materials_file(parser *P, mdl_node *root)
     const char *rel = NULL;
     int rc = mdl_node_get_string(P->m, root, "materials_file", "", &rel);
     if (rc) return rc;
-    char *path = *rel ? path_join(P->c->base_dir, rel) : strdup(ELEVSIM_MODELS_DIR "/materials.yaml");
+    char *path = *rel ? path_join(P->c->base_dir, rel) : path_join(mdl_data_dir(), "materials.yaml");
     if (!path) return MDL_FAIL(P->m, MDL_E_NOMEM, "%s: out of memory", P->file);
     rc = mdl_cfg_open(P->m, path, &P->mcfg);
     free(path);

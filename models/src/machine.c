@@ -3,6 +3,8 @@
  * docs cannot disagree. */
 #include <mdl/machine.h>
 
+#include <mdl/data.h>
+
 #include <math.h>
 #include <stddef.h>
 #include <stdio.h>
@@ -80,7 +82,7 @@ int mdl_machine_path(mdl_ctx *ctx, const char *s, char *buf, size_t len)
     for (size_t i = 0; i < n; i++)
         if (!((s[i] >= 'a' && s[i] <= 'z') || (s[i] >= '0' && s[i] <= '9') || s[i] == '-' || s[i] == '_'))
             return MDL_FAIL(ctx, MDL_E_INPUT, "machine name '%s': use lower-case letters, digits, '-'", s);
-    snprintf(buf, len, "%s/%s.yaml", ELEVSIM_MODELS_DIR, s);
+    snprintf(buf, len, "%s/%s.yaml", mdl_data_dir(), s);
     FILE *f = fopen(buf, "r");
     if (!f) return MDL_FAIL(ctx, MDL_E_INPUT, "unknown machine '%s' (no %s)", s, buf);
     fclose(f);

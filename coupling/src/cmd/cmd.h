@@ -5,6 +5,8 @@
 #ifndef ELEVSIM_CMD_H
 #define ELEVSIM_CMD_H
 
+#include <stdio.h>
+
 #define ELEVSIM_CMD(name, summary) int cmd_##name(int argc, char **argv);
 #include "cmd_list.h"
 #undef ELEVSIM_CMD
@@ -14,5 +16,7 @@
 int cmd_progress(double every_s, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 /* Wall-clock seconds since an arbitrary start. */
 double cmd_wall_s(void);
+/* "elevsim <version> (git <revision>)\ndata: <data directory>\n" on f. */
+void cmd_print_version(FILE *f);
 
 #endif

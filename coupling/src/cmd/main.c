@@ -1,4 +1,6 @@
-/* elevsim: command-line entry point. Dispatches to the subcommands of cmd_list.h. */
+/* elevsim: command-line entry point. Dispatches to the subcommands of cmd_list.h; answers
+ * `--version` for all of them (docs/command-line.md) and points the models library at the data
+ * installed beside the executable. */
 #include "cmd.h"
 
 #include <stdarg.h>
@@ -8,6 +10,9 @@
 #include <unistd.h>
 
 #include <gsl/gsl_errno.h>
+#include <mdl/data.h>
+
+#include "elevsim_version.h"
 
 typedef struct {
     const char *name, *summary;
@@ -41,6 +46,27 @@ static void usage(FILE *f)
     }
 }
 
+void cmd_print_version(FILE *f)
+{
+    fprintf(f, "elevsim %s (git %s)\ndata: %s\n", ELEVSIM_VERSION, ELEVSIM_GIT_REVISION,
+            mdl_data_dir());
+}
+
+/* An installed elevsim is <P>/bin/elevsim with its data in <P>/share/elevsim: found from the
+ * executable's own path, so the tree works wherever it is copied (ELEVSIM_DATA still wins). */
+static void find_data(void)
+{
+    char exe[4096], dir[4200];
+    ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
+    if (n <= 0) return;
+    exe[n] = '\0';
+    char *sl = strrchr(exe, '/');
+    if (!sl) return;
+    *sl = '\0';
+    snprintf(dir, sizeof dir, "%s/../share/elevsim", exe);
+    if (mdl_data_dir_is_valid(dir)) mdl_data_set_dir(dir);
+}
+
 double cmd_wall_s(void)
 {
     struct timespec ts;
@@ -72,6 +98,13 @@ int main(int argc, char **argv)
         usage(argc < 2 ? stderr : stdout);
         return argc < 2 ? 2 : 0;
     }
+    find_data();
+    /* `--version` anywhere before a `--`, for every subcommand alike */
+    for (int i = 1; i < argc && strcmp(argv[i], "--"); i++)
+        if (!strcmp(argv[i], "--version")) {
+            cmd_print_version(stdout);
+            return 0;
+        }
     for (size_t i = 0; i < sizeof cmds / sizeof cmds[0]; i++)
         if (name_eq(argv[1], cmds[i].name)) return cmds[i].fn(argc - 1, argv + 1);
     fprintf(stderr, "elevsim: unknown command '%s'\n", argv[1]);

@@ -27,8 +27,8 @@
 extern "C" {
 #endif
 
-/* Resolve a machine given by name (`validation-elevator`, looked up in the shipped
- * models/data/<name>.yaml) or by path (contains '/' or ends in .yaml) into buf. MDL_OK or
+/* Resolve a machine given by name (`validation-elevator`, looked up as <name>.yaml in the data
+ * directory, mdl/data.h) or by path (contains '/' or ends in .yaml) into buf. MDL_OK or
  * MDL_E_INPUT naming the machine. */
 int mdl_machine_path(mdl_ctx *ctx, const char *name_or_path, char *buf, size_t len);
 

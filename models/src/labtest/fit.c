@@ -56,12 +56,10 @@
 
 #include <dem/dem.h>
 #include <mdl/cfg.h>
+#include <mdl/data.h>
 
 #include "labtest_impl.h"
 
-#ifndef ELEVSIM_MODELS_DIR
-#define ELEVSIM_MODELS_DIR "models/data"
-#endif
 
 #define LF_TAG "lab-values-1"
 #define LF_MAX_WALLS 8
@@ -290,7 +288,7 @@ static int read_lab(mdl_ctx *m, mdl_labfit *f, mdl_cfg *cfg, const char *base_di
     const char *mf;
     if ((rc = mdl_node_get_string(m, root, "materials_file", "", &mf))) return rc;
     char mpath[1024];
-    if (!*mf) snprintf(mpath, sizeof mpath, "%s/materials.yaml", ELEVSIM_MODELS_DIR);
+    if (!*mf) snprintf(mpath, sizeof mpath, "%s/materials.yaml", mdl_data_dir());
     else if (mf[0] == '/') snprintf(mpath, sizeof mpath, "%s", mf);
     else snprintf(mpath, sizeof mpath, "%s/%s", base_dir ? base_dir : ".", mf);
     mdl_cfg *mc = NULL;

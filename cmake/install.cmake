@@ -1,0 +1,51 @@
+# Installation (`cmake --install <build> --prefix P`):
+#   P/bin/elevsim
+#   P/lib/libelevsim_{dem,drive,models,coupling}.a (.so with -DBUILD_SHARED_LIBS=ON)
+#   P/include/elevsim/{dem,drive,mdl,cpl}/*.h     (#include <dem/dem.h> with -I P/include/elevsim)
+#   P/share/elevsim/                              materials and machines (mdl/data.h)
+#   P/lib/cmake/elevsim/                          find_package(elevsim): elevsim::dem, ::drive,
+#                                                 ::models, ::coupling with their dependencies
+#   P/lib/pkgconfig/elevsim.pc                    the same for pkg-config
+# Both package files locate the tree from their own place, so P can be moved as a whole.
+set(ELEVSIM_LIBS elevsim_dem elevsim_drive elevsim_models elevsim_coupling)
+foreach(t ${ELEVSIM_LIBS})
+  string(REPLACE "elevsim_" "" short ${t})
+  set_target_properties(${t} PROPERTIES EXPORT_NAME ${short})
+endforeach()
+install(TARGETS ${ELEVSIM_LIBS} EXPORT elevsimTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/elevsim)
+install(TARGETS elevsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+foreach(h dem/include/dem drive/include/drive models/include/mdl coupling/include/cpl)
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/${h} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/elevsim
+          FILES_MATCHING PATTERN "*.h")
+endforeach()
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/models/data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/elevsim)
+
+include(CMakePackageConfigHelpers)
+set(ELEVSIM_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/elevsim)
+install(EXPORT elevsimTargets NAMESPACE elevsim:: DESTINATION ${ELEVSIM_CMAKE_DIR})
+set(ELEVSIM_DATA_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/elevsim)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/elevsimConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/elevsimConfig.cmake INSTALL_DESTINATION ${ELEVSIM_CMAKE_DIR}
+  PATH_VARS ELEVSIM_DATA_INSTALL_DIR)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/elevsimConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/elevsimConfig.cmake
+              ${PROJECT_BINARY_DIR}/elevsimConfigVersion.cmake DESTINATION ${ELEVSIM_CMAKE_DIR})
+
+# pkg-config: static libraries need every dependency on the link line, shared ones only
+# their own names (the rest stays private)
+set(PC_SUNDIALS "-lsundials_cvodes -lsundials_nvecserial -lsundials_sunlinsolband -lsundials_sunmatrixband -lsundials_sunlinsolklu -lsundials_sunmatrixsparse -lklu")
+if(BUILD_SHARED_LIBS)
+  set(PC_PRIVATE ".private")
+  set(PC_LIBS "")
+  set(PC_LIBS_PRIVATE "${PC_SUNDIALS}")
+else()
+  set(PC_PRIVATE "")
+  set(PC_LIBS "${PC_SUNDIALS}")
+  set(PC_LIBS_PRIVATE "")
+endif()
+configure_file(${PROJECT_SOURCE_DIR}/cmake/elevsim.pc.in ${PROJECT_BINARY_DIR}/elevsim.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/elevsim.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

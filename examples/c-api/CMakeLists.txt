@@ -1,0 +1,8 @@
+# Builds drop.c against an installed elevsim:
+#   cmake -S examples/c-api -B b -DCMAKE_PREFIX_PATH=<prefix> && cmake --build b && b/drop
+cmake_minimum_required(VERSION 3.18)
+project(elevsim_c_api_example LANGUAGES C)
+find_package(elevsim 0.1 REQUIRED CONFIG)
+add_executable(drop drop.c)
+# elevsim::coupling brings the other three libraries and every dependency with it
+target_link_libraries(drop PRIVATE elevsim::coupling)
