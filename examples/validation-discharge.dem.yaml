@@ -1,6 +1,6 @@
 # DEM part of validation-discharge.yaml: the book's single-bucket discharge test -- one bucket pre-filled
 # with 150 g of spheres (746), carried over the head; the 17 speeds of Table 8.1 are run with
-# `elevsim run examples/validation-discharge.yaml --frequency F --speed V` (docs/coupled-run.md)
+# `elevsim run examples/validation-discharge.yaml --frequency-Hz F --speed V` (docs/coupled-run.md)
 # or all at once, observed by the discharge analysis, with `elevsim sweep discharge`
 # (docs/analyses.md).
 # The fill box is the cavity of bucket 12 at t = 0 (attachment point (-0.125, 0, 0.467) m on

@@ -1,7 +1,7 @@
 # wear of the buckets scooping a 3000-sphere boot at 1.97 m/s (the book's paint test, ch. 12:
 # the front edge and the front inner surface wear most). Spheres of 4.5 mm radius so that the
 # bed is as deep as the 10 000 x 3 mm boot of validation-scooping-1.58 (same volume).
-# Run: build/elevsim run examples/wear-scooping-1.97.yaml --settle 0.3   (docs/analyses.md, Wear)
+# Run: build/elevsim run examples/wear-scooping-1.97.yaml --settle-s 0.3   (docs/analyses.md, Wear)
 elevsim: coupled-case-1
 description: "bucket wear map, scooping a 3000-sphere boot at 1.97 m/s (book ch. 12 paint test)"
 dem_case: wear-scooping-1.97.dem.yaml

@@ -49,3 +49,10 @@ add_test(NAME cmd.run_fill.bad_options_name_option_and_text_exit_2
           ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cmd_options)
 set_tests_properties(cmd.run_fill.bad_options_name_option_and_text_exit_2
   PROPERTIES LABELS unit TIMEOUT 120)
+# one convention for every subcommand: --help on stdout (exit 0), --version, the new option
+# names and the old ones with a deprecation message (docs/command-line.md)
+add_test(NAME cmd.every_command_help_version_and_option_names
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cmd_convention.sh $<TARGET_FILE:elevsim>
+          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cmd_convention)
+set_tests_properties(cmd.every_command_help_version_and_option_names
+  PROPERTIES LABELS unit TIMEOUT 300 ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")

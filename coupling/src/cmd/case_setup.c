@@ -146,6 +146,11 @@ int cmd_coupled_open(const char *cmd, const cmd_coupled_opts *o, double takeup_N
     if (o->exchange_every > 0) c->cs.exchange_every = (int)o->exchange_every;
     if (o->prescribed_m_s >= 0) c->cs.prescribed_speed_m_s = o->prescribed_m_s;
     c->d = mdl_elevator_case_get_dem(c->ec);
+    if (o->threads > 0 && dem_ctx_set_threads(c->d, o->threads)) {
+        fprintf(stderr, "%s: --threads: %s\n", cmd, dem_ctx_errmsg(c->d));
+        cmd_coupled_close(c);
+        return 1;
+    }
     int rc = cpl_sim_create(c->d, c->drv, &c->cs, &c->sim);
     if (!rc) rc = cpl_sim_init(c->sim);
     if (rc) {

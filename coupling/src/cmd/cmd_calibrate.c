@@ -18,10 +18,11 @@
 #include <mdl/calibrate.h>
 #include <mdl/recording.h>
 
-static int usage(void)
+/* On stdout for --help, on stderr after a usage error; returns 2. */
+static int usage(FILE *f)
 {
-    fprintf(stderr, "usage: elevsim calibrate [-o DIR] [--check REC.csv]... REC.csv [REC.csv ...]\n"
-                    "  -o DIR          output directory (default calibrate-out)\n"
+    fprintf(f,      "usage: elevsim calibrate [-o|--out DIR] [--check REC.csv]... REC.csv [REC.csv ...]\n"
+                    "  -o, --out DIR   output directory (default calibrate-out)\n"
                     "  --check REC     a recording for the cross-check only (not fitted)\n"
                     "  --no-plots      skip the PNG plots\n"
                     "  -v              progress on stderr\n");
@@ -141,7 +142,8 @@ int cmd_calibrate(int argc, char **argv)
     const char *paths[MDL_CAL_MAX_REC];
     int fit[MDL_CAL_MAX_REC], n = 0, plots = 1, verbose = 0;
     for (int i = 1; i < argc; i++) {
-        if (!strcmp(argv[i], "-o") && i + 1 < argc) dir = argv[++i];
+        if ((!strcmp(argv[i], "-o") || !strcmp(argv[i], "--out")) && i + 1 < argc) dir = argv[++i];
+        else if (!strcmp(argv[i], "-h") || !strcmp(argv[i], "--help")) return usage(stdout), 0;
         else if (!strcmp(argv[i], "--no-plots")) plots = 0;
         else if (!strcmp(argv[i], "-v")) verbose = 1;
         else if (!strcmp(argv[i], "-vv")) verbose = 2;
@@ -153,9 +155,9 @@ int cmd_calibrate(int argc, char **argv)
             }
             paths[n] = chk ? argv[++i] : argv[i];
             fit[n++] = !chk;
-        } else return usage();
+        } else return usage(stderr);
     }
-    if (!n) return usage();
+    if (!n) return usage(stderr);
     mdl_ctx *ctx = NULL;
     if (mdl_ctx_create(&ctx)) return 1;
     mdl_recording *rec[MDL_CAL_MAX_REC] = {0};

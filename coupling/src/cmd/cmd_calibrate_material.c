@@ -13,10 +13,11 @@
 #include <mdl/ctx.h>
 #include <mdl/labtest.h>
 
-static int usage(void)
+/* On stdout for --help, on stderr after a usage error; returns 2. */
+static int usage(FILE *f)
 {
-    fprintf(stderr,
-            "usage: elevsim calibrate-material [-o OUT.yaml] [-q] LAB.yaml\n"
+    fprintf(f,
+            "usage: elevsim calibrate-material [-o|--out OUT.yaml] [-q] LAB.yaml [--help] [--version]\n"
             "  LAB.yaml      measured lab values (format lab-values-1, docs/material-calibration.md)\n"
             "  -o OUT.yaml   fitted materials file (default: fitted-materials.yaml)\n"
             "  -q            no progress lines on stderr\n");
@@ -34,15 +35,15 @@ int cmd_calibrate_material(int argc, char **argv)
     const char *out = "fitted-materials.yaml", *in = NULL;
     int quiet = 0;
     for (int i = 1; i < argc; i++) {
-        if (!strcmp(argv[i], "-o") && i + 1 < argc) out = argv[++i];
+        if ((!strcmp(argv[i], "-o") || !strcmp(argv[i], "--out")) && i + 1 < argc) out = argv[++i];
         else if (!strcmp(argv[i], "-q")) quiet = 1;
         else if (!strcmp(argv[i], "-h") || !strcmp(argv[i], "--help")) {
-            usage();
+            usage(stdout);
             return 0;
-        } else if (argv[i][0] == '-' || in) return usage();
+        } else if (argv[i][0] == '-' || in) return usage(stderr);
         else in = argv[i];
     }
-    if (!in) return usage();
+    if (!in) return usage(stderr);
     mdl_ctx *m = NULL;
     if (mdl_ctx_create(&m)) {
         fprintf(stderr, "elevsim calibrate-material: out of memory\n");

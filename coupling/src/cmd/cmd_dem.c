@@ -1,11 +1,14 @@
-/* elevsim dem <case.yaml> [--steps N] [--threads N] [--restart file]: a DEM-only run.
+/* elevsim dem <case.yaml> [--duration-s S | --steps N] [--threads N] [--restart file]
+ * [-o PREFIX]: a DEM-only run.
  *
  * Loads the case (models/include/mdl/dem_case.h), initialises the solver, optionally resumes
- * from a restart file, steps to run.duration_s (or N steps) with a progress line on stderr,
+ * from a restart file, steps to run.duration_s (or --duration-s, an end time on the DEM clock,
+ * so that a restart continues to a new end; or N steps) with a progress line on stderr,
  * writes the outputs the case asks for at their intervals (dem/io.h) and prints a summary on
  * stdout. Any error prints the library's message (file:line: key: what) and exits 1; a usage
  * error exits 2. */
 #include "cmd.h"
+#include "cmd_opts.h"
 
 #include <errno.h>
 #include <math.h>
@@ -22,16 +25,18 @@
 #include <dem/part.h>
 #include <mdl/dem_case.h>
 
-static int usage(void)
+/* On stdout for --help, on stderr after a usage error; returns 2. */
+static int usage(FILE *f)
 {
-    fprintf(stderr, "usage: elevsim dem <case.yaml> [--steps N] [--threads N] [--restart file] "
-                    "[--output PREFIX]\n"
-                    "  --steps N      run N steps instead of run.duration_s\n"
-                    "  --threads N    override run.threads\n"
-                    "  --restart F    resume from restart file F (written by a run of this "
-                    "case)\n"
-                    "  --output P     write the case's outputs under prefix P instead of "
-                    "output.prefix\n");
+    fprintf(f, "usage: elevsim dem <case.yaml> [-o|--out PREFIX] [--duration-s S | --steps N]\n"
+               "                   [--threads N] [--restart FILE] [--help] [--version]\n"
+               "  -o, --out P      write the case's outputs under prefix P instead of\n"
+               "                   output.prefix (--output P: older spelling)\n"
+               "  --duration-s S   run to DEM time S instead of run.duration_s; with --restart\n"
+               "                   the run continues from the restart's time to S\n"
+               "  --steps N        run N steps instead\n"
+               "  --threads N      override run.threads\n"
+               "  --restart F      resume from restart file F (written by a run of this case)\n");
     return 2;
 }
 
@@ -163,25 +168,37 @@ int cmd_dem(int argc, char **argv)
 {
     const char *case_path = NULL, *restart = NULL, *prefix = NULL;
     long steps = -1, threads = 0;
+    double end_s = -1;
     for (int i = 1; i < argc; i++) {
-        if (!strcmp(argv[i], "--steps") && i + 1 < argc) {
-            if (parse_long(argv[++i], 0, 1000000000000L, &steps)) return usage();
-        } else if (!strcmp(argv[i], "--threads") && i + 1 < argc) {
-            if (parse_long(argv[++i], 1, 256, &threads)) return usage();
-        } else if (!strcmp(argv[i], "--restart") && i + 1 < argc) {
+        const char *a = argv[i];
+        if (!strcmp(a, "--steps") && i + 1 < argc) {
+            if (parse_long(argv[++i], 0, 1000000000000L, &steps)) return usage(stderr);
+        } else if (!strcmp(a, "--duration-s") && i + 1 < argc) {
+            char *end;
+            errno = 0;
+            end_s = strtod(argv[++i], &end);
+            if (end == argv[i] || *end || errno || !isfinite(end_s) || end_s < 0) {
+                fprintf(stderr, "elevsim dem: --duration-s '%s': not a time >= 0\n", argv[i]);
+                return 2;
+            }
+        } else if (!strcmp(a, "--threads") && i + 1 < argc) {
+            if (parse_long(argv[++i], 1, 256, &threads)) return usage(stderr);
+        } else if (!strcmp(a, "--restart") && i + 1 < argc) {
             restart = argv[++i];
-        } else if (!strcmp(argv[i], "--output") && i + 1 < argc) {
+        } else if ((!strcmp(a, "-o") || !strcmp(a, "--out") || !strcmp(a, "--output")) &&
+                   i + 1 < argc) {
+            if (!strcmp(a, "--output")) cmd_opt_deprecated("elevsim dem", "--output", "--out");
             prefix = argv[++i];
-        } else if (!strcmp(argv[i], "-h") || !strcmp(argv[i], "--help")) {
-            usage();
+        } else if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
+            usage(stdout);
             return 0;
-        } else if (argv[i][0] == '-' || case_path) {
-            return usage();
+        } else if (a[0] == '-' || case_path) {
+            return usage(stderr);
         } else {
-            case_path = argv[i];
+            case_path = a;
         }
     }
-    if (!case_path) return usage();
+    if (!case_path) return usage(stderr);
 
     mdl_ctx *m = NULL;
     mdl_dem_case *c = NULL;
@@ -200,6 +217,7 @@ int cmd_dem(int argc, char **argv)
     mdl_dem_run run = *mdl_dem_case_get_run(c);
     const mdl_dem_run *R = &run;
     if (prefix) run.output_prefix = prefix;
+    if (end_s >= 0) run.duration_s = end_s;
     if (run.output_prefix && mkdir_for(run.output_prefix)) {
         fprintf(stderr, "elevsim dem: cannot create the directory of output prefix %s: %s\n",
                 run.output_prefix, strerror(errno));

@@ -192,12 +192,28 @@ int cmd_drive(int argc, char **argv)
         }
         return 0;
     }
-    if (argc != 2 || argv[1][0] == '-') {
-        fprintf(stderr, "usage: elevsim drive <case.yaml>   (or --list-effects)\n");
+    const char *case_path = NULL, *out = NULL;
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        if ((!strcmp(a, "-o") || !strcmp(a, "--out")) && i + 1 < argc) out = argv[++i];
+        else if (!strcmp(a, "-h") || !strcmp(a, "--help") || a[0] == '-' || case_path) {
+            const int help = !strcmp(a, "-h") || !strcmp(a, "--help");
+            fprintf(help ? stdout : stderr,
+                    "usage: elevsim drive <case.yaml> [-o|--out DIR] [--help] [--version]\n"
+                    "       elevsim drive --list-effects\n"
+                    "  Stand-alone drive-train run (no particles) of a drive case; writes\n"
+                    "  <name>.h5, <name>.csv and PNG plots into DIR (default: the case's\n"
+                    "  output.dir). --list-effects prints the loss effects and their parameters.\n");
+            return help ? 0 : 2;
+        } else case_path = a;
+    }
+    if (!case_path) {
+        fprintf(stderr, "elevsim drive: no case file given (elevsim drive --help)\n");
         return 2;
     }
     drive_case dc;
-    if (read_case(argv[1], &dc)) return 1;
+    if (read_case(case_path, &dc)) return 1;
+    if (out) snprintf(dc.out_dir, sizeof dc.out_dir, "%s", out);
     drive_ctx *c = NULL;
     int rc = drive_ctx_create(&dc.p, &c);
     if (!rc && dc.v0 != 0) rc = drive_set_initial_speed(c, dc.v0);
@@ -206,7 +222,7 @@ int cmd_drive(int argc, char **argv)
     for (int i = 0; !rc && i < dc.n_eff; i++) rc = drive_set_effect(c, dc.eff_name[i], 1);
     for (int i = 0; !rc && i < dc.n_effp; i++) rc = drive_set_effect_param(c, dc.eff_keyof[i], dc.eff_key[i], dc.eff_val[i]);
     if (rc) {
-        fprintf(stderr, "elevsim drive: %s: %s\n", argv[1], c ? drive_ctx_errmsg(c) : "out of memory");
+        fprintf(stderr, "elevsim drive: %s: %s\n", case_path, c ? drive_ctx_errmsg(c) : "out of memory");
         drive_ctx_free(&c);
         return 1;
     }
@@ -220,7 +236,7 @@ int cmd_drive(int argc, char **argv)
         if (dc.loaded) drive_load_apply(c, &dc.load);
         rc = drive_advance_to(c, t);
         if (rc) {
-            fprintf(stderr, "\nelevsim drive: %s: %s\n", argv[1], drive_ctx_errmsg(c));
+            fprintf(stderr, "\nelevsim drive: %s: %s\n", case_path, drive_ctx_errmsg(c));
             break;
         }
         drive_record_sample(rec, c);
@@ -254,7 +270,7 @@ int cmd_drive(int argc, char **argv)
     drive_get_energy(c, &e);
     double stored = e.kinetic_J + e.potential_J + e.elastic_J - e.stored_initial_J;
     double diss = e.motor_loss_J + e.gear_loss_J + e.belt_damping_J + e.slip_J + e.effects_J + e.stop_J;
-    printf("elevsim drive %s: %.3f s simulated in %.2f s wall (%.1fx real time), %zu samples\n", argv[1],
+    printf("elevsim drive %s: %.3f s simulated in %.2f s wall (%.1fx real time), %zu samples\n", case_path,
            drive_get_time(c), wall, drive_get_time(c) / wall, n);
     if (dc.loaded)
         printf("  load: %.4f kg per bucket (k_phi %.2f), filling drag %s\n", drive_load_bucket_mass(&dc.load),
@@ -278,7 +294,7 @@ int cmd_drive(int argc, char **argv)
     if (dc.csv) {
         char hdr[512];
         snprintf(hdr, sizeof hdr, "# filling: %s\n# takeup_force_N: %g\n# note: elevsim drive %s\n",
-                 dc.loaded ? (dc.load.direct_flow ? "direct-flow" : "none") : "none", dc.p.takeup_force_N, argv[1]);
+                 dc.loaded ? (dc.load.direct_flow ? "direct-flow" : "none") : "none", dc.p.takeup_force_N, case_path);
         snprintf(path, sizeof path, "%s/%s.csv", dc.out_dir, dc.name);
         if (drive_record_write_csv(rec, path, hdr, err, sizeof err)) wrc = fprintf(stderr, "elevsim drive: %s\n", err);
         else printf("  wrote %s\n", path);

@@ -20,15 +20,16 @@
 #include "cmd.h"
 #include "cmd_opts.h"
 
-static void usage(void)
+/* On stdout for --help, on stderr after a usage error. */
+static void usage(FILE *f)
 {
-    fprintf(stderr,
-            "usage: elevsim fill <case.yaml> [--duration S] [--observe-every S] [--out PREFIX]\n"
-            "                    [--exchange-every M] [--frequency HZ] [--speed M_S]\n"
+    fprintf(f,
+            "usage: elevsim fill <case.yaml> [-o|--out PREFIX] [--duration-s S] [--observe-every S]\n"
+            "                    [--exchange-every M] [--frequency-Hz F] [--speed M_S]\n"
             "                    [--prescribed M_S] [--bulk-density KG_M3] [--zone FROM_M TO_M]\n"
             "                    [--heap M] [--fall-height M] [--measure-from S] [--circulate]\n"
-            "                    [--settle S] [--save-restart FILE] [--restart FILE]\n"
-            "                    [--no-plots] [--quiet]\n"
+            "                    [--settle-s S] [--save-restart FILE] [--restart FILE]\n"
+            "                    [--threads N] [--no-plots] [--quiet] [--help] [--version]\n"
             "  Runs the coupled case (as elevsim run) with the filling observer and writes\n"
             "  <prefix>_fill_passes.csv, _fill_force.csv, _fill_summary.json and PNG plots.\n"
             "  --zone: the filling zone as belt path coordinates [m] (0 at the up-leg tangent\n"
@@ -37,8 +38,9 @@ static void usage(void)
             "  --circulate: particles leaving the domain (past the discharge chute) re-enter at\n"
             "  rest in the down shaft above the boot (x from drum radius + 0.08 m to the outer\n"
             "  wall - 0.01 m, |y| < 0.07 m, z 0.05 .. 0.30 m), as the book's circulation runs.\n"
-            "  --settle, --save-restart, --restart: as elevsim run (a settled bed for scooping;\n"
-            "  the observer starts after them).\n");
+            "  --settle-s, --save-restart, --restart, --threads, -o: as elevsim run (a settled\n"
+            "  bed for scooping; the observer starts after them). Older spellings --duration,\n"
+            "  --frequency, --settle still work for one release (with a warning).\n");
 }
 
 /* `elevsim fill`'s own options (cmd_opts.h gives the shared ones) */
@@ -52,13 +54,13 @@ enum {
     OPT_CIRCULATE
 };
 static const cmd_opt_spec fill_opts[] = {
-    {{"observe-every", required_argument, NULL, OPT_OBSERVE_EVERY}, 1e-9, 1e3},
-    {{"bulk-density", required_argument, NULL, OPT_BULK_DENSITY}, 1e-9, 1e5},
-    {{"zone", required_argument, NULL, OPT_ZONE}, -100, 100},
-    {{"heap", required_argument, NULL, OPT_HEAP}, 0, 10},
-    {{"fall-height", required_argument, NULL, OPT_FALL_HEIGHT}, 0, 100},
-    {{"measure-from", required_argument, NULL, OPT_MEASURE_FROM}, 0, 1e7},
-    {{"circulate", no_argument, NULL, OPT_CIRCULATE}, 0, 0},
+    {{"observe-every", required_argument, NULL, OPT_OBSERVE_EVERY}, 1e-9, 1e3, NULL},
+    {{"bulk-density", required_argument, NULL, OPT_BULK_DENSITY}, 1e-9, 1e5, NULL},
+    {{"zone", required_argument, NULL, OPT_ZONE}, -100, 100, NULL},
+    {{"heap", required_argument, NULL, OPT_HEAP}, 0, 10, NULL},
+    {{"fall-height", required_argument, NULL, OPT_FALL_HEIGHT}, 0, 100, NULL},
+    {{"measure-from", required_argument, NULL, OPT_MEASURE_FROM}, 0, 1e7, NULL},
+    {{"circulate", no_argument, NULL, OPT_CIRCULATE}, 0, 0, NULL},
 };
 
 typedef struct {
@@ -98,7 +100,7 @@ int cmd_fill(int argc, char **argv)
                                       (int)(sizeof fill_opts / sizeof *fill_opts), fill_opt, &own,
                                       &o);
     if (prc) {
-        usage();
+        usage(prc == 1 ? stdout : stderr);
         return prc == 1 ? 0 : 2;
     }
     const char *case_path = o.case_path;

@@ -25,20 +25,30 @@ int cmd_opt_number(const char *cmd, const char *opt, const char *text, double lo
     return 0;
 }
 
-/* The shared options: name, whether it takes a value, code, and the value's range. */
+void cmd_opt_deprecated(const char *cmd, const char *old_name, const char *new_name)
+{
+    fprintf(stderr, "%s: %s is deprecated, use %s\n", cmd, old_name, new_name);
+}
+
+/* The shared options: name, whether it takes a value, code, the value's range, and for an old
+ * spelling the current name. */
 static const cmd_opt_spec shared[] = {
-    {{"duration", required_argument, NULL, CMD_OPT_DURATION}, 1e-9, 1e7},
-    {{"exchange-every", required_argument, NULL, CMD_OPT_EXCHANGE_EVERY}, 1, 1e9},
-    {{"out", required_argument, NULL, CMD_OPT_OUT}, 0, 0},
-    {{"frequency", required_argument, NULL, CMD_OPT_FREQUENCY}, 1e-9, 1000},
-    {{"speed", required_argument, NULL, CMD_OPT_SPEED}, 0, 100},
-    {{"prescribed", required_argument, NULL, CMD_OPT_PRESCRIBED}, 1e-9, 100},
-    {{"settle", required_argument, NULL, CMD_OPT_SETTLE}, 0, 1e6},
-    {{"restart", required_argument, NULL, CMD_OPT_RESTART}, 0, 0},
-    {{"save-restart", required_argument, NULL, CMD_OPT_SAVE_RESTART}, 0, 0},
-    {{"no-plots", no_argument, NULL, CMD_OPT_NO_PLOTS}, 0, 0},
-    {{"quiet", no_argument, NULL, CMD_OPT_QUIET}, 0, 0},
-    {{"help", no_argument, NULL, CMD_OPT_HELP}, 0, 0},
+    {{"duration-s", required_argument, NULL, CMD_OPT_DURATION}, 1e-9, 1e7, NULL},
+    {{"duration", required_argument, NULL, CMD_OPT_DURATION}, 1e-9, 1e7, "duration-s"},
+    {{"exchange-every", required_argument, NULL, CMD_OPT_EXCHANGE_EVERY}, 1, 1e9, NULL},
+    {{"out", required_argument, NULL, CMD_OPT_OUT}, 0, 0, NULL},
+    {{"frequency-Hz", required_argument, NULL, CMD_OPT_FREQUENCY}, 1e-9, 1000, NULL},
+    {{"frequency", required_argument, NULL, CMD_OPT_FREQUENCY}, 1e-9, 1000, "frequency-Hz"},
+    {{"speed", required_argument, NULL, CMD_OPT_SPEED}, 0, 100, NULL},
+    {{"prescribed", required_argument, NULL, CMD_OPT_PRESCRIBED}, 1e-9, 100, NULL},
+    {{"settle-s", required_argument, NULL, CMD_OPT_SETTLE}, 0, 1e6, NULL},
+    {{"settle", required_argument, NULL, CMD_OPT_SETTLE}, 0, 1e6, "settle-s"},
+    {{"restart", required_argument, NULL, CMD_OPT_RESTART}, 0, 0, NULL},
+    {{"save-restart", required_argument, NULL, CMD_OPT_SAVE_RESTART}, 0, 0, NULL},
+    {{"no-plots", no_argument, NULL, CMD_OPT_NO_PLOTS}, 0, 0, NULL},
+    {{"quiet", no_argument, NULL, CMD_OPT_QUIET}, 0, 0, NULL},
+    {{"help", no_argument, NULL, CMD_OPT_HELP}, 0, 0, NULL},
+    {{"threads", required_argument, NULL, CMD_OPT_THREADS}, 1, 256, NULL},
 };
 enum { N_SHARED = sizeof shared / sizeof *shared };
 
@@ -56,6 +66,7 @@ static void set_shared(cmd_coupled_opts *o, int code, double v, const char *text
     case CMD_OPT_SAVE_RESTART: o->restart_out = text; break;
     case CMD_OPT_NO_PLOTS: o->plots = 0; break;
     case CMD_OPT_QUIET: o->quiet = 1; break;
+    case CMD_OPT_THREADS: o->threads = (int)v; break;
     }
 }
 
@@ -71,6 +82,10 @@ static int read_value(const char *cmd, const cmd_opt_spec *s, const char *text, 
         fprintf(stderr, "%s: %s %s: not a whole number of DEM steps\n", cmd, name, text);
         return -1;
     }
+    if (s->opt.val == CMD_OPT_THREADS && *v != floor(*v)) {
+        fprintf(stderr, "%s: %s %s: not a whole number of threads\n", cmd, name, text);
+        return -1;
+    }
     return 0;
 }
 
@@ -83,12 +98,17 @@ int cmd_coupled_parse(const char *cmd, int argc, char **argv, const cmd_opt_spec
     int rc = lo ? 0 : 2;
     for (int i = 0; !rc && i < n; i++) lo[i] = i < N_SHARED ? shared[i].opt : own[i - N_SHARED].opt;
     /* '+': stop at the case path (no permutation), so that an option with two values can take
-     * its second from argv; ':': report a missing value as ':' instead of printing; -h = --help */
+     * its second from argv; ':': report a missing value as ':' instead of printing; -h = --help,
+     * -o = --out */
     opterr = 0;
     optind = 0;
     while (!rc) {
         int idx = -1;
-        const int c = getopt_long(argc, argv, "+:h", lo, &idx);
+        int c = getopt_long(argc, argv, "+:ho:", lo, &idx);
+        if (c == 'o') { /* -o PREFIX: the shared --out */
+            c = CMD_OPT_OUT;
+            for (idx = 0; idx < N_SHARED && shared[idx].opt.val != CMD_OPT_OUT; idx++) continue;
+        }
         if (c == -1) {
             if (optind >= argc) break;
             const int rest = !strcmp(argv[optind - 1], "--"); /* all after "--" is positional */
@@ -116,10 +136,16 @@ int cmd_coupled_parse(const char *cmd, int argc, char **argv, const cmd_opt_spec
             break;
         }
         double v;
-        if (idx < 0 || read_value(cmd, idx < N_SHARED ? shared + idx : own + (idx - N_SHARED),
-                                  optarg, &v)) {
+        const cmd_opt_spec *sp = idx < 0 ? NULL : idx < N_SHARED ? shared + idx : own + (idx - N_SHARED);
+        if (!sp || read_value(cmd, sp, optarg, &v)) {
             rc = 2;
             break;
+        }
+        if (sp->renamed_to) {
+            char o1[72], o2[72];
+            snprintf(o1, sizeof o1, "--%s", sp->opt.name);
+            snprintf(o2, sizeof o2, "--%s", sp->renamed_to);
+            cmd_opt_deprecated(cmd, o1, o2);
         }
         if (idx < N_SHARED) set_shared(o, c, v, optarg);
         else if (fn(user, c, v, optarg, argc, argv, &optind)) rc = 2;

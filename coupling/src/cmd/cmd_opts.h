@@ -9,6 +9,12 @@
 
 #include <getopt.h>
 
+/* The spelling every subcommand follows (docs/command-line.md): a value with a unit carries
+ * the unit in its name (--duration-s, --frequency-Hz, --takeup-force-N, --settle-s), outputs go
+ * to -o/--out, --threads sets the DEM's OpenMP threads, --help prints on stdout and exits 0,
+ * --version is answered by main.c. An older spelling still works for one release and prints
+ * which name replaces it. */
+
 /* The options both subcommands take (the coupled case, its drive and its restart). */
 typedef struct {
     const char *case_path, *out_prefix, *restart_in, *restart_out;
@@ -18,6 +24,7 @@ typedef struct {
     double prescribed_m_s; /* < 0: the coupled drive; > 0: the rigid path at this speed */
     double settle_s;
     long exchange_every; /* 0: the case's coupling.exchange_every */
+    int threads;         /* 0: the DEM case's run.threads */
     int plots, quiet;
 } cmd_coupled_opts;
 
@@ -35,14 +42,17 @@ enum {
     CMD_OPT_NO_PLOTS,
     CMD_OPT_QUIET,
     CMD_OPT_HELP,
+    CMD_OPT_THREADS,
     CMD_OPT_OWN /* a subcommand numbers its own options from here */
 };
 
-/* A subcommand's own option: getopt_long's entry, and the range its value must lie in (both 0
- * for an option without a number). */
+/* A subcommand's own option: getopt_long's entry, the range its value must lie in (both 0
+ * for an option without a number), and for an old spelling the option's name now (without the
+ * dashes; NULL for a current name). */
 typedef struct {
     struct option opt;
     double lo, hi;
+    const char *renamed_to;
 } cmd_opt_spec;
 
 /* Called with each of the subcommand's own options: the code, the value read (NAN for an option
@@ -54,12 +64,15 @@ typedef int (*cmd_opt_fn)(void *user, int code, double value, const char *text, 
 /* Parse argv (argv[0] the subcommand's name; `cmd` the name for messages, "elevsim run"):
  * the shared options into *o (defaults first), the subcommand's own (n_own specs) through own(),
  * and the one positional case path. Returns 0, 1 when --help was asked for (nothing else read),
- * or 2 on a usage error, the reason printed on stderr. */
+ * or 2 on a usage error, the reason printed on stderr. An old spelling prints
+ * "<cmd>: --old is deprecated, use --new" on stderr and counts as the new one. */
 int cmd_coupled_parse(const char *cmd, int argc, char **argv, const cmd_opt_spec *own, int n_own,
                       cmd_opt_fn fn, void *user, cmd_coupled_opts *o);
 
 /* The whole of `text` a finite number in [lo, hi] into *out: 0; else a message on stderr naming
  * cmd, opt and the text, and -1. */
+/* "<cmd>: --old is deprecated, use --new" on stderr (for the subcommands that parse by hand). */
+void cmd_opt_deprecated(const char *cmd, const char *old_name, const char *new_name);
 int cmd_opt_number(const char *cmd, const char *opt, const char *text, double lo, double hi,
                    double *out);
 

@@ -30,27 +30,35 @@
 #include "cmd.h"
 #include "cmd_opts.h"
 
-static void usage(void)
+/* On stdout for --help, on stderr after a usage error. */
+static void usage(FILE *f)
 {
-    fprintf(stderr,
-            "usage: elevsim run <case.yaml> [--duration S] [--exchange-every M] [--out PREFIX]\n"
-            "                   [--record-every S] [--frequency HZ] [--speed M_S] [--no-plots]\n"
-            "                   [--quiet] [--settle S] [--save-restart FILE] [--restart FILE]\n"
-            "                   [--takeup-force N] [--prescribed M_S] [--sheet-flip] [--no-drum-loads]\n"
-            "  --settle S lets the particles settle for S s with the machine parked (buckets and\n"
-            "  drums at rest, drive not advanced) before the coupled run; --save-restart writes\n"
-            "  the settled DEM state (dem/io.h restart) and --restart starts from such a file\n"
-            "  (same DEM case); the run's clock, energy audit and counters start there.\n"
-            "  --takeup-force N overrides the machine's take-up force (coupled take-up sweep).\n"
-            "  --sheet-flip: mesh contacts follow the closest point to either side of a sheet\n"
-            "  (the contact before 2026-12-12, dem_part_set_sheet_side; for comparison only).\n"
-            "  --no-drum-loads: the particles' torques on the drum parts are not fed to the\n"
-            "  drive (the coupling before 2026-12-13; for comparison only).\n"
-            "  --frequency and --speed override the case's drive.frequency_Hz and\n"
+    fprintf(f,
+            "usage: elevsim run <case.yaml> [-o|--out PREFIX] [--duration-s S] [--frequency-Hz F]\n"
+            "                   [--speed M_S] [--takeup-force-N N] [--threads N]\n"
+            "                   [--exchange-every M] [--record-every S] [--settle-s S]\n"
+            "                   [--save-restart FILE] [--restart FILE] [--prescribed M_S]\n"
+            "                   [--sheet-flip] [--no-drum-loads] [--no-plots] [--quiet]\n"
+            "                   [--help] [--version]\n"
+            "  Runs the coupled case (DEM + drive train) and writes the summary (text and\n"
+            "  <prefix>_summary.json), <prefix>_series.csv and PNG plots.\n"
+            "  -o, --out PREFIX: output prefix (default: the case's output.prefix, else its name).\n"
+            "  --duration-s S: machine time to run (default: the DEM case's run.duration_s).\n"
+            "  --frequency-Hz F and --speed M_S override the case's drive.frequency_Hz and\n"
             "  drive.initial_speed_m_s (speed sweeps); --prescribed V runs the buckets on the\n"
             "  rigid path at V m/s without the drive (the DEM-alone reference).\n"
-            "  Runs the coupled case (DEM + drive train) and writes the summary (text and\n"
-            "  <prefix>_summary.json), <prefix>_series.csv and PNG plots.\n");
+            "  --takeup-force-N N overrides the machine's take-up force (coupled take-up sweep).\n"
+            "  --threads N: the DEM's OpenMP threads (default: the DEM case's run.threads).\n"
+            "  --settle-s S lets the particles settle for S s with the machine parked (buckets\n"
+            "  and drums at rest, drive not advanced) before the coupled run; --save-restart\n"
+            "  writes the settled DEM state (dem/io.h restart) and --restart starts from such a\n"
+            "  file (same DEM case); the run's clock, energy audit and counters start there.\n"
+            "  --sheet-flip: mesh contacts follow the closest point to either side of a sheet\n"
+            "  (dem_part_set_sheet_side(.., 0); for comparison only).\n"
+            "  --no-drum-loads: the particles' torques on the drum parts are not fed to the\n"
+            "  drive (for comparison only).\n"
+            "  Older spellings --duration, --frequency, --takeup-force, --settle still work\n"
+            "  for one release (with a warning). Conventions: docs/command-line.md.\n");
 }
 
 /* One record of the time series. */
@@ -364,10 +372,11 @@ static void report_losses(const mdl_elevator_settings *S, const cpl_sim *sim, in
 /* `elevsim run`'s own options (cmd_opts.h gives the shared ones) */
 enum { OPT_RECORD_EVERY = CMD_OPT_OWN, OPT_TAKEUP_FORCE, OPT_SHEET_FLIP, OPT_NO_DRUM_LOADS };
 static const cmd_opt_spec run_opts[] = {
-    {{"record-every", required_argument, NULL, OPT_RECORD_EVERY}, 1e-9, 1e3},
-    {{"takeup-force", required_argument, NULL, OPT_TAKEUP_FORCE}, 1e-9, 1e7},
-    {{"sheet-flip", no_argument, NULL, OPT_SHEET_FLIP}, 0, 0},
-    {{"no-drum-loads", no_argument, NULL, OPT_NO_DRUM_LOADS}, 0, 0},
+    {{"record-every", required_argument, NULL, OPT_RECORD_EVERY}, 1e-9, 1e3, NULL},
+    {{"takeup-force-N", required_argument, NULL, OPT_TAKEUP_FORCE}, 1e-9, 1e7, NULL},
+    {{"takeup-force", required_argument, NULL, OPT_TAKEUP_FORCE}, 1e-9, 1e7, "takeup-force-N"},
+    {{"sheet-flip", no_argument, NULL, OPT_SHEET_FLIP}, 0, 0, NULL},
+    {{"no-drum-loads", no_argument, NULL, OPT_NO_DRUM_LOADS}, 0, 0, NULL},
 };
 
 typedef struct {
@@ -394,7 +403,7 @@ int cmd_run(int argc, char **argv)
     const int prc = cmd_coupled_parse("elevsim run", argc, argv, run_opts,
                                       (int)(sizeof run_opts / sizeof *run_opts), run_opt, &own, &o);
     if (prc) {
-        usage();
+        usage(prc == 1 ? stdout : stderr);
         return prc == 1 ? 0 : 2;
     }
     const char *case_path = o.case_path;

@@ -64,13 +64,15 @@ static int one_run(const drive_params *p, double f, const drive_analytic_load *l
     return rc ? 1 : 0;
 }
 
-static void usage(void)
+/* On stdout for --help, on stderr after a usage error. */
+static void usage(FILE *f)
 {
-    fprintf(stderr,
+    fprintf(f,
             "usage: elevsim sweep [--machine NAME|FILE] [--frequency-Hz F] [--filling-factor K]\n"
             "                     [--bucket-volume-m3 V] [--bulk-density-kg-m3 RHO] [--deflection-limit-m D]\n"
             "                     [--max-tension-N T] [--takeup-min-N A] [--takeup-max-N B] [--takeup-step-N S]\n"
-            "                     [--duration-s T] [--out DIR] [--no-speeds] [--no-takeup]\n"
+            "                     [--duration-s T] [-o|--out DIR] [--no-speeds] [--no-takeup]\n"
+            "                     [--help] [--version]\n"
             "       elevsim sweep discharge [--help]   (coupled single-bucket discharge sweep)\n");
 }
 
@@ -93,12 +95,13 @@ int cmd_sweep(int argc, char **argv)
             *dst = strtod(argv[++i], &end);
             if (*end || !isfinite(*dst)) return fprintf(stderr, "elevsim sweep: %s %s: not a number\n", a, argv[i]), 2;
         } else if (!strcmp(a, "--machine") && i + 1 < argc) machine = argv[++i];
-        else if (!strcmp(a, "--out") && i + 1 < argc) out = argv[++i];
+        else if ((!strcmp(a, "--out") || !strcmp(a, "-o")) && i + 1 < argc) out = argv[++i];
+        else if (!strcmp(a, "-h") || !strcmp(a, "--help")) return usage(stdout), 0;
         else if (!strcmp(a, "--no-speeds")) speeds = 0;
         else if (!strcmp(a, "--no-takeup")) takeup = 0;
-        else return usage(), 2;
+        else return usage(stderr), 2;
     }
-    if (!(dA > 0) || !(A1 >= A0) || !(dur > 0.05)) return usage(), 2;
+    if (!(dA > 0) || !(A1 >= A0) || !(dur > 0.05)) return usage(stderr), 2;
     mdl_ctx *m = NULL;
     mdl_ctx_create(&m);
     char path[4096], err[512];

@@ -27,10 +27,11 @@
 #define M_PI 3.14159265358979323846
 #endif
 
-static int usage(void)
+/* On stdout for --help, on stderr after a usage error; returns 2. */
+static int usage(FILE *f)
 {
-    fprintf(stderr,
-            "usage: elevsim synth -o OUT.csv [options]\n"
+    fprintf(f,
+            "usage: elevsim synth -o|--out OUT.csv [options] [--help] [--version]\n"
             "  --machine M            machine name or file (default validation-elevator)\n"
             "  --takeup-force-N F     take-up force, written as a header override\n"
             "  --steps F1,F2,...      frequency plateaus in Hz (default 20,40,60,80,100,70,30)\n"
@@ -241,7 +242,11 @@ int cmd_synth(int argc, char **argv)
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
         int need = 1;
-        if (!strcmp(a, "-o") && v) out = v;
+        if ((!strcmp(a, "-o") || !strcmp(a, "--out")) && v) out = v;
+        else if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
+            usage(stdout);
+            return 0;
+        }
         else if (!strcmp(a, "--machine") && v) snprintf(s.machine, sizeof s.machine, "%s", v);
         else if (!strcmp(a, "--takeup-force-N") && v) s.takeup_force_N = atof(v);
         else if (!strcmp(a, "--steps") && v) {
@@ -287,12 +292,12 @@ int cmd_synth(int argc, char **argv)
             s.use_drive = 1;
             need = 0;
         } else {
-            rc = usage();
+            rc = usage(stderr);
             break;
         }
         i += need;
     }
-    if (!rc && !out) rc = usage();
+    if (!rc && !out) rc = usage(stderr);
     if (!rc && coupled) {
         if (!channels_given) s.channels[4] = 1; /* the head-shaft torque: the replay's load */
         if (!sample_given) s.sample_dt_s = 0.005;

@@ -55,13 +55,15 @@ typedef struct {
     int ok;
 } point;
 
-static void usage(void)
+/* On stdout for --help, on stderr after a usage error. */
+static void usage(FILE *f)
 {
-    fprintf(stderr,
+    fprintf(f,
             "usage: elevsim sweep discharge [--case FILE] [--speeds all|3|V,V,...] [--bucket K]\n"
-            "         [--gravity earth|mars|moon|all|LIST] [--out DIR] [--field]\n"
+            "         [--gravity earth|mars|moon|all|LIST] [-o|--out DIR] [--field]\n"
             "         [--images DEG,DEG,...] [--observe-every S] [--settle-s S]\n"
             "         [--exchange-every M] [--quiet] [--replot SWEEP.csv] [--trace]\n"
+            "         [--help] [--version]\n"
             "  The single-bucket discharge test over the speeds of Table 8.1 (all 17, the 3 of\n"
             "  the default check 0.59/0.79/1.19, or a list of belt speeds from the table).\n"
             "  --settle-s: how long a pass waits after 250 deg for thrown particles to land\n"
@@ -554,9 +556,9 @@ int sweep_discharge(int argc, char **argv)
         if (!strcmp(a, "--case") && nx) op.case_path = argv[++i];
         else if (!strcmp(a, "--speeds") && nx) speeds = argv[++i];
         else if (!strcmp(a, "--gravity") && nx) grav = argv[++i];
-        else if (!strcmp(a, "--out") && nx) op.out = argv[++i];
+        else if ((!strcmp(a, "--out") || !strcmp(a, "-o")) && nx) op.out = argv[++i];
         else if (!strcmp(a, "--bucket") && nx) {
-            if (sweep_int(a, argv[++i], 0, 1e4, &op.bucket)) return usage(), 2;
+            if (sweep_int(a, argv[++i], 0, 1e4, &op.bucket)) return usage(stderr), 2;
         }
         else if (!strcmp(a, "--field")) op.field = 1;
         else if (!strcmp(a, "--replot") && nx) replot = argv[++i];
@@ -564,19 +566,19 @@ int sweep_discharge(int argc, char **argv)
         else if (!strcmp(a, "--trace")) op.trace = 1;
         else if (!strcmp(a, "--images") && nx) {
             op.nimg = parse_list(argv[++i], op.img, 32);
-            if (op.nimg < 0) return usage(), 2;
+            if (op.nimg < 0) return usage(stderr), 2;
         } else if (!strcmp(a, "--observe-every") && nx) {
             if (cmd_opt_number(SWEEP, a, argv[++i], 1e-9, 1e3, &op.observe_every))
-                return usage(), 2;
+                return usage(stderr), 2;
         } else if (!strcmp(a, "--settle-s") && nx) {
-            if (cmd_opt_number(SWEEP, a, argv[++i], 0, 1e3, &op.settle_s)) return usage(), 2;
+            if (cmd_opt_number(SWEEP, a, argv[++i], 0, 1e3, &op.settle_s)) return usage(stderr), 2;
         } else if (!strcmp(a, "--exchange-every") && nx) {
-            if (sweep_int(a, argv[++i], 1, 1e9, &op.exchange_every)) return usage(), 2;
+            if (sweep_int(a, argv[++i], 1, 1e9, &op.exchange_every)) return usage(stderr), 2;
         }
-        else if (!strcmp(a, "-h") || !strcmp(a, "--help")) return usage(), 0;
-        else return usage(), 2;
+        else if (!strcmp(a, "-h") || !strcmp(a, "--help")) return usage(stdout), 0;
+        else return usage(stderr), 2;
     }
-    if (!(op.observe_every > 0) || !(op.settle_s >= 0)) return usage(), 2;
+    if (!(op.observe_every > 0) || !(op.settle_s >= 0)) return usage(stderr), 2;
     if (replot) { /* plots only, from an earlier sweep's CSV */
         point *pts = NULL;
         char(*nm)[16] = NULL;
@@ -603,7 +605,7 @@ int sweep_discharge(int argc, char **argv)
             }
             idx[ns++] = j;
         }
-        if (n <= 0) return usage(), 2;
+        if (n <= 0) return usage(stderr), 2;
     }
     const char *gn[3];
     int ng = 0;
