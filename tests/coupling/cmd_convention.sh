@@ -6,6 +6,7 @@
 #   - the old spellings of run (--duration, --frequency, --takeup-force, --settle) still work,
 #     say which name replaces them, and give the same series as the new ones (-o, --duration-s,
 #     --frequency-Hz, --takeup-force-N, --settle-s, --threads);
+#   - run writes the text summary it prints to <prefix>_summary.txt;
 #   - `elevsim dem --duration-s` sets the end time on the DEM clock, so a run resumed from a
 #     restart continues to a new end and prints the straight run's summary.
 # Usage: cmd_convention.sh <elevsim> <source dir> <work dir>
@@ -51,12 +52,17 @@ else
     bad "run with the old spellings: exit $rc, $n deprecation messages"; cat "$W/old.err"
 fi
 "$E" run "$CASE" --duration-s 0.004 --frequency-Hz 45 --takeup-force-N 900 --settle-s 0 \
-    --threads 1 --no-plots --quiet -o "$W/new/run" > /dev/null 2> "$W/new.err"
+    --threads 1 --no-plots --quiet -o "$W/new/run" > "$W/new.out" 2> "$W/new.err"
 rc=$?
 if [ $rc -eq 0 ] && ! grep -q deprecated "$W/new.err"; then
     ok "run with the new spellings: exit 0, no deprecation message"
 else
     bad "run with the new spellings: exit $rc"; cat "$W/new.err"
+fi
+if grep -v '^   outputs:' "$W/new.out" | cmp -s - "$W/new/run_summary.txt"; then
+    ok "run writes the summary it prints to <prefix>_summary.txt"
+else
+    bad "run_summary.txt differs from the printed summary"
 fi
 if cmp -s "$W/old/run_series.csv" "$W/new/run_series.csv"; then
     ok "old and new spellings give the same run_series.csv"

@@ -14,6 +14,8 @@
 /* Print a progress line "\r<text>" to stderr when it is a terminal, else a line every
  * `every_s` seconds of wall time. Returns 1 when it printed. */
 int cmd_progress(double every_s, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+/* Write text to path atomically (path.tmp, then renamed): 0, or 1 after a message on stderr. */
+int cmd_write_text(const char *path, const char *text);
 /* Wall-clock seconds since an arbitrary start. */
 double cmd_wall_s(void);
 /* "elevsim <version> (git <revision>)\ndata: <data directory>\n" on f. */

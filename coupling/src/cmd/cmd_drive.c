@@ -302,7 +302,7 @@ int cmd_drive(int argc, char **argv)
     if (dc.plots && n > 1) {
         const double *t = drive_record_channel(rec, ch("time_s"));
         plot_series s1 = {t, drive_record_channel(rec, ch("power_W")), n, NULL, 0};
-        snprintf(path, sizeof path, "%s/%s-power.png", dc.out_dir, dc.name);
+        snprintf(path, sizeof path, "%s/%s_power.png", dc.out_dir, dc.name);
         if (plot_png(path, "electric input power", "time [s]", "power [W]", &s1, 1, err, sizeof err)) fprintf(stderr, "%s\n", err);
         else printf("  wrote %s\n", path);
         int N = dc.p.n_nodes;
@@ -317,13 +317,13 @@ int cmd_drive(int argc, char **argv)
             ty[i] = T[(i0 + i) % N];
         }
         plot_series s2 = {sx, ty, (size_t)N, NULL, 0};
-        snprintf(path, sizeof path, "%s/%s-tension.png", dc.out_dir, dc.name);
+        snprintf(path, sizeof path, "%s/%s_tension.png", dc.out_dir, dc.name);
         if (plot_png(path, "belt tension along the loop (end of run; s from the head-drum top)", "s [m]",
                      "tension [N]", &s2, 1, err, sizeof err)) fprintf(stderr, "%s\n", err);
         else printf("  wrote %s\n", path);
         plot_series s3[2] = {{t, drive_record_channel(rec, ch("deflection_feed_m")), n, "at z = 0.35 m", 0},
                              {t, defl, n, "max over the up leg", 0}};
-        snprintf(path, sizeof path, "%s/%s-deflection.png", dc.out_dir, dc.name);
+        snprintf(path, sizeof path, "%s/%s_deflection.png", dc.out_dir, dc.name);
         if (plot_png(path, "up-leg transverse deflection", "time [s]", "deflection [m]", s3, 2, err, sizeof err))
             fprintf(stderr, "%s\n", err);
         else printf("  wrote %s\n", path);

@@ -6,7 +6,8 @@
  * (cpl/output.h) when the DEM case's output section asks for them, records the drive outputs at
  * every record interval, and ends with a summary (text on stdout, JSON in
  * <prefix>_summary.json), the time series <prefix>_series.csv and PNG plots of power, torque
- * and deflection over time (<prefix>_power.png, _torque.png, _deflection.png). */
+ * and deflection over time (<prefix>_power.png, _torque.png, _deflection.png); the summary
+ * printed on stdout is also written to <prefix>_summary.txt. */
 #include <math.h>
 #include <stddef.h>
 #include <stdio.h>
@@ -597,32 +598,37 @@ int cmd_run(int argc, char **argv)
     const double tkp = (2 * H + 2 * M_PI * r) / nb;
     const double F411 = mb * (v1 + fabs(vmean)) * fabs(vmean) / tkp;
     const double hours = wall / 3600;
-    printf("== elevsim run %s: %.4f s simulated in %.1f s wall (%.3g simulated s per wall hour)\n",
+    /* the summary: on stdout and in <prefix>_summary.txt (the same text) */
+    char *sum_text = NULL;
+    size_t sum_len = 0;
+    FILE *sum = open_memstream(&sum_text, &sum_len);
+    if (!sum) sum = stdout;
+    fprintf(sum, "== elevsim run %s: %.4f s simulated in %.1f s wall (%.3g simulated s per wall hour)\n",
            S->name, t, wall, hours > 0 ? t / hours : 0);
     if (S->G_scale != 1)
-        printf("   particle shear modulus scaled by %g for the time step (stated in the case)\n",
+        fprintf(sum, "   particle shear modulus scaled by %g for the time step (stated in the case)\n",
                S->G_scale);
-    printf("   %zu particles now, %ld discharged (%.4f kg), %.4f kg spilled back to the boot\n",
+    fprintf(sum, "   %zu particles now, %ld discharged (%.4f kg), %.4f kg spilled back to the boot\n",
            dem_particle_count(d), lost, lost_kg, tk.spilled_kg);
     if (bed_kg > 0)
-        printf("   boot bed at the start: %.3f kg below the boot axis, surface z = %.4f m; the "
+        fprintf(sum, "   boot bed at the start: %.3f kg below the boot axis, surface z = %.4f m; the "
                "buckets' sweep (radius %.4f m) reaches %.1f mm into it; %.3f kg inside the swept "
                "annulus\n", bed_kg, bed_top, r_sweep, 1e3 * bed_depth, bed_swept);
-    printf("   electric power: mean %.2f W (second half), peak %.2f W\n", Pmean, Ppk);
-    printf("   head-shaft torque: mean %.3f N m, peak %.3f N m; due to the material %.4f N m\n",
+    fprintf(sum, "   electric power: mean %.2f W (second half), peak %.2f W\n", Pmean, Ppk);
+    fprintf(sum, "   head-shaft torque: mean %.3f N m, peak %.3f N m; due to the material %.4f N m\n",
            Tmean, Tpk, Tm);
-    printf("   belt tension range %.1f .. %.1f N; take-up travel %.3g .. %.3g mm; min slip "
+    fprintf(sum, "   belt tension range %.1f .. %.1f N; take-up travel %.3g .. %.3g mm; min slip "
            "margin %.3f\n", Tmin, Tmax, 1e3 * umin, 1e3 * umax, smin);
-    printf("   up-leg deflection: max %.3g mm, at feed height %.2f m %.3g mm\n", 1e3 * wmax,
+    fprintf(sum, "   up-leg deflection: max %.3g mm, at feed height %.2f m %.3g mm\n", 1e3 * wmax,
            S->feed_height_m, 1e3 * wfmax);
-    printf("   belt speed %.4f m/s; throughput Q_h %.4g t/h; mean filling factor k_phi %.3f over "
+    fprintf(sum, "   belt speed %.4f m/s; throughput Q_h %.4g t/h; mean filling factor k_phi %.3f over "
            "%zu bucket passes of the second half (bulk density %.0f kg/m3 assumed)\n", vmean, Qh, kphi, nk,
            rho_bulk);
-    printf("   filling resistance (mean, second half): up leg below z = %.2f m %.4g N, boot and "
+    fprintf(sum, "   filling resistance (mean, second half): up leg below z = %.2f m %.4g N, boot and "
            "lower down leg %.4g N; eq 4.11 with the run's content %.4g kg per bucket and entry "
            "speed v_1 = %.3g m/s: %.4g N\n",
            S->feed_height_m + 0.30, Ffill, Fboot, mb, v1, F411);
-    printf("   energy audit [J]: electric in %.6g + inserted %.4g%s = "
+    fprintf(sum, "   energy audit [J]: electric in %.6g + inserted %.4g%s = "
            "d(stored drive) %.6g + "
            "d(stored particles) %.4g + dissipated drive %.6g + dissipated DEM %.4g + carried out "
            "%.4g; residual %.3g J (%.3g %%); exchange error %.3g J of bucket work %.4g J, drum "
@@ -636,7 +642,7 @@ int cmd_run(int argc, char **argv)
            e.drum_work_is_input ? "drum and leg loads not fed to the drive: an input"
                                 : "drum and leg loads fed to the drive",
            e.exchange_correction_J);
-    printf("   drive losses [J]: motor %.5g, gear %.5g, belt damping %.5g, belt-drum slip %.5g, "
+    fprintf(sum, "   drive losses [J]: motor %.5g, gear %.5g, belt damping %.5g, belt-drum slip %.5g, "
            "effects %.5g, take-up stop %.5g\n",
            e.drive_loss.motor_J, e.drive_loss.gear_J, e.drive_loss.belt_damping_J,
            e.drive_loss.slip_J, e.drive_loss.effects_J, e.drive_loss.stop_J);
@@ -645,7 +651,7 @@ int cmd_run(int argc, char **argv)
     dem_energy de1;
     dem_ctx_get_energy(d, &de1);
     char lb0[64];
-    printf("   elastic energy held in the contacts: %.4g J at the start, %.4g J at the end (part of "
+    fprintf(sum, "   elastic energy held in the contacts: %.4g J at the start, %.4g J at the end (part of "
            "d(stored particles)): sphere-sphere %.4g J, sphere-part %.4g J, most on %s (%.4g J)\n",
            de0.elastic_J, de1.elastic_J, dc.pair_elastic_J, dc.part_elastic_J,
            part_label(S, sim, nb, dc.part_elastic_max_part, lb0, sizeof lb0),
@@ -654,7 +660,7 @@ int cmd_run(int argc, char **argv)
     size_t nL = 0;
     dem_diag_get_losses(d, &L, &nL);
     char lb[64];
-    printf("   deepest contacts: sphere-part overlap %.4f R (%s, sphere %lld, t = %.5f s, at "
+    fprintf(sum, "   deepest contacts: sphere-part overlap %.4f R (%s, sphere %lld, t = %.5f s, at "
            "(%.4f, %.4f, %.4f) m); sphere-sphere %.4f R (spheres %lld, %lld, t = %.5f s, at "
            "(%.4f, %.4f, %.4f) m); contact-steps with a centre behind a sheet %ld\n",
            dc.part_overlap_R, part_label(S, sim, nb, dc.part, lb, sizeof lb),
@@ -663,27 +669,34 @@ int cmd_run(int argc, char **argv)
            (long long)dc.pair_id[1], dc.pair_t_s - t_off, dc.pair_pos_m[0], dc.pair_pos_m[1],
            dc.pair_pos_m[2], dc.behind_steps);
     if (dc.behind_steps > 0)
-        printf("   first centre behind a sheet: sphere %lld on %s at t = %.5f s, (%.4f, %.4f, "
+        fprintf(sum, "   first centre behind a sheet: sphere %lld on %s at t = %.5f s, (%.4f, %.4f, "
                "%.4f) m\n", (long long)dc.behind_first_id,
                part_label(S, sim, nb, dc.behind_first_part, lb, sizeof lb),
                dc.behind_first_t_s - t_off,
                dc.behind_first_pos_m[0], dc.behind_first_pos_m[1], dc.behind_first_pos_m[2]);
     for (size_t k = 0; k < nL; k++)
-        printf("   lost: particle %lld at t = %.5f s from (%.4f, %.4f, %.4f) m at (%.3f, %.3f, "
+        fprintf(sum, "   lost: particle %lld at t = %.5f s from (%.4f, %.4f, %.4f) m at (%.3f, %.3f, "
                "%.3f) m/s, last touched %s at t = %.5f s\n", (long long)L[k].id,
                L[k].t_s - t_off, L[k].pos_m[0], L[k].pos_m[1], L[k].pos_m[2], L[k].vel_m_s[0],
                L[k].vel_m_s[1], L[k].vel_m_s[2],
                part_label(S, sim, nb, L[k].last_part, lb, sizeof lb), L[k].last_part_t_s - t_off);
-    printf("   wall time: DEM %.1f s, drive %.1f s, exchange %.2f s (%ld exchanges, %ld DEM steps, "
+    fprintf(sum, "   wall time: DEM %.1f s, drive %.1f s, exchange %.2f s (%ld exchanges, %ld DEM steps, "
            "%ld neighbour-list builds)\n", tm.dem_s, tm.drive_s, tm.exchange_s, tm.n_exchanges,
            tm.n_dem_steps, dem_ctx_get_rebuilds(d));
-    printf("   CPU time: DEM %.1f s, drive %.1f s, exchange %.2f s: coupling cost (drive + "
+    fprintf(sum, "   CPU time: DEM %.1f s, drive %.1f s, exchange %.2f s: coupling cost (drive + "
            "exchange) / DEM = %.1f %%\n", tm.dem_cpu_s, tm.drive_cpu_s, tm.exchange_cpu_s,
            tm.dem_cpu_s > 0 ? 100 * (tm.drive_cpu_s + tm.exchange_cpu_s) / tm.dem_cpu_s : 0);
-    printf("   CPU time of the whole loop %.2f s (measured; the split above is estimated from "
+    fprintf(sum, "   CPU time of the whole loop %.2f s (measured; the split above is estimated from "
            "sampled intervals)%s\n", tm.total_cpu_s,
            tm.dem_settle_cpu_s > 0 ? "; settling not included" : "");
+    if (sum != stdout) {
+        fclose(sum);
+        fputs(sum_text, stdout);
+    }
     char path[2200];
+    snprintf(path, sizeof path, "%s_summary.txt", prefix);
+    if (sum_text && cmd_write_text(path, sum_text)) rc = 1;
+    free(sum_text);
     snprintf(path, sizeof path, "%s_summary.json", prefix);
     FILE *js = fopen(path, "w");
     if (js) {
@@ -811,7 +824,7 @@ int cmd_run(int argc, char **argv)
                    S->wear_buckets ? ", _wear_regions.csv/.json, _wear_triangles.csv" : "",
                    S->wear_buckets && plots ? ", _wear_map.png" : "");
     }
-    printf("   outputs: %s_summary.json, %s_series.csv%s%s\n", prefix, prefix,
+    printf("   outputs: %s_summary.txt, %s_summary.json, %s_series.csv%s%s\n", prefix, prefix, prefix,
            plots ? ", _power/_torque/_deflection.png" : "",
            snap ? ", particle and geometry snapshots (.xdmf)" : "");
     free(ser.r);

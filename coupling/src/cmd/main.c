@@ -67,6 +67,21 @@ static void find_data(void)
     if (mdl_data_dir_is_valid(dir)) mdl_data_set_dir(dir);
 }
 
+int cmd_write_text(const char *path, const char *text)
+{
+    char tmp[4200];
+    snprintf(tmp, sizeof tmp, "%s.tmp", path);
+    FILE *f = fopen(tmp, "w");
+    int bad = !f || fputs(text, f) < 0;
+    if (f && fclose(f)) bad = 1;
+    if (!bad && rename(tmp, path)) bad = 1;
+    if (bad) {
+        remove(tmp);
+        fprintf(stderr, "elevsim: %s: cannot write\n", path);
+    }
+    return bad;
+}
+
 double cmd_wall_s(void)
 {
     struct timespec ts;
