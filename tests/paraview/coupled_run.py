@@ -7,6 +7,8 @@
 #     blocks carry the part names (T and legacy readers; the S reader makes unnamed pieces) and
 #     every piece its part index as field data and `part` as cell data;
 #   - the side covers span the casing, not a 1 m square;
+#   - the ParaView state elevsim writes (<prefix>_paraview.py) loads: spheres by speed, machine
+#     by part without the covers, and renders;
 #   - a frame rendered with examples/paraview/render_run.py (spheres coloured by speed, machine
 #     by part) shows the particles that sit in a bucket's bounds on that bucket's pixels, in a
 #     second rendering of the buckets alone from the same camera.
@@ -206,6 +208,30 @@ for p in inside:
 check(inside and hit >= 0.9 * len(inside),
       "%d of %d in-bucket particles fall on bucket pixels of the rendered frame" %
       (hit, len(inside)))
+# the ParaView state elevsim wrote beside the run, loaded as File > Load State runs it
+state = prefix + "_paraview.py"
+if check(os.path.exists(state), "elevsim run wrote %s" % os.path.basename(state)):
+    for s in list(pv.GetSources().values()):
+        pv.Delete(s)
+    exec(compile(open(state).read(), state, "exec"), {"__file__": state, "__name__": "__state__"})
+    sv = pv.GetActiveView()
+    sp, mw = pv.FindSource("spheres"), pv.FindSource("machine without covers")
+    check(sp is not None and list(pv.GetDisplayProperties(sp, sv).ColorArrayName) ==
+          ["POINTS", "speed_m_s"], "state: particles as spheres coloured by speed_m_s")
+    check(mw is not None and list(pv.GetDisplayProperties(mw, sv).ColorArrayName) ==
+          ["CELLS", "part"], "state: machine coloured by part")
+    if mw is not None:
+        mw.UpdatePipeline(want[-1])
+        nm = {n for n, _ in leaves(pv.servermanager.Fetch(mw))}
+        check("bucket 0" in nm and not builtins.any(n.startswith("cover") for n in nm),
+              "state: the machine's blocks without the covers (%d blocks: %s, ...)" %
+              (len(nm), ", ".join(sorted(nm)[:4])))
+    sv.ViewSize = [400, 600]
+    sv.ViewTime = want[-1]
+    spng = os.path.join(frames, "state.png")
+    pv.SaveScreenshot(spng, sv, ImageResolution=[400, 600])
+    check(os.path.getsize(spng) > 10000, "state renders %s (%d bytes)" %
+          (spng, os.path.getsize(spng)))
 print("%d failed" % fails)
 sys.stdout.flush()
 # leave without tearing down the render window: Debian's pvpython under xvfb aborts there

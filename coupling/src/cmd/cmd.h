@@ -16,6 +16,9 @@
 int cmd_progress(double every_s, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 /* Write text to path atomically (path.tmp, then renamed): 0, or 1 after a message on stderr. */
 int cmd_write_text(const char *path, const char *text);
+/* Write <prefix>_paraview.py, the ParaView state of a coupled run's snapshots
+ * (paraview_state.c): 0, or 1 after a message on stderr. */
+int cmd_write_paraview_state(const char *prefix);
 /* Wall-clock seconds since an arbitrary start. */
 double cmd_wall_s(void);
 /* "elevsim <version> (git <revision>)\ndata: <data directory>\n" on f. */

@@ -436,6 +436,7 @@ int cmd_run(int argc, char **argv)
         fprintf(stderr, "elevsim run: output %s: %s\n", prefix, dem_ctx_errmsg(d));
         rc = 1;
     }
+    if (snap && cmd_write_paraview_state(prefix)) rc = 1;
     const double dt = dem_ctx_get_dt(d), H = P->head_height_m, r = P->drum_radius_m;
     const int nb = drive_get_n_buckets(drv);
     if (!quiet)
@@ -826,7 +827,7 @@ int cmd_run(int argc, char **argv)
     }
     printf("   outputs: %s_summary.txt, %s_summary.json, %s_series.csv%s%s\n", prefix, prefix, prefix,
            plots ? ", _power/_torque/_deflection.png" : "",
-           snap ? ", particle and geometry snapshots (.xdmf)" : "");
+           snap ? ", particle and geometry snapshots (.xdmf), ParaView state _paraview.py" : "");
     free(ser.r);
     free(tk.flag), free(tk.fill_kg), free(tk.fill_k), free(tk.fill_t);
     free(tk.z_prev), free(tk.J_prev);
