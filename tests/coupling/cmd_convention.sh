@@ -6,6 +6,7 @@
 #   - the old spellings of run (--duration, --frequency, --takeup-force, --settle) still work,
 #     say which name replaces them, and give the same series as the new ones (-o, --duration-s,
 #     --frequency-Hz, --takeup-force-N, --settle-s, --threads);
+#   - drive's output.dir is relative to the case file, -o to the working directory;
 #   - run writes the text summary it prints to <prefix>_summary.txt;
 #   - `elevsim dem --duration-s` sets the end time on the DEM clock, so a run resumed from a
 #     restart continues to a new end and prints the straight run's summary.
@@ -68,6 +69,18 @@ if cmp -s "$W/old/run_series.csv" "$W/new/run_series.csv"; then
     ok "old and new spellings give the same run_series.csv"
 else
     bad "old and new spellings differ"
+fi
+
+# drive: output.dir in the case is relative to the case file, -o to the working directory
+mkdir -p "$W/cases" "$W/cwd"
+cp "$S/examples/drive-empty.yaml" "$W/cases/"
+(cd "$W/cwd" && "$E" drive ../cases/drive-empty.yaml > /dev/null 2>&1 &&
+    "$E" drive ../cases/drive-empty.yaml -o mine > /dev/null 2>&1)
+if [ -e "$W/cases/out/drive-empty.csv" ] && [ -e "$W/cases/out/drive-empty_power.png" ] &&
+    [ -e "$W/cwd/mine/drive-empty.csv" ] && [ ! -e "$W/cwd/out" ]; then
+    ok "drive: output.dir relative to the case file, -o to the working directory, <name>_power.png"
+else
+    bad "drive output places"; find "$W/cases" "$W/cwd"
 fi
 
 # dem: --duration-s is an end time; a restart continues to it

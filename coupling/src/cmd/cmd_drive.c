@@ -146,7 +146,12 @@ static int read_case(const char *path, drive_case *dc)
                 mdl_node_get_bool(m, out, "h5", 1, &dc->h5) || mdl_node_get_bool(m, out, "csv", 1, &dc->csv) ||
                 mdl_node_get_bool(m, out, "plots", 1, &dc->plots) || mdl_node_check_known(m, out, "output")))
         goto out;
-    snprintf(dc->out_dir, sizeof dc->out_dir, "%s", dir);
+    /* a directory named in the case is relative to the case file, as every path in a case is;
+     * the default `out` and -o/--out are relative to the working directory */
+    const char *cs = strrchr(path, '/');
+    if (out && mdl_node_child(out, "dir") && dir[0] != '/' && cs)
+        snprintf(dc->out_dir, sizeof dc->out_dir, "%.*s/%s", (int)(cs - path), path, dir);
+    else snprintf(dc->out_dir, sizeof dc->out_dir, "%s", dir);
     if (nm && *nm) snprintf(dc->name, sizeof dc->name, "%s", nm);
     else {
         const char *b = strrchr(path, '/');
