@@ -6,6 +6,8 @@
 #   P/lib/cmake/elevsim/                          find_package(elevsim): elevsim::dem, ::drive,
 #                                                 ::models, ::coupling with their dependencies
 #   P/lib/pkgconfig/elevsim.pc                    the same for pkg-config
+#   P/share/man/man1/elevsim*.1                   a page per command, from its --help
+#   P/share/bash-completion/completions/elevsim
 # Both package files locate the tree from their own place, so P can be moved as a whole.
 set(ELEVSIM_LIBS elevsim_dem elevsim_drive elevsim_models elevsim_coupling)
 foreach(t ${ELEVSIM_LIBS})
@@ -49,3 +51,25 @@ else()
 endif()
 configure_file(${PROJECT_SOURCE_DIR}/cmake/elevsim.pc.in ${PROJECT_BINARY_DIR}/elevsim.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/elevsim.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+# man pages: one per command, written from the built binary's --help at build time
+set(ELEVSIM_MAN_CMDS "" dem calibrate synth run drive sweep "sweep discharge" fill
+    calibrate-material)
+set(ELEVSIM_MAN_PAGES)
+foreach(c IN LISTS ELEVSIM_MAN_CMDS)
+  if(c STREQUAL "")
+    set(page ${PROJECT_BINARY_DIR}/man/elevsim.1)
+  else()
+    string(REPLACE " " "-" n "${c}")
+    set(page ${PROJECT_BINARY_DIR}/man/elevsim-${n}.1)
+  endif()
+  add_custom_command(OUTPUT ${page}
+    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:elevsim> "-DCMD=${c}" -DOUT=${page}
+            -DVERSION=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/cmake/manpage.cmake
+    DEPENDS elevsim ${PROJECT_SOURCE_DIR}/cmake/manpage.cmake VERBATIM)
+  list(APPEND ELEVSIM_MAN_PAGES ${page})
+endforeach()
+add_custom_target(elevsim_man ALL DEPENDS ${ELEVSIM_MAN_PAGES})
+install(FILES ${ELEVSIM_MAN_PAGES} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(FILES ${PROJECT_SOURCE_DIR}/cmake/elevsim.bash
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions RENAME elevsim)

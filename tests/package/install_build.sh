@@ -2,6 +2,8 @@
 # `cmake --install` into a temporary prefix, move the tree, then use it as a user would:
 #   - the installed files are where docs say (binary, four libraries, headers under elevsim/,
 #     data under share/elevsim, the CMake package and elevsim.pc);
+#   - a man page per command (from its --help) and a bash completion that completes commands
+#     and options;
 #   - the moved elevsim answers --version with the git revision and finds its data beside it;
 #   - examples/c-api/drop.c builds with find_package(elevsim) and with pkg-config and runs.
 # Usage: install_build.sh <build dir> <source dir> <work dir>
@@ -29,6 +31,24 @@ for l in dem drive models coupling; do
     if ls "$P"/lib/libelevsim_$l.* > /dev/null 2>&1; then ok "installed libelevsim_$l"
     else bad "missing lib/libelevsim_$l.*"; fi
 done
+for c in elevsim elevsim-run elevsim-dem elevsim-sweep-discharge elevsim-calibrate-material; do
+    f=$P/share/man/man1/$c.1
+    if [ -e "$f" ] && head -1 "$f" | grep -q '^\.TH ' &&
+        { ! command -v man > /dev/null || MANWIDTH=100 man -l "$f" 2> /dev/null | grep -q "usage: "; }; then
+        ok "man page $c.1 (from --help)"
+    else
+        bad "man page $c.1"
+    fi
+done
+comp=$P/share/bash-completion/completions/elevsim
+r=$(bash -c ". '$comp'; COMP_WORDS=('$P/bin/elevsim' run --duration-); COMP_CWORD=2; _elevsim;
+             echo \"\${COMPREPLY[*]}\"; COMP_WORDS=('$P/bin/elevsim' sw); COMP_CWORD=1; _elevsim;
+             echo \"\${COMPREPLY[*]}\"" 2>&1)
+if [ "$(echo "$r" | head -1)" = "--duration-s" ] && [ "$(echo "$r" | tail -1)" = "sweep" ]; then
+    ok "bash completion: 'elevsim sw' -> sweep, 'elevsim run --duration-' -> --duration-s"
+else
+    bad "bash completion: '$r'"
+fi
 v=$(env -u ELEVSIM_DATA "$P/bin/elevsim" --version)
 rc=$?
 echo "$v" | sed 's/^/     /'
