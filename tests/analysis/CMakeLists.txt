@@ -12,6 +12,8 @@ elevsim_add_test(ana.discharge.regimes_at_3_speeds_vs_book_and_eq_4_8 discharge_
   LIBS elevsim_coupling)
 elevsim_add_test(ana.discharge.speed_field_rigid_speed_and_hdf5_round_trip discharge_field_io.c
   LIBS elevsim_coupling PkgConfig::HDF5)
+set_tests_properties(ana.discharge.speed_field_rigid_speed_and_hdf5_round_trip PROPERTIES
+  FIXTURES_SETUP cpl_discharge_field)
 elevsim_add_test(ana.discharge.bucket_tilt_continuous_across_span_grid discharge_bucket_tilt.c
   LIBS elevsim_coupling)
 # Long: the full sweep over Table 8.1 through `elevsim sweep discharge` (~10 CPU min).

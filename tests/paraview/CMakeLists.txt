@@ -8,6 +8,11 @@ if(PVPYTHON_EXE AND XVFB_RUN_EXE)
   add_test(NAME paraview.coupled_run_opens_with_cells_times_names_and_renders
     COMMAND ${XVFB_RUN_EXE} -a ${PVPYTHON_EXE} ${CMAKE_CURRENT_SOURCE_DIR}/coupled_run.py
             $<TARGET_FILE:elevsim> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/coupled_run)
+  add_test(NAME paraview.discharge_field_opens_with_cell_values_per_angle
+    COMMAND ${XVFB_RUN_EXE} -a ${PVPYTHON_EXE} ${CMAKE_CURRENT_SOURCE_DIR}/discharge_field.py
+            ${PROJECT_BINARY_DIR}/tests/analysis)
+  set_tests_properties(paraview.discharge_field_opens_with_cell_values_per_angle PROPERTIES
+    LABELS paraview TIMEOUT 300 FIXTURES_REQUIRED cpl_discharge_field)
 else()
   add_test(NAME paraview.coupled_run_opens_with_cells_times_names_and_renders
     COMMAND sh -c "echo 'skipped: pvpython or xvfb-run not found (apt-get install -y paraview python3-paraview xvfb, then re-run cmake)'; exit 77")

@@ -211,8 +211,10 @@ int cpl_discharge_get_image(const cpl_discharge *o, int j, cpl_discharge_image *
 
 /* Write the speed field and the windows to an HDF5 file (datasets angle_deg, x_m, z_m,
  * speed_m_s, vx_m_s, vz_m_s [angle][z][x], samples, frames, window_names, window_bounds_m,
- * window_speed_m_s [angle][window]), atomically (path.tmp + rename). CPL_E_IO, CPL_E_INPUT when
- * no field was set. */
+ * window_speed_m_s [angle][window]; groups angle_NNN with each angle's [z][x] slices for the
+ * XDMF), atomically (path.tmp + rename), and beside it the XDMF
+ * sidecar <path without .h5>.xdmf that ParaView opens: one grid per angle (the angle [deg] as
+ * its Time), cells in the x-z plane. CPL_E_IO, CPL_E_INPUT when no field was set. */
 int cpl_discharge_write_field_h5(cpl_discharge *o, const char *path);
 /* The same as CSV, one row per cell with samples: angle_deg,x_m,z_m,speed_m_s,vx_m_s,vz_m_s,
  * samples; and the windows as angle_deg,window,speed_m_s,samples in path_windows (may be

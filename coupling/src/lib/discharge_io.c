@@ -1,5 +1,10 @@
 /* HDF5 export of the discharge speed field (cpl/discharge.h), for comparison with PIV data:
- * one file, datasets named with their units, written to path.tmp and renamed (atomic). */
+ * one file, datasets named with their units, written to path.tmp and renamed (atomic), and an
+ * XDMF sidecar for ParaView: one grid per bucket angle (the angle in degrees as the grid's Time,
+ * so the time slider steps through the angles), a one-cell-thick 3DCoRectMesh in the x-z plane
+ * whose cells carry speed_m_s, vx_m_s, vz_m_s and samples of that angle from the groups
+ * angle_NNN, which repeat each angle's slice of the [angle][z][x] datasets (ParaView's Xdmf3
+ * readers give no values for HyperSlab items, so the XDMF refers to whole datasets). */
 #include <cpl/discharge.h>
 
 #include <stdio.h>
@@ -18,6 +23,72 @@ static int ds(hid_t f, const char *name, hid_t type, int rank, const hsize_t *di
     if (d >= 0) H5Dclose(d);
     H5Sclose(sp);
     return e < 0 || d < 0 ? -1 : 0;
+}
+
+/* XML-escape a file name into text-safe form. */
+static void put_escaped(FILE *o, const char *s)
+{
+    for (; *s; s++) switch (*s) {
+        case '&': fputs("&amp;", o); break;
+        case '<': fputs("&lt;", o); break;
+        case '>': fputs("&gt;", o); break;
+        case '"': fputs("&quot;", o); break;
+        default: fputc(*s, o);
+        }
+}
+
+static void cells(FILE *o, const char *h5, const char *ds, int j, int nz, int nx,
+                  const char *type, int prec)
+{
+    fprintf(o, "        <Attribute Name=\"%s\" AttributeType=\"Scalar\" Center=\"Cell\">\n"
+               "          <DataItem Dimensions=\"%d 1 %d\" NumberType=\"%s\" Precision=\"%d\" "
+               "Format=\"HDF\">", ds, nz, nx, type, prec);
+    put_escaped(o, h5);
+    fprintf(o, ":/angle_%03d/%s</DataItem>\n        </Attribute>\n", j, ds);
+}
+
+/* <path without .h5>.xdmf beside the HDF5 file written to `path`. */
+static int write_field_xdmf(const char *path, const cpl_discharge_field *F)
+{
+    const cpl_discharge_field_spec *s = F->spec;
+    const int na = s->n_angles, nz = F->nz, nx = F->nx;
+    char xp[4200], tmp[4210];
+    size_t n = strlen(path);
+    if (n > 3 && !strcmp(path + n - 3, ".h5")) n -= 3;
+    snprintf(xp, sizeof xp, "%.*s.xdmf", (int)n, path);
+    snprintf(tmp, sizeof tmp, "%s.tmp", xp);
+    const char *sl = strrchr(path, '/'), *h5 = sl ? sl + 1 : path;
+    FILE *o = fopen(tmp, "w");
+    if (!o) return CPL_E_IO;
+    fprintf(o, "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
+               "<Xdmf Version=\"2.0\">\n  <Domain>\n"
+               "    <Grid Name=\"discharge_field\" GridType=\"Collection\" "
+               "CollectionType=\"Temporal\">\n");
+    for (int j = 0; j < na; j++) {
+        const double a = s->angle0_deg + j * s->angle_step_deg, c = s->cell_m;
+        fprintf(o, "      <Grid Name=\"angle %.6g deg\" GridType=\"Uniform\">\n"
+                   "        <Time Value=\"%.17g\"/>\n"
+                   "        <Topology TopologyType=\"3DCoRectMesh\" Dimensions=\"%d 2 %d\"/>\n"
+                   "        <Geometry GeometryType=\"ORIGIN_DXDYDZ\">\n"
+                   "          <DataItem Dimensions=\"3\" NumberType=\"Float\" Precision=\"8\" "
+                   "Format=\"XML\">%.17g %.17g %.17g</DataItem>\n"
+                   "          <DataItem Dimensions=\"3\" NumberType=\"Float\" Precision=\"8\" "
+                   "Format=\"XML\">%.17g %.17g %.17g</DataItem>\n"
+                   "        </Geometry>\n",
+                a, a, nz + 1, nx + 1, s->z0_m, -0.5 * c, s->x0_m, c, c, c);
+        cells(o, h5, "speed_m_s", j, nz, nx, "Float", 8);
+        cells(o, h5, "vx_m_s", j, nz, nx, "Float", 8);
+        cells(o, h5, "vz_m_s", j, nz, nx, "Float", 8);
+        cells(o, h5, "samples", j, nz, nx, "Int", (int)sizeof(long));
+        fprintf(o, "      </Grid>\n");
+    }
+    fprintf(o, "    </Grid>\n  </Domain>\n</Xdmf>\n");
+    const int bad = ferror(o);
+    if (fclose(o) || bad || rename(tmp, xp)) {
+        remove(tmp);
+        return CPL_E_IO;
+    }
+    return CPL_OK;
 }
 
 int cpl_discharge_write_field_h5(cpl_discharge *o, const char *path)
@@ -56,6 +127,20 @@ int cpl_discharge_write_field_h5(cpl_discharge *o, const char *path)
             bad |= ds(f, "vz_m_s", H5T_NATIVE_DOUBLE, 3, d3, F.vz_m_s);
             bad |= ds(f, "samples", H5T_NATIVE_LONG, 3, d3, F.samples);
             bad |= ds(f, "frames", H5T_NATIVE_LONG, 1, &da, F.frames);
+            const size_t sl = (size_t)F.nz * (size_t)F.nx;
+            const hsize_t d2s[2] = {(hsize_t)F.nz, (hsize_t)F.nx};
+            for (int j = 0; j < na && !bad; j++) {
+                char g[32];
+                snprintf(g, sizeof g, "angle_%03d", j);
+                hid_t gr = H5Gcreate2(f, g, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+                bad |= gr < 0;
+                if (gr < 0) break;
+                bad |= ds(gr, "speed_m_s", H5T_NATIVE_DOUBLE, 2, d2s, F.speed_m_s + j * sl);
+                bad |= ds(gr, "vx_m_s", H5T_NATIVE_DOUBLE, 2, d2s, F.vx_m_s + j * sl);
+                bad |= ds(gr, "vz_m_s", H5T_NATIVE_DOUBLE, 2, d2s, F.vz_m_s + j * sl);
+                bad |= ds(gr, "samples", H5T_NATIVE_LONG, 2, d2s, F.samples + j * sl);
+                H5Gclose(gr);
+            }
             if (nw > 0) {
                 const hsize_t dw = (hsize_t)nw, d2[2] = {(hsize_t)nw, 4};
                 const hsize_t daw[2] = {(hsize_t)na, (hsize_t)nw};
@@ -76,5 +161,5 @@ int cpl_discharge_write_field_h5(cpl_discharge *o, const char *path)
         remove(tmp);
         return CPL_E_IO;
     }
-    return CPL_OK;
+    return write_field_xdmf(path, &F);
 }
