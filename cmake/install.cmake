@@ -63,8 +63,10 @@ foreach(c IN LISTS ELEVSIM_MAN_CMDS)
     string(REPLACE " " "-" n "${c}")
     set(page ${PROJECT_BINARY_DIR}/man/elevsim-${n}.1)
   endif()
+  # detect_leaks=0: a sanitized build runs the same binary here, outside ctest's suppressions
   add_custom_command(OUTPUT ${page}
-    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:elevsim> "-DCMD=${c}" -DOUT=${page}
+    COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0
+            ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:elevsim> "-DCMD=${c}" -DOUT=${page}
             -DVERSION=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/cmake/manpage.cmake
     DEPENDS elevsim ${PROJECT_SOURCE_DIR}/cmake/manpage.cmake VERBATIM)
   list(APPEND ELEVSIM_MAN_PAGES ${page})

@@ -42,7 +42,7 @@ shutil.rmtree(work, ignore_errors=True)
 os.makedirs(work)
 prefix = os.path.join(work, "run")
 rc = subprocess.call([elevsim, "run", os.path.join(src, "examples", "validation-default.yaml"),
-                      "--duration", "0.45", "--no-plots", "--quiet", "--out", prefix])
+                      "--duration-s", "0.45", "--no-plots", "--quiet", "-o", prefix])
 if not check(rc == 0, "elevsim run (0.45 s) exits 0"):
     sys.exit(1)
 parts_x, geom_x = prefix + ".xdmf", prefix + "_geom.xdmf"
