@@ -1,12 +1,17 @@
 #!/usr/bin/env bash
 # Install what is missing (Debian 12, as root), configure and build elevsim.
-# usage: .ci/bootstrap.sh [build-dir] [extra cmake args...]
+# usage: [ELEVSIM_WITH_PARAVIEW=1] .ci/bootstrap.sh [build-dir] [extra cmake args...]
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$here/build}
 shift || true
 pkgs="build-essential cmake pkg-config libsundials-dev libode-dev libhdf5-dev libgsl-dev
       libyaml-dev libplplot-dev plplot-driver-cairo valgrind"
+# ELEVSIM_WITH_PARAVIEW=1: also ParaView and a virtual display, for the tests labelled paraview
+# (without them those tests report themselves skipped)
+if [ "${ELEVSIM_WITH_PARAVIEW:-0}" = 1 ]; then
+  pkgs="$pkgs paraview python3-paraview xvfb"
+fi
 missing=""
 for p in $pkgs; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"

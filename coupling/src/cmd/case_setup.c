@@ -3,7 +3,9 @@
 #include "case_setup.h"
 #include "cmd.h"
 
+#include <limits.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include <sys/stat.h>
@@ -84,6 +86,12 @@ void cmd_case_prefix(const mdl_elevator_settings *S, const char *out_prefix, cha
         *sl = 0;
         mkdir(dir, 0777); /* exists already: fine; other failures show at the first write */
     }
+    /* the outputs are named absolute (printed so, and the same whatever the working directory
+     * of a later reader); left as given when the directory cannot be resolved */
+    char abs[PATH_MAX], base[1024];
+    snprintf(base, sizeof base, "%s", sl ? prefix + (sl - dir) + 1 : prefix);
+    if (realpath(sl ? (sl == dir ? "/" : dir) : ".", abs) && strlen(abs) + strlen(base) + 2 <= n)
+        snprintf(prefix, n, "%s%s%s", abs, strcmp(abs, "/") ? "/" : "", base);
 }
 
 int cmd_case_bed(const char *cmd, const char *case_path, cpl_sim *sim, const char *restart_in,
