@@ -10,11 +10,62 @@
 #   P/share/bash-completion/completions/elevsim
 # Both package files locate the tree from their own place, so P can be moved as a whole.
 set(ELEVSIM_LIBS elevsim_dem elevsim_drive elevsim_models elevsim_coupling)
-foreach(t ${ELEVSIM_LIBS})
+# -DELEVSIM_SHARED_LIBS=ON: the shared libraries as well, beside the static ones (the same
+# sources compiled once more as position-independent code; libelevsim_dem.so next to .a),
+# imported as elevsim::dem_shared, ... The static ones stay what `elevsim` and the tests link.
+option(ELEVSIM_SHARED_LIBS "Also build and install the shared libraries" OFF)
+set(ELEVSIM_ALL_LIBS ${ELEVSIM_LIBS})
+if(ELEVSIM_SHARED_LIBS AND NOT BUILD_SHARED_LIBS)
+  foreach(t ${ELEVSIM_LIBS})
+    get_target_property(src ${t} SOURCES)
+    get_target_property(dir ${t} SOURCE_DIR)
+    set(abs)
+    foreach(f ${src})
+      if(IS_ABSOLUTE "${f}")
+        list(APPEND abs "${f}")
+      else()
+        list(APPEND abs "${dir}/${f}")
+      endif()
+    endforeach()
+    add_library(${t}_shared SHARED ${abs})
+    foreach(prop INCLUDE_DIRECTORIES INTERFACE_INCLUDE_DIRECTORIES COMPILE_DEFINITIONS
+                 COMPILE_OPTIONS)
+      get_target_property(v ${t} ${prop})
+      if(v)
+        set_target_properties(${t}_shared PROPERTIES ${prop} "${v}")
+      endif()
+    endforeach()
+    # the same dependencies, with the shared variants of elevsim's own libraries; a static
+    # library's private ones ($<LINK_ONLY:..>) are the shared one's private ones
+    get_target_property(libs ${t} LINK_LIBRARIES)
+    get_target_property(ilibs ${t} INTERFACE_LINK_LIBRARIES)
+    set(priv)
+    set(pub)
+    foreach(l ${libs})
+      if(TARGET ${l}_shared AND l MATCHES "^elevsim_")
+        set(l ${l}_shared)
+      endif()
+      list(APPEND priv ${l})
+    endforeach()
+    foreach(l ${ilibs})
+      if(NOT l MATCHES "LINK_ONLY")
+        if(TARGET ${l}_shared AND l MATCHES "^elevsim_")
+          set(l ${l}_shared)
+        endif()
+        list(APPEND pub ${l})
+      endif()
+    endforeach()
+    set_target_properties(${t}_shared PROPERTIES LINK_LIBRARIES "${priv}"
+                          INTERFACE_LINK_LIBRARIES "${pub}" OUTPUT_NAME ${t}
+                          POSITION_INDEPENDENT_CODE ON)
+    list(APPEND ELEVSIM_ALL_LIBS ${t}_shared)
+  endforeach()
+endif()
+foreach(t ${ELEVSIM_ALL_LIBS})
   string(REPLACE "elevsim_" "" short ${t})
   set_target_properties(${t} PROPERTIES EXPORT_NAME ${short})
 endforeach()
-install(TARGETS ${ELEVSIM_LIBS} EXPORT elevsimTargets
+install(TARGETS ${ELEVSIM_ALL_LIBS} EXPORT elevsimTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/elevsim)
@@ -42,8 +93,14 @@ install(FILES ${PROJECT_BINARY_DIR}/elevsimConfig.cmake
 set(PC_SUNDIALS "-lsundials_cvodes -lsundials_nvecserial -lsundials_sunlinsolband -lsundials_sunmatrixband -lsundials_sunlinsolklu -lsundials_sunmatrixsparse -lklu")
 if(BUILD_SHARED_LIBS)
   set(PC_PRIVATE ".private")
-  set(PC_LIBS "")
+  set(PC_LIBS "-Wl,-rpath,\${libdir}")
   set(PC_LIBS_PRIVATE "${PC_SUNDIALS}")
+elseif(ELEVSIM_SHARED_LIBS)
+  # both kinds installed: -l picks the shared ones, which then need their directory at run
+  # time; the static dependencies stay on the line for a --static link
+  set(PC_PRIVATE "")
+  set(PC_LIBS "${PC_SUNDIALS} -Wl,-rpath,\${libdir}")
+  set(PC_LIBS_PRIVATE "")
 else()
   set(PC_PRIVATE "")
   set(PC_LIBS "${PC_SUNDIALS}")

@@ -5,7 +5,8 @@
 #   - a man page per command (from its --help) and a bash completion that completes commands
 #     and options;
 #   - the moved elevsim answers --version with the git revision and finds its data beside it;
-#   - examples/c-api/drop.c builds with find_package(elevsim) and with pkg-config and runs.
+#   - examples/c-api/drop.c builds with find_package(elevsim) and with pkg-config and runs (and
+#     against the shared libraries too when the build made them).
 # Usage: install_build.sh <build dir> <source dir> <work dir>
 B=$1 S=$2 W=$3
 set -u
@@ -70,6 +71,19 @@ if cmake -S "$S/examples/c-api" -B "$W/cm" -DCMAKE_PREFIX_PATH="$P" > "$W/cm.log
     fi
 else
     bad "find_package build"; tail -20 "$W/cm.log"; [ -e "$W/cmb.log" ] && tail -20 "$W/cmb.log"
+fi
+# the shared libraries, when the build made them (-DELEVSIM_SHARED_LIBS=ON)
+if [ -e "$P/lib/libelevsim_coupling.so" ] && [ -e "$P/lib/libelevsim_coupling.a" ]; then
+    if cmake -S "$S/examples/c-api" -B "$W/cms" -DCMAKE_PREFIX_PATH="$P" -DDROP_SHARED=ON \
+          > "$W/cms.log" 2>&1 && cmake --build "$W/cms" >> "$W/cms.log" 2>&1 &&
+        ldd "$W/cms/drop" | grep -q "libelevsim_.*\.so => $P/lib" &&
+        ELEVSIM_DATA="$P/share/elevsim" "$W/cms/drop" > "$W/cms.out" 2>&1; then
+        ok "drop with elevsim::coupling_shared: linked to $P/lib/*.so, runs"
+    else
+        bad "drop with the shared libraries"; tail -20 "$W/cms.log"; cat "$W/cms.out" 2>/dev/null
+    fi
+else
+    echo "note: static libraries only (configure with -DELEVSIM_SHARED_LIBS=ON for shared ones too)"
 fi
 # pkg-config
 if cc -std=c11 -Wall -Wextra "$S/examples/c-api/drop.c" -o "$W/drop-pc" \

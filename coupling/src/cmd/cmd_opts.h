@@ -47,7 +47,7 @@ enum {
 };
 
 /* A subcommand's own option: getopt_long's entry, the range its value must lie in (both 0
- * for an option without a number), and for an old spelling the option's name now (without the
+ * for an option without a number), and for an old spelling the current name (without the
  * dashes; NULL for a current name). */
 typedef struct {
     struct option opt;
