@@ -1,11 +1,22 @@
 #!/bin/sh
 # Closing the loop on a recording, step by step (examples/calibrate/README.md).
-# usage: sh walkthrough.sh [path/to/elevsim]   (default: ./build/elevsim)
+# usage: sh walkthrough.sh [-o DIR] [path/to/elevsim]
+#   (default: ./build/elevsim; every file goes under DIR, default ./calibrate-example)
 set -e
+out=calibrate-example
+while [ $# -gt 0 ]; do
+  case "$1" in
+    -o) out=$2; shift 2 ;;
+    -h|--help) sed -n '2,4p' "$0"; exit 0 ;;
+    *) break ;;
+  esac
+done
 E=${1:-./build/elevsim}
-here=$(dirname "$0")
-mkdir -p calibrate-example && cd calibrate-example
-case "$E" in /*) ;; *) E="$OLDPWD/$E" ;; esac
+# absolute paths first: the script then works in $out, wherever it was started from
+case "$E" in /*) ;; *) E="$(pwd)/$E" ;; esac
+[ -x "$E" ] || { echo "walkthrough: no elevsim at $E (give its path)" >&2; exit 2; }
+here=$(cd "$(dirname "$0")" && pwd)
+mkdir -p "$out" && cd "$out"
 
 # 1. Three commissioning runs of the empty validation elevator: the same frequency steps at
 #    three take-up forces. The "rig" has a gearbox churning loss the machine file does not
@@ -31,4 +42,4 @@ done
 # 3. Real data: the book's Table 8.1 (drum speed of the empty rig at 17 frequencies).
 "$E" calibrate -o out-table81 "$here/table-8.1-empty-rig.csv"
 
-echo "see calibrate-example/out/report.md and calibrate-example/out-table81/report.md"
+echo "see $(pwd)/out/report.md and $(pwd)/out-table81/report.md"

@@ -101,3 +101,34 @@ add_test(NAME mdl.calibrate.coupled_recording_finds_tach_gain_ci_holds_truth
           ${CMAKE_CURRENT_BINARY_DIR}/coupled)
 set_tests_properties(mdl.calibrate.coupled_recording_finds_tach_gain_ci_holds_truth
   PROPERTIES LABELS long TIMEOUT 900 ENVIRONMENT OMP_NUM_THREADS=1)
+
+# Identification on recordings of the independent rig model (rig_model.c): one case per test in
+# the default suite for a library effect, a null and an off-library effect; the whole set with
+# its confusion table and rates under `ctest -L long`.
+add_executable(t_mdl_calibrate_rig rig_rate.c rig_model.c)
+target_include_directories(t_mdl_calibrate_rig PRIVATE ${ELEVSIM_TEST_SUPPORT})
+target_link_libraries(t_mdl_calibrate_rig PRIVATE elevsim_models elevsim_dem elevsim_drive PkgConfig::GSL ${MATH_LIB})
+function(rig_case name)
+  cmake_parse_arguments(C "" "" "LABELS" ${ARGN})
+  set(labels ${C_LABELS})
+  if(NOT labels)
+    set(labels unit)
+  endif()
+  add_test(NAME mdl.calibrate.rig.${name} COMMAND t_mdl_calibrate_rig ${name}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(mdl.calibrate.rig.${name} PROPERTIES LABELS "${labels}" TIMEOUT 1800
+    ENVIRONMENT "ELEVSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR};OMP_NUM_THREADS=1")
+endfunction()
+
+# The walk-through as the README gives it, run from another directory with -o.
+add_test(NAME mdl.calibrate.walkthrough_runs_from_any_directory_under_o
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/walkthrough_anywhere.sh $<TARGET_FILE:elevsim> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/walkthrough)
+set_tests_properties(mdl.calibrate.walkthrough_runs_from_any_directory_under_o
+  PROPERTIES LABELS unit TIMEOUT 600 ENVIRONMENT OMP_NUM_THREADS=1 PASS_REGULAR_EXPRESSION "1 passed, 0 failed")
+
+# A library effect, a null and an off-library effect of the rig set in the default suite.
+rig_case(churn_small)
+rig_case(null_a)
+rig_case(ripple_0.6)
+rig_case(all LABELS long)

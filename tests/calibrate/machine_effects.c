@@ -199,6 +199,9 @@ static int run_roundtrip(mdl_ctx *ctx)
             if (!strcmp(nm, "gear_efficiency")) got = p.gear_efficiency;
             else if (!strcmp(nm, "motor_Rr_ohm")) got = p.motor_Rr_ohm;
             else if (!strcmp(nm, "motor_Rfe_ohm")) got = p.motor_Rfe_ohm;
+            else if (!strcmp(nm, "motor_Rs_ohm")) got = p.motor_Rs_ohm;
+            else if (!strcmp(nm, "motor_Xm_ohm")) got = p.motor_Xm_ohm;
+            else if (!strcmp(nm, "motor_inertia_kg_m2")) got = p.motor_inertia_kg_m2;
         } else {
             for (int q = 0; q < e.n; q++) {
                 if (strncmp(e.type[q]->name, nm, (size_t)(dot - nm)) || e.type[q]->name[dot - nm]) continue;

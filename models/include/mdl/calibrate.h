@@ -32,7 +32,7 @@ extern "C" {
 
 #define MDL_CAL_MAX_REC 16
 #define MDL_CAL_MAX_FOUND 3
-#define MDL_CAL_MAX_PAR 12
+#define MDL_CAL_MAX_PAR 20
 
 /* Settings (defaults from mdl_cal_options_default). */
 typedef struct {
@@ -46,6 +46,13 @@ typedef struct {
     double lb_alpha;        /* whiteness test level (default 0.01) */
     double excess_unresolved; /* residual RMS / noise above this with a non-white residual is
                                  "unresolved" (default 1.3) */
+    double min_excess_removed; /* an effect counts only when it also removes this fraction of the
+                                  residual's excess chi^2 over the noise (default 0.5) */
+    double form_unresolved;   /* a named residual form (rotation order, speed, tension,
+                                 acceleration) of this amplitude in noise units or more makes
+                                 the verdict "unresolved" (default 0.3) */
+    int max_iter;           /* trust-region iterations of one fit at most (default 200); a fit
+                               that needs more is reported as not converged, never used */
     int verbose;            /* progress lines on stderr (default 0) */
 } mdl_cal_options;
 
@@ -88,9 +95,11 @@ typedef struct {
 
 typedef struct {
     mdl_cal_verdict verdict;
-    char message[512];        /* one line saying what was found */
+    char message[1024];       /* one line saying what was found */
     int n_found;
     char found[MDL_CAL_MAX_FOUND][40]; /* effects added, in order of size */
+    char found_group[MDL_CAL_MAX_FOUND][160]; /* effects equivalent to found[j] on these
+                                                 recordings ("" if none): not told apart */
     double found_size[MDL_CAL_MAX_FOUND];
     char ambiguous[2][40];    /* verdict AMBIGUOUS: the two confounded candidates */
     char discriminator[256];  /* the extra measurement that would tell them apart */
@@ -105,6 +114,12 @@ typedef struct {
     mdl_cal_channel chan[MDL_CAL_MAX_REC * 6];
     int chan_rec[MDL_CAL_MAX_REC * 6]; /* recording index of each channel entry */
     int white_after;          /* 1 when every fitted channel's residual passes Ljung-Box */
+    char residual_form[512];  /* what form the residual left by the final model has (periodic at
+                                 a rotation order, varying with speed, tension, acceleration),
+                                 "" when it has none */
+    char groups[512];         /* candidate effects equivalent on these recordings, as groups */
+    char bounds_note[512];    /* declared values the fit holds at a physical bound, and how far
+                                 past it the data would take them ("" if none) */
 } mdl_cal_result;
 
 typedef struct mdl_cal mdl_cal;

@@ -12,7 +12,7 @@
 /* Output channels the replay model predicts, in the order of cal_channel_names. */
 enum { CH_POWER, CH_CURRENT, CH_SPEED, CH_BELT, CH_TORQUE, CH_TAKEUP, NCH };
 /* Model states offered to the cross-correlation (issue #5 step 3). */
-enum { ST_SPEED, ST_TENSION, ST_TORQUE, ST_BEARING, ST_FEED, NST };
+enum { ST_SPEED, ST_TENSION, ST_TORQUE, ST_BEARING, ST_FEED, ST_ANGLE, NST };
 extern const char *const cal_channel_names[NCH]; /* recording column names */
 extern const char *const cal_state_names[NST];
 
@@ -22,6 +22,10 @@ typedef struct {
     int eff_on[CAL_MAX_EFF];
     double eff_par[CAL_MAX_EFF][DRIVE_EFFECT_MAX_PARAMS];
     double dt_s;                           /* integration step */
+    double lag_s;                          /* response time of the readings: outputs pass a
+                                              first-order lag (0: instantaneous samples) */
+    double dt_slow_s;                      /* step where the inputs are steady or change
+                                              slowly (0: dt_s everywhere; see cal_qs_replay) */
     /* synth only, never fitted: a torque ripple once per head-drum revolution (an eccentric
      * drum or a belt seam), amplitude on the head shaft - an effect the library lacks */
     double ripple_N_m;

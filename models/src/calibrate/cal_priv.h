@@ -6,12 +6,22 @@
 
 #include "cal_impl.h"
 
+/* How a parameter's physical domain maps to the unconstrained fit variable z (calibrate.c,
+ * cal_x_of_z): affine (x = null + scale z), log (positive), logistic (in (lo, hi)), softplus
+ * (above lo: a loss >= 0). */
+enum { CAL_T_AFFINE, CAL_T_LOG, CAL_T_LOGISTIC, CAL_T_SOFTPLUS };
+
 /* One fitted parameter: a declared one (eff < 0, key = index in the declared table) or an
- * effect's (eff = type index, key = parameter index). The fit works in scaled units
- * z = (x - null) / scale, so that z = 0 is the declared model and z ~ 1 a typical size. */
+ * effect's (eff = type index, key = parameter index). null: the value that switches the effect
+ * off (declared: the sheet's value); scale: a typical size; prior_sd > 0: a prior
+ * N(prior_mean, prior_sd) enters the residual. */
 typedef struct {
     int eff, key;
     double null, scale;
+    int kind;
+    double lo, hi;
+    double prior_mean, prior_sd;
+    double start;              /* softplus: the lowest start of a fit (0: lo + scale / 10) */
     char name[80];
 } cal_pspec;
 
@@ -25,7 +35,10 @@ typedef struct {
     double x[MDL_CAL_MAX_PAR], se[MDL_CAL_MAX_PAR];
     double corr[MDL_CAL_MAX_PAR][MDL_CAL_MAX_PAR];
     double chi2, bic;
+    double chi2_data;          /* chi^2 of the data alone (priors left out) */
+    double free_step[MDL_CAL_MAX_PAR]; /* Gauss-Newton step from x with no bound (bounds note) */
     size_t N;
+    int converged, status, niter;
 } cal_fitres;
 
 typedef struct {
@@ -53,8 +66,19 @@ struct mdl_cal {
     mdl_cal_result res;
     cal_space final;
     double xfinal[MDL_CAL_MAX_PAR];
+    int decl_held[16];         /* declared parameters these recordings do not determine: held */
     long n_replays;
 };
+
+double cal_x_of_z(const cal_pspec *q, double z);
+double cal_z_of_x(const cal_pspec *q, double x);
+/* The declared parameters refitted with every model: count, flat name, machine-file key. */
+int cal_n_declared(void);
+const char *cal_declared_name(int d);
+const char *cal_declared_file_key(int d);
+/* What form the final model's residual has (residual_form.c): writes a description into buf
+ * ("" if none) and returns the amplitude of the strongest form in noise units. */
+double cal_residual_forms(const mdl_cal *cal, char *buf, size_t len);
 
 /* Replay recording i of cal at parameters x of space s into y (rows may be NULL). */
 int cal_replay_rec(const mdl_cal *cal, int i, const cal_space *s, const double *x, double *const *y,

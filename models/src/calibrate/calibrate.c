@@ -16,6 +16,7 @@
 #include <gsl/gsl_blas.h>
 #include <gsl/gsl_linalg.h>
 #include <gsl/gsl_matrix.h>
+#include <gsl/gsl_multifit.h>
 #include <gsl/gsl_multifit_nlinear.h>
 #include <gsl/gsl_vector.h>
 
@@ -35,6 +36,9 @@ void mdl_cal_options_default(mdl_cal_options *o)
     o->lb_lags = 20;
     o->lb_alpha = 0.01;
     o->excess_unresolved = 1.3;
+    o->min_excess_removed = 0.5;
+    o->form_unresolved = 0.3;
+    o->max_iter = 200;
     o->verbose = 0;
 }
 
@@ -183,42 +187,127 @@ static double key_scale(const drive_effect_param *pp)
     return s;
 }
 
+#define NO_FIELD ((size_t)-1)
+
 /* Declared parameters refitted with every model, so that no effect wins by standing in for a
- * mis-set declared value: the gear efficiency (assumed 0.75), the rotor resistance (slip) and
- * the iron-loss resistance (no-load power) of the assumed circuit. Each carries a prior: the
- * sheet's value with a standard uncertainty `scale` (0.05 in efficiency, 10 % in R_r and R_fe),
- * entered as one extra residual (x - x_sheet) / scale. Without it an empty-rig recording, where
- * only the ratio of a no-load loss to the efficiency is seen, lets the efficiency run to 1. */
+ * mis-set declared value or for the small structural differences any real rig has from its
+ * sheet (a warmer stator, a saturating core, inertia the sheet does not list): the gear
+ * efficiency, the four resistances and reactances of the circuit that a no-load and a locked-
+ * rotor test would give, and the motor-side inertia. Each carries a prior: the sheet's value
+ * with a standard uncertainty (`rel` of it; 0.05 absolute for the efficiency), entered as one
+ * extra residual (x - x_sheet) / sd. Without it an empty-rig recording, where only the ratio of
+ * a no-load loss to the efficiency is seen, lets the efficiency run to 1. The efficiency lives
+ * in [0.3, 1] (logistic transform), the others are positive (log transform). */
 static const struct {
-    const char *flat;
+    const char *flat, *file_key; /* flat name (mdl_machine_override), key in the machine file */
     size_t off;
-    double scale;
+    double rel;                  /* prior standard uncertainty, relative (efficiency: absolute) */
 } declared[] = {
-    {"gear_efficiency", offsetof(drive_params, gear_efficiency), 0.05},
-    {"motor_Rr_ohm", offsetof(drive_params, motor_Rr_ohm), 5},
-    {"motor_Rfe_ohm", offsetof(drive_params, motor_Rfe_ohm), 400},
+    {"gear_efficiency", "efficiency:", offsetof(drive_params, gear_efficiency), 0.05},
+    {"motor_Rs_ohm", "Rs_ohm:", offsetof(drive_params, motor_Rs_ohm), 0.10},
+    {"motor_Rr_ohm", "Rr_ohm:", offsetof(drive_params, motor_Rr_ohm), 0.10},
+    {"motor_Xm_ohm", "Xm_ohm:", offsetof(drive_params, motor_Xm_ohm), 0.10},
+    {"motor_Rfe_ohm", "Rfe_ohm:", offsetof(drive_params, motor_Rfe_ohm), 0.10},
+    {"motor_inertia_kg_m2", "inertia_kg_m2:", offsetof(drive_params, motor_inertia_kg_m2), 0.25},
+    /* the converter's voltage at 0 Hz (its boost, less the dead-time drop of a real inverter):
+     * absolute sd 5 V, either sign (affine) */
+    {"vfd_boost_V", "boost_V:", offsetof(drive_params, vfd_boost_V), 5.0},
+    /* not a machine value: the readings' response time (below) */
+    {"instrument_lag_s", NULL, NO_FIELD, 0.05},
 };
 #define NDECL ((int)(sizeof declared / sizeof declared[0]))
 
+int cal_n_declared(void) { return NDECL; }
+const char *cal_declared_file_key(int d) { return d >= 0 && d < NDECL ? declared[d].file_key : NULL; }
+const char *cal_declared_name(int d) { return d >= 0 && d < NDECL ? declared[d].flat : NULL; }
+
+/* The physical domain of a parameter, as a transform x = x(z) of the unconstrained fit
+ * variable z (a trial step can then never leave the domain: James & Roos, MINUIT, CERN D506,
+ * "parameter limits"). z = 0 is the start of the transform's scale, not a model. */
+double cal_x_of_z(const cal_pspec *q, double z)
+{
+    switch (q->kind) {
+    case CAL_T_LOG: return q->null * exp(z * q->scale / q->null);
+    case CAL_T_LOGISTIC: return q->lo + (q->hi - q->lo) / (1 + exp(-z));
+    case CAL_T_SOFTPLUS: return q->lo + q->scale * (z > 30 ? z : log1p(exp(z)));
+    default: return q->null + q->scale * z;
+    }
+}
+
+double cal_z_of_x(const cal_pspec *q, double x)
+{
+    switch (q->kind) {
+    case CAL_T_LOG: return x > 0 ? log(x / q->null) * q->null / q->scale : -30;
+    case CAL_T_LOGISTIC: {
+        double u = (x - q->lo) / (q->hi - q->lo);
+        u = fmin(fmax(u, 1e-9), 1 - 1e-9);
+        return log(u / (1 - u));
+    }
+    case CAL_T_SOFTPLUS: {
+        double u = (x - q->lo) / q->scale;
+        if (u > 30) return u;
+        return u > 1e-13 ? log(expm1(u)) : -30;
+    }
+    default: return (x - q->null) / q->scale;
+    }
+}
+
 /* Does the effect touch a channel present in some recording (sensor keys per channel)? */
+static int sensor_channel(const char *key)
+{
+    return strstr(key, "power") ? CH_POWER : strstr(key, "current") ? CH_CURRENT : strstr(key, "speed") ? CH_SPEED : -1;
+}
+
 static int sensor_key_observed(const mdl_cal *cal, const char *key)
 {
-    int ch = strstr(key, "power") ? CH_POWER : strstr(key, "current") ? CH_CURRENT
-           : strstr(key, "speed") ? CH_SPEED : -1;
+    int ch = sensor_channel(key);
     if (ch < 0) return 1;
     for (int i = 0; i < cal->nrec; i++)
         if (cal->r[i].y[ch]) return 1;
     return 0;
 }
 
-static void space_add(cal_space *s, int eff, int key, double null, double scale, const char *name)
+/* Mean reading of channel ch over the fit recordings (the scale of a sensor offset). */
+static double channel_mean(const mdl_cal *cal, int ch)
+{
+    double s = 0;
+    size_t m = 0;
+    for (int i = 0; i < cal->nrec; i++)
+        for (size_t j = 0; cal->r[i].y[ch] && j < cal->r[i].n; j++)
+            if (isfinite(cal->r[i].y[ch][j])) s += fabs(cal->r[i].y[ch][j]), m++;
+    return m ? s / (double)m : 1;
+}
+
+static cal_pspec *space_add(cal_space *s, int eff, int key, double null, double scale, const char *name)
 {
     cal_pspec *q = &s->sp[s->np++];
+    memset(q, 0, sizeof *q);
     q->eff = eff;
     q->key = key;
     q->null = null;
     q->scale = scale;
+    q->prior_mean = null;
     snprintf(q->name, sizeof q->name, "%s", name);
+    return q;
+}
+
+/* Sensor effects are plausible only as small calibration errors: a gain within a few per cent
+ * of 1 (prior sd 0.02, domain [0.9, 1.1]) and an offset within 2 % of the channel's mean
+ * reading (prior sd; domain +-5 sd). A power meter that reads 16 % low is a broken meter, not
+ * the explanation of a missing loss. */
+static void sensor_prior(const mdl_cal *cal, const char *key, cal_pspec *q)
+{
+    q->kind = CAL_T_LOGISTIC;
+    if (strstr(key, "gain")) {
+        q->prior_sd = 0.02;
+        q->lo = 0.9, q->hi = 1.1;
+        q->scale = 0.01;
+    } else {
+        double sd = 0.02 * channel_mean(cal, sensor_channel(key));
+        q->prior_sd = sd;
+        q->lo = -5 * sd, q->hi = 5 * sd;
+        q->scale = sd;
+    }
 }
 
 /* Parameter space: declared parameters, then the fitted keys of each effect in effs. */
@@ -226,31 +315,69 @@ static void space_build(const mdl_cal *cal, cal_space *s, const int *effs, int n
 {
     s->np = 0;
     for (int d = 0; d < NDECL; d++) {
+        if (cal->decl_held[d]) continue;
+        if (declared[d].off == NO_FIELD) {
+            /* The instruments' response time: a reading is never the instantaneous value (a power
+             * analyser integrates, a tachometer counts pulses over its gate time), modelled as a
+             * first-order lag tau of the replayed outputs; 0 (instantaneous samples) at the
+             * sheet, prior sd 50 ms, >= 0 (softplus). The fit starts at 1 ms: at exactly 0 the
+             * softplus is flat. */
+            cal_pspec *q = space_add(s, -1, d, 0.0, 0.01, declared[d].flat);
+            q->prior_sd = declared[d].rel;
+            q->kind = CAL_T_SOFTPLUS, q->lo = 0, q->hi = INFINITY;
+            /* a lag well below the sample interval changes no sample (the response is flat
+             * there): fits start at half the first recording's sample interval, the lag of a
+             * reading that averages over its interval */
+            const cal_rec *r0 = &cal->r[0];
+            q->start = r0->n > 1 ? 0.5 * (r0->t[r0->n - 1] - r0->t[0]) / (double)(r0->n - 1) : 0;
+            continue;
+        }
         double v = *(const double *)((const char *)&cal->r[0].p + declared[d].off);
-        space_add(s, -1, d, v, declared[d].scale, declared[d].flat);
+        int absolute = d == 0 || !strcmp(declared[d].flat, "vfd_boost_V");
+        double sd = absolute ? declared[d].rel : declared[d].rel * v;
+        cal_pspec *q = space_add(s, -1, d, v, sd, declared[d].flat);
+        q->prior_sd = sd;
+        if (d == 0) q->kind = CAL_T_LOGISTIC, q->lo = 0.3, q->hi = 1.0;
+        else if (absolute) q->kind = CAL_T_AFFINE, q->lo = -INFINITY, q->hi = INFINITY;
+        else q->kind = CAL_T_LOG, q->lo = 0, q->hi = INFINITY;
     }
     const drive_effect_type *const *ty = drive_effect_types();
     for (int j = 0; j < neff; j++) {
         const drive_effect_type *t = ty[effs[j]];
         for (int k = 0; k < t->n_params; k++) {
-            if (!key_fitted(t->params[k].key)) continue;
-            if (!strcmp(t->name, "sensor") && !sensor_key_observed(cal, t->params[k].key)) continue;
+            const drive_effect_param *pp = &t->params[k];
+            if (!key_fitted(pp->key)) continue;
+            int sensor = !strcmp(t->name, "sensor");
+            if (sensor && !sensor_key_observed(cal, pp->key)) continue;
             if (s->np >= MDL_CAL_MAX_PAR) break;
             char nm[80];
-            snprintf(nm, sizeof nm, "%s.%s", t->name, t->params[k].key);
-            space_add(s, effs[j], k, key_null(&t->params[k]), key_scale(&t->params[k]), nm);
+            snprintf(nm, sizeof nm, "%s.%s", t->name, pp->key);
+            cal_pspec *q = space_add(s, effs[j], k, key_null(pp), key_scale(pp), nm);
+            q->lo = pp->min, q->hi = pp->max;
+            if (sensor) sensor_prior(cal, pp->key, q);
+            else if (q->null <= pp->min) q->kind = CAL_T_SOFTPLUS; /* a loss >= 0, a factor >= 1 */
+            else q->kind = CAL_T_LOGISTIC;
         }
     }
+}
+
+static int n_prior(const cal_space *s)
+{
+    int n = 0;
+    for (int j = 0; j < s->np; j++) n += s->sp[j].prior_sd > 0;
+    return n;
 }
 
 /* The replay model of recording i at parameter values x (unscaled). */
 static void model_at(const mdl_cal *cal, int i, const cal_space *s, const double *x, cal_qs_model *m)
 {
     cal_qs_model_init(m, &cal->r[i].p, cal->o.replay_dt_s);
+    m->dt_slow_s = 2 * cal->o.replay_dt_s;
     cal_qs_model_set_effects(m, &cal->r[i].eff);
     for (int j = 0; j < s->np; j++) {
         const cal_pspec *q = &s->sp[j];
-        if (q->eff < 0) *(double *)((char *)&m->p + declared[q->key].off) = x[j];
+        if (q->eff < 0 && declared[q->key].off == NO_FIELD) m->lag_s = x[j];
+        else if (q->eff < 0) *(double *)((char *)&m->p + declared[q->key].off) = x[j];
         else {
             m->eff_on[q->eff] = 1;
             m->eff_par[q->eff][q->key] = x[j];
@@ -281,26 +408,39 @@ static int replay(const mdl_cal *cal, int i, const cal_space *s, const double *x
     return cal_qs_replay(&m, &cal->r[i].in, NULL, 0, &o);
 }
 
-/* Weighted residual vector over the fit recordings: (y - yhat) / noise, missing samples 0. */
-static size_t n_resid(const mdl_cal *cal, int fit_only)
+/* Length of the data part of the residual: (y - yhat) / noise over the fit recordings. */
+static size_t n_data(const mdl_cal *cal)
 {
-    size_t n = NDECL; /* the priors of the declared parameters */
+    size_t n = 0;
     for (int i = 0; i < cal->nrec; i++) {
-        if (fit_only && !cal->r[i].fit) continue;
+        if (!cal->r[i].fit) continue;
         for (int c = 0; c < NCH; c++)
             if (cal->r[i].y[c]) n += cal->r[i].n;
     }
     return n;
 }
 
-static int resid(mdl_cal *cal, const cal_space *s, const double *x, double *f)
+/* The whole residual of space s: its priors first, then the data. */
+static size_t n_resid(const mdl_cal *cal, const cal_space *s) { return (size_t)n_prior(s) + n_data(cal); }
+
+/* Weighted residual at x: priors (if with_priors) then data, missing samples 0. 0, or -1 when
+ * a replay went non-finite. */
+static int resid_x(mdl_cal *cal, const cal_space *s, const double *x, double *f, int with_priors)
 {
     size_t k = 0;
-    for (int j = 0; j < NDECL; j++) f[k++] = (x[j] - s->sp[j].null) / s->sp[j].scale;
+    for (int j = 0; with_priors && j < s->np; j++)
+        if (s->sp[j].prior_sd > 0) f[k++] = (x[j] - s->sp[j].prior_mean) / s->sp[j].prior_sd;
+    /* the recordings replay independently, each into its own work rows: one per thread, and
+     * the residual is assembled afterwards in recording order (the same for any thread count) */
+    int bad = 0;
+#pragma omp parallel for schedule(dynamic, 1) reduction(| : bad)
+    for (int i = 0; i < cal->nrec; i++)
+        if (cal->r[i].fit) bad |= replay(cal, i, s, x, cal->r[i].work, NULL) != 0;
+    cal->n_replays++;
+    if (bad) return -1;
     for (int i = 0; i < cal->nrec; i++) {
         cal_rec *r = &cal->r[i];
         if (!r->fit) continue;
-        if (replay(cal, i, s, x, r->work, NULL)) return -1;
         for (int c = 0; c < NCH; c++) {
             if (!r->y[c]) continue;
             for (size_t j = 0; j < r->n; j++) {
@@ -309,9 +449,10 @@ static int resid(mdl_cal *cal, const cal_space *s, const double *x, double *f)
             }
         }
     }
-    cal->n_replays++;
     return 0;
 }
+
+static int resid(mdl_cal *cal, const cal_space *s, const double *x, double *f) { return resid_x(cal, s, x, f, 1); }
 
 static size_t n_valid(const mdl_cal *cal)
 {
@@ -333,51 +474,122 @@ typedef struct {
     double *x;
 } nls_data;
 
+/* Residual at the fit variables z. A replay that goes non-finite (a trial step into a model
+ * that runs away) returns a residual of 1e8 everywhere instead of an error status: the trust
+ * region driver then rejects the step and shrinks its radius, as for any step that increases
+ * the cost (GSL's driver does not shrink on an error status; it would retry the same trial). */
 static int nls_f(const gsl_vector *z, void *data, gsl_vector *f)
 {
     nls_data *d = data;
-    for (int j = 0; j < d->s->np; j++) d->x[j] = d->s->sp[j].null + d->s->sp[j].scale * gsl_vector_get(z, j);
-    for (int j = 0; j < d->s->np; j++)
-        if (d->s->sp[j].eff < 0 && !(d->x[j] > 0)) return GSL_EDOM; /* declared values stay > 0 */
-    if (resid(d->cal, d->s, d->x, f->data)) return GSL_EDOM;
+    for (int j = 0; j < d->s->np; j++) d->x[j] = cal_x_of_z(&d->s->sp[j], gsl_vector_get(z, j));
+    if (resid(d->cal, d->s, d->x, f->data)) gsl_vector_set_all(f, 1e8);
     return GSL_SUCCESS;
 }
 
-/* Forward-difference Jacobian with an absolute step in scaled units. GSL's own difference
- * Jacobian steps by h |x_j|, which collapses to round-off when a parameter starts at its null
- * value and sits a hair off zero after the first iteration. */
+/* Forward-difference Jacobian in z with an absolute step: GSL's own difference Jacobian steps by
+ * h |z_j|, which collapses to round-off where z_j sits near 0. */
 static int nls_df(const gsl_vector *z, void *data, gsl_matrix *J)
 {
-    nls_data *d = data;
     size_t n = J->size1, p = J->size2;
     gsl_vector *f0 = gsl_vector_alloc(n), *f1 = gsl_vector_alloc(n), *zz = gsl_vector_alloc(p);
     int rc = GSL_SUCCESS;
     if (!f0 || !f1 || !zz) rc = GSL_ENOMEM;
     if (!rc) rc = nls_f(z, data, f0);
     for (size_t j = 0; !rc && j < p; j++) {
-        const double h = 1e-4; /* scaled units: 1e-4 of a typical size */
+        const double h = 1e-4;
         gsl_vector_memcpy(zz, z);
         gsl_vector_set(zz, j, gsl_vector_get(z, j) + h);
         rc = nls_f(zz, data, f1);
-        if (rc) { /* at a bound: step the other way */
-            gsl_vector_set(zz, j, gsl_vector_get(z, j) - h);
-            rc = nls_f(zz, data, f1);
-            if (!rc) gsl_vector_scale(f1, -1), gsl_vector_add(f1, f0), gsl_vector_add(f1, f0);
-        }
         for (size_t i = 0; !rc && i < n; i++) gsl_matrix_set(J, i, j, (f1->data[i] - f0->data[i]) / h);
     }
-    (void)d;
     if (f0) gsl_vector_free(f0);
     if (f1) gsl_vector_free(f1);
     if (zz) gsl_vector_free(zz);
     return rc;
 }
 
-/* Fit space s starting from x0 (unscaled; NULL: declared values and nulls). Fills fit. */
+/* Covariance of the physical parameters at the optimum x: a Jacobian in x itself (the
+ * transform's derivative vanishes at a bound, so the z Jacobian would give no interval there),
+ * scaled by the residual variance chi2 / (N - p); also the Gauss-Newton step the data ask for
+ * from x when no bound holds them (x + step: how far past a bound the data would go). */
+static int x_covariance(mdl_cal *cal, const cal_space *s, const double *x, size_t n, cal_fitres *fit)
+{
+    size_t p = (size_t)s->np;
+    gsl_matrix *J = gsl_matrix_alloc(n, p), *cov = gsl_matrix_alloc(p, p);
+    gsl_vector *f0 = gsl_vector_alloc(n), *f1 = gsl_vector_alloc(n), *g = gsl_vector_alloc(p);
+    int rc = 0;
+    if (!J || !cov || !f0 || !f1 || !g) rc = -1;
+    double xx[MDL_CAL_MAX_PAR];
+    if (!rc) rc = resid(cal, s, x, f0->data);
+    for (size_t j = 0; !rc && j < p; j++) {
+        memcpy(xx, x, sizeof(double) * p);
+        double h = 1e-4 * s->sp[j].scale;
+        xx[j] += h;
+        rc = resid(cal, s, xx, f1->data);
+        for (size_t i = 0; !rc && i < n; i++) gsl_matrix_set(J, i, j, (f1->data[i] - f0->data[i]) / h);
+    }
+    if (!rc) {
+        gsl_multifit_nlinear_covar(J, 1e-12, cov);
+        double s2 = fit->chi2 / (double)(fit->N > p ? fit->N - p : 1);
+        /* a residual that is not white (structure the model lacks, a drift) carries fewer
+         * independent samples than it has: the variance grows by the factor (1 + rho1) /
+         * (1 - rho1) of an AR(1) residual with lag-1 autocorrelation rho1 (the effective sample
+         * size N (1 - rho1) / (1 + rho1); Bayley & Hammersley 1946) */
+        double a0 = 0, a1 = 0;
+        for (size_t i = 0; i < n; i++) a0 += f0->data[i] * f0->data[i];
+        for (size_t i = 1; i < n; i++) a1 += f0->data[i] * f0->data[i - 1];
+        double rho = a0 > 0 ? a1 / a0 : 0;
+        if (rho > 0 && rho < 0.99) s2 *= (1 + rho) / (1 - rho);
+        else if (rho >= 0.99) s2 *= 199;
+        for (size_t j = 0; j < p; j++) fit->se[j] = sqrt(fabs(gsl_matrix_get(cov, j, j)) * s2);
+        for (size_t a = 0; a < p; a++)
+            for (size_t b = 0; b < p; b++) {
+                double caa = gsl_matrix_get(cov, a, a), cbb = gsl_matrix_get(cov, b, b);
+                fit->corr[a][b] = caa > 0 && cbb > 0 ? gsl_matrix_get(cov, a, b) / sqrt(caa * cbb) : 0;
+            }
+        gsl_blas_dgemv(CblasTrans, 1.0, J, f0, 0.0, g); /* J^T f */
+        for (size_t j = 0; j < p; j++) {
+            double st = 0;
+            for (size_t k = 0; k < p; k++) st -= gsl_matrix_get(cov, j, k) * gsl_vector_get(g, k);
+            fit->free_step[j] = st;
+        }
+    }
+    if (J) gsl_matrix_free(J);
+    if (cov) gsl_matrix_free(cov);
+    if (f0) gsl_vector_free(f0);
+    if (f1) gsl_vector_free(f1);
+    if (g) gsl_vector_free(g);
+    return rc;
+}
+
+/* chi^2 of the data part alone at x (priors left out). */
+static double chi2_data(mdl_cal *cal, const cal_space *s, const double *x)
+{
+    size_t n = n_data(cal);
+    double *f = malloc(n * sizeof *f), c2 = NAN;
+    if (f && !resid_x(cal, s, x, f, 0)) {
+        c2 = 0;
+        for (size_t i = 0; i < n; i++) c2 += f[i] * f[i];
+    }
+    free(f);
+    return c2;
+}
+
+/* Fit space s from x0 (physical values; NULL: declared values and nulls). Fills fit; a fit
+ * that did not converge by the driver's own tests within 100 iterations has fit->converged 0
+ * and is never used as a result. MDL_OK, MDL_E_NOMEM. */
 int cal_fit(mdl_cal *cal, const cal_space *s, const double *x0, cal_fitres *fit)
 {
-    size_t n = n_resid(cal, 1), p = (size_t)s->np;
-    double x[MDL_CAL_MAX_PAR];
+    size_t n = n_resid(cal, s), p = (size_t)s->np;
+    double x[MDL_CAL_MAX_PAR] = {0};
+    memset(fit, 0, sizeof *fit);
+    if (p == 0) { /* nothing these recordings determine: the declared model as it is */
+        fit->N = n_valid(cal);
+        fit->chi2 = fit->chi2_data = chi2_data(cal, s, x);
+        fit->bic = (double)fit->N * log(fit->chi2 / (double)fit->N);
+        fit->converged = isfinite(fit->chi2);
+        return MDL_OK;
+    }
     gsl_multifit_nlinear_fdf fdf;
     nls_data d = {cal, s, x};
     fdf.f = nls_f;
@@ -390,61 +602,60 @@ int cal_fit(mdl_cal *cal, const cal_space *s, const double *x0, cal_fitres *fit)
     fp.scale = gsl_multifit_nlinear_scale_more;
     gsl_multifit_nlinear_workspace *w = gsl_multifit_nlinear_alloc(gsl_multifit_nlinear_trust, &fp, n, p);
     gsl_vector *z = gsl_vector_alloc(p);
-    gsl_matrix *cov = gsl_matrix_alloc(p, p);
-    if (!w || !z || !cov) {
+    if (!w || !z) {
         if (w) gsl_multifit_nlinear_free(w);
         if (z) gsl_vector_free(z);
-        if (cov) gsl_matrix_free(cov);
         return MDL_FAIL(cal->ctx, MDL_E_NOMEM, "calibrate: out of memory (n=%zu, p=%zu)", n, p);
     }
     for (size_t j = 0; j < p; j++) {
-        double v = x0 ? x0[j] : s->sp[j].null;
-        gsl_vector_set(z, j, (v - s->sp[j].null) / s->sp[j].scale);
+        const cal_pspec *q = &s->sp[j];
+        double v = x0 ? x0[j] : q->null;
+        /* a softplus is flat at its bound: a start there could never move */
+        double vmin = fmax(q->lo + 0.1 * q->scale, q->start);
+        if (q->kind == CAL_T_SOFTPLUS && v < vmin) v = vmin;
+        gsl_vector_set(z, j, cal_z_of_x(q, v));
     }
-    int rc = gsl_multifit_nlinear_init(z, &fdf, w), info = 0;
-    if (!rc) rc = gsl_multifit_nlinear_driver(60, 1e-8, 1e-8, 1e-10, NULL, NULL, &info, w);
-    if (rc && rc != GSL_EMAXITER) {
-        gsl_multifit_nlinear_free(w);
-        gsl_vector_free(z);
-        gsl_matrix_free(cov);
-        return MDL_FAIL(cal->ctx, MDL_E_NOCONV, "calibrate: NLS fit of %d parameters failed: %s",
-                        s->np, gsl_strerror(rc));
+    int info = 0;
+    int rc = gsl_multifit_nlinear_init(z, &fdf, w);
+    if (!rc) rc = gsl_multifit_nlinear_driver(cal->o.max_iter, 1e-6, 1e-6, 1e-10, NULL, NULL, &info, w);
+    /* converged: one of the driver's tests passed (small step, small gradient), or no step
+     * lowers the cost any more (GSL_ENOPROG: the trust region shrank to nothing at the
+     * optimum, where the difference Jacobian's round-off is all that is left) */
+    fit->converged = rc == GSL_SUCCESS || rc == GSL_ENOPROG;
+    fit->status = rc;
+    fit->niter = (int)gsl_multifit_nlinear_niter(w);
+    /* no step on the first iteration (the driver's GSL_EMAXITER with info GSL_ENOPROG): the
+     * start may already be the optimum (a declared model whose parameters these data do not
+     * move); the driver's own gradient test on the start point tells */
+    if (!fit->converged && fit->niter <= 1 && info == GSL_ENOPROG) {
+        gsl_vector *g = gsl_vector_alloc(p);
+        if (g) {
+            gsl_blas_dgemv(CblasTrans, 1.0, gsl_multifit_nlinear_jac(w), gsl_multifit_nlinear_residual(w), 0.0, g);
+            double fnorm = gsl_blas_dnrm2(gsl_multifit_nlinear_residual(w)), gmax = 0;
+            for (size_t j = 0; j < p; j++)
+                gmax = fmax(gmax, fabs(gsl_vector_get(g, j)) * fmax(fabs(gsl_vector_get(gsl_multifit_nlinear_position(w), j)), 1));
+            fit->converged = gmax <= 1e-6 * fmax(0.5 * fnorm * fnorm, 1);
+            gsl_vector_free(g);
+        }
     }
     gsl_vector *zs = gsl_multifit_nlinear_position(w);
     gsl_vector *f = gsl_multifit_nlinear_residual(w);
-    gsl_matrix *J = gsl_multifit_nlinear_jac(w);
     double chi2;
     gsl_blas_ddot(f, f, &chi2);
-    gsl_multifit_nlinear_covar(J, 1e-12, cov);
-    if (cal->o.verbose > 1)
-        for (size_t j = 0; j < p; j++) {
-            gsl_vector_view c = gsl_matrix_column(J, j);
-            fprintf(stderr, "  fit: %s = %g: |J| %g cov %g info %d iter %zu chi2 %g\n", s->sp[j].name,
-                    s->sp[j].null + s->sp[j].scale * gsl_vector_get(gsl_multifit_nlinear_position(w), j),
-                    gsl_blas_dnrm2(&c.vector), gsl_matrix_get(cov, j, j), info,
-                    gsl_multifit_nlinear_niter(w), chi2);
-        }
+    for (size_t j = 0; j < p; j++) fit->x[j] = cal_x_of_z(&s->sp[j], gsl_vector_get(zs, j));
+    gsl_multifit_nlinear_free(w);
+    gsl_vector_free(z);
     size_t N = n_valid(cal);
     fit->np = s->np;
     fit->chi2 = chi2;
     fit->N = N;
     fit->bic = (double)N * log(chi2 / (double)N) + (double)p * log((double)N);
-    /* covariance scaled by the residual variance (chi2 / (N - p)): robust to a misjudged
-     * noise level; 95 % intervals from the normal quantile 1.96 (N >> p) */
-    double s2 = chi2 / (double)(N > p ? N - p : 1);
-    for (size_t j = 0; j < p; j++) {
-        double sc = s->sp[j].scale;
-        fit->x[j] = s->sp[j].null + sc * gsl_vector_get(zs, j);
-        fit->se[j] = sqrt(fabs(gsl_matrix_get(cov, j, j)) * s2) * sc;
-    }
-    for (size_t a = 0; a < p; a++)
-        for (size_t b = 0; b < p; b++) {
-            double caa = gsl_matrix_get(cov, a, a), cbb = gsl_matrix_get(cov, b, b);
-            fit->corr[a][b] = caa > 0 && cbb > 0 ? gsl_matrix_get(cov, a, b) / sqrt(caa * cbb) : 0;
-        }
-    gsl_multifit_nlinear_free(w);
-    gsl_vector_free(z);
-    gsl_matrix_free(cov);
+    fit->chi2_data = chi2_data(cal, s, fit->x);
+    if (!isfinite(chi2) || chi2 >= 1e15) fit->converged = 0;
+    if (fit->converged && x_covariance(cal, s, fit->x, n, fit)) fit->converged = 0;
+    if (cal->o.verbose > 1)
+        fprintf(stderr, "  fit: %d parameters, %s after %d iterations (%s), chi2 %g\n", s->np,
+                fit->converged ? "converged" : "NOT converged", fit->niter, gsl_strerror(rc), chi2);
     return MDL_OK;
 }
 
@@ -479,14 +690,34 @@ static void project_out(const gsl_matrix *Q, int r, gsl_vector *v)
     }
 }
 
+/* Least-squares coefficients c of E c ~ v (E n x ne, copied), for the linearised start. */
+static void lin_coef(const gsl_matrix *E, const gsl_vector *v, double *c)
+{
+    size_t n = E->size1, p = E->size2;
+    gsl_multifit_linear_workspace *w = gsl_multifit_linear_alloc(n, p);
+    gsl_vector *cv = gsl_vector_alloc(p);
+    gsl_matrix *cov = gsl_matrix_alloc(p, p);
+    double chisq;
+    size_t rank;
+    for (size_t j = 0; j < p; j++) c[j] = 1;
+    if (w && cv && cov && !gsl_multifit_linear_tsvd(E, v, 1e-8, cv, cov, &chisq, &rank, w))
+        for (size_t j = 0; j < p; j++) c[j] = gsl_vector_get(cv, j);
+    if (w) gsl_multifit_linear_free(w);
+    if (cv) gsl_vector_free(cv);
+    if (cov) gsl_matrix_free(cov);
+}
+
 /* Rank the effects not in the current model: for each, the fraction of the current residual
  * (with the current model's own sensitivities projected out) that the span of the effect's
  * sensitivities explains (the error-reduction ratio of Billings, Nonlinear System
- * Identification, 2013, ch. 3, for a block of regressors). */
+ * Identification, 2013, ch. 3, for a block of regressors). Also, per candidate: the linearised
+ * size of its parameters (physical values, in the order the candidate adds them to the space:
+ * the start of its fit), and the part of the residual it explains (proj, n_data values each;
+ * NULL: not wanted), from which effects equivalent on these recordings are told. */
 int cal_rank(mdl_cal *cal, const cal_space *cur, const double *xcur, const int *cand, int ncand,
-             double *explained)
+             double *explained, double (*xlin)[MDL_CAL_MAX_PAR], double *proj)
 {
-    size_t n = n_resid(cal, 1);
+    size_t n = n_data(cal);
     gsl_vector *r0 = gsl_vector_alloc(n), *col = gsl_vector_alloc(n), *rp = gsl_vector_alloc(n);
     gsl_matrix *Q = gsl_matrix_alloc(n, (size_t)cur->np);
     int rc = MDL_OK;
@@ -494,7 +725,7 @@ int cal_rank(mdl_cal *cal, const cal_space *cur, const double *xcur, const int *
         rc = MDL_FAIL(cal->ctx, MDL_E_NOMEM, "calibrate: out of memory");
         goto out;
     }
-    if (resid(cal, cur, xcur, r0->data)) {
+    if (resid_x(cal, cur, xcur, r0->data, 0)) {
         rc = MDL_FAIL(cal->ctx, MDL_E_NOCONV, "calibrate: replay failed");
         goto out;
     }
@@ -503,7 +734,7 @@ int cal_rank(mdl_cal *cal, const cal_space *cur, const double *xcur, const int *
     for (int j = 0; j < cur->np; j++) {
         memcpy(x, xcur, sizeof(double) * (size_t)cur->np);
         x[j] += 1e-3 * cur->sp[j].scale;
-        resid(cal, cur, x, col->data);
+        resid_x(cal, cur, x, col->data, 0);
         for (size_t i = 0; i < n; i++) gsl_matrix_set(Q, i, (size_t)j, col->data[i] - r0->data[i]);
     }
     int rq = basis(Q, 1e-8);
@@ -513,42 +744,65 @@ int cal_rank(mdl_cal *cal, const cal_space *cur, const double *xcur, const int *
     gsl_blas_ddot(rp, rp, &rr);
     for (int e = 0; e < ncand; e++) {
         explained[e] = 0;
+        if (proj) memset(proj + (size_t)e * n, 0, n * sizeof(double));
         cal_space s;
         space_build(cal, &s, &cand[e], 1);
         /* the candidate on top of the current model (its effects stay as fitted) */
         cal_space both = *cur;
         double xb[MDL_CAL_MAX_PAR];
         memcpy(xb, xcur, sizeof(double) * (size_t)cur->np);
-        for (int j = NDECL; j < s.np && both.np < MDL_CAL_MAX_PAR; j++) {
+        for (int j = 0; j < s.np && both.np < MDL_CAL_MAX_PAR; j++) {
+            if (s.sp[j].eff < 0) continue;
             both.sp[both.np] = s.sp[j];
             xb[both.np++] = s.sp[j].null;
         }
         int ne = both.np - cur->np;
         if (ne <= 0) continue;
-        gsl_matrix *E = gsl_matrix_alloc(n, (size_t)ne);
-        if (!E) { rc = MDL_FAIL(cal->ctx, MDL_E_NOMEM, "calibrate: out of memory"); goto out; }
+        gsl_matrix *E = gsl_matrix_alloc(n, (size_t)ne), *E2 = gsl_matrix_alloc(n, (size_t)ne);
+        if (!E || !E2) {
+            if (E) gsl_matrix_free(E);
+            rc = MDL_FAIL(cal->ctx, MDL_E_NOMEM, "calibrate: out of memory");
+            goto out;
+        }
         for (int j = 0; j < ne; j++) {
             int jj = cur->np + j;
             /* the effect switched on at one scale step (a typical size) from its null value:
              * a secant, not a tangent, because some effects (smoothed Coulomb terms, atanh
-             * creep) are flat at zero */
+             * creep) are flat at zero; the residual falls where the effect explains it */
             xb[jj] += both.sp[jj].scale;
-            resid(cal, &both, xb, col->data);
+            resid_x(cal, &both, xb, col->data, 0);
             xb[jj] = both.sp[jj].null;
             gsl_vector_sub(col, r0);
+            gsl_vector_scale(col, -1);
             project_out(Q, rq, col);
             gsl_matrix_set_col(E, (size_t)j, col);
+        }
+        gsl_matrix_memcpy(E2, E);
+        double c[MDL_CAL_MAX_PAR];
+        lin_coef(E2, rp, c);
+        for (int j = 0; j < ne; j++) {
+            const cal_pspec *q = &both.sp[cur->np + j];
+            double v = q->null + q->scale * c[j];
+            /* inside the domain: a loss the linearisation makes negative starts small */
+            if (q->kind == CAL_T_SOFTPLUS && v <= q->lo) v = q->lo + 0.1 * q->scale;
+            if (q->kind == CAL_T_LOGISTIC) v = fmin(fmax(v, q->lo + 0.01 * (q->hi - q->lo)), q->hi - 0.01 * (q->hi - q->lo));
+            if (xlin) xlin[e][j] = v;
         }
         int re = basis(E, 1e-8);
         double ex = 0;
         for (int j = 0; j < re; j++) {
-            gsl_vector_view c = gsl_matrix_column(E, (size_t)j);
+            gsl_vector_view cj = gsl_matrix_column(E, (size_t)j);
             double a;
-            gsl_blas_ddot(&c.vector, rp, &a);
+            gsl_blas_ddot(&cj.vector, rp, &a);
             ex += a * a;
+            if (proj) {
+                gsl_vector_view pv = gsl_vector_view_array(proj + (size_t)e * n, n);
+                gsl_blas_daxpy(a, &cj.vector, &pv.vector);
+            }
         }
         explained[e] = rr > 0 ? ex / rr : 0;
         gsl_matrix_free(E);
+        gsl_matrix_free(E2);
     }
 out:
     if (Q) gsl_matrix_free(Q);
@@ -556,6 +810,20 @@ out:
     if (col) gsl_vector_free(col);
     if (rp) gsl_vector_free(rp);
     return rc;
+}
+
+/* Are candidates a and b equivalent on these recordings: do they explain the same part of the
+ * residual, to within tol of its size? Then no fit tells them apart, and they must never be
+ * fitted together (their sum is singular). */
+static int equivalent(const double *pa, const double *pb, size_t n, double tol)
+{
+    double d = 0, a = 0, b = 0;
+    for (size_t i = 0; i < n; i++) {
+        d += (pa[i] - pb[i]) * (pa[i] - pb[i]);
+        a += pa[i] * pa[i];
+        b += pb[i] * pb[i];
+    }
+    return a > 0 && b > 0 && d <= tol * tol * fmax(a, b);
 }
 
 /* ---------------------------------------------------------------- the loop */
@@ -568,36 +836,96 @@ int cal_space_for(const mdl_cal *cal, const int *effs, int neff, cal_space *s)
     return s->np;
 }
 
-/* A fit is physical when no parameter's 95 % interval lies wholly outside its allowed range
- * (the effect type's [min, max]; an efficiency in (0, 1]). An effect that only helps with a
- * negative friction or a gain of 3 is no explanation: it is dropped, not reported. */
-static int fit_in_range(const cal_space *s, const cal_fitres *f)
+/* A fit explains a missing effect only when no sensor parameter sits at its plausibility bound
+ * (a gain of 0.9 or 1.1, an offset of 5 sd): there it stands in for something else. */
+static int sensor_at_bound(const cal_space *s, const cal_fitres *f)
 {
-    const drive_effect_type *const *ty = drive_effect_types();
     for (int j = 0; j < s->np; j++) {
-        double lo = f->x[j] - 1.96 * f->se[j], hi = f->x[j] + 1.96 * f->se[j], mn, mx;
-        if (s->sp[j].eff < 0) {
-            if (s->sp[j].key != 0) continue; /* resistances: only > 0, checked in the fit */
-            mn = 0.01, mx = 1;
-        } else {
-            mn = ty[s->sp[j].eff]->params[s->sp[j].key].min;
-            mx = ty[s->sp[j].eff]->params[s->sp[j].key].max;
-        }
-        if (!isfinite(f->x[j]) || hi < mn || lo > mx) return 0;
+        const cal_pspec *q = &s->sp[j];
+        if (q->eff < 0 || q->kind != CAL_T_LOGISTIC || !(q->prior_sd > 0)) continue;
+        double m = 0.02 * (q->hi - q->lo);
+        if (f->x[j] < q->lo + m || f->x[j] > q->hi - m) return 1;
     }
-    return 1;
+    return 0;
 }
 
 /* Start vector for a space: the current fit's values for the effects already in, the sheet's
  * values for the declared parameters (the refitted baseline has bent them to absorb the very
- * effect being tried, a poor start), nulls for the new effect. */
-static void start_from(const cal_space *s, double *x, const cal_space *prev, const double *xp)
+ * effect being tried, a poor start), xnew (the linearised size, times `mult`) for the new. */
+static void start_from(const cal_space *s, double *x, const cal_space *prev, const double *xp, const double *xnew,
+                       double mult)
 {
+    int knew = 0;
     for (int j = 0; j < s->np; j++) {
-        x[j] = s->sp[j].null;
-        if (s->sp[j].eff < 0) continue;
+        const cal_pspec *q = &s->sp[j];
+        x[j] = q->null;
+        if (q->eff < 0) continue;
+        int found = 0;
         for (int k = 0; prev && k < prev->np; k++)
-            if (!strcmp(prev->sp[k].name, s->sp[j].name)) x[j] = xp[k];
+            if (!strcmp(prev->sp[k].name, q->name)) x[j] = xp[k], found = 1;
+        if (found) continue;
+        double v = xnew ? q->null + mult * (xnew[knew] - q->null) : q->null + q->scale;
+        if (q->kind == CAL_T_SOFTPLUS && v <= q->lo) v = q->lo + 0.1 * q->scale;
+        if (q->kind == CAL_T_LOGISTIC) v = fmin(fmax(v, q->lo + 0.01 * (q->hi - q->lo)), q->hi - 0.01 * (q->hi - q->lo));
+        x[j] = v;
+        knew++;
+    }
+}
+
+/* Several starts (the linearised size, half and twice it, the effect's typical size): the
+ * converged fit with the lowest chi^2. Later starts run only when the first did not converge. */
+static int fit_multistart(mdl_cal *cal, const cal_space *s, const cal_space *cur, const cal_fitres *curfit,
+                          const double *xlin, cal_fitres *best)
+{
+    static const double mult[3] = {1, 0.5, 2};
+    best->converged = 0;
+    for (int a = 0; a < 4; a++) {
+        double xs[MDL_CAL_MAX_PAR];
+        start_from(s, xs, cur, curfit->x, a < 3 ? xlin : NULL, a < 3 ? mult[a] : 1);
+        cal_fitres f;
+        int rc = cal_fit(cal, s, xs, &f);
+        if (rc) return rc;
+        if (f.converged && (!best->converged || f.chi2 < best->chi2)) *best = f;
+        /* done when converged no worse than the model without the effect (which the larger
+         * model holds: the effect at its null), else a local minimum: try the next start */
+        if (best->converged && best->chi2 <= curfit->chi2 * (1 + 1e-9)) break;
+    }
+    return MDL_OK;
+}
+
+/* Fraction of the structured excess chi^2_data - N of `cur` that `next` removes. A missing
+ * effect removes most of it; a candidate that only trims the small structural differences every
+ * real rig has from its sheet (chi^2 a few per cent above N, not noise, so BIC alone rewards
+ * any extra parameter when N is 10^5) removes little. */
+static double excess_removed(const cal_fitres *cur, const cal_fitres *next)
+{
+    double ex = cur->chi2_data - (double)cur->N;
+    /* an excess within 3 standard deviations of chi^2 (sqrt(2 N)) is noise: the residual is at
+     * the noise and BIC alone decides (1 = the whole excess) */
+    if (ex < 3 * sqrt(2.0 * (double)cur->N)) return 1;
+    return (cur->chi2_data - next->chi2_data) / ex;
+}
+
+static void names_append(char *buf, size_t len, const char *name)
+{
+    if (buf[0]) strncat(buf, ", ", len - strlen(buf) - 1);
+    strncat(buf, name, len - strlen(buf) - 1);
+}
+
+/* Declared values the final fit holds at a bound of their domain (the efficiency at 1, say):
+ * which, and how far past it the data would take them (the free Gauss-Newton step). */
+static void bounds_note(const cal_space *s, const cal_fitres *f, char *buf, size_t len)
+{
+    buf[0] = 0;
+    for (int j = 0; j < s->np; j++) {
+        const cal_pspec *q = &s->sp[j];
+        if (q->kind != CAL_T_LOGISTIC || q->eff >= 0) continue;
+        double m = 1e-3 * (q->hi - q->lo);
+        if (f->x[j] > q->lo + m && f->x[j] < q->hi - m) continue;
+        char one[200];
+        snprintf(one, sizeof one, "%s held at its bound %.4g (the data would take it to %.4g)", q->name,
+                 f->x[j], f->x[j] + f->free_step[j]);
+        names_append(buf, len, one);
     }
 }
 
@@ -605,6 +933,7 @@ int mdl_cal_run(mdl_cal *cal)
 {
     mdl_cal_result *R = &cal->res;
     memset(R, 0, sizeof *R);
+    memset(cal->decl_held, 0, sizeof cal->decl_held);
     int nfit = 0;
     for (int i = 0; i < cal->nrec; i++) nfit += cal->r[i].fit;
     if (!nfit) return MDL_FAIL(cal->ctx, MDL_E_INPUT, "calibrate: no recording to fit");
@@ -617,61 +946,134 @@ int mdl_cal_run(mdl_cal *cal)
         if (replay(cal, i, &s0, x0, cal->r[i].before, cal->r[i].st))
             return MDL_FAIL(cal->ctx, MDL_E_NOCONV, "%s: replay of the declared model went non-finite",
                             mdl_recording_get_path(cal->r[i].rec));
+    /* identifiability of the declared parameters: one that moves the residual by less than one
+     * noise unit in all (root sum of squares) when changed by its prior's sd is not determined
+     * by these recordings (the iron-loss resistance on a speed-only recording, the inertia on
+     * steady readings): it is held at the sheet's value, not refitted. The test runs with
+     * every candidate loss on at its typical size: the slip, and so the rotor resistance, only
+     * shows under a load, and an empty rig's only load is the loss being looked for. */
+    {
+        size_t nd = n_data(cal);
+        double *f0 = malloc(nd * sizeof *f0), *f1 = malloc(nd * sizeof *f1);
+        if (!f0 || !f1) {
+            free(f0), free(f1);
+            return MDL_FAIL(cal->ctx, MDL_E_NOMEM, "calibrate: out of memory");
+        }
+        const drive_effect_type *const *tyr = drive_effect_types();
+        int all[CAL_MAX_EFF], na = 0;
+        for (int e = 0; tyr[e] && e < CAL_MAX_EFF; e++)
+            if (tyr[e]->eval) all[na++] = e; /* physical effects (sensors load nothing) */
+        cal_space sref;
+        space_build(cal, &sref, all, na);
+        double xr[MDL_CAL_MAX_PAR];
+        for (int j = 0; j < sref.np; j++) xr[j] = sref.sp[j].eff < 0 ? sref.sp[j].null : sref.sp[j].null + sref.sp[j].scale;
+        int ok = !resid_x(cal, &sref, xr, f0, 0);
+        for (int j = 0; ok && j < sref.np; j++) {
+            if (sref.sp[j].eff >= 0) continue;
+            double xx[MDL_CAL_MAX_PAR];
+            memcpy(xx, xr, sizeof xx);
+            xx[j] = sref.sp[j].null + sref.sp[j].prior_sd;
+            if (resid_x(cal, &sref, xx, f1, 0)) continue;
+            double ss = 0;
+            for (size_t i = 0; i < nd; i++) ss += (f1[i] - f0[i]) * (f1[i] - f0[i]);
+            if (sqrt(ss) < 1) {
+                cal->decl_held[sref.sp[j].key] = 1;
+                if (cal->o.verbose) fprintf(stderr, "calibrate: %s not determined by these recordings (a 1-sd "
+                                            "change moves the residual by %.2g noise units): held\n",
+                                            sref.sp[j].name, sqrt(ss));
+            }
+        }
+        free(f0), free(f1);
+        space_build(cal, &s0, NULL, 0);
+        for (int j = 0; j < s0.np; j++) x0[j] = s0.sp[j].null;
+    }
     /* the declared model with its own parameters refitted: the baseline every effect must beat */
     cal_fitres base;
     int rc = cal_fit(cal, &s0, x0, &base);
     if (rc) return rc;
+    if (!base.converged)
+        return MDL_FAIL(cal->ctx, MDL_E_NOCONV, "calibrate: the refit of the declared parameters did not "
+                        "converge (%s after %d iterations)", gsl_strerror(base.status), base.niter);
     R->bic_declared = base.bic;
     cal_space cur = s0;
     cal_fitres curfit = base;
     int effs[MDL_CAL_MAX_FOUND], neff = 0;
+    char group_of[MDL_CAL_MAX_FOUND][160] = {{0}};
     const drive_effect_type *const *ty = drive_effect_types();
     int ntypes = 0;
     while (ty[ntypes]) ntypes++;
+    int excluded[CAL_MAX_EFF] = {0}; /* equivalent to an effect already found */
+    char noconv[256] = "";
     int ambiguous = 0;
+    size_t nd = n_data(cal);
+    double *proj = malloc((size_t)CAL_MAX_EFF * nd * sizeof *proj);
+    if (!proj) return MDL_FAIL(cal->ctx, MDL_E_NOMEM, "calibrate: out of memory");
     for (int step = 0; step < cal->o.max_effects && step < MDL_CAL_MAX_FOUND; step++) {
         int cand[CAL_MAX_EFF] = {0}, nc = 0; /* = {0}: GCC -O2 sees no bound on nc */
         for (int e = 0; e < ntypes; e++) {
-            int in = 0;
+            int in = excluded[e];
             for (int j = 0; j < neff; j++) in |= effs[j] == e;
             /* an effect the machine file declares is part of the declared model */
             for (int j = 0; j < cal->r[0].eff.n; j++) in |= cal->r[0].eff.type[j] == ty[e];
             if (!in) cand[nc++] = e;
         }
-        double ex[CAL_MAX_EFF];
-        rc = cal_rank(cal, &cur, curfit.x, cand, nc, ex);
-        if (rc) return rc;
-        /* order candidates by explained fraction */
+        if (!nc) break;
+        double ex[CAL_MAX_EFF], xlin[CAL_MAX_EFF][MDL_CAL_MAX_PAR];
+        rc = cal_rank(cal, &cur, curfit.x, cand, nc, ex, xlin, proj);
+        if (rc) break;
         int ord[CAL_MAX_EFF];
         for (int k = 0; k < nc; k++) ord[k] = k;
         for (int a = 0; a < nc; a++)
             for (int b = a + 1; b < nc; b++)
                 if (ex[ord[b]] > ex[ord[a]]) { int t = ord[a]; ord[a] = ord[b]; ord[b] = t; }
-        double dbic[CAL_MAX_EFF];
-        cal_fitres fits[CAL_MAX_EFF];
-        for (int k = 0; k < nc; k++) dbic[k] = NAN;
-        int best = -1, second = -1;
-        for (int q = 0; q < nc && q < cal->o.n_refit; q++) {
+        /* identifiability: a candidate that explains the same part of the residual as a better-
+         * ranked one is its equivalent on these recordings, reported in its group, not fitted */
+        int leader[CAL_MAX_EFF];
+        char grp[CAL_MAX_EFF][160];
+        for (int q = 0; q < nc; q++) {
             int k = ord[q];
+            leader[k] = k;
+            grp[k][0] = 0;
+            for (int q2 = 0; q2 < q && leader[k] == k; q2++) {
+                int l = ord[q2];
+                if (leader[l] == l && ex[k] > 0.05 && equivalent(proj + (size_t)l * nd, proj + (size_t)k * nd, nd, 0.05))
+                    leader[k] = l, names_append(grp[l], sizeof grp[l], ty[cand[k]]->name);
+            }
+        }
+        double dbic[CAL_MAX_EFF], frac[CAL_MAX_EFF];
+        cal_fitres fits[CAL_MAX_EFF];
+        for (int k = 0; k < nc; k++) dbic[k] = frac[k] = NAN;
+        int best = -1, second = -1, tried = 0;
+        for (int q = 0; q < nc && tried < cal->o.n_refit; q++) {
+            int k = ord[q];
+            if (leader[k] != k) continue;
+            tried++;
             int e2[MDL_CAL_MAX_FOUND + 1];
             memcpy(e2, effs, sizeof(int) * (size_t)neff);
             e2[neff] = cand[k];
             cal_space s;
             space_build(cal, &s, e2, neff + 1);
-            double xs[MDL_CAL_MAX_PAR];
-            start_from(&s, xs, &cur, curfit.x);
             if (cal->o.verbose) fprintf(stderr, "calibrate: step %d: refit with %s (%d parameters)\n",
                                         step + 1, ty[cand[k]]->name, s.np);
-            if (cal_fit(cal, &s, xs, &fits[k])) continue; /* a failed fit is no candidate */
-            if (!fit_in_range(&s, &fits[k])) {
-                if (cal->o.verbose) fprintf(stderr, "calibrate: %s: fitted values out of range, dropped\n",
+            rc = fit_multistart(cal, &s, &cur, &curfit, xlin[k], &fits[k]);
+            if (rc) break;
+            if (!fits[k].converged) {
+                names_append(noconv, sizeof noconv, ty[cand[k]]->name);
+                continue;
+            }
+            if (sensor_at_bound(&s, &fits[k])) {
+                if (cal->o.verbose) fprintf(stderr, "calibrate: %s: a sensor value at its plausibility bound, dropped\n",
                                             ty[cand[k]]->name);
                 continue;
             }
             dbic[k] = curfit.bic - fits[k].bic;
+            frac[k] = excess_removed(&curfit, &fits[k]);
+            if (cal->o.verbose) fprintf(stderr, "calibrate: %s: dBIC %.1f, removes %.0f %% of the excess\n",
+                                        ty[cand[k]]->name, dbic[k], 100 * frac[k]);
             if (best < 0 || dbic[k] > dbic[best]) { second = best; best = k; }
             else if (second < 0 || dbic[k] > dbic[second]) second = k;
         }
+        if (rc) break;
         if (step == 0) {
             R->n_cand = nc;
             for (int q = 0; q < nc; q++) {
@@ -680,9 +1082,17 @@ int mdl_cal_run(mdl_cal *cal)
                 R->cand[q].explained = ex[k];
                 R->cand[q].dbic = dbic[k];
             }
+            for (int q = 0; q < nc; q++) {
+                int k = ord[q];
+                if (!grp[k][0]) continue;
+                char one[200];
+                snprintf(one, sizeof one, "%s = %s", ty[cand[k]]->name, grp[k]);
+                if (R->groups[0]) strncat(R->groups, "; ", sizeof R->groups - strlen(R->groups) - 1);
+                strncat(R->groups, one, sizeof R->groups - strlen(R->groups) - 1);
+            }
         }
-        if (best < 0 || !(dbic[best] > cal->o.dbic_clear)) break;
-        if (second >= 0 && dbic[second] > cal->o.dbic_clear &&
+        if (best < 0 || !(dbic[best] > cal->o.dbic_clear) || !(frac[best] >= cal->o.min_excess_removed)) break;
+        if (second >= 0 && dbic[second] > cal->o.dbic_clear && frac[second] >= cal->o.min_excess_removed &&
             dbic[best] - dbic[second] < cal->o.dbic_confounded && !ambiguous) {
             ambiguous = 1;
             snprintf(R->ambiguous[0], sizeof R->ambiguous[0], "%s", ty[cand[best]]->name);
@@ -698,15 +1108,20 @@ int mdl_cal_run(mdl_cal *cal)
             cal_discriminate(cal, &sa, fits[best].x, &sb, fits[second].x, R->discriminator,
                              sizeof R->discriminator);
         }
+        snprintf(group_of[neff], sizeof group_of[neff], "%s", grp[best]);
+        for (int k = 0; k < nc; k++)
+            if (leader[k] == best) excluded[cand[k]] = 1;
         effs[neff++] = cand[best];
         space_build(cal, &cur, effs, neff);
         curfit = fits[best];
     }
+    free(proj);
+    if (rc) return rc;
     /* order found effects by size: chi2 increase when each is switched back to null */
     R->n_found = neff;
     double fbase[MDL_CAL_MAX_PAR];
     memcpy(fbase, curfit.x, sizeof fbase);
-    size_t nr = n_resid(cal, 1);
+    size_t nr = n_resid(cal, &cur);
     double *f = malloc(nr * sizeof *f);
     if (!f) return MDL_FAIL(cal->ctx, MDL_E_NOMEM, "calibrate: out of memory");
     double size[MDL_CAL_MAX_FOUND];
@@ -728,6 +1143,7 @@ int mdl_cal_run(mdl_cal *cal)
             if (size[ord[b]] > size[ord[a]]) { int t = ord[a]; ord[a] = ord[b]; ord[b] = t; }
     for (int j = 0; j < neff; j++) {
         snprintf(R->found[j], sizeof R->found[j], "%s", ty[effs[ord[j]]]->name);
+        snprintf(R->found_group[j], sizeof R->found_group[j], "%s", group_of[ord[j]]);
         R->found_size[j] = size[ord[j]];
     }
     R->bic_final = curfit.bic;
@@ -742,6 +1158,7 @@ int mdl_cal_run(mdl_cal *cal)
         p->ci_hi = p->value + 1.96 * p->std_err;
         for (int k = 0; k < cur.np; k++) R->corr[j][k] = curfit.corr[j][k];
     }
+    bounds_note(&cur, &curfit, R->bounds_note, sizeof R->bounds_note);
     cal->final = cur;
     memcpy(cal->xfinal, curfit.x, sizeof cal->xfinal);
     for (int i = 0; i < cal->nrec; i++)
@@ -749,8 +1166,11 @@ int mdl_cal_run(mdl_cal *cal)
             return MDL_FAIL(cal->ctx, MDL_E_NOCONV, "%s: replay of the final model went non-finite",
                             mdl_recording_get_path(cal->r[i].rec));
     fill_channels(cal, 0);
-    /* verdict */
-    int structured = 0;
+    /* verdict: the residual left is structured when it is not white and clearly above the
+     * noise, or when a named form (a rotation order, a dependence on speed, tension or
+     * acceleration) explains a sizeable part of it */
+    double form_sigma = cal_residual_forms(cal, R->residual_form, sizeof R->residual_form);
+    int structured = form_sigma >= cal->o.form_unresolved;
     R->white_after = 1;
     for (int c = 0; c < R->n_chan; c++) {
         const mdl_cal_channel *ch = &R->chan[c];
@@ -762,14 +1182,21 @@ int mdl_cal_run(mdl_cal *cal)
     char list[200] = "";
     for (int j = 0; j < neff; j++) {
         strncat(list, R->found[j], sizeof list - strlen(list) - 3);
-        if (j + 1 < neff) strcat(list, ", ");
+        if (R->found_group[j][0]) {
+            strncat(list, " (= ", sizeof list - strlen(list) - 1);
+            strncat(list, R->found_group[j], sizeof list - strlen(list) - 1);
+            strncat(list, " on these recordings)", sizeof list - strlen(list) - 1);
+        }
+        if (j + 1 < neff) strncat(list, ", ", sizeof list - strlen(list) - 1);
     }
     if (structured) {
+        char why[200] = "";
+        if (!neff && noconv[0]) snprintf(why, sizeof why, "; the fits of %s did not converge", noconv);
+        else if (!neff) snprintf(why, sizeof why, "; no library effect explains it");
         R->verdict = MDL_CAL_UNRESOLVED;
-        snprintf(R->message, sizeof R->message,
-                 "unresolved: the residual stays structured%s%s (see the channels' Ljung-Box and "
-                 "the binned residual)", neff ? " after adding " : " and no library effect explains it",
-                 neff ? list : "");
+        snprintf(R->message, sizeof R->message, "unresolved: the residual stays structured%s%s%s: %s",
+                 neff ? " after adding " : "", neff ? list : "", why,
+                 R->residual_form[0] ? R->residual_form : "not white (see the channels' Ljung-Box)");
     } else if (ambiguous) {
         R->verdict = MDL_CAL_AMBIGUOUS;
         snprintf(R->message, sizeof R->message,
@@ -781,8 +1208,9 @@ int mdl_cal_run(mdl_cal *cal)
     } else {
         R->verdict = MDL_CAL_NONE_FOUND;
         snprintf(R->message, sizeof R->message,
-                 "no missing effect found: no candidate beats the declared model by dBIC > %g",
-                 cal->o.dbic_clear);
+                 "no missing effect found: no candidate beats the declared model by dBIC > %g and "
+                 "removes %.0f %% of its residual's excess over the noise",
+                 cal->o.dbic_clear, 100 * cal->o.min_excess_removed);
     }
     int driven = 0;
     for (int i = 0; i < cal->nrec; i++) driven |= cal->r[i].torque_input;

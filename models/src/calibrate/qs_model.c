@@ -26,6 +26,7 @@
 #include "cal_impl.h"
 
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include <drive/motor.h>
@@ -37,7 +38,8 @@
 const char *const cal_channel_names[NCH] = {"motor_power_W",   "motor_current_A", "drum_speed_rpm",
                                             "belt_speed_m_s",  "shaft_torque_Nm", "takeup_position_m"};
 const char *const cal_state_names[NST] = {"motor_speed_rad_s", "tension_sum_N", "head_shaft_torque_N_m",
-                                          "bearing_load_N", "feed_rate_kg_s"};
+                                          "bearing_load_N", "feed_rate_kg_s",
+                                          "head_drum_angle_rad"};
 
 int cal_effect_index(const char *name)
 {
@@ -110,7 +112,7 @@ static void qs_rhs(const cal_qs_model *m, double wm, const qs_in *in, qs_eval *o
     double V = drive_vfd_voltage(P, in->f);
     drive_motor_eval(P, in->f, V, wm, &mp);
     /* direct-feed lift torque on the head shaft (speed floored: no infinite torque at rest) */
-    double T_feed = g * H * in->feed / fmax(wh, 0.5) + m->ripple_N_m * sin(in->theta);
+    double T_feed = g * H * in->feed / fmax(wh, 0.5) + (m->ripple_N_m != 0 ? m->ripple_N_m * sin(in->theta) : 0);
     drive_effect_state es = {wm, wh, wh, r * wh, 0, S_head, S_boot, S_head, S_boot, r * wh};
     drive_effect_out eo;
     /* Rigid train: Jm wm' = Tm - A ; J_out wm'/n = n (A - Lg(A)) - L_h. Solve for A by Newton
@@ -209,11 +211,37 @@ static void sample(const cal_qs_model *m, double wm, const qs_in *in, cal_qs_out
                       M_PI * r * 0.5 * e.S_head) / P->belt_EA_N;
     double y[NCH] = {o.power_meas_W, o.current_meas_A, o.drum_speed_meas_rpm, e.v_belt, e.T_shaft,
                      0.5 * stretch};
-    double st[NST] = {wm, e.S_head + e.S_boot, e.T_shaft, e.S_head, e.feed};
+    double st[NST] = {wm, e.S_head + e.S_boot, e.T_shaft, e.S_head, e.feed, in->theta};
     for (int c = 0; c < NCH; c++)
         if (out->y[c]) out->y[c][i] = y[c];
     for (int k = 0; k < NST; k++)
         if (out->st[k]) out->st[k][i] = st[k];
+}
+
+/* Do the inputs present keep the value of sample k until time t1? */
+static int column_holds(const double *t_s, const double *x, size_t n, size_t k, double t1)
+{
+    if (!x) return 1;
+    for (size_t j = k + 1; j < n; j++) {
+        if (!(x[j] == x[k])) return 0;
+        if (t_s[j] >= t1) return 1;
+    }
+    return 1;
+}
+
+static int inputs_hold(const cal_qs_inputs *in, size_t kf, size_t kq, size_t ka, double t1)
+{
+    return column_holds(in->t_s, in->f_Hz, in->n, kf, t1) && column_holds(in->t_s, in->feed_kg_s, in->n, kq, t1) &&
+           column_holds(in->t_s, in->takeup_N, in->n, ka, t1);
+}
+
+/* Sample i of a held state: the outputs of sample i - 1, the drum angle moved on. */
+static void copy_sample(cal_qs_outputs *out, size_t i, double theta)
+{
+    for (int c = 0; c < NCH; c++)
+        if (out->y[c]) out->y[c][i] = out->y[c][i - 1];
+    for (int k = 0; k < NST; k++)
+        if (out->st[k]) out->st[k][i] = k == ST_ANGLE ? theta : out->st[k][i - 1];
 }
 
 int cal_qs_replay(const cal_qs_model *m, const cal_qs_inputs *in, const double *ts, size_t ns,
@@ -241,10 +269,42 @@ int cal_qs_replay(const cal_qs_model *m, const cal_qs_inputs *in, const double *
     }
     kf = kq = ka = kt = 0;
     double theta = 0, Aprev = u.A0;
+    /* Step size. The motor's mechanical mode (~8 ms on the validation rig) needs dt_s through
+     * a fast frequency ramp and the transient after it; where the converter frequency changes
+     * slowly (<= 10 Hz/s, as on a rig's plateaus and 2 Hz/s ramps) the state follows the input
+     * quasi-statically and dt_slow_s keeps the midpoint rule stable (lambda h ~ 1) and within
+     * the sensor noise. The choice depends on the inputs only, never on the parameters, so the
+     * finite-difference Jacobian of a fit stays smooth. A recorded torque input varies at every
+     * sample: dt_s throughout. */
+    const int coarse_ok = m->dt_slow_s > h && !in->shaft_torque_N_m;
+    /* Steady running: where the inputs hold still until the next sample and the state has
+     * settled (|w'| h below 1e-13 |w|: the midpoint rule's fixed point, reached geometrically
+     * after a change), the state does not move and the step is skipped, and a sample equal in
+     * state and inputs to the one before copies its outputs. The error is that 1e-13, far
+     * below a fit's difference step (1e-4 of a parameter's scale). */
+    const int skip_ok = coarse_ok && m->ripple_N_m == 0;
+    double fast_until = -INFINITY, wdot = INFINITY;
     for (size_t i = 0; i < ns; i++) {
         double ti = ts[i];
+        int held = 0, stepped = 0;
         while (t < ti) {
-            double hh = fmin(h, ti - t);
+            if (skip_ok && fabs(wdot) * m->dt_slow_s <= 1e-13 * fabs(wm) && inputs_hold(in, kf, kq, ka, ti)) {
+                theta += (ti - t) * wm / P->gear_ratio;
+                t = ti;
+                input_at(in->t_s, in->f_Hz, n, &kf, t, 0);
+                input_at(in->t_s, in->feed_kg_s, n, &kq, t, 0);
+                input_at(in->t_s, in->takeup_N, n, &ka, t, Fa0);
+                held = 1;
+                break;
+            }
+            double hstep = h;
+            if (coarse_ok) {
+                if (kf + 1 < n && in->f_Hz && fabs(in->f_Hz[kf + 1] - in->f_Hz[kf]) >
+                                                  10.0 * (in->t_s[kf + 1] - in->t_s[kf]))
+                    fast_until = fmax(fast_until, in->t_s[kf + 1] + 0.3);
+                if (t >= fast_until) hstep = m->dt_slow_s;
+            }
+            double hh = fmin(hstep, ti - t);
             size_t a = kf, b = kq, c = ka, d = kt;
             qs_in u0 = {input_at(in->t_s, in->f_Hz, n, &a, t, 0), input_at(in->t_s, in->feed_kg_s, n, &b, t, 0),
                         input_at(in->t_s, in->takeup_N, n, &c, t, Fa0), 0, NAN,
@@ -264,6 +324,8 @@ int cal_qs_replay(const cal_qs_model *m, const cal_qs_inputs *in, const double *
             qs_rhs(m, wmid, &um, &e);
             theta += hh * wmid / P->gear_ratio;
             wm += hh * e.wm_dot;
+            wdot = e.wm_dot;
+            stepped = 1;
             Aprev = e.A;
             t += hh;
             /* advance the input cursors monotonically */
@@ -277,7 +339,19 @@ int cal_qs_replay(const cal_qs_model *m, const cal_qs_inputs *in, const double *
         qs_in ui = {input_at(in->t_s, in->f_Hz, n, &a, t, 0), input_at(in->t_s, in->feed_kg_s, n, &b, t, 0),
                     input_at(in->t_s, in->takeup_N, n, &c, t, Fa0), theta, Aprev,
                     input_at(in->t_s, in->shaft_torque_N_m, n, &d, t, NAN)};
-        sample(m, wm, &ui, out, i);
+        /* a copy only where the state has not moved since the sample before */
+        if (held && !stepped && i > 0 && ts == in->t_s) copy_sample(out, i, theta);
+        else sample(m, wm, &ui, out, i);
     }
+    /* the readings' response time: y_i = y_{i-1} + (1 - exp(-dt_i / tau)) (x_i - y_{i-1}), the
+     * exact response of a first-order lag to an input held over each interval */
+    if (m->lag_s > 1e-9)
+        for (int c = 0; c < NCH; c++) {
+            if (!out->y[c]) continue;
+            for (size_t i = 1; i < ns; i++) {
+                double a = -expm1(-(ts[i] - ts[i - 1]) / m->lag_s);
+                out->y[c][i] = out->y[c][i - 1] + a * (out->y[c][i] - out->y[c][i - 1]);
+            }
+        }
     return 0;
 }

@@ -105,9 +105,17 @@ int mdl_cal_write_json(const mdl_cal *cal, const char *path)
         jstr(f, R->found[j]);
         fprintf(f, ", \"size_chi2\": ");
         jnum(f, R->found_size[j]);
+        fprintf(f, ", \"equivalent\": ");
+        jstr(f, R->found_group[j]);
         fputc('}', f);
     }
-    fprintf(f, "],\n  \"ambiguous\": ");
+    fprintf(f, "],\n  \"groups\": ");
+    jstr(f, R->groups);
+    fprintf(f, ",\n  \"residual_form\": ");
+    jstr(f, R->residual_form);
+    fprintf(f, ",\n  \"bounds_note\": ");
+    jstr(f, R->bounds_note);
+    fprintf(f, ",\n  \"ambiguous\": ");
     if (R->ambiguous[0][0]) {
         fprintf(f, "{\"candidates\": [");
         jstr(f, R->ambiguous[0]);
@@ -223,6 +231,9 @@ int mdl_cal_write_markdown(const mdl_cal *cal, const char *path, int n_png, cons
     if (!f) return MDL_FAIL(cal->ctx, MDL_E_IO, "%s: cannot write", path);
     fprintf(f, "# elevsim calibrate\n\nMachine: `%s`\n\n", cal->machine_path);
     fprintf(f, "**Verdict: %s** - %s\n\n", verdict_name(R->verdict), R->message);
+    if (R->residual_form[0]) fprintf(f, "What is left: %s.\n\n", R->residual_form);
+    if (R->groups[0]) fprintf(f, "Equivalent on these recordings (not told apart, never fitted together): %s.\n\n", R->groups);
+    if (R->bounds_note[0]) fprintf(f, "At a bound: %s.\n\n", R->bounds_note);
     fprintf(f, "Recordings:\n\n");
     for (int i = 0; i < cal->nrec; i++)
         fprintf(f, "- `%s` (%zu rows)%s\n", mdl_recording_get_path(cal->r[i].rec), cal->r[i].n,
@@ -309,8 +320,7 @@ int mdl_cal_write_machine(const mdl_cal *cal, const char *path)
     }
     const mdl_cal_result *R = &cal->res;
     /* refitted declared values replace the file's (the keys are unique in a machine file) */
-    static const char *const decl_key[] = {"efficiency:", "Rr_ohm:", "Rfe_ohm:"};
-    static const char *const decl_name[] = {"gear_efficiency", "motor_Rr_ohm", "motor_Rfe_ohm"};
+
     char line[1024];
     int in_effects = 0;
     while (fgets(line, sizeof line, in)) {
@@ -326,12 +336,13 @@ int mdl_cal_write_machine(const mdl_cal *cal, const char *path)
         char *k = line;
         while (*k == ' ') k++;
         int done = 0;
-        for (int d = 0; d < 3 && !done; d++) {
-            if (strncmp(k, decl_key[d], strlen(decl_key[d]))) continue;
+        for (int d = 0; d < cal_n_declared() && !done; d++) {
+            const char *key = cal_declared_file_key(d);
+            if (!key || strncmp(k, key, strlen(key))) continue;
             for (int j = 0; j < R->n_par; j++)
-                if (!strcmp(R->par[j].name, decl_name[d])) {
+                if (!strcmp(R->par[j].name, cal_declared_name(d))) {
                     fprintf(f, "%.*s%s %.10g  # refitted by elevsim calibrate (95 %% CI [%.4g, %.4g])\n",
-                            (int)(k - line), line, decl_key[d], R->par[j].value, R->par[j].ci_lo,
+                            (int)(k - line), line, key, R->par[j].value, R->par[j].ci_lo,
                             R->par[j].ci_hi);
                     done = 1;
                 }
