@@ -129,7 +129,7 @@ static int check_params(drive_ctx *tmp, const drive_params *p)
     CHK(vfd_f_max_Hz, p->vfd_f_min_Hz, 1e4);
     CHK(vfd_V_rated_V, 0, 1e5);
     CHK(vfd_f_rated_Hz, 1, 1e4);
-    CHK(vfd_boost_V, 0, p->vfd_V_rated_V);
+    CHK(vfd_boost_V, -0.1 * p->vfd_V_rated_V, p->vfd_V_rated_V);
     CHK(n_nodes, 8, 100000);
     CHK(n_span_points, 2, 10000);
     CHK(rtol, 1e-14, 1e-1);

@@ -26,8 +26,10 @@
 double drive_vfd_voltage(const drive_params *p, double f_Hz)
 {
     if (f_Hz <= 0) return 0.0;
+    /* a negative boost is an output below the V/f line at low frequency (an inverter's
+     * dead-time drop); the voltage never goes below 0 */
     double V = p->vfd_boost_V + (p->vfd_V_rated_V - p->vfd_boost_V) * f_Hz / p->vfd_f_rated_Hz;
-    return f_Hz >= p->vfd_f_rated_Hz ? p->vfd_V_rated_V : V;
+    return f_Hz >= p->vfd_f_rated_Hz ? p->vfd_V_rated_V : fmax(V, 0.0);
 }
 
 int drive_motor_eval(const drive_params *p, double f_Hz, double V_line_V, double omega_rad_s,

@@ -58,7 +58,7 @@ static const entry table[] = {
     D("vfd", "f_max_Hz", "vfd_f_max_Hz", vfd_f_max_Hz, 0, 1e4, 1),
     D("vfd", "V_rated_V", "vfd_V_rated_V", vfd_V_rated_V, 0, 1e5, 1),
     D("vfd", "f_rated_Hz", "vfd_f_rated_Hz", vfd_f_rated_Hz, 1, 1e4, 1),
-    D("vfd", "boost_V", "vfd_boost_V", vfd_boost_V, 0, 1e5, 0),
+    D("vfd", "boost_V", "vfd_boost_V", vfd_boost_V, -1e3, 1e5, 0),
     I("numerics", "nodes", "belt_nodes", n_nodes, 8, 100000, 0),
     I("numerics", "span_points", "span_points", n_span_points, 2, 10000, 0),
     D("numerics", "rtol", "rtol", rtol, 1e-14, 0.1, 0),

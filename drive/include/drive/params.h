@@ -101,7 +101,8 @@ typedef struct {
     double vfd_f_min_Hz, vfd_f_max_Hz; /* allowed set-point range (0 also allowed: output off) */
     double vfd_V_rated_V;              /* line voltage at vfd_f_rated_Hz (V/f linear below) */
     double vfd_f_rated_Hz;             /* above this the voltage stays at vfd_V_rated_V */
-    double vfd_boost_V;                /* line voltage added at 0 Hz */
+    double vfd_boost_V;                /* line voltage added at 0 Hz (negative: an output below the
+                                          V/f line, a dead-time drop; >= -0.1 V_rated) */
     /* numerics (defaults from drive_params_default) */
     int n_nodes;                       /* belt nodes on the loop */
     int n_span_points;                 /* interior transverse grid points per free span */
