@@ -249,7 +249,11 @@ static double tension_at(const drive_ctx *ctx, const double *y, double X, double
 static double gear_loss(const drive_ctx *ctx, double A, double wm, double eff_loss)
 {
     const double eps = 1e-4; /* N m: rounds |A| at 0 so the Newton iteration stays smooth */
-    double absA = sqrt(A * A + eps * eps) - eps;
+    /* the mesh loss acts on the torque that passes the mesh, A less the load-independent
+     * losses taken before it (churning, seals: ISO/TR 14179-1 splits the two), so those are
+     * charged once, not once more through the mesh efficiency */
+    double Am = A - eff_loss;
+    double absA = sqrt(Am * Am + eps * eps) - eps;
     return ((1 - ctx->p.gear_efficiency) * absA + eff_loss) * tanh(wm / 0.1);
 }
 

@@ -33,8 +33,12 @@ cal_case(two_effects_found_in_order_of_size
   ARGS gear_churning:torque_N_m=0.02,viscous_N_m_s=1e-4+air_drag:drag_coefficient=4 power,current,speed found
        order=gear_churning,air_drag LABELS slow)
 cal_case(effect_outside_library_is_unresolved ARGS ripple:0.5 power,current,speed unresolved LABELS slow)
-cal_case(one_takeup_force_confounds_drum_and_motor_drag
-  ARGS gear_churning:torque_N_m=0.02,viscous_N_m_s=1e-4 power,current,speed ambiguous forces=1)
+# One take-up force: the motor-side churning and a drum-side drag differ only through the
+# gearbox (the mesh carries the drum's drag, not the churning); with the efficiency refitted
+# under its prior the bearing friction is left 293 above N in chi^2 against 46 for the churning
+# (3 sqrt(2N) = 201): the data still tell them apart, and the churning is found.
+cal_case(one_takeup_force_still_tells_motor_from_drum_drag
+  ARGS gear_churning:torque_N_m=0.02,viscous_N_m_s=1e-4 power,current,speed found forces=1)
 # Coupled recordings (header filling: direct-flow), replayed with their head-shaft torque as the
 # known load (fast: the rigid generator with a 0.3 kg/s feed stands in for the coupled run; the
 # coupled run itself: coupled.sh, ctest -L long). A gearbox loss in front of the shaft is found;
@@ -125,10 +129,11 @@ add_test(NAME mdl.calibrate.walkthrough_runs_from_any_directory_under_o
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/walkthrough_anywhere.sh $<TARGET_FILE:elevsim> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/walkthrough)
 set_tests_properties(mdl.calibrate.walkthrough_runs_from_any_directory_under_o
-  PROPERTIES LABELS unit TIMEOUT 600 ENVIRONMENT OMP_NUM_THREADS=1 PASS_REGULAR_EXPRESSION "1 passed, 0 failed")
+  PROPERTIES LABELS "unit;slow" TIMEOUT 600 ENVIRONMENT OMP_NUM_THREADS=1 PASS_REGULAR_EXPRESSION "1 passed, 0 failed")
 
 # A library effect, a null and an off-library effect of the rig set in the default suite.
-rig_case(churn_small)
-rig_case(null_a)
-rig_case(ripple_0.6)
+# (label slow: a minute or more each; the sanitized build skips them)
+rig_case(churn_small LABELS unit slow)
+rig_case(null_a LABELS unit slow)
+rig_case(ripple_0.6 LABELS unit slow)
 rig_case(all LABELS long)

@@ -292,15 +292,15 @@ static cal_pspec *space_add(cal_space *s, int eff, int key, double null, double 
 }
 
 /* Sensor effects are plausible only as small calibration errors: a gain within a few per cent
- * of 1 (prior sd 0.02, domain [0.9, 1.1]) and an offset within 2 % of the channel's mean
+ * of 1 (prior sd 0.04, domain [0.85, 1.15]) and an offset within 2 % of the channel's mean
  * reading (prior sd; domain +-5 sd). A power meter that reads 16 % low is a broken meter, not
  * the explanation of a missing loss. */
 static void sensor_prior(const mdl_cal *cal, const char *key, cal_pspec *q)
 {
     q->kind = CAL_T_LOGISTIC;
     if (strstr(key, "gain")) {
-        q->prior_sd = 0.02;
-        q->lo = 0.9, q->hi = 1.1;
+        q->prior_sd = 0.04;
+        q->lo = 0.85, q->hi = 1.15;
         q->scale = 0.01;
     } else {
         double sd = 0.02 * channel_mean(cal, sensor_channel(key));
@@ -906,6 +906,11 @@ static double excess_removed(const cal_fitres *cur, const cal_fitres *next)
     return (cur->chi2_data - next->chi2_data) / ex;
 }
 
+static int at_noise(const cal_fitres *f)
+{
+    return f->chi2_data - (double)f->N < 3 * sqrt(2.0 * (double)f->N);
+}
+
 static void names_append(char *buf, size_t len, const char *name)
 {
     if (buf[0]) strncat(buf, ", ", len - strlen(buf) - 1);
@@ -1068,8 +1073,10 @@ int mdl_cal_run(mdl_cal *cal)
             }
             dbic[k] = curfit.bic - fits[k].bic;
             frac[k] = excess_removed(&curfit, &fits[k]);
-            if (cal->o.verbose) fprintf(stderr, "calibrate: %s: dBIC %.1f, removes %.0f %% of the excess\n",
-                                        ty[cand[k]]->name, dbic[k], 100 * frac[k]);
+            if (cal->o.verbose) fprintf(stderr, "calibrate: %s: dBIC %.1f, removes %.0f %% of the excess "
+                                        "(chi2_data - N = %.1f, 3 sqrt(2N) = %.1f)\n", ty[cand[k]]->name, dbic[k],
+                                        100 * frac[k], fits[k].chi2_data - (double)fits[k].N,
+                                        3 * sqrt(2.0 * (double)fits[k].N));
             if (best < 0 || dbic[k] > dbic[best]) { second = best; best = k; }
             else if (second < 0 || dbic[k] > dbic[second]) second = k;
         }
@@ -1092,8 +1099,12 @@ int mdl_cal_run(mdl_cal *cal)
             }
         }
         if (best < 0 || !(dbic[best] > cal->o.dbic_clear) || !(frac[best] >= cal->o.min_excess_removed)) break;
+        /* confounded: the runner-up (of another group) is within dbic_confounded of the winner,
+         * or both bring the residual to the noise (chi^2_data within 3 sqrt(2 N) of N): then
+         * what tells them apart is the declared values' priors, not the data */
+        int both_at_noise = second >= 0 && at_noise(&fits[best]) && at_noise(&fits[second]);
         if (second >= 0 && dbic[second] > cal->o.dbic_clear && frac[second] >= cal->o.min_excess_removed &&
-            dbic[best] - dbic[second] < cal->o.dbic_confounded && !ambiguous) {
+            (dbic[best] - dbic[second] < cal->o.dbic_confounded || both_at_noise) && !ambiguous) {
             ambiguous = 1;
             snprintf(R->ambiguous[0], sizeof R->ambiguous[0], "%s", ty[cand[best]]->name);
             snprintf(R->ambiguous[1], sizeof R->ambiguous[1], "%s", ty[cand[second]]->name);
@@ -1159,6 +1170,30 @@ int mdl_cal_run(mdl_cal *cal)
         for (int k = 0; k < cur.np; k++) R->corr[j][k] = curfit.corr[j][k];
     }
     bounds_note(&cur, &curfit, R->bounds_note, sizeof R->bounds_note);
+    /* a found effect with an equivalent on these recordings: the verdict is "ambiguous", the
+     * two are named, and the equivalent is fitted in its place once, so that the measurement
+     * that would tell them apart can be named */
+    for (int j = 0; j < neff && !ambiguous; j++) {
+        int k = ord[j];
+        if (!group_of[k][0]) continue;
+        char first[40];
+        snprintf(first, sizeof first, "%.*s", (int)strcspn(group_of[k], ","), group_of[k]);
+        int alt = cal_effect_index(first);
+        if (alt < 0) continue;
+        int eb[MDL_CAL_MAX_FOUND];
+        memcpy(eb, effs, sizeof(int) * (size_t)neff);
+        eb[k] = alt;
+        cal_space sb;
+        space_build(cal, &sb, eb, neff);
+        cal_fitres fb;
+        double xs[MDL_CAL_MAX_PAR];
+        start_from(&sb, xs, &cur, curfit.x, NULL, 1);
+        if (cal_fit(cal, &sb, xs, &fb) || !fb.converged) continue;
+        ambiguous = 1;
+        snprintf(R->ambiguous[0], sizeof R->ambiguous[0], "%s", ty[effs[k]]->name);
+        snprintf(R->ambiguous[1], sizeof R->ambiguous[1], "%s", first);
+        cal_discriminate(cal, &cur, curfit.x, &sb, fb.x, R->discriminator, sizeof R->discriminator);
+    }
     cal->final = cur;
     memcpy(cal->xfinal, curfit.x, sizeof cal->xfinal);
     for (int i = 0; i < cal->nrec; i++)

@@ -93,7 +93,11 @@ static void effects(const cal_qs_model *m, const drive_effect_state *es, drive_e
 static double gear_loss(const drive_params *P, double A, double wm, double eff_loss)
 {
     const double eps = 1e-4;
-    double absA = sqrt(A * A + eps * eps) - eps;
+    /* the mesh loss acts on the torque that passes the mesh, A less the load-independent
+     * losses taken before it (churning, seals: ISO/TR 14179-1 splits the two), so those are
+     * charged once, not once more through the mesh efficiency */
+    double Am = A - eff_loss;
+    double absA = sqrt(Am * Am + eps * eps) - eps;
     return ((1 - P->gear_efficiency) * absA + eff_loss) * tanh(wm / 0.1);
 }
 
