@@ -20,7 +20,7 @@ endfunction()
 cal_case(no_hidden_effect_says_none_found ARGS none power,current,speed none)
 cal_case(finds_bearing_friction_ci_holds_truth
   ARGS bearing_friction:friction_coefficient=0.03,viscous_N_m_s=0.005 power,current,speed found)
-cal_case(finds_drum_bending_ci_holds_truth
+cal_case(finds_drum_bending_ci_holds_truth LABELS slow
   ARGS drum_bending:tension_coefficient=0.004,constant_force_N=1 power,current,speed found)
 cal_case(finds_gear_churning_ci_holds_truth
   ARGS gear_churning:torque_N_m=0.02,viscous_N_m_s=1e-4 power,current,speed found)
