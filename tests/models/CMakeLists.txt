@@ -20,3 +20,4 @@ add_test(NAME cmd.dem.restart_resumes_with_the_same_summary
           ${CMAKE_CURRENT_BINARY_DIR}/cmd_dem_restart)
 set_tests_properties(cmd.dem.restart_resumes_with_the_same_summary
   PROPERTIES LABELS unit TIMEOUT 300 ENVIRONMENT OMP_NUM_THREADS=1)
+elevsim_add_test(mdl.cfg.hostile_yaml_refused_fast_with_line_and_cause cfg_limits.c VALGRIND)

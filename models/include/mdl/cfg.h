@@ -20,10 +20,16 @@ typedef struct mdl_node mdl_node; /* a node, borrowed from its mdl_cfg */
 
 typedef enum { MDL_NODE_SCALAR, MDL_NODE_MAP, MDL_NODE_SEQ } mdl_node_kind;
 
-/* Parse the YAML file at path. Syntax errors give MDL_E_INPUT naming file, line, column. */
+/* Parse the YAML file at path. Syntax errors give MDL_E_INPUT naming file, line, column.
+ * The reader is bounded (docs/case-format.md, "Limits of the readers"): at most 16 MB, 200 000
+ * nodes after alias expansion, 64 levels of nesting, one document, no NUL in a string, no
+ * duplicate key; a directory is refused as such. */
 int mdl_cfg_open(mdl_ctx *ctx, const char *path, mdl_cfg **out);
 /* Parse YAML text; `name` stands for the file name in messages. */
 int mdl_cfg_open_string(mdl_ctx *ctx, const char *name, const char *text, mdl_cfg **out);
+/* Parse `len` bytes of YAML (may hold NUL bytes, which are refused with their position). */
+int mdl_cfg_open_mem(mdl_ctx *ctx, const char *name, const void *data, size_t len,
+                     mdl_cfg **out);
 /* Free the document and all its nodes (NULL-safe). */
 void mdl_cfg_close(mdl_cfg **cfg);
 /* Root node (a map, for elevsim files). */
