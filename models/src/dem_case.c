@@ -1046,6 +1046,11 @@ static int read_output(parser *P, mdl_node *root)
         return fail_at(P, mdl_node_child(o, "log_format"), MDL_E_INPUT,
                        "output.log_format: '%s' unknown (known: hdf5, csv)", fmt);
     R->log_csv = !strcmp(fmt, "csv");
+    mdl_node *k;
+    R->snapshot_line = (k = mdl_node_child(o, "snapshot_every_s")) ? mdl_node_line(k) : 0;
+    R->restart_line = (k = mdl_node_child(o, "restart_every_s")) ? mdl_node_line(k) : 0;
+    R->part_loads_line = (k = mdl_node_child(o, "part_loads_every_s")) ? mdl_node_line(k) : 0;
+    R->log_line = (k = mdl_node_child(o, "log_every_s")) ? mdl_node_line(k) : 0;
     if (!*prefix) return fail_at(P, o, MDL_E_INPUT, "output.prefix: must not be empty");
     if (!(P->c->prefix = path_join(P->c->base_dir, prefix)))
         return MDL_FAIL(P->m, MDL_E_NOMEM, "out of memory");
@@ -1114,6 +1119,7 @@ static int open_common(mdl_ctx *m, const char *name, mdl_cfg *cfg, const char *b
     }
     c->name = strdup(name);
     c->base_dir = strdup(base_dir ? base_dir : ".");
+    c->run.case_file = c->name;
     parser P;
     memset(&P, 0, sizeof P);
     P.m = m;
@@ -1177,10 +1183,29 @@ dem_ctx *mdl_dem_case_get_ctx(const mdl_dem_case *c) { return c->dem; }
 const mdl_dem_run *mdl_dem_case_get_run(const mdl_dem_case *c) { return &c->run; }
 const char *mdl_dem_case_get_name(const mdl_dem_case *c) { return c->name; }
 
+int mdl_dem_run_check_intervals(mdl_ctx *m, const mdl_dem_run *R, double dt)
+{
+    const struct {
+        const char *key;
+        double every;
+        int line;
+    } iv[] = {{"snapshot_every_s", R->snapshot_every_s, R->snapshot_line},
+              {"restart_every_s", R->restart_every_s, R->restart_line},
+              {"part_loads_every_s", R->part_loads_every_s, R->part_loads_line},
+              {"log_every_s", R->log_every_s, R->log_line}};
+    for (size_t i = 0; i < sizeof iv / sizeof *iv; i++)
+        if (iv[i].every > 0 && iv[i].every < dt)
+            return MDL_FAIL(m, MDL_E_INPUT, "%s:%d: output.%s = %g s: shorter than the time step "
+                            "dt = %g s (an output is written at most once a step: give 0 for "
+                            "none or at least dt)", R->case_file ? R->case_file : "case",
+                            iv[i].line, iv[i].key, iv[i].every, dt);
+    return MDL_OK;
+}
+
 int mdl_dem_case_init(mdl_ctx *m, mdl_dem_case *c)
 {
     int rc = dem_ctx_init(c->dem);
-    if (!rc) return MDL_OK;
+    if (!rc) return mdl_dem_run_check_intervals(m, &c->run, dem_ctx_get_dt(c->dem));
     const char *msg = dem_ctx_errmsg(c->dem);
     if (rc == DEM_E_UNSTABLE)
         return MDL_FAIL(m, rc, "%s:%d: %s: %s", c->name, c->dt_line, c->dt_key, msg);

@@ -49,3 +49,10 @@ add_test(NAME cmd.run_fill.bad_options_name_option_and_text_exit_2
           ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cmd_options)
 set_tests_properties(cmd.run_fill.bad_options_name_option_and_text_exit_2
   PROPERTIES LABELS unit TIMEOUT 120)
+# settings that would never advance or would run past the request: file:line or option, exit 1,
+# nothing written
+add_test(NAME cmd.dem_run.intervals_below_the_step_and_long_exchanges_refused
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cmd_refusals.sh $<TARGET_FILE:elevsim>
+          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cmd_refusals)
+set_tests_properties(cmd.dem_run.intervals_below_the_step_and_long_exchanges_refused
+  PROPERTIES LABELS unit TIMEOUT 120 ENVIRONMENT OMP_NUM_THREADS=1)

@@ -153,6 +153,39 @@ int cmd_coupled_open(const char *cmd, const cmd_coupled_opts *o, double takeup_N
         cmd_coupled_close(c);
         return 1;
     }
+    /* Refused here, before anything is written: an exchange interval longer than the run would
+     * simulate a whole interval past the requested end, and an output interval below the step
+     * would never advance. */
+    const double dt = dem_ctx_get_dt(c->d), span = c->cs.exchange_every * dt;
+    if (span > c->duration_s * (1 + 1e-12)) {
+        if (o->exchange_every > 0)
+            fprintf(stderr, "%s: --exchange-every %ld: %ld steps of dt = %.4g s are %.4g s, "
+                    "longer than the run's duration %.4g s\n", cmd, o->exchange_every,
+                    o->exchange_every, dt, span, c->duration_s);
+        else
+            fprintf(stderr, "%s: %s: coupling.exchange_every = %d: %d steps of dt = %.4g s are "
+                    "%.4g s, longer than the run's duration %.4g s\n", cmd, o->case_path,
+                    c->cs.exchange_every, c->cs.exchange_every, dt, span, c->duration_s);
+        cmd_coupled_close(c);
+        return 1;
+    }
+    if (mdl_dem_run_check_intervals(c->m, S->run, dt)) {
+        fprintf(stderr, "%s: %s\n", cmd, mdl_ctx_errmsg(c->m));
+        cmd_coupled_close(c);
+        return 1;
+    }
+    const struct {
+        const char *key;
+        double every;
+        int line;
+    } unused[] = {{"restart_every_s", S->run->restart_every_s, S->run->restart_line},
+                  {"part_loads_every_s", S->run->part_loads_every_s, S->run->part_loads_line},
+                  {"log_every_s", S->run->log_every_s, S->run->log_line}};
+    for (size_t i = 0; i < sizeof unused / sizeof *unused; i++)
+        if (unused[i].every > 0)
+            fprintf(stderr, "%s: warning: %s:%d: output.%s is written by `elevsim dem` only; "
+                    "%s does not write it\n", cmd, S->run->case_file, unused[i].line,
+                    unused[i].key, cmd);
     return 0;
 }
 

@@ -14,5 +14,8 @@
 int cmd_progress(double every_s, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 /* Wall-clock seconds since an arbitrary start. */
 double cmd_wall_s(void);
+/* The first time t0 + k every (k integer) after t + eps, for a periodic output last due at t0.
+ * Computed, not stepped: `next += every` stops moving when every is below next's resolution. */
+double cmd_next_due(double t0, double every, double t, double eps);
 
 #endif

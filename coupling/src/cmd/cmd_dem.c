@@ -69,6 +69,7 @@ typedef struct {
     dem_io_partlog *parts;
     dem_io_statelog *state;
     char restart_path[4096];
+    double t0; /* the periodic outputs are due at t0 + k every */
     double next_snap, next_restart, next_parts, next_state;
 } outputs;
 
@@ -96,6 +97,7 @@ static void fmt_eta(double s, char *buf, size_t len)
 static int open_outputs(dem_ctx *d, const mdl_dem_run *R, outputs *o)
 {
     const double t = dem_ctx_get_time(d);
+    o->t0 = t;
     o->next_snap = o->next_restart = o->next_parts = o->next_state = INFINITY;
     if (!R->output_prefix) return 0;
     const char *ext = R->log_csv ? "csv" : "h5";
@@ -132,19 +134,19 @@ static int write_due(dem_ctx *d, const mdl_dem_run *R, outputs *o)
     int rc;
     if (o->snap && t >= o->next_snap - eps) {
         if ((rc = dem_io_snap_write(o->snap))) return rc;
-        while (o->next_snap <= t + eps) o->next_snap += R->snapshot_every_s;
+        o->next_snap = cmd_next_due(o->t0, R->snapshot_every_s, t, eps);
     }
     if (o->parts && t >= o->next_parts - eps) {
         if ((rc = dem_io_partlog_append_parts(o->parts))) return rc;
-        while (o->next_parts <= t + eps) o->next_parts += R->part_loads_every_s;
+        o->next_parts = cmd_next_due(o->t0, R->part_loads_every_s, t, eps);
     }
     if (o->state && t >= o->next_state - eps) {
         if ((rc = dem_io_statelog_append(o->state))) return rc;
-        while (o->next_state <= t + eps) o->next_state += R->log_every_s;
+        o->next_state = cmd_next_due(o->t0, R->log_every_s, t, eps);
     }
     if (o->restart_path[0] && t >= o->next_restart - eps) {
         if ((rc = dem_io_restart_write(d, o->restart_path))) return rc;
-        while (o->next_restart <= t + eps) o->next_restart += R->restart_every_s;
+        o->next_restart = cmd_next_due(o->t0, R->restart_every_s, t, eps);
     }
     return 0;
 }

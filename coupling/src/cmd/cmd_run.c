@@ -469,7 +469,7 @@ int cmd_run(int argc, char **argv)
                 rc = 1;
                 break;
             }
-            while (next_snap <= t + 0.5 * dt) next_snap += snap_every;
+            next_snap = cmd_next_due(0, snap_every, t, 0.5 * dt);
         }
         double t1 = fmin(duration, t + record_every);
         if (cpl_sim_advance_to(sim, t1)) {

@@ -2,6 +2,7 @@
 #include "cmd.h"
 
 #include <stdarg.h>
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 #include <time.h>
@@ -46,6 +47,15 @@ double cmd_wall_s(void)
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+double cmd_next_due(double t0, double every, double t, double eps)
+{
+    const double k = floor((t + eps - t0) / every) + 1;
+    double next = t0 + k * every;
+    if (!(next > t + eps)) next = t0 + (k + 1) * every; /* k rounded down */
+    if (!(next > t + eps)) next = t + eps + every;      /* every below t's resolution */
+    return next;
 }
 
 int cmd_progress(double every_s, const char *fmt, ...)

@@ -39,7 +39,15 @@ typedef struct {
     size_t n_log_particles;
     const int64_t *log_particles; /* particle ids */
     int log_csv;                /* 1: logs as CSV, 0: HDF5 (output.log_format) */
+    const char *case_file;      /* the case file's name, for messages */
+    int snapshot_line, restart_line, part_loads_line, log_line; /* those keys' lines (0: absent) */
 } mdl_dem_run;
+
+/* Refuse an output interval shorter than the time step dt_s: it would be due several times in
+ * one step and, far below dt (1e-300), `next += every` would never move. MDL_E_INPUT with
+ * "case.yaml:LINE: output.snapshot_every_s = 1e-300 s: shorter than the time step ...".
+ * mdl_dem_case_init calls it; a coupled run calls it once its step is known. */
+int mdl_dem_run_check_intervals(mdl_ctx *ctx, const mdl_dem_run *run, double dt_s);
 
 /* Read the case file at `path` and build a dem_ctx from it (not yet initialised). *out owns
  * the ctx and the settings. MDL_E_IO (file cannot be read), MDL_E_INPUT (message in ctx:
