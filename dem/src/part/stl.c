@@ -16,6 +16,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
+#include <sys/stat.h>
 
 #include "part/part_impl.h"
 
@@ -55,11 +57,13 @@ static int push_tri(tri_buf *b, const double v[9], long line)
     return DEM_OK;
 }
 
-/* ASCII tokeniser: whitespace-separated words with line numbers. */
+/* ASCII tokeniser: whitespace-separated words with line numbers. A word points into the file's
+ * text (which ends in a NUL the reader adds), so a number of any length is parsed whole. */
 typedef struct {
     const char *p, *end;
     long line;
-    char tok[128];
+    const char *tok;
+    size_t len;
     long tok_line;
 } lexer;
 
@@ -70,14 +74,49 @@ static int next_tok(lexer *L)
         L->p++;
     }
     if (L->p >= L->end) return 0;
-    size_t k = 0;
+    L->tok = L->p;
     L->tok_line = L->line;
-    while (L->p < L->end && !isspace((unsigned char)*L->p)) {
-        if (k + 1 < sizeof L->tok) L->tok[k++] = *L->p;
-        L->p++;
-    }
-    L->tok[k] = '\0';
+    while (L->p < L->end && !isspace((unsigned char)*L->p)) L->p++;
+    L->len = (size_t)(L->p - L->tok);
     return 1;
+}
+
+static int tok_is(const lexer *L, const char *word)
+{
+    return L->len == strlen(word) && !memcmp(L->tok, word, L->len);
+}
+
+/* Length of the word as printed in messages: a hostile file's word can be megabytes long. */
+static int tok_shown(const lexer *L) { return L->len > 40 ? 40 : (int)L->len; }
+
+/* A decimal number filling the whole word: [+-] digits [. digits] [(e|E) [+-] digits] (or the
+ * mantissa starting with '.'). strtod alone would also take hex floats, "inf" and "nan". */
+static int decimal_word(const char *s, size_t len)
+{
+    const char *p = s, *end = s + len;
+    if (p < end && (*p == '+' || *p == '-')) p++;
+    size_t mant = 0;
+    while (p < end && *p >= '0' && *p <= '9') p++, mant++;
+    if (p < end && *p == '.') {
+        p++;
+        while (p < end && *p >= '0' && *p <= '9') p++, mant++;
+    }
+    if (!mant) return 0;
+    if (p < end && (*p == 'e' || *p == 'E')) {
+        p++;
+        if (p < end && (*p == '+' || *p == '-')) p++;
+        size_t ex = 0;
+        while (p < end && *p >= '0' && *p <= '9') p++, ex++;
+        if (!ex) return 0;
+    }
+    return p == end;
+}
+
+static int non_finite_word(const char *s, size_t len)
+{
+    if (len && (*s == '+' || *s == '-')) s++, len--;
+    return (len == 3 && (!strncasecmp(s, "nan", 3) || !strncasecmp(s, "inf", 3))) ||
+           (len == 8 && !strncasecmp(s, "infinity", 8));
 }
 
 static void skip_line(lexer *L)
@@ -92,24 +131,24 @@ static int parse_ascii(dem_ctx *ctx, const char *path, const char *data, size_t 
     int in_solid = 0;
     while (next_tok(&L)) {
         if (!in_solid) {
-            if (strcmp(L.tok, "solid"))
-                return DEM_FAIL(ctx, DEM_E_INPUT, "%s:%ld: expected 'solid', found '%s'", path,
-                                L.tok_line, L.tok);
+            if (!tok_is(&L, "solid"))
+                return DEM_FAIL(ctx, DEM_E_INPUT, "%s:%ld: expected 'solid', found '%.*s'", path,
+                                L.tok_line, tok_shown(&L), L.tok);
             skip_line(&L); /* the solid's name */
             in_solid = 1;
             continue;
         }
-        if (!strcmp(L.tok, "endsolid")) {
+        if (tok_is(&L, "endsolid")) {
             skip_line(&L);
             in_solid = 0;
             continue;
         }
         const size_t t = b->n;
         const long fline = L.tok_line;
-        if (strcmp(L.tok, "facet"))
+        if (!tok_is(&L, "facet"))
             return DEM_FAIL(ctx, DEM_E_INPUT,
-                            "%s:%ld: triangle %zu: expected 'facet' or 'endsolid', found '%s'",
-                            path, L.tok_line, t, L.tok);
+                            "%s:%ld: triangle %zu: expected 'facet' or 'endsolid', found '%.*s'",
+                            path, L.tok_line, t, tok_shown(&L), L.tok);
         static const char *const seq[] = {"normal", "#", "#", "#", "outer", "loop",
                                           "vertex", "#", "#", "#", "vertex", "#",
                                           "#", "#", "vertex", "#", "#", "#",
@@ -118,23 +157,27 @@ static int parse_ascii(dem_ctx *ctx, const char *path, const char *data, size_t 
         int nv = 0;
         for (size_t k = 0; k < sizeof seq / sizeof seq[0]; k++) {
             /* the file ending, or ending inside a word, is a truncated file */
-            if (!next_tok(&L) || (L.p >= L.end && seq[k][0] != '#' && strcmp(L.tok, seq[k])))
+            if (!next_tok(&L) || (L.p >= L.end && seq[k][0] != '#' && !tok_is(&L, seq[k])))
                 return DEM_FAIL(ctx, DEM_E_INPUT,
                                 "%s:%ld: triangle %zu: file ends inside the facet (truncated)",
                                 path, L.line, t);
             if (seq[k][0] == '#') {
-                char *e;
-                errno = 0;
-                double x = strtod(L.tok, &e);
-                if (e == L.tok || *e != '\0')
+                char *e = NULL;
+                /* the text ends in a NUL and the word in a blank or that NUL: strtod stops
+                 * there at the latest. NaN and inf words are read as such for the mesh check,
+                 * which names them "not finite" with the triangle. */
+                const int ok = decimal_word(L.tok, L.len) || non_finite_word(L.tok, L.len);
+                double x = ok ? strtod(L.tok, &e) : 0;
+                if (!ok || e != L.tok + L.len)
                     return DEM_FAIL(ctx, DEM_E_INPUT,
-                                    "%s:%ld: triangle %zu: '%s' is not a number", path,
-                                    L.tok_line, t, L.tok);
+                                    "%s:%ld: triangle %zu: '%.*s%s' is not a number", path,
+                                    L.tok_line, t, tok_shown(&L), L.tok,
+                                    L.len > 40 ? "..." : "");
                 if (k >= 6) v[nv++] = x * scale; /* the three before are the normal */
-            } else if (strcmp(L.tok, seq[k])) {
+            } else if (!tok_is(&L, seq[k])) {
                 return DEM_FAIL(ctx, DEM_E_INPUT,
-                                "%s:%ld: triangle %zu: expected '%s', found '%s'", path,
-                                L.tok_line, t, seq[k], L.tok);
+                                "%s:%ld: triangle %zu: expected '%s', found '%.*s'", path,
+                                L.tok_line, t, seq[k], tok_shown(&L), L.tok);
             }
         }
         if (push_tri(b, v, fline)) return DEM_FAIL(ctx, DEM_E_NOMEM, "%s: out of memory", path);
@@ -187,6 +230,11 @@ int dem_part_load_stl(dem_ctx *ctx, const char *path, double scale, int material
                         path, material, ctx->nmat);
     FILE *f = fopen(path, "rb");
     if (!f) return DEM_FAIL(ctx, DEM_E_IO, "%s: cannot open: %s", path, strerror(errno));
+    struct stat st;
+    if (fstat(fileno(f), &st) == 0 && S_ISDIR(st.st_mode)) {
+        fclose(f);
+        return DEM_FAIL(ctx, DEM_E_IO, "%s: is a directory, not an STL file", path);
+    }
     size_t cap = 1 << 16, size = 0;
     unsigned char *data = malloc(cap);
     for (;;) {
@@ -194,19 +242,20 @@ int dem_part_load_stl(dem_ctx *ctx, const char *path, double scale, int material
             fclose(f);
             return DEM_FAIL(ctx, DEM_E_NOMEM, "%s: out of memory", path);
         }
-        size += fread(data + size, 1, cap - size, f);
-        if (size < cap) break;
+        size += fread(data + size, 1, cap - 1 - size, f); /* room for the final NUL */
+        if (size < cap - 1) break;
         cap *= 2;
         unsigned char *q = realloc(data, cap);
         if (!q) free(data);
         data = q;
     }
-    int rerr = ferror(f);
+    int rerr = ferror(f) ? errno : 0;
     fclose(f);
     if (rerr) {
         free(data);
-        return DEM_FAIL(ctx, DEM_E_IO, "%s: read error", path);
+        return DEM_FAIL(ctx, DEM_E_IO, "%s: read error: %s", path, strerror(rerr));
     }
+    data[size] = '\0';
     int binary = size >= 84 && 84 + 50 * (size_t)le32(data + 80) == size;
     size_t k = 0;
     while (k < size && isspace(data[k])) k++;

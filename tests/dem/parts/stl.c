@@ -4,7 +4,9 @@
  * 0.5 % through one merged contact (it sits on the diagonal edge of the top face). Broken files
  * give DEM_E_INPUT naming the file and the triangle: truncated binary, truncated ASCII, NaN
  * vertex (ASCII, with its line; binary), an edge shared by three triangles, a flipped
- * triangle, a degenerate triangle; a missing file is DEM_E_IO. */
+ * triangle, a degenerate triangle; a missing file is DEM_E_IO, a directory is named as one.
+ * ASCII numbers are read whole at any length (a 130-zero mantissa) and refused when a word is
+ * not a decimal number (hex, trailing letters after 130 zeros). */
 #include <dem/dem.h>
 #include <dem/part.h>
 
@@ -54,6 +56,23 @@ static void write_ascii(const char *path, const mesh *m, int nan_tri)
         fprintf(f, "    endloop\n  endfacet\n");
     }
     fprintf(f, "endsolid cube\n");
+    fclose(f);
+}
+
+/* The ASCII cube with the x of triangle 0's first vertex (20 mm) written as `word`. */
+static void write_ascii_x0(const char *path, const mesh *m, const char *word)
+{
+    write_ascii(path, m, -1);
+    FILE *f = fopen(path, "rb");
+    char buf[8192];
+    size_t n = fread(buf, 1, sizeof buf - 1, f);
+    fclose(f);
+    buf[n] = '\0';
+    char *v = strstr(buf, "vertex 20 ");
+    f = fopen(path, "wb");
+    fwrite(buf, 1, (size_t)(v - buf) + 7, f);
+    fputs(word, f);
+    fputs(v + 9, f);
     fclose(f);
 }
 
@@ -196,5 +215,28 @@ int main(void)
     expect_broken("degenerate.stl", DEM_E_INPUT, "triangle 9", "degenerate",
                   "degenerate triangle");
     expect_broken("does_not_exist.stl", DEM_E_IO, NULL, "cannot open", "missing file");
+    expect_broken(".", DEM_E_IO, NULL, "is a directory", "a directory");
+
+    /* numbers of any length: 0.(130 zeros)20e132 is 20 exactly; cut at 127 characters it
+     * would read as 0 */
+    char word[400], zeros[131];
+    memset(zeros, '0', 130);
+    zeros[130] = '\0';
+    snprintf(word, sizeof word, "0.%s20e132", zeros);
+    write_ascii_x0("long_number.stl", &m, word);
+    dem_ctx *cl;
+    int pl;
+    EXPECT_CODE(load("long_number.stl", &pl, &cl), DEM_OK, "a 137-character number loads");
+    double xl[12 * 9] = {0};
+    dem_part_get_triangles(cl, pl, xl, 12);
+    EXPECT_TRUE(xl[0] == 20 * 1e-3, "the long number read as exactly 20 mm");
+    dem_ctx_free(&cl);
+    snprintf(word, sizeof word, "0.02%sabc", zeros);
+    write_ascii_x0("long_junk.stl", &m, word);
+    expect_broken("long_junk.stl", DEM_E_INPUT, "long_junk.stl:4: triangle 0", "is not a number",
+                  "letters after 130 zeros");
+    write_ascii_x0("hex.stl", &m, "0x14");
+    expect_broken("hex.stl", DEM_E_INPUT, "hex.stl:4: triangle 0: '0x14' is not a number", NULL,
+                  "hex number");
     return check_summary();
 }
