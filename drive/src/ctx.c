@@ -115,6 +115,10 @@ static int check_params(drive_ctx *tmp, const drive_params *p)
         CHK(takeup_preload_N, 0, 1e9);
     }
     CHK(motor_poles, 2, 64);
+    if (p->motor_poles % 2)
+        return drive_fail(tmp, DRIVE_E_INPUT, "drive_ctx_create",
+                          "parameter motor_poles = %d: must be even (poles come in pairs)",
+                          p->motor_poles);
     CHK(motor_Rs_ohm, 0, 1e6);
     CHK(motor_Rr_ohm, 1e-6, 1e6);
     CHK(motor_Xls_ohm, 0, 1e6);

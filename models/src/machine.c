@@ -325,6 +325,12 @@ int mdl_machine_read(mdl_ctx *ctx, mdl_node *root, drive_params *p)
         if (sec) rc = mdl_node_check_known(ctx, sec, sections[i]);
     }
     if (rc) return rc;
+    /* poles come in pairs: an odd count gives a synchronous speed of no real motor */
+    if (p->motor_poles % 2)
+        return MDL_FAIL(ctx, MDL_E_INPUT, "%s: motor.poles = %d: must be even (poles come in "
+                        "pairs: 2, 4, 6, ...)",
+                        mdl_node_where(mdl_node_child(mo, "poles"), wb, sizeof wb),
+                        p->motor_poles);
     if (p->vfd_f_max_Hz < p->vfd_f_min_Hz)
         return MDL_FAIL(ctx, MDL_E_INPUT, "%s: vfd: f_max_Hz = %g < f_min_Hz = %g",
                         mdl_node_where(mdl_node_child(root, "vfd"), wb, sizeof wb), p->vfd_f_max_Hz,
@@ -355,6 +361,9 @@ int mdl_machine_override(mdl_ctx *ctx, drive_params *p, const char *name, double
         else {
             if (value != floor(value))
                 return MDL_FAIL(ctx, MDL_E_INPUT, "%s: %s = %g: must be an integer", where, name, value);
+            if (!strcmp(name, "motor_poles") && fmod(value, 2) != 0)
+                return MDL_FAIL(ctx, MDL_E_INPUT, "%s: %s = %g: must be even (poles come in "
+                                "pairs)", where, name, value);
             *(int *)((char *)p + e->off) = (int)value;
         }
         return MDL_OK;

@@ -73,6 +73,19 @@ int main(void)
     EXPECT_CODE(drive_ctx_create(&p, &c), DRIVE_E_INPUT, "negative EA refused by drive");
     EXPECT_HAS(drive_ctx_errmsg(c), "belt_EA_N = -1", "drive names the parameter");
     drive_ctx_free(&c);
+    /* an odd pole count (no motor has one), in the file and as an override */
+    variant(src, "bad_poles.yaml", "  poles: 4 ", "  poles: 3 ");
+    EXPECT_CODE(mdl_machine_load(m, "bad_poles.yaml", &p), MDL_E_INPUT, "3 poles refused");
+    EXPECT_HAS(mdl_ctx_errmsg(m), "bad_poles.yaml:37: motor.poles = 3: must be even",
+               "poles: file:line: key = value");
+    EXPECT_CODE(mdl_machine_load(m, path, &p), MDL_OK, "shipped machine loads");
+    EXPECT_CODE(mdl_machine_override(m, &p, "motor_poles", 5, "case.yaml:9"), MDL_E_INPUT,
+                "override 5 poles refused");
+    EXPECT_HAS(mdl_ctx_errmsg(m), "case.yaml:9: motor_poles = 5: must be even", "override msg");
+    p.motor_poles = 3;
+    drive_ctx *dc = NULL;
+    EXPECT_CODE(drive_ctx_create(&p, &dc), DRIVE_E_INPUT, "drive refuses 3 poles");
+    drive_ctx_free(&dc);
     free(src);
     mdl_ctx_free(&m);
     return check_summary();
