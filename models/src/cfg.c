@@ -541,7 +541,7 @@ void mdl_node_know(mdl_node *map, const char *key)
 /* Strict number syntax, checked before strtod (which also takes hex floats, "inf", "nan" and
  * leading blanks): [+-] digits [. digits] [(e|E) [+-] digits], or [+-] . digits [exponent];
  * `integer` allows only [+-] digits. The whole text must match, whatever its length. */
-static int decimal(const char *s, int integer)
+int mdl_text_is_decimal(const char *s, int integer)
 {
     const char *p = s;
     if (*p == '+' || *p == '-') p++;
@@ -577,7 +577,7 @@ int mdl_node_as_double(mdl_ctx *ctx, const mdl_node *n, const char *what, double
     if (n->kind != MDL_NODE_SCALAR)
         return MDL_FAIL(ctx, MDL_E_INPUT, "%s:%d: %s: expected a number, got a %s", n->doc->name,
                         n->line, what, n->kind == MDL_NODE_MAP ? "map" : "list");
-    if (!decimal(n->text, 0)) {
+    if (!mdl_text_is_decimal(n->text, 0)) {
         if (non_finite(n->text))
             return MDL_FAIL(ctx, MDL_E_INPUT, "%s:%d: %s = '%s': must be finite (NaN/inf "
                             "refused)", n->doc->name, n->line, what, n->text);
@@ -641,8 +641,8 @@ int mdl_node_get_int(mdl_ctx *ctx, mdl_node *map, const char *key, long def, int
         return MDL_FAIL(ctx, MDL_E_INPUT, "%s:%d: %s: expected an integer", n->doc->name,
                         n->line, key);
     errno = 0;
-    long v = decimal(n->text, 1) ? strtol(n->text, NULL, 10) : 0;
-    if (!decimal(n->text, 1) || errno == ERANGE)
+    long v = mdl_text_is_decimal(n->text, 1) ? strtol(n->text, NULL, 10) : 0;
+    if (!mdl_text_is_decimal(n->text, 1) || errno == ERANGE)
         return MDL_FAIL(ctx, MDL_E_INPUT, "%s:%d: %s = '%s': not an integer%s", n->doc->name,
                         n->line, key, n->text, errno == ERANGE ? " in range" : "");
     if (v < lo || v > hi)

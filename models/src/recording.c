@@ -10,6 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <mdl/cfg.h>
 #include <mdl/machine.h>
 
 typedef struct {
@@ -47,6 +48,8 @@ struct mdl_recording {
     char names[MDL_REC_MAX_COLS][40];
     size_t nrow;
     double *data[MDL_REC_MAX_COLS];
+    int *row_line; /* file line of each row, for the checks against the machine */
+    int names_line;
 };
 
 const char *const *mdl_recording_col_names(void) { return col_names; }
@@ -93,12 +96,16 @@ static int parse_num(const char *s, double *v, int *missing)
         *v = NAN;
         return 0;
     }
-    char *end;
+    char num[64];
+    size_t n = strlen(s);
+    while (n > 0 && (s[n - 1] == ' ' || s[n - 1] == '\t')) n--;
+    if (n >= sizeof num) return -1; /* no sensor value needs 63 digits */
+    memcpy(num, s, n);
+    num[n] = '\0';
+    if (!mdl_text_is_decimal(num, 0)) return -1; /* strtod would take hex, inf and nan too */
     errno = 0;
-    double x = strtod(s, &end);
-    if (end == s) return -1;
-    while (*end == ' ' || *end == '\t') end++;
-    if (*end || errno == ERANGE || !isfinite(x)) return -1;
+    double x = strtod(num, NULL);
+    if (errno == ERANGE || !isfinite(x)) return -1;
     *v = x;
     return 0;
 }
@@ -114,6 +121,7 @@ static void rec_free(mdl_recording *r)
 {
     if (!r) return;
     for (int c = 0; c < MDL_REC_MAX_COLS; c++) free(r->data[c]);
+    free(r->row_line);
     free(r);
 }
 
@@ -249,7 +257,8 @@ int mdl_recording_open(mdl_ctx *ctx, const char *path, mdl_recording **out)
         goto done;
     }
     {
-        int header_line_no = line, nin = 0, nout = 0;
+        int nin = 0, nout = 0;
+        r->names_line = line;
         char *s = buf, *tok;
         int c = 0;
         for (;;) {
@@ -295,7 +304,6 @@ int mdl_recording_open(mdl_ctx *ctx, const char *path, mdl_recording **out)
                           "(have %d inputs, %d outputs)", path, line, nin, nout);
             goto done;
         }
-        (void)header_line_no;
     }
     /* rows */
     for (;;) {
@@ -312,6 +320,9 @@ int mdl_recording_open(mdl_ctx *ctx, const char *path, mdl_recording **out)
                 if (!d) { rc = MDL_FAIL(ctx, MDL_E_NOMEM, "%s: out of memory", path); goto done; }
                 r->data[c] = d;
             }
+            int *rl = realloc(r->row_line, nc * sizeof *rl);
+            if (!rl) { rc = MDL_FAIL(ctx, MDL_E_NOMEM, "%s: out of memory", path); goto done; }
+            r->row_line = rl;
             rcap = nc;
         }
         int c = 0;
@@ -351,15 +362,75 @@ int mdl_recording_open(mdl_ctx *ctx, const char *path, mdl_recording **out)
                           "samples are empty fields)", path, line, c + 1, r->names[c], c, r->ncol);
             goto done;
         }
-        r->nrow++;
+        r->row_line[r->nrow++] = line;
     }
-    if (r->nrow < 2) rc = MDL_FAIL(ctx, MDL_E_INPUT, "%s:%d: fewer than two rows", path, line);
+    if (r->nrow < 2) {
+        rc = MDL_FAIL(ctx, MDL_E_INPUT, "%s:%d: fewer than two rows", path, line);
+        goto done;
+    }
+    /* A replay steps through the whole span at the model's step: a span of 1e9 s would run
+     * for ever. */
+    {
+        const double t0 = r->data[0][0], t1 = r->data[0][r->nrow - 1];
+        if (t1 - t0 > MDL_REC_MAX_SPAN_S) {
+            rc = MDL_FAIL(ctx, MDL_E_INPUT, "%s:%d:1 (time_s): the recording spans %.9g s (%.9g to "
+                          "%.9g s), more than %g s (24 h)", path, r->row_line[r->nrow - 1],
+                          t1 - t0, t0, t1, (double)MDL_REC_MAX_SPAN_S);
+            goto done;
+        }
+    }
+    /* A column without one sample gives no residual: its statistics would be NaN and read as
+     * a fit. */
+    for (int c = 1; c < r->ncol; c++) {
+        size_t k = 0;
+        while (k < r->nrow && isnan(r->data[c][k])) k++;
+        if (k == r->nrow) {
+            rc = MDL_FAIL(ctx, MDL_E_INPUT, "%s:%d:%d: column '%s' has no samples (every field "
+                          "empty): remove it or give its values", path, r->names_line, c + 1,
+                          r->names[c]);
+            goto done;
+        }
+    }
 done:
     free(buf);
     fclose(f);
     if (rc) rec_free(r);
     else *out = r;
     return rc;
+}
+
+int mdl_recording_check_machine(mdl_ctx *ctx, const mdl_recording *rec)
+{
+    char mpath[4096], where[1100];
+    drive_params p;
+    int rc = mdl_machine_path(ctx, rec->h.machine, mpath, sizeof mpath);
+    if (!rc) rc = mdl_machine_load(ctx, mpath, &p);
+    for (int i = 0; !rc && i < rec->h.n_overrides; i++) {
+        snprintf(where, sizeof where, "%s:%d", rec->path, rec->h.override_line[i]);
+        rc = mdl_machine_override(ctx, &p, rec->h.override_key[i], rec->h.override_value[i],
+                                  where);
+    }
+    if (rc) return rc;
+    /* what the machine can be given: the converter's range and non-negative feed and force */
+    const struct {
+        const char *col, *what;
+        double lo, hi;
+    } lim[] = {{"vfd_frequency_Hz", "the converter's range vfd.f_min_Hz..f_max_Hz", p.vfd_f_min_Hz,
+                p.vfd_f_max_Hz},
+               {"feed_rate_kg_s", "a feed rate >= 0", 0, INFINITY},
+               {"takeup_force_N", "a take-up force >= 0", 0, INFINITY}};
+    for (size_t i = 0; i < sizeof lim / sizeof *lim; i++)
+        for (int c = 1; c < rec->ncol; c++) {
+            if (strcmp(rec->names[c], lim[i].col)) continue;
+            for (size_t k = 0; k < rec->nrow; k++) {
+                const double v = rec->data[c][k];
+                if (!isnan(v) && (v < lim[i].lo || v > lim[i].hi))
+                    return MDL_FAIL(ctx, MDL_E_INPUT, "%s:%d:%d (%s): %.9g outside %s [%g, %g] "
+                                    "of machine %s", rec->path, rec->row_line[k], c + 1,
+                                    lim[i].col, v, lim[i].what, lim[i].lo, lim[i].hi, mpath);
+            }
+        }
+    return MDL_OK;
 }
 
 const mdl_recording_header *mdl_recording_get_header(const mdl_recording *rec) { return &rec->h; }

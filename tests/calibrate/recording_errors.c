@@ -107,6 +107,26 @@ int main(void)
     bad(ctx, "override.csv", "# elevsim-measurement v1\n# machine: validation-elevator\n# gear_efficiency: high\n",
         "time_s,vfd_frequency_Hz,motor_power_W\n0,20,3\n1,20,3\n", "override.csv:3: gear_efficiency = 'high': not a number");
     bad(ctx, "inf.csv", head, "time_s,vfd_frequency_Hz,motor_power_W\n0,20,inf\n1,20,3\n", "inf.csv:7:3 (motor_power_W): bad number 'inf'");
+    /* bounded replays and no silent NaN: the span, an empty column, strict numbers */
+    bad(ctx, "span.csv", head, "time_s,vfd_frequency_Hz,motor_power_W\n0,20,3\n1e9,20,3\n",
+        "span.csv:8:1 (time_s): the recording spans 1e+09 s (0 to 1e+09 s), more than 86400 s");
+    bad(ctx, "empty_col.csv", head, "time_s,vfd_frequency_Hz,motor_power_W\n0,20,\n1,20,\n",
+        "empty_col.csv:6:3: column 'motor_power_W' has no samples");
+    bad(ctx, "hex.csv", head, "time_s,vfd_frequency_Hz,motor_power_W\n0,0x14,3\n1,20,3\n",
+        "hex.csv:7:2 (vfd_frequency_Hz): bad number '0x14'");
+    /* inputs the machine cannot be given (validation elevator: converter 20..100 Hz) */
+    put("vfd.csv", head, "time_s,vfd_frequency_Hz,motor_power_W\n0,20,3\n1,1e6,3\n");
+    mdl_recording *rv = NULL;
+    EXPECT_CODE(mdl_recording_open(ctx, "vfd.csv", &rv), MDL_OK, "vfd.csv reads");
+    if (rv) {
+        EXPECT_CODE(mdl_recording_check_machine(ctx, rv), MDL_E_INPUT, "1 MHz refused");
+        EXPECT_HAS(mdl_ctx_errmsg(ctx), "vfd.csv:8:2 (vfd_frequency_Hz): 1000000 outside the "
+                   "converter's range vfd.f_min_Hz..f_max_Hz [20, 100]", "vfd range message");
+    }
+    mdl_recording_close(&rv);
+    EXPECT_CODE(mdl_recording_open(ctx, "good.csv", &rv), MDL_OK, "good.csv reads");
+    EXPECT_CODE(rv ? mdl_recording_check_machine(ctx, rv) : -99, MDL_OK, "good.csv fits");
+    mdl_recording_close(&rv);
     mdl_recording *none = NULL;
     EXPECT_CODE(mdl_recording_open(ctx, "does-not-exist.csv", &none), MDL_E_IO, "missing file is E_IO");
     EXPECT_HAS(mdl_ctx_errmsg(ctx), "does-not-exist.csv", "message names the file");

@@ -70,6 +70,10 @@ int mdl_node_get_bool(mdl_ctx *ctx, mdl_node *map, const char *key, int def, int
 /* A sequence of exactly n numbers, e.g. `position_m: [0, 0, 1.6]`. required: no default. */
 int mdl_node_get_vec(mdl_ctx *ctx, mdl_node *map, const char *key, size_t n, int required,
                      double *out);
+/* 1 when the whole of s is a decimal number: [+-] digits [. digits] [(e|E) [+-] digits] (the
+ * mantissa may start with '.'); integer: [+-] digits only. No hex, inf, nan or blanks: the
+ * syntax every elevsim reader accepts for numbers. */
+int mdl_text_is_decimal(const char *s, int integer);
 /* Parse a scalar node as a finite double (error names file, line, `what`). */
 int mdl_node_as_double(mdl_ctx *ctx, const mdl_node *n, const char *what, double *out);
 

@@ -17,6 +17,8 @@ extern "C" {
 
 #define MDL_REC_MAX_OVERRIDES 32
 #define MDL_REC_MAX_COLS 16
+/* Longest time span of a recording [s]: a replay steps through all of it. */
+#define MDL_REC_MAX_SPAN_S 86400
 
 /* Column kinds: time, inputs (what the rig imposed), outputs (what it measured). */
 typedef enum { MDL_REC_TIME = 0, MDL_REC_INPUT = 1, MDL_REC_OUTPUT = 2 } mdl_rec_kind;
@@ -44,10 +46,16 @@ typedef struct mdl_recording mdl_recording;
  * known header keys (machine required; overrides must be flat parameter names known to
  * mdl_machine_override and numeric), known column names with the right unit, time_s present,
  * at least one input and one output, the same field count on every row, numbers that parse
- * completely and are finite, time never missing and strictly increasing, at least two rows.
+ * completely and are finite, time never missing and strictly increasing, at least two rows,
+ * a span of at most MDL_REC_MAX_SPAN_S, at least one sample in every column.
  * MDL_OK; MDL_E_IO (file cannot be read); MDL_E_INPUT with "file:line:column: ..." (column is
  * the 1-based field number, with its name); MDL_E_NOMEM. On failure *out is NULL. */
 int mdl_recording_open(mdl_ctx *ctx, const char *path, mdl_recording **out);
+/* Check the inputs against the machine the header names (with the header's overrides applied):
+ * vfd_frequency_Hz within the converter's [vfd.f_min_Hz, f_max_Hz], feed rate and take-up
+ * force >= 0. MDL_E_INPUT with "file:line:column (name): value outside ..." for the first
+ * sample outside; the machine's own errors as mdl_machine_load gives them. */
+int mdl_recording_check_machine(mdl_ctx *ctx, const mdl_recording *rec);
 /* Free a recording (NULL-safe); sets *rec = NULL. */
 void mdl_recording_close(mdl_recording **rec);
 
