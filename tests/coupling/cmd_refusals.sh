@@ -1,7 +1,8 @@
 #!/bin/sh
-# elevsim dem / run refuse settings that would never advance or would run past the request:
-# each case below exits with status 1, prints a message naming the file and line (or the
-# option) and the cause, and writes nothing.
+# elevsim dem / run refuse settings that would never advance or would run past the request,
+# and restart files that cannot be read or written: each case below exits with status 1,
+# prints a message naming the file and line (or the option) and the cause, prints no summary
+# and writes nothing. A case file whose name needs JSON escaping gives a valid summary.
 # Usage: cmd_refusals.sh <elevsim> <source dir> <work dir>
 E=$1
 EX=$2/examples
@@ -20,6 +21,9 @@ expect() {
         fail=1
     else
         echo "ok: $*: $(head -1 "$W/stderr")"
+    fi
+    if [ -e "$W/out" ] && [ -n "$NO_OUT_DIR" ]; then
+        echo "FAIL: $*: made $W/out"; fail=1
     fi
     rm -rf "$W/out"
 }
@@ -45,4 +49,28 @@ expect "$W/case/validation-default.dem.yaml:$line: output.snapshot_every_s = 1e-
 expect "elevsim run: --exchange-every 2000: 2000 steps of dt = " \
     "$E" run "$EX/validation-default.yaml" --exchange-every 2000 --duration 0.01 --no-plots \
     --quiet --out "$W/out/run"
+# elevsim dem with a restart file that cannot be read: no output directory made
+dem_case snapshot_every_s 0.025
+NO_OUT_DIR=1
+expect "elevsim dem: --restart $W/none.h5:" "$E" dem "$W/case/box.yaml" --steps 10 --restart "$W/none.h5"
+NO_OUT_DIR=
+# restart files: missing, not HDF5, an unwritable --save-restart
+echo "not HDF5" > "$W/junk.h5"
+for opt in "--restart $W/none.h5|none.h5: cannot be opened" "--restart $W/junk.h5|junk.h5: not an HDF5 file" \
+           "--save-restart $W/no-dir/r.h5|no-dir/r.h5"; do
+    expect "${opt#*|}" "$E" run "$EX/validation-default.yaml" --duration 0.003 --no-plots --quiet \
+        --out "$W/out/run" ${opt%%|*}
+done
+# a case named c"q.yaml: the summary's "case" string is escaped; no temporary left behind
+cp "$EX/validation-default.yaml" "$W/case/c\"q.yaml"
+cp "$EX/validation-default.dem.yaml" "$W/case/"
+mkdir -p "$W/q"
+if "$E" run "$W/case/c\"q.yaml" --duration 0.003 --no-plots --quiet --out "$W/q/r" > "$W/stdout" \
+        2> "$W/stderr" && grep -qF '"case": "c\"q"' "$W/q/r_summary.json" &&
+    ! ls "$W/q" | grep -q '\.tmp$' && [ -s "$W/q/r_series.csv" ]; then
+    echo "ok: case c\"q.yaml: $(grep '"case"' "$W/q/r_summary.json")"
+else
+    echo "FAIL: case c\"q.yaml:"; head -3 "$W/stderr"; grep '"case"' "$W/q/r_summary.json"; ls "$W/q"
+    fail=1
+fi
 exit $fail

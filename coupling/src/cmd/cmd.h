@@ -5,6 +5,10 @@
 #ifndef ELEVSIM_CMD_H
 #define ELEVSIM_CMD_H
 
+#include <stddef.h>
+
+#include <dem/ctx.h>
+
 #define ELEVSIM_CMD(name, summary) int cmd_##name(int argc, char **argv);
 #include "cmd_list.h"
 #undef ELEVSIM_CMD
@@ -14,6 +18,15 @@
 int cmd_progress(double every_s, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 /* Wall-clock seconds since an arbitrary start. */
 double cmd_wall_s(void);
+/* `s` as the inside of a JSON string (quote, backslash and control characters escaped) in buf;
+ * cut short at a character boundary when buf is too small. Returns buf. */
+const char *cmd_json_escape(const char *s, char *buf, size_t len);
+/* Write `len` bytes of `data` to `path` atomically (`<path>.tmp`, fsync, rename: a reader or a
+ * crash sees the old file or the new one, never half of one). json: bare inf and nan numbers
+ * (outside strings) are written as null, so the file stays JSON. 0, or -1 with a message on
+ * stderr naming `cmd` and the path. */
+int cmd_write_atomic(const char *cmd, dem_ctx *d, const char *path, const char *data, size_t len,
+                     int json);
 /* The first time t0 + k every (k integer) after t + eps, for a periodic output last due at t0.
  * Computed, not stepped: `next += every` stops moving when every is below next's resolution. */
 double cmd_next_due(double t0, double every, double t, double eps);

@@ -201,11 +201,6 @@ int cmd_dem(int argc, char **argv)
     mdl_dem_run run = *mdl_dem_case_get_run(c);
     const mdl_dem_run *R = &run;
     if (prefix) run.output_prefix = prefix;
-    if (run.output_prefix && mkdir_for(run.output_prefix)) {
-        fprintf(stderr, "elevsim dem: cannot create the directory of output prefix %s: %s\n",
-                run.output_prefix, strerror(errno));
-        goto done;
-    }
     if (threads > 0 && dem_ctx_set_threads(d, (int)threads)) {
         fprintf(stderr, "elevsim dem: --threads: %s\n", dem_ctx_errmsg(d));
         goto done;
@@ -216,6 +211,13 @@ int cmd_dem(int argc, char **argv)
     }
     if (restart && (rc = dem_io_restart_read(d, restart))) {
         fprintf(stderr, "elevsim dem: --restart %s: %s\n", restart, dem_ctx_errmsg(d));
+        goto done;
+    }
+    /* the output directory only once the case, its start and the restart are accepted: a
+     * refusal leaves nothing behind */
+    if (run.output_prefix && mkdir_for(run.output_prefix)) {
+        fprintf(stderr, "elevsim dem: cannot create the directory of output prefix %s: %s\n",
+                run.output_prefix, strerror(errno));
         goto done;
     }
     for (int i = 0; i < dem_insert_count(d); i++) {
@@ -317,6 +319,13 @@ int cmd_dem(int argc, char **argv)
     printf("contacts       %ld\n", dem_ctx_get_contacts(d));
     printf("energy_J       kinetic %.6g, rotational %.6g, potential %.6g, dissipated %.6g\n",
            e.kinetic_J, e.rotational_J, e.potential_J, e.dissipated_J);
+    /* the output directory only once the case, its start and the restart are accepted: a
+     * refusal leaves nothing behind */
+    if (run.output_prefix && mkdir_for(run.output_prefix)) {
+        fprintf(stderr, "elevsim dem: cannot create the directory of output prefix %s: %s\n",
+                run.output_prefix, strerror(errno));
+        goto done;
+    }
     for (int i = 0; i < dem_insert_count(d); i++) {
         dem_insert_stats st;
         dem_insert_get_stats(d, i, &st);

@@ -421,7 +421,7 @@ int cmd_run(int argc, char **argv)
     dem_io_snap *snap = NULL;
     cpl_geom_out *geo = NULL;
     const double snap_every = S->run->snapshot_every_s;
-    if (snap_every > 0 && (dem_io_snap_open(d, prefix, &snap) ||
+    if (!rc && snap_every > 0 && (dem_io_snap_open(d, prefix, &snap) ||
                            cpl_geom_open(sim, prefix, 160, &geo))) {
         fprintf(stderr, "elevsim run: output %s: %s\n", prefix, dem_ctx_errmsg(d));
         rc = 1;
@@ -534,6 +534,14 @@ int cmd_run(int argc, char **argv)
     }
     if (!quiet) fprintf(stderr, "\n");
     if (!rc && snap && (dem_io_snap_write(snap) || cpl_geom_write(geo))) rc = 1;
+    if (!rc && ser.n == 0) {
+        fprintf(stderr, "elevsim run: %s: nothing simulated (t = %.6g s, duration %.6g s)\n",
+                S->name, t, duration);
+        rc = 1;
+    }
+    /* A failed run prints and writes no summary: its numbers would describe a run that did
+     * not happen (and hold inf where nothing was recorded). */
+    if (rc) goto out;
     const double wall = cmd_wall_s() - wall0;
 
     /* summary */
@@ -669,9 +677,11 @@ int cmd_run(int argc, char **argv)
     printf("   CPU time of the whole loop %.2f s (measured; the split above is estimated from "
            "sampled intervals)%s\n", tm.total_cpu_s,
            tm.dem_settle_cpu_s > 0 ? "; settling not included" : "");
-    char path[2200];
+    char path[2200], name_js[2048];
     snprintf(path, sizeof path, "%s_summary.json", prefix);
-    FILE *js = fopen(path, "w");
+    char *jbuf = NULL;
+    size_t jlen = 0;
+    FILE *js = open_memstream(&jbuf, &jlen);
     if (js) {
         fprintf(js, "{\n  \"case\": \"%s\",\n  \"simulated_s\": %.9g,\n  \"wall_s\": %.6g,\n"
                 "  \"simulated_s_per_wall_hour\": %.6g,\n  \"G_scale\": %g,\n"
@@ -692,7 +702,8 @@ int cmd_run(int argc, char **argv)
                 "  \"bed_kg\": %.6g,\n  \"bed_surface_z_m\": %.6g,\n  \"dig_depth_m\": %.6g,\n"
                 "  \"bed_swept_kg\": %.6g,\n"
                 "  \"filling_factor\": [",
-                S->name, t, wall, hours > 0 ? t / hours : 0, S->G_scale, cs.exchange_every, dt,
+                cmd_json_escape(S->name, name_js, sizeof name_js), t, wall,
+                hours > 0 ? t / hours : 0, S->G_scale, cs.exchange_every, dt,
                 dem_particle_count(d), lost, lost_kg, tk.spilled_kg, Pmean, Ppk, Tmean, Tpk, Tm,
                 Tmin, Tmax, umin, umax, smin, wmax, wfmax, S->feed_height_m, vmean, Qh, kphi,
                 Ffill, Fboot, mb, v1, F411, tkp, o.restart_in ? -1.0 : o.settle_s, bed_kg,
@@ -753,14 +764,20 @@ int cmd_run(int argc, char **argv)
                 tm.dem_s, tm.drive_s,
                 tm.exchange_s, tm.dem_cpu_s, tm.drive_cpu_s, tm.exchange_cpu_s, tm.total_cpu_s,
                 tm.total_s);
-        fclose(js);
+        if (fclose(js) || cmd_write_atomic("elevsim run", d, path, jbuf, jlen, 1)) rc = 1;
     } else {
-        fprintf(stderr, "elevsim run: %s: cannot write\n", path);
+        fprintf(stderr, "elevsim run: %s: out of memory\n", path);
         rc = 1;
     }
+    free(jbuf);
     snprintf(path, sizeof path, "%s_series.csv", prefix);
-    FILE *cv = fopen(path, "w");
-    if (cv) {
+    char *cbuf = NULL;
+    size_t clen = 0;
+    FILE *cv = open_memstream(&cbuf, &clen);
+    if (!cv) {
+        fprintf(stderr, "elevsim run: %s: out of memory\n", path);
+        rc = 1;
+    } else {
         fprintf(cv, "time_s,power_W,head_torque_N_m,material_torque_N_m,tension_tight_N,"
                     "tension_slack_N,takeup_force_N,takeup_travel_m,deflection_feed_m,"
                     "deflection_max_m,belt_speed_m_s,slip_margin,fill_resistance_N,"
@@ -773,8 +790,9 @@ int cmd_run(int argc, char **argv)
                     q->w_max, q->v, q->slip_margin, q->F_fill, q->F_boot, q->D_dem, q->U_el,
                     q->resid);
         }
-        fclose(cv);
+        if (fclose(cv) || cmd_write_atomic("elevsim run", d, path, cbuf, clen, 0)) rc = 1;
     }
+    free(cbuf);
     if (plots && ser.n > 1) {
         snprintf(path, sizeof path, "%s_power.png", prefix);
         plot(path, "electric input power", "P [W]", &ser, offsetof(rec, P), "P", 0, NULL);
@@ -800,6 +818,7 @@ int cmd_run(int argc, char **argv)
     printf("   outputs: %s_summary.json, %s_series.csv%s%s\n", prefix, prefix,
            plots ? ", _power/_torque/_deflection.png" : "",
            snap ? ", particle and geometry snapshots (.xdmf)" : "");
+out:
     free(ser.r);
     free(tk.flag), free(tk.fill_kg), free(tk.fill_k), free(tk.fill_t);
     free(tk.z_prev), free(tk.J_prev);

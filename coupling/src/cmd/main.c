@@ -1,14 +1,18 @@
 /* elevsim: command-line entry point. Dispatches to the subcommands of cmd_list.h. */
 #include "cmd.h"
 
-#include <stdarg.h>
+#include <ctype.h>
+#include <errno.h>
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
 #include <time.h>
 #include <unistd.h>
 
 #include <gsl/gsl_errno.h>
+
+#include <dem/io.h>
 
 typedef struct {
     const char *name, *summary;
@@ -47,6 +51,79 @@ double cmd_wall_s(void)
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+const char *cmd_json_escape(const char *s, char *buf, size_t len)
+{
+    size_t n = 0;
+    for (; s && *s; s++) {
+        const unsigned char c = (unsigned char)*s;
+        char e[8];
+        int k;
+        if (c == '"' || c == '\\') k = snprintf(e, sizeof e, "\\%c", c);
+        else if (c < 0x20) k = snprintf(e, sizeof e, "\\u%04x", c);
+        else e[0] = (char)c, e[1] = '\0', k = 1;
+        if (n + (size_t)k + 1 > len) break;
+        memcpy(buf + n, e, (size_t)k);
+        n += (size_t)k;
+    }
+    /* a cut must not split a UTF-8 sequence */
+    if (s && *s)
+        while (n > 0 && ((unsigned char)buf[n - 1] & 0xC0) == 0x80) n--;
+    if (s && *s && n > 0 && ((unsigned char)buf[n - 1] & 0xC0) == 0xC0) n--;
+    if (len) buf[n] = '\0';
+    return buf;
+}
+
+int cmd_write_atomic(const char *cmd, dem_ctx *d, const char *path, const char *data, size_t len,
+                     int json)
+{
+    char tmp[4200];
+    if ((size_t)snprintf(tmp, sizeof tmp, "%s.tmp", path) >= sizeof tmp) {
+        fprintf(stderr, "%s: %s: path too long\n", cmd, path);
+        return -1;
+    }
+    FILE *f = fopen(tmp, "wb");
+    if (!f) {
+        fprintf(stderr, "%s: %s: cannot write: %s\n", cmd, tmp, strerror(errno));
+        return -1;
+    }
+    int in_str = 0;
+    for (size_t i = 0; i < len;) {
+        const char c = data[i];
+        if (json && !in_str) {
+            /* printf's "inf", "-inf", "nan", "-nan": JSON has no such numbers */
+            size_t j = i + (c == '-');
+            if (j < len && (data[j] == 'i' || data[j] == 'n') &&
+                !(len - j >= 4 && !memcmp(data + j, "null", 4))) {
+                while (j < len && isalpha((unsigned char)data[j])) j++;
+                fputs("null", f);
+                i = j;
+                continue;
+            }
+        }
+        if (json && in_str && c == '\\' && i + 1 < len) { /* an escape: copied whole */
+            fputc(c, f);
+            fputc(data[i + 1], f);
+            i += 2;
+            continue;
+        }
+        if (json && c == '"') in_str = !in_str;
+        fputc(c, f);
+        i++;
+    }
+    int bad = ferror(f);
+    bad |= fclose(f) != 0;
+    if (bad) {
+        fprintf(stderr, "%s: %s: write failed\n", cmd, tmp);
+        remove(tmp);
+        return -1;
+    }
+    if (dem_io_commit(d, tmp, path)) {
+        fprintf(stderr, "%s: %s\n", cmd, dem_ctx_errmsg(d));
+        return -1;
+    }
+    return 0;
 }
 
 double cmd_next_due(double t0, double every, double t, double eps)

@@ -22,6 +22,12 @@
 extern "C" {
 #endif
 
+/* Make a complete temporary file `tmp` the file `path`: fsync `tmp`, rename it over `path`,
+ * fsync the directory. The writers below do this for their files; a caller writing a file of
+ * its own (a summary) uses it the same way. DEM_E_IO names the path and the call; `tmp` is
+ * removed on failure. */
+int dem_io_commit(dem_ctx *ctx, const char *tmp, const char *path);
+
 /* File formats of the logs. */
 enum { DEM_IO_HDF5 = 1, DEM_IO_CSV = 2 };
 

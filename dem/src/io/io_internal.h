@@ -8,6 +8,8 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include <dem/io.h>
+
 #include "dem_impl.h"
 
 typedef int64_t dem_hid;
@@ -26,9 +28,7 @@ void dem_h5_quiet_end(const dem_h5quiet *q);
 
 /* malloc'ed "<path><suffix>", or NULL. */
 char *dem_io_path_with(const char *path, const char *suffix);
-/* fsync `tmp`, rename it over `path`, fsync the directory. DEM_E_IO names the path and call;
- * `tmp` is removed on failure. */
-int dem_io_commit(dem_ctx *ctx, const char *tmp, const char *path);
+/* dem_io_commit: dem/io.h */
 /* Plain copy of src to dst (dst truncated); DEM_E_IO names `shown`. */
 int dem_io_copy(dem_ctx *ctx, const char *src, const char *dst, const char *shown);
 /* Copy `src` to "<path>.tmp" and commit it over `path` (a consistent copy of a file that is
