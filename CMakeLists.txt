@@ -20,6 +20,17 @@ if(ELEVSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# Fuzzing (tests/fuzz/run.sh): clang's libFuzzer; every library built with coverage
+# instrumentation, ASan and UBSan so that the harnesses see the readers' paths and faults.
+option(ELEVSIM_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang only)" OFF)
+if(ELEVSIM_FUZZ)
+  if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "ELEVSIM_FUZZ needs clang: CC=clang cmake ... (apt-get install clang libclang-rt-14-dev)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(ELEVSIM_NATIVE)
   add_compile_options(-march=native)
 endif()

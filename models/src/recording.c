@@ -337,8 +337,9 @@ int mdl_recording_open(mdl_ctx *ctx, const char *path, mdl_recording **out)
             double v;
             int miss;
             if (parse_num(s, &v, &miss)) {
-                rc = MDL_FAIL(ctx, MDL_E_INPUT, "%s:%d:%d (%s): bad number '%s'", path, line, c + 1,
-                              r->names[c], trim(s));
+                const char *txt = trim(s);
+                rc = MDL_FAIL(ctx, MDL_E_INPUT, "%s:%d:%d (%s): bad number '%.40s%s'", path, line,
+                              c + 1, r->names[c], txt, strlen(txt) > 40 ? "..." : "");
                 goto done;
             }
             if (c == 0) {

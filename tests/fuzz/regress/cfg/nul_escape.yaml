@@ -1,0 +1,1 @@
+name: "clo\0ud"
