@@ -252,6 +252,9 @@ static int place(builder *b, mdl_node *n, int line, int col)
         f->key = n->text;
         f->key_line = line;
         n->text = NULL;
+        /* the key lives on as text only: an anchor on it must not point at the freed node */
+        for (size_t i = 0; i < b->nanchors; i++)
+            if (b->anchors[i].node == n) b->anchors[i].node = NULL;
         node_free(n);
         return MDL_OK;
     }
@@ -310,6 +313,9 @@ static int on_event(builder *b, const yaml_event_t *e, int *docs)
         if (!hit)
             return MDL_FAIL(b->ctx, MDL_E_INPUT, "%s:%d:%d: alias '*%s' has no anchor '&%s' "
                             "before it", b->name, line, col, a, a);
+        if (!hit->node)
+            return MDL_FAIL(b->ctx, MDL_E_INPUT, "%s:%d:%d: alias '*%s' refers to a map key "
+                            "(only values can be repeated)", b->name, line, col, a);
         for (int i = 0; i < b->depth; i++)
             if (b->stack[i].node == hit->node)
                 return MDL_FAIL(b->ctx, MDL_E_INPUT, "%s:%d:%d: alias '*%s' refers to a node "

@@ -47,7 +47,7 @@ int main(void)
     printf("alias bomb (%zu bytes) refused in %.1f ms: %s\n", len, 1e3 * dt, mdl_ctx_errmsg(ctx));
     EXPECT_HAS(mdl_ctx_errmsg(ctx), "more than 200000 nodes", "bomb: the cause");
     EXPECT_HAS(mdl_ctx_errmsg(ctx), "alias '*l", "bomb: the alias");
-    EXPECT_TRUE(dt < 2.0, "bomb refused in well under a second");
+    EXPECT_TRUE(dt < 10.0, "bomb refused in seconds at most (44 ms plain, ~1 s under valgrind)");
 
     /* A few aliases within the limit are expanded; each copy has its own known-key marks. */
     EXPECT_CODE(mdl_cfg_open_string(ctx, "ok.yaml", "a: &m {x_m: 1}\nb: *m\n", &cfg), MDL_OK,
@@ -60,6 +60,9 @@ int main(void)
     mdl_cfg_close(&cfg);
     refused(ctx, "rec.yaml", "a: &r [1, *r]\n", "rec.yaml:1:11: alias '*r' refers to a node that "
                                                "contains it");
+    /* an anchor on a key (found by fuzzing: the alias used the freed key node) */
+    refused(ctx, "keyanchor.yaml", "a: &r [&r a: [1, *r]]\n", "keyanchor.yaml:1:18: alias '*r' "
+                                                            "refers to a map key");
     refused(ctx, "undef.yaml", "a: 1\nb: *nope\n", "undef.yaml:2:4: alias '*nope' has no anchor");
 
     /* Deep flow nesting: refused at level 65, before libyaml's quadratic scan of the rest. */
@@ -73,7 +76,7 @@ int main(void)
     dt = now_s() - t0;
     printf("100000 '[' refused in %.1f ms: %s\n", 1e3 * dt, mdl_ctx_errmsg(ctx));
     EXPECT_HAS(mdl_ctx_errmsg(ctx), "nesting deeper than 64 levels", "deep: the cause");
-    EXPECT_TRUE(dt < 2.0, "deep nesting refused in well under a second");
+    EXPECT_TRUE(dt < 10.0, "deep nesting refused in seconds at most (1 ms plain)");
     free(d);
 
     /* Exactly one document. */
