@@ -236,6 +236,8 @@ int mdl_recording_open(mdl_ctx *ctx, const char *path, mdl_recording **out)
     /* version line */
     n = read_line(f, &buf, &cap);
     line = 1;
+    /* a UTF-8 byte-order mark is accepted, as by the YAML readers */
+    if (n >= 3 && !memcmp(buf, "\xEF\xBB\xBF", 3)) memmove(buf, buf + 3, (size_t)n - 2);
     if (n < 0 || strcmp(trim(buf), "# elevsim-measurement v1")) {
         rc = MDL_FAIL(ctx, MDL_E_INPUT, "%s:1:1: first line must be '# elevsim-measurement v1'", path);
         goto done;

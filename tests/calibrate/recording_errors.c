@@ -127,6 +127,15 @@ int main(void)
     EXPECT_CODE(mdl_recording_open(ctx, "good.csv", &rv), MDL_OK, "good.csv reads");
     EXPECT_CODE(rv ? mdl_recording_check_machine(ctx, rv) : -99, MDL_OK, "good.csv fits");
     mdl_recording_close(&rv);
+    /* a UTF-8 byte-order mark is accepted, as in the YAML files */
+    {
+        FILE *f = fopen("bom.csv", "w");
+        fprintf(f, "\xEF\xBB\xBF%s%s0.000,20.0,0.0,95.1,0.52,29.8,0.00012\n"
+                "0.010,20.0,0.0,95.3,,29.9,0.00012\n", head, cols);
+        fclose(f);
+    }
+    EXPECT_CODE(mdl_recording_open(ctx, "bom.csv", &rv), MDL_OK, "recording with a BOM reads");
+    mdl_recording_close(&rv);
     mdl_recording *none = NULL;
     EXPECT_CODE(mdl_recording_open(ctx, "does-not-exist.csv", &none), MDL_E_IO, "missing file is E_IO");
     EXPECT_HAS(mdl_ctx_errmsg(ctx), "does-not-exist.csv", "message names the file");

@@ -257,11 +257,12 @@ int dem_part_load_stl(dem_ctx *ctx, const char *path, double scale, int material
     }
     data[size] = '\0';
     int binary = size >= 84 && 84 + 50 * (size_t)le32(data + 80) == size;
-    size_t k = 0;
+    /* an ASCII file may begin with a UTF-8 byte-order mark, as the YAML files may */
+    size_t bom = !binary && size >= 3 && !memcmp(data, "\xEF\xBB\xBF", 3) ? 3 : 0, k = bom;
     while (k < size && isspace(data[k])) k++;
     int ascii = !binary && size - k >= 5 && !memcmp(data + k, "solid", 5);
     tri_buf b = {0};
-    int rc = ascii ? parse_ascii(ctx, path, (const char *)data, size, scale, &b)
+    int rc = ascii ? parse_ascii(ctx, path, (const char *)data + bom, size - bom, scale, &b)
                    : parse_binary(ctx, path, data, size, scale, &b);
     free(data);
     if (rc == DEM_OK) {

@@ -235,6 +235,20 @@ int main(void)
     write_ascii_x0("long_junk.stl", &m, word);
     expect_broken("long_junk.stl", DEM_E_INPUT, "long_junk.stl:4: triangle 0", "is not a number",
                   "letters after 130 zeros");
+    {
+        FILE *f = fopen("cube_ascii.stl", "rb");
+        char buf[8192];
+        size_t n = fread(buf, 1, sizeof buf, f);
+        fclose(f);
+        f = fopen("bom.stl", "wb");
+        fwrite("\xEF\xBB\xBF", 1, 3, f);
+        fwrite(buf, 1, n, f);
+        fclose(f);
+        dem_ctx *cbom;
+        int pbom;
+        EXPECT_CODE(load("bom.stl", &pbom, &cbom), DEM_OK, "ASCII STL with a UTF-8 BOM loads");
+        dem_ctx_free(&cbom);
+    }
     write_ascii_x0("hex.stl", &m, "0x14");
     expect_broken("hex.stl", DEM_E_INPUT, "hex.stl:4: triangle 0: '0x14' is not a number", NULL,
                   "hex number");
