@@ -230,6 +230,50 @@ int mdl_machine_effects_apply(mdl_ctx *ctx, const mdl_machine_effects *e, drive_
 
 static const char *sections[] = {"drums", "belt", "buckets", "takeup", "motor", "gearbox", "vfd", "numerics"};
 
+/* Keys read outside the table (informational, or by the DEM geometry), by section. */
+static const char *const extra_keys[][2] = {
+    {"belt", "material"},           {"belt", "width_m"},          {"belt", "thickness_m"},
+    {"belt", "wrap_deg"},           {"motor", "rated_power_W"},   {"motor", "rated_speed_rpm"},
+    {"motor", "rated_voltage_V"},   {"motor", "model"},           {"buckets", "shape"},
+    {"takeup", "type"},             {"numerics", "linear_solver"},
+};
+#define NX (sizeof extra_keys / sizeof extra_keys[0])
+
+static const char *known_key(const char *section, size_t i)
+{
+    if (i < NT) return strcmp(table[i].section, section) ? NULL : table[i].key;
+    i -= NT;
+    return i < NX && !strcmp(extra_keys[i][0], section) ? extra_keys[i][1] : NULL;
+}
+
+/* A key of `sec` that differs from a known key only in its unit (`radius_mm` for radius_m):
+ * refused as a unit mismatch before the values are read, so that it is not reported as
+ * "required key 'radius_m' is missing" (the DEM cases do the same). */
+static int unit_mismatch(mdl_ctx *ctx, mdl_node *sec, const char *section)
+{
+    if (mdl_node_get_kind(sec) != MDL_NODE_MAP) return MDL_OK;
+    for (size_t j = 0; j < mdl_node_len(sec); j++) {
+        const char *key = NULL, *k;
+        mdl_node *v = mdl_node_at(sec, j, &key);
+        int found = 0;
+        for (size_t i = 0; i < NT + NX && !found; i++)
+            found = (k = known_key(section, i)) && !strcmp(k, key);
+        if (found) continue;
+        const size_t ql = quantity_len(key);
+        for (size_t i = 0; i < NT + NX; i++) {
+            if (!(k = known_key(section, i)) || quantity_len(k) == strlen(k)) continue;
+            if (quantity_len(k) == ql && !strncmp(k, key, ql)) {
+                char wb[512];
+                return MDL_FAIL(ctx, MDL_E_INPUT, "%s: %s%s%s: unit mismatch: expected %s (SI "
+                                "units, docs/machine-format.md)",
+                                mdl_node_where(v, wb, sizeof wb), section, *section ? "." : "",
+                                key, k);
+            }
+        }
+    }
+    return MDL_OK;
+}
+
 int mdl_machine_read(mdl_ctx *ctx, mdl_node *root, drive_params *p)
 {
     drive_params_default(p);
@@ -246,6 +290,12 @@ int mdl_machine_read(mdl_ctx *ctx, mdl_node *root, drive_params *p)
             return MDL_FAIL(ctx, MDL_E_INPUT, "%s: %s: must be a map", mdl_node_where(sec, wb, sizeof wb),
                             sections[s]);
     }
+    int urc = unit_mismatch(ctx, root, "");
+    for (size_t s = 0; !urc && s < sizeof sections / sizeof sections[0]; s++) {
+        mdl_node *sec = mdl_node_child(root, sections[s]);
+        if (sec) urc = unit_mismatch(ctx, sec, sections[s]);
+    }
+    if (urc) return urc;
     for (size_t i = 0; i < NT; i++) {
         const entry *e = &table[i];
         mdl_node *map = e->section[0] ? mdl_node_child(root, e->section) : root;
