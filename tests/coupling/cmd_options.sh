@@ -1,5 +1,5 @@
 #!/bin/sh
-# elevsim run / fill (and sweep discharge) refuse a bad command line before any work: each case below must exit with
+# elevsim run / fill / dem (and sweep discharge) refuse a bad command line before any work: each case below must exit with
 # status 2, print a message naming the subcommand, the option and the text, and write nothing.
 # (atof used to take "--duration abc" as 0, i.e. the case's own duration, and "1e-3x" as 1e-3.)
 # Usage: cmd_options.sh <elevsim> <source dir> <work dir>
@@ -34,6 +34,20 @@ expect run "elevsim run: no case file given" --duration 1
 expect fill "elevsim fill: --zone TO_M 'x': not a number" "$CASE" --zone 0.1 x
 expect fill "elevsim fill: --observe-every 0: outside" "$CASE" --observe-every 0
 expect fill "elevsim fill: --bulk-density '1068kg': not a number" "$CASE" --bulk-density 1068kg
+# elevsim dem names the option and the text too
+for a in "--steps 1e3|elevsim dem: --steps '1e3': not a whole number in [0, 1000000000000]" \
+         "--threads 0|elevsim dem: --threads '0': not a whole number in [1, 256]" \
+         "--stpes 10|elevsim dem: unknown option '--stpes'" "other.yaml|elevsim dem: one case file, not 'other.yaml' too" \
+         "--steps|elevsim dem: option '--steps' needs a value"; do
+    msg=${a#*|}
+    "$E" dem "$2/examples/dem-box-fill.yaml" ${a%%|*} > /dev/null 2> "$W/stderr"
+    rc=$?
+    if [ $rc -ne 2 ] || ! grep -qF -- "$msg" "$W/stderr"; then
+        echo "FAIL: elevsim dem ${a%%|*}: exit $rc (want 2), stderr:"; head -2 "$W/stderr"; fail=1
+    else
+        echo "ok: elevsim dem ${a%%|*}: $(head -1 "$W/stderr")"
+    fi
+done
 # a value missing at the end of the line
 "$E" run "$CASE" --duration > /dev/null 2> "$W/stderr"
 rc=$?

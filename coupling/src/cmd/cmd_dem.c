@@ -164,25 +164,44 @@ int cmd_dem(int argc, char **argv)
 {
     const char *case_path = NULL, *restart = NULL, *prefix = NULL;
     long steps = -1, threads = 0;
+    /* every refusal names the option and the text before the usage text */
     for (int i = 1; i < argc; i++) {
-        if (!strcmp(argv[i], "--steps") && i + 1 < argc) {
-            if (parse_long(argv[++i], 0, 1000000000000L, &steps)) return usage();
-        } else if (!strcmp(argv[i], "--threads") && i + 1 < argc) {
-            if (parse_long(argv[++i], 1, 256, &threads)) return usage();
-        } else if (!strcmp(argv[i], "--restart") && i + 1 < argc) {
+        const char *a = argv[i];
+        const int val = !strcmp(a, "--steps") || !strcmp(a, "--threads") ||
+                        !strcmp(a, "--restart") || !strcmp(a, "--output");
+        if (val && i + 1 >= argc) {
+            fprintf(stderr, "elevsim dem: option '%s' needs a value\n", a);
+            return usage();
+        }
+        if (!strcmp(a, "--steps") || !strcmp(a, "--threads")) {
+            const int st = !strcmp(a, "--steps");
+            const long lo = st ? 0 : 1, hi = st ? 1000000000000L : 256;
+            if (parse_long(argv[++i], lo, hi, st ? &steps : &threads)) {
+                fprintf(stderr, "elevsim dem: %s '%s': not a whole number in [%ld, %ld]\n", a,
+                        argv[i], lo, hi);
+                return usage();
+            }
+        } else if (!strcmp(a, "--restart")) {
             restart = argv[++i];
-        } else if (!strcmp(argv[i], "--output") && i + 1 < argc) {
+        } else if (!strcmp(a, "--output")) {
             prefix = argv[++i];
-        } else if (!strcmp(argv[i], "-h") || !strcmp(argv[i], "--help")) {
+        } else if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
             usage();
             return 0;
-        } else if (argv[i][0] == '-' || case_path) {
+        } else if (a[0] == '-') {
+            fprintf(stderr, "elevsim dem: unknown option '%s'\n", a);
+            return usage();
+        } else if (case_path) {
+            fprintf(stderr, "elevsim dem: one case file, not '%s' too\n", a);
             return usage();
         } else {
-            case_path = argv[i];
+            case_path = a;
         }
     }
-    if (!case_path) return usage();
+    if (!case_path) {
+        fprintf(stderr, "elevsim dem: no case file given\n");
+        return usage();
+    }
 
     mdl_ctx *m = NULL;
     mdl_dem_case *c = NULL;
