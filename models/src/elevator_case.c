@@ -61,6 +61,15 @@ static void resolve(const char *path, const char *rel, char *buf, size_t len)
 
 /* The parametric bucket of the machine file (buckets.shape), read here because the drive-train
  * reader does not keep it. */
+/* A file the case names failed to read: its message, after the line of the case that names
+ * it, so that the user sees which case and key led there. */
+static int referenced(mdl_ctx *m, int rc, const mdl_node *key, const char *what)
+{
+    char msg[1024], where[300];
+    snprintf(msg, sizeof msg, "%s", mdl_ctx_errmsg(m));
+    return MDL_FAIL(m, rc, "%s: %s: %s", mdl_node_where(key, where, sizeof where), what, msg);
+}
+
 static int machine_bucket(mdl_ctx *m, const char *machine_path, mdl_bucket *b)
 {
     mdl_cfg *cfg = NULL;
@@ -153,7 +162,8 @@ static int read_case(mdl_ctx *m, mdl_elevator_case *c, const char *path, mdl_nod
     /* the DEM part of the case */
     if ((rc = mdl_node_get_string(m, root, "dem_case", NULL, &dem_rel))) return rc;
     resolve(path, dem_rel, buf, sizeof buf);
-    if ((rc = mdl_dem_case_open(m, buf, &c->dem))) return rc;
+    if ((rc = mdl_dem_case_open(m, buf, &c->dem)))
+        return referenced(m, rc, mdl_node_child(root, "dem_case"), "dem_case");
     dem_ctx *d = mdl_dem_case_get_ctx(c->dem);
     c->s.run = mdl_dem_case_get_run(c->dem);
     c->s.duration_s = c->s.run->duration_s;
@@ -165,9 +175,10 @@ static int read_case(mdl_ctx *m, mdl_elevator_case *c, const char *path, mdl_nod
     }
     if ((rc = mdl_machine_path(m, mname, mpath, sizeof mpath)) ||
         (rc = mdl_machine_load(m, mpath, &c->machine)) ||
-        (rc = mdl_machine_load_effects(m, mpath, &c->s.machine_effects)) || /* wear: effects */
-        (rc = read_wear(m, root, &c->s)))                                  /* wear: wear keys */
-        return rc;
+        (rc = mdl_machine_load_effects(m, mpath, &c->s.machine_effects))) /* wear: effects */
+        return referenced(m, rc, mdl_node_child(root, "machine") ? mdl_node_child(root, "machine")
+                                                                 : root, "machine");
+    if ((rc = read_wear(m, root, &c->s))) return rc; /* wear: wear keys */
     mdl_node *ov = mdl_node_child(root, "machine_overrides");
     for (size_t i = 0; ov && i < mdl_node_len(ov); i++) {
         const char *key;
@@ -212,7 +223,8 @@ static int read_case(mdl_ctx *m, mdl_elevator_case *c, const char *path, mdl_nod
     if (stl && stl[0]) {
         resolve(path, stl, buf, sizeof buf);
         size_t nv, nt;
-        if ((rc = mdl_bucket_read_stl(m, buf, scale, &c->vert, &nv, &c->tri, &nt))) return rc;
+        if ((rc = mdl_bucket_read_stl(m, buf, scale, &c->vert, &nv, &c->tri, &nt)))
+            return referenced(m, rc, mdl_node_child(bk, "stl_file"), "bucket.stl_file");
         c->s.bucket_nv = nv, c->s.bucket_nt = nt;
     } else {
         if ((rc = machine_bucket(m, mpath, &c->s.bucket))) return rc;

@@ -88,6 +88,22 @@ int main(void)
     rc = mdl_elevator_case_open(m, write_case("bad_override.yaml", text), &c);
     EXPECT_CODE(rc, MDL_E_INPUT, "unknown override refused");
     EXPECT_HAS(mdl_ctx_errmsg(m), "takeup_farce_N", "message names it");
+    /* a file the case names fails: the case's file:line and key come first */
+    rc = mdl_elevator_case_open(m, write_case("no_dem.yaml", "elevsim: coupled-case-1\n"
+                                              "dem_case: no-such.dem.yaml\n"), &c);
+    EXPECT_CODE(rc, MDL_E_IO, "missing DEM case");
+    EXPECT_HAS(mdl_ctx_errmsg(m), "no_dem.yaml:2: dem_case: no-such.dem.yaml: cannot open",
+               "the referencing case's line, then the DEM case's own message");
+    snprintf(text, sizeof text, "elevsim: coupled-case-1\ndem_case: %s\n"
+             "machine: no-such-machine.yaml\n", dem_path);
+    rc = mdl_elevator_case_open(m, write_case("no_machine.yaml", text), &c);
+    EXPECT_TRUE(rc != MDL_OK, "missing machine file");
+    EXPECT_HAS(mdl_ctx_errmsg(m), "no_machine.yaml:3: machine: ", "machine: case line first");
+    snprintf(text, sizeof text, "elevsim: coupled-case-1\ndem_case: %s\ndrive: {frequency_Hz: 40}\n"
+             "bucket: {stl_file: no-such-bucket.stl}\n", dem_path);
+    rc = mdl_elevator_case_open(m, write_case("no_stl.yaml", text), &c);
+    EXPECT_TRUE(rc != MDL_OK, "missing bucket STL");
+    EXPECT_HAS(mdl_ctx_errmsg(m), "no_stl.yaml:4: bucket.stl_file: ", "STL: case line first");
     mdl_ctx_free(&m);
     return check_summary();
 }
