@@ -9,6 +9,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include <mdl/cfg.h>
 #include <mdl/machine.h>
@@ -222,6 +223,11 @@ int mdl_recording_open(mdl_ctx *ctx, const char *path, mdl_recording **out)
     *out = NULL;
     FILE *f = fopen(path, "r");
     if (!f) return MDL_FAIL(ctx, MDL_E_IO, "%s: cannot open: %s", path, strerror(errno));
+    struct stat st;
+    if (fstat(fileno(f), &st) == 0 && S_ISDIR(st.st_mode)) {
+        fclose(f);
+        return MDL_FAIL(ctx, MDL_E_IO, "%s: is a directory, not a recording", path);
+    }
     mdl_recording *r = calloc(1, sizeof *r);
     char *buf = NULL;
     size_t cap = 0, rcap = 0;

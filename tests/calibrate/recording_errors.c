@@ -137,6 +137,8 @@ int main(void)
     EXPECT_CODE(mdl_recording_open(ctx, "bom.csv", &rv), MDL_OK, "recording with a BOM reads");
     mdl_recording_close(&rv);
     mdl_recording *none = NULL;
+    EXPECT_CODE(mdl_recording_open(ctx, ".", &none), MDL_E_IO, "a directory is E_IO");
+    EXPECT_HAS(mdl_ctx_errmsg(ctx), ".: is a directory", "named as a directory");
     EXPECT_CODE(mdl_recording_open(ctx, "does-not-exist.csv", &none), MDL_E_IO, "missing file is E_IO");
     EXPECT_HAS(mdl_ctx_errmsg(ctx), "does-not-exist.csv", "message names the file");
     mdl_ctx_free(&ctx);

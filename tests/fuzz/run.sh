@@ -2,7 +2,8 @@
 # A fuzzing campaign of every reader: builds the libFuzzer harnesses with clang (ASan + UBSan,
 # coverage on every library) in build-fuzz/, then runs each for SECONDS seconds (default 60)
 # from its seed corpus and regression inputs. The growing corpus stays in build-fuzz/corpus/,
-# crashes, leaks and time-outs go to build-fuzz/findings/<harness>/; a summary line per harness
+# crashes, leaks and time-outs of this campaign go to build-fuzz/findings/<harness>/ (copy a
+# fixed one to tests/fuzz/regress/<harness>/ so that the suite keeps it); a summary line per harness
 # gives the executions and the findings. Needs clang and its fuzzer runtime
 # (apt-get install clang libclang-rt-14-dev).
 # usage: tests/fuzz/run.sh [SECONDS] [HARNESS...]
@@ -21,6 +22,7 @@ for h in $harnesses; do
     exe=$(find "$build" -name "fuzz_$h" -type f -perm -u+x | head -1)
     [ -n "$exe" ] || { echo "run.sh: fuzz_$h was not built" >&2; exit 1; }
     corpus=$build/corpus/$h findings=$build/findings/$h
+    rm -rf "$findings" # this campaign's findings only (a fixed one belongs in regress/)
     mkdir -p "$corpus" "$findings"
     log=$build/fuzz_$h.log
     # -timeout: an input taking over 10 s is a finding (a hang); -rss_limit_mb: one using over

@@ -167,6 +167,11 @@ int cmd_fill(int argc, char **argv)
         }
     }
     if (!quiet) fprintf(stderr, "\n");
+    if (rc) { /* a failed run prints and writes no summary */
+        cpl_filling_free(&f);
+        cmd_coupled_close(&c);
+        return 1;
+    }
     const double wall = cmd_wall_s() - wall0;
     cpl_filling_results r;
     cpl_filling_get_results(f, &r);
