@@ -60,6 +60,7 @@ typedef struct {
     unsigned char particle_mat[MAX_MAT];
     int materials_line;
     double cg;             /* run.coarse_grain: lengths of particles x cg, counts / cg^3 */
+    double vmax;           /* run.max_impact_speed_m_s, for the initial speeds */
 } parser;
 
 /* ---- messages ---- */
@@ -154,6 +155,18 @@ static int need_seq(parser *P, const mdl_node *n, const char *what)
 {
     if (mdl_node_get_kind(n) == MDL_NODE_SEQ) return 0;
     return fail_at(P, n, MDL_E_INPUT, "%s: expected a list", what);
+}
+
+/* An initial or inserted speed above run.max_impact_speed_m_s: the step is chosen for impacts
+ * up to that speed, and spheres much faster pass through each other unnoticed. */
+static int speed_check(parser *P, mdl_node *map, const char *what, const double v[3])
+{
+    const double speed = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    if (!(speed > P->vmax * (1 + 1e-9))) return 0; /* a speed given as its components */
+    return fail_at(P, mdl_node_child(map, "velocity_m_s"), MDL_E_INPUT,
+                   "%s.velocity_m_s: speed %g m/s above run.max_impact_speed_m_s = %g m/s (the "
+                   "time step is chosen for impacts up to that speed): raise "
+                   "max_impact_speed_m_s to at least %g", what, speed, P->vmax, speed);
 }
 
 /* Look up a material by name; the message names the key and lists the loaded ones. */
@@ -417,6 +430,7 @@ static int read_run(parser *P, mdl_node *root)
         (rc = mdl_node_get_double(P->m, run, "progress_every_s", 10.0, 0.0, 1e6, &prog)))
         return rc;
     R->progress_every_s = prog;
+    P->vmax = vmax;
     /* where the step was set, for init's "unstable" message */
     mdl_node *kdt = mdl_node_child(run, "dt_s"), *kfr = mdl_node_child(run, "dt_fraction");
     snprintf(P->c->dt_key, sizeof P->c->dt_key, "%s", kdt && dt > 0 ? "run.dt_s"
@@ -695,6 +709,7 @@ static int read_body(parser *P, mdl_node *it, const char *what)
     if ((rc = mdl_node_get_vec(P->m, it, "position_m", 3, 1, c.x_m)) ||
         (rc = mdl_node_get_vec(P->m, it, "orientation", 4, 0, c.q)) ||
         (rc = mdl_node_get_vec(P->m, it, "velocity_m_s", 3, 0, c.v_m_s)) ||
+        (rc = speed_check(P, it, what, c.v_m_s)) ||
         (rc = mdl_node_get_vec(P->m, it, "spin_rad_s", 3, 0, c.w_rad_s)) ||
         (rc = check_keys(P, it, what, body_keys)))
         return rc;
@@ -727,6 +742,7 @@ static int read_particles(parser *P, mdl_node *root)
         if ((rc = unit_check(P, it, what, particle_keys)) ||
             (rc = mdl_node_get_vec(P->m, it, "position_m", 3, 1, p.x_m)) ||
             (rc = mdl_node_get_vec(P->m, it, "velocity_m_s", 3, 0, p.v_m_s)) ||
+            (rc = speed_check(P, it, what, p.v_m_s)) ||
             (rc = mdl_node_get_vec(P->m, it, "spin_rad_s", 3, 0, p.w_rad_s)) ||
             (rc = mdl_node_get_double(P->m, it, "radius_m", MDL_REQUIRED, 1e-9, 1e3,
                                       &p.radius_m)) ||
@@ -901,6 +917,7 @@ static int read_clump_insert(parser *P, mdl_node *it, const char *what, const ch
         (rc = mdl_node_get_double(P->m, it, "duration_s", INFINITY, 0.0, INFINITY, &dur)) ||
         (rc = mdl_node_get_double(P->m, it, "start_s", 0.0, 0.0, 1e9, &sp.start_s)) ||
         (rc = mdl_node_get_vec(P->m, it, "velocity_m_s", 3, 0, sp.v_m_s)) ||
+        (rc = speed_check(P, it, what, sp.v_m_s)) ||
         (rc = mdl_node_get_vec(P->m, it, "spin_rad_s", 3, 0, sp.w_rad_s)) ||
         (rc = mdl_node_get_int(P->m, it, "max_attempts", 1000, 0, 1, 100000000L, &attempts)) ||
         (rc = check_keys(P, it, what, clump_ins_keys)))
@@ -1000,6 +1017,7 @@ static int read_inserts(parser *P, mdl_node *root)
                                       &sp.duration_s)) ||
             (rc = mdl_node_get_double(P->m, it, "start_s", 0.0, 0.0, 1e9, &sp.start_s)) ||
             (rc = mdl_node_get_vec(P->m, it, "velocity_m_s", 3, 0, sp.v_m_s)) ||
+            (rc = speed_check(P, it, what, sp.v_m_s)) ||
             (rc = mdl_node_get_double(P->m, it, "velocity_spread_m_s", 0.0, 0.0, 1e6,
                                       &sp.v_spread_m_s)) ||
             (rc = mdl_node_get_vec(P->m, it, "spin_rad_s", 3, 0, sp.w_rad_s)) ||

@@ -116,6 +116,15 @@ int main(void)
     mdl_dem_case_close(&c);
     mdl_ctx_free(&m);
 
+    /* initial and inserted speeds above the declared impact speed (2 m/s, line 7) */
+    expect("explicit particle too fast",
+           variant(12, "  - {position_m: [0, 0, 0.2], velocity_m_s: [0, 30, -40], radius_m: 0.003, "
+                       "material: abs-particles}\n"), 0, MDL_E_INPUT,
+           "c.yaml:12: particles[1].velocity_m_s: speed 50 m/s above run.max_impact_speed_m_s = "
+           "2 m/s");
+    expect("inserted particles too fast", variant(20, "    material: abs-particles\n"
+                                                      "    velocity_m_s: [0, 0, -3]\n"),
+           0, MDL_E_INPUT, "c.yaml:21: insert[0].velocity_m_s: speed 3 m/s above");
     expect("unknown top-level key", variant(3, "bogus_m: 1\nrun:\n"), 0, MDL_E_INPUT,
            "c.yaml:3: unknown key 'bogus_m'");
     expect("unknown key in insert", variant(18, "    count: 100\n    colour: red\n"), 0,
