@@ -1223,7 +1223,20 @@ int mdl_dem_run_check_intervals(mdl_ctx *m, const mdl_dem_run *R, double dt)
 int mdl_dem_case_init(mdl_ctx *m, mdl_dem_case *c)
 {
     int rc = dem_ctx_init(c->dem);
-    if (!rc) return mdl_dem_run_check_intervals(m, &c->run, dem_ctx_get_dt(c->dem));
+    if (!rc) {
+        /* an inserter that could place none of its particles (its region inside a part, or
+         * full) would leave a run without the material the case asks for */
+        for (int i = 0; i < dem_insert_count(c->dem) && i < c->n_ins; i++) {
+            dem_insert_stats st;
+            if (dem_insert_get_stats(c->dem, i, &st) == DEM_OK && st.done && st.placed == 0 &&
+                st.failed > 0)
+                return MDL_FAIL(m, MDL_E_INPUT, "%s:%d: insert[%d] '%s': placed none of its %ld "
+                                "particles: no free room in its region (inside a part, or "
+                                "already full)", c->name, c->ins_lines[i].line, i,
+                                c->ins_lines[i].name, st.failed);
+        }
+        return mdl_dem_run_check_intervals(m, &c->run, dem_ctx_get_dt(c->dem));
+    }
     const char *msg = dem_ctx_errmsg(c->dem);
     if (rc == DEM_E_UNSTABLE)
         return MDL_FAIL(m, rc, "%s:%d: %s: %s", c->name, c->dt_line, c->dt_key, msg);

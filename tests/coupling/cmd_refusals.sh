@@ -49,6 +49,15 @@ expect "$W/case/validation-default.dem.yaml:$line: output.snapshot_every_s = 1e-
 expect "elevsim run: --exchange-every 2000: 2000 steps of dt = " \
     "$E" run "$EX/validation-default.yaml" --exchange-every 2000 --duration 0.01 --no-plots \
     --quiet --out "$W/out/run"
+# an inserter whose region lies inside a part (below the floor plane): none placed, refused
+sed -e "s|prefix: ../out/dem-box-fill.*|prefix: ../out/box|" -e 's|lo_m: \[0, 0, 0.01\]|lo_m: [0, 0, -0.045]|' \
+    -e 's|hi_m: \[0.1, 0.1, 0.20\]|hi_m: [0.1, 0.1, -0.005]|' -e 's|count: 2000|count: 200|' \
+    "$EX/dem-box-fill.yaml" > "$W/case/box.yaml"
+line=$(grep -n "^  - name: cloud" "$W/case/box.yaml" | cut -d: -f1)
+NO_OUT_DIR=1
+expect "$W/case/box.yaml:$line: insert[0] 'cloud': placed none of its 200 particles" \
+    "$E" dem "$W/case/box.yaml" --steps 10
+NO_OUT_DIR=''
 # elevsim dem with a restart file that cannot be read: no output directory made
 dem_case snapshot_every_s 0.025
 NO_OUT_DIR=1
