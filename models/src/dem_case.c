@@ -392,7 +392,7 @@ static int complete_pairs(parser *P, mdl_node *root)
 static const char *const run_keys[] = {
     "duration_s", "dt_s", "dt_fraction", "gravity", "gravity_m_s2", "threads", "seed",
     "max_impact_speed_m_s", "skin_m", "domain", "radius_range_m", "sort_every",
-    "progress_every_s", "coarse_grain", NULL};
+    "progress_every_s", "coarse_grain", "max_overlap_R", NULL};
 static const char *const domain_keys[] = {"lo_m", "hi_m", NULL};
 
 static int read_run(parser *P, mdl_node *root)
@@ -431,6 +431,15 @@ static int read_run(parser *P, mdl_node *root)
         return rc;
     R->progress_every_s = prog;
     P->vmax = vmax;
+    /* A sphere half a radius inside a part is no contact the step resolves (a step too long
+     * for the loads, e.g. gravity 1e8 times the earth's): the run stops there. */
+    if ((rc = mdl_node_get_double(P->m, run, "max_overlap_R", 0.5, 0.0, 2.0,
+                                  &R->max_overlap_R)))
+        return rc;
+    {
+        mdl_node *k = mdl_node_child(run, "max_overlap_R");
+        R->max_overlap_line = k ? mdl_node_line(k) : 0;
+    }
     /* where the step was set, for init's "unstable" message */
     mdl_node *kdt = mdl_node_child(run, "dt_s"), *kfr = mdl_node_child(run, "dt_fraction");
     snprintf(P->c->dt_key, sizeof P->c->dt_key, "%s", kdt && dt > 0 ? "run.dt_s"

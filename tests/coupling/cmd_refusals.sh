@@ -58,6 +58,19 @@ NO_OUT_DIR=1
 expect "$W/case/box.yaml:$line: insert[0] 'cloud': placed none of its 200 particles" \
     "$E" dem "$W/case/box.yaml" --steps 10
 NO_OUT_DIR=''
+# gravity 1e8 g: the spheres sink into the floor; the run stops at run.max_overlap_R (its
+# outputs so far stay, for a look at what happened)
+sed -e "s|prefix: ../out/dem-box-fill.*|prefix: ../out/box|" -e 's|gravity: earth|gravity_m_s2: [0, 0, -1e9]|' \
+    "$EX/dem-box-fill.yaml" > "$W/case/box.yaml"
+"$E" dem "$W/case/box.yaml" > "$W/stdout" 2> "$W/stderr"
+rc=$?
+if [ $rc -ne 1 ] || ! grep -qF "of its radius inside part 0" "$W/stderr" ||
+    ! grep -qF "beyond run.max_overlap_R = 0.5 (the default)" "$W/stderr" || [ -s "$W/stdout" ]; then
+    echo "FAIL: gravity 1e9: exit $rc (want 1)"; tail -2 "$W/stderr"; fail=1
+else
+    echo "ok: gravity 1e9: $(tail -1 "$W/stderr")"
+fi
+rm -rf "$W/out"
 # elevsim dem with a restart file that cannot be read: no output directory made
 dem_case snapshot_every_s 0.025
 NO_OUT_DIR=1

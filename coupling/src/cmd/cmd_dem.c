@@ -17,6 +17,7 @@
 
 #include <dem/dem.h>
 #include <dem/clump.h>
+#include <dem/diag.h>
 #include <dem/insert.h>
 #include <dem/io.h>
 #include <dem/part.h>
@@ -268,6 +269,11 @@ int cmd_dem(int argc, char **argv)
     fprintf(stderr, "elevsim dem: %s: %zu particles%s, %d parts, %d inserters, dt = %.4g s "
             "(%.3g of the Rayleigh step), %ld steps\n", case_path, dem_particle_count(d), cl,
             dem_part_count(d), dem_insert_count(d), dt, dt / dem_ctx_get_rayleigh_dt(d), total);
+    /* the sphere-part overlaps for run.max_overlap_R (gathered in the step at no cost) */
+    if (R->max_overlap_R > 0 && dem_diag_enable(d, 1)) {
+        fprintf(stderr, "elevsim dem: %s\n", dem_ctx_errmsg(d));
+        goto done;
+    }
     const double w0 = cmd_wall_s();
     long done_steps = 0;
     while (done_steps < total) {
@@ -286,6 +292,20 @@ int cmd_dem(int argc, char **argv)
             goto done;
         }
         done_steps += chunk;
+        if (R->max_overlap_R > 0) {
+            dem_diag_contacts dc;
+            if (!dem_diag_get_contacts(d, &dc) && dc.part_overlap_R > R->max_overlap_R) {
+                fprintf(stderr, "\nelevsim dem: %s: t = %.6g s: sphere %lld is %.3g of its "
+                        "radius inside part %d at (%.4g, %.4g, %.4g) m, beyond run.max_overlap_R "
+                        "= %g%s: the step does not resolve the loads (gravity, speeds, "
+                        "stiffness); the run stops\n", case_path, dc.part_t_s,
+                        (long long)dc.part_id, dc.part_overlap_R, dc.part, dc.part_pos_m[0],
+                        dc.part_pos_m[1], dc.part_pos_m[2], R->max_overlap_R,
+                        R->max_overlap_line ? "" : " (the default)");
+                rc = 1;
+                goto done;
+            }
+        }
         if ((rc = write_due(d, R, &o))) {
             fprintf(stderr, "\nelevsim dem: output: %s\n", dem_ctx_errmsg(d));
             goto done;

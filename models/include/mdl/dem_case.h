@@ -39,6 +39,9 @@ typedef struct {
     size_t n_log_particles;
     const int64_t *log_particles; /* particle ids */
     int log_csv;                /* 1: logs as CSV, 0: HDF5 (output.log_format) */
+    double max_overlap_R;       /* run.max_overlap_R: a sphere-part overlap deeper than this
+                                   x the sphere radius stops the run (0: no check) */
+    int max_overlap_line;       /* line of that key (0: the default) */
     const char *case_file;      /* the case file's name, for messages */
     int snapshot_line, restart_line, part_loads_line, log_line; /* those keys' lines (0: absent) */
 } mdl_dem_run;
