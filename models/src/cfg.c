@@ -85,6 +85,7 @@ typedef struct {
     size_t nanchors;
     frame stack[CFG_MAX_DEPTH + 1];
     int depth;
+    int too_deep; /* an alias' copy would exceed CFG_MAX_DEPTH */
 } builder;
 
 /* 1-based line and column of byte `off` of the input. libyaml's reader errors (bad encoding,
@@ -172,8 +173,14 @@ static int node_append(mdl_node *parent, char *key, mdl_node *item)
 /* Deep copy of `src` for an alias: each alias gets its own nodes because look-ups mark keys
  * known per node. Every copied node counts against CFG_MAX_NODES, so an alias bomb stops at the
  * limit instead of expanding exponentially. */
-static mdl_node *node_clone(builder *b, const mdl_node *src)
+static mdl_node *node_clone(builder *b, const mdl_node *src, int level)
 {
+    /* the copy lands `level` containers deep: the nesting limit holds for it too, so that no
+     * chain of aliases builds a tree deeper than the readers' recursion expects */
+    if (src->kind != MDL_NODE_SCALAR && level >= CFG_MAX_DEPTH) {
+        b->too_deep = 1;
+        return NULL;
+    }
     mdl_node *n = node_new(b, src->kind, src->line, src->col);
     if (!n) return NULL;
     if (src->kind == MDL_NODE_SCALAR) {
@@ -186,7 +193,7 @@ static mdl_node *node_clone(builder *b, const mdl_node *src)
     for (size_t i = 0; i < src->n; i++) {
         char *key = NULL;
         if (src->kind == MDL_NODE_MAP && !(key = strdup(src->keys[i]))) goto fail;
-        mdl_node *c = node_clone(b, src->items[i]);
+        mdl_node *c = node_clone(b, src->items[i], level + 1);
         if (!c || node_append(n, key, c)) {
             free(key);
             node_free(c);
@@ -320,7 +327,10 @@ static int on_event(builder *b, const yaml_event_t *e, int *docs)
             if (b->stack[i].node == hit->node)
                 return MDL_FAIL(b->ctx, MDL_E_INPUT, "%s:%d:%d: alias '*%s' refers to a node "
                                 "that contains it", b->name, line, col, a);
-        if (!(n = node_clone(b, hit->node))) {
+        if (!(n = node_clone(b, hit->node, b->depth))) {
+            if (b->too_deep)
+                return MDL_FAIL(b->ctx, MDL_E_INPUT, "%s:%d:%d: alias '*%s' would nest deeper "
+                                "than %d levels", b->name, line, col, a, CFG_MAX_DEPTH);
             char what[96];
             snprintf(what, sizeof what, "alias '*%.64s'", a);
             return limit_error(b, line, what);

@@ -60,6 +60,20 @@ int main(void)
     mdl_cfg_close(&cfg);
     refused(ctx, "rec.yaml", "a: &r [1, *r]\n", "rec.yaml:1:11: alias '*r' refers to a node that "
                                                "contains it");
+    /* aliases that stack nesting: each copy lands deeper, so the nesting limit holds for them */
+    {
+        char t[4096];
+        size_t n = (size_t)snprintf(t, sizeof t, "a: &a ");
+        for (int i = 0; i < 40; i++) n += (size_t)snprintf(t + n, sizeof t - n, "[");
+        for (int i = 0; i < 40; i++) n += (size_t)snprintf(t + n, sizeof t - n, "]");
+        n += (size_t)snprintf(t + n, sizeof t - n, "\nb: ");
+        for (int i = 0; i < 30; i++) n += (size_t)snprintf(t + n, sizeof t - n, "[");
+        n += (size_t)snprintf(t + n, sizeof t - n, "*a");
+        for (int i = 0; i < 30; i++) n += (size_t)snprintf(t + n, sizeof t - n, "]");
+        snprintf(t + n, sizeof t - n, "\n");
+        refused(ctx, "stack.yaml", t, "stack.yaml:2:34: alias '*a' would nest deeper than 64 "
+                                      "levels");
+    }
     /* an anchor on a key (found by fuzzing: the alias used the freed key node) */
     refused(ctx, "keyanchor.yaml", "a: &r [&r a: [1, *r]]\n", "keyanchor.yaml:1:18: alias '*r' "
                                                             "refers to a map key");
