@@ -684,8 +684,9 @@ int sweep_discharge(int argc, char **argv)
     snprintf(path, sizeof path, "%s/discharge-sweep.json", op.out);
     snprintf(tmp, sizeof tmp, "%s.tmp", path);
     if ((f = fopen(tmp, "w"))) {
-        fprintf(f, "{\n  \"case\": \"%s\",\n  \"bucket\": %d,\n  \"points\": [", op.case_path,
-                op.bucket);
+        char case_js[8192];
+        fprintf(f, "{\n  \"case\": \"%s\",\n  \"bucket\": %d,\n  \"points\": [",
+                cmd_json_escape(op.case_path, case_js, sizeof case_js), op.bucket);
         for (int i = 0; i < np; i++) {
             const point *p = &pts[i];
             const cpl_discharge_result *r = &p->r;
