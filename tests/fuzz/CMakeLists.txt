@@ -2,8 +2,9 @@
 #
 # Each harness fuzz_<reader>.c defines LLVMFuzzerTestOneInput. In every build it is linked with
 # replay.c into t_fuzz_<reader>, which the default suite runs on the regression inputs
-# (regress/<reader>: the hostile files of issue reports) and the seed corpus (corpus/<reader>):
-# each must be read or refused without a crash, a sanitizer report or taking over 10 s.
+# (regress/<reader>: hostile files -- alias bombs, deep nesting, malformed numbers, the inputs
+# of fuzzing findings) and the seed corpus (corpus/<reader>): each must be read or refused
+# without a crash, a sanitizer report or taking over 10 s.
 # With clang and -DELEVSIM_FUZZ=ON it is also linked with libFuzzer into fuzz_<reader>;
 # tests/fuzz/run.sh SECONDS builds those and runs a campaign.
 set(ELEVSIM_FUZZ_HARNESSES cfg dem_case coupled_case machine recording material stl)

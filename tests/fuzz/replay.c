@@ -1,7 +1,7 @@
 /* Regression driver for the fuzz harnesses, built with any C compiler (no libFuzzer): feeds
  * every file given (or every file of a directory given) to LLVMFuzzerTestOneInput, once each,
  * and fails when one takes longer than the limit -- the inputs of this directory include the
- * hangs and exponential expansions the readers now refuse. A crash or sanitizer report fails
+ * hangs and exponential expansions the readers refuse. A crash or sanitizer report fails
  * the test by itself. usage: replay [--max-ms MS] FILE|DIR... */
 #include <dirent.h>
 #include <errno.h>
