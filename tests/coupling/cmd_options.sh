@@ -29,6 +29,12 @@ expect run "elevsim run: --speed 'inf': not a number" "$CASE" --speed inf
 expect run "elevsim run: --exchange-every 2.5: not a whole number" "$CASE" --exchange-every 2.5
 expect run "elevsim run: --takeup-force 0: outside" "$CASE" --takeup-force 0
 expect run "elevsim run: unknown option '--durationn'" "$CASE" --durationn 1
+# the current names are read as strictly as the deprecated ones
+expect run "elevsim run: --duration-s '1e-3x': not a number" "$CASE" --duration-s 1e-3x
+expect run "elevsim run: --frequency-Hz 'nan': not a number" "$CASE" --frequency-Hz nan
+expect run "elevsim run: --takeup-force-N 0: outside" "$CASE" --takeup-force-N 0
+expect run "elevsim run: --settle-s -1: outside" "$CASE" --settle-s -1
+expect run "elevsim run: --threads 1.5: not a whole number" "$CASE" --threads 1.5
 expect run "elevsim run: one case file, not 'other.yaml' too" "$CASE" other.yaml
 expect run "elevsim run: no case file given" --duration 1
 expect fill "elevsim fill: --zone TO_M 'x': not a number" "$CASE" --zone 0.1 x
@@ -38,7 +44,13 @@ expect fill "elevsim fill: --bulk-density '1068kg': not a number" "$CASE" --bulk
 for a in "--steps 1e3|elevsim dem: --steps '1e3': not a whole number in [0, 1000000000000]" \
          "--threads 0|elevsim dem: --threads '0': not a whole number in [1, 256]" \
          "--stpes 10|elevsim dem: unknown option '--stpes'" "other.yaml|elevsim dem: one case file, not 'other.yaml' too" \
-         "--steps|elevsim dem: option '--steps' needs a value"; do
+         "--steps|elevsim dem: option '--steps' needs a value" \
+         "-o|elevsim dem: option '-o' needs a value" "--out|elevsim dem: option '--out' needs a value" \
+         "--output|elevsim dem: option '--output' needs a value" \
+         "--duration-s|elevsim dem: option '--duration-s' needs a value" \
+         "--duration-s 1e-3x|elevsim dem: --duration-s '1e-3x': not a time >= 0" \
+         "--duration-s -1|elevsim dem: --duration-s '-1': not a time >= 0" \
+         "--output $W/o --steps x|elevsim dem: --output is deprecated, use --out"; do
     msg=${a#*|}
     "$E" dem "$2/examples/dem-box-fill.yaml" ${a%%|*} > /dev/null 2> "$W/stderr"
     rc=$?

@@ -2,7 +2,7 @@
 # elevsim dem / run refuse settings that would never advance or would run past the request,
 # and restart files that cannot be read or written: each case below exits with status 1,
 # prints a message naming the file and line (or the option) and the cause, prints no summary
-# and writes nothing. A case file whose name needs JSON escaping gives a valid summary.
+# and writes nothing (no _summary.txt, _summary.json or _series.csv). A case file whose name needs JSON escaping gives a valid summary.
 # Usage: cmd_refusals.sh <elevsim> <source dir> <work dir>
 E=$1
 EX=$2/examples
@@ -46,6 +46,10 @@ cp "$EX/validation-default.yaml" "$W/case/v.yaml"
 line=$(grep -n "^  snapshot_every_s:" "$W/case/validation-default.dem.yaml" | cut -d: -f1)
 expect "$W/case/validation-default.dem.yaml:$line: output.snapshot_every_s = 1e-300 s: shorter than the time step" \
     "$E" run "$W/case/v.yaml" --no-plots --quiet --out "$W/out/run"
+# the duration under its current name and its deprecated one, the prefix as -o and --out
+expect "elevsim run: --exchange-every 2000: 2000 steps of dt = " \
+    "$E" run "$EX/validation-default.yaml" --exchange-every 2000 --duration-s 0.01 --no-plots \
+    --quiet -o "$W/out/run"
 expect "elevsim run: --exchange-every 2000: 2000 steps of dt = " \
     "$E" run "$EX/validation-default.yaml" --exchange-every 2000 --duration 0.01 --no-plots \
     --quiet --out "$W/out/run"
@@ -80,16 +84,18 @@ NO_OUT_DIR=
 echo "not HDF5" > "$W/junk.h5"
 for opt in "--restart $W/none.h5|none.h5: cannot be opened" "--restart $W/junk.h5|junk.h5: not an HDF5 file" \
            "--save-restart $W/no-dir/r.h5|no-dir/r.h5"; do
-    expect "${opt#*|}" "$E" run "$EX/validation-default.yaml" --duration 0.003 --no-plots --quiet \
-        --out "$W/out/run" ${opt%%|*}
+    expect "${opt#*|}" "$E" run "$EX/validation-default.yaml" --duration-s 0.003 --no-plots --quiet \
+        -o "$W/out/run" ${opt%%|*}
 done
-# a case named c"q.yaml: the summary's "case" string is escaped; no temporary left behind
+# a case named c"q.yaml: the summary's "case" string is escaped; the text summary is the one
+# printed; no temporary left behind
 cp "$EX/validation-default.yaml" "$W/case/c\"q.yaml"
 cp "$EX/validation-default.dem.yaml" "$W/case/"
 mkdir -p "$W/q"
 if "$E" run "$W/case/c\"q.yaml" --duration 0.003 --no-plots --quiet --out "$W/q/r" > "$W/stdout" \
         2> "$W/stderr" && grep -qF '"case": "c\"q"' "$W/q/r_summary.json" &&
-    ! ls "$W/q" | grep -q '\.tmp$' && [ -s "$W/q/r_series.csv" ]; then
+    ! ls "$W/q" | grep -q '\.tmp$' && [ -s "$W/q/r_series.csv" ] &&
+    grep -v '^   outputs:' "$W/stdout" | cmp -s - "$W/q/r_summary.txt"; then
     echo "ok: case c\"q.yaml: $(grep '"case"' "$W/q/r_summary.json")"
 else
     echo "FAIL: case c\"q.yaml:"; head -3 "$W/stderr"; grep '"case"' "$W/q/r_summary.json"; ls "$W/q"

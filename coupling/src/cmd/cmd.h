@@ -6,6 +6,7 @@
 #define ELEVSIM_CMD_H
 
 #include <stddef.h>
+#include <stdio.h>
 
 #include <dem/ctx.h>
 
@@ -16,6 +17,10 @@
 /* Print a progress line "\r<text>" to stderr when it is a terminal, else a line every
  * `every_s` seconds of wall time. Returns 1 when it printed. */
 int cmd_progress(double every_s, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+/* Write <prefix>_paraview.py, the ParaView state of a coupled run's snapshots
+ * (paraview_state.c), atomically through cmd_write_atomic: 0, or 1 after a message on stderr
+ * naming `cmd`. */
+int cmd_write_paraview_state(const char *cmd, dem_ctx *d, const char *prefix);
 /* Wall-clock seconds since an arbitrary start. */
 double cmd_wall_s(void);
 /* `s` as the inside of a JSON string (quote, backslash and control characters escaped) in buf;
@@ -30,5 +35,7 @@ int cmd_write_atomic(const char *cmd, dem_ctx *d, const char *path, const char *
 /* The first time t0 + k every (k integer) after t + eps, for a periodic output last due at t0.
  * Computed, not stepped: `next += every` stops moving when every is below next's resolution. */
 double cmd_next_due(double t0, double every, double t, double eps);
+/* "elevsim <version> (git <revision>)\ndata: <data directory>\n" on f. */
+void cmd_print_version(FILE *f);
 
 #endif

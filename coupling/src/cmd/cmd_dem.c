@@ -1,11 +1,14 @@
-/* elevsim dem <case.yaml> [--steps N] [--threads N] [--restart file]: a DEM-only run.
+/* elevsim dem <case.yaml> [--duration-s S | --steps N] [--threads N] [--restart file]
+ * [-o PREFIX]: a DEM-only run.
  *
  * Loads the case (models/include/mdl/dem_case.h), initialises the solver, optionally resumes
- * from a restart file, steps to run.duration_s (or N steps) with a progress line on stderr,
+ * from a restart file, steps to run.duration_s (or --duration-s, an end time on the DEM clock,
+ * so that a restart continues to a new end; or N steps) with a progress line on stderr,
  * writes the outputs the case asks for at their intervals (dem/io.h) and prints a summary on
  * stdout. Any error prints the library's message (file:line: key: what) and exits 1; a usage
  * error exits 2. */
 #include "cmd.h"
+#include "cmd_opts.h"
 
 #include <errno.h>
 #include <math.h>
@@ -23,16 +26,18 @@
 #include <dem/part.h>
 #include <mdl/dem_case.h>
 
-static int usage(void)
+/* On stdout for --help, on stderr after a usage error; returns 2. */
+static int usage(FILE *f)
 {
-    fprintf(stderr, "usage: elevsim dem <case.yaml> [--steps N] [--threads N] [--restart file] "
-                    "[--output PREFIX]\n"
-                    "  --steps N      run N steps instead of run.duration_s\n"
-                    "  --threads N    override run.threads\n"
-                    "  --restart F    resume from restart file F (written by a run of this "
-                    "case)\n"
-                    "  --output P     write the case's outputs under prefix P instead of "
-                    "output.prefix\n");
+    fprintf(f, "usage: elevsim dem <case.yaml> [-o|--out PREFIX] [--duration-s S | --steps N]\n"
+               "                   [--threads N] [--restart FILE] [--help] [--version]\n"
+               "  -o, --out P      write the case's outputs under prefix P instead of\n"
+               "                   output.prefix (--output P: older spelling)\n"
+               "  --duration-s S   run to DEM time S instead of run.duration_s; with --restart\n"
+               "                   the run continues from the restart's time to S\n"
+               "  --steps N        run N steps instead\n"
+               "  --threads N      override run.threads\n"
+               "  --restart F      resume from restart file F (written by a run of this case)\n");
     return 2;
 }
 
@@ -134,7 +139,8 @@ static int write_due(dem_ctx *d, const mdl_dem_run *R, outputs *o)
     const double t = dem_ctx_get_time(d), eps = 0.5 * dem_ctx_get_dt(d);
     int rc;
     if (o->snap && t >= o->next_snap - eps) {
-        if ((rc = dem_io_snap_write(o->snap))) return rc;
+        /* no snapshot of an empty box: ParaView's readers fail on a grid without points */
+        if (dem_particle_count(d) > 0 && (rc = dem_io_snap_write(o->snap))) return rc;
         o->next_snap = cmd_next_due(o->t0, R->snapshot_every_s, t, eps);
     }
     if (o->parts && t >= o->next_parts - eps) {
@@ -165,14 +171,16 @@ int cmd_dem(int argc, char **argv)
 {
     const char *case_path = NULL, *restart = NULL, *prefix = NULL;
     long steps = -1, threads = 0;
+    double end_s = -1;
     /* every refusal names the option and the text before the usage text */
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
-        const int val = !strcmp(a, "--steps") || !strcmp(a, "--threads") ||
-                        !strcmp(a, "--restart") || !strcmp(a, "--output");
+        const int out = !strcmp(a, "-o") || !strcmp(a, "--out") || !strcmp(a, "--output");
+        const int val = out || !strcmp(a, "--steps") || !strcmp(a, "--threads") ||
+                        !strcmp(a, "--restart") || !strcmp(a, "--duration-s");
         if (val && i + 1 >= argc) {
             fprintf(stderr, "elevsim dem: option '%s' needs a value\n", a);
-            return usage();
+            return usage(stderr);
         }
         if (!strcmp(a, "--steps") || !strcmp(a, "--threads")) {
             const int st = !strcmp(a, "--steps");
@@ -180,28 +188,37 @@ int cmd_dem(int argc, char **argv)
             if (parse_long(argv[++i], lo, hi, st ? &steps : &threads)) {
                 fprintf(stderr, "elevsim dem: %s '%s': not a whole number in [%ld, %ld]\n", a,
                         argv[i], lo, hi);
-                return usage();
+                return usage(stderr);
+            }
+        } else if (!strcmp(a, "--duration-s")) {
+            char *end;
+            errno = 0;
+            end_s = strtod(argv[++i], &end);
+            if (end == argv[i] || *end || errno || !isfinite(end_s) || end_s < 0) {
+                fprintf(stderr, "elevsim dem: --duration-s '%s': not a time >= 0\n", argv[i]);
+                return usage(stderr);
             }
         } else if (!strcmp(a, "--restart")) {
             restart = argv[++i];
-        } else if (!strcmp(a, "--output")) {
+        } else if (out) {
+            if (!strcmp(a, "--output")) cmd_opt_deprecated("elevsim dem", "--output", "--out");
             prefix = argv[++i];
         } else if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
-            usage();
+            usage(stdout);
             return 0;
         } else if (a[0] == '-') {
             fprintf(stderr, "elevsim dem: unknown option '%s'\n", a);
-            return usage();
+            return usage(stderr);
         } else if (case_path) {
             fprintf(stderr, "elevsim dem: one case file, not '%s' too\n", a);
-            return usage();
+            return usage(stderr);
         } else {
             case_path = a;
         }
     }
     if (!case_path) {
         fprintf(stderr, "elevsim dem: no case file given\n");
-        return usage();
+        return usage(stderr);
     }
 
     mdl_ctx *m = NULL;
@@ -221,6 +238,7 @@ int cmd_dem(int argc, char **argv)
     mdl_dem_run run = *mdl_dem_case_get_run(c);
     const mdl_dem_run *R = &run;
     if (prefix) run.output_prefix = prefix;
+    if (end_s >= 0) run.duration_s = end_s;
     if (threads > 0 && dem_ctx_set_threads(d, (int)threads)) {
         fprintf(stderr, "elevsim dem: --threads: %s\n", dem_ctx_errmsg(d));
         goto done;
