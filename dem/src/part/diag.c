@@ -64,7 +64,8 @@ int dem_diag_enable(dem_ctx *ctx, int on)
         d->part_U = u;
         d->cap_part_U = P->n;
     }
-    memset(d->part_U, 0, (size_t)P->n * sizeof *d->part_U);
+    /* no table without parts (memset of NULL is undefined even for 0 bytes) */
+    if (P->n > 0) memset(d->part_U, 0, (size_t)P->n * sizeof *d->part_U);
     return DEM_OK;
 }
 
