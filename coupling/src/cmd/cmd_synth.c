@@ -245,6 +245,7 @@ int cmd_synth(int argc, char **argv)
         if ((!strcmp(a, "-o") || !strcmp(a, "--out")) && v) out = v;
         else if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
             usage(stdout);
+            mdl_ctx_free(&ctx);
             return 0;
         }
         else if (!strcmp(a, "--machine") && v) snprintf(s.machine, sizeof s.machine, "%s", v);
