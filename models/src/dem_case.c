@@ -58,6 +58,7 @@ typedef struct {
     unsigned char particle_mat[MAX_MAT];
     int materials_line;
     double cg;             /* run.coarse_grain: lengths of particles x cg, counts / cg^3 */
+    double vmax;           /* run.max_impact_speed_m_s, for the initial speeds */
 } parser;
 
 /* ---- messages ---- */
@@ -152,6 +153,18 @@ static int need_seq(parser *P, const mdl_node *n, const char *what)
 {
     if (mdl_node_get_kind(n) == MDL_NODE_SEQ) return 0;
     return fail_at(P, n, MDL_E_INPUT, "%s: expected a list", what);
+}
+
+/* An initial or inserted speed above run.max_impact_speed_m_s: the step is chosen for impacts
+ * up to that speed, and spheres much faster pass through each other unnoticed. */
+static int speed_check(parser *P, mdl_node *map, const char *what, const double v[3])
+{
+    const double speed = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    if (!(speed > P->vmax * (1 + 1e-9))) return 0; /* a speed given as its components */
+    return fail_at(P, mdl_node_child(map, "velocity_m_s"), MDL_E_INPUT,
+                   "%s.velocity_m_s: speed %g m/s above run.max_impact_speed_m_s = %g m/s (the "
+                   "time step is chosen for impacts up to that speed): raise "
+                   "max_impact_speed_m_s to at least %g", what, speed, P->vmax, speed);
 }
 
 /* Look up a material by name; the message names the key and lists the loaded ones. */
@@ -377,7 +390,7 @@ static int complete_pairs(parser *P, mdl_node *root)
 static const char *const run_keys[] = {
     "duration_s", "dt_s", "dt_fraction", "gravity", "gravity_m_s2", "threads", "seed",
     "max_impact_speed_m_s", "skin_m", "domain", "radius_range_m", "sort_every",
-    "progress_every_s", "coarse_grain", NULL};
+    "progress_every_s", "coarse_grain", "max_overlap_R", NULL};
 static const char *const domain_keys[] = {"lo_m", "hi_m", NULL};
 
 static int read_run(parser *P, mdl_node *root)
@@ -415,6 +428,16 @@ static int read_run(parser *P, mdl_node *root)
         (rc = mdl_node_get_double(P->m, run, "progress_every_s", 10.0, 0.0, 1e6, &prog)))
         return rc;
     R->progress_every_s = prog;
+    P->vmax = vmax;
+    /* A sphere half a radius inside a part is no contact the step resolves (a step too long
+     * for the loads, e.g. gravity 1e8 times the earth's): the run stops there. */
+    if ((rc = mdl_node_get_double(P->m, run, "max_overlap_R", 0.5, 0.0, 2.0,
+                                  &R->max_overlap_R)))
+        return rc;
+    {
+        mdl_node *k = mdl_node_child(run, "max_overlap_R");
+        R->max_overlap_line = k ? mdl_node_line(k) : 0;
+    }
     /* where the step was set, for init's "unstable" message */
     mdl_node *kdt = mdl_node_child(run, "dt_s"), *kfr = mdl_node_child(run, "dt_fraction");
     snprintf(P->c->dt_key, sizeof P->c->dt_key, "%s", kdt && dt > 0 ? "run.dt_s"
@@ -693,6 +716,7 @@ static int read_body(parser *P, mdl_node *it, const char *what)
     if ((rc = mdl_node_get_vec(P->m, it, "position_m", 3, 1, c.x_m)) ||
         (rc = mdl_node_get_vec(P->m, it, "orientation", 4, 0, c.q)) ||
         (rc = mdl_node_get_vec(P->m, it, "velocity_m_s", 3, 0, c.v_m_s)) ||
+        (rc = speed_check(P, it, what, c.v_m_s)) ||
         (rc = mdl_node_get_vec(P->m, it, "spin_rad_s", 3, 0, c.w_rad_s)) ||
         (rc = check_keys(P, it, what, body_keys)))
         return rc;
@@ -725,6 +749,7 @@ static int read_particles(parser *P, mdl_node *root)
         if ((rc = unit_check(P, it, what, particle_keys)) ||
             (rc = mdl_node_get_vec(P->m, it, "position_m", 3, 1, p.x_m)) ||
             (rc = mdl_node_get_vec(P->m, it, "velocity_m_s", 3, 0, p.v_m_s)) ||
+            (rc = speed_check(P, it, what, p.v_m_s)) ||
             (rc = mdl_node_get_vec(P->m, it, "spin_rad_s", 3, 0, p.w_rad_s)) ||
             (rc = mdl_node_get_double(P->m, it, "radius_m", MDL_REQUIRED, 1e-9, 1e3,
                                       &p.radius_m)) ||
@@ -899,6 +924,7 @@ static int read_clump_insert(parser *P, mdl_node *it, const char *what, const ch
         (rc = mdl_node_get_double(P->m, it, "duration_s", INFINITY, 0.0, INFINITY, &dur)) ||
         (rc = mdl_node_get_double(P->m, it, "start_s", 0.0, 0.0, 1e9, &sp.start_s)) ||
         (rc = mdl_node_get_vec(P->m, it, "velocity_m_s", 3, 0, sp.v_m_s)) ||
+        (rc = speed_check(P, it, what, sp.v_m_s)) ||
         (rc = mdl_node_get_vec(P->m, it, "spin_rad_s", 3, 0, sp.w_rad_s)) ||
         (rc = mdl_node_get_int(P->m, it, "max_attempts", 1000, 0, 1, 100000000L, &attempts)) ||
         (rc = check_keys(P, it, what, clump_ins_keys)))
@@ -998,6 +1024,7 @@ static int read_inserts(parser *P, mdl_node *root)
                                       &sp.duration_s)) ||
             (rc = mdl_node_get_double(P->m, it, "start_s", 0.0, 0.0, 1e9, &sp.start_s)) ||
             (rc = mdl_node_get_vec(P->m, it, "velocity_m_s", 3, 0, sp.v_m_s)) ||
+            (rc = speed_check(P, it, what, sp.v_m_s)) ||
             (rc = mdl_node_get_double(P->m, it, "velocity_spread_m_s", 0.0, 0.0, 1e6,
                                       &sp.v_spread_m_s)) ||
             (rc = mdl_node_get_vec(P->m, it, "spin_rad_s", 3, 0, sp.w_rad_s)) ||
@@ -1044,6 +1071,11 @@ static int read_output(parser *P, mdl_node *root)
         return fail_at(P, mdl_node_child(o, "log_format"), MDL_E_INPUT,
                        "output.log_format: '%s' unknown (known: hdf5, csv)", fmt);
     R->log_csv = !strcmp(fmt, "csv");
+    mdl_node *k;
+    R->snapshot_line = (k = mdl_node_child(o, "snapshot_every_s")) ? mdl_node_line(k) : 0;
+    R->restart_line = (k = mdl_node_child(o, "restart_every_s")) ? mdl_node_line(k) : 0;
+    R->part_loads_line = (k = mdl_node_child(o, "part_loads_every_s")) ? mdl_node_line(k) : 0;
+    R->log_line = (k = mdl_node_child(o, "log_every_s")) ? mdl_node_line(k) : 0;
     if (!*prefix) return fail_at(P, o, MDL_E_INPUT, "output.prefix: must not be empty");
     if (!(P->c->prefix = path_join(P->c->base_dir, prefix)))
         return MDL_FAIL(P->m, MDL_E_NOMEM, "out of memory");
@@ -1112,6 +1144,7 @@ static int open_common(mdl_ctx *m, const char *name, mdl_cfg *cfg, const char *b
     }
     c->name = strdup(name);
     c->base_dir = strdup(base_dir ? base_dir : ".");
+    c->run.case_file = c->name;
     parser P;
     memset(&P, 0, sizeof P);
     P.m = m;
@@ -1175,10 +1208,42 @@ dem_ctx *mdl_dem_case_get_ctx(const mdl_dem_case *c) { return c->dem; }
 const mdl_dem_run *mdl_dem_case_get_run(const mdl_dem_case *c) { return &c->run; }
 const char *mdl_dem_case_get_name(const mdl_dem_case *c) { return c->name; }
 
+int mdl_dem_run_check_intervals(mdl_ctx *m, const mdl_dem_run *R, double dt)
+{
+    const struct {
+        const char *key;
+        double every;
+        int line;
+    } iv[] = {{"snapshot_every_s", R->snapshot_every_s, R->snapshot_line},
+              {"restart_every_s", R->restart_every_s, R->restart_line},
+              {"part_loads_every_s", R->part_loads_every_s, R->part_loads_line},
+              {"log_every_s", R->log_every_s, R->log_line}};
+    for (size_t i = 0; i < sizeof iv / sizeof *iv; i++)
+        if (iv[i].every > 0 && iv[i].every < dt)
+            return MDL_FAIL(m, MDL_E_INPUT, "%s:%d: output.%s = %g s: shorter than the time step "
+                            "dt = %g s (an output is written at most once a step: give 0 for "
+                            "none or at least dt)", R->case_file ? R->case_file : "case",
+                            iv[i].line, iv[i].key, iv[i].every, dt);
+    return MDL_OK;
+}
+
 int mdl_dem_case_init(mdl_ctx *m, mdl_dem_case *c)
 {
     int rc = dem_ctx_init(c->dem);
-    if (!rc) return MDL_OK;
+    if (!rc) {
+        /* an inserter that could place none of its particles (its region inside a part, or
+         * full) would leave a run without the material the case asks for */
+        for (int i = 0; i < dem_insert_count(c->dem) && i < c->n_ins; i++) {
+            dem_insert_stats st;
+            if (dem_insert_get_stats(c->dem, i, &st) == DEM_OK && st.done && st.placed == 0 &&
+                st.failed > 0)
+                return MDL_FAIL(m, MDL_E_INPUT, "%s:%d: insert[%d] '%s': placed none of its %ld "
+                                "particles: no free room in its region (inside a part, or "
+                                "already full)", c->name, c->ins_lines[i].line, i,
+                                c->ins_lines[i].name, st.failed);
+        }
+        return mdl_dem_run_check_intervals(m, &c->run, dem_ctx_get_dt(c->dem));
+    }
     const char *msg = dem_ctx_errmsg(c->dem);
     if (rc == DEM_E_UNSTABLE)
         return MDL_FAIL(m, rc, "%s:%d: %s: %s", c->name, c->dt_line, c->dt_key, msg);

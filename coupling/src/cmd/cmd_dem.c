@@ -20,6 +20,7 @@
 
 #include <dem/dem.h>
 #include <dem/clump.h>
+#include <dem/diag.h>
 #include <dem/insert.h>
 #include <dem/io.h>
 #include <dem/part.h>
@@ -74,6 +75,7 @@ typedef struct {
     dem_io_partlog *parts;
     dem_io_statelog *state;
     char restart_path[4096];
+    double t0; /* the periodic outputs are due at t0 + k every */
     double next_snap, next_restart, next_parts, next_state;
 } outputs;
 
@@ -101,6 +103,7 @@ static void fmt_eta(double s, char *buf, size_t len)
 static int open_outputs(dem_ctx *d, const mdl_dem_run *R, outputs *o)
 {
     const double t = dem_ctx_get_time(d);
+    o->t0 = t;
     o->next_snap = o->next_restart = o->next_parts = o->next_state = INFINITY;
     if (!R->output_prefix) return 0;
     const char *ext = R->log_csv ? "csv" : "h5";
@@ -138,19 +141,19 @@ static int write_due(dem_ctx *d, const mdl_dem_run *R, outputs *o)
     if (o->snap && t >= o->next_snap - eps) {
         /* no snapshot of an empty box: ParaView's readers fail on a grid without points */
         if (dem_particle_count(d) > 0 && (rc = dem_io_snap_write(o->snap))) return rc;
-        while (o->next_snap <= t + eps) o->next_snap += R->snapshot_every_s;
+        o->next_snap = cmd_next_due(o->t0, R->snapshot_every_s, t, eps);
     }
     if (o->parts && t >= o->next_parts - eps) {
         if ((rc = dem_io_partlog_append_parts(o->parts))) return rc;
-        while (o->next_parts <= t + eps) o->next_parts += R->part_loads_every_s;
+        o->next_parts = cmd_next_due(o->t0, R->part_loads_every_s, t, eps);
     }
     if (o->state && t >= o->next_state - eps) {
         if ((rc = dem_io_statelog_append(o->state))) return rc;
-        while (o->next_state <= t + eps) o->next_state += R->log_every_s;
+        o->next_state = cmd_next_due(o->t0, R->log_every_s, t, eps);
     }
     if (o->restart_path[0] && t >= o->next_restart - eps) {
         if ((rc = dem_io_restart_write(d, o->restart_path))) return rc;
-        while (o->next_restart <= t + eps) o->next_restart += R->restart_every_s;
+        o->next_restart = cmd_next_due(o->t0, R->restart_every_s, t, eps);
     }
     return 0;
 }
@@ -169,36 +172,54 @@ int cmd_dem(int argc, char **argv)
     const char *case_path = NULL, *restart = NULL, *prefix = NULL;
     long steps = -1, threads = 0;
     double end_s = -1;
+    /* every refusal names the option and the text before the usage text */
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
-        if (!strcmp(a, "--steps") && i + 1 < argc) {
-            if (parse_long(argv[++i], 0, 1000000000000L, &steps)) return usage(stderr);
-        } else if (!strcmp(a, "--duration-s") && i + 1 < argc) {
+        const int out = !strcmp(a, "-o") || !strcmp(a, "--out") || !strcmp(a, "--output");
+        const int val = out || !strcmp(a, "--steps") || !strcmp(a, "--threads") ||
+                        !strcmp(a, "--restart") || !strcmp(a, "--duration-s");
+        if (val && i + 1 >= argc) {
+            fprintf(stderr, "elevsim dem: option '%s' needs a value\n", a);
+            return usage(stderr);
+        }
+        if (!strcmp(a, "--steps") || !strcmp(a, "--threads")) {
+            const int st = !strcmp(a, "--steps");
+            const long lo = st ? 0 : 1, hi = st ? 1000000000000L : 256;
+            if (parse_long(argv[++i], lo, hi, st ? &steps : &threads)) {
+                fprintf(stderr, "elevsim dem: %s '%s': not a whole number in [%ld, %ld]\n", a,
+                        argv[i], lo, hi);
+                return usage(stderr);
+            }
+        } else if (!strcmp(a, "--duration-s")) {
             char *end;
             errno = 0;
             end_s = strtod(argv[++i], &end);
             if (end == argv[i] || *end || errno || !isfinite(end_s) || end_s < 0) {
                 fprintf(stderr, "elevsim dem: --duration-s '%s': not a time >= 0\n", argv[i]);
-                return 2;
+                return usage(stderr);
             }
-        } else if (!strcmp(a, "--threads") && i + 1 < argc) {
-            if (parse_long(argv[++i], 1, 256, &threads)) return usage(stderr);
-        } else if (!strcmp(a, "--restart") && i + 1 < argc) {
+        } else if (!strcmp(a, "--restart")) {
             restart = argv[++i];
-        } else if ((!strcmp(a, "-o") || !strcmp(a, "--out") || !strcmp(a, "--output")) &&
-                   i + 1 < argc) {
+        } else if (out) {
             if (!strcmp(a, "--output")) cmd_opt_deprecated("elevsim dem", "--output", "--out");
             prefix = argv[++i];
         } else if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
             usage(stdout);
             return 0;
-        } else if (a[0] == '-' || case_path) {
+        } else if (a[0] == '-') {
+            fprintf(stderr, "elevsim dem: unknown option '%s'\n", a);
+            return usage(stderr);
+        } else if (case_path) {
+            fprintf(stderr, "elevsim dem: one case file, not '%s' too\n", a);
             return usage(stderr);
         } else {
             case_path = a;
         }
     }
-    if (!case_path) return usage(stderr);
+    if (!case_path) {
+        fprintf(stderr, "elevsim dem: no case file given\n");
+        return usage(stderr);
+    }
 
     mdl_ctx *m = NULL;
     mdl_dem_case *c = NULL;
@@ -218,11 +239,6 @@ int cmd_dem(int argc, char **argv)
     const mdl_dem_run *R = &run;
     if (prefix) run.output_prefix = prefix;
     if (end_s >= 0) run.duration_s = end_s;
-    if (run.output_prefix && mkdir_for(run.output_prefix)) {
-        fprintf(stderr, "elevsim dem: cannot create the directory of output prefix %s: %s\n",
-                run.output_prefix, strerror(errno));
-        goto done;
-    }
     if (threads > 0 && dem_ctx_set_threads(d, (int)threads)) {
         fprintf(stderr, "elevsim dem: --threads: %s\n", dem_ctx_errmsg(d));
         goto done;
@@ -233,6 +249,13 @@ int cmd_dem(int argc, char **argv)
     }
     if (restart && (rc = dem_io_restart_read(d, restart))) {
         fprintf(stderr, "elevsim dem: --restart %s: %s\n", restart, dem_ctx_errmsg(d));
+        goto done;
+    }
+    /* the output directory only once the case, its start and the restart are accepted: a
+     * refusal leaves nothing behind */
+    if (run.output_prefix && mkdir_for(run.output_prefix)) {
+        fprintf(stderr, "elevsim dem: cannot create the directory of output prefix %s: %s\n",
+                run.output_prefix, strerror(errno));
         goto done;
     }
     for (int i = 0; i < dem_insert_count(d); i++) {
@@ -264,6 +287,11 @@ int cmd_dem(int argc, char **argv)
     fprintf(stderr, "elevsim dem: %s: %zu particles%s, %d parts, %d inserters, dt = %.4g s "
             "(%.3g of the Rayleigh step), %ld steps\n", case_path, dem_particle_count(d), cl,
             dem_part_count(d), dem_insert_count(d), dt, dt / dem_ctx_get_rayleigh_dt(d), total);
+    /* the sphere-part overlaps for run.max_overlap_R (gathered in the step at no cost) */
+    if (R->max_overlap_R > 0 && dem_diag_enable(d, 1)) {
+        fprintf(stderr, "elevsim dem: %s\n", dem_ctx_errmsg(d));
+        goto done;
+    }
     const double w0 = cmd_wall_s();
     long done_steps = 0;
     while (done_steps < total) {
@@ -282,6 +310,20 @@ int cmd_dem(int argc, char **argv)
             goto done;
         }
         done_steps += chunk;
+        if (R->max_overlap_R > 0) {
+            dem_diag_contacts dc;
+            if (!dem_diag_get_contacts(d, &dc) && dc.part_overlap_R > R->max_overlap_R) {
+                fprintf(stderr, "\nelevsim dem: %s: t = %.6g s: sphere %lld is %.3g of its "
+                        "radius inside part %d at (%.4g, %.4g, %.4g) m, beyond run.max_overlap_R "
+                        "= %g%s: the step does not resolve the loads (gravity, speeds, "
+                        "stiffness); the run stops\n", case_path, dc.part_t_s,
+                        (long long)dc.part_id, dc.part_overlap_R, dc.part, dc.part_pos_m[0],
+                        dc.part_pos_m[1], dc.part_pos_m[2], R->max_overlap_R,
+                        R->max_overlap_line ? "" : " (the default)");
+                rc = 1;
+                goto done;
+            }
+        }
         if ((rc = write_due(d, R, &o))) {
             fprintf(stderr, "\nelevsim dem: output: %s\n", dem_ctx_errmsg(d));
             goto done;
@@ -334,6 +376,13 @@ int cmd_dem(int argc, char **argv)
     printf("contacts       %ld\n", dem_ctx_get_contacts(d));
     printf("energy_J       kinetic %.6g, rotational %.6g, potential %.6g, dissipated %.6g\n",
            e.kinetic_J, e.rotational_J, e.potential_J, e.dissipated_J);
+    /* the output directory only once the case, its start and the restart are accepted: a
+     * refusal leaves nothing behind */
+    if (run.output_prefix && mkdir_for(run.output_prefix)) {
+        fprintf(stderr, "elevsim dem: cannot create the directory of output prefix %s: %s\n",
+                run.output_prefix, strerror(errno));
+        goto done;
+    }
     for (int i = 0; i < dem_insert_count(d); i++) {
         dem_insert_stats st;
         dem_insert_get_stats(d, i, &st);

@@ -77,7 +77,7 @@ static void py_str(FILE *o, const char *s)
     fputc('\'', o);
 }
 
-int cmd_write_paraview_state(const char *prefix)
+int cmd_write_paraview_state(const char *cmd, dem_ctx *d, const char *prefix)
 {
     char path[4200], dir[PATH_MAX], pdir[PATH_MAX], *text = NULL;
     size_t len = 0;
@@ -86,7 +86,10 @@ int cmd_write_paraview_state(const char *prefix)
     snprintf(pdir, sizeof pdir, "%.*s", sl ? (int)(sl - prefix) : 1, sl ? prefix : ".");
     if (!realpath(*pdir ? pdir : "/", dir)) memcpy(dir, pdir, sizeof dir);
     FILE *o = open_memstream(&text, &len);
-    if (!o) return 1;
+    if (!o) {
+        fprintf(stderr, "%s: %s_paraview.py: out of memory\n", cmd, prefix);
+        return 1;
+    }
     fprintf(o, "# ParaView state of the elevsim run '%s': File > Load State (Python state file),\n"
                "# `paraview --state=%s_paraview.py` or `pvpython %s_paraview.py`. Particles as\n"
                "# spheres coloured by speed, the machine coloured by part, side covers left out.\n",
@@ -97,12 +100,13 @@ int cmd_write_paraview_state(const char *prefix)
     py_str(o, dir);
     fputs("\n", o);
     fputs(body, o);
+    snprintf(path, sizeof path, "%s_paraview.py", prefix);
     if (fclose(o)) {
+        fprintf(stderr, "%s: %s: out of memory\n", cmd, path);
         free(text);
         return 1;
     }
-    snprintf(path, sizeof path, "%s_paraview.py", prefix);
-    const int rc = cmd_write_text(path, text);
+    const int rc = cmd_write_atomic(cmd, d, path, text, len, 0) ? 1 : 0;
     free(text);
     return rc;
 }

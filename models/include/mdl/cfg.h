@@ -20,10 +20,16 @@ typedef struct mdl_node mdl_node; /* a node, borrowed from its mdl_cfg */
 
 typedef enum { MDL_NODE_SCALAR, MDL_NODE_MAP, MDL_NODE_SEQ } mdl_node_kind;
 
-/* Parse the YAML file at path. Syntax errors give MDL_E_INPUT naming file, line, column. */
+/* Parse the YAML file at path. Syntax errors give MDL_E_INPUT naming file, line, column.
+ * The reader is bounded (docs/case-format.md, "Limits of the readers"): at most 16 MB, 200 000
+ * nodes after alias expansion, 64 levels of nesting, one document, no NUL in a string, no
+ * duplicate key; a directory is refused as such. */
 int mdl_cfg_open(mdl_ctx *ctx, const char *path, mdl_cfg **out);
 /* Parse YAML text; `name` stands for the file name in messages. */
 int mdl_cfg_open_string(mdl_ctx *ctx, const char *name, const char *text, mdl_cfg **out);
+/* Parse `len` bytes of YAML (may hold NUL bytes, which are refused with their position). */
+int mdl_cfg_open_mem(mdl_ctx *ctx, const char *name, const void *data, size_t len,
+                     mdl_cfg **out);
 /* Free the document and all its nodes (NULL-safe). */
 void mdl_cfg_close(mdl_cfg **cfg);
 /* Root node (a map, for elevsim files). */
@@ -64,6 +70,10 @@ int mdl_node_get_bool(mdl_ctx *ctx, mdl_node *map, const char *key, int def, int
 /* A sequence of exactly n numbers, e.g. `position_m: [0, 0, 1.6]`. required: no default. */
 int mdl_node_get_vec(mdl_ctx *ctx, mdl_node *map, const char *key, size_t n, int required,
                      double *out);
+/* 1 when the whole of s is a decimal number: [+-] digits [. digits] [(e|E) [+-] digits] (the
+ * mantissa may start with '.'); integer: [+-] digits only. No hex, inf, nan or blanks: the
+ * syntax every elevsim reader accepts for numbers. */
+int mdl_text_is_decimal(const char *s, int integer);
 /* Parse a scalar node as a finite double (error names file, line, `what`). */
 int mdl_node_as_double(mdl_ctx *ctx, const mdl_node *n, const char *what, double *out);
 
