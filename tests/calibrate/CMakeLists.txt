@@ -137,3 +137,10 @@ rig_case(churn_small LABELS unit slow)
 rig_case(null_a LABELS unit slow)
 rig_case(ripple_0.6 LABELS unit slow)
 rig_case(all LABELS long)
+
+# A recording whose converter frequency the machine cannot run is refused before any replay.
+add_test(NAME mdl.calibrate.cli_frequency_outside_converter_refused
+         COMMAND $<TARGET_FILE:elevsim> calibrate -o cli-vfd ${PROJECT_SOURCE_DIR}/tests/fuzz/regress/recording/vfd_1e6.csv
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(mdl.calibrate.cli_frequency_outside_converter_refused PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "vfd_1e6.csv:6:2 \\(vfd_frequency_Hz\\): 1000000 outside the converter's range")

@@ -101,6 +101,9 @@ int mdl_cal_add_recording(mdl_cal *cal, const mdl_recording *rec, int use_for_fi
     rc = mdl_machine_load(cal->ctx, path, &p);
     if (!rc) rc = mdl_machine_load_effects(cal->ctx, path, &r->eff);
     if (!rc) rc = mdl_cal_apply_header(cal->ctx, rec, &p);
+    /* inputs the machine cannot run (a frequency outside the converter's range) are refused
+     * before anything is replayed */
+    if (!rc) rc = mdl_recording_check_machine(cal->ctx, rec);
     if (rc) return rc;
     snprintf(cal->machine_path, sizeof cal->machine_path, "%s", path);
     r->rec = rec;
