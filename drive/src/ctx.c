@@ -75,6 +75,7 @@ void drive_params_default(drive_params *p)
     p->motor_model = DRIVE_MOTOR_QUASI_STATIC;
     p->bucket_height_m = 0;
     p->span_drum_stiffness_N_m = 1e5;
+    p->deflection_probe_z_m = __builtin_nan("");
 }
 
 /* Range check of one parameter: finite and in [lo, hi]. */
@@ -128,6 +129,7 @@ static int check_params(drive_ctx *tmp, const drive_params *p)
     CHK(vfd_f_min_Hz, 0, 1e4);
     CHK(vfd_f_max_Hz, p->vfd_f_min_Hz, 1e4);
     CHK(vfd_V_rated_V, 0, 1e5);
+    if (!isnan(p->deflection_probe_z_m)) CHK(deflection_probe_z_m, 0, p->head_height_m);
     CHK(vfd_f_rated_Hz, 1, 1e4);
     CHK(vfd_boost_V, 0, p->vfd_V_rated_V);
     CHK(n_nodes, 8, 100000);

@@ -576,7 +576,8 @@ int drive_model_eval(drive_ctx *ctx, double t, const double *y, double *ydot, do
         double mt = P->belt_drum_friction * M_PI;
         out->slip_margin = (T1 > 0 && T2 > 0) ? 1 - fabs(log(T1 / T2)) / mt : 0;
         /* up leg deflection */
-        double wmax = 0, zf = 0.35, ff = zf / h;
+        const double zp = P->deflection_probe_z_m;
+        double wmax = 0, zf = isnan(zp) ? 0.5 * P->head_height_m : zp, ff = zf / h;
         int g0 = (int)floor(ff);
         double fr = ff - g0, wa = g0 >= 1 && g0 <= M ? yw[2 * (g0 - 1)] : 0,
                wb2 = g0 + 1 >= 1 && g0 + 1 <= M ? yw[2 * g0] : 0;

@@ -138,8 +138,8 @@ int drive_record_write_h5(const drive_record *r, const char *path, char *err, si
     return DRIVE_OK;
 }
 
-int drive_record_write_csv(const drive_record *r, const char *path, const char *header_extra,
-                           char *err, size_t errlen)
+int drive_record_write_csv(const drive_record *r, const char *path, const char *machine,
+                           const char *header_extra, char *err, size_t errlen)
 {
     char tmp[4096];
     snprintf(tmp, sizeof tmp, "%s.tmp", path);
@@ -148,7 +148,7 @@ int drive_record_write_csv(const drive_record *r, const char *path, const char *
         if (err) snprintf(err, errlen, "cannot write '%s': %s", tmp, strerror(errno));
         return DRIVE_E_IO;
     }
-    fprintf(fp, "# elevsim-measurement v1\n# machine: validation-elevator\n%s",
+    fprintf(fp, "# elevsim-measurement v1\n# machine: %s\n%s", machine ? machine : "unknown",
             header_extra ? header_extra : "");
     fprintf(fp, "time_s,vfd_frequency_Hz,motor_power_W,motor_current_A,drum_speed_rpm,"
                 "belt_speed_m_s,shaft_torque_Nm,takeup_position_m,belt_deflection_m\n");

@@ -1,6 +1,5 @@
-# validation-elevator: the project's reference machine, value for value from
-# shared/validation-elevator.md (marks there: [book] or [assumed]). SI units; the unit is in
-# each key. Read by models/src/machine.c (docs/machine-format.md); unknown keys are errors.
+# validation-elevator: the project's reference machine (marks: [book] or [assumed]). SI units, the
+# unit in each key. Read by models/src/machine.c (docs/machine-format.md); unknown keys are errors.
 machine: validation-elevator
 gravity_m_s2: 9.81
 drums:
@@ -18,6 +17,7 @@ belt:
   length_m: 3.9854             # closed loop on the pitch line, 2*1.60 + 2*pi*0.125 [derived]
   drum_friction: 0.30          # PVC on aluminium, unlagged [assumed]
   wrap_deg: 180
+  deflection_probe_z_m: 0.35   # the up leg's deflection is read at the feed outlet [book]
 buckets:
   count: 18                    # [book]
   mass_kg: 0.080               # 3D-printed ABS [assumed]
@@ -55,3 +55,10 @@ vfd:
   V_rated_V: 400               # V/f linear to 400 V at 50 Hz, constant above
   f_rated_Hz: 50
   boost_V: 0
+casing:                        # the rest derived from the drums and buckets (docs/machine-format.md)
+  feed_outlet_m: [-0.20, 0.35] # feed chute x = -0.30 ... -0.20, outlet 0.35 m up, 45 deg [book]
+  feed_opening_z_m: [0.33, 0.50]       # the chute crosses the outer wall at z = 0.41 [assumed]
+  boot_floor_half_m: 0.13              # slopes clear the sweep by 45 mm [assumed]
+  discharge_lip_below_head_m: 0.18     # [assumed]
+  discharge_length_m: 0.25             # [assumed]
+  discharge_opening_below_head_m: [0.35, 0.05]   # [assumed]

@@ -1,45 +1,144 @@
-/* The validation elevator's casing as DEM parts, and bucket meshes from STL files.
+/* The casing around any elevator, derived from its drums and buckets, and bucket meshes from
+ * STL files.
  *
- * Casing numbers are [assumed] (the machine sheet gives only the feed chute): each is derived
- * from the buckets' sweep with a clearance, so that no bucket touches a wall. The bucket of the
- * sheet reaches e = rear offset + projection = 0.072 m outward of the pitch line and is 0.070 m
- * long along it; on a drum its rim corner runs on the radius sqrt((r + e)^2 + h^2) = 0.209 m. */
+ * Each casing dimension is derived from the buckets' sweep with a clearance, so that no bucket
+ * touches a wall: a bucket reaching e = rear offset + projection outward of the pitch line and
+ * h long along it runs, on a drum of pitch radius r, with its rim corner on the radius
+ * sweep = sqrt((r + e)^2 + h^2). A machine file or a case may give any dimension instead
+ * (mdl_casing_spec); the clearances are the defaults of docs/machine-format.md ("Casing"). */
 #include <mdl/elevator.h>
 
 #include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include <dem/dem.h>
 #include <dem/part.h>
 
-mdl_casing mdl_casing_default(double r, double H)
+mdl_casing_spec mdl_casing_spec_none(void)
 {
-    const double e = 0.072, h = 0.070, sweep = sqrt((r + e) * (r + e) + h * h);
+    mdl_casing_spec s;
+    double *v = (double *)&s;
+    for (size_t i = 0; i < sizeof s / sizeof(double); i++) v[i] = NAN;
+    return s;
+}
+
+/* an optional key: *out keeps its value (NaN: not given) when the key is absent */
+static int opt(mdl_ctx *ctx, mdl_node *sec, const char *key, double lo, double hi, double *out)
+{
+    if (!mdl_node_child(sec, key)) return MDL_OK;
+    return mdl_node_get_double(ctx, sec, key, MDL_REQUIRED, lo, hi, out);
+}
+
+static int opt2(mdl_ctx *ctx, mdl_node *sec, const char *key, double *out)
+{
+    if (!mdl_node_child(sec, key)) return MDL_OK;
+    return mdl_node_get_vec(ctx, sec, key, 2, 1, out);
+}
+
+int mdl_casing_spec_read(mdl_ctx *ctx, mdl_node *sec, mdl_casing_spec *s)
+{
+    int rc;
+    if (!sec) return MDL_OK;
+    if ((rc = opt(ctx, sec, "half_width_m", 1e-4, 100, &s->half_width_m)) ||
+        (rc = opt(ctx, sec, "outer_x_m", 1e-4, 100, &s->outer_x_m)) ||
+        (rc = opt(ctx, sec, "divider_x_m", 1e-4, 100, &s->divider_x_m)) ||
+        (rc = opt(ctx, sec, "divider_clearance_m", 0, 1000, &s->divider_clearance_m)) ||
+        (rc = opt(ctx, sec, "boot_floor_z_m", -100, 100, &s->boot_floor_z_m)) ||
+        (rc = opt(ctx, sec, "boot_floor_half_m", 0, 100, &s->boot_floor_half_m)) ||
+        (rc = opt(ctx, sec, "boot_clearance_m", 0, 0.1, &s->boot_clearance_m)) ||
+        (rc = opt(ctx, sec, "roof_clearance_m", 0, 100, &s->roof_clearance_m)) ||
+        (rc = opt2(ctx, sec, "feed_outlet_m", s->feed_outlet_m)) ||
+        (rc = opt(ctx, sec, "feed_angle_deg", 5, 85, &s->feed_angle_deg)) ||
+        (rc = opt(ctx, sec, "feed_length_m", 1e-4, 100, &s->feed_length_m)) ||
+        (rc = opt2(ctx, sec, "feed_opening_z_m", s->feed_opening_z_m)) ||
+        (rc = opt(ctx, sec, "discharge_lip_x_m", 1e-4, 100, &s->discharge_lip_x_m)) ||
+        (rc = opt(ctx, sec, "discharge_lip_below_head_m", -100, 100,
+                  &s->discharge_lip_below_head_m)) ||
+        (rc = opt(ctx, sec, "discharge_angle_deg", 5, 85, &s->discharge_angle_deg)) ||
+        (rc = opt(ctx, sec, "discharge_length_m", 1e-4, 100, &s->discharge_length_m)) ||
+        (rc = opt2(ctx, sec, "discharge_opening_below_head_m",
+                   s->discharge_opening_below_head_m)) ||
+        (rc = opt(ctx, sec, "wall_m", 1e-5, 1, &s->wall_m)))
+        return rc;
+    return MDL_OK;
+}
+
+int mdl_casing_for_machine(mdl_ctx *ctx, const char *machine_path, const drive_params *P,
+                           const mdl_bucket *b, mdl_casing *out)
+{
+    mdl_cfg *cfg = NULL;
+    int rc = mdl_cfg_open(ctx, machine_path, &cfg);
+    if (rc) return rc;
+    mdl_node *root = mdl_cfg_root(cfg), *belt = mdl_node_child(root, "belt");
+    double w = 0.1;
+    mdl_casing_spec s = mdl_casing_spec_none();
+    if (!(rc = mdl_node_get_double(ctx, belt, "width_m", w, 0, 100, &w)) &&
+        !(rc = mdl_casing_spec_read(ctx, mdl_node_child(root, "casing"), &s))) {
+        const mdl_casing_basis bs = {P->drum_radius_m, P->head_height_m,
+                                     b->rear_offset_m + b->projection_m, b->projection_m,
+                                     b->height_m, fmax(w, b->width_m)};
+        *out = mdl_casing_derive(&bs, &s);
+    }
+    mdl_cfg_close(&cfg);
+    return rc;
+}
+
+static double given(double v, double derived) { return isnan(v) ? derived : v; }
+
+mdl_casing mdl_casing_derive(const mdl_casing_basis *b, const mdl_casing_spec *s)
+{
+    const double r = b->drum_radius_m, H = b->head_height_m, e = b->reach_m, h = b->height_m;
+    const double sweep = sqrt((r + e) * (r + e) + h * h);
     mdl_casing c;
     memset(&c, 0, sizeof c);
-    c.half_width_m = 0.09;             /* bucket 0.100 and belt 0.12 wide: 30 mm to the belt edge */
-    c.outer_x_m = r + e + 0.063;       /* 0.26 m: 63 mm outside the buckets on the legs */
-    c.divider_x_m = r - 0.015;         /* 0.11 m: just inside the belt's inner face (r - 2 mm) */
-    c.divider_z_m[0] = 0.20;           /* clear of both drums (radius 0.125 + belt) */
-    c.divider_z_m[1] = H - 0.20;
-    c.boot_floor_z_m = -(sweep + 0.020); /* 20 mm below the rim corner's lowest point */
-    c.boot_floor_half_m = 0.13;        /* slopes clear the sweep by 45 mm (distance of the
-                                          slope line from the boot axis 0.254 m) */
-    c.roof_z_m = H + sweep + 0.040;
-    c.feed_outlet_m[0] = -0.20;        /* sheet: x = -0.30 ... -0.20, outlet 0.35 m up, 45 deg */
-    c.feed_outlet_m[1] = 0.35;
-    c.feed_angle_rad = M_PI / 4;
-    c.feed_length_m = 0.10 / cos(M_PI / 4);
-    c.feed_opening_z_m[0] = 0.33;      /* the chute crosses the outer wall at z = 0.41 */
-    c.feed_opening_z_m[1] = 0.50;
-    c.discharge_lip_m[0] = r + e + 0.018; /* 18 mm outside the down-leg buckets */
-    c.discharge_lip_m[1] = H - 0.18;
-    c.discharge_angle_rad = M_PI / 4;
-    c.discharge_length_m = 0.25;
-    c.discharge_opening_z_m[0] = H - 0.35; /* below where the chute crosses the wall */
-    c.discharge_opening_z_m[1] = H - 0.05;
-    c.wall_m = 0.005;
+    c.half_width_m = given(s->half_width_m, 0.5 * b->width_m + 0.03); /* 30 mm to the edge */
+    c.outer_x_m = given(s->outer_x_m, r + e + 0.063); /* 63 mm outside the buckets on the legs */
+    c.divider_x_m = given(s->divider_x_m, r - 0.015); /* just inside the belt's inner face */
+    /* the divider's ends clear both drums by 0.6 r, or meet half way between the drums and
+     * the middle of the centres on short machines */
+    const double dc = given(s->divider_clearance_m, fmin(1.6 * r, 0.5 * (r + 0.5 * H)));
+    c.divider_z_m[0] = dc;
+    c.divider_z_m[1] = H - dc;
+    c.boot_clearance_m = given(s->boot_clearance_m, 0);
+    c.boot_floor_z_m = c.boot_clearance_m > 0 ? -(sweep + c.boot_clearance_m)
+                                              : given(s->boot_floor_z_m, -(sweep + 0.020));
+    /* the slopes' lines z -+ x = zf - b clear the sweep by 45 mm */
+    c.boot_floor_half_m = given(s->boot_floor_half_m,
+                                fmax(sqrt(2.0) * (sweep + 0.045) + c.boot_floor_z_m, 1e-3));
+    c.roof_z_m = H + sweep + given(s->roof_clearance_m, 0.040);
+    c.feed_angle_rad = isnan(s->feed_angle_deg) ? M_PI / 4 : s->feed_angle_deg * M_PI / 180;
+    /* the feed chute's outlet 3 mm outside the up-leg buckets, two bucket lengths above the
+     * boot sweep (the buckets are on the straight leg there) */
+    c.feed_outlet_m[0] = given(s->feed_outlet_m[0], -(r + e + 0.003));
+    c.feed_outlet_m[1] = given(s->feed_outlet_m[1], sweep + 2 * h);
+    c.feed_length_m = given(s->feed_length_m, (b->projection_m + 0.03) / cos(c.feed_angle_rad));
+    { /* the opening: a bucket length and 10 / 20 mm below and above where the chute crosses
+       * the outer wall */
+        const double zc = c.feed_outlet_m[1] +
+                          (c.outer_x_m - fabs(c.feed_outlet_m[0])) * tan(c.feed_angle_rad);
+        c.feed_opening_z_m[0] = given(s->feed_opening_z_m[0], zc - (h + 0.01));
+        c.feed_opening_z_m[1] = given(s->feed_opening_z_m[1], zc + (h + 0.02));
+    }
+    c.discharge_angle_rad =
+        isnan(s->discharge_angle_deg) ? M_PI / 4 : s->discharge_angle_deg * M_PI / 180;
+    /* the discharge lip 18 mm outside the down-leg buckets, r + 0.8 h below the head axis */
+    c.discharge_lip_m[0] = given(s->discharge_lip_x_m, r + e + 0.018);
+    const double lip_below = given(s->discharge_lip_below_head_m, r + 0.8 * h);
+    c.discharge_lip_m[1] = H - lip_below;
+    c.discharge_length_m = given(s->discharge_length_m, 1.2 * sweep);
+    { /* the opening from 0.6 sweep below where the chute crosses the wall to 0.25 sweep below
+       * the head axis */
+        const double cross = lip_below + (c.outer_x_m - c.discharge_lip_m[0]) *
+                                             tan(c.discharge_angle_rad);
+        c.discharge_opening_z_m[0] = H - given(s->discharge_opening_below_head_m[0],
+                                               cross + 0.6 * sweep);
+        c.discharge_opening_z_m[1] = H - given(s->discharge_opening_below_head_m[1],
+                                               0.25 * sweep);
+    }
+    c.wall_m = given(s->wall_m, 0.005);
     return c;
 }
 
@@ -53,8 +152,38 @@ const char *mdl_casing_part_name(int i)
     return i >= 0 && i < MDL_CASING_N ? names[i] : "?";
 }
 
+/* "file:line" of the casing key as given in the case, else in the machine file, else
+ * "derived from <machine file>"; "" without w. */
+static const char *key_where(const mdl_casing_where *w, const char *key, char *buf, size_t n)
+{
+    buf[0] = 0;
+    if (!w) return buf;
+    mdl_node *k = w->case_section ? mdl_node_child(w->case_section, key) : NULL;
+    if (!k && w->machine_section) k = mdl_node_child(w->machine_section, key);
+    if (k) {
+        char wb[256];
+        snprintf(buf, n, "%s: ", mdl_node_where(k, wb, sizeof wb));
+    } else {
+        snprintf(buf, n, "derived from %s (no casing.%s given): ",
+                 w->machine_path ? w->machine_path : "the machine", key);
+    }
+    return buf;
+}
+
+/* MDL_E_INPUT: "<where key>: casing.<key> <message>" */
+static int refuse(mdl_ctx *ctx, const mdl_casing_where *w, const char *key, const char *fmt, ...)
+{
+    char where[600], msg[768];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    va_end(ap);
+    return MDL_FAIL(ctx, MDL_E_INPUT, "%scasing.%s %s", key_where(w, key, where, sizeof where),
+                    key, msg);
+}
+
 int mdl_casing_check(mdl_ctx *ctx, const mdl_casing *c, double r, double H, double reach,
-                     double height)
+                     double height, const mdl_casing_where *w)
 {
     const double sweep = sqrt((r + reach) * (r + reach) + height * height);
     const struct { const char *k; double v; } pos[] = {
@@ -63,59 +192,66 @@ int mdl_casing_check(mdl_ctx *ctx, const mdl_casing *c, double r, double H, doub
         {"discharge_length_m", c->discharge_length_m}, {"wall_m", c->wall_m}};
     for (size_t i = 0; i < sizeof pos / sizeof pos[0]; i++)
         if (!(pos[i].v > 0) || !isfinite(pos[i].v))
-            return MDL_FAIL(ctx, MDL_E_INPUT, "casing.%s = %g: must be > 0", pos[i].k, pos[i].v);
+            return refuse(ctx, w, pos[i].k, "= %g: must be > 0", pos[i].v);
     if (c->outer_x_m <= r + reach)
-        return MDL_FAIL(ctx, MDL_E_INPUT, "casing.outer_x_m = %g: inside the buckets' sweep "
-                        "(r + reach = %g m)", c->outer_x_m, r + reach);
+        return refuse(ctx, w, "outer_x_m", "= %g: inside the buckets' sweep (r + reach = %g m): "
+                      "give more than %g m", c->outer_x_m, r + reach, r + reach);
     if (c->divider_x_m >= r)
-        return MDL_FAIL(ctx, MDL_E_INPUT, "casing.divider_x_m = %g: must lie inside the belt "
-                        "loop (< drum radius %g m)", c->divider_x_m, r);
-    if (c->boot_floor_z_m >= -sweep || c->roof_z_m <= H + sweep)
-        return MDL_FAIL(ctx, MDL_E_INPUT, "casing: boot_floor_z_m = %g and roof_z_m = %g must "
-                        "clear the buckets' sweep (radius %g m about each drum axis)",
-                        c->boot_floor_z_m, c->roof_z_m, sweep);
+        return refuse(ctx, w, "divider_x_m", "= %g: must lie inside the belt loop (< drum radius "
+                      "%g m)", c->divider_x_m, r);
+    if (c->boot_floor_z_m >= -sweep)
+        return refuse(ctx, w, "boot_floor_z_m", "= %g: must clear the buckets' sweep (radius %g "
+                      "m about the boot axis): give less than %g m", c->boot_floor_z_m, sweep,
+                      -sweep);
+    if (c->roof_z_m <= H + sweep)
+        return refuse(ctx, w, "roof_clearance_m", "(roof at z = %g m) must clear the buckets' "
+                      "sweep (radius %g m about the head axis, up to z = %g m)", c->roof_z_m,
+                      sweep, H + sweep);
     if (c->boot_clearance_m <= 0 &&
         !(c->boot_floor_half_m > 0 && c->boot_floor_half_m < c->outer_x_m))
-        return MDL_FAIL(ctx, MDL_E_INPUT, "casing.boot_floor_half_m = %g: must be in (0, "
-                        "outer_x_m = %g)", c->boot_floor_half_m, c->outer_x_m);
+        return refuse(ctx, w, "boot_floor_half_m", "= %g: must be in (0, outer_x_m = %g)",
+                      c->boot_floor_half_m, c->outer_x_m);
     if (!(c->boot_clearance_m >= 0 && c->boot_clearance_m < 0.1))
-        return MDL_FAIL(ctx, MDL_E_INPUT, "casing.boot_clearance_m = %g: must be in [0, 0.1) m "
-                        "(0: flat boot floor)", c->boot_clearance_m);
+        return refuse(ctx, w, "boot_clearance_m", "= %g: must be in [0, 0.1) m (0: flat boot "
+                      "floor)", c->boot_clearance_m);
     if (c->boot_clearance_m > 0) {
         /* trough of radius -zf about the boot axis; its slopes start at the rim (+-R, 0), the
          * point of each slope nearest to the axis, so R > sweep is the whole clearance test */
         const double R = -c->boot_floor_z_m;
         if (fabs(R - sweep - c->boot_clearance_m) > 1e-9)
-            return MDL_FAIL(ctx, MDL_E_INPUT, "casing: boot trough radius %g m must be the "
-                            "sweep %g m + boot_clearance_m %g m", R, sweep, c->boot_clearance_m);
+            return refuse(ctx, w, "boot_floor_z_m", ": boot trough radius %g m must be the sweep "
+                          "%g m + boot_clearance_m %g m", R, sweep, c->boot_clearance_m);
         if (!(c->outer_x_m > R))
-            return MDL_FAIL(ctx, MDL_E_INPUT, "casing.outer_x_m = %g: must lie outside the boot "
-                            "trough (radius %g m)", c->outer_x_m, R);
+            return refuse(ctx, w, "outer_x_m", "= %g: must lie outside the boot trough (radius "
+                          "%g m)", c->outer_x_m, R);
     } else {   /* the slopes lie on the lines z -+ x = zf - b: distance |zf - b| / sqrt 2 */
         const double b = c->boot_floor_half_m, zf = c->boot_floor_z_m;
         const double dl = fabs(zf - b) / sqrt(2.0);
         if (dl <= sweep)
-            return MDL_FAIL(ctx, MDL_E_INPUT, "casing: the boot slopes (floor half width %g m) "
-                            "cut the buckets' sweep (distance %g m < radius %g m)", b, dl, sweep);
+            return refuse(ctx, w, "boot_floor_half_m", "= %g: the boot slopes cut the buckets' "
+                          "sweep (distance %g m < radius %g m): give more than %g m", b, dl,
+                          sweep, sqrt(2.0) * sweep + zf);
     }
     if (!(c->divider_z_m[0] > r && c->divider_z_m[1] < H - r &&
           c->divider_z_m[0] < c->divider_z_m[1]))
-        return MDL_FAIL(ctx, MDL_E_INPUT, "casing.divider_z_m = [%g, %g]: must lie between the "
-                        "drums (%g, %g)", c->divider_z_m[0], c->divider_z_m[1], r, H - r);
+        return refuse(ctx, w, "divider_clearance_m", "(divider z = [%g, %g] m): its ends must "
+                      "lie between the drums (%g, %g): give a clearance in (%g, %g) m",
+                      c->divider_z_m[0], c->divider_z_m[1], r, H - r, r, 0.5 * H);
     const double *f = c->feed_opening_z_m, *d = c->discharge_opening_z_m;
     if (!(c->boot_floor_z_m < f[0] && f[0] < f[1] && f[1] < c->roof_z_m))
-        return MDL_FAIL(ctx, MDL_E_INPUT, "casing.feed_opening_z_m = [%g, %g]: must be ordered "
-                        "within the casing", f[0], f[1]);
+        return refuse(ctx, w, "feed_opening_z_m", "= [%g, %g]: must be ordered within the "
+                      "casing (%g, %g) m", f[0], f[1], c->boot_floor_z_m, c->roof_z_m);
     if (!(c->boot_floor_z_m < d[0] && d[0] < d[1] && d[1] < c->roof_z_m))
-        return MDL_FAIL(ctx, MDL_E_INPUT, "casing.discharge_opening_z_m = [%g, %g]: must be "
-                        "ordered within the casing", d[0], d[1]);
+        return refuse(ctx, w, "discharge_opening_below_head_m", "(z = [%g, %g] m): must be "
+                      "ordered within the casing (%g, %g) m", d[0], d[1], c->boot_floor_z_m,
+                      c->roof_z_m);
     if (c->discharge_lip_m[0] <= r + reach)
-        return MDL_FAIL(ctx, MDL_E_INPUT, "casing.discharge_lip_m x = %g: inside the down-leg "
-                        "buckets' path (x < %g m)", c->discharge_lip_m[0], r + reach);
+        return refuse(ctx, w, "discharge_lip_x_m", "= %g: inside the down-leg buckets' path: "
+                      "give more than %g m", c->discharge_lip_m[0], r + reach);
     if (-c->feed_outlet_m[0] < r + reach - 1e-9 && c->feed_outlet_m[1] > 0 &&
         c->feed_outlet_m[1] < H)
-        return MDL_FAIL(ctx, MDL_E_INPUT, "casing.feed_outlet_m x = %g: inside the up-leg "
-                        "buckets' path (x > %g m)", c->feed_outlet_m[0], -(r + reach));
+        return refuse(ctx, w, "feed_outlet_m", "x = %g: inside the up-leg buckets' path: give "
+                      "less than %g m", c->feed_outlet_m[0], -(r + reach));
     return MDL_OK;
 }
 

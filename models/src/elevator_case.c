@@ -140,9 +140,32 @@ static int read_wear(mdl_ctx *m, mdl_node *root, mdl_elevator_settings *s)
     return mdl_node_check_known(m, w, "wear");
 }
 
+/* Particle density of the fed material: the first inserter's material in the DEM case (the
+ * first material when it has no inserter). */
+static int particle_density(mdl_ctx *m, dem_ctx *d, const char *dem_path, double *rho)
+{
+    mdl_cfg *cfg = NULL;
+    int rc = mdl_cfg_open(m, dem_path, &cfg), id = 0;
+    if (rc) return rc;
+    mdl_node *ins = mdl_node_child(mdl_cfg_root(cfg), "insert");
+    mdl_node *first = ins && mdl_node_get_kind(ins) == MDL_NODE_SEQ && mdl_node_len(ins)
+                          ? mdl_node_at(ins, 0, NULL) : NULL;
+    mdl_node *mn = first && mdl_node_get_kind(first) == MDL_NODE_MAP
+                       ? mdl_node_child(first, "material") : NULL;
+    const char *name = mn ? mdl_node_text(mn) : NULL;
+    if (name && dem_material_find(d, name, &id)) id = 0;
+    mdl_cfg_close(&cfg);
+    dem_material mat;
+    if (dem_material_get(d, id, &mat))
+        return MDL_FAIL(m, MDL_E_INPUT, "%s: no material for the bulk density (%s)", dem_path,
+                        dem_ctx_errmsg(d));
+    *rho = mat.density_kg_m3;
+    return MDL_OK;
+}
+
 static int read_case(mdl_ctx *m, mdl_elevator_case *c, const char *path, mdl_node *root)
 {
-    char where[256], buf[4096], mpath[4096];
+    char where[256], buf[4096], mpath[4096], dem_path[4096];
     const char *tag, *dem_rel, *mname;
     int rc;
     if ((rc = mdl_node_get_string(m, root, "elevsim", NULL, &tag))) return rc;
@@ -152,8 +175,8 @@ static int read_case(mdl_ctx *m, mdl_elevator_case *c, const char *path, mdl_nod
                         COUPLED_TAG);
     /* the DEM part of the case */
     if ((rc = mdl_node_get_string(m, root, "dem_case", NULL, &dem_rel))) return rc;
-    resolve(path, dem_rel, buf, sizeof buf);
-    if ((rc = mdl_dem_case_open(m, buf, &c->dem))) return rc;
+    resolve(path, dem_rel, dem_path, sizeof dem_path);
+    if ((rc = mdl_dem_case_open(m, dem_path, &c->dem))) return rc;
     dem_ctx *d = mdl_dem_case_get_ctx(c->dem);
     c->s.run = mdl_dem_case_get_run(c->dem);
     c->s.duration_s = c->s.run->duration_s;
@@ -226,56 +249,87 @@ static int read_case(mdl_ctx *m, mdl_elevator_case *c, const char *path, mdl_nod
         c->s.parametric_bucket = 1;
     }
     c->s.bucket_vert = c->vert, c->s.bucket_tri = c->tri;
-    /* casing */
+    /* the bucket's cavity box and reach: the parametric shape's, or the STL mesh's bounds */
+    if (c->s.parametric_bucket) {
+        c->s.cavity_rear_m = c->s.bucket.rear_offset_m;
+        c->s.cavity_reach_m = c->s.bucket.rear_offset_m + c->s.bucket.projection_m;
+        c->s.cavity_half_width_m = 0.5 * c->s.bucket.width_m;
+        c->s.cavity_height_m = c->s.bucket.height_m;
+    } else {
+        double lo = INFINITY, hi = 0, hw = 0, hz = 0;
+        for (size_t i = 0; i < c->s.bucket_nv; i++) {
+            lo = fmin(lo, c->vert[3 * i]), hi = fmax(hi, c->vert[3 * i]);
+            hw = fmax(hw, fabs(c->vert[3 * i + 1])), hz = fmax(hz, c->vert[3 * i + 2]);
+        }
+        c->s.cavity_rear_m = fmax(lo, 0), c->s.cavity_reach_m = hi;
+        c->s.cavity_half_width_m = hw, c->s.cavity_height_m = hz;
+    }
+    /* casing: derived from the machine, given by its file's `casing:` and the case's */
     const double r = c->machine.drum_radius_m, H = c->machine.head_height_m;
-    mdl_casing cas = mdl_casing_default(r, H);
-    mdl_node *cs = mdl_node_child(root, "casing");
+    const double reach = c->s.cavity_reach_m, hb = c->s.cavity_height_m;
+    mdl_cfg *mc = NULL;
+    if ((rc = mdl_cfg_open(m, mpath, &mc))) return rc;
+    mdl_node *mroot = mdl_cfg_root(mc), *mbelt = mdl_node_child(mroot, "belt");
+    mdl_casing_where cw = {mdl_node_child(root, "casing"), mdl_node_child(mroot, "casing"),
+                           mpath};
+    double belt_w = 0.1, belt_th = 0.004;
+    mdl_casing_spec spec = mdl_casing_spec_none();
+    if ((mbelt && ((rc = mdl_node_get_double(m, mbelt, "width_m", belt_w, 0, 100, &belt_w)) ||
+                   (rc = mdl_node_get_double(m, mbelt, "thickness_m", belt_th, 0, 1,
+                                             &belt_th)))) ||
+        (rc = mdl_casing_spec_read(m, cw.machine_section, &spec))) {
+        mdl_cfg_close(&mc);
+        return rc;
+    }
+    mdl_node *cs = cw.case_section;
     int on = 1;
-    if (cs && (rc = mdl_node_get_bool(m, cs, "enabled", 1, &on))) return rc;
+    if (cs && (rc = mdl_node_get_bool(m, cs, "enabled", 1, &on))) {
+        mdl_cfg_close(&mc);
+        return rc;
+    }
+    if (cs && mdl_node_child(cs, "boot_clearance_m") && mdl_node_child(cs, "boot_floor_z_m")) {
+        mdl_cfg_close(&mc);
+        return MDL_FAIL(m, MDL_E_INPUT, "%s: casing.boot_floor_z_m: not with boot_clearance_m "
+                        "(the trough radius sets the floor)",
+                        mdl_node_where(mdl_node_child(cs, "boot_floor_z_m"), where,
+                                       sizeof where));
+    }
+    if ((rc = mdl_casing_spec_read(m, cs, &spec))) {
+        mdl_cfg_close(&mc);
+        return rc;
+    }
+    const mdl_casing_basis basis = {r, H, reach, reach - c->s.cavity_rear_m, hb,
+                                    fmax(belt_w, 2 * c->s.cavity_half_width_m)};
+    mdl_casing cas = mdl_casing_derive(&basis, &spec);
     c->s.casing = on;
     c->s.discharge_x_m = cas.outer_x_m;
+    c->s.belt_legs_depth_m = 2 * (r - cas.divider_x_m);
+    c->s.boot_half_m = cas.boot_floor_half_m;
+    c->s.casing_dims = cas;
+    c->s.feed_outlet_z_m = cas.feed_outlet_m[1];
     if (on) {
         mdl_node *cm = cs ? cs : root;
         if ((rc = material(m, d, cm, cs ? "walls_material" : "casing_walls_material", "steel",
                            &c->s.casing_material)) ||
             (rc = material(m, d, cm, cs ? "covers_material" : "casing_covers_material",
-                           "plexiglas", &c->s.cover_material)))
-            return rc;
-        if (cs && ((rc = mdl_node_get_double(m, cs, "outer_x_m", cas.outer_x_m, 0, 10,
-                                             &cas.outer_x_m)) ||
-                   (rc = mdl_node_get_double(m, cs, "half_width_m", cas.half_width_m, 0, 10,
-                                             &cas.half_width_m)) ||
-                   (rc = mdl_node_get_vec(m, cs, "feed_outlet_m", 2, 0, cas.feed_outlet_m)) ||
-                   (rc = mdl_node_get_double(m, cs, "boot_floor_z_m", cas.boot_floor_z_m, -10,
-                                             10, &cas.boot_floor_z_m))))
-            return rc;
-        const double reach = c->s.parametric_bucket
-                                 ? c->s.bucket.rear_offset_m + c->s.bucket.projection_m
-                                 : 0.072;
-        const double hb = c->s.parametric_bucket ? c->s.bucket.height_m : 0.070;
-        if (cs && (rc = mdl_node_get_double(m, cs, "boot_clearance_m", 0, 0, 0.1,
-                                            &cas.boot_clearance_m)))
-            return rc;
-        if (cas.boot_clearance_m > 0) { /* trough about the boot axis (mdl_casing) */
-            char where[256];
-            if (mdl_node_child(cs, "boot_floor_z_m"))
-                return MDL_FAIL(m, MDL_E_INPUT, "%s: casing.boot_floor_z_m: not with "
-                                "boot_clearance_m (the trough radius sets the floor)",
-                                mdl_node_where(mdl_node_child(cs, "boot_floor_z_m"), where,
-                                               sizeof where));
-            cas.boot_floor_z_m = -(sqrt((r + reach) * (r + reach) + hb * hb) +
-                                   cas.boot_clearance_m);
-        }
-        if ((rc = mdl_casing_check(m, &cas, r, H, reach, hb)) ||
+                           "plexiglas", &c->s.cover_material)) ||
+            (rc = mdl_casing_check(m, &cas, r, H, reach, hb, &cw)) ||
             (rc = mdl_casing_build(m, &cas, d, c->s.casing_material, c->s.cover_material,
-                                   &c->s.casing_first_part)))
+                                   &c->s.casing_first_part))) {
+            mdl_cfg_close(&mc);
             return rc;
+        }
         c->s.discharge_x_m = cas.outer_x_m;
         for (int i = 0; c->s.wear_casing && i < MDL_CASING_N; i++) /* wear: casing parts */
             if (dem_part_set_wear(d, c->s.casing_first_part + i, c->s.wear_k_w,
-                                  c->s.wear_hardness_Pa))
+                                  c->s.wear_hardness_Pa)) {
+                mdl_cfg_close(&mc);
                 return MDL_FAIL(m, MDL_E_INPUT, "%s: wear: %s", path, dem_ctx_errmsg(d));
+            }
     }
+    rc = cw.machine_section ? mdl_node_check_known(m, cw.machine_section, "casing") : MDL_OK;
+    mdl_cfg_close(&mc);
+    if (rc) return rc;
     if (cs && (rc = mdl_node_check_known(m, cs, "casing"))) return rc;
     /* drums with the belt on them (the belt face: the bucket's material, sheet [assumed]) */
     c->s.drum_first_part = -1;
@@ -309,17 +363,36 @@ static int read_case(mdl_ctx *m, mdl_elevator_case *c, const char *path, mdl_nod
             (rc = mdl_node_get_double(m, root, "belt_legs_recess_m", 0, 0, 0.02,
                                       &c->s.belt_legs_recess_m)))
             return rc;
+        if (mdl_node_child(root, "belt_legs_depth_m") &&
+            (rc = mdl_node_get_double(m, root, "belt_legs_depth_m", 0, 1e-3, 1,
+                                      &c->s.belt_legs_depth_m)))
+            return rc;
         if ((rc = mdl_drums_build(m, d, r, H, 0.5 * th, wd, c->s.bucket_material,
                                   &c->s.drum_first_part)))
             return rc;
     }
-    /* summary settings */
+    /* summary settings: the feed inlet is the casing's feed outlet, the bulk density that of
+     * the fed material at a random loose packing, unless given */
     mdl_node *sm = mdl_node_child(root, "summary");
-    c->s.feed_height_m = 0.35;
+    double rho_p = 0, packing = 0.60;
+    if ((rc = particle_density(m, d, dem_path, &rho_p))) return rc;
+    c->s.feed_height_m = c->s.feed_outlet_z_m;
     c->s.G_scale = 1;
-    if (sm && ((rc = mdl_node_get_double(m, sm, "feed_height_m", 0.35, 0, 100,
+    c->s.gravity_m_s2 = c->machine.gravity_m_s2;
+    if (sm && ((rc = mdl_node_get_double(m, sm, "feed_height_m", c->s.feed_outlet_z_m, 0, 1000,
                                          &c->s.feed_height_m)) ||
                (rc = mdl_node_get_double(m, sm, "G_scale", 1, 1e-9, 1, &c->s.G_scale)) ||
+               (rc = mdl_node_get_double(m, sm, "packing_fraction", packing, 0.05, 0.95,
+                                         &packing))))
+        return rc;
+    c->s.bulk_density_kg_m3 = packing * rho_p;
+    /* the filling factor is read where the filled buckets are clear of the feed stream: a
+     * drum diameter and a fifth above the feed (0.3 m on a 0.125 m drum) */
+    c->s.fill_reference_z_m = c->s.feed_height_m + 2.4 * r;
+    if (sm && ((rc = mdl_node_get_double(m, sm, "bulk_density_kg_m3", c->s.bulk_density_kg_m3,
+                                         1, 2e4, &c->s.bulk_density_kg_m3)) ||
+               (rc = mdl_node_get_double(m, sm, "fill_reference_z_m", c->s.fill_reference_z_m,
+                                         0, 1000, &c->s.fill_reference_z_m)) ||
                (rc = mdl_node_check_known(m, sm, "summary"))))
         return rc;
     mdl_node_know(root, "description");

@@ -30,6 +30,7 @@ static const entry table[] = {
     D("belt", "retardation_s", "belt_retardation_s", belt_retardation_s, 0, 10, 1),
     D("belt", "length_m", "belt_length_m", belt_length_m, 0.1, 1e5, 1),
     D("belt", "drum_friction", "belt_drum_friction", belt_drum_friction, 0, 5, 1),
+    D("belt", "deflection_probe_z_m", "deflection_probe_z_m", deflection_probe_z_m, 0, 1000, 0),
     D("belt", "transverse_damping_N_s_m2", "belt_transverse_damping_N_s_m2",
       belt_transverse_damping_N_s_m2, 0, 1e6, 0),
     I("buckets", "count", "bucket_count", n_buckets, 0, 10000, 1),
@@ -235,6 +236,7 @@ int mdl_machine_read(mdl_ctx *ctx, mdl_node *root, drive_params *p)
     drive_params_default(p);
     char wb[512];
     mdl_node_know(root, "machine");
+    mdl_node_know(root, "casing"); /* the DEM geometry's (mdl_casing_spec_read) */
     for (size_t s = 0; s < sizeof sections / sizeof sections[0]; s++) {
         mdl_node *sec = mdl_node_child(root, sections[s]);
         if (!sec) {
@@ -256,6 +258,9 @@ int mdl_machine_read(mdl_ctx *ctx, mdl_node *root, drive_params *p)
             /* an optional key with no numerical default (NaN) defaults to 0 (e.g. spring take-up
              * values under a gravity take-up) */
             double def = e->required ? MDL_REQUIRED : (isnan(*f) ? 0.0 : *f);
+            if (e->off == offsetof(drive_params, deflection_probe_z_m) &&
+                !mdl_node_child(map, e->key))
+                continue; /* not given: NaN, the drive's own default (half the centres) */
             rc = mdl_node_get_double(ctx, map, e->key, def, e->lo, e->hi, f);
         } else {
             int *f = (int *)((char *)p + e->off);

@@ -15,6 +15,7 @@
 #include <hdf5.h>
 
 #include "check.h"
+#include "lab_casing.h"
 #include "../coupling/cpl_fixture.h"
 
 #include <cpl/discharge.h>
@@ -31,7 +32,9 @@ int main(void)
     cpl_discharge_geom geo;
     cpl_discharge *ob = NULL;
     const int k = o.fill_bucket;
-    cpl_discharge_geom_default(&b, r, H, 9.80665, &geo);
+    mdl_casing cas;
+    EXPECT_CODE(lab_casing(&cas), 0, "the lab casing");
+    cpl_discharge_geom_default(&b, &cas, r, H, 9.80665, &geo);
     EXPECT_CODE(cpl_discharge_create(&geo, &ob), CPL_OK, "create");
     cpl_discharge_set_buckets(ob, 1, &k);
     cpl_discharge_field_spec fs = cpl_discharge_field_default(r, H);

@@ -12,6 +12,7 @@
 #include <stdio.h>
 
 #include "check.h"
+#include "lab_casing.h"
 
 #include <cpl/discharge.h>
 #include <mdl/bucket.h>
@@ -21,7 +22,9 @@ int main(void)
     const double r = 0.125, H = 1.60, g = 9.80665;
     const mdl_bucket b = mdl_bucket_default();
     cpl_discharge_geom geo;
-    EXPECT_CODE(cpl_discharge_geom_default(&b, r, H, g, &geo), CPL_OK, "geometry");
+    mdl_casing cas;
+    EXPECT_CODE(lab_casing(&cas), 0, "the lab casing");
+    EXPECT_CODE(cpl_discharge_geom_default(&b, &cas, r, H, g, &geo), CPL_OK, "geometry");
     double ri, ro;
     cpl_discharge_edge_radii(&geo, &ri, &ro);
     /* the mesh: rim vertices are those at the top (local z = height); rear ones at the

@@ -29,6 +29,7 @@
 #include <time.h>
 
 #include "check.h"
+#include "lab_casing.h"
 #include "../coupling/cpl_fixture.h"
 
 #include <cpl/discharge.h>
@@ -46,7 +47,8 @@ static int run(double f, double v, int bucket, cpl_discharge_result *res, double
     const mdl_bucket b = mdl_bucket_default();
     cpl_discharge_geom geo;
     cpl_discharge *ob = NULL;
-    int rc = cpl_discharge_geom_default(&b, 0.125, 1.60, -g3[2], &geo) ||
+    mdl_casing cas;
+    int rc = lab_casing(&cas) || cpl_discharge_geom_default(&b, &cas, 0.125, 1.60, -g3[2], &geo) ||
              cpl_discharge_create(&geo, &ob) || cpl_discharge_set_buckets(ob, 1, &bucket) ||
              cpl_discharge_set_angles(ob, -5, 230, 0.2);
     for (int i = 0; !rc && i < 5000 && !cpl_discharge_done(ob); i++)

@@ -16,6 +16,7 @@
 #include <stdio.h>
 
 #include "check.h"
+#include "lab_casing.h"
 #include "../coupling/cpl_fixture.h"
 
 #include <cpl/discharge.h>
@@ -50,7 +51,9 @@ int main(void)
     cpl_discharge_geom geo;
     cpl_discharge *ob = NULL;
     const int k = o.fill_bucket;
-    EXPECT_CODE(cpl_discharge_geom_default(&b, r, H, g, &geo), CPL_OK, "geometry");
+    mdl_casing cas;
+    EXPECT_CODE(lab_casing(&cas), 0, "the lab casing");
+    EXPECT_CODE(cpl_discharge_geom_default(&b, &cas, r, H, g, &geo), CPL_OK, "geometry");
     geo.chute_x_m = 10, geo.shaft_z_m = -10; /* no casing in the fixture: follow the free flight */
     EXPECT_CODE(cpl_discharge_create(&geo, &ob), CPL_OK, "create observer");
     cpl_discharge_set_buckets(ob, 1, &k);

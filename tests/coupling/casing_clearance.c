@@ -7,6 +7,7 @@
  * has teeth: a casing with its outer walls moved in to 0.19 m (inside the buckets' reach of
  * 0.197 m) is refused by mdl_casing_check and, built anyway, collides. */
 #include "check.h"
+#include "lab_casing.h"
 
 #include <dem/dem.h>
 #include <dem/part.h>
@@ -62,8 +63,9 @@ int main(void)
     double vert[3 * MDL_BUCKET_NV];
     int tri[3 * MDL_BUCKET_NT];
     mdl_bucket_mesh(m, &b, vert, tri);
-    mdl_casing c = mdl_casing_default(r, H);
-    EXPECT_CODE(mdl_casing_check(m, &c, r, H, b.rear_offset_m + b.projection_m, b.height_m),
+    mdl_casing c;
+    EXPECT_CODE(lab_casing(&c), 0, "the lab casing");
+    EXPECT_CODE(mdl_casing_check(m, &c, r, H, b.rear_offset_m + b.projection_m, b.height_m, NULL),
                 MDL_OK, "default casing passes its check");
     int n;
     int bad = collisions(&c, vert, r, H, &n);
@@ -72,7 +74,8 @@ int main(void)
     EXPECT_CODE(bad, 0, "bucket corners (2.5 mm spheres) colliding with the casing");
     mdl_casing narrow = c;
     narrow.outer_x_m = 0.19;
-    EXPECT_CODE(mdl_casing_check(m, &narrow, r, H, b.rear_offset_m + b.projection_m, b.height_m),
+    EXPECT_CODE(mdl_casing_check(m, &narrow, r, H, b.rear_offset_m + b.projection_m, b.height_m,
+                                 NULL),
                 MDL_E_INPUT, "outer walls inside the buckets' reach are refused");
     EXPECT_HAS(mdl_ctx_errmsg(m), "outer_x_m", "the message names the field");
     EXPECT_TRUE(collisions(&narrow, vert, r, H, &n) > 0, "and, built anyway, collide");

@@ -13,6 +13,7 @@
  *  - the check refuses a negative clearance and a floor that is not sweep + clearance, naming
  *    the key. */
 #include "check.h"
+#include "lab_casing.h"
 
 #include <dem/dem.h>
 #include <dem/part.h>
@@ -55,10 +56,11 @@ int main(void)
     mdl_bucket_mesh(m, &b, vert, tri);
     const double e = b.rear_offset_m + b.projection_m;
     const double sweep = sqrt((r + e) * (r + e) + b.height_m * b.height_m), R = sweep + clear;
-    mdl_casing c = mdl_casing_default(r, H);
+    mdl_casing c;
+    EXPECT_CODE(lab_casing(&c), 0, "the lab casing");
     c.boot_clearance_m = clear;
     c.boot_floor_z_m = -R;
-    EXPECT_CODE(mdl_casing_check(m, &c, r, H, e, b.height_m), MDL_OK, "shaped boot passes");
+    EXPECT_CODE(mdl_casing_check(m, &c, r, H, e, b.height_m, NULL), MDL_OK, "shaped boot passes");
     EXPECT_REL(R, 0.2211, 1e-3, "trough radius [m] = sweep 0.2091 + 0.012");
     const double deg[4] = {0, 30, 60, 82.5}, rad = 0.003;
     for (int i = 0; i < 4; i++) {
@@ -97,12 +99,12 @@ int main(void)
     EXPECT_CODE(bad, 0, "bucket corners colliding with the shaped casing");
     mdl_casing neg = c;
     neg.boot_clearance_m = -0.001;
-    EXPECT_CODE(mdl_casing_check(m, &neg, r, H, e, b.height_m), MDL_E_INPUT,
+    EXPECT_CODE(mdl_casing_check(m, &neg, r, H, e, b.height_m, NULL), MDL_E_INPUT,
                 "negative clearance refused");
     EXPECT_HAS(mdl_ctx_errmsg(m), "boot_clearance_m", "the message names the key");
     mdl_casing off = c;
     off.boot_floor_z_m = -(R + 0.01);
-    EXPECT_CODE(mdl_casing_check(m, &off, r, H, e, b.height_m), MDL_E_INPUT,
+    EXPECT_CODE(mdl_casing_check(m, &off, r, H, e, b.height_m, NULL), MDL_E_INPUT,
                 "a trough not at sweep + clearance is refused");
     EXPECT_HAS(mdl_ctx_errmsg(m), "boot trough radius", "the message says what");
     mdl_ctx_free(&m);

@@ -35,7 +35,7 @@ int main(void)
     EXPECT_TRUE(access("no-such-dir/out.h5.tmp", F_OK) != 0, "no temporary left");
     EXPECT_CODE(drive_record_write_h5(r, "ok.h5", err, sizeof err), DRIVE_OK, "h5 write works");
     EXPECT_TRUE(access("ok.h5", F_OK) == 0 && access("ok.h5.tmp", F_OK) != 0, "renamed into place");
-    EXPECT_CODE(drive_record_write_csv(r, "ok.csv", NULL, err, sizeof err), DRIVE_OK, "csv write works");
+    EXPECT_CODE(drive_record_write_csv(r, "ok.csv", "validation-elevator", NULL, err, sizeof err), DRIVE_OK, "csv write works");
     drive_record_free(&r);
     drive_ctx_free(&c);
     return check_summary();

@@ -31,6 +31,7 @@
 #include <cpl/sim.h>
 #include <cpl/status.h>
 #include <mdl/bucket.h>
+#include <mdl/elevator.h>
 
 #ifdef __cplusplus
 extern "C" {
@@ -56,10 +57,12 @@ typedef struct {
 } cpl_discharge_geom;
 
 /* The geometry of bucket b (mdl/bucket.h) on a head drum of radius r at height H, gravity g;
- * chute_x_m and shaft_z_m from the validation elevator's casing (mdl_casing_default: outer wall
- * of the down shaft, bottom of the discharge opening). CPL_E_INPUT on non-positive sizes. */
-int cpl_discharge_geom_default(const mdl_bucket *b, double drum_radius_m, double head_height_m,
-                               double gravity_m_s2, cpl_discharge_geom *out);
+ * chute_x_m and shaft_z_m from the machine's casing (outer wall of the down shaft, bottom of
+ * the discharge opening: mdl_casing_for_machine or the case's). CPL_E_INPUT on non-positive
+ * sizes. */
+int cpl_discharge_geom_default(const mdl_bucket *b, const mdl_casing *casing,
+                               double drum_radius_m, double head_height_m, double gravity_m_s2,
+                               cpl_discharge_geom *out);
 
 /* Radii from the head drum axis of the bucket's inner edge (top of the rear wall) and outer
  * edge (front lip) on the wrap [m]: the r of the pole method. */

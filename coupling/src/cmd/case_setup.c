@@ -27,13 +27,13 @@ cpl_settings cmd_case_cpl_settings(const mdl_elevator_settings *S)
     if (S->drum_first_part >= 0) {
         cs.drum_part[0] = S->drum_first_part + MDL_DRUM_BOOT;
         cs.drum_part[1] = S->drum_first_part + MDL_DRUM_HEAD;
-        /* the belt on the legs: the drums' belt face, as wide as the belt, 30 mm deep (the
-         * casing's divider lies 15 mm inside the belt's pitch line: the parts reach past it
-         * while the span deflects outward by up to 13 mm, as at 1.58 m/s scooping) */
+        /* the belt on the legs: the drums' belt face, as wide as the belt, and deep enough to
+         * reach past the casing's divider (twice its distance inside the pitch line) while the
+         * span deflects outward, as by up to 13 mm at 1.58 m/s scooping on the 0.125 m rig */
         cs.belt_legs = (cpl_belt_legs){.on = S->belt_legs, .material = S->bucket_material,
                                        .width_m = S->belt_width_m,
                                        .face_m = S->belt_face_m - S->belt_legs_recess_m,
-                                       .back_m = 0.030};
+                                       .back_m = S->belt_legs_depth_m};
         /* the belt under each parametric bucket's plate: 25 mm deep behind the rear face
          * (the plate's leading end stands 19.6 mm off the drum on a wrap), the plate's length
          * and the bucket's width; inside the leg parts on the legs */

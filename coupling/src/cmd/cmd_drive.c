@@ -30,6 +30,7 @@ typedef struct {
     double eff_val[64];
     int n_eff, n_effp;
     char out_dir[1024], name[256];
+    char machine[4096]; /* the recording's `# machine:` line: the name, or the file's path */
     int h5, csv, plots;
 } drive_case;
 
@@ -50,6 +51,11 @@ static int read_case(const char *path, drive_case *dc)
     if (mdl_node_get_string(m, root, "machine", NULL, &mach) || mdl_machine_path(m, mach, mpath, sizeof mpath) ||
         mdl_machine_load(m, mpath, &dc->p))
         goto out;
+    if (strchr(mach, '/') || strstr(mach, ".yaml")) {
+        if (!realpath(mpath, dc->machine)) snprintf(dc->machine, sizeof dc->machine, "%s", mpath);
+    } else {
+        snprintf(dc->machine, sizeof dc->machine, "%s", mach);
+    }
     { /* the machine file's effects (docs/machine-format.md), before the case's own */
         mdl_machine_effects me;
         if (mdl_machine_load_effects(m, mpath, &me)) goto out;
@@ -105,7 +111,11 @@ static int read_case(const char *path, drive_case *dc)
         if (mdl_node_get_double(m, ld, "filling_factor", MDL_REQUIRED, 0, 1.5, &l->filling_factor) ||
             mdl_node_get_double(m, ld, "bucket_volume_m3", MDL_REQUIRED, 0, 10, &l->bucket_volume_m3) ||
             mdl_node_get_double(m, ld, "bulk_density_kg_m3", MDL_REQUIRED, 0, 2e4, &l->bulk_density_kg_m3) ||
-            mdl_node_get_double(m, ld, "feed_height_m", 0.35, 0, 1e3, &l->feed_height_m) ||
+            /* the feed inlet: where the machine's deflection probe is, unless given */
+            mdl_node_get_double(m, ld, "feed_height_m",
+                                isnan(dc->p.deflection_probe_z_m) ? MDL_REQUIRED
+                                                                  : dc->p.deflection_probe_z_m,
+                                0, 1e3, &l->feed_height_m) ||
             mdl_node_get_double(m, ld, "drop_height_m", 0.1, 0, 100, &l->drop_height_m) ||
             mdl_node_get_double(m, ld, "chute_angle_deg", 45, 0, 90, &l->chute_angle_deg) ||
             mdl_node_get_bool(m, ld, "direct_flow", 0, &df) || mdl_node_check_known(m, ld, "load"))
@@ -280,7 +290,7 @@ int cmd_drive(int argc, char **argv)
         snprintf(hdr, sizeof hdr, "# filling: %s\n# takeup_force_N: %g\n# note: elevsim drive %s\n",
                  dc.loaded ? (dc.load.direct_flow ? "direct-flow" : "none") : "none", dc.p.takeup_force_N, argv[1]);
         snprintf(path, sizeof path, "%s/%s.csv", dc.out_dir, dc.name);
-        if (drive_record_write_csv(rec, path, hdr, err, sizeof err)) wrc = fprintf(stderr, "elevsim drive: %s\n", err);
+        if (drive_record_write_csv(rec, path, dc.machine, hdr, err, sizeof err)) wrc = fprintf(stderr, "elevsim drive: %s\n", err);
         else printf("  wrote %s\n", path);
     }
     if (dc.plots && n > 1) {
@@ -305,7 +315,12 @@ int cmd_drive(int argc, char **argv)
         if (plot_png(path, "belt tension along the loop (end of run; s from the head-drum top)", "s [m]",
                      "tension [N]", &s2, 1, err, sizeof err)) fprintf(stderr, "%s\n", err);
         else printf("  wrote %s\n", path);
-        plot_series s3[2] = {{t, drive_record_channel(rec, ch("deflection_feed_m")), n, "at z = 0.35 m", 0},
+        char probe[64];
+        if (isnan(dc.p.deflection_probe_z_m))
+            snprintf(probe, sizeof probe, "at z = %.3g m (mid-leg)", 0.5 * dc.p.head_height_m);
+        else
+            snprintf(probe, sizeof probe, "at z = %.3g m", dc.p.deflection_probe_z_m);
+        plot_series s3[2] = {{t, drive_record_channel(rec, ch("deflection_feed_m")), n, probe, 0},
                              {t, defl, n, "max over the up leg", 0}};
         snprintf(path, sizeof path, "%s/%s-deflection.png", dc.out_dir, dc.name);
         if (plot_png(path, "up-leg transverse deflection", "time [s]", "deflection [m]", s3, 2, err, sizeof err))

@@ -113,14 +113,13 @@ static double bucket_content(dem_ctx *d, int part, const mdl_elevator_settings *
 {
     double p[3], R[9];
     dem_part_get_pose(d, part, p, R);
-    const double xr = S->parametric_bucket ? S->bucket.rear_offset_m : 0.002;
-    const double xp = S->parametric_bucket ? xr + S->bucket.projection_m : 0.072;
-    const double hw = S->parametric_bucket ? 0.5 * S->bucket.width_m : 0.05;
-    const double hh = S->parametric_bucket ? S->bucket.height_m : 0.07;
+    const double xr = S->cavity_rear_m, xp = S->cavity_reach_m;
+    const double hw = S->cavity_half_width_m, hh = S->cavity_height_m;
+    const double far2 = xp * xp + hw * hw + hh * hh; /* beyond the cavity's farthest corner */
     double m = 0;
     for (size_t i = 0; i < v->n; i++) {
         const double dx = v->x[i] - p[0], dy = v->y[i] - p[1], dz = v->z[i] - p[2];
-        if (dx * dx + dy * dy + dz * dz > 0.04) continue; /* 0.2 m: beyond any bucket */
+        if (dx * dx + dy * dy + dz * dz > far2) continue;
         const double lx = R[0] * dx + R[3] * dy + R[6] * dz; /* R^T (x - p) */
         const double ly = R[1] * dx + R[4] * dy + R[7] * dz;
         const double lz = R[2] * dx + R[5] * dy + R[8] * dz;
@@ -146,7 +145,7 @@ static void fill_drag(tracker *tk, cpl_sim *sim, const mdl_elevator_settings *S,
     *F_up = *F_boot = 0;
     dem_ctx *d = cpl_sim_get_dem(sim);
     drive_ctx *drv = cpl_sim_get_drive(sim);
-    const double zref = S->feed_height_m + 0.30, g = 9.81;
+    const double zref = S->fill_reference_z_m, g = S->gravity_m_s2;
     const int nb = drive_get_n_buckets(drv);
     double Pu = 0, Pb = 0;
     for (int k = 0; k < nb; k++) {
@@ -164,14 +163,13 @@ static void fill_drag(tracker *tk, cpl_sim *sim, const mdl_elevator_settings *S,
         double pp[3], R[9];
         const int up = pos[0] < 0 && pos[2] >= 0;
         dem_part_get_pose(d, part, pp, R);
-        const double xr = S->parametric_bucket ? S->bucket.rear_offset_m : 0.002;
-        const double xp = S->parametric_bucket ? xr + S->bucket.projection_m : 0.072;
-        const double hw = S->parametric_bucket ? 0.5 * S->bucket.width_m : 0.05;
-        const double hh = S->parametric_bucket ? S->bucket.height_m : 0.07;
+        const double xr = S->cavity_rear_m, xp = S->cavity_reach_m;
+        const double hw = S->cavity_half_width_m, hh = S->cavity_height_m;
+        const double far2 = xp * xp + hw * hw + hh * hh;
         double m = 0;
         for (size_t i = 0; i < v->n; i++) {
             const double dx = v->x[i] - pp[0], dy = v->y[i] - pp[1], dz = v->z[i] - pp[2];
-            if (dx * dx + dy * dy + dz * dz > 0.04) continue;
+            if (dx * dx + dy * dy + dz * dz > far2) continue;
             const double lx = R[0] * dx + R[3] * dy + R[6] * dz;
             const double ly = R[1] * dx + R[4] * dy + R[7] * dz;
             const double lz = R[2] * dx + R[5] * dy + R[8] * dz;
@@ -192,7 +190,7 @@ static void fill_drag(tracker *tk, cpl_sim *sim, const mdl_elevator_settings *S,
     if (fabs(v_belt) > 1e-9) *F_up = Pu / fabs(v_belt), *F_boot = Pb / fabs(v_belt);
 }
 
-static void track(tracker *tk, cpl_sim *sim, const mdl_elevator_settings *S, double H)
+static void track(tracker *tk, cpl_sim *sim, const mdl_elevator_settings *S, double H, double r)
 {
     dem_ctx *d = cpl_sim_get_dem(sim);
     drive_ctx *drv = cpl_sim_get_drive(sim);
@@ -202,14 +200,15 @@ static void track(tracker *tk, cpl_sim *sim, const mdl_elevator_settings *S, dou
         if (track_flags(tk, v.id[i])) return;
         unsigned char *f = &tk->flag[v.id[i]];
         const unsigned char st = *f & 3, in = *f & 4; /* bit 4: entered a bucket (fill_drag) */
-        if (st == 0 && v.z[i] > H - 0.15) *f = 1 | in;
-        else if (st == 1 && v.z[i] < 0.15 && v.x[i] > -S->discharge_x_m) {
+        /* at the head: within 1.2 r of the head axis height; back in the boot: as low */
+        if (st == 0 && v.z[i] > H - 1.2 * r) *f = 1 | in;
+        else if (st == 1 && v.z[i] < 1.2 * r && v.x[i] > -S->discharge_x_m) {
             *f = 2 | in;
             tk->spilled_kg += v.m[i];
         }
     }
-    /* filling: a bucket crossing z_ref = feed height + 0.3 m upward on the up leg */
-    const double zref = S->feed_height_m + 0.30;
+    /* filling: a bucket crossing z_ref (above the feed) upward on the up leg */
+    const double zref = S->fill_reference_z_m;
     const int nb = drive_get_n_buckets(drv);
     for (int k = 0; k < nb; k++) {
         double pos[3];
@@ -243,12 +242,13 @@ static int cmp_dbl(const void *a, const void *b)
 }
 
 /* The boot bed at the start of the run: the height of its surface (95th percentile of the
- * centres below the boot drum axis within |x| < 0.13 m, the trough between the slopes) and how
+ * centres below the boot drum axis within |x| < half, the casing's flat floor between the
+ * slopes) and how
  * deep the buckets' sweep (radius r_sweep about the boot axis, its lowest point at -r_sweep)
  * reaches into it; the mass inside the swept annulus (r_belt .. r_sweep below the axis), what
  * the buckets can scoop in one turn at most. */
-static void bed_stats(const dem_particle_view *v, double r_belt, double r_sweep, double *top_z,
-                      double *depth, double *swept_kg, double *boot_kg)
+static void bed_stats(const dem_particle_view *v, double r_belt, double r_sweep, double half,
+                      double *top_z, double *depth, double *swept_kg, double *boot_kg)
 {
     double *z = malloc((v->n + 1) * sizeof *z);
     size_t n = 0;
@@ -258,7 +258,7 @@ static void bed_stats(const dem_particle_view *v, double r_belt, double r_sweep,
         *boot_kg += v->m[i];
         const double d = hypot(v->x[i], v->z[i]);
         if (d > r_belt && d < r_sweep) *swept_kg += v->m[i];
-        if (z && fabs(v->x[i]) < 0.13) z[n++] = v->z[i];
+        if (z && fabs(v->x[i]) < half) z[n++] = v->z[i];
     }
     *top_z = NAN;
     if (n) {
@@ -434,13 +434,11 @@ int cmd_run(int argc, char **argv)
                 cs.exchange_every, duration, f_Hz,
                 S->G_scale != 1 ? " (particle stiffness scaled, see summary)" : "");
     double bed_top = NAN, bed_depth = NAN, bed_swept = 0, bed_kg = 0;
-    const double r_sweep = hypot(r + (S->parametric_bucket ? S->bucket.rear_offset_m +
-                                      S->bucket.projection_m : 0.072),
-                                 S->parametric_bucket ? S->bucket.height_m : 0.07);
+    const double r_sweep = hypot(r + S->cavity_reach_m, S->cavity_height_m);
     if (!rc) {
         dem_particle_view pv;
         dem_particle_get_view(d, &pv);
-        bed_stats(&pv, r, r_sweep, &bed_top, &bed_depth, &bed_swept, &bed_kg);
+        bed_stats(&pv, r, r_sweep, S->boot_half_m, &bed_top, &bed_depth, &bed_swept, &bed_kg);
     }
     series ser = {0};
     tracker tk = {0};
@@ -506,7 +504,7 @@ int cmd_run(int argc, char **argv)
             x.U_el = du.elastic_J;
         }
         if (cs.prescribed_speed_m_s > 0) x.v = cs.prescribed_speed_m_s;
-        track(&tk, sim, S, H);
+        track(&tk, sim, S, H, r);
         {
             dem_particle_view pv;
             dem_particle_get_view(d, &pv);
@@ -562,7 +560,7 @@ int cmd_run(int argc, char **argv)
     double lost_kg = 0;
     long lost = dem_ctx_get_lost(d, &lost_kg);
     const double Qh = t > 0 ? lost_kg / t * 3.6 : 0; /* t/h */
-    const double rho_bulk = 0.60 * 1780;              /* random packing of the ABS spheres */
+    const double rho_bulk = S->bulk_density_kg_m3; /* of the fed material (the case's) */
     double kphi = 0;
     size_t nk = 0;
     /* over the passes of the second half, as the other means (the first passes come before the
@@ -607,7 +605,7 @@ int cmd_run(int argc, char **argv)
     printf("   filling resistance (mean, second half): up leg below z = %.2f m %.4g N, boot and "
            "lower down leg %.4g N; eq 4.11 with the run's content %.4g kg per bucket and entry "
            "speed v_1 = %.3g m/s: %.4g N\n",
-           S->feed_height_m + 0.30, Ffill, Fboot, mb, v1, F411);
+           S->fill_reference_z_m, Ffill, Fboot, mb, v1, F411);
     printf("   energy audit [J]: electric in %.6g + inserted %.4g%s = "
            "d(stored drive) %.6g + "
            "d(stored particles) %.4g + dissipated drive %.6g + dissipated DEM %.4g + carried out "

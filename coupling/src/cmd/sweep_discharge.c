@@ -52,6 +52,7 @@ typedef struct {
     const char *gname;
     cpl_discharge_result r;
     double wall_s, cpu_s, sim_s;
+    double drum_radius_m; /* the machine's (0 when replotted from a CSV) */
     int ok;
 } point;
 
@@ -300,7 +301,7 @@ static int run_point(const opts *op, point *pt)
         const double vz[3] = {0, 0, pt->v}, w0v[3] = {0, 0, 0};
         for (size_t i = 0; ids && i < n; i++) dem_particle_set_velocity(d, ids[i], vz, w0v);
         free(ids);
-        rc = cpl_discharge_geom_default(&S->bucket, P.drum_radius_m, P.head_height_m, pt->g, &g) ||
+        rc = cpl_discharge_geom_default(&S->bucket, &S->casing_dims, P.drum_radius_m, P.head_height_m, pt->g, &g) ||
              cpl_discharge_create(&g, &ob) || cpl_discharge_set_buckets(ob, 1, &op->bucket) ||
              cpl_discharge_set_angles(ob, -5, 250, op->settle_s);
         if (!rc && op->field) {
@@ -397,6 +398,7 @@ static int run_point(const opts *op, point *pt)
         }
     }
     pt->sim_s = sim ? cpl_sim_get_time(sim) : 0;
+    pt->drum_radius_m = P.drum_radius_m;
     pt->wall_s = cmd_wall_s() - w0;
     pt->cpu_s = (double)(clock() - c0) / CLOCKS_PER_SEC;
     cpl_discharge_free(&ob);
@@ -420,7 +422,7 @@ static void plots(const char *out, const point *pts, int np)
     for (int gi = 0; gi < ng; gi++) {
         double v[34], a[6][34], mch[34], mret[34], eq[34];
         int n = 0;
-        double rin = NAN, rout = NAN, g = gravity_of(gn[gi]);
+        double rin = NAN, rout = NAN, rd = NAN, g = gravity_of(gn[gi]);
         for (int i = 0; i < np; i++) {
             const point *p = &pts[i];
             if (strcmp(p->gname, gn[gi]) || !p->ok || n >= 34) continue;
@@ -431,11 +433,11 @@ static void plots(const char *out, const point *pts, int np)
             mch[n] = p->r.chute_kg;
             mret[n] = p->r.up_shaft_kg + p->r.return_shaft_kg + p->r.retained_kg;
             rin = p->r.r_inner_m, rout = p->r.r_outer_m;
+            rd = p->drum_radius_m > 0 ? p->drum_radius_m : NAN;
             n++;
         }
         if (!n) continue;
         /* pole-method boundaries as belt speeds: omega = sqrt(g / r_edge), v = omega r_drum */
-        const double rd = 0.125;
         const double vb[4] = {rd * sqrt(g / rout), rd * sqrt(g / rin), 0.74, 0.84};
         const char *vl[4] = {"pole: l_p = r_outer", "pole: l_p = r_inner", "book: gravity|mixed",
                              "book: mixed|centrifugal"};
@@ -448,16 +450,17 @@ static void plots(const char *out, const point *pts, int np)
         snprintf(title, sizeof title, "discharge angle vs belt speed (%s gravity; 90 deg = top)",
                  gn[gi]);
         snprintf(path, sizeof path, "%s/discharge-angles-%s.png", out, gn[gi]);
+        /* without the machine's drum (replotted from a CSV) the pole lines are left out */
+        const int k0 = isfinite(rd) ? 0 : 2, nl = (g == DEM_GRAVITY_EARTH_M_S2 ? 4 : 2) - k0;
         if (!lines_png(path, title, "belt speed [m/s]", "bucket rotation past the wrap entry [deg]",
-                       c, 5, vb, vl, g == DEM_GRAVITY_EARTH_M_S2 ? 4 : 2))
+                       c, 5, vb + k0, vl + k0, nl))
             printf("  wrote %s\n", path);
         const curve cm[2] = {{v, mch, n, "into the discharge chute", 1, 2},
                              {v, mret, n, "returned (up/return shaft, kept in the bucket)", 9, 2}};
         snprintf(title, sizeof title, "transported and returned mass vs belt speed (%s gravity)",
                  gn[gi]);
         snprintf(path, sizeof path, "%s/discharge-mass-%s.png", out, gn[gi]);
-        if (!lines_png(path, title, "belt speed [m/s]", "mass [kg]", cm, 2, vb, vl,
-                       g == DEM_GRAVITY_EARTH_M_S2 ? 4 : 2))
+        if (!lines_png(path, title, "belt speed [m/s]", "mass [kg]", cm, 2, vb + k0, vl + k0, nl))
             printf("  wrote %s\n", path);
     }
 }

@@ -121,14 +121,14 @@ const char *cpl_discharge_regime_name(int regime)
     }
 }
 
-int cpl_discharge_geom_default(const mdl_bucket *b, double r, double H, double g,
-                               cpl_discharge_geom *out)
+int cpl_discharge_geom_default(const mdl_bucket *b, const mdl_casing *casing, double r,
+                               double H, double g, cpl_discharge_geom *out)
 {
-    if (!b || !out || !(r > 0) || !(H > 0) || !(g > 0) || !(b->height_m > 0) ||
+    if (!b || !casing || !out || !(r > 0) || !(H > 0) || !(g > 0) || !(b->height_m > 0) ||
         !(b->width_m > 0) || !(b->projection_m > 0))
         return CPL_E_INPUT;
     const double ta = tan(b->front_tilt_rad);
-    const mdl_casing c = mdl_casing_default(r, H);
+    const mdl_casing c = *casing;
     *out = (cpl_discharge_geom){
         .drum_radius_m = r, .head_height_m = H, .gravity_m_s2 = g,
         .rear_x_m = b->rear_offset_m, .bottom_depth_m = b->projection_m - b->height_m * ta,

@@ -122,6 +122,9 @@ typedef struct {
      * stiffness [N/m], a conservative contact counted in the elastic energy. 0: off (the span
      * passes through the drum, as before 2026-12-13). Default 1e5. */
     double span_drum_stiffness_N_m;
+    /* Height above the boot drum axis where the up leg's deflection is read (the output
+     * deflection_feed_m: a probe at the feed inlet); NaN (default): half the centres. */
+    double deflection_probe_z_m;
 } drive_params;
 
 /* Fill p with NaN for every physical value (so a forgotten one is caught by drive_ctx_create)

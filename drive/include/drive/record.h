@@ -29,10 +29,12 @@ const double *drive_record_tension_s(const drive_record *rec, size_t i);
 /* Write all samples to an HDF5 file (path.tmp, then rename). DRIVE_E_IO with the path. The
  * header lines `attrs` (key=value, may be NULL) are stored as root attributes. */
 int drive_record_write_h5(const drive_record *rec, const char *path, char *err, size_t errlen);
-/* Write a CSV in elevsim-measurement v1 columns; header_extra: extra "# key: value" lines (may
- * be NULL). Written atomically as the HDF5 file. */
-int drive_record_write_csv(const drive_record *rec, const char *path, const char *header_extra,
-                           char *err, size_t errlen);
+/* Write a CSV in elevsim-measurement v1 columns; machine: the `# machine:` header line, the
+ * name or path of the machine file the recording belongs to (NULL: "unknown", which no replay
+ * accepts); header_extra: extra "# key: value" lines (may be NULL). Written atomically as the
+ * HDF5 file. */
+int drive_record_write_csv(const drive_record *rec, const char *path, const char *machine,
+                           const char *header_extra, char *err, size_t errlen);
 
 #ifdef __cplusplus
 }

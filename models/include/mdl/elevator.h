@@ -5,11 +5,11 @@
  * (mdl/machine.h), the bucket (parametric, mdl/bucket.h, or an STL file) and the drive and
  * coupling settings together.
  *
- * Frame (shared/validation-elevator.md): x horizontal from the up leg to the down leg, z up, y
+ * Frame: x horizontal from the up leg to the down leg, z up, y
  * across the belt, boot drum axis at the origin, head drum axis at (0, 0, head_height). The
- * casing dimensions are not on the machine sheet: they are [assumed] here (mdl_casing_default)
- * from the bucket's sweep (outer radius of the bucket path r + projection, rim corner) with a
- * stated clearance, and a case may override each. */
+ * casing is derived from the machine (mdl_casing_derive: the buckets' sweep, the outer radius
+ * of the bucket path and its rim corner, with stated clearances); the machine file's and the
+ * case's `casing:` sections may give each dimension. */
 #ifndef ELEVSIM_MDL_ELEVATOR_H
 #define ELEVSIM_MDL_ELEVATOR_H
 
@@ -18,6 +18,7 @@
 #include <dem/ctx.h>
 #include <drive/params.h>
 #include <mdl/bucket.h>
+#include <mdl/cfg.h>
 #include <mdl/ctx.h>
 #include <mdl/dem_case.h>
 #include <mdl/machine.h>
@@ -57,9 +58,49 @@ typedef struct {
                                  boot_floor_z_m is then -radius and boot_floor_half_m unused */
 } mdl_casing;
 
-/* The [assumed] casing of the validation elevator for drum radius r and head height H (see
- * docs/coupled-run.md for the derivation of each number). */
-mdl_casing mdl_casing_default(double drum_radius_m, double head_height_m);
+/* What a casing is derived from: the machine's drums and buckets. */
+typedef struct {
+    double drum_radius_m, head_height_m;
+    double reach_m;      /* the buckets' outermost point, outward of the belt's pitch line */
+    double projection_m; /* the bucket's depth from its rear wall to its lip */
+    double height_m;     /* the bucket's length along the belt */
+    double width_m;      /* the wider of the bucket and the belt */
+} mdl_casing_basis;
+
+/* The dimensions a machine or case file gives for its casing (section `casing:`,
+ * docs/machine-format.md); NaN for a value not given, which mdl_casing_derive then derives.
+ * Heights near the head are given below the head drum axis, so that they follow the centres. */
+typedef struct {
+    double half_width_m, outer_x_m, divider_x_m;
+    double divider_clearance_m;   /* the divider's ends from the drum axes */
+    double boot_floor_z_m, boot_floor_half_m, boot_clearance_m;
+    double roof_clearance_m;      /* roof above the buckets' sweep about the head axis */
+    double feed_outlet_m[2], feed_angle_deg, feed_length_m, feed_opening_z_m[2];
+    double discharge_lip_x_m, discharge_lip_below_head_m, discharge_angle_deg;
+    double discharge_length_m, discharge_opening_below_head_m[2]; /* lower, upper edge */
+    double wall_m;
+} mdl_casing_spec;
+
+/* Where the values of a casing came from, for refusals: the `casing:` sections of the case and
+ * of the machine file (either NULL) and the machine file's path. */
+typedef struct {
+    mdl_node *case_section, *machine_section;
+    const char *machine_path;
+} mdl_casing_where;
+
+/* A spec with nothing given (every value NaN). */
+mdl_casing_spec mdl_casing_spec_none(void);
+/* Read the casing keys of `section` (a machine file's or a case's `casing:`; NULL: nothing)
+ * over *spec: the values it gives replace those in *spec. Errors name file, line and key. */
+int mdl_casing_spec_read(mdl_ctx *ctx, mdl_node *section, mdl_casing_spec *spec);
+/* The casing for machine b: each value of spec that is given, the others derived from the
+ * drums and buckets with the clearances of docs/machine-format.md ("Casing"). */
+mdl_casing mdl_casing_derive(const mdl_casing_basis *b, const mdl_casing_spec *spec);
+
+/* The casing of the machine file at machine_path (drive train P, parametric bucket b): its
+ * `casing:` section over the dimensions derived from P, b and the belt width. */
+int mdl_casing_for_machine(mdl_ctx *ctx, const char *machine_path, const drive_params *P,
+                           const mdl_bucket *b, mdl_casing *out);
 
 /* Parts made by mdl_casing_build, in this order (the indices are first + MDL_CASING_*). */
 enum {
@@ -82,9 +123,11 @@ const char *mdl_casing_part_name(int i);
 
 /* Check the casing (positive sizes, openings ordered, walls clear of the buckets' sweep for a
  * bucket reaching `reach_m` outward of the pitch line and `height_m` along it); MDL_E_INPUT
- * names the field. */
+ * names the key, where it was given (w: the file and line of the case's or the machine's
+ * `casing:` entry, or "derived from" the machine; w NULL: the key only) and what would fit. */
 int mdl_casing_check(mdl_ctx *ctx, const mdl_casing *c, double drum_radius_m,
-                     double head_height_m, double reach_m, double height_m);
+                     double head_height_m, double reach_m, double height_m,
+                     const mdl_casing_where *w);
 
 /* Create the casing parts in d: walls, floor, roof, divider and chutes of material `walls`,
  * covers of material `covers`. *first gets the index of the first part (MDL_CASING_N parts in
@@ -128,7 +171,22 @@ typedef struct {
     double belt_face_m;           /* half its thickness: the belt face outward of the pitch line */
     double belt_legs_recess_m;    /* the leg parts' face this far behind it (key
                                      belt_legs_recess_m, default 0, at most 0.02 m) */
-    double feed_height_m;         /* where the deflection is read (sheet: 0.35) */
+    double feed_height_m;         /* where the deflection is read (summary.feed_height_m;
+                                     default: the casing's feed outlet height) */
+    double feed_outlet_z_m;       /* the casing's feed outlet height (derived or given) */
+    double fill_reference_z_m;    /* buckets crossing this height on the up leg are weighed
+                                     for the filling factor (default feed height + 2.4 r) */
+    double bulk_density_kg_m3;    /* of the fed material (summary.bulk_density_kg_m3; default
+                                     packing_fraction 0.60 x its particle density) */
+    double gravity_m_s2;          /* the machine's */
+    /* the bucket's cavity as a box in the bucket frame (parametric shape, or the STL mesh's
+     * bounds): x in [rear, reach] outward of the pitch line, |y| < half width, z in [0, h] */
+    double cavity_rear_m, cavity_reach_m, cavity_half_width_m, cavity_height_m;
+    double boot_half_m;           /* the casing's flat boot floor half width (bed statistics) */
+    mdl_casing casing_dims;       /* the casing's dimensions (also when not built) */
+    double belt_legs_depth_m;     /* the belt-leg parts' depth behind the belt face (key
+                                     belt_legs_depth_m; default twice the divider's inset
+                                     r - divider_x_m) */
     double discharge_x_m;         /* particles leaving beyond this x over the chute count as
                                      discharged (throughput) */
     double G_scale;               /* the DEM case's stated stiffness scaling (info for output) */
