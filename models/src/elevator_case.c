@@ -59,9 +59,8 @@ static void resolve(const char *path, const char *rel, char *buf, size_t len)
     else snprintf(buf, len, "%.*s/%s", (int)(sl - path), path, rel);
 }
 
-/* The parametric bucket of the machine file (buckets.shape), read here because the drive-train
- * reader does not keep it. */
-static int machine_bucket(mdl_ctx *m, const char *machine_path, mdl_bucket *b)
+/* The parametric bucket of the machine file (buckets.shape; mdl/elevator.h). */
+int mdl_bucket_of_machine(mdl_ctx *m, const char *machine_path, mdl_bucket *b)
 {
     mdl_cfg *cfg = NULL;
     int rc = mdl_cfg_open(m, machine_path, &cfg);
@@ -238,7 +237,7 @@ static int read_case(mdl_ctx *m, mdl_elevator_case *c, const char *path, mdl_nod
         if ((rc = mdl_bucket_read_stl(m, buf, scale, &c->vert, &nv, &c->tri, &nt))) return rc;
         c->s.bucket_nv = nv, c->s.bucket_nt = nt;
     } else {
-        if ((rc = machine_bucket(m, mpath, &c->s.bucket))) return rc;
+        if ((rc = mdl_bucket_of_machine(m, mpath, &c->s.bucket))) return rc;
         c->vert = malloc(3 * MDL_BUCKET_NV * sizeof *c->vert);
         c->tri = malloc(3 * MDL_BUCKET_NT * sizeof *c->tri);
         if (!c->vert || !c->tri) return MDL_FAIL(m, MDL_E_NOMEM, "bucket mesh");

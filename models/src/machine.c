@@ -2,6 +2,7 @@
  * file, its flat name for overrides, the field and its range, so that parsing, overrides and the
  * docs cannot disagree. */
 #include <mdl/machine.h>
+#include <mdl/motor.h>
 
 #include <math.h>
 #include <stddef.h>
@@ -229,6 +230,62 @@ int mdl_machine_effects_apply(mdl_ctx *ctx, const mdl_machine_effects *e, drive_
     return MDL_OK;
 }
 
+/* the circuit keys: all of them, or none (then the nameplate gives the estimate) */
+static const char *const circuit_keys[] = {"Rs_ohm", "Rr_ohm", "Xls_ohm", "Xlr_ohm", "Xm_ohm",
+                                           "Rfe_ohm"};
+
+static int is_circuit_key(const entry *e)
+{
+    if (strcmp(e->section, "motor")) return 0;
+    for (size_t i = 0; i < sizeof circuit_keys / sizeof *circuit_keys; i++)
+        if (!strcmp(e->key, circuit_keys[i])) return 1;
+    return 0;
+}
+
+int mdl_machine_read_nameplate(mdl_ctx *ctx, mdl_node *root, mdl_nameplate *np, int *declared)
+{
+    mdl_node *mo = mdl_node_child(root, "motor");
+    char wb[512];
+    int n = 0;
+    for (size_t i = 0; i < sizeof circuit_keys / sizeof *circuit_keys; i++)
+        n += mdl_node_child(mo, circuit_keys[i]) != NULL;
+    *declared = n > 0;
+    const double req = n ? 0 : MDL_REQUIRED; /* the nameplate is informational beside a circuit */
+    long poles = 4;
+    memset(np, 0, sizeof *np);
+    int rc = mdl_node_get_int(ctx, mo, "poles", 4, 1, 2, 64, &poles);
+    np->poles = (int)poles;
+    if (!rc) rc = mdl_node_get_double(ctx, mo, "rated_power_W", req, 0, 1e9, &np->rated_power_W);
+    if (!rc) rc = mdl_node_get_double(ctx, mo, "rated_speed_rpm", req, 0, 1e6,
+                                      &np->rated_speed_rpm);
+    if (!rc) rc = mdl_node_get_double(ctx, mo, "rated_voltage_V", req, 0, 1e6,
+                                      &np->rated_voltage_V);
+    if (!rc) rc = mdl_node_get_double(ctx, mo, "rated_frequency_Hz", MDL_REQUIRED, 1, 1e4,
+                                      &np->rated_frequency_Hz);
+    if (!rc) rc = mdl_node_get_double(ctx, mo, "rated_current_A", 0, 0, 1e6, &np->rated_current_A);
+    if (!rc) rc = mdl_node_get_double(ctx, mo, "power_factor", req, 0, 1, &np->power_factor);
+    if (!rc) rc = mdl_node_get_double(ctx, mo, "efficiency", req, 0, 1, &np->efficiency);
+    /* catalogue values a plate does not carry: typical of small IEC cage motors [assumed] */
+    if (!rc) rc = mdl_node_get_double(ctx, mo, "starting_current_ratio", 6, 1, 20,
+                                      &np->starting_current_ratio);
+    if (!rc) rc = mdl_node_get_double(ctx, mo, "iron_loss_fraction", 0.25, 0, 1,
+                                      &np->iron_loss_fraction);
+    if (!rc) rc = mdl_node_get_double(ctx, mo, "stator_leakage_share", 0.4, 0, 1,
+                                      &np->stator_leakage_share);
+    if (rc) return rc;
+    if (n && n < (int)(sizeof circuit_keys / sizeof *circuit_keys)) {
+        for (size_t i = 0; i < sizeof circuit_keys / sizeof *circuit_keys; i++)
+            if (!mdl_node_child(mo, circuit_keys[i]))
+                return MDL_FAIL(ctx, MDL_E_INPUT, "%s: motor.%s missing: give the whole "
+                                "equivalent circuit (Rs_ohm, Rr_ohm, Xls_ohm, Xlr_ohm, Xm_ohm, "
+                                "Rfe_ohm) or none of it, to estimate it from the nameplate "
+                                "(rated_power_W, rated_speed_rpm, rated_voltage_V, "
+                                "power_factor, efficiency)", mdl_node_where(mo, wb, sizeof wb),
+                                circuit_keys[i]);
+    }
+    return MDL_OK;
+}
+
 static const char *sections[] = {"drums", "belt", "buckets", "takeup", "motor", "gearbox", "vfd", "numerics"};
 
 int mdl_machine_read(mdl_ctx *ctx, mdl_node *root, drive_params *p)
@@ -248,10 +305,18 @@ int mdl_machine_read(mdl_ctx *ctx, mdl_node *root, drive_params *p)
             return MDL_FAIL(ctx, MDL_E_INPUT, "%s: %s: must be a map", mdl_node_where(sec, wb, sizeof wb),
                             sections[s]);
     }
+    mdl_nameplate np;
+    int declared = 1;
+    int rc0 = mdl_machine_read_nameplate(ctx, root, &np, &declared);
+    if (rc0) return rc0;
+    mdl_node *gb = mdl_node_child(root, "gearbox");
+    const int ratio_given = mdl_node_child(gb, "ratio") != NULL;
     for (size_t i = 0; i < NT; i++) {
         const entry *e = &table[i];
         mdl_node *map = e->section[0] ? mdl_node_child(root, e->section) : root;
         if (!map) continue; /* optional section (numerics) */
+        if (!declared && is_circuit_key(e)) continue;        /* estimated below */
+        if (!ratio_given && e->off == offsetof(drive_params, gear_ratio)) continue;
         int rc;
         if (e->k == K_DOUBLE) {
             double *f = (double *)((char *)p + e->off);
@@ -270,6 +335,36 @@ int mdl_machine_read(mdl_ctx *ctx, mdl_node *root, drive_params *p)
         }
         if (rc) return rc;
     }
+    if (!declared) { /* the circuit from the nameplate (mdl/motor.h) */
+        mdl_motor_circuit c;
+        int rc = mdl_motor_estimate(ctx, &np, &c);
+        if (rc) {
+            char msg[1024];
+            snprintf(msg, sizeof msg, "%s", mdl_ctx_errmsg(ctx));
+            return MDL_FAIL(ctx, rc, "%s: %s", mdl_node_where(mdl_node_child(root, "motor"), wb,
+                                                             sizeof wb), msg);
+        }
+        p->motor_Rs_ohm = c.Rs, p->motor_Rr_ohm = c.Rr, p->motor_Xls_ohm = c.Xls;
+        p->motor_Xlr_ohm = c.Xlr, p->motor_Xm_ohm = c.Xm, p->motor_Rfe_ohm = c.Rfe;
+    }
+    if (!ratio_given) { /* the ratio that gives the target belt speed at the rated point */
+        double v = 0;
+        int rc = mdl_node_get_double(ctx, gb, "belt_speed_m_s", MDL_REQUIRED, 1e-3, 100, &v);
+        if (rc) {
+            char msg[1024];
+            snprintf(msg, sizeof msg, "%s", mdl_ctx_errmsg(ctx));
+            return MDL_FAIL(ctx, rc, "%s (gearbox: give ratio, or belt_speed_m_s to derive it "
+                            "from the motor's rated speed)", msg);
+        }
+        if (!(np.rated_speed_rpm > 0))
+            return MDL_FAIL(ctx, MDL_E_INPUT, "%s: gearbox.belt_speed_m_s needs "
+                            "motor.rated_speed_rpm", mdl_node_where(gb, wb, sizeof wb));
+        p->gear_ratio = np.rated_speed_rpm * 2 * M_PI / 60 * p->drum_radius_m / v;
+    } else if (mdl_node_child(gb, "belt_speed_m_s")) {
+        return MDL_FAIL(ctx, MDL_E_INPUT, "%s: gearbox: ratio and belt_speed_m_s both given "
+                        "(give one)", mdl_node_where(mdl_node_child(gb, "belt_speed_m_s"), wb,
+                                                     sizeof wb));
+    }
     /* keys with no drive-train meaning: informational or read by other parts (DEM geometry) */
     mdl_node *belt = mdl_node_child(root, "belt"), *bk = mdl_node_child(root, "buckets");
     mdl_node *mo = mdl_node_child(root, "motor"), *tu = mdl_node_child(root, "takeup");
@@ -279,9 +374,6 @@ int mdl_machine_read(mdl_ctx *ctx, mdl_node *root, drive_params *p)
     if (!rc) rc = mdl_node_get_double(ctx, belt, "width_m", 0.1, 0, 100, &d);
     if (!rc) rc = mdl_node_get_double(ctx, belt, "thickness_m", 0.004, 0, 1, &d);
     if (!rc) rc = mdl_node_get_double(ctx, belt, "wrap_deg", 180, 180, 180, &d);
-    if (!rc) rc = mdl_node_get_double(ctx, mo, "rated_power_W", 0, 0, 1e9, &d);
-    if (!rc) rc = mdl_node_get_double(ctx, mo, "rated_speed_rpm", 0, 0, 1e6, &d);
-    if (!rc) rc = mdl_node_get_double(ctx, mo, "rated_voltage_V", 0, 0, 1e6, &d);
     if (!rc) rc = mdl_node_get_string(ctx, mo, "model", drive_motor_model_name(p->motor_model), &s);
     if (rc) return rc;
     if (drive_motor_model_find(s, &p->motor_model)) /* names: drive/params.h, DRIVE_MOTOR_MODEL_LIST */

@@ -20,3 +20,6 @@ add_test(NAME cmd.dem.restart_resumes_with_the_same_summary
           ${CMAKE_CURRENT_BINARY_DIR}/cmd_dem_restart)
 set_tests_properties(cmd.dem.restart_resumes_with_the_same_summary
   PROPERTIES LABELS unit TIMEOUT 300 ENVIRONMENT OMP_NUM_THREADS=1)
+# issue #16: the motor's circuit from its nameplate, checked against the plate and the declared
+# circuit of the validation elevator
+elevsim_add_test(mdl.motor.nameplate_estimate_meets_the_rated_point motor_nameplate.c VALGRIND)

@@ -22,6 +22,7 @@
 #include <drive/params.h>
 #include <mdl/cfg.h>
 #include <mdl/ctx.h>
+#include <mdl/motor.h>
 
 #ifdef __cplusplus
 extern "C" {
@@ -35,6 +36,12 @@ int mdl_machine_path(mdl_ctx *ctx, const char *name_or_path, char *buf, size_t l
 /* Read the machine file at path into *out (drive_params_default first, then the file). Range
  * errors and unknown keys give MDL_E_INPUT with file:line: key. */
 int mdl_machine_load(mdl_ctx *ctx, const char *path, drive_params *out);
+
+/* The motor's nameplate in the machine file's `motor:` section (mdl/motor.h; the catalogue
+ * values starting_current_ratio, iron_loss_fraction, stator_leakage_share default to 6, 0.25,
+ * 0.4). *declared: 1 when the file gives the equivalent circuit itself (then the nameplate keys
+ * are optional), 0 when the circuit is to be estimated (then they are required). */
+int mdl_machine_read_nameplate(mdl_ctx *ctx, mdl_node *root, mdl_nameplate *np, int *declared);
 
 /* Read the machine from an already opened map node (e.g. a `machine:` section of a case). */
 int mdl_machine_read(mdl_ctx *ctx, mdl_node *root, drive_params *out);
