@@ -5,7 +5,11 @@
 #include <stdio.h>
 #include <string.h>
 
+#include <mdl/bucket.h>
 #include <mdl/cfg.h>
+#include <mdl/elevator.h>
+#include <mdl/machine.h>
+#include <mdl/motor.h>
 
 int mdl_bulk_material_find(mdl_ctx *ctx, const char *path, const char *name,
                            mdl_bulk_material *out)
@@ -76,4 +80,93 @@ double mdl_duty_belt_speed(const drive_params *P, double f, double rated_slip)
 {
     const double w_sync = 2 * M_PI * f / (0.5 * P->motor_poles);
     return w_sync * (1 - rated_slip) / P->gear_ratio * P->drum_radius_m;
+}
+
+double mdl_duty_rated_slip(mdl_ctx *ctx, const char *machine_path)
+{
+    mdl_cfg *cfg = NULL;
+    if (mdl_cfg_open(ctx, machine_path, &cfg)) return 0;
+    mdl_nameplate np;
+    int declared = 1;
+    double s = 0;
+    if (!mdl_machine_read_nameplate(ctx, mdl_cfg_root(cfg), &np, &declared) &&
+        np.rated_speed_rpm > 0)
+        s = mdl_nameplate_slip(&np);
+    mdl_cfg_close(&cfg);
+    return s > 0 && s < 1 ? s : 0;
+}
+
+int mdl_duty_read_load(mdl_ctx *m, mdl_node *ld, const char *mpath, const drive_params *P,
+                       double v, drive_analytic_load *l, mdl_duty_info *info)
+{
+    char wb[512];
+    int rc, df = 0;
+    memset(info, 0, sizeof *info);
+    memset(l, 0, sizeof *l);
+    info->belt_speed_m_s = v;
+    info->pitch_m = P->n_buckets > 0 ? P->belt_length_m / P->n_buckets : 0;
+    /* the bucket: given, or the machine's parametric bucket to its rim */
+    double Vk = MDL_REQUIRED;
+    mdl_cfg *mc = NULL;
+    if (!mdl_node_child(ld, "bucket_volume_m3") && !(rc = mdl_cfg_open(m, mpath, &mc))) {
+        mdl_node *bk = mdl_node_child(mdl_cfg_root(mc), "buckets");
+        const int shaped = bk && mdl_node_child(bk, "shape");
+        mdl_cfg_close(&mc);
+        mdl_bucket b;
+        if (shaped && (rc = mdl_bucket_of_machine(m, mpath, &b))) return rc;
+        if (shaped && (rc = mdl_bucket_volumes(m, &b, NULL, &Vk))) return rc;
+    }
+    /* the material: given, or from the library */
+    double rho = MDL_REQUIRED;
+    const char *mat = "";
+    if ((rc = mdl_node_get_string(m, ld, "material", "", &mat))) return rc;
+    if (mat[0]) {
+        mdl_bulk_material bm;
+        if ((rc = mdl_bulk_material_find(m, NULL, mat, &bm))) {
+            char msg[1024];
+            snprintf(msg, sizeof msg, "%s", mdl_ctx_errmsg(m));
+            return MDL_FAIL(m, rc, "%s: load.material: %s",
+                            mdl_node_where(mdl_node_child(ld, "material"), wb, sizeof wb), msg);
+        }
+        rho = bm.bulk_density_kg_m3;
+        snprintf(info->material, sizeof info->material, "%s", mat);
+    }
+    if ((rc = mdl_node_get_double(m, ld, "bucket_volume_m3", Vk, 1e-9, 10,
+                                  &l->bucket_volume_m3)) ||
+        (rc = mdl_node_get_double(m, ld, "bulk_density_kg_m3", rho, 1, 2e4,
+                                  &l->bulk_density_kg_m3)) ||
+        /* the feed inlet: where the machine's deflection probe is, unless given */
+        (rc = mdl_node_get_double(m, ld, "feed_height_m",
+                                  isnan(P->deflection_probe_z_m) ? MDL_REQUIRED
+                                                                 : P->deflection_probe_z_m,
+                                  0, 1e3, &l->feed_height_m)) ||
+        (rc = mdl_node_get_double(m, ld, "drop_height_m", 0.1, 0, 100, &l->drop_height_m)) ||
+        (rc = mdl_node_get_double(m, ld, "chute_angle_deg", 45, 0, 90, &l->chute_angle_deg)) ||
+        (rc = mdl_node_get_bool(m, ld, "direct_flow", 0, &df)))
+        return rc;
+    l->direct_flow = df;
+    mdl_node *q = mdl_node_child(ld, "mass_rate_t_h"), *k = mdl_node_child(ld, "filling_factor");
+    if (q && k)
+        return MDL_FAIL(m, MDL_E_INPUT, "%s: load: mass_rate_t_h and filling_factor both given "
+                        "(give one: the capacity sets the filling factor)",
+                        mdl_node_where(q, wb, sizeof wb));
+    info->max_t_h = mdl_duty_capacity_t_h(1, l->bucket_volume_m3, info->pitch_m,
+                                          l->bulk_density_kg_m3, v);
+    if (q) {
+        if ((rc = mdl_node_get_double(m, ld, "mass_rate_t_h", MDL_REQUIRED, 0, 1e5,
+                                      &info->mass_rate_t_h)) ||
+            (rc = mdl_duty_filling_factor(m, mdl_node_where(q, wb, sizeof wb),
+                                          info->mass_rate_t_h, l->bucket_volume_m3,
+                                          info->pitch_m, l->bulk_density_kg_m3, v,
+                                          &l->filling_factor)))
+            return rc;
+        info->from_capacity = 1;
+    } else {
+        if ((rc = mdl_node_get_double(m, ld, "filling_factor", MDL_REQUIRED, 0, 1.5,
+                                      &l->filling_factor)))
+            return rc;
+        info->mass_rate_t_h = mdl_duty_capacity_t_h(l->filling_factor, l->bucket_volume_m3,
+                                                    info->pitch_m, l->bulk_density_kg_m3, v);
+    }
+    return mdl_node_check_known(m, ld, "load");
 }

@@ -12,6 +12,7 @@
 
 #include <drive/drive.h>
 #include <mdl/cfg.h>
+#include <mdl/duty.h>
 #include <mdl/machine.h>
 
 #ifndef M_PI
@@ -31,6 +32,7 @@ typedef struct {
     int n_eff, n_effp;
     char out_dir[1024], name[256];
     char machine[4096]; /* the recording's `# machine:` line: the name, or the file's path */
+    mdl_duty_info duty;
     int h5, csv, plots;
 } drive_case;
 
@@ -106,21 +108,11 @@ static int read_case(const char *path, drive_case *dc)
     }
     mdl_node *ld = mdl_node_child(root, "load");
     if (ld) {
-        drive_analytic_load *l = &dc->load;
-        int df = 0;
-        if (mdl_node_get_double(m, ld, "filling_factor", MDL_REQUIRED, 0, 1.5, &l->filling_factor) ||
-            mdl_node_get_double(m, ld, "bucket_volume_m3", MDL_REQUIRED, 0, 10, &l->bucket_volume_m3) ||
-            mdl_node_get_double(m, ld, "bulk_density_kg_m3", MDL_REQUIRED, 0, 2e4, &l->bulk_density_kg_m3) ||
-            /* the feed inlet: where the machine's deflection probe is, unless given */
-            mdl_node_get_double(m, ld, "feed_height_m",
-                                isnan(dc->p.deflection_probe_z_m) ? MDL_REQUIRED
-                                                                  : dc->p.deflection_probe_z_m,
-                                0, 1e3, &l->feed_height_m) ||
-            mdl_node_get_double(m, ld, "drop_height_m", 0.1, 0, 100, &l->drop_height_m) ||
-            mdl_node_get_double(m, ld, "chute_angle_deg", 45, 0, 90, &l->chute_angle_deg) ||
-            mdl_node_get_bool(m, ld, "direct_flow", 0, &df) || mdl_node_check_known(m, ld, "load"))
-            goto out;
-        l->direct_flow = df;
+        /* the capacity is reckoned at the start speed, else at the first set point's speed */
+        const double f0 = dc->sch_n ? dc->sch_f[0] : dc->p.vfd_f_rated_Hz;
+        const double v = dc->v0 > 0 ? dc->v0
+                                    : mdl_duty_belt_speed(&dc->p, f0, mdl_duty_rated_slip(m, mpath));
+        if (mdl_duty_read_load(m, ld, mpath, &dc->p, v, &dc->load, &dc->duty)) goto out;
         dc->loaded = 1;
     }
     mdl_node *ef = mdl_node_child(root, "effects");
@@ -269,6 +261,12 @@ int cmd_drive(int argc, char **argv)
     if (dc.loaded)
         printf("  load: %.4f kg per bucket (k_phi %.2f), filling drag %s\n", drive_load_bucket_mass(&dc.load),
                dc.load.filling_factor, dc.load.direct_flow ? "on (eq 4.11)" : "off");
+    if (dc.loaded)
+        printf("  duty: %.4g t/h%s at %.3f m/s%s%s (full buckets of %.4g L every %.4g m carry %.4g "
+               "t/h; bulk density %g kg/m3)\n", dc.duty.mass_rate_t_h,
+               dc.duty.from_capacity ? " (given)" : "", dc.duty.belt_speed_m_s,
+               dc.duty.material[0] ? ", " : "", dc.duty.material, 1e3 * dc.load.bucket_volume_m3,
+               dc.duty.pitch_m, dc.duty.max_t_h, dc.load.bulk_density_kg_m3);
     printf("  electric power    mean %8.2f W    peak %8.2f W\n", pm, pp);
     printf("  head-shaft torque mean %8.3f N m  peak %8.3f N m\n", tm, tp);
     printf("  tight-side tension mean %7.2f N    peak %8.2f N\n", t1m, t1p);

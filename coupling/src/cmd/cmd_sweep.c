@@ -1,6 +1,7 @@
 /* elevsim sweep: stand-alone drive-train sweeps on a machine (no particles).
- *  1. power vs belt speed over the 17 converter frequencies of Table 8.1, empty and with the
- *     analytic load (content weight + direct-flow drag, drive/load.h);
+ *  1. power vs belt speed over the converter's frequencies (its range in 5 Hz steps: on the
+ *     validation elevator the 17 of Table 8.1), empty and with the analytic load (content
+ *     weight + direct-flow drag, drive/load.h);
  *  2. take-up sizing at one frequency and load: the take-up forces for which the belt does not
  *     slip on the drive drum (slip margin > 0), the up-leg deflection stays under a limit and the
  *     tight-side tension under the belt's allowance.
@@ -18,6 +19,10 @@
 #include <sys/stat.h>
 
 #include <drive/drive.h>
+#include <mdl/bucket.h>
+#include <mdl/cfg.h>
+#include <mdl/duty.h>
+#include <mdl/elevator.h>
 #include <mdl/machine.h>
 
 #ifndef M_PI
@@ -67,18 +72,42 @@ static int one_run(const drive_params *p, double f, const drive_analytic_load *l
 static void usage(void)
 {
     fprintf(stderr,
-            "usage: elevsim sweep [--machine NAME|FILE] [--frequency-Hz F] [--filling-factor K]\n"
-            "                     [--bucket-volume-m3 V] [--bulk-density-kg-m3 RHO] [--deflection-limit-m D]\n"
-            "                     [--max-tension-N T] [--takeup-min-N A] [--takeup-max-N B] [--takeup-step-N S]\n"
-            "                     [--duration-s T] [--out DIR] [--no-speeds] [--no-takeup]\n"
+            "usage: elevsim sweep [--machine NAME|FILE] [--case DRIVE_CASE] [--frequencies F,F,...]\n"
+            "                     [--frequency-Hz F] [--filling-factor K | --mass-rate-t-h Q]\n"
+            "                     [--bucket-volume-m3 V] [--bulk-density-kg-m3 RHO | --material NAME]\n"
+            "                     [--deflection-limit-m D] [--max-tension-N T] [--takeup-min-N A]\n"
+            "                     [--takeup-max-N B] [--takeup-step-N S] [--duration-s T] [--out DIR]\n"
+            "                     [--no-speeds] [--no-takeup]\n"
+            "  Frequencies: the converter's range in 5 Hz steps unless listed; each run lasts at\n"
+            "  least one belt loop. The load: a drive case's `load:` section (--case, which also\n"
+            "  names the machine) or the options; the bucket volume defaults to the machine's\n"
+            "  bucket, the material from the bulk materials library (--material).\n"
             "       elevsim sweep discharge [--help]   (coupled single-bucket discharge sweep)\n");
 }
 
+/* "20,25,30" into f (at most nmax); the count, or -1 */
+static int parse_freqs(const char *t, double *f, int nmax)
+{
+    int n = 0;
+    while (*t && n < nmax) {
+        char *end;
+        f[n] = strtod(t, &end);
+        if (end == t || !isfinite(f[n]) || !(f[n] > 0)) return -1;
+        n++;
+        t = end;
+        if (*t == ',') t++;
+        else if (*t) return -1;
+    }
+    return *t ? -1 : n;
+}
+
+enum { NF_MAX = 256 };
+
 int cmd_sweep(int argc, char **argv)
 {
-    const char *machine = "validation-elevator", *out = "out";
-    double f0 = 50, kphi = 0.6, Vk = 3.5e-4, rho = 1070, dlim = 0.005, Tmax = 1200, dur = 0.8;
-    double A0 = 20, A1 = 300, dA = 20;
+    const char *machine = NULL, *out = "out", *case_path = NULL, *material = NULL, *flist = NULL;
+    double f0 = NAN, kphi = 0.6, Vk = NAN, rho = NAN, dlim = NAN, Tmax = NAN, dur = 0.8, Q = NAN;
+    double A0 = NAN, A1 = NAN, dA = NAN;
     int speeds = 1, takeup = 1;
     if (argc > 1 && !strcmp(argv[1], "discharge")) return sweep_discharge(argc - 1, argv + 1);
     for (int i = 1; i < argc; i++) {
@@ -87,65 +116,206 @@ int cmd_sweep(int argc, char **argv)
                     : !strcmp(a, "--bucket-volume-m3") ? &Vk : !strcmp(a, "--bulk-density-kg-m3") ? &rho
                     : !strcmp(a, "--deflection-limit-m") ? &dlim : !strcmp(a, "--max-tension-N") ? &Tmax
                     : !strcmp(a, "--takeup-min-N") ? &A0 : !strcmp(a, "--takeup-max-N") ? &A1
-                    : !strcmp(a, "--takeup-step-N") ? &dA : !strcmp(a, "--duration-s") ? &dur : NULL;
+                    : !strcmp(a, "--takeup-step-N") ? &dA : !strcmp(a, "--duration-s") ? &dur
+                    : !strcmp(a, "--mass-rate-t-h") ? &Q : NULL;
         if (dst && i + 1 < argc) {
             char *end;
             *dst = strtod(argv[++i], &end);
             if (*end || !isfinite(*dst)) return fprintf(stderr, "elevsim sweep: %s %s: not a number\n", a, argv[i]), 2;
         } else if (!strcmp(a, "--machine") && i + 1 < argc) machine = argv[++i];
+        else if (!strcmp(a, "--case") && i + 1 < argc) case_path = argv[++i];
+        else if (!strcmp(a, "--material") && i + 1 < argc) material = argv[++i];
+        else if (!strcmp(a, "--frequencies") && i + 1 < argc) flist = argv[++i];
         else if (!strcmp(a, "--out") && i + 1 < argc) out = argv[++i];
         else if (!strcmp(a, "--no-speeds")) speeds = 0;
         else if (!strcmp(a, "--no-takeup")) takeup = 0;
         else return usage(), 2;
     }
-    if (!(dA > 0) || !(A1 >= A0) || !(dur > 0.05)) return usage(), 2;
+    if (!(dur > 0.05)) return usage(), 2;
     mdl_ctx *m = NULL;
     mdl_ctx_create(&m);
     char path[4096], err[512];
     drive_params p;
+    mdl_cfg *cc = NULL;
+    mdl_node *croot = NULL, *cload = NULL;
+    if (case_path) { /* a drive case: its machine, overrides and load */
+        const char *mn = NULL;
+        if (mdl_cfg_open(m, case_path, &cc) ||
+            mdl_node_get_string(m, (croot = mdl_cfg_root(cc)), "machine", NULL, &mn)) {
+            fprintf(stderr, "elevsim sweep: %s\n", mdl_ctx_errmsg(m));
+            mdl_cfg_close(&cc), mdl_ctx_free(&m);
+            return 1;
+        }
+        if (!machine) machine = mn;
+        cload = mdl_node_child(croot, "load");
+    }
+    if (!machine) machine = "validation-elevator";
     if (mdl_machine_path(m, machine, path, sizeof path) || mdl_machine_load(m, path, &p)) {
         fprintf(stderr, "elevsim sweep: %s\n", mdl_ctx_errmsg(m));
-        mdl_ctx_free(&m);
+        mdl_cfg_close(&cc), mdl_ctx_free(&m);
         return 1;
     }
-    mdl_ctx_free(&m);
+    mdl_node *ov = croot ? mdl_node_child(croot, "overrides") : NULL;
+    for (size_t i = 0; ov && i < mdl_node_len(ov); i++) {
+        const char *key;
+        mdl_node *v = mdl_node_at(ov, i, &key);
+        double x;
+        char wb[512];
+        if (mdl_node_as_double(m, v, key, &x) ||
+            mdl_machine_override(m, &p, key, x, mdl_node_where(v, wb, sizeof wb))) {
+            fprintf(stderr, "elevsim sweep: %s\n", mdl_ctx_errmsg(m));
+            mdl_cfg_close(&cc), mdl_ctx_free(&m);
+            return 1;
+        }
+    }
+    /* frequencies: listed, or the converter's range in 5 Hz steps */
+    double F[NF_MAX];
+    int nf = 0;
+    if (flist) {
+        if ((nf = parse_freqs(flist, F, NF_MAX)) <= 0) {
+            fprintf(stderr, "elevsim sweep: --frequencies '%s': a list of positive numbers "
+                    "(20,40,60)\n", flist);
+            mdl_cfg_close(&cc), mdl_ctx_free(&m);
+            return 2;
+        }
+    } else {
+        for (double f = fmax(p.vfd_f_min_Hz, 5); f <= p.vfd_f_max_Hz + 1e-9 && nf < NF_MAX; f += 5)
+            F[nf++] = f;
+    }
+    for (int i = 0; i < nf; i++)
+        if (F[i] < p.vfd_f_min_Hz || F[i] > p.vfd_f_max_Hz) {
+            fprintf(stderr, "elevsim sweep: %g Hz: outside the converter's range %g .. %g Hz "
+                    "(%s: vfd.f_min_Hz, vfd.f_max_Hz)\n", F[i], p.vfd_f_min_Hz, p.vfd_f_max_Hz,
+                    path);
+            mdl_cfg_close(&cc), mdl_ctx_free(&m);
+            return 2;
+        }
+    if (isnan(f0)) f0 = p.vfd_f_rated_Hz;
+    if (f0 < p.vfd_f_min_Hz || f0 > p.vfd_f_max_Hz) {
+        fprintf(stderr, "elevsim sweep: --frequency-Hz %g: outside the converter's range %g .. %g "
+                "Hz\n", f0, p.vfd_f_min_Hz, p.vfd_f_max_Hz);
+        mdl_cfg_close(&cc), mdl_ctx_free(&m);
+        return 2;
+    }
+    /* limits and take-up range from the machine: a span deflection of H / 320, a belt
+     * tension of six times the take-up force, take-up forces 0.1 .. 1.5 x the machine's */
+    const double Fa = p.takeup == DRIVE_TAKEUP_GRAVITY ? p.takeup_force_N : p.takeup_preload_N;
+    if (isnan(dlim)) dlim = p.head_height_m / 320;
+    if (isnan(Tmax)) Tmax = 6 * Fa;
+    if (isnan(A0)) A0 = 0.1 * Fa;
+    if (isnan(A1)) A1 = 1.5 * Fa;
+    if (isnan(dA)) dA = 0.1 * Fa;
+    if (!(dA > 0) || !(A1 >= A0)) {
+        mdl_cfg_close(&cc), mdl_ctx_free(&m);
+        return usage(), 2;
+    }
+    /* the load: the case's section, else the options over the machine's bucket */
+    const double slip = mdl_duty_rated_slip(m, path);
+    if (!cload) {
+        if (material) {
+            mdl_bulk_material bm;
+            if (mdl_bulk_material_find(m, NULL, material, &bm)) {
+                fprintf(stderr, "elevsim sweep: --material: %s\n", mdl_ctx_errmsg(m));
+                mdl_cfg_close(&cc), mdl_ctx_free(&m);
+                return 2;
+            }
+            if (isnan(rho)) rho = bm.bulk_density_kg_m3;
+        }
+        if (isnan(Vk)) {
+            mdl_bucket b;
+            if (!mdl_bucket_of_machine(m, path, &b)) mdl_bucket_volumes(m, &b, NULL, &Vk);
+        }
+    }
+    const int loaded = cload || (rho > 0 && Vk > 0);
     mkdir(out, 0777);
-    drive_analytic_load L = {kphi, Vk, rho, 0.35, 0.1, 45, 1};
     double w0 = cmd_wall_s();
     int rc = 0;
-    if (speeds) {
-        static const double F[17] = {20, 25, 30, 35, 40, 45, 50, 55, 60, 65, 70, 75, 80, 85, 90, 95, 100};
-        double v[2][17], P[2][17];
-        printf("power vs belt speed (%s; load: k_phi %.2f, %.3g kg per bucket, direct-flow drag)\n", machine, kphi,
-               drive_load_bucket_mass(&L));
-        printf("  f [Hz]  v_empty [m/s]  P_empty [W]  v_loaded [m/s]  P_loaded [W]\n");
-        for (int i = 0; i < 17 && !rc; i++) {
-            sweep_pt a, b;
-            rc |= one_run(&p, F[i], NULL, dur, &a);
-            rc |= one_run(&p, F[i], &L, dur, &b);
-            v[0][i] = a.speed_m_s, P[0][i] = a.power_W, v[1][i] = b.speed_m_s, P[1][i] = b.power_W;
-            printf("  %6.0f  %13.3f  %11.2f  %14.3f  %12.2f\n", F[i], a.speed_m_s, a.power_W, b.speed_m_s, b.power_W);
-            cmd_progress(5.0, "sweep: %d / 17 speeds", i + 1);
+    /* the load at frequency f: a capacity sets the filling factor at that speed */
+    drive_analytic_load Lf[NF_MAX + 1];
+    int can[NF_MAX + 1];
+    char why[NF_MAX + 1][256];
+    for (int i = 0; i <= nf && loaded; i++) {
+        const double f = i < nf ? F[i] : f0, v = mdl_duty_belt_speed(&p, f, slip);
+        mdl_duty_info info;
+        can[i] = 1, why[i][0] = 0;
+        if (cload) {
+            if (mdl_duty_read_load(m, cload, path, &p, v, &Lf[i], &info)) {
+                can[i] = 0;
+                snprintf(why[i], sizeof why[i], "%s", mdl_ctx_errmsg(m));
+            }
+        } else {
+            Lf[i] = (drive_analytic_load){kphi, Vk, rho,
+                                          isnan(p.deflection_probe_z_m) ? 0.5 * p.head_height_m
+                                                                        : p.deflection_probe_z_m,
+                                          0.1, 45, 1};
+            const double pitch = p.belt_length_m / p.n_buckets;
+            if (!isnan(Q) && mdl_duty_filling_factor(m, "--mass-rate-t-h", Q, Vk, pitch, rho, v,
+                                                     &Lf[i].filling_factor)) {
+                can[i] = 0;
+                snprintf(why[i], sizeof why[i], "%s", mdl_ctx_errmsg(m));
+            }
         }
-        plot_series s[2] = {{v[0], P[0], 17, "empty", 2}, {v[1], P[1], 17, "analytic load", 2}};
+    }
+    mdl_cfg_close(&cc);
+    mdl_ctx_free(&m);
+    /* at least one belt loop at the lowest speed's synchronous speed */
+    double vmin = INFINITY;
+    for (int i = 0; i < nf; i++) vmin = fmin(vmin, mdl_duty_belt_speed(&p, F[i], 0));
+    const double loop = p.belt_length_m / fmin(vmin, mdl_duty_belt_speed(&p, f0, 0));
+    if (dur < loop) {
+        printf("run length %.3g s: raised to one belt loop, %.3g s\n", dur, loop);
+        dur = loop;
+    }
+    drive_analytic_load L = loaded ? Lf[nf] : (drive_analytic_load){0};
+    if (speeds) {
+        double v[2][NF_MAX], P[2][NF_MAX];
+        int nl = 0;
+        if (loaded)
+            printf("power vs belt speed (%s; load: k_phi %.2f, %.3g kg per bucket at %g Hz, "
+                   "direct-flow drag)\n", machine, L.filling_factor, drive_load_bucket_mass(&L), f0);
+        else
+            printf("power vs belt speed (%s; empty only: give --case, --material or "
+                   "--bulk-density-kg-m3 for the loaded runs)\n", machine);
+        printf("  f [Hz]  v_empty [m/s]  P_empty [W]  v_loaded [m/s]  P_loaded [W]\n");
+        for (int i = 0; i < nf && !rc; i++) {
+            sweep_pt a, b = {0};
+            rc |= one_run(&p, F[i], NULL, dur, &a);
+            v[0][i] = a.speed_m_s, P[0][i] = a.power_W;
+            if (loaded && can[i]) {
+                rc |= one_run(&p, F[i], &Lf[i], dur, &b);
+                v[1][nl] = b.speed_m_s, P[1][nl++] = b.power_W;
+                printf("  %6.0f  %13.3f  %11.2f  %14.3f  %12.2f\n", F[i], a.speed_m_s, a.power_W,
+                       b.speed_m_s, b.power_W);
+            } else {
+                printf("  %6.0f  %13.3f  %11.2f  %s\n", F[i], a.speed_m_s, a.power_W,
+                       loaded ? why[i] : "");
+            }
+            cmd_progress(5.0, "sweep: %d / %d speeds", i + 1, nf);
+        }
+        plot_series s[2] = {{v[0], P[0], (size_t)nf, "empty", 2},
+                            {v[1], P[1], (size_t)nl, "analytic load", 2}};
         snprintf(path, sizeof path, "%s/sweep-power-vs-speed.png", out);
-        if (!rc && plot_png(path, "electric input vs belt speed (Table 8.1 frequencies)", "belt speed [m/s]",
-                            "power [W]", s, 2, err, sizeof err) == 0)
+        if (!rc && plot_png(path, "electric input vs belt speed", "belt speed [m/s]",
+                            "power [W]", s, nl > 0 ? 2 : 1, err, sizeof err) == 0)
             printf("  wrote %s\n", path);
+    }
+    if (takeup && !rc && loaded && !can[nf]) {
+        printf("take-up sizing at %g Hz: %s\n", f0, why[nf]);
+        takeup = 0;
     }
     if (takeup && !rc) {
         int n = (int)floor((A1 - A0) / dA + 1e-9) + 1;
         double *A = malloc(n * sizeof *A), *D = malloc(n * sizeof *D), *Mg = malloc(n * sizeof *Mg);
         double lo = NAN, hi = NAN;
-        printf("take-up sizing at %g Hz with the analytic load (deflection limit %g m, tension limit %g N)\n", f0,
-               dlim, Tmax);
+        printf("take-up sizing at %g Hz %s (deflection limit %g m, tension limit %g N)\n", f0,
+               loaded ? "with the analytic load" : "empty", dlim, Tmax);
         printf("  F_A [N]  slip margin  max deflection [m]  max tight tension [N]  ok\n");
         for (int i = 0; i < n && !rc; i++) {
             drive_params q = p;
             q.takeup = DRIVE_TAKEUP_GRAVITY;
             q.takeup_force_N = A0 + i * dA;
             sweep_pt r;
-            rc |= one_run(&q, f0, &L, dur, &r);
+            rc |= one_run(&q, f0, loaded ? &L : NULL, dur, &r);
             int ok = r.margin_min > 0 && r.defl_max_m < dlim && r.tight_max_N < Tmax;
             if (ok && isnan(lo)) lo = q.takeup_force_N;
             if (ok) hi = q.takeup_force_N;

@@ -4,7 +4,9 @@
 #ifndef ELEVSIM_MDL_DUTY_H
 #define ELEVSIM_MDL_DUTY_H
 
+#include <drive/load.h>
 #include <drive/params.h>
+#include <mdl/cfg.h>
 #include <mdl/ctx.h>
 
 #ifdef __cplusplus
@@ -43,6 +45,28 @@ double mdl_duty_capacity_t_h(double filling_factor, double bucket_volume_m3, dou
  * synchronous speed less its rated slip (rated_slip: 1 - rated speed / synchronous speed at
  * the rated frequency; 0 when unknown). */
 double mdl_duty_belt_speed(const drive_params *P, double f_Hz, double rated_slip);
+
+/* What mdl_duty_read_load worked out, for the report. */
+typedef struct {
+    int from_capacity;        /* 1: the filling factor follows from mass_rate_t_h */
+    double mass_rate_t_h;     /* the duty (from_capacity), else what the filling factor carries */
+    double max_t_h;           /* full buckets at that speed */
+    double belt_speed_m_s;    /* the speed the capacity is reckoned at */
+    double pitch_m;
+    char material[64];        /* the library material named, "" if none */
+} mdl_duty_info;
+
+/* Read a `load:` section (docs/machine-format.md, "Drive cases") for the machine at
+ * machine_path (drive train P) running at belt speed v_m_s: the filling factor, or the capacity
+ * mass_rate_t_h; the bucket volume (default: the machine's parametric bucket to the rim); the
+ * bulk density, or a library `material:`; the feed height (default: the machine's deflection
+ * probe), drop height and chute angle. Errors name file, line and key. */
+int mdl_duty_read_load(mdl_ctx *ctx, mdl_node *load, const char *machine_path,
+                       const drive_params *P, double v_m_s, drive_analytic_load *out,
+                       mdl_duty_info *info);
+
+/* The machine's rated slip from its nameplate (0 when the plate gives no speed). */
+double mdl_duty_rated_slip(mdl_ctx *ctx, const char *machine_path);
 
 #ifdef __cplusplus
 }
