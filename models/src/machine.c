@@ -89,6 +89,23 @@ int mdl_machine_path(mdl_ctx *ctx, const char *s, char *buf, size_t len)
     return MDL_OK;
 }
 
+int mdl_machine_path_from(mdl_ctx *ctx, const char *case_path, const char *s, char *buf,
+                          size_t len)
+{
+    const size_t n = strlen(s);
+    const char *sl = case_path ? strrchr(case_path, '/') : NULL;
+    if (sl && s[0] != '/' && (strchr(s, '/') || (n > 5 && !strcmp(s + n - 5, ".yaml")))) {
+        char rel[4096];
+        snprintf(rel, sizeof rel, "%.*s/%s", (int)(sl - case_path), case_path, s);
+        FILE *f = fopen(rel, "r");
+        if (f) {
+            fclose(f);
+            return mdl_machine_path(ctx, rel, buf, len);
+        }
+    }
+    return mdl_machine_path(ctx, s, buf, len);
+}
+
 /* ---- effects: section ---- */
 
 /* Unit words of the key suffixes used in elevsim (STYLE.md §2: `viscous_N_m_s`, `torque_N_m`,

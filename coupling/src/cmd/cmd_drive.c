@@ -50,7 +50,7 @@ static int read_case(const char *path, drive_case *dc)
     mdl_node *root = mdl_cfg_root(cfg);
     const char *mach = NULL;
     char mpath[4096], wb[512];
-    if (mdl_node_get_string(m, root, "machine", NULL, &mach) || mdl_machine_path(m, mach, mpath, sizeof mpath) ||
+    if (mdl_node_get_string(m, root, "machine", NULL, &mach) || mdl_machine_path_from(m, path, mach, mpath, sizeof mpath) ||
         mdl_machine_load(m, mpath, &dc->p))
         goto out;
     if (strchr(mach, '/') || strstr(mach, ".yaml")) {

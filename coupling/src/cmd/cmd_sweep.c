@@ -103,6 +103,12 @@ static int parse_freqs(const char *t, double *f, int nmax)
 
 enum { NF_MAX = 256 };
 
+/* a run's length at f: dur, or one belt loop at the synchronous speed where that is longer */
+static double run_s(const drive_params *p, double dur, double f)
+{
+    return fmax(dur, p->belt_length_m / mdl_duty_belt_speed(p, f, 0));
+}
+
 int cmd_sweep(int argc, char **argv)
 {
     const char *machine = NULL, *out = "out", *case_path = NULL, *material = NULL, *flist = NULL;
@@ -150,7 +156,7 @@ int cmd_sweep(int argc, char **argv)
         cload = mdl_node_child(croot, "load");
     }
     if (!machine) machine = "validation-elevator";
-    if (mdl_machine_path(m, machine, path, sizeof path) || mdl_machine_load(m, path, &p)) {
+    if (mdl_machine_path_from(m, case_path, machine, path, sizeof path) || mdl_machine_load(m, path, &p)) {
         fprintf(stderr, "elevsim sweep: %s\n", mdl_ctx_errmsg(m));
         mdl_cfg_close(&cc), mdl_ctx_free(&m);
         return 1;
@@ -258,14 +264,13 @@ int cmd_sweep(int argc, char **argv)
     }
     mdl_cfg_close(&cc);
     mdl_ctx_free(&m);
-    /* at least one belt loop at the lowest speed's synchronous speed */
-    double vmin = INFINITY;
-    for (int i = 0; i < nf; i++) vmin = fmin(vmin, mdl_duty_belt_speed(&p, F[i], 0));
-    const double loop = p.belt_length_m / fmin(vmin, mdl_duty_belt_speed(&p, f0, 0));
-    if (dur < loop) {
-        printf("run length %.3g s: raised to one belt loop, %.3g s\n", dur, loop);
-        dur = loop;
-    }
+    /* each run lasts at least one belt loop at its synchronous speed */
+    double loop_max = 0;
+    for (int i = 0; i <= nf; i++)
+        loop_max = fmax(loop_max, p.belt_length_m / mdl_duty_belt_speed(&p, i < nf ? F[i] : f0, 0));
+    if (dur < loop_max)
+        printf("run length %.3g s: raised to one belt loop where that is longer (up to %.3g s)\n",
+               dur, loop_max);
     drive_analytic_load L = loaded ? Lf[nf] : (drive_analytic_load){0};
     if (speeds) {
         double v[2][NF_MAX], P[2][NF_MAX];
@@ -279,10 +284,10 @@ int cmd_sweep(int argc, char **argv)
         printf("  f [Hz]  v_empty [m/s]  P_empty [W]  v_loaded [m/s]  P_loaded [W]\n");
         for (int i = 0; i < nf && !rc; i++) {
             sweep_pt a, b = {0};
-            rc |= one_run(&p, F[i], NULL, dur, &a);
+            rc |= one_run(&p, F[i], NULL, run_s(&p, dur, F[i]), &a);
             v[0][i] = a.speed_m_s, P[0][i] = a.power_W;
             if (loaded && can[i]) {
-                rc |= one_run(&p, F[i], &Lf[i], dur, &b);
+                rc |= one_run(&p, F[i], &Lf[i], run_s(&p, dur, F[i]), &b);
                 v[1][nl] = b.speed_m_s, P[1][nl++] = b.power_W;
                 printf("  %6.0f  %13.3f  %11.2f  %14.3f  %12.2f\n", F[i], a.speed_m_s, a.power_W,
                        b.speed_m_s, b.power_W);
@@ -315,7 +320,7 @@ int cmd_sweep(int argc, char **argv)
             q.takeup = DRIVE_TAKEUP_GRAVITY;
             q.takeup_force_N = A0 + i * dA;
             sweep_pt r;
-            rc |= one_run(&q, f0, loaded ? &L : NULL, dur, &r);
+            rc |= one_run(&q, f0, loaded ? &L : NULL, run_s(&p, dur, f0), &r);
             int ok = r.margin_min > 0 && r.defl_max_m < dlim && r.tight_max_N < Tmax;
             if (ok && isnan(lo)) lo = q.takeup_force_N;
             if (ok) hi = q.takeup_force_N;

@@ -32,6 +32,11 @@ extern "C" {
  * models/data/<name>.yaml) or by path (contains '/' or ends in .yaml) into buf. MDL_OK or
  * MDL_E_INPUT naming the machine. */
 int mdl_machine_path(mdl_ctx *ctx, const char *name_or_path, char *buf, size_t len);
+/* As mdl_machine_path for a machine named in the file at case_path: a relative path is taken
+ * from the case file's directory when a file is there (else as given, from the working
+ * directory). */
+int mdl_machine_path_from(mdl_ctx *ctx, const char *case_path, const char *name_or_path,
+                          char *buf, size_t len);
 
 /* Read the machine file at path into *out (drive_params_default first, then the file). Range
  * errors and unknown keys give MDL_E_INPUT with file:line: key. */
