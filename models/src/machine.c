@@ -352,6 +352,14 @@ int mdl_machine_read(mdl_ctx *ctx, mdl_node *root, drive_params *p)
         }
         if (rc) return rc;
     }
+    /* the drive puts each bucket on a belt node and needs nodes along each wrap: unless the
+     * file sets them, a long belt gets at least one node per bucket and per eighth of a
+     * wrap's length (pi r / 8) */
+    if (!mdl_node_child(mdl_node_child(root, "numerics"), "nodes")) {
+        const double per_wrap = ceil(p->belt_length_m / (M_PI * p->drum_radius_m / 8));
+        if (p->n_nodes < p->n_buckets) p->n_nodes = p->n_buckets;
+        if (p->n_nodes < per_wrap && per_wrap < 100000) p->n_nodes = (int)per_wrap;
+    }
     if (!declared) { /* the circuit from the nameplate (mdl/motor.h) */
         mdl_motor_circuit c;
         int rc = mdl_motor_estimate(ctx, &np, &c);

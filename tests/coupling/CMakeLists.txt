@@ -49,3 +49,10 @@ add_test(NAME cmd.run_fill.bad_options_name_option_and_text_exit_2
           ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cmd_options)
 set_tests_properties(cmd.run_fill.bad_options_name_option_and_text_exit_2
   PROPERTIES LABELS unit TIMEOUT 120)
+# issue #16: a family of machines (drum radius 0.1-0.6 m, centres 1.6-40 m, 18-400 buckets,
+# 0.5-4 m/s) with derived casing, motor circuit and gear ratio loads and runs a short coupled case
+add_test(NAME cpl.family.any_machine_builds_its_casing_and_runs
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/machine_family.sh $<TARGET_FILE:elevsim>
+          ${CMAKE_CURRENT_BINARY_DIR}/machine_family)
+set_tests_properties(cpl.family.any_machine_builds_its_casing_and_runs
+  PROPERTIES LABELS unit TIMEOUT 300 ENVIRONMENT OMP_NUM_THREADS=1)
