@@ -80,30 +80,31 @@ static double gravity_of(const char *name)
 
 /* PNG of the head at one angle: particles coloured by in-plane speed, drum, bucket outline,
  * casing walls. Written to path.tmp and renamed. */
-static int head_png(const char *path, const cpl_discharge_image *im, double r, double H,
-                    double vmax, const char *title)
+static int head_png(const char *path, const cpl_discharge_image *im, const mdl_casing *c,
+                    double r, double H, double vmax, const char *title)
 {
     char tmp[4200];
     snprintf(tmp, sizeof tmp, "%s.tmp.png", path);
     plot_page_open(tmp, 800, 700);
-    plenv(-0.30, 0.30, H - 0.25, H + 0.30, 1, 0);
+    const double X = c->outer_x_m, xe = X + 0.04, zr = c->roof_z_m;
+    plenv(-xe, xe, H - (X - 0.01), zr + 0.05, 1, 0);
     pllab("x [m]", "z [m]", title);
     PLFLT cx[73], cz[73];
     for (int i = 0; i <= 72; i++)
         cx[i] = r * cos(i * M_PI / 36), cz[i] = H + r * sin(i * M_PI / 36);
     plcol0(8);
     plline(73, cx, cz);
-    /* casing of mdl_casing_default: up-side wall, down-side wall above the discharge opening
-     * (z H - 0.35 ... H - 0.05), discharge chute from its lip (r + 0.090, H - 0.18) at 45 deg */
-    PLFLT wx[2] = {-0.26, -0.26}, wz[2] = {H - 0.25, H + 0.249};
+    /* the case's casing: up-side wall, down-side wall above the discharge opening, the
+     * discharge chute from its lip, the hood roof */
+    PLFLT wx[2] = {-X, -X}, wz[2] = {H - (X - 0.01), zr};
     plline(2, wx, wz);
-    wx[0] = wx[1] = 0.26;
-    wz[0] = H - 0.05;
+    wx[0] = wx[1] = X;
+    wz[0] = c->discharge_opening_z_m[1];
     plline(2, wx, wz);
-    PLFLT chx[2] = {r + 0.090, 0.30}, chz[2] = {H - 0.18, H - 0.18 - (0.30 - r - 0.090)};
+    const double *lip = c->discharge_lip_m, ta = tan(c->discharge_angle_rad);
+    PLFLT chx[2] = {lip[0], xe}, chz[2] = {lip[1], lip[1] - (xe - lip[0]) * ta};
     plline(2, chx, chz);
-    /* hood roof (mdl_casing_default: 40 mm above the buckets' sweep, radius 0.209 m) */
-    PLFLT rx[2] = {-0.26, 0.26}, rz[2] = {H + 0.249, H + 0.249};
+    PLFLT rx[2] = {-X, X}, rz[2] = {zr, zr};
     plline(2, rx, rz);
     PLFLT ox[5], oz[5];
     for (int q = 0; q < 5; q++) ox[q] = im->outline_m[2 * q], oz[q] = im->outline_m[2 * q + 1];
@@ -114,7 +115,7 @@ static int head_png(const char *path, const cpl_discharge_image *im, double r, d
     plscmap1l(1, 2, pos, rr, gg, bb, NULL);
     for (size_t i = 0; i < im->n; i++) {
         const double x = im->x_m[i], z = im->z_m[i], sp = im->speed_m_s[i];
-        if (x < -0.30 || x > 0.30 || z < H - 0.25 || z > H + 0.30) continue;
+        if (x < -xe || x > xe || z < H - (X - 0.01) || z > zr + 0.05) continue;
         plcol1(fmin(1, fmax(0, sp / vmax)));
         PLFLT px = x, pz = z;
         plpoin(1, &px, &pz, 17);
@@ -393,7 +394,8 @@ static int run_point(const opts *op, point *pt)
                      im.angle_deg);
             snprintf(title, sizeof title, "head at %.0f deg, belt %.2f m/s, %s gravity, t = %.3f s",
                      im.angle_deg, pt->v, pt->gname, im.t_s);
-            if (head_png(path, &im, P.drum_radius_m, P.head_height_m, vmax, title))
+            if (head_png(path, &im, &S->casing_dims, P.drum_radius_m, P.head_height_m, vmax,
+                         title))
                 fprintf(stderr, "%s: write failed\n", path);
         }
     }
