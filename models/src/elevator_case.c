@@ -59,7 +59,8 @@ static void resolve(const char *path, const char *rel, char *buf, size_t len)
     else snprintf(buf, len, "%.*s/%s", (int)(sl - path), path, rel);
 }
 
-/* The parametric bucket of the machine file (buckets.shape; mdl/elevator.h). */
+/* The parametric bucket of the machine file (buckets.shape; mdl/elevator.h): its size is the
+ * machine's, the tilt and wall thickness default to mdl_bucket_default's. */
 int mdl_bucket_of_machine(mdl_ctx *m, const char *machine_path, mdl_bucket *b)
 {
     mdl_cfg *cfg = NULL;
@@ -68,12 +69,21 @@ int mdl_bucket_of_machine(mdl_ctx *m, const char *machine_path, mdl_bucket *b)
     mdl_node *bk = mdl_node_child(mdl_cfg_root(cfg), "buckets");
     mdl_node *sh = bk ? mdl_node_child(bk, "shape") : NULL;
     *b = mdl_bucket_default();
-    if (sh) {
+    if (!sh) { /* no machine's bucket is the rig's by default */
+        char wb[512];
+        rc = MDL_FAIL(m, MDL_E_INPUT, "%s: buckets.shape missing: give the parametric bucket "
+                      "(width_m, projection_m, height_m; front_tilt_deg, wall_m) or the case's "
+                      "bucket.stl_file", mdl_node_where(bk ? bk : mdl_cfg_root(cfg), wb,
+                                                        sizeof wb));
+        mdl_cfg_close(&cfg);
+        return rc;
+    }
+    {
         double tilt_deg = b->front_tilt_rad * 180 / M_PI;
-        if ((rc = mdl_node_get_double(m, sh, "width_m", b->width_m, 0, 10, &b->width_m)) ||
-            (rc = mdl_node_get_double(m, sh, "projection_m", b->projection_m, 0, 10,
+        if ((rc = mdl_node_get_double(m, sh, "width_m", MDL_REQUIRED, 0, 10, &b->width_m)) ||
+            (rc = mdl_node_get_double(m, sh, "projection_m", MDL_REQUIRED, 0, 10,
                                       &b->projection_m)) ||
-            (rc = mdl_node_get_double(m, sh, "height_m", b->height_m, 0, 10, &b->height_m)) ||
+            (rc = mdl_node_get_double(m, sh, "height_m", MDL_REQUIRED, 0, 10, &b->height_m)) ||
             (rc = mdl_node_get_double(m, sh, "front_tilt_deg", tilt_deg, 0, 60, &tilt_deg)) ||
             (rc = mdl_node_get_double(m, sh, "wall_m", b->wall_m, 0, 1, &b->wall_m))) {
             mdl_cfg_close(&cfg);

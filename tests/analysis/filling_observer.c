@@ -170,12 +170,14 @@ int main(void)
     EXPECT_HAS(msg, "bulk_density_kg_m3", "the message names the setting");
     EXPECT_TRUE(f == NULL, "no observer on failure");
     fs = cpl_filling_settings_default();
+    fs.bulk_density_kg_m3 = 0.60 * 1780; /* the ABS spheres at random loose packing */
     fs.zone_from_m = fs.zone_to_m = 0.3;
     EXPECT_CODE(cpl_filling_create(sim, &fs, &f, msg, sizeof msg), CPL_E_INPUT,
                 "an empty zone refused");
     EXPECT_HAS(msg, "zone", "the message names the zone");
 
     fs = cpl_filling_settings_default();
+    fs.bulk_density_kg_m3 = 0.60 * 1780; /* the ABS spheres at random loose packing */
     fs.bucket_vert = vert, fs.bucket_nv = MDL_BUCKET_NV;
     fs.bucket_tri = tri, fs.bucket_nt = MDL_BUCKET_NT;
     fs.zone_from_m = zf + 0.05; /* on the up leg the path coordinate is z */

@@ -34,8 +34,8 @@ typedef struct {
     size_t bucket_nv;
     const int *bucket_tri;
     size_t bucket_nt;
-    double bulk_density_kg_m3; /* rho_v = rho_s of eqs 4.1, 4.11, 4.15 (default 1068 = 0.60 x
-                                  1780: random packing of the ABS spheres [assumed]) */
+    double bulk_density_kg_m3; /* rho_v = rho_s of eqs 4.1, 4.11, 4.15 of the fed material
+                                  (no default: the case's, mdl_elevator_settings) */
     /* The filling zone as nominal belt path coordinates [m] (cpl_path_eval: 0 at the up-leg
      * tangent point of the boot drum, increasing in the running direction, modulo the loop).
      * Default (both NaN): from z = 0.25 m on the down leg (2H + pi r - 0.25: descending buckets

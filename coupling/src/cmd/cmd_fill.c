@@ -116,6 +116,7 @@ int cmd_fill(int argc, char **argv)
     fs.bucket_vert = c.S->bucket_vert, fs.bucket_nv = c.S->bucket_nv;
     fs.bucket_tri = c.S->bucket_tri, fs.bucket_nt = c.S->bucket_nt;
     if (isnan(fs.discharge_x_m)) fs.discharge_x_m = c.S->discharge_x_m;
+    if (isnan(fs.bulk_density_kg_m3)) fs.bulk_density_kg_m3 = c.S->bulk_density_kg_m3;
     if (circulate) {
         /* the down shaft between the down-leg buckets' reach and the outer wall, above the boot:
          * the particles slide down the boot slope into the trough, as from a return chute */

@@ -48,7 +48,7 @@ static int ffail(cpl_filling *f, int code, const char *fmt, ...)
 
 cpl_filling_settings cpl_filling_settings_default(void)
 {
-    cpl_filling_settings s = {.bulk_density_kg_m3 = 0.60 * 1780, .zone_from_m = NAN,
+    cpl_filling_settings s = {.bulk_density_kg_m3 = NAN, .zone_from_m = NAN,
                               .zone_to_m = NAN, .heap_m = 0, .discharge_x_m = NAN,
                               .discharge_z_m = NAN, .measure_from_s = NAN, .fall_height_m = 0};
     return s;

@@ -102,8 +102,8 @@ mdl_casing mdl_casing_derive(const mdl_casing_basis *b, const mdl_casing_spec *s
 int mdl_casing_for_machine(mdl_ctx *ctx, const char *machine_path, const drive_params *P,
                            const mdl_bucket *b, mdl_casing *out);
 
-/* The parametric bucket of the machine file at machine_path (its buckets.shape over
- * mdl_bucket_default, the rear wall on the belt's outer face), checked. */
+/* The parametric bucket of the machine file at machine_path (its buckets.shape, required; keys
+ * not given there as mdl_bucket_default; the rear wall on the belt's outer face), checked. */
 int mdl_bucket_of_machine(mdl_ctx *ctx, const char *machine_path, mdl_bucket *b);
 
 /* Parts made by mdl_casing_build, in this order (the indices are first + MDL_CASING_*). */
