@@ -35,8 +35,9 @@ static void usage(void)
             "  point of the boot drum; default: the boot wrap's start to z = 0.65 m on the up\n"
             "  leg). --fall-height: h1 of eq 4.12 for the eq 4.11 direct-flow drag.\n"
             "  --circulate: particles leaving the domain (past the discharge chute) re-enter at\n"
-            "  rest in the down shaft above the boot (x from drum radius + 0.08 m to the outer\n"
-            "  wall - 0.01 m, |y| < 0.07 m, z 0.05 .. 0.30 m), as the book's circulation runs.\n"
+            "  rest in the down shaft above the boot (x from the buckets' reach + 8 mm to the\n"
+            "  outer wall - 0.01 m, |y| < bucket half width + 0.02 m, z 0.4 r .. 2.4 r; on the\n"
+            "  rig 0.205 .. 0.25, 0.07, 0.05 .. 0.30 m), as the book's circulation runs.\n"
             "  --settle, --save-restart, --restart: as elevsim run (a settled bed for scooping;\n"
             "  the observer starts after them).\n");
 }
@@ -118,12 +119,14 @@ int cmd_fill(int argc, char **argv)
     if (isnan(fs.discharge_x_m)) fs.discharge_x_m = c.S->discharge_x_m;
     if (isnan(fs.bulk_density_kg_m3)) fs.bulk_density_kg_m3 = c.S->bulk_density_kg_m3;
     if (circulate) {
-        /* the down shaft between the down-leg buckets' reach and the outer wall, above the boot:
-         * the particles slide down the boot slope into the trough, as from a return chute */
+        /* the down shaft between the down-leg buckets' reach (+ 8 mm) and the outer wall, as
+         * wide as a bucket + 20 mm each side, from 0.4 r to 2.4 r above the boot axis: the
+         * particles slide down the boot slope into the trough, as from a return chute */
         dem_particle_view v;
         dem_particle_get_view(c.d, &v);
-        const double lo[3] = {c.P.drum_radius_m + 0.08, -0.07, 0.05},
-                     hi[3] = {c.S->discharge_x_m - 0.01, 0.07, 0.30};
+        const double r = c.P.drum_radius_m, hy = c.S->cavity_half_width_m + 0.02;
+        const double lo[3] = {r + c.S->cavity_reach_m + 0.008, -hy, 0.4 * r},
+                     hi[3] = {c.S->discharge_x_m - 0.01, hy, 2.4 * r};
         for (int q = 0; q < 3; q++) fs.return_lo_m[q] = lo[q], fs.return_hi_m[q] = hi[q];
         fs.return_radius_m = v.n ? v.r[0] : 0.003;
         fs.return_material = v.n ? v.mat[0] : 0;
