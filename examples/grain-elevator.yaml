@@ -18,6 +18,8 @@ bucket:
 casing:
   walls_material: steel
   covers_material: glass
+duty:
+  mass_rate_t_h: 24            # checked: the DEM case feeds 6.67 kg/s; full buckets carry 33.6 t/h
 summary:
   bulk_density_kg_m3: 770      # wheat, models/data/bulk-materials.yaml (the spheres pack denser)
   G_scale: 0.01

@@ -13,6 +13,7 @@
 
 #include <dem/dem.h>
 #include <mdl/cfg.h>
+#include <mdl/duty.h>
 #include <mdl/machine.h>
 
 #define COUPLED_TAG "coupled-case-1"
@@ -169,6 +170,26 @@ static int particle_density(mdl_ctx *m, dem_ctx *d, const char *dem_path, double
         return MDL_FAIL(m, MDL_E_INPUT, "%s: no material for the bulk density (%s)", dem_path,
                         dem_ctx_errmsg(d));
     *rho = mat.density_kg_m3;
+    return MDL_OK;
+}
+
+/* The DEM case's feed: the sum of its inserters' mass_rate_kg_s (0 when none has one). */
+static int feed_rate(mdl_ctx *m, const char *dem_path, double *kg_s)
+{
+    mdl_cfg *cfg = NULL;
+    int rc = mdl_cfg_open(m, dem_path, &cfg);
+    if (rc) return rc;
+    mdl_node *ins = mdl_node_child(mdl_cfg_root(cfg), "insert");
+    *kg_s = 0;
+    for (size_t i = 0; ins && mdl_node_get_kind(ins) == MDL_NODE_SEQ && i < mdl_node_len(ins);
+         i++) {
+        mdl_node *e = mdl_node_at(ins, i, NULL), *q;
+        double x = 0;
+        if (mdl_node_get_kind(e) == MDL_NODE_MAP && (q = mdl_node_child(e, "mass_rate_kg_s")) &&
+            !mdl_node_as_double(m, q, "mass_rate_kg_s", &x))
+            *kg_s += x;
+    }
+    mdl_cfg_close(&cfg);
     return MDL_OK;
 }
 
@@ -404,6 +425,41 @@ static int read_case(mdl_ctx *m, mdl_elevator_case *c, const char *path, mdl_nod
                                          0, 1000, &c->s.fill_reference_z_m)) ||
                (rc = mdl_node_check_known(m, sm, "summary"))))
         return rc;
+    /* the duty: what the DEM case feeds against what full buckets carry at the run's speed;
+     * a stated capacity (duty.mass_rate_t_h) is checked against both */
+    {
+        double feed = 0;
+        if ((rc = feed_rate(m, dem_path, &feed))) return rc;
+        const drive_params *P = &c->machine;
+        const double v = c->s.initial_speed_m_s > 0
+                             ? c->s.initial_speed_m_s
+                             : mdl_duty_belt_speed(P, c->s.frequency_Hz,
+                                                   mdl_duty_rated_slip(m, mpath));
+        const double pitch = P->n_buckets > 0 ? P->belt_length_m / P->n_buckets : 0;
+        c->s.feed_t_h = 3.6 * feed;
+        c->s.duty_speed_m_s = v;
+        c->s.capacity_t_h = pitch > 0 ? mdl_duty_capacity_t_h(1, c->s.bucket_cavity_m3, pitch,
+                                                               c->s.bulk_density_kg_m3, v)
+                                      : 0;
+        mdl_node *du = mdl_node_child(root, "duty");
+        if (du) {
+            double q = 0, k = 0;
+            if ((rc = mdl_node_get_double(m, du, "mass_rate_t_h", MDL_REQUIRED, 0, 1e5, &q)) ||
+                (rc = mdl_node_check_known(m, du, "duty")))
+                return rc;
+            mdl_node *qn = mdl_node_child(du, "mass_rate_t_h");
+            if (c->s.parametric_bucket &&
+                (rc = mdl_duty_filling_factor(m, mdl_node_where(qn, where, sizeof where), q,
+                                              c->s.bucket_cavity_m3, pitch,
+                                              c->s.bulk_density_kg_m3, v, &k)))
+                return rc;
+            if (fabs(q - c->s.feed_t_h) > 0.01 * q)
+                return MDL_FAIL(m, MDL_E_INPUT, "%s: duty.mass_rate_t_h = %g: the DEM case %s "
+                                "feeds %.4g t/h (its inserters' mass_rate_kg_s sum to %.4g kg/s; "
+                                "%.4g kg/s would fit)", mdl_node_where(qn, where, sizeof where),
+                                q, dem_path, c->s.feed_t_h, feed, q / 3.6);
+        }
+    }
     mdl_node_know(root, "description");
     return mdl_node_check_known(m, root, "");
 }

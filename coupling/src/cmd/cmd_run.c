@@ -602,6 +602,10 @@ int cmd_run(int argc, char **argv)
     printf("   belt speed %.4f m/s; throughput Q_h %.4g t/h; mean filling factor k_phi %.3f over "
            "%zu bucket passes of the second half (bulk density %.0f kg/m3 assumed)\n", vmean, Qh, kphi, nk,
            rho_bulk);
+    if (S->capacity_t_h > 0)
+        printf("   duty: fed %.4g t/h; full buckets carry %.4g t/h at %.3g m/s (filling factor of "
+               "the feed %.3f)\n", S->feed_t_h, S->capacity_t_h, S->duty_speed_m_s,
+               S->feed_t_h / S->capacity_t_h);
     printf("   filling resistance (mean, second half): up leg below z = %.2f m %.4g N, boot and "
            "lower down leg %.4g N; eq 4.11 with the run's content %.4g kg per bucket and entry "
            "speed v_1 = %.3g m/s: %.4g N\n",
@@ -689,12 +693,14 @@ int cmd_run(int argc, char **argv)
                 "  \"bucket_pitch_m\": %.6g,\n  \"settle_s\": %.6g,\n"
                 "  \"bed_kg\": %.6g,\n  \"bed_surface_z_m\": %.6g,\n  \"dig_depth_m\": %.6g,\n"
                 "  \"bed_swept_kg\": %.6g,\n"
+                "  \"feed_t_h\": %.6g,\n  \"capacity_t_h\": %.6g,\n  \"bulk_density_kg_m3\": %.6g,\n"
                 "  \"filling_factor\": [",
                 S->name, t, wall, hours > 0 ? t / hours : 0, S->G_scale, cs.exchange_every, dt,
                 dem_particle_count(d), lost, lost_kg, tk.spilled_kg, Pmean, Ppk, Tmean, Tpk, Tm,
                 Tmin, Tmax, umin, umax, smin, wmax, wfmax, S->feed_height_m, vmean, Qh, kphi,
                 Ffill, Fboot, mb, v1, F411, tkp, o.restart_in ? -1.0 : o.settle_s, bed_kg,
-                bed_kg > 0 ? bed_top : 0, bed_kg > 0 ? bed_depth : 0, bed_swept);
+                bed_kg > 0 ? bed_top : 0, bed_kg > 0 ? bed_depth : 0, bed_swept, S->feed_t_h,
+                S->capacity_t_h, rho_bulk);
         for (size_t i = 0; i < tk.nfill; i++)
             fprintf(js, "%s{\"bucket\": %d, \"time_s\": %.6g, \"mass_kg\": %.6g, \"k_phi\": %.6g}",
                     i ? ", " : "", tk.fill_k[i], tk.fill_t[i], tk.fill_kg[i],

@@ -183,6 +183,11 @@ typedef struct {
     double bulk_density_kg_m3;    /* of the fed material (summary.bulk_density_kg_m3; default
                                      packing_fraction 0.60 x its particle density) */
     double gravity_m_s2;          /* the machine's */
+    double feed_t_h;              /* the DEM case's inserters' mass rate, in t/h */
+    double capacity_t_h;          /* what full buckets (V_k, pitch, bulk density) carry at
+                                     duty_speed_m_s (0 for an STL bucket: no V_k) */
+    double duty_speed_m_s;        /* the start speed, else the synchronous speed less the
+                                     rated slip at the case's frequency */
     /* the bucket's cavity as a box in the bucket frame (parametric shape, or the STL mesh's
      * bounds): x in [rear, reach] outward of the pitch line, |y| < half width, z in [0, h] */
     double cavity_rear_m, cavity_reach_m, cavity_half_width_m, cavity_height_m;
