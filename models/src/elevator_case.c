@@ -12,6 +12,7 @@
 #include <string.h>
 
 #include <dem/dem.h>
+#include <mdl/bucket_volume.h>
 #include <mdl/cfg.h>
 #include <mdl/duty.h>
 #include <mdl/machine.h>
@@ -267,6 +268,15 @@ static int read_case(mdl_ctx *m, mdl_elevator_case *c, const char *path, mdl_nod
         size_t nv, nt;
         if ((rc = mdl_bucket_read_stl(m, buf, scale, &c->vert, &nv, &c->tri, &nt))) return rc;
         c->s.bucket_nv = nv, c->s.bucket_nt = nt;
+        /* V_k from the mesh when it is a closed cup (mdl/bucket_volume.h); an open surface
+         * has none, and the filling factor is then not reckoned (V_k 0) */
+        mdl_bucket_volume *bv = NULL;
+        const double up[3] = {0, 0, 1};
+        double brim = 0;
+        if (mdl_bucket_volume_create(m, c->vert, nv, c->tri, nt, up, &bv) ||
+            mdl_bucket_volume_get_brim(bv, &brim, &c->s.bucket_cavity_m3))
+            c->s.bucket_cavity_m3 = 0;
+        mdl_bucket_volume_free(&bv);
     } else {
         if ((rc = mdl_bucket_of_machine(m, mpath, &c->s.bucket))) return rc;
         c->vert = malloc(3 * MDL_BUCKET_NV * sizeof *c->vert);

@@ -164,7 +164,8 @@ typedef struct {
     size_t bucket_nt;
     int parametric_bucket;        /* 1: mdl/bucket.h shape (then `bucket` is valid) */
     mdl_bucket bucket;
-    double bucket_cavity_m3;      /* V_k (parametric only; 0 for STL) */
+    double bucket_cavity_m3;      /* V_k: the parametric bucket's, or a closed STL cup's to its
+                                     brim (0 for an open STL surface) */
     int casing;                   /* 1: the casing parts were made */
     int casing_first_part;
     int drum_first_part;          /* boot drum part, head drum next (-1: none) */
