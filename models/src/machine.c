@@ -7,6 +7,7 @@
 #include <math.h>
 #include <stddef.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 typedef enum { K_DOUBLE, K_INT } kind;
@@ -141,6 +142,38 @@ static int effect_param_index(const drive_effect_type *t, const char *key)
     return -1;
 }
 
+/* a scalar node's number, quietly (the machine reader reports bad values itself) */
+static int quiet_number(const mdl_node *n, double *x)
+{
+    const char *t = n && mdl_node_get_kind(n) == MDL_NODE_SCALAR ? mdl_node_text(n) : NULL;
+    char *end = NULL;
+    if (!t) return -1;
+    *x = strtod(t, &end);
+    return end == t || *end || !isfinite(*x) ? -1 : 0;
+}
+
+int mdl_machine_effect_defaults(mdl_node *root, const drive_effect_type *t, double *par)
+{
+    int n = 0;
+    for (int k = 0; k < t->n_params; k++) par[k] = t->params[k].def;
+    mdl_node *dr = mdl_node_child(root, "drums");
+    mdl_node *sh = mdl_node_child(mdl_node_child(root, "buckets"), "shape");
+    for (int k = 0; k < t->n_params; k++) {
+        const char *key = t->params[k].key;
+        mdl_node *a = NULL, *b = NULL;
+        double x = 0, y = 0;
+        if (!strcmp(t->name, "drum_bending") && !strcmp(key, "drum_radius_m"))
+            a = mdl_node_child(dr, "radius_m");
+        else if (!strcmp(t->name, "air_drag") && !strcmp(key, "frontal_area_m2"))
+            a = mdl_node_child(sh, "width_m"), b = mdl_node_child(sh, "height_m");
+        if (!a || quiet_number(a, &x)) continue;
+        if (!strcmp(t->name, "air_drag") && (!b || quiet_number(b, &y))) continue;
+        const double v = b ? x * y : x; /* the bucket's face seen along the belt: width x height */
+        if (v >= t->params[k].min && v <= t->params[k].max) par[k] = v, n++;
+    }
+    return n;
+}
+
 int mdl_machine_read_effects(mdl_ctx *ctx, mdl_node *root, mdl_machine_effects *out)
 {
     char wb[512];
@@ -179,7 +212,7 @@ int mdl_machine_read_effects(mdl_ctx *ctx, mdl_node *root, mdl_machine_effects *
         int q = out->n++;
         out->type[q] = t;
         out->line[q] = mdl_node_line(e);
-        for (int k = 0; k < t->n_params; k++) out->par[q][k] = t->params[k].def;
+        mdl_machine_effect_defaults(root, t, out->par[q]); /* the type's, or the machine's */
         if (mdl_node_get_kind(e) == MDL_NODE_SCALAR) {
             const char *tx = mdl_node_text(e);
             if (!tx || !*tx || !strcmp(tx, "~") || !strcmp(tx, "null")) continue; /* defaults */

@@ -10,13 +10,19 @@
  * 2. A 7.5 kW 4-pole motor (the industrial example's) [assumed: typical IE3 catalogue: 1465 rpm,
  *    14.6 A, cos phi 0.82, eta 0.904 (the IE3 minimum of IEC 60034-30-1 at 7.5 kW, 4 poles),
  *    I_start / I_n 7.0].
- * 3. Nameplates no circuit can meet are refused with the value named. */
+ * 3. Nameplates no circuit can meet are refused with the value named.
+ * 4. The industrial example's machine file (no circuit, no ratio) loads with the estimate and
+ *    the ratio from its belt speed, and its effect defaults are its own (drum radius, bucket
+ *    face), not the rig's. */
 #include "check.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
+#include <stdlib.h>
+
+#include <drive/effect.h>
 #include <mdl/cfg.h>
 #include <mdl/machine.h>
 #include <mdl/motor.h>
@@ -98,6 +104,25 @@ int main(void)
     bad.rated_speed_rpm = 1600;
     EXPECT_CODE(mdl_motor_estimate(m, &bad, &cb), MDL_E_INPUT, "speed above synchronous refused");
     EXPECT_HAS(mdl_ctx_errmsg(m), "rated_speed_rpm = 1600", "the message names the speed");
+
+    /* 4: the grain elevator's machine file */
+    const char *src = getenv("ELEVSIM_SOURCE_DIR");
+    char gp[4096];
+    snprintf(gp, sizeof gp, "%s/examples/grain-elevator.machine.yaml", src ? src : "../..");
+    drive_params G;
+    EXPECT_CODE(mdl_machine_load(m, gp, &G), MDL_OK, "the grain elevator loads from its plate");
+    EXPECT_REL(G.motor_Rs_ohm, cb.Rs, 1e-9, "its circuit is the 7.5 kW estimate");
+    EXPECT_REL(G.gear_ratio, 1465 * 2 * M_PI / 60 * 0.30 / 2.5, 1e-12,
+               "gear ratio from 2.5 m/s at 1465 rpm (18.41)");
+    double par[DRIVE_EFFECT_MAX_PARAMS];
+    EXPECT_CODE(mdl_cfg_open(m, gp, &cfg), MDL_OK, "open");
+    EXPECT_CODE(mdl_machine_effect_defaults(mdl_cfg_root(cfg), drive_effect_type_find("air_drag"),
+                                            par), 1, "air drag: one default from the machine");
+    EXPECT_REL(par[2], 0.20 * 0.11, 1e-12, "frontal area = bucket width x height [m2]");
+    EXPECT_CODE(mdl_machine_effect_defaults(mdl_cfg_root(cfg),
+                                            drive_effect_type_find("drum_bending"), par), 1,
+                "drum bending: one default from the machine");
+    mdl_cfg_close(&cfg);
     mdl_ctx_free(&m);
     return check_summary();
 }

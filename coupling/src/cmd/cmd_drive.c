@@ -126,6 +126,20 @@ static int read_case(const char *path, drive_case *dc)
             goto out;
         }
         snprintf(dc->eff_name[dc->n_eff++], 64, "%s", name);
+        { /* the machine's defaults first (drum radius, bucket face), the case's keys after */
+            double par[DRIVE_EFFECT_MAX_PARAMS];
+            mdl_cfg *mc = NULL;
+            if (!mdl_cfg_open(m, mpath, &mc)) {
+                mdl_machine_effect_defaults(mdl_cfg_root(mc), t, par);
+                for (int q = 0; q < t->n_params && dc->n_effp < 64; q++)
+                    if (par[q] != t->params[q].def) {
+                        snprintf(dc->eff_keyof[dc->n_effp], 64, "%s", name);
+                        snprintf(dc->eff_key[dc->n_effp], 64, "%s", t->params[q].key);
+                        dc->eff_val[dc->n_effp++] = par[q];
+                    }
+                mdl_cfg_close(&mc);
+            }
+        }
         for (size_t k = 0; mdl_node_get_kind(e) == MDL_NODE_MAP && k < mdl_node_len(e) && dc->n_effp < 64; k++) {
             const char *key;
             mdl_node *v = mdl_node_at(e, k, &key);
