@@ -21,5 +21,5 @@ casing:
 duty:
   mass_rate_t_h: 24            # checked: the DEM case feeds 6.67 kg/s; full buckets carry 33.6 t/h
 summary:
-  bulk_density_kg_m3: 770      # wheat, models/data/bulk-materials.yaml (the spheres pack denser)
+  material: wheat              # bulk density 770 kg/m3 (models/data/bulk-materials.yaml)
   G_scale: 0.01

@@ -426,6 +426,19 @@ static int read_case(mdl_ctx *m, mdl_elevator_case *c, const char *path, mdl_nod
                                          &packing))))
         return rc;
     c->s.bulk_density_kg_m3 = packing * rho_p;
+    const char *bulk = "";
+    if (sm && (rc = mdl_node_get_string(m, sm, "material", "", &bulk))) return rc;
+    if (bulk[0]) { /* a material of the bulk library (models/data/bulk-materials.yaml) */
+        mdl_bulk_material bm;
+        if ((rc = mdl_bulk_material_find(m, NULL, bulk, &bm))) {
+            char msg[1024];
+            snprintf(msg, sizeof msg, "%s", mdl_ctx_errmsg(m));
+            return MDL_FAIL(m, rc, "%s: summary.material: %s",
+                            mdl_node_where(mdl_node_child(sm, "material"), where, sizeof where),
+                            msg);
+        }
+        c->s.bulk_density_kg_m3 = bm.bulk_density_kg_m3;
+    }
     /* the filling factor is read where the filled buckets are clear of the feed stream: a
      * drum diameter and a fifth above the feed (0.3 m on a 0.125 m drum) */
     c->s.fill_reference_z_m = c->s.feed_height_m + 2.4 * r;
