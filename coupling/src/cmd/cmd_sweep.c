@@ -33,9 +33,13 @@ typedef struct {
     double power_W, speed_m_s, margin_min, defl_max_m, tight_max_N;
 } sweep_pt;
 
-/* One run: start at the synchronous belt speed, hold f, apply the load every 10 ms; averages over
- * the second half. Returns 0 or 1 (message printed). */
-static int one_run(const drive_params *p, double f, const drive_analytic_load *l, double dur, sweep_pt *o)
+/* One run: start at the synchronous belt speed, hold f, apply the load every 10 ms, for dur,
+ * and on while the figures are not steady: the mean power of the last quarter differs from the
+ * quarter before by more than 1 % (up to 4 x dur). Power and speed are averaged over the second
+ * half of the run, the extremes taken after its first fifth. *steady: 0 when it never settled.
+ * Returns 0 or 1 (message printed). */
+static int one_run(const drive_params *p, double f, const drive_analytic_load *l, double dur, sweep_pt *o,
+                   int *steady)
 {
     drive_ctx *c = NULL;
     double w_sync = 2 * M_PI * f / (p->motor_poles / 2.0) / p->gear_ratio;
@@ -45,26 +49,42 @@ static int one_run(const drive_params *p, double f, const drive_analytic_load *l
     double ts[1] = {0}, fs[1] = {f};
     if (!rc) rc = drive_set_schedule(c, 1, ts, fs);
     *o = (sweep_pt){0, 0, INFINITY, 0, 0};
-    int nav = 0, nk = (int)(dur / 0.01 + 0.5);
-    for (int k = 1; !rc && k <= nk; k++) {
-        if (l) drive_load_apply(c, l);
-        rc = drive_advance_to(c, 0.01 * k);
-        drive_outputs q;
-        drive_get_outputs(c, &q);
-        if (k > nk / 2) {
-            o->power_W += q.power_W;
-            o->speed_m_s += q.belt_speed_m_s;
-            nav++;
+    const int nk0 = (int)(dur / 0.01 + 0.5), nmax = 4 * nk0;
+    double *P = malloc((nmax + 1) * sizeof *P), *V = malloc((nmax + 1) * sizeof *V);
+    if (!P || !V) rc = 1;
+    int nk = nk0, k = 1;
+    *steady = 0;
+    for (;;) {
+        for (; !rc && k <= nk; k++) {
+            if (l) drive_load_apply(c, l);
+            rc = drive_advance_to(c, 0.01 * k);
+            drive_outputs q;
+            drive_get_outputs(c, &q);
+            P[k] = q.power_W, V[k] = q.belt_speed_m_s;
+            if (k > nk0 / 5) { /* after the first transient */
+                if (q.slip_margin < o->margin_min) o->margin_min = q.slip_margin;
+                if (fabs(q.deflection_max_m) > o->defl_max_m) o->defl_max_m = fabs(q.deflection_max_m);
+                if (q.tension_tight_N > o->tight_max_N) o->tight_max_N = q.tension_tight_N;
+            }
         }
-        if (k > nk / 5) { /* after the first transient */
-            if (q.slip_margin < o->margin_min) o->margin_min = q.slip_margin;
-            if (fabs(q.deflection_max_m) > o->defl_max_m) o->defl_max_m = fabs(q.deflection_max_m);
-            if (q.tension_tight_N > o->tight_max_N) o->tight_max_N = q.tension_tight_N;
+        if (rc) break;
+        double a3 = 0, a4 = 0;
+        const int q1 = nk / 2, q2 = 3 * nk / 4;
+        for (int i = q1 + 1; i <= q2; i++) a3 += P[i] / (q2 - q1);
+        for (int i = q2 + 1; i <= nk; i++) a4 += P[i] / (nk - q2);
+        if (fabs(a4 - a3) <= 0.01 * fabs(a4)) {
+            *steady = 1;
+            break;
         }
+        if (nk + nk0 > nmax) break;
+        nk += nk0;
     }
     if (rc) fprintf(stderr, "elevsim sweep: f = %g Hz: %s\n", f, c ? drive_ctx_errmsg(c) : "out of memory");
+    int nav = 0;
+    for (int i = nk / 2 + 1; !rc && i <= nk; i++) o->power_W += P[i], o->speed_m_s += V[i], nav++;
     o->power_W /= nav ? nav : 1;
     o->speed_m_s /= nav ? nav : 1;
+    free(P), free(V);
     drive_ctx_free(&c);
     return rc ? 1 : 0;
 }
@@ -284,16 +304,17 @@ int cmd_sweep(int argc, char **argv)
         printf("  f [Hz]  v_empty [m/s]  P_empty [W]  v_loaded [m/s]  P_loaded [W]\n");
         for (int i = 0; i < nf && !rc; i++) {
             sweep_pt a, b = {0};
-            rc |= one_run(&p, F[i], NULL, run_s(&p, dur, F[i]), &a);
+            int sa = 1, sb = 1;
+            rc |= one_run(&p, F[i], NULL, run_s(&p, dur, F[i]), &a, &sa);
             v[0][i] = a.speed_m_s, P[0][i] = a.power_W;
             if (loaded && can[i]) {
-                rc |= one_run(&p, F[i], &Lf[i], run_s(&p, dur, F[i]), &b);
+                rc |= one_run(&p, F[i], &Lf[i], run_s(&p, dur, F[i]), &b, &sb);
                 v[1][nl] = b.speed_m_s, P[1][nl++] = b.power_W;
-                printf("  %6.0f  %13.3f  %11.2f  %14.3f  %12.2f\n", F[i], a.speed_m_s, a.power_W,
-                       b.speed_m_s, b.power_W);
+                printf("  %6.0f  %13.3f  %11.2f  %14.3f  %12.2f%s\n", F[i], a.speed_m_s, a.power_W,
+                       b.speed_m_s, b.power_W, sa && sb ? "" : "  (not steady within 4 loops)");
             } else {
-                printf("  %6.0f  %13.3f  %11.2f  %s\n", F[i], a.speed_m_s, a.power_W,
-                       loaded ? why[i] : "");
+                printf("  %6.0f  %13.3f  %11.2f  %s%s\n", F[i], a.speed_m_s, a.power_W,
+                       loaded ? why[i] : "", sa ? "" : "  (not steady within 4 loops)");
             }
             cmd_progress(5.0, "sweep: %d / %d speeds", i + 1, nf);
         }
@@ -320,13 +341,14 @@ int cmd_sweep(int argc, char **argv)
             q.takeup = DRIVE_TAKEUP_GRAVITY;
             q.takeup_force_N = A0 + i * dA;
             sweep_pt r;
-            rc |= one_run(&q, f0, loaded ? &L : NULL, run_s(&p, dur, f0), &r);
+            int sr = 1;
+            rc |= one_run(&q, f0, loaded ? &L : NULL, run_s(&p, dur, f0), &r, &sr);
             int ok = r.margin_min > 0 && r.defl_max_m < dlim && r.tight_max_N < Tmax;
             if (ok && isnan(lo)) lo = q.takeup_force_N;
             if (ok) hi = q.takeup_force_N;
             A[i] = q.takeup_force_N, D[i] = r.defl_max_m, Mg[i] = r.margin_min;
-            printf("  %7.1f  %11.3f  %18.4g  %21.2f  %s\n", A[i], r.margin_min, r.defl_max_m, r.tight_max_N,
-                   ok ? "yes" : "no");
+            printf("  %7.1f  %11.3f  %18.4g  %21.2f  %s%s\n", A[i], r.margin_min, r.defl_max_m, r.tight_max_N,
+                   ok ? "yes" : "no", sr ? "" : "  (not steady within 4 loops)");
         }
         if (isnan(lo)) printf("  no take-up force in [%g, %g] N meets all three limits\n", A0, A1);
         else printf("  feasible take-up force: %g .. %g N (step %g N)\n", lo, hi, dA);
