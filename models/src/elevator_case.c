@@ -71,7 +71,7 @@ int mdl_bucket_of_machine(mdl_ctx *m, const char *machine_path, mdl_bucket *b)
     mdl_node *bk = mdl_node_child(mdl_cfg_root(cfg), "buckets");
     mdl_node *sh = bk ? mdl_node_child(bk, "shape") : NULL;
     *b = mdl_bucket_default();
-    if (!sh) { /* no machine's bucket is the rig's by default */
+    if (!sh) { /* the size is the machine's: a missing shape is refused, not defaulted */
         char wb[512];
         rc = MDL_FAIL(m, MDL_E_INPUT, "%s: buckets.shape missing: give the parametric bucket "
                       "(width_m, projection_m, height_m; front_tilt_deg, wall_m) or the case's "

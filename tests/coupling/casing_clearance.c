@@ -7,7 +7,7 @@
  * has teeth: a casing with its outer walls moved in to 0.19 m (inside the buckets' reach of
  * 0.197 m) is refused by mdl_casing_check and, built anyway, collides.
  * The casing is derived from the machine (mdl_casing_derive): on the rig every dimension is the
- * one the rig's casing had (value for value, to the bit), and on the industrial example
+ * documented one (docs/coupled-run.md, value for value, to the bit), and on the industrial example
  * (examples/grain-elevator.machine.yaml: r 0.3 m, 12 m centres, 2.09 L buckets), with nothing
  * of its casing given, the buckets clear every wall along the whole loop too. */
 #include "check.h"
@@ -86,7 +86,7 @@ int main(void)
     EXPECT_HAS(mdl_ctx_errmsg(m), "outer_x_m", "the message names the field");
     EXPECT_TRUE(collisions(&narrow, vert, r, H, &n) > 0, "and, built anyway, collide");
 
-    /* the rig's casing as it was written out before it was derived */
+    /* the rig's casing dimensions as docs/coupled-run.md lists them ("The machine geometry") */
     {
         const double e = 0.072, h = 0.070, sw = sqrt((r + e) * (r + e) + h * h);
         const double want[] = {0.09, r + e + 0.063, r - 0.015, 0.20, H - 0.20, -(sw + 0.020),
@@ -104,7 +104,7 @@ int main(void)
         int same = 0;
         for (size_t i = 0; i < sizeof want / sizeof *want; i++) same += want[i] == got[i];
         EXPECT_CODE(same, (int)(sizeof want / sizeof *want),
-                    "the derived rig casing is the former one, value for value");
+                    "the derived rig casing is the documented one, value for value");
     }
     /* the industrial example: derived casing, no dimension given */
     {
