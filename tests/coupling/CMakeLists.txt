@@ -15,6 +15,9 @@ elevsim_add_test(cpl.consistency.stiff_belt_loads_equal_prescribed consistency.c
   LIBS elevsim_coupling TIMEOUT 900)
 elevsim_add_test(mdl.casing.buckets_clear_all_walls casing_clearance.c LIBS elevsim_coupling)
 elevsim_add_test(mdl.casing.boot_trough_follows_bucket_sweep scooping_boot.c LIBS elevsim_coupling)
+# issue #16: refusals of derived or given casing dimensions, capacities and motor circuits
+elevsim_add_test(mdl.casing.refusals_name_file_line_key_and_what_fits casing_refusals.c
+  LIBS elevsim_coupling VALGRIND)
 elevsim_add_test(mdl.elevator_case.reads_default_and_names_errors elevator_case.c
   LIBS elevsim_coupling)
 # Validation against the book (long: hours on 2 cores; ctest -L long).
