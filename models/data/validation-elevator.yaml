@@ -62,3 +62,4 @@ casing:                        # the rest derived from the drums and buckets (do
   discharge_lip_below_head_m: 0.18     # [assumed]
   discharge_length_m: 0.25             # [assumed]
   discharge_opening_below_head_m: [0.35, 0.05]   # [assumed]
+  belt_legs_in_dem: false       # the validated runs have no belt surface on the legs (a case may set it)

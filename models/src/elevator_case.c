@@ -367,7 +367,11 @@ static int read_case(mdl_ctx *m, mdl_elevator_case *c, const char *path, mdl_nod
                 return MDL_FAIL(m, MDL_E_INPUT, "%s: wear: %s", path, dem_ctx_errmsg(d));
             }
     }
-    rc = cw.machine_section ? mdl_node_check_known(m, cw.machine_section, "casing") : MDL_OK;
+    int legs_default = 1;
+    rc = cw.machine_section ? mdl_node_get_bool(m, cw.machine_section, "belt_legs_in_dem", 1,
+                                                &legs_default)
+                            : MDL_OK;
+    if (!rc && cw.machine_section) rc = mdl_node_check_known(m, cw.machine_section, "casing");
     mdl_cfg_close(&mc);
     if (rc) return rc;
     if (cs && (rc = mdl_node_check_known(m, cs, "casing"))) return rc;
@@ -388,13 +392,15 @@ static int read_case(mdl_ctx *m, mdl_elevator_case *c, const char *path, mdl_nod
         if (rc) return rc;
         c->s.drum_outer_radius_m = r + 0.5 * th;
         c->s.belt_width_m = wd, c->s.belt_face_m = 0.5 * th;
-        /* the belt on the legs (cpl_settings.belt_legs), opt-in: without it a sphere can cross
-         * the belt's plane between the drums and be crushed at the boot drum; with it the
+        /* the belt on the legs (cpl_settings.belt_legs): without it a sphere can cross the
+         * belt's plane between the drums and be crushed at the boot drum; with it the
          * string-shaped span and the rigid plate's chord can pinch a sphere where the span
-         * bends under a bucket (docs/coupled-run.md, "The belt on the legs") */
-        c->s.belt_legs = 0;
+         * bends under a bucket (docs/coupled-run.md, "The belt on the legs"). On unless the
+         * machine file's casing section or the case says otherwise */
+        c->s.belt_legs = legs_default;
         if (mdl_node_child(root, "belt_legs_in_dem") &&
-            (rc = mdl_node_get_bool(m, root, "belt_legs_in_dem", 0, &c->s.belt_legs)))
+            (rc = mdl_node_get_bool(m, root, "belt_legs_in_dem", legs_default,
+                                    &c->s.belt_legs)))
             return rc;
         /* how far the leg parts' face lies behind the belt face (the buckets' plates and the
          * belt under them keep the belt face) */

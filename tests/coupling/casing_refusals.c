@@ -8,6 +8,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <mdl/cfg.h>
 #include <mdl/duty.h>
 #include <mdl/elevator.h>
@@ -33,8 +36,11 @@ static void machine_with(const char *src, const char *path, const char *extra)
 int main(void)
 {
     const char *src = getenv("ELEVSIM_SOURCE_DIR");
-    if (!src) src = "../..";
-    char text[8192];
+    char text[8192], here[4096], dir[64];
+    if (!src) src = getcwd(here, sizeof here) ? strcat(here, "/../..") : "../..";
+    /* a directory of its own: the plain and the valgrind run may go at the same time */
+    snprintf(dir, sizeof dir, "refusals-%d", (int)getpid());
+    if (mkdir(dir, 0777) || chdir(dir)) return printf("cannot work in %s\n", dir), 1;
     mdl_ctx *m;
     mdl_ctx_create(&m);
     mdl_elevator_case *c = NULL;
