@@ -7,6 +7,7 @@
 
 #include <mdl/bucket.h>
 #include <mdl/cfg.h>
+#include <mdl/data.h>
 #include <mdl/elevator.h>
 #include <mdl/machine.h>
 #include <mdl/motor.h>
@@ -16,7 +17,7 @@ int mdl_bulk_material_find(mdl_ctx *ctx, const char *path, const char *name,
 {
     char def[4096];
     if (!path) {
-        snprintf(def, sizeof def, "%s/bulk-materials.yaml", ELEVSIM_MODELS_DIR);
+        snprintf(def, sizeof def, "%s/bulk-materials.yaml", mdl_data_dir());
         path = def;
     }
     mdl_cfg *cfg = NULL;

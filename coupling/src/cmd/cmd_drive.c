@@ -162,7 +162,12 @@ static int read_case(const char *path, drive_case *dc)
                 mdl_node_get_bool(m, out, "h5", 1, &dc->h5) || mdl_node_get_bool(m, out, "csv", 1, &dc->csv) ||
                 mdl_node_get_bool(m, out, "plots", 1, &dc->plots) || mdl_node_check_known(m, out, "output")))
         goto out;
-    snprintf(dc->out_dir, sizeof dc->out_dir, "%s", dir);
+    /* a directory named in the case is relative to the case file, as every path in a case is;
+     * the default `out` and -o/--out are relative to the working directory */
+    const char *cs = strrchr(path, '/');
+    if (out && mdl_node_child(out, "dir") && dir[0] != '/' && cs)
+        snprintf(dc->out_dir, sizeof dc->out_dir, "%.*s/%s", (int)(cs - path), path, dir);
+    else snprintf(dc->out_dir, sizeof dc->out_dir, "%s", dir);
     if (nm && *nm) snprintf(dc->name, sizeof dc->name, "%s", nm);
     else {
         const char *b = strrchr(path, '/');
@@ -208,12 +213,28 @@ int cmd_drive(int argc, char **argv)
         }
         return 0;
     }
-    if (argc != 2 || argv[1][0] == '-') {
-        fprintf(stderr, "usage: elevsim drive <case.yaml>   (or --list-effects)\n");
+    const char *case_path = NULL, *out = NULL;
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        if ((!strcmp(a, "-o") || !strcmp(a, "--out")) && i + 1 < argc) out = argv[++i];
+        else if (!strcmp(a, "-h") || !strcmp(a, "--help") || a[0] == '-' || case_path) {
+            const int help = !strcmp(a, "-h") || !strcmp(a, "--help");
+            fprintf(help ? stdout : stderr,
+                    "usage: elevsim drive <case.yaml> [-o|--out DIR] [--help] [--version]\n"
+                    "       elevsim drive --list-effects\n"
+                    "  Stand-alone drive-train run (no particles) of a drive case; writes\n"
+                    "  <name>.h5, <name>.csv and PNG plots into DIR (default: the case's\n"
+                    "  output.dir). --list-effects prints the loss effects and their parameters.\n");
+            return help ? 0 : 2;
+        } else case_path = a;
+    }
+    if (!case_path) {
+        fprintf(stderr, "elevsim drive: no case file given (elevsim drive --help)\n");
         return 2;
     }
     drive_case dc;
-    if (read_case(argv[1], &dc)) return 1;
+    if (read_case(case_path, &dc)) return 1;
+    if (out) snprintf(dc.out_dir, sizeof dc.out_dir, "%s", out);
     drive_ctx *c = NULL;
     int rc = drive_ctx_create(&dc.p, &c);
     if (!rc && dc.v0 != 0) rc = drive_set_initial_speed(c, dc.v0);
@@ -222,7 +243,7 @@ int cmd_drive(int argc, char **argv)
     for (int i = 0; !rc && i < dc.n_eff; i++) rc = drive_set_effect(c, dc.eff_name[i], 1);
     for (int i = 0; !rc && i < dc.n_effp; i++) rc = drive_set_effect_param(c, dc.eff_keyof[i], dc.eff_key[i], dc.eff_val[i]);
     if (rc) {
-        fprintf(stderr, "elevsim drive: %s: %s\n", argv[1], c ? drive_ctx_errmsg(c) : "out of memory");
+        fprintf(stderr, "elevsim drive: %s: %s\n", case_path, c ? drive_ctx_errmsg(c) : "out of memory");
         drive_ctx_free(&c);
         return 1;
     }
@@ -236,7 +257,7 @@ int cmd_drive(int argc, char **argv)
         if (dc.loaded) drive_load_apply(c, &dc.load);
         rc = drive_advance_to(c, t);
         if (rc) {
-            fprintf(stderr, "\nelevsim drive: %s: %s\n", argv[1], drive_ctx_errmsg(c));
+            fprintf(stderr, "\nelevsim drive: %s: %s\n", case_path, drive_ctx_errmsg(c));
             break;
         }
         drive_record_sample(rec, c);
@@ -270,7 +291,7 @@ int cmd_drive(int argc, char **argv)
     drive_get_energy(c, &e);
     double stored = e.kinetic_J + e.potential_J + e.elastic_J - e.stored_initial_J;
     double diss = e.motor_loss_J + e.gear_loss_J + e.belt_damping_J + e.slip_J + e.effects_J + e.stop_J;
-    printf("elevsim drive %s: %.3f s simulated in %.2f s wall (%.1fx real time), %zu samples\n", argv[1],
+    printf("elevsim drive %s: %.3f s simulated in %.2f s wall (%.1fx real time), %zu samples\n", case_path,
            drive_get_time(c), wall, drive_get_time(c) / wall, n);
     if (dc.loaded)
         printf("  load: %.4f kg per bucket (k_phi %.2f), filling drag %s\n", drive_load_bucket_mass(&dc.load),
@@ -300,7 +321,7 @@ int cmd_drive(int argc, char **argv)
     if (dc.csv) {
         char hdr[512];
         snprintf(hdr, sizeof hdr, "# filling: %s\n# takeup_force_N: %g\n# note: elevsim drive %s\n",
-                 dc.loaded ? (dc.load.direct_flow ? "direct-flow" : "none") : "none", dc.p.takeup_force_N, argv[1]);
+                 dc.loaded ? (dc.load.direct_flow ? "direct-flow" : "none") : "none", dc.p.takeup_force_N, case_path);
         snprintf(path, sizeof path, "%s/%s.csv", dc.out_dir, dc.name);
         if (drive_record_write_csv(rec, path, dc.machine, hdr, err, sizeof err)) wrc = fprintf(stderr, "elevsim drive: %s\n", err);
         else printf("  wrote %s\n", path);
@@ -308,7 +329,7 @@ int cmd_drive(int argc, char **argv)
     if (dc.plots && n > 1) {
         const double *t = drive_record_channel(rec, ch("time_s"));
         plot_series s1 = {t, drive_record_channel(rec, ch("power_W")), n, NULL, 0};
-        snprintf(path, sizeof path, "%s/%s-power.png", dc.out_dir, dc.name);
+        snprintf(path, sizeof path, "%s/%s_power.png", dc.out_dir, dc.name);
         if (plot_png(path, "electric input power", "time [s]", "power [W]", &s1, 1, err, sizeof err)) fprintf(stderr, "%s\n", err);
         else printf("  wrote %s\n", path);
         int N = dc.p.n_nodes;
@@ -323,7 +344,7 @@ int cmd_drive(int argc, char **argv)
             ty[i] = T[(i0 + i) % N];
         }
         plot_series s2 = {sx, ty, (size_t)N, NULL, 0};
-        snprintf(path, sizeof path, "%s/%s-tension.png", dc.out_dir, dc.name);
+        snprintf(path, sizeof path, "%s/%s_tension.png", dc.out_dir, dc.name);
         if (plot_png(path, "belt tension along the loop (end of run; s from the head-drum top)", "s [m]",
                      "tension [N]", &s2, 1, err, sizeof err)) fprintf(stderr, "%s\n", err);
         else printf("  wrote %s\n", path);
@@ -334,7 +355,7 @@ int cmd_drive(int argc, char **argv)
             snprintf(probe, sizeof probe, "at z = %.3g m", dc.p.deflection_probe_z_m);
         plot_series s3[2] = {{t, drive_record_channel(rec, ch("deflection_feed_m")), n, probe, 0},
                              {t, defl, n, "max over the up leg", 0}};
-        snprintf(path, sizeof path, "%s/%s-deflection.png", dc.out_dir, dc.name);
+        snprintf(path, sizeof path, "%s/%s_deflection.png", dc.out_dir, dc.name);
         if (plot_png(path, "up-leg transverse deflection", "time [s]", "deflection [m]", s3, 2, err, sizeof err))
             fprintf(stderr, "%s\n", err);
         else printf("  wrote %s\n", path);

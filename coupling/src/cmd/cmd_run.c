@@ -6,7 +6,8 @@
  * (cpl/output.h) when the DEM case's output section asks for them, records the drive outputs at
  * every record interval, and ends with a summary (text on stdout, JSON in
  * <prefix>_summary.json), the time series <prefix>_series.csv and PNG plots of power, torque
- * and deflection over time (<prefix>_power.png, _torque.png, _deflection.png). */
+ * and deflection over time (<prefix>_power.png, _torque.png, _deflection.png); the summary
+ * printed on stdout is also written to <prefix>_summary.txt. */
 #include <math.h>
 #include <stddef.h>
 #include <stdio.h>
@@ -30,27 +31,35 @@
 #include "cmd.h"
 #include "cmd_opts.h"
 
-static void usage(void)
+/* On stdout for --help, on stderr after a usage error. */
+static void usage(FILE *f)
 {
-    fprintf(stderr,
-            "usage: elevsim run <case.yaml> [--duration S] [--exchange-every M] [--out PREFIX]\n"
-            "                   [--record-every S] [--frequency HZ] [--speed M_S] [--no-plots]\n"
-            "                   [--quiet] [--settle S] [--save-restart FILE] [--restart FILE]\n"
-            "                   [--takeup-force N] [--prescribed M_S] [--sheet-flip] [--no-drum-loads]\n"
-            "  --settle S lets the particles settle for S s with the machine parked (buckets and\n"
-            "  drums at rest, drive not advanced) before the coupled run; --save-restart writes\n"
-            "  the settled DEM state (dem/io.h restart) and --restart starts from such a file\n"
-            "  (same DEM case); the run's clock, energy audit and counters start there.\n"
-            "  --takeup-force N overrides the machine's take-up force (coupled take-up sweep).\n"
-            "  --sheet-flip: mesh contacts follow the closest point to either side of a sheet\n"
-            "  (the contact before 2026-12-12, dem_part_set_sheet_side; for comparison only).\n"
-            "  --no-drum-loads: the particles' torques on the drum parts are not fed to the\n"
-            "  drive (the coupling before 2026-12-13; for comparison only).\n"
-            "  --frequency and --speed override the case's drive.frequency_Hz and\n"
+    fprintf(f,
+            "usage: elevsim run <case.yaml> [-o|--out PREFIX] [--duration-s S] [--frequency-Hz F]\n"
+            "                   [--speed M_S] [--takeup-force-N N] [--threads N]\n"
+            "                   [--exchange-every M] [--record-every S] [--settle-s S]\n"
+            "                   [--save-restart FILE] [--restart FILE] [--prescribed M_S]\n"
+            "                   [--sheet-flip] [--no-drum-loads] [--no-plots] [--quiet]\n"
+            "                   [--help] [--version]\n"
+            "  Runs the coupled case (DEM + drive train) and writes the summary (text and\n"
+            "  <prefix>_summary.json), <prefix>_series.csv and PNG plots.\n"
+            "  -o, --out PREFIX: output prefix (default: the case's output.prefix, else its name).\n"
+            "  --duration-s S: machine time to run (default: the DEM case's run.duration_s).\n"
+            "  --frequency-Hz F and --speed M_S override the case's drive.frequency_Hz and\n"
             "  drive.initial_speed_m_s (speed sweeps); --prescribed V runs the buckets on the\n"
             "  rigid path at V m/s without the drive (the DEM-alone reference).\n"
-            "  Runs the coupled case (DEM + drive train) and writes the summary (text and\n"
-            "  <prefix>_summary.json), <prefix>_series.csv and PNG plots.\n");
+            "  --takeup-force-N N overrides the machine's take-up force (coupled take-up sweep).\n"
+            "  --threads N: the DEM's OpenMP threads (default: the DEM case's run.threads).\n"
+            "  --settle-s S lets the particles settle for S s with the machine parked (buckets\n"
+            "  and drums at rest, drive not advanced) before the coupled run; --save-restart\n"
+            "  writes the settled DEM state (dem/io.h restart) and --restart starts from such a\n"
+            "  file (same DEM case); the run's clock, energy audit and counters start there.\n"
+            "  --sheet-flip: mesh contacts follow the closest point to either side of a sheet\n"
+            "  (dem_part_set_sheet_side(.., 0); for comparison only).\n"
+            "  --no-drum-loads: the particles' torques on the drum parts are not fed to the\n"
+            "  drive (for comparison only).\n"
+            "  Older spellings --duration, --frequency, --takeup-force, --settle still work\n"
+            "  for one release (with a warning). Conventions: docs/command-line.md.\n");
 }
 
 /* One record of the time series. */
@@ -364,10 +373,11 @@ static void report_losses(const mdl_elevator_settings *S, const cpl_sim *sim, in
 /* `elevsim run`'s own options (cmd_opts.h gives the shared ones) */
 enum { OPT_RECORD_EVERY = CMD_OPT_OWN, OPT_TAKEUP_FORCE, OPT_SHEET_FLIP, OPT_NO_DRUM_LOADS };
 static const cmd_opt_spec run_opts[] = {
-    {{"record-every", required_argument, NULL, OPT_RECORD_EVERY}, 1e-9, 1e3},
-    {{"takeup-force", required_argument, NULL, OPT_TAKEUP_FORCE}, 1e-9, 1e7},
-    {{"sheet-flip", no_argument, NULL, OPT_SHEET_FLIP}, 0, 0},
-    {{"no-drum-loads", no_argument, NULL, OPT_NO_DRUM_LOADS}, 0, 0},
+    {{"record-every", required_argument, NULL, OPT_RECORD_EVERY}, 1e-9, 1e3, NULL},
+    {{"takeup-force-N", required_argument, NULL, OPT_TAKEUP_FORCE}, 1e-9, 1e7, NULL},
+    {{"takeup-force", required_argument, NULL, OPT_TAKEUP_FORCE}, 1e-9, 1e7, "takeup-force-N"},
+    {{"sheet-flip", no_argument, NULL, OPT_SHEET_FLIP}, 0, 0, NULL},
+    {{"no-drum-loads", no_argument, NULL, OPT_NO_DRUM_LOADS}, 0, 0, NULL},
 };
 
 typedef struct {
@@ -394,7 +404,7 @@ int cmd_run(int argc, char **argv)
     const int prc = cmd_coupled_parse("elevsim run", argc, argv, run_opts,
                                       (int)(sizeof run_opts / sizeof *run_opts), run_opt, &own, &o);
     if (prc) {
-        usage();
+        usage(prc == 1 ? stdout : stderr);
         return prc == 1 ? 0 : 2;
     }
     const char *case_path = o.case_path;
@@ -426,6 +436,7 @@ int cmd_run(int argc, char **argv)
         fprintf(stderr, "elevsim run: output %s: %s\n", prefix, dem_ctx_errmsg(d));
         rc = 1;
     }
+    if (snap && cmd_write_paraview_state(prefix)) rc = 1;
     const double dt = dem_ctx_get_dt(d), H = P->head_height_m, r = P->drum_radius_m;
     const int nb = drive_get_n_buckets(drv);
     if (!quiet)
@@ -460,7 +471,10 @@ int cmd_run(int argc, char **argv)
     const int64_t step0 = dem_ctx_get_step(d);
     while (!rc && t < duration - 0.5 * dt) {
         if (snap && t >= next_snap - 0.5 * dt) {
-            if (dem_io_snap_write(snap) || cpl_geom_write(geo) ||
+            /* particles and machine together, from the first particle on: ParaView's readers
+             * fail on a grid without points, and the two series keep the same times */
+            const int any = dem_particle_count(d) > 0;
+            if ((any && (dem_io_snap_write(snap) || cpl_geom_write(geo))) ||
                 ((S->wear_buckets || S->wear_casing) && dem_io_wear_write(d, prefix))) {
                 fprintf(stderr, "elevsim run: snapshot: %s %s\n", dem_ctx_errmsg(d),
                         cpl_geom_errmsg(geo));
@@ -531,7 +545,9 @@ int cmd_run(int argc, char **argv)
         }
     }
     if (!quiet) fprintf(stderr, "\n");
-    if (!rc && snap && (dem_io_snap_write(snap) || cpl_geom_write(geo))) rc = 1;
+    if (!rc && snap && dem_particle_count(d) > 0 &&
+        (dem_io_snap_write(snap) || cpl_geom_write(geo)))
+        rc = 1;
     const double wall = cmd_wall_s() - wall0;
 
     /* summary */
@@ -581,36 +597,41 @@ int cmd_run(int argc, char **argv)
     const double tkp = (2 * H + 2 * M_PI * r) / nb;
     const double F411 = mb * (v1 + fabs(vmean)) * fabs(vmean) / tkp;
     const double hours = wall / 3600;
-    printf("== elevsim run %s: %.4f s simulated in %.1f s wall (%.3g simulated s per wall hour)\n",
+    /* the summary: on stdout and in <prefix>_summary.txt (the same text) */
+    char *sum_text = NULL;
+    size_t sum_len = 0;
+    FILE *sum = open_memstream(&sum_text, &sum_len);
+    if (!sum) sum = stdout;
+    fprintf(sum, "== elevsim run %s: %.4f s simulated in %.1f s wall (%.3g simulated s per wall hour)\n",
            S->name, t, wall, hours > 0 ? t / hours : 0);
     if (S->G_scale != 1)
-        printf("   particle shear modulus scaled by %g for the time step (stated in the case)\n",
+        fprintf(sum, "   particle shear modulus scaled by %g for the time step (stated in the case)\n",
                S->G_scale);
-    printf("   %zu particles now, %ld discharged (%.4f kg), %.4f kg spilled back to the boot\n",
+    fprintf(sum, "   %zu particles now, %ld discharged (%.4f kg), %.4f kg spilled back to the boot\n",
            dem_particle_count(d), lost, lost_kg, tk.spilled_kg);
     if (bed_kg > 0)
-        printf("   boot bed at the start: %.3f kg below the boot axis, surface z = %.4f m; the "
+        fprintf(sum, "   boot bed at the start: %.3f kg below the boot axis, surface z = %.4f m; the "
                "buckets' sweep (radius %.4f m) reaches %.1f mm into it; %.3f kg inside the swept "
                "annulus\n", bed_kg, bed_top, r_sweep, 1e3 * bed_depth, bed_swept);
-    printf("   electric power: mean %.2f W (second half), peak %.2f W\n", Pmean, Ppk);
-    printf("   head-shaft torque: mean %.3f N m, peak %.3f N m; due to the material %.4f N m\n",
+    fprintf(sum, "   electric power: mean %.2f W (second half), peak %.2f W\n", Pmean, Ppk);
+    fprintf(sum, "   head-shaft torque: mean %.3f N m, peak %.3f N m; due to the material %.4f N m\n",
            Tmean, Tpk, Tm);
-    printf("   belt tension range %.1f .. %.1f N; take-up travel %.3g .. %.3g mm; min slip "
+    fprintf(sum, "   belt tension range %.1f .. %.1f N; take-up travel %.3g .. %.3g mm; min slip "
            "margin %.3f\n", Tmin, Tmax, 1e3 * umin, 1e3 * umax, smin);
-    printf("   up-leg deflection: max %.3g mm, at feed height %.2f m %.3g mm\n", 1e3 * wmax,
+    fprintf(sum, "   up-leg deflection: max %.3g mm, at feed height %.2f m %.3g mm\n", 1e3 * wmax,
            S->feed_height_m, 1e3 * wfmax);
-    printf("   belt speed %.4f m/s; throughput Q_h %.4g t/h; mean filling factor k_phi %.3f over "
+    fprintf(sum, "   belt speed %.4f m/s; throughput Q_h %.4g t/h; mean filling factor k_phi %.3f over "
            "%zu bucket passes of the second half (bulk density %.0f kg/m3 assumed)\n", vmean, Qh, kphi, nk,
            rho_bulk);
     if (S->capacity_t_h > 0)
-        printf("   duty: fed %.4g t/h; full buckets carry %.4g t/h at %.3g m/s (filling factor of "
+        fprintf(sum, "   duty: fed %.4g t/h; full buckets carry %.4g t/h at %.3g m/s (filling factor of "
                "the feed %.3f)\n", S->feed_t_h, S->capacity_t_h, S->duty_speed_m_s,
                S->feed_t_h / S->capacity_t_h);
-    printf("   filling resistance (mean, second half): up leg below z = %.2f m %.4g N, boot and "
+    fprintf(sum, "   filling resistance (mean, second half): up leg below z = %.2f m %.4g N, boot and "
            "lower down leg %.4g N; eq 4.11 with the run's content %.4g kg per bucket and entry "
            "speed v_1 = %.3g m/s: %.4g N\n",
            S->fill_reference_z_m, Ffill, Fboot, mb, v1, F411);
-    printf("   energy audit [J]: electric in %.6g + inserted %.4g%s = "
+    fprintf(sum, "   energy audit [J]: electric in %.6g + inserted %.4g%s = "
            "d(stored drive) %.6g + "
            "d(stored particles) %.4g + dissipated drive %.6g + dissipated DEM %.4g + carried out "
            "%.4g; residual %.3g J (%.3g %%); exchange error %.3g J of bucket work %.4g J, drum "
@@ -624,7 +645,7 @@ int cmd_run(int argc, char **argv)
            e.drum_work_is_input ? "drum and leg loads not fed to the drive: an input"
                                 : "drum and leg loads fed to the drive",
            e.exchange_correction_J);
-    printf("   drive losses [J]: motor %.5g, gear %.5g, belt damping %.5g, belt-drum slip %.5g, "
+    fprintf(sum, "   drive losses [J]: motor %.5g, gear %.5g, belt damping %.5g, belt-drum slip %.5g, "
            "effects %.5g, take-up stop %.5g\n",
            e.drive_loss.motor_J, e.drive_loss.gear_J, e.drive_loss.belt_damping_J,
            e.drive_loss.slip_J, e.drive_loss.effects_J, e.drive_loss.stop_J);
@@ -633,7 +654,7 @@ int cmd_run(int argc, char **argv)
     dem_energy de1;
     dem_ctx_get_energy(d, &de1);
     char lb0[64];
-    printf("   elastic energy held in the contacts: %.4g J at the start, %.4g J at the end (part of "
+    fprintf(sum, "   elastic energy held in the contacts: %.4g J at the start, %.4g J at the end (part of "
            "d(stored particles)): sphere-sphere %.4g J, sphere-part %.4g J, most on %s (%.4g J)\n",
            de0.elastic_J, de1.elastic_J, dc.pair_elastic_J, dc.part_elastic_J,
            part_label(S, sim, nb, dc.part_elastic_max_part, lb0, sizeof lb0),
@@ -642,7 +663,7 @@ int cmd_run(int argc, char **argv)
     size_t nL = 0;
     dem_diag_get_losses(d, &L, &nL);
     char lb[64];
-    printf("   deepest contacts: sphere-part overlap %.4f R (%s, sphere %lld, t = %.5f s, at "
+    fprintf(sum, "   deepest contacts: sphere-part overlap %.4f R (%s, sphere %lld, t = %.5f s, at "
            "(%.4f, %.4f, %.4f) m); sphere-sphere %.4f R (spheres %lld, %lld, t = %.5f s, at "
            "(%.4f, %.4f, %.4f) m); contact-steps with a centre behind a sheet %ld\n",
            dc.part_overlap_R, part_label(S, sim, nb, dc.part, lb, sizeof lb),
@@ -651,27 +672,34 @@ int cmd_run(int argc, char **argv)
            (long long)dc.pair_id[1], dc.pair_t_s - t_off, dc.pair_pos_m[0], dc.pair_pos_m[1],
            dc.pair_pos_m[2], dc.behind_steps);
     if (dc.behind_steps > 0)
-        printf("   first centre behind a sheet: sphere %lld on %s at t = %.5f s, (%.4f, %.4f, "
+        fprintf(sum, "   first centre behind a sheet: sphere %lld on %s at t = %.5f s, (%.4f, %.4f, "
                "%.4f) m\n", (long long)dc.behind_first_id,
                part_label(S, sim, nb, dc.behind_first_part, lb, sizeof lb),
                dc.behind_first_t_s - t_off,
                dc.behind_first_pos_m[0], dc.behind_first_pos_m[1], dc.behind_first_pos_m[2]);
     for (size_t k = 0; k < nL; k++)
-        printf("   lost: particle %lld at t = %.5f s from (%.4f, %.4f, %.4f) m at (%.3f, %.3f, "
+        fprintf(sum, "   lost: particle %lld at t = %.5f s from (%.4f, %.4f, %.4f) m at (%.3f, %.3f, "
                "%.3f) m/s, last touched %s at t = %.5f s\n", (long long)L[k].id,
                L[k].t_s - t_off, L[k].pos_m[0], L[k].pos_m[1], L[k].pos_m[2], L[k].vel_m_s[0],
                L[k].vel_m_s[1], L[k].vel_m_s[2],
                part_label(S, sim, nb, L[k].last_part, lb, sizeof lb), L[k].last_part_t_s - t_off);
-    printf("   wall time: DEM %.1f s, drive %.1f s, exchange %.2f s (%ld exchanges, %ld DEM steps, "
+    fprintf(sum, "   wall time: DEM %.1f s, drive %.1f s, exchange %.2f s (%ld exchanges, %ld DEM steps, "
            "%ld neighbour-list builds)\n", tm.dem_s, tm.drive_s, tm.exchange_s, tm.n_exchanges,
            tm.n_dem_steps, dem_ctx_get_rebuilds(d));
-    printf("   CPU time: DEM %.1f s, drive %.1f s, exchange %.2f s: coupling cost (drive + "
+    fprintf(sum, "   CPU time: DEM %.1f s, drive %.1f s, exchange %.2f s: coupling cost (drive + "
            "exchange) / DEM = %.1f %%\n", tm.dem_cpu_s, tm.drive_cpu_s, tm.exchange_cpu_s,
            tm.dem_cpu_s > 0 ? 100 * (tm.drive_cpu_s + tm.exchange_cpu_s) / tm.dem_cpu_s : 0);
-    printf("   CPU time of the whole loop %.2f s (measured; the split above is estimated from "
+    fprintf(sum, "   CPU time of the whole loop %.2f s (measured; the split above is estimated from "
            "sampled intervals)%s\n", tm.total_cpu_s,
            tm.dem_settle_cpu_s > 0 ? "; settling not included" : "");
+    if (sum != stdout) {
+        fclose(sum);
+        fputs(sum_text, stdout);
+    }
     char path[2200];
+    snprintf(path, sizeof path, "%s_summary.txt", prefix);
+    if (sum_text && cmd_write_text(path, sum_text)) rc = 1;
+    free(sum_text);
     snprintf(path, sizeof path, "%s_summary.json", prefix);
     FILE *js = fopen(path, "w");
     if (js) {
@@ -801,9 +829,9 @@ int cmd_run(int argc, char **argv)
                    S->wear_buckets ? ", _wear_regions.csv/.json, _wear_triangles.csv" : "",
                    S->wear_buckets && plots ? ", _wear_map.png" : "");
     }
-    printf("   outputs: %s_summary.json, %s_series.csv%s%s\n", prefix, prefix,
+    printf("   outputs: %s_summary.txt, %s_summary.json, %s_series.csv%s%s\n", prefix, prefix, prefix,
            plots ? ", _power/_torque/_deflection.png" : "",
-           snap ? ", particle and geometry snapshots (.xdmf)" : "");
+           snap ? ", particle and geometry snapshots (.xdmf), ParaView state _paraview.py" : "");
     free(ser.r);
     free(tk.flag), free(tk.fill_kg), free(tk.fill_k), free(tk.fill_t);
     free(tk.z_prev), free(tk.J_prev);

@@ -9,9 +9,11 @@
  *  3. `elevsim sweep discharge ...`: the coupled single-bucket discharge test over the speeds of
  *     Table 8.1 (sweep_discharge.c, docs/analyses.md). */
 #include "cmd.h"
+#include "cmd_opts.h"
 #include "plot.h"
 #include "sweep_discharge.h"
 
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -89,20 +91,25 @@ static int one_run(const drive_params *p, double f, const drive_analytic_load *l
     return rc ? 1 : 0;
 }
 
-static void usage(void)
+/* On stdout for --help, on stderr after a usage error. */
+static void usage(FILE *f)
 {
-    fprintf(stderr,
-            "usage: elevsim sweep [--machine NAME|FILE] [--case DRIVE_CASE] [--frequencies F,F,...]\n"
-            "                     [--frequency-Hz F] [--filling-factor K | --mass-rate-t-h Q]\n"
-            "                     [--bucket-volume-m3 V] [--bulk-density-kg-m3 RHO | --material NAME]\n"
+    fprintf(f,
+            "usage: elevsim sweep [--machine NAME|FILE] [--case DRIVE_CASE]\n"
+            "                     [--frequencies-Hz F,F,...] [--frequency-Hz F]\n"
+            "                     [--filling-factor K | --mass-rate-t-h Q] [--bucket-volume-m3 V]\n"
+            "                     [--bulk-density-kg-m3 RHO | --material NAME]\n"
             "                     [--deflection-limit-m D] [--max-tension-N T] [--takeup-min-N A]\n"
-            "                     [--takeup-max-N B] [--takeup-step-N S] [--duration-s T] [--out DIR]\n"
-            "                     [--no-speeds] [--no-takeup]\n"
-            "  Frequencies: the converter's range in 5 Hz steps unless listed; each run lasts at\n"
-            "  least one belt loop. The load: a drive case's `load:` section (--case, which also\n"
-            "  names the machine) or the options; the bucket volume defaults to the machine's\n"
-            "  bucket, the material from the bulk materials library (--material).\n"
-            "       elevsim sweep discharge [--help]   (coupled single-bucket discharge sweep)\n");
+            "                     [--takeup-max-N B] [--takeup-step-N S] [--duration-s T]\n"
+            "                     [-o|--out DIR] [--no-speeds] [--no-takeup] [--help] [--version]\n"
+            "       elevsim sweep discharge [--help]   (coupled single-bucket discharge sweep)\n"
+            "  Frequencies: the converter's range in 5 Hz steps unless listed (--frequencies-Hz);\n"
+            "  --frequency-Hz is the take-up sizing's (default: the converter's rated frequency).\n"
+            "  Each run lasts at least one belt loop. The load: a drive case's `load:` section\n"
+            "  (--case, which also names the machine) or the options; the bucket volume defaults\n"
+            "  to the machine's bucket, the bulk density to the material's from the bulk\n"
+            "  materials library (--material). The older spelling --frequencies still works for\n"
+            "  one release (with a warning). Conventions: docs/command-line.md.\n");
 }
 
 /* "20,25,30" into f (at most nmax); the count, or -1 */
@@ -151,16 +158,20 @@ int cmd_sweep(int argc, char **argv)
         } else if (!strcmp(a, "--machine") && i + 1 < argc) machine = argv[++i];
         else if (!strcmp(a, "--case") && i + 1 < argc) case_path = argv[++i];
         else if (!strcmp(a, "--material") && i + 1 < argc) material = argv[++i];
-        else if (!strcmp(a, "--frequencies") && i + 1 < argc) flist = argv[++i];
-        else if (!strcmp(a, "--out") && i + 1 < argc) out = argv[++i];
+        else if (!strcmp(a, "--frequencies-Hz") && i + 1 < argc) flist = argv[++i];
+        else if (!strcmp(a, "--frequencies") && i + 1 < argc) {
+            cmd_opt_deprecated("elevsim sweep", "--frequencies", "--frequencies-Hz");
+            flist = argv[++i];
+        } else if ((!strcmp(a, "--out") || !strcmp(a, "-o")) && i + 1 < argc) out = argv[++i];
+        else if (!strcmp(a, "-h") || !strcmp(a, "--help")) return usage(stdout), 0;
         else if (!strcmp(a, "--no-speeds")) speeds = 0;
         else if (!strcmp(a, "--no-takeup")) takeup = 0;
-        else return usage(), 2;
+        else return usage(stderr), 2;
     }
-    if (!(dur > 0.05)) return usage(), 2;
+    if (!(dur > 0.05)) return usage(stderr), 2;
     mdl_ctx *m = NULL;
     mdl_ctx_create(&m);
-    char path[4096], err[512];
+    char path[PATH_MAX + 64], err[512]; /* room for a plot's name after the output directory */
     drive_params p;
     mdl_cfg *cc = NULL;
     mdl_node *croot = NULL, *cload = NULL;
@@ -181,6 +192,9 @@ int cmd_sweep(int argc, char **argv)
         mdl_cfg_close(&cc), mdl_ctx_free(&m);
         return 1;
     }
+    char abs_path[PATH_MAX]; /* the machine file named absolute in what follows */
+    if (realpath(path, abs_path) && strlen(abs_path) < sizeof path)
+        snprintf(path, sizeof path, "%s", abs_path);
     mdl_node *ov = croot ? mdl_node_child(croot, "overrides") : NULL;
     for (size_t i = 0; ov && i < mdl_node_len(ov); i++) {
         const char *key;
@@ -199,7 +213,7 @@ int cmd_sweep(int argc, char **argv)
     int nf = 0;
     if (flist) {
         if ((nf = parse_freqs(flist, F, NF_MAX)) <= 0) {
-            fprintf(stderr, "elevsim sweep: --frequencies '%s': a list of positive numbers "
+            fprintf(stderr, "elevsim sweep: --frequencies-Hz '%s': a list of positive numbers "
                     "(20,40,60)\n", flist);
             mdl_cfg_close(&cc), mdl_ctx_free(&m);
             return 2;
@@ -233,7 +247,7 @@ int cmd_sweep(int argc, char **argv)
     if (isnan(dA)) dA = 0.1 * Fa;
     if (!(dA > 0) || !(A1 >= A0)) {
         mdl_cfg_close(&cc), mdl_ctx_free(&m);
-        return usage(), 2;
+        return usage(stderr), 2;
     }
     /* the load: the case's section, else the options over the machine's bucket */
     const double slip = mdl_duty_rated_slip(m, path);
@@ -254,6 +268,8 @@ int cmd_sweep(int argc, char **argv)
     }
     const int loaded = cload || (rho > 0 && Vk > 0);
     mkdir(out, 0777);
+    char out_abs[PATH_MAX]; /* the outputs are named absolute, as run's and fill's */
+    if (realpath(out, out_abs)) out = out_abs;
     double w0 = cmd_wall_s();
     int rc = 0;
     /* the load at frequency f: a capacity sets the filling factor at that speed */

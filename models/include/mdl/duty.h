@@ -1,6 +1,6 @@
-/* mdl/duty.h: what an elevator carries. The bulk materials library (models/data/
- * bulk-materials.yaml), the duty given as a capacity (t/h) turned into the buckets' filling
- * factor, and the belt speed a drive gives at a converter frequency. */
+/* mdl/duty.h: what an elevator carries. The bulk materials library (bulk-materials.yaml in
+ * the data directory, mdl/data.h), the duty given as a capacity (t/h) turned into the buckets'
+ * filling factor, and the belt speed a drive gives at a converter frequency. */
 #ifndef ELEVSIM_MDL_DUTY_H
 #define ELEVSIM_MDL_DUTY_H
 
@@ -23,8 +23,9 @@ typedef struct {
     int abrasive;
 } mdl_bulk_material;
 
-/* Look up `name` in the library file at path (NULL: the shipped models/data/
- * bulk-materials.yaml). MDL_E_INPUT names the file and lists the known materials. */
+/* Look up `name` in the library file at path (NULL: the shipped bulk-materials.yaml in the
+ * data directory, mdl/data.h: ELEVSIM_DATA, share/elevsim or models/data). MDL_E_INPUT names
+ * the file and lists the known materials. */
 int mdl_bulk_material_find(mdl_ctx *ctx, const char *path, const char *name,
                            mdl_bulk_material *out);
 
