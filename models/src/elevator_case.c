@@ -12,7 +12,9 @@
 #include <string.h>
 
 #include <dem/dem.h>
+#include <mdl/bucket_volume.h>
 #include <mdl/cfg.h>
+#include <mdl/duty.h>
 #include <mdl/machine.h>
 
 #define COUPLED_TAG "coupled-case-1"
@@ -59,8 +61,6 @@ static void resolve(const char *path, const char *rel, char *buf, size_t len)
     else snprintf(buf, len, "%.*s/%s", (int)(sl - path), path, rel);
 }
 
-/* The parametric bucket of the machine file (buckets.shape), read here because the drive-train
- * reader does not keep it. */
 /* A file the case names failed to read: its message, after the line of the case that names
  * it, so that the user sees which case and key led there. */
 static int referenced(mdl_ctx *m, int rc, const mdl_node *key, const char *what)
@@ -70,7 +70,9 @@ static int referenced(mdl_ctx *m, int rc, const mdl_node *key, const char *what)
     return MDL_FAIL(m, rc, "%s: %s: %s", mdl_node_where(key, where, sizeof where), what, msg);
 }
 
-static int machine_bucket(mdl_ctx *m, const char *machine_path, mdl_bucket *b)
+/* The parametric bucket of the machine file (buckets.shape; mdl/elevator.h): its size is the
+ * machine's, the tilt and wall thickness default to mdl_bucket_default's. */
+int mdl_bucket_of_machine(mdl_ctx *m, const char *machine_path, mdl_bucket *b)
 {
     mdl_cfg *cfg = NULL;
     int rc = mdl_cfg_open(m, machine_path, &cfg);
@@ -78,12 +80,21 @@ static int machine_bucket(mdl_ctx *m, const char *machine_path, mdl_bucket *b)
     mdl_node *bk = mdl_node_child(mdl_cfg_root(cfg), "buckets");
     mdl_node *sh = bk ? mdl_node_child(bk, "shape") : NULL;
     *b = mdl_bucket_default();
-    if (sh) {
+    if (!sh) { /* the size is the machine's: a missing shape is refused, not defaulted */
+        char wb[512];
+        rc = MDL_FAIL(m, MDL_E_INPUT, "%s: buckets.shape missing: give the parametric bucket "
+                      "(width_m, projection_m, height_m; front_tilt_deg, wall_m) or the case's "
+                      "bucket.stl_file", mdl_node_where(bk ? bk : mdl_cfg_root(cfg), wb,
+                                                        sizeof wb));
+        mdl_cfg_close(&cfg);
+        return rc;
+    }
+    {
         double tilt_deg = b->front_tilt_rad * 180 / M_PI;
-        if ((rc = mdl_node_get_double(m, sh, "width_m", b->width_m, 0, 10, &b->width_m)) ||
-            (rc = mdl_node_get_double(m, sh, "projection_m", b->projection_m, 0, 10,
+        if ((rc = mdl_node_get_double(m, sh, "width_m", MDL_REQUIRED, 0, 10, &b->width_m)) ||
+            (rc = mdl_node_get_double(m, sh, "projection_m", MDL_REQUIRED, 0, 10,
                                       &b->projection_m)) ||
-            (rc = mdl_node_get_double(m, sh, "height_m", b->height_m, 0, 10, &b->height_m)) ||
+            (rc = mdl_node_get_double(m, sh, "height_m", MDL_REQUIRED, 0, 10, &b->height_m)) ||
             (rc = mdl_node_get_double(m, sh, "front_tilt_deg", tilt_deg, 0, 60, &tilt_deg)) ||
             (rc = mdl_node_get_double(m, sh, "wall_m", b->wall_m, 0, 1, &b->wall_m))) {
             mdl_cfg_close(&cfg);
@@ -149,9 +160,52 @@ static int read_wear(mdl_ctx *m, mdl_node *root, mdl_elevator_settings *s)
     return mdl_node_check_known(m, w, "wear");
 }
 
+/* Particle density of the fed material: the first inserter's material in the DEM case (the
+ * first material when it has no inserter). */
+static int particle_density(mdl_ctx *m, dem_ctx *d, const char *dem_path, double *rho)
+{
+    mdl_cfg *cfg = NULL;
+    int rc = mdl_cfg_open(m, dem_path, &cfg), id = 0;
+    if (rc) return rc;
+    mdl_node *ins = mdl_node_child(mdl_cfg_root(cfg), "insert");
+    mdl_node *first = ins && mdl_node_get_kind(ins) == MDL_NODE_SEQ && mdl_node_len(ins)
+                          ? mdl_node_at(ins, 0, NULL) : NULL;
+    mdl_node *mn = first && mdl_node_get_kind(first) == MDL_NODE_MAP
+                       ? mdl_node_child(first, "material") : NULL;
+    const char *name = mn ? mdl_node_text(mn) : NULL;
+    if (name && dem_material_find(d, name, &id)) id = 0;
+    mdl_cfg_close(&cfg);
+    dem_material mat;
+    if (dem_material_get(d, id, &mat))
+        return MDL_FAIL(m, MDL_E_INPUT, "%s: no material for the bulk density (%s)", dem_path,
+                        dem_ctx_errmsg(d));
+    *rho = mat.density_kg_m3;
+    return MDL_OK;
+}
+
+/* The DEM case's feed: the sum of its inserters' mass_rate_kg_s (0 when none has one). */
+static int feed_rate(mdl_ctx *m, const char *dem_path, double *kg_s)
+{
+    mdl_cfg *cfg = NULL;
+    int rc = mdl_cfg_open(m, dem_path, &cfg);
+    if (rc) return rc;
+    mdl_node *ins = mdl_node_child(mdl_cfg_root(cfg), "insert");
+    *kg_s = 0;
+    for (size_t i = 0; ins && mdl_node_get_kind(ins) == MDL_NODE_SEQ && i < mdl_node_len(ins);
+         i++) {
+        mdl_node *e = mdl_node_at(ins, i, NULL), *q;
+        double x = 0;
+        if (mdl_node_get_kind(e) == MDL_NODE_MAP && (q = mdl_node_child(e, "mass_rate_kg_s")) &&
+            !mdl_node_as_double(m, q, "mass_rate_kg_s", &x))
+            *kg_s += x;
+    }
+    mdl_cfg_close(&cfg);
+    return MDL_OK;
+}
+
 static int read_case(mdl_ctx *m, mdl_elevator_case *c, const char *path, mdl_node *root)
 {
-    char where[256], buf[4096], mpath[4096];
+    char where[256], buf[4096], mpath[4096], dem_path[4096];
     const char *tag, *dem_rel, *mname;
     int rc;
     if ((rc = mdl_node_get_string(m, root, "elevsim", NULL, &tag))) return rc;
@@ -161,8 +215,8 @@ static int read_case(mdl_ctx *m, mdl_elevator_case *c, const char *path, mdl_nod
                         COUPLED_TAG);
     /* the DEM part of the case */
     if ((rc = mdl_node_get_string(m, root, "dem_case", NULL, &dem_rel))) return rc;
-    resolve(path, dem_rel, buf, sizeof buf);
-    if ((rc = mdl_dem_case_open(m, buf, &c->dem)))
+    resolve(path, dem_rel, dem_path, sizeof dem_path);
+    if ((rc = mdl_dem_case_open(m, dem_path, &c->dem)))
         return referenced(m, rc, mdl_node_child(root, "dem_case"), "dem_case");
     dem_ctx *d = mdl_dem_case_get_ctx(c->dem);
     c->s.run = mdl_dem_case_get_run(c->dem);
@@ -226,8 +280,17 @@ static int read_case(mdl_ctx *m, mdl_elevator_case *c, const char *path, mdl_nod
         if ((rc = mdl_bucket_read_stl(m, buf, scale, &c->vert, &nv, &c->tri, &nt)))
             return referenced(m, rc, mdl_node_child(bk, "stl_file"), "bucket.stl_file");
         c->s.bucket_nv = nv, c->s.bucket_nt = nt;
+        /* V_k from the mesh when it is a closed cup (mdl/bucket_volume.h); an open surface
+         * has none, and the filling factor is then not reckoned (V_k 0) */
+        mdl_bucket_volume *bv = NULL;
+        const double up[3] = {0, 0, 1};
+        double brim = 0;
+        if (mdl_bucket_volume_create(m, c->vert, nv, c->tri, nt, up, &bv) ||
+            mdl_bucket_volume_get_brim(bv, &brim, &c->s.bucket_cavity_m3))
+            c->s.bucket_cavity_m3 = 0;
+        mdl_bucket_volume_free(&bv);
     } else {
-        if ((rc = machine_bucket(m, mpath, &c->s.bucket))) return rc;
+        if ((rc = mdl_bucket_of_machine(m, mpath, &c->s.bucket))) return rc;
         c->vert = malloc(3 * MDL_BUCKET_NV * sizeof *c->vert);
         c->tri = malloc(3 * MDL_BUCKET_NT * sizeof *c->tri);
         if (!c->vert || !c->tri) return MDL_FAIL(m, MDL_E_NOMEM, "bucket mesh");
@@ -238,56 +301,91 @@ static int read_case(mdl_ctx *m, mdl_elevator_case *c, const char *path, mdl_nod
         c->s.parametric_bucket = 1;
     }
     c->s.bucket_vert = c->vert, c->s.bucket_tri = c->tri;
-    /* casing */
+    /* the bucket's cavity box and reach: the parametric shape's, or the STL mesh's bounds */
+    if (c->s.parametric_bucket) {
+        c->s.cavity_rear_m = c->s.bucket.rear_offset_m;
+        c->s.cavity_reach_m = c->s.bucket.rear_offset_m + c->s.bucket.projection_m;
+        c->s.cavity_half_width_m = 0.5 * c->s.bucket.width_m;
+        c->s.cavity_height_m = c->s.bucket.height_m;
+    } else {
+        double lo = INFINITY, hi = 0, hw = 0, hz = 0;
+        for (size_t i = 0; i < c->s.bucket_nv; i++) {
+            lo = fmin(lo, c->vert[3 * i]), hi = fmax(hi, c->vert[3 * i]);
+            hw = fmax(hw, fabs(c->vert[3 * i + 1])), hz = fmax(hz, c->vert[3 * i + 2]);
+        }
+        c->s.cavity_rear_m = fmax(lo, 0), c->s.cavity_reach_m = hi;
+        c->s.cavity_half_width_m = hw, c->s.cavity_height_m = hz;
+    }
+    /* casing: derived from the machine, given by its file's `casing:` and the case's */
     const double r = c->machine.drum_radius_m, H = c->machine.head_height_m;
-    mdl_casing cas = mdl_casing_default(r, H);
-    mdl_node *cs = mdl_node_child(root, "casing");
+    const double reach = c->s.cavity_reach_m, hb = c->s.cavity_height_m;
+    mdl_cfg *mc = NULL;
+    if ((rc = mdl_cfg_open(m, mpath, &mc))) return rc;
+    mdl_node *mroot = mdl_cfg_root(mc), *mbelt = mdl_node_child(mroot, "belt");
+    mdl_casing_where cw = {mdl_node_child(root, "casing"), mdl_node_child(mroot, "casing"),
+                           mpath};
+    double belt_w = 0.1, belt_th = 0.004;
+    mdl_casing_spec spec = mdl_casing_spec_none();
+    if ((mbelt && ((rc = mdl_node_get_double(m, mbelt, "width_m", belt_w, 0, 100, &belt_w)) ||
+                   (rc = mdl_node_get_double(m, mbelt, "thickness_m", belt_th, 0, 1,
+                                             &belt_th)))) ||
+        (rc = mdl_casing_spec_read(m, cw.machine_section, &spec))) {
+        mdl_cfg_close(&mc);
+        return rc;
+    }
+    mdl_node *cs = cw.case_section;
     int on = 1;
-    if (cs && (rc = mdl_node_get_bool(m, cs, "enabled", 1, &on))) return rc;
+    if (cs && (rc = mdl_node_get_bool(m, cs, "enabled", 1, &on))) {
+        mdl_cfg_close(&mc);
+        return rc;
+    }
+    if (cs && mdl_node_child(cs, "boot_clearance_m") && mdl_node_child(cs, "boot_floor_z_m")) {
+        mdl_cfg_close(&mc);
+        return MDL_FAIL(m, MDL_E_INPUT, "%s: casing.boot_floor_z_m: not with boot_clearance_m "
+                        "(the trough radius sets the floor)",
+                        mdl_node_where(mdl_node_child(cs, "boot_floor_z_m"), where,
+                                       sizeof where));
+    }
+    if ((rc = mdl_casing_spec_read(m, cs, &spec))) {
+        mdl_cfg_close(&mc);
+        return rc;
+    }
+    const mdl_casing_basis basis = {r, H, reach, reach - c->s.cavity_rear_m, hb,
+                                    fmax(belt_w, 2 * c->s.cavity_half_width_m)};
+    mdl_casing cas = mdl_casing_derive(&basis, &spec);
     c->s.casing = on;
     c->s.discharge_x_m = cas.outer_x_m;
+    c->s.belt_legs_depth_m = 2 * (r - cas.divider_x_m);
+    c->s.boot_half_m = cas.boot_floor_half_m;
+    c->s.casing_dims = cas;
+    c->s.feed_outlet_z_m = cas.feed_outlet_m[1];
     if (on) {
         mdl_node *cm = cs ? cs : root;
         if ((rc = material(m, d, cm, cs ? "walls_material" : "casing_walls_material", "steel",
                            &c->s.casing_material)) ||
             (rc = material(m, d, cm, cs ? "covers_material" : "casing_covers_material",
-                           "plexiglas", &c->s.cover_material)))
-            return rc;
-        if (cs && ((rc = mdl_node_get_double(m, cs, "outer_x_m", cas.outer_x_m, 0, 10,
-                                             &cas.outer_x_m)) ||
-                   (rc = mdl_node_get_double(m, cs, "half_width_m", cas.half_width_m, 0, 10,
-                                             &cas.half_width_m)) ||
-                   (rc = mdl_node_get_vec(m, cs, "feed_outlet_m", 2, 0, cas.feed_outlet_m)) ||
-                   (rc = mdl_node_get_double(m, cs, "boot_floor_z_m", cas.boot_floor_z_m, -10,
-                                             10, &cas.boot_floor_z_m))))
-            return rc;
-        const double reach = c->s.parametric_bucket
-                                 ? c->s.bucket.rear_offset_m + c->s.bucket.projection_m
-                                 : 0.072;
-        const double hb = c->s.parametric_bucket ? c->s.bucket.height_m : 0.070;
-        if (cs && (rc = mdl_node_get_double(m, cs, "boot_clearance_m", 0, 0, 0.1,
-                                            &cas.boot_clearance_m)))
-            return rc;
-        if (cas.boot_clearance_m > 0) { /* trough about the boot axis (mdl_casing) */
-            char where[256];
-            if (mdl_node_child(cs, "boot_floor_z_m"))
-                return MDL_FAIL(m, MDL_E_INPUT, "%s: casing.boot_floor_z_m: not with "
-                                "boot_clearance_m (the trough radius sets the floor)",
-                                mdl_node_where(mdl_node_child(cs, "boot_floor_z_m"), where,
-                                               sizeof where));
-            cas.boot_floor_z_m = -(sqrt((r + reach) * (r + reach) + hb * hb) +
-                                   cas.boot_clearance_m);
-        }
-        if ((rc = mdl_casing_check(m, &cas, r, H, reach, hb)) ||
+                           "plexiglas", &c->s.cover_material)) ||
+            (rc = mdl_casing_check(m, &cas, r, H, reach, hb, &cw)) ||
             (rc = mdl_casing_build(m, &cas, d, c->s.casing_material, c->s.cover_material,
-                                   &c->s.casing_first_part)))
+                                   &c->s.casing_first_part))) {
+            mdl_cfg_close(&mc);
             return rc;
+        }
         c->s.discharge_x_m = cas.outer_x_m;
         for (int i = 0; c->s.wear_casing && i < MDL_CASING_N; i++) /* wear: casing parts */
             if (dem_part_set_wear(d, c->s.casing_first_part + i, c->s.wear_k_w,
-                                  c->s.wear_hardness_Pa))
+                                  c->s.wear_hardness_Pa)) {
+                mdl_cfg_close(&mc);
                 return MDL_FAIL(m, MDL_E_INPUT, "%s: wear: %s", path, dem_ctx_errmsg(d));
+            }
     }
+    int legs_default = 1;
+    rc = cw.machine_section ? mdl_node_get_bool(m, cw.machine_section, "belt_legs_in_dem", 1,
+                                                &legs_default)
+                            : MDL_OK;
+    if (!rc && cw.machine_section) rc = mdl_node_check_known(m, cw.machine_section, "casing");
+    mdl_cfg_close(&mc);
+    if (rc) return rc;
     if (cs && (rc = mdl_node_check_known(m, cs, "casing"))) return rc;
     /* drums with the belt on them (the belt face: the bucket's material, sheet [assumed]) */
     c->s.drum_first_part = -1;
@@ -306,13 +404,15 @@ static int read_case(mdl_ctx *m, mdl_elevator_case *c, const char *path, mdl_nod
         if (rc) return rc;
         c->s.drum_outer_radius_m = r + 0.5 * th;
         c->s.belt_width_m = wd, c->s.belt_face_m = 0.5 * th;
-        /* the belt on the legs (cpl_settings.belt_legs), opt-in: without it a sphere can cross
-         * the belt's plane between the drums and be crushed at the boot drum; with it the
+        /* the belt on the legs (cpl_settings.belt_legs): without it a sphere can cross the
+         * belt's plane between the drums and be crushed at the boot drum; with it the
          * string-shaped span and the rigid plate's chord can pinch a sphere where the span
-         * bends under a bucket (docs/coupled-run.md, "The belt on the legs") */
-        c->s.belt_legs = 0;
+         * bends under a bucket (docs/coupled-run.md, "The belt on the legs"). On unless the
+         * machine file's casing section or the case says otherwise */
+        c->s.belt_legs = legs_default;
         if (mdl_node_child(root, "belt_legs_in_dem") &&
-            (rc = mdl_node_get_bool(m, root, "belt_legs_in_dem", 0, &c->s.belt_legs)))
+            (rc = mdl_node_get_bool(m, root, "belt_legs_in_dem", legs_default,
+                                    &c->s.belt_legs)))
             return rc;
         /* how far the leg parts' face lies behind the belt face (the buckets' plates and the
          * belt under them keep the belt face) */
@@ -321,19 +421,86 @@ static int read_case(mdl_ctx *m, mdl_elevator_case *c, const char *path, mdl_nod
             (rc = mdl_node_get_double(m, root, "belt_legs_recess_m", 0, 0, 0.02,
                                       &c->s.belt_legs_recess_m)))
             return rc;
+        if (mdl_node_child(root, "belt_legs_depth_m") &&
+            (rc = mdl_node_get_double(m, root, "belt_legs_depth_m", 0, 1e-3, 1,
+                                      &c->s.belt_legs_depth_m)))
+            return rc;
         if ((rc = mdl_drums_build(m, d, r, H, 0.5 * th, wd, c->s.bucket_material,
                                   &c->s.drum_first_part)))
             return rc;
     }
-    /* summary settings */
+    /* summary settings: the feed inlet is the casing's feed outlet, the bulk density that of
+     * the fed material at a random loose packing, unless given */
     mdl_node *sm = mdl_node_child(root, "summary");
-    c->s.feed_height_m = 0.35;
+    double rho_p = 0, packing = 0.60;
+    if ((rc = particle_density(m, d, dem_path, &rho_p))) return rc;
+    c->s.feed_height_m = c->s.feed_outlet_z_m;
     c->s.G_scale = 1;
-    if (sm && ((rc = mdl_node_get_double(m, sm, "feed_height_m", 0.35, 0, 100,
+    c->s.gravity_m_s2 = c->machine.gravity_m_s2;
+    if (sm && ((rc = mdl_node_get_double(m, sm, "feed_height_m", c->s.feed_outlet_z_m, 0, 1000,
                                          &c->s.feed_height_m)) ||
                (rc = mdl_node_get_double(m, sm, "G_scale", 1, 1e-9, 1, &c->s.G_scale)) ||
+               (rc = mdl_node_get_double(m, sm, "packing_fraction", packing, 0.05, 0.95,
+                                         &packing))))
+        return rc;
+    c->s.bulk_density_kg_m3 = packing * rho_p;
+    const char *bulk = "";
+    if (sm && (rc = mdl_node_get_string(m, sm, "material", "", &bulk))) return rc;
+    if (bulk[0]) { /* a material of the bulk library (models/data/bulk-materials.yaml) */
+        mdl_bulk_material bm;
+        if ((rc = mdl_bulk_material_find(m, NULL, bulk, &bm))) {
+            char msg[1024];
+            snprintf(msg, sizeof msg, "%s", mdl_ctx_errmsg(m));
+            return MDL_FAIL(m, rc, "%s: summary.material: %s",
+                            mdl_node_where(mdl_node_child(sm, "material"), where, sizeof where),
+                            msg);
+        }
+        c->s.bulk_density_kg_m3 = bm.bulk_density_kg_m3;
+    }
+    /* the filling factor is read where the filled buckets are clear of the feed stream: a
+     * drum diameter and a fifth above the feed (0.3 m on a 0.125 m drum) */
+    c->s.fill_reference_z_m = c->s.feed_height_m + 2.4 * r;
+    if (sm && ((rc = mdl_node_get_double(m, sm, "bulk_density_kg_m3", c->s.bulk_density_kg_m3,
+                                         1, 2e4, &c->s.bulk_density_kg_m3)) ||
+               (rc = mdl_node_get_double(m, sm, "fill_reference_z_m", c->s.fill_reference_z_m,
+                                         0, 1000, &c->s.fill_reference_z_m)) ||
                (rc = mdl_node_check_known(m, sm, "summary"))))
         return rc;
+    /* the duty: what the DEM case feeds against what full buckets carry at the run's speed;
+     * a stated capacity (duty.mass_rate_t_h) is checked against both */
+    {
+        double feed = 0;
+        if ((rc = feed_rate(m, dem_path, &feed))) return rc;
+        const drive_params *P = &c->machine;
+        const double v = c->s.initial_speed_m_s > 0
+                             ? c->s.initial_speed_m_s
+                             : mdl_duty_belt_speed(P, c->s.frequency_Hz,
+                                                   mdl_duty_rated_slip(m, mpath));
+        const double pitch = P->n_buckets > 0 ? P->belt_length_m / P->n_buckets : 0;
+        c->s.feed_t_h = 3.6 * feed;
+        c->s.duty_speed_m_s = v;
+        c->s.capacity_t_h = pitch > 0 ? mdl_duty_capacity_t_h(1, c->s.bucket_cavity_m3, pitch,
+                                                               c->s.bulk_density_kg_m3, v)
+                                      : 0;
+        mdl_node *du = mdl_node_child(root, "duty");
+        if (du) {
+            double q = 0, k = 0;
+            if ((rc = mdl_node_get_double(m, du, "mass_rate_t_h", MDL_REQUIRED, 0, 1e5, &q)) ||
+                (rc = mdl_node_check_known(m, du, "duty")))
+                return rc;
+            mdl_node *qn = mdl_node_child(du, "mass_rate_t_h");
+            if (c->s.parametric_bucket &&
+                (rc = mdl_duty_filling_factor(m, mdl_node_where(qn, where, sizeof where), q,
+                                              c->s.bucket_cavity_m3, pitch,
+                                              c->s.bulk_density_kg_m3, v, &k)))
+                return rc;
+            if (fabs(q - c->s.feed_t_h) > 0.01 * q)
+                return MDL_FAIL(m, MDL_E_INPUT, "%s: duty.mass_rate_t_h = %g: the DEM case %s "
+                                "feeds %.4g t/h (its inserters' mass_rate_kg_s sum to %.4g kg/s; "
+                                "%.4g kg/s would fit)", mdl_node_where(qn, where, sizeof where),
+                                q, dem_path, c->s.feed_t_h, feed, q / 3.6);
+        }
+    }
     mdl_node_know(root, "description");
     return mdl_node_check_known(m, root, "");
 }

@@ -2,12 +2,14 @@
  * file, its flat name for overrides, the field and its range, so that parsing, overrides and the
  * docs cannot disagree. */
 #include <mdl/machine.h>
+#include <mdl/motor.h>
 
 #include <mdl/data.h>
 
 #include <math.h>
 #include <stddef.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 typedef enum { K_DOUBLE, K_INT } kind;
@@ -32,6 +34,7 @@ static const entry table[] = {
     D("belt", "retardation_s", "belt_retardation_s", belt_retardation_s, 0, 10, 1),
     D("belt", "length_m", "belt_length_m", belt_length_m, 0.1, 1e5, 1),
     D("belt", "drum_friction", "belt_drum_friction", belt_drum_friction, 0, 5, 1),
+    D("belt", "deflection_probe_z_m", "deflection_probe_z_m", deflection_probe_z_m, 0, 1000, 0),
     D("belt", "transverse_damping_N_s_m2", "belt_transverse_damping_N_s_m2",
       belt_transverse_damping_N_s_m2, 0, 1e6, 0),
     I("buckets", "count", "bucket_count", n_buckets, 0, 10000, 1),
@@ -89,6 +92,23 @@ int mdl_machine_path(mdl_ctx *ctx, const char *s, char *buf, size_t len)
     return MDL_OK;
 }
 
+int mdl_machine_path_from(mdl_ctx *ctx, const char *case_path, const char *s, char *buf,
+                          size_t len)
+{
+    const size_t n = strlen(s);
+    const char *sl = case_path ? strrchr(case_path, '/') : NULL;
+    if (sl && s[0] != '/' && (strchr(s, '/') || (n > 5 && !strcmp(s + n - 5, ".yaml")))) {
+        char rel[4096];
+        snprintf(rel, sizeof rel, "%.*s/%s", (int)(sl - case_path), case_path, s);
+        FILE *f = fopen(rel, "r");
+        if (f) {
+            fclose(f);
+            return mdl_machine_path(ctx, rel, buf, len);
+        }
+    }
+    return mdl_machine_path(ctx, s, buf, len);
+}
+
 /* ---- effects: section ---- */
 
 /* Unit words of the key suffixes used in elevsim (STYLE.md §2: `viscous_N_m_s`, `torque_N_m`,
@@ -122,6 +142,38 @@ static int effect_param_index(const drive_effect_type *t, const char *key)
     for (int k = 0; k < t->n_params; k++)
         if (!strcmp(t->params[k].key, key)) return k;
     return -1;
+}
+
+/* a scalar node's number, quietly (the machine reader reports bad values itself) */
+static int quiet_number(const mdl_node *n, double *x)
+{
+    const char *t = n && mdl_node_get_kind(n) == MDL_NODE_SCALAR ? mdl_node_text(n) : NULL;
+    char *end = NULL;
+    if (!t) return -1;
+    *x = strtod(t, &end);
+    return end == t || *end || !isfinite(*x) ? -1 : 0;
+}
+
+int mdl_machine_effect_defaults(mdl_node *root, const drive_effect_type *t, double *par)
+{
+    int n = 0;
+    for (int k = 0; k < t->n_params; k++) par[k] = t->params[k].def;
+    mdl_node *dr = mdl_node_child(root, "drums");
+    mdl_node *sh = mdl_node_child(mdl_node_child(root, "buckets"), "shape");
+    for (int k = 0; k < t->n_params; k++) {
+        const char *key = t->params[k].key;
+        mdl_node *a = NULL, *b = NULL;
+        double x = 0, y = 0;
+        if (!strcmp(t->name, "drum_bending") && !strcmp(key, "drum_radius_m"))
+            a = mdl_node_child(dr, "radius_m");
+        else if (!strcmp(t->name, "air_drag") && !strcmp(key, "frontal_area_m2"))
+            a = mdl_node_child(sh, "width_m"), b = mdl_node_child(sh, "height_m");
+        if (!a || quiet_number(a, &x)) continue;
+        if (!strcmp(t->name, "air_drag") && (!b || quiet_number(b, &y))) continue;
+        const double v = b ? x * y : x; /* the bucket's face seen along the belt: width x height */
+        if (v >= t->params[k].min && v <= t->params[k].max) par[k] = v, n++;
+    }
+    return n;
 }
 
 int mdl_machine_read_effects(mdl_ctx *ctx, mdl_node *root, mdl_machine_effects *out)
@@ -162,7 +214,7 @@ int mdl_machine_read_effects(mdl_ctx *ctx, mdl_node *root, mdl_machine_effects *
         int q = out->n++;
         out->type[q] = t;
         out->line[q] = mdl_node_line(e);
-        for (int k = 0; k < t->n_params; k++) out->par[q][k] = t->params[k].def;
+        mdl_machine_effect_defaults(root, t, out->par[q]); /* the type's, or the machine's */
         if (mdl_node_get_kind(e) == MDL_NODE_SCALAR) {
             const char *tx = mdl_node_text(e);
             if (!tx || !*tx || !strcmp(tx, "~") || !strcmp(tx, "null")) continue; /* defaults */
@@ -230,6 +282,62 @@ int mdl_machine_effects_apply(mdl_ctx *ctx, const mdl_machine_effects *e, drive_
     return MDL_OK;
 }
 
+/* the circuit keys: all of them, or none (then the nameplate gives the estimate) */
+static const char *const circuit_keys[] = {"Rs_ohm", "Rr_ohm", "Xls_ohm", "Xlr_ohm", "Xm_ohm",
+                                           "Rfe_ohm"};
+
+static int is_circuit_key(const entry *e)
+{
+    if (strcmp(e->section, "motor")) return 0;
+    for (size_t i = 0; i < sizeof circuit_keys / sizeof *circuit_keys; i++)
+        if (!strcmp(e->key, circuit_keys[i])) return 1;
+    return 0;
+}
+
+int mdl_machine_read_nameplate(mdl_ctx *ctx, mdl_node *root, mdl_nameplate *np, int *declared)
+{
+    mdl_node *mo = mdl_node_child(root, "motor");
+    char wb[512];
+    int n = 0;
+    for (size_t i = 0; i < sizeof circuit_keys / sizeof *circuit_keys; i++)
+        n += mdl_node_child(mo, circuit_keys[i]) != NULL;
+    *declared = n > 0;
+    const double req = n ? 0 : MDL_REQUIRED; /* the nameplate is informational beside a circuit */
+    long poles = 4;
+    memset(np, 0, sizeof *np);
+    int rc = mdl_node_get_int(ctx, mo, "poles", 4, 1, 2, 64, &poles);
+    np->poles = (int)poles;
+    if (!rc) rc = mdl_node_get_double(ctx, mo, "rated_power_W", req, 0, 1e9, &np->rated_power_W);
+    if (!rc) rc = mdl_node_get_double(ctx, mo, "rated_speed_rpm", req, 0, 1e6,
+                                      &np->rated_speed_rpm);
+    if (!rc) rc = mdl_node_get_double(ctx, mo, "rated_voltage_V", req, 0, 1e6,
+                                      &np->rated_voltage_V);
+    if (!rc) rc = mdl_node_get_double(ctx, mo, "rated_frequency_Hz", MDL_REQUIRED, 1, 1e4,
+                                      &np->rated_frequency_Hz);
+    if (!rc) rc = mdl_node_get_double(ctx, mo, "rated_current_A", 0, 0, 1e6, &np->rated_current_A);
+    if (!rc) rc = mdl_node_get_double(ctx, mo, "power_factor", req, 0, 1, &np->power_factor);
+    if (!rc) rc = mdl_node_get_double(ctx, mo, "efficiency", req, 0, 1, &np->efficiency);
+    /* catalogue values a plate does not carry: typical of small IEC cage motors [assumed] */
+    if (!rc) rc = mdl_node_get_double(ctx, mo, "starting_current_ratio", 6, 1, 20,
+                                      &np->starting_current_ratio);
+    if (!rc) rc = mdl_node_get_double(ctx, mo, "iron_loss_fraction", 0.25, 0, 1,
+                                      &np->iron_loss_fraction);
+    if (!rc) rc = mdl_node_get_double(ctx, mo, "stator_leakage_share", 0.4, 0, 1,
+                                      &np->stator_leakage_share);
+    if (rc) return rc;
+    if (n && n < (int)(sizeof circuit_keys / sizeof *circuit_keys)) {
+        for (size_t i = 0; i < sizeof circuit_keys / sizeof *circuit_keys; i++)
+            if (!mdl_node_child(mo, circuit_keys[i]))
+                return MDL_FAIL(ctx, MDL_E_INPUT, "%s: motor.%s missing: give the whole "
+                                "equivalent circuit (Rs_ohm, Rr_ohm, Xls_ohm, Xlr_ohm, Xm_ohm, "
+                                "Rfe_ohm) or none of it, to estimate it from the nameplate "
+                                "(rated_power_W, rated_speed_rpm, rated_voltage_V, "
+                                "power_factor, efficiency)", mdl_node_where(mo, wb, sizeof wb),
+                                circuit_keys[i]);
+    }
+    return MDL_OK;
+}
+
 static const char *sections[] = {"drums", "belt", "buckets", "takeup", "motor", "gearbox", "vfd", "numerics"};
 
 /* Keys read outside the table (informational, or by the DEM geometry), by section. */
@@ -281,6 +389,7 @@ int mdl_machine_read(mdl_ctx *ctx, mdl_node *root, drive_params *p)
     drive_params_default(p);
     char wb[512];
     mdl_node_know(root, "machine");
+    mdl_node_know(root, "casing"); /* the DEM geometry's (mdl_casing_spec_read) */
     for (size_t s = 0; s < sizeof sections / sizeof sections[0]; s++) {
         mdl_node *sec = mdl_node_child(root, sections[s]);
         if (!sec) {
@@ -298,16 +407,27 @@ int mdl_machine_read(mdl_ctx *ctx, mdl_node *root, drive_params *p)
         if (sec) urc = unit_mismatch(ctx, sec, sections[s]);
     }
     if (urc) return urc;
+    mdl_nameplate np;
+    int declared = 1;
+    int rc0 = mdl_machine_read_nameplate(ctx, root, &np, &declared);
+    if (rc0) return rc0;
+    mdl_node *gb = mdl_node_child(root, "gearbox");
+    const int ratio_given = mdl_node_child(gb, "ratio") != NULL;
     for (size_t i = 0; i < NT; i++) {
         const entry *e = &table[i];
         mdl_node *map = e->section[0] ? mdl_node_child(root, e->section) : root;
         if (!map) continue; /* optional section (numerics) */
+        if (!declared && is_circuit_key(e)) continue;        /* estimated below */
+        if (!ratio_given && e->off == offsetof(drive_params, gear_ratio)) continue;
         int rc;
         if (e->k == K_DOUBLE) {
             double *f = (double *)((char *)p + e->off);
             /* an optional key with no numerical default (NaN) defaults to 0 (e.g. spring take-up
              * values under a gravity take-up) */
             double def = e->required ? MDL_REQUIRED : (isnan(*f) ? 0.0 : *f);
+            if (e->off == offsetof(drive_params, deflection_probe_z_m) &&
+                !mdl_node_child(map, e->key))
+                continue; /* not given: NaN, the drive's own default (half the centres) */
             rc = mdl_node_get_double(ctx, map, e->key, def, e->lo, e->hi, f);
         } else {
             int *f = (int *)((char *)p + e->off);
@@ -316,6 +436,44 @@ int mdl_machine_read(mdl_ctx *ctx, mdl_node *root, drive_params *p)
             *f = (int)v;
         }
         if (rc) return rc;
+    }
+    /* the drive puts each bucket on a belt node and needs nodes along each wrap: unless the
+     * file sets them, a long belt gets at least one node per bucket and per eighth of a
+     * wrap's length (pi r / 8) */
+    if (!mdl_node_child(mdl_node_child(root, "numerics"), "nodes")) {
+        const double per_wrap = ceil(p->belt_length_m / (M_PI * p->drum_radius_m / 8));
+        if (p->n_nodes < p->n_buckets) p->n_nodes = p->n_buckets;
+        if (p->n_nodes < per_wrap && per_wrap < 100000) p->n_nodes = (int)per_wrap;
+    }
+    if (!declared) { /* the circuit from the nameplate (mdl/motor.h) */
+        mdl_motor_circuit c;
+        int rc = mdl_motor_estimate(ctx, &np, &c);
+        if (rc) {
+            char msg[1024];
+            snprintf(msg, sizeof msg, "%s", mdl_ctx_errmsg(ctx));
+            return MDL_FAIL(ctx, rc, "%s: %s", mdl_node_where(mdl_node_child(root, "motor"), wb,
+                                                             sizeof wb), msg);
+        }
+        p->motor_Rs_ohm = c.Rs, p->motor_Rr_ohm = c.Rr, p->motor_Xls_ohm = c.Xls;
+        p->motor_Xlr_ohm = c.Xlr, p->motor_Xm_ohm = c.Xm, p->motor_Rfe_ohm = c.Rfe;
+    }
+    if (!ratio_given) { /* the ratio that gives the target belt speed at the rated point */
+        double v = 0;
+        int rc = mdl_node_get_double(ctx, gb, "belt_speed_m_s", MDL_REQUIRED, 1e-3, 100, &v);
+        if (rc) {
+            char msg[1024];
+            snprintf(msg, sizeof msg, "%s", mdl_ctx_errmsg(ctx));
+            return MDL_FAIL(ctx, rc, "%s (gearbox: give ratio, or belt_speed_m_s to derive it "
+                            "from the motor's rated speed)", msg);
+        }
+        if (!(np.rated_speed_rpm > 0))
+            return MDL_FAIL(ctx, MDL_E_INPUT, "%s: gearbox.belt_speed_m_s needs "
+                            "motor.rated_speed_rpm", mdl_node_where(gb, wb, sizeof wb));
+        p->gear_ratio = np.rated_speed_rpm * 2 * M_PI / 60 * p->drum_radius_m / v;
+    } else if (mdl_node_child(gb, "belt_speed_m_s")) {
+        return MDL_FAIL(ctx, MDL_E_INPUT, "%s: gearbox: ratio and belt_speed_m_s both given "
+                        "(give one)", mdl_node_where(mdl_node_child(gb, "belt_speed_m_s"), wb,
+                                                     sizeof wb));
     }
     /* keys with no drive-train meaning: informational or read by other parts (DEM geometry) */
     mdl_node *belt = mdl_node_child(root, "belt"), *bk = mdl_node_child(root, "buckets");
@@ -326,9 +484,6 @@ int mdl_machine_read(mdl_ctx *ctx, mdl_node *root, drive_params *p)
     if (!rc) rc = mdl_node_get_double(ctx, belt, "width_m", 0.1, 0, 100, &d);
     if (!rc) rc = mdl_node_get_double(ctx, belt, "thickness_m", 0.004, 0, 1, &d);
     if (!rc) rc = mdl_node_get_double(ctx, belt, "wrap_deg", 180, 180, 180, &d);
-    if (!rc) rc = mdl_node_get_double(ctx, mo, "rated_power_W", 0, 0, 1e9, &d);
-    if (!rc) rc = mdl_node_get_double(ctx, mo, "rated_speed_rpm", 0, 0, 1e6, &d);
-    if (!rc) rc = mdl_node_get_double(ctx, mo, "rated_voltage_V", 0, 0, 1e6, &d);
     if (!rc) rc = mdl_node_get_string(ctx, mo, "model", drive_motor_model_name(p->motor_model), &s);
     if (rc) return rc;
     if (drive_motor_model_find(s, &p->motor_model)) /* names: drive/params.h, DRIVE_MOTOR_MODEL_LIST */

@@ -15,6 +15,9 @@ elevsim_add_test(cpl.consistency.stiff_belt_loads_equal_prescribed consistency.c
   LIBS elevsim_coupling TIMEOUT 900)
 elevsim_add_test(mdl.casing.buckets_clear_all_walls casing_clearance.c LIBS elevsim_coupling)
 elevsim_add_test(mdl.casing.boot_trough_follows_bucket_sweep scooping_boot.c LIBS elevsim_coupling)
+# issue #16: refusals of derived or given casing dimensions, capacities and motor circuits
+elevsim_add_test(mdl.casing.refusals_name_file_line_key_and_what_fits casing_refusals.c
+  LIBS elevsim_coupling VALGRIND)
 elevsim_add_test(mdl.elevator_case.reads_default_and_names_errors elevator_case.c
   LIBS elevsim_coupling)
 # Validation against the book (long: hours on 2 cores; ctest -L long).
@@ -56,6 +59,13 @@ add_test(NAME cmd.dem_run.intervals_below_the_step_and_long_exchanges_refused
           ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cmd_refusals)
 set_tests_properties(cmd.dem_run.intervals_below_the_step_and_long_exchanges_refused
   PROPERTIES LABELS unit TIMEOUT 120 ENVIRONMENT OMP_NUM_THREADS=1)
+# issue #16: a family of machines (drum radius 0.1-0.6 m, centres 1.6-40 m, 18-400 buckets,
+# 0.5-4 m/s) with derived casing, motor circuit and gear ratio loads and runs a short coupled case
+add_test(NAME cpl.family.any_machine_builds_its_casing_and_runs
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/machine_family.sh $<TARGET_FILE:elevsim>
+          ${CMAKE_CURRENT_BINARY_DIR}/machine_family)
+set_tests_properties(cpl.family.any_machine_builds_its_casing_and_runs
+  PROPERTIES LABELS unit TIMEOUT 300 ENVIRONMENT OMP_NUM_THREADS=1)
 # one convention for every subcommand: --help on stdout (exit 0), --version, the new option
 # names and the old ones with a deprecation message (docs/command-line.md)
 add_test(NAME cmd.every_command_help_version_and_option_names

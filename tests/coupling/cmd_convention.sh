@@ -8,6 +8,7 @@
 #     --frequency-Hz, --takeup-force-N, --settle-s, --threads);
 #   - drive's output.dir is relative to the case file, -o to the working directory;
 #   - run writes the text summary it prints to <prefix>_summary.txt;
+#   - sweep takes --frequencies-Hz (the older --frequencies with a deprecation message);
 #   - `elevsim dem --duration-s` sets the end time on the DEM clock, so a run resumed from a
 #     restart continues to a new end and prints the straight run's summary.
 # Usage: cmd_convention.sh <elevsim> <source dir> <work dir>
@@ -69,6 +70,29 @@ if cmp -s "$W/old/run_series.csv" "$W/new/run_series.csv"; then
     ok "old and new spellings give the same run_series.csv"
 else
     bad "old and new spellings differ"
+fi
+
+# sweep (issue #16's options in the convention): --frequencies-Hz, the old --frequencies with
+# its message, a frequency outside the converter's range refused with exit 2, both in --help
+"$E" sweep --help > "$W/out" 2>&1
+if grep -q -- "--frequencies-Hz" "$W/out" && grep -q -- "--mass-rate-t-h" "$W/out" &&
+    grep -q -- "-o|--out" "$W/out"; then
+    ok "sweep --help names --frequencies-Hz, --mass-rate-t-h, -o|--out"
+else
+    bad "sweep --help"; cat "$W/out"
+fi
+"$E" sweep --frequencies-Hz 40,50 --no-speeds --no-takeup -o "$W/sweep" > /dev/null 2> "$W/sweep.err"
+rc=$?
+"$E" sweep --frequencies 40,50 --no-speeds --no-takeup -o "$W/sweep" > /dev/null 2> "$W/sweep-old.err"
+rc_old=$?
+"$E" sweep --frequencies-Hz 40,500 --no-speeds --no-takeup -o "$W/sweep" > /dev/null 2> "$W/sweep-bad.err"
+rc_bad=$?
+if [ $rc -eq 0 ] && [ ! -s "$W/sweep.err" ] && [ $rc_old -eq 0 ] &&
+    grep -q -- "--frequencies is deprecated, use --frequencies-Hz" "$W/sweep-old.err" &&
+    [ $rc_bad -eq 2 ] && grep -q "500 Hz: outside the converter's range" "$W/sweep-bad.err"; then
+    ok "sweep --frequencies-Hz; --frequencies deprecated; 500 Hz refused (exit 2)"
+else
+    bad "sweep frequencies: exit $rc / $rc_old / $rc_bad"; cat "$W/sweep.err" "$W/sweep-old.err" "$W/sweep-bad.err"
 fi
 
 # drive: output.dir in the case is relative to the case file, -o to the working directory

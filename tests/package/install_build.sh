@@ -4,7 +4,8 @@
 #     data under share/elevsim, the CMake package and elevsim.pc);
 #   - a man page per command (from its --help) and a bash completion that completes commands
 #     and options;
-#   - the moved elevsim answers --version with the git revision and finds its data beside it;
+#   - the moved elevsim answers --version with the git revision and finds its data beside it
+#     (materials, machines and the bulk materials library);
 #   - examples/c-api/drop.c builds with find_package(elevsim) and with pkg-config and runs (and
 #     against the shared libraries too when the build made them).
 # Usage: install_build.sh <build dir> <source dir> <work dir>
@@ -24,6 +25,7 @@ P=$W/moved
 for f in bin/elevsim include/elevsim/dem/dem.h include/elevsim/drive/drive.h \
          include/elevsim/mdl/data.h include/elevsim/cpl/sim.h \
          share/elevsim/materials.yaml share/elevsim/validation-elevator.yaml \
+         share/elevsim/bulk-materials.yaml \
          lib/cmake/elevsim/elevsimConfig.cmake lib/cmake/elevsim/elevsimConfigVersion.cmake \
          lib/cmake/elevsim/elevsimTargets.cmake lib/pkgconfig/elevsim.pc; do
     if [ -e "$P/$f" ]; then ok "installed $f"; else bad "missing $f"; fi
@@ -58,6 +60,17 @@ if [ $rc -eq 0 ] && echo "$v" | grep -Eq '^elevsim [0-9]+\.[0-9]+\.[0-9]+ \(git 
     ok "moved elevsim --version: version, git revision, data beside it"
 else
     bad "moved elevsim --version (exit $rc)"
+fi
+# the bulk materials library is read from the data beside the binary as well (the message of
+# an unknown material names the file)
+env -u ELEVSIM_DATA "$P/bin/elevsim" sweep --material no-such --no-speeds --no-takeup \
+    -o "$W/sweep" > /dev/null 2> "$W/bulk.err"
+rc=$?
+if [ $rc -eq 2 ] && grep -qF "$P/bin/../share/elevsim/bulk-materials.yaml: no bulk material 'no-such'" \
+    "$W/bulk.err"; then
+    ok "moved elevsim reads bulk-materials.yaml beside it"
+else
+    bad "moved elevsim's bulk materials (exit $rc)"; cat "$W/bulk.err"
 fi
 # find_package
 if cmake -S "$S/examples/c-api" -B "$W/cm" -DCMAKE_PREFIX_PATH="$P" > "$W/cm.log" 2>&1 &&

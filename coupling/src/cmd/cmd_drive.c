@@ -12,6 +12,7 @@
 
 #include <drive/drive.h>
 #include <mdl/cfg.h>
+#include <mdl/duty.h>
 #include <mdl/machine.h>
 
 #ifndef M_PI
@@ -30,6 +31,8 @@ typedef struct {
     double eff_val[64];
     int n_eff, n_effp;
     char out_dir[1024], name[256];
+    char machine[4096]; /* the recording's `# machine:` line: the name, or the file's path */
+    mdl_duty_info duty;
     int h5, csv, plots;
 } drive_case;
 
@@ -47,9 +50,14 @@ static int read_case(const char *path, drive_case *dc)
     mdl_node *root = mdl_cfg_root(cfg);
     const char *mach = NULL;
     char mpath[4096], wb[512];
-    if (mdl_node_get_string(m, root, "machine", NULL, &mach) || mdl_machine_path(m, mach, mpath, sizeof mpath) ||
+    if (mdl_node_get_string(m, root, "machine", NULL, &mach) || mdl_machine_path_from(m, path, mach, mpath, sizeof mpath) ||
         mdl_machine_load(m, mpath, &dc->p))
         goto out;
+    if (strchr(mach, '/') || strstr(mach, ".yaml")) {
+        if (!realpath(mpath, dc->machine)) snprintf(dc->machine, sizeof dc->machine, "%s", mpath);
+    } else {
+        snprintf(dc->machine, sizeof dc->machine, "%s", mach);
+    }
     { /* the machine file's effects (docs/machine-format.md), before the case's own */
         mdl_machine_effects me;
         if (mdl_machine_load_effects(m, mpath, &me)) goto out;
@@ -100,17 +108,11 @@ static int read_case(const char *path, drive_case *dc)
     }
     mdl_node *ld = mdl_node_child(root, "load");
     if (ld) {
-        drive_analytic_load *l = &dc->load;
-        int df = 0;
-        if (mdl_node_get_double(m, ld, "filling_factor", MDL_REQUIRED, 0, 1.5, &l->filling_factor) ||
-            mdl_node_get_double(m, ld, "bucket_volume_m3", MDL_REQUIRED, 0, 10, &l->bucket_volume_m3) ||
-            mdl_node_get_double(m, ld, "bulk_density_kg_m3", MDL_REQUIRED, 0, 2e4, &l->bulk_density_kg_m3) ||
-            mdl_node_get_double(m, ld, "feed_height_m", 0.35, 0, 1e3, &l->feed_height_m) ||
-            mdl_node_get_double(m, ld, "drop_height_m", 0.1, 0, 100, &l->drop_height_m) ||
-            mdl_node_get_double(m, ld, "chute_angle_deg", 45, 0, 90, &l->chute_angle_deg) ||
-            mdl_node_get_bool(m, ld, "direct_flow", 0, &df) || mdl_node_check_known(m, ld, "load"))
-            goto out;
-        l->direct_flow = df;
+        /* the capacity is reckoned at the start speed, else at the first set point's speed */
+        const double f0 = dc->sch_n ? dc->sch_f[0] : dc->p.vfd_f_rated_Hz;
+        const double v = dc->v0 > 0 ? dc->v0
+                                    : mdl_duty_belt_speed(&dc->p, f0, mdl_duty_rated_slip(m, mpath));
+        if (mdl_duty_read_load(m, ld, mpath, &dc->p, v, &dc->load, &dc->duty)) goto out;
         dc->loaded = 1;
     }
     mdl_node *ef = mdl_node_child(root, "effects");
@@ -124,6 +126,20 @@ static int read_case(const char *path, drive_case *dc)
             goto out;
         }
         snprintf(dc->eff_name[dc->n_eff++], 64, "%s", name);
+        { /* the machine's defaults first (drum radius, bucket face), the case's keys after */
+            double par[DRIVE_EFFECT_MAX_PARAMS];
+            mdl_cfg *mc = NULL;
+            if (!mdl_cfg_open(m, mpath, &mc)) {
+                mdl_machine_effect_defaults(mdl_cfg_root(mc), t, par);
+                for (int q = 0; q < t->n_params && dc->n_effp < 64; q++)
+                    if (par[q] != t->params[q].def) {
+                        snprintf(dc->eff_keyof[dc->n_effp], 64, "%s", name);
+                        snprintf(dc->eff_key[dc->n_effp], 64, "%s", t->params[q].key);
+                        dc->eff_val[dc->n_effp++] = par[q];
+                    }
+                mdl_cfg_close(&mc);
+            }
+        }
         for (size_t k = 0; mdl_node_get_kind(e) == MDL_NODE_MAP && k < mdl_node_len(e) && dc->n_effp < 64; k++) {
             const char *key;
             mdl_node *v = mdl_node_at(e, k, &key);
@@ -280,6 +296,12 @@ int cmd_drive(int argc, char **argv)
     if (dc.loaded)
         printf("  load: %.4f kg per bucket (k_phi %.2f), filling drag %s\n", drive_load_bucket_mass(&dc.load),
                dc.load.filling_factor, dc.load.direct_flow ? "on (eq 4.11)" : "off");
+    if (dc.loaded)
+        printf("  duty: %.4g t/h%s at %.3f m/s%s%s (full buckets of %.4g L every %.4g m carry %.4g "
+               "t/h; bulk density %g kg/m3)\n", dc.duty.mass_rate_t_h,
+               dc.duty.from_capacity ? " (given)" : "", dc.duty.belt_speed_m_s,
+               dc.duty.material[0] ? ", " : "", dc.duty.material, 1e3 * dc.load.bucket_volume_m3,
+               dc.duty.pitch_m, dc.duty.max_t_h, dc.load.bulk_density_kg_m3);
     printf("  electric power    mean %8.2f W    peak %8.2f W\n", pm, pp);
     printf("  head-shaft torque mean %8.3f N m  peak %8.3f N m\n", tm, tp);
     printf("  tight-side tension mean %7.2f N    peak %8.2f N\n", t1m, t1p);
@@ -301,7 +323,7 @@ int cmd_drive(int argc, char **argv)
         snprintf(hdr, sizeof hdr, "# filling: %s\n# takeup_force_N: %g\n# note: elevsim drive %s\n",
                  dc.loaded ? (dc.load.direct_flow ? "direct-flow" : "none") : "none", dc.p.takeup_force_N, case_path);
         snprintf(path, sizeof path, "%s/%s.csv", dc.out_dir, dc.name);
-        if (drive_record_write_csv(rec, path, hdr, err, sizeof err)) wrc = fprintf(stderr, "elevsim drive: %s\n", err);
+        if (drive_record_write_csv(rec, path, dc.machine, hdr, err, sizeof err)) wrc = fprintf(stderr, "elevsim drive: %s\n", err);
         else printf("  wrote %s\n", path);
     }
     if (dc.plots && n > 1) {
@@ -326,7 +348,12 @@ int cmd_drive(int argc, char **argv)
         if (plot_png(path, "belt tension along the loop (end of run; s from the head-drum top)", "s [m]",
                      "tension [N]", &s2, 1, err, sizeof err)) fprintf(stderr, "%s\n", err);
         else printf("  wrote %s\n", path);
-        plot_series s3[2] = {{t, drive_record_channel(rec, ch("deflection_feed_m")), n, "at z = 0.35 m", 0},
+        char probe[64];
+        if (isnan(dc.p.deflection_probe_z_m))
+            snprintf(probe, sizeof probe, "at z = %.3g m (mid-leg)", 0.5 * dc.p.head_height_m);
+        else
+            snprintf(probe, sizeof probe, "at z = %.3g m", dc.p.deflection_probe_z_m);
+        plot_series s3[2] = {{t, drive_record_channel(rec, ch("deflection_feed_m")), n, probe, 0},
                              {t, defl, n, "max over the up leg", 0}};
         snprintf(path, sizeof path, "%s/%s_deflection.png", dc.out_dir, dc.name);
         if (plot_png(path, "up-leg transverse deflection", "time [s]", "deflection [m]", s3, 2, err, sizeof err))

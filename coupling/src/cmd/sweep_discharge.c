@@ -52,6 +52,7 @@ typedef struct {
     const char *gname;
     cpl_discharge_result r;
     double wall_s, cpu_s, sim_s;
+    double drum_radius_m; /* the machine's (0 when replotted from a CSV) */
     int ok;
 } point;
 
@@ -81,30 +82,31 @@ static double gravity_of(const char *name)
 
 /* PNG of the head at one angle: particles coloured by in-plane speed, drum, bucket outline,
  * casing walls. Written to path.tmp and renamed. */
-static int head_png(const char *path, const cpl_discharge_image *im, double r, double H,
-                    double vmax, const char *title)
+static int head_png(const char *path, const cpl_discharge_image *im, const mdl_casing *c,
+                    double r, double H, double vmax, const char *title)
 {
     char tmp[4200];
     snprintf(tmp, sizeof tmp, "%s.tmp.png", path);
     plot_page_open(tmp, 800, 700);
-    plenv(-0.30, 0.30, H - 0.25, H + 0.30, 1, 0);
+    const double X = c->outer_x_m, xe = X + 0.04, zr = c->roof_z_m;
+    plenv(-xe, xe, H - (X - 0.01), zr + 0.05, 1, 0);
     pllab("x [m]", "z [m]", title);
     PLFLT cx[73], cz[73];
     for (int i = 0; i <= 72; i++)
         cx[i] = r * cos(i * M_PI / 36), cz[i] = H + r * sin(i * M_PI / 36);
     plcol0(8);
     plline(73, cx, cz);
-    /* casing of mdl_casing_default: up-side wall, down-side wall above the discharge opening
-     * (z H - 0.35 ... H - 0.05), discharge chute from its lip (r + 0.090, H - 0.18) at 45 deg */
-    PLFLT wx[2] = {-0.26, -0.26}, wz[2] = {H - 0.25, H + 0.249};
+    /* the case's casing: up-side wall, down-side wall above the discharge opening, the
+     * discharge chute from its lip, the hood roof */
+    PLFLT wx[2] = {-X, -X}, wz[2] = {H - (X - 0.01), zr};
     plline(2, wx, wz);
-    wx[0] = wx[1] = 0.26;
-    wz[0] = H - 0.05;
+    wx[0] = wx[1] = X;
+    wz[0] = c->discharge_opening_z_m[1];
     plline(2, wx, wz);
-    PLFLT chx[2] = {r + 0.090, 0.30}, chz[2] = {H - 0.18, H - 0.18 - (0.30 - r - 0.090)};
+    const double *lip = c->discharge_lip_m, ta = tan(c->discharge_angle_rad);
+    PLFLT chx[2] = {lip[0], xe}, chz[2] = {lip[1], lip[1] - (xe - lip[0]) * ta};
     plline(2, chx, chz);
-    /* hood roof (mdl_casing_default: 40 mm above the buckets' sweep, radius 0.209 m) */
-    PLFLT rx[2] = {-0.26, 0.26}, rz[2] = {H + 0.249, H + 0.249};
+    PLFLT rx[2] = {-X, X}, rz[2] = {zr, zr};
     plline(2, rx, rz);
     PLFLT ox[5], oz[5];
     for (int q = 0; q < 5; q++) ox[q] = im->outline_m[2 * q], oz[q] = im->outline_m[2 * q + 1];
@@ -115,7 +117,7 @@ static int head_png(const char *path, const cpl_discharge_image *im, double r, d
     plscmap1l(1, 2, pos, rr, gg, bb, NULL);
     for (size_t i = 0; i < im->n; i++) {
         const double x = im->x_m[i], z = im->z_m[i], sp = im->speed_m_s[i];
-        if (x < -0.30 || x > 0.30 || z < H - 0.25 || z > H + 0.30) continue;
+        if (x < -xe || x > xe || z < H - (X - 0.01) || z > zr + 0.05) continue;
         plcol1(fmin(1, fmax(0, sp / vmax)));
         PLFLT px = x, pz = z;
         plpoin(1, &px, &pz, 17);
@@ -302,7 +304,7 @@ static int run_point(const opts *op, point *pt)
         const double vz[3] = {0, 0, pt->v}, w0v[3] = {0, 0, 0};
         for (size_t i = 0; ids && i < n; i++) dem_particle_set_velocity(d, ids[i], vz, w0v);
         free(ids);
-        rc = cpl_discharge_geom_default(&S->bucket, P.drum_radius_m, P.head_height_m, pt->g, &g) ||
+        rc = cpl_discharge_geom_default(&S->bucket, &S->casing_dims, P.drum_radius_m, P.head_height_m, pt->g, &g) ||
              cpl_discharge_create(&g, &ob) || cpl_discharge_set_buckets(ob, 1, &op->bucket) ||
              cpl_discharge_set_angles(ob, -5, 250, op->settle_s);
         if (!rc && op->field) {
@@ -394,11 +396,13 @@ static int run_point(const opts *op, point *pt)
                      im.angle_deg);
             snprintf(title, sizeof title, "head at %.0f deg, belt %.2f m/s, %s gravity, t = %.3f s",
                      im.angle_deg, pt->v, pt->gname, im.t_s);
-            if (head_png(path, &im, P.drum_radius_m, P.head_height_m, vmax, title))
+            if (head_png(path, &im, &S->casing_dims, P.drum_radius_m, P.head_height_m, vmax,
+                         title))
                 fprintf(stderr, "%s: write failed\n", path);
         }
     }
     pt->sim_s = sim ? cpl_sim_get_time(sim) : 0;
+    pt->drum_radius_m = P.drum_radius_m;
     pt->wall_s = cmd_wall_s() - w0;
     pt->cpu_s = (double)(clock() - c0) / CLOCKS_PER_SEC;
     cpl_discharge_free(&ob);
@@ -422,7 +426,7 @@ static void plots(const char *out, const point *pts, int np)
     for (int gi = 0; gi < ng; gi++) {
         double v[34], a[6][34], mch[34], mret[34], eq[34];
         int n = 0;
-        double rin = NAN, rout = NAN, g = gravity_of(gn[gi]);
+        double rin = NAN, rout = NAN, rd = NAN, g = gravity_of(gn[gi]);
         for (int i = 0; i < np; i++) {
             const point *p = &pts[i];
             if (strcmp(p->gname, gn[gi]) || !p->ok || n >= 34) continue;
@@ -433,11 +437,11 @@ static void plots(const char *out, const point *pts, int np)
             mch[n] = p->r.chute_kg;
             mret[n] = p->r.up_shaft_kg + p->r.return_shaft_kg + p->r.retained_kg;
             rin = p->r.r_inner_m, rout = p->r.r_outer_m;
+            rd = p->drum_radius_m > 0 ? p->drum_radius_m : NAN;
             n++;
         }
         if (!n) continue;
         /* pole-method boundaries as belt speeds: omega = sqrt(g / r_edge), v = omega r_drum */
-        const double rd = 0.125;
         const double vb[4] = {rd * sqrt(g / rout), rd * sqrt(g / rin), 0.74, 0.84};
         const char *vl[4] = {"pole: l_p = r_outer", "pole: l_p = r_inner", "book: gravity|mixed",
                              "book: mixed|centrifugal"};
@@ -450,16 +454,17 @@ static void plots(const char *out, const point *pts, int np)
         snprintf(title, sizeof title, "discharge angle vs belt speed (%s gravity; 90 deg = top)",
                  gn[gi]);
         snprintf(path, sizeof path, "%s/discharge-angles-%s.png", out, gn[gi]);
+        /* without the machine's drum (replotted from a CSV) the pole lines are left out */
+        const int k0 = isfinite(rd) ? 0 : 2, nl = (g == DEM_GRAVITY_EARTH_M_S2 ? 4 : 2) - k0;
         if (!lines_png(path, title, "belt speed [m/s]", "bucket rotation past the wrap entry [deg]",
-                       c, 5, vb, vl, g == DEM_GRAVITY_EARTH_M_S2 ? 4 : 2))
+                       c, 5, vb + k0, vl + k0, nl))
             printf("  wrote %s\n", path);
         const curve cm[2] = {{v, mch, n, "into the discharge chute", 1, 2},
                              {v, mret, n, "returned (up/return shaft, kept in the bucket)", 9, 2}};
         snprintf(title, sizeof title, "transported and returned mass vs belt speed (%s gravity)",
                  gn[gi]);
         snprintf(path, sizeof path, "%s/discharge-mass-%s.png", out, gn[gi]);
-        if (!lines_png(path, title, "belt speed [m/s]", "mass [kg]", cm, 2, vb, vl,
-                       g == DEM_GRAVITY_EARTH_M_S2 ? 4 : 2))
+        if (!lines_png(path, title, "belt speed [m/s]", "mass [kg]", cm, 2, vb + k0, vl + k0, nl))
             printf("  wrote %s\n", path);
     }
 }

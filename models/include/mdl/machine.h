@@ -22,6 +22,7 @@
 #include <drive/params.h>
 #include <mdl/cfg.h>
 #include <mdl/ctx.h>
+#include <mdl/motor.h>
 
 #ifdef __cplusplus
 extern "C" {
@@ -31,10 +32,26 @@ extern "C" {
  * directory, mdl/data.h) or by path (contains '/' or ends in .yaml) into buf. MDL_OK or
  * MDL_E_INPUT naming the machine. */
 int mdl_machine_path(mdl_ctx *ctx, const char *name_or_path, char *buf, size_t len);
+/* As mdl_machine_path for a machine named in the file at case_path: a relative path is taken
+ * from the case file's directory when a file is there (else as given, from the working
+ * directory). */
+int mdl_machine_path_from(mdl_ctx *ctx, const char *case_path, const char *name_or_path,
+                          char *buf, size_t len);
 
 /* Read the machine file at path into *out (drive_params_default first, then the file). Range
  * errors and unknown keys give MDL_E_INPUT with file:line: key. */
 int mdl_machine_load(mdl_ctx *ctx, const char *path, drive_params *out);
+
+/* The parameters of effect type t for the machine at root: the type's defaults, except those a
+ * machine gives (drum_bending.drum_radius_m: drums.radius_m; air_drag.frontal_area_m2: the
+ * bucket's width_m x height_m). Returns how many came from the machine. */
+int mdl_machine_effect_defaults(mdl_node *root, const drive_effect_type *t, double *par);
+
+/* The motor's nameplate in the machine file's `motor:` section (mdl/motor.h; the catalogue
+ * values starting_current_ratio, iron_loss_fraction, stator_leakage_share default to 6, 0.25,
+ * 0.4). *declared: 1 when the file gives the equivalent circuit itself (then the nameplate keys
+ * are optional), 0 when the circuit is to be estimated (then they are required). */
+int mdl_machine_read_nameplate(mdl_ctx *ctx, mdl_node *root, mdl_nameplate *np, int *declared);
 
 /* Read the machine from an already opened map node (e.g. a `machine:` section of a case). */
 int mdl_machine_read(mdl_ctx *ctx, mdl_node *root, drive_params *out);
