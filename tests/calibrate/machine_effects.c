@@ -202,6 +202,8 @@ static int run_roundtrip(mdl_ctx *ctx)
             else if (!strcmp(nm, "motor_Rs_ohm")) got = p.motor_Rs_ohm;
             else if (!strcmp(nm, "motor_Xm_ohm")) got = p.motor_Xm_ohm;
             else if (!strcmp(nm, "motor_inertia_kg_m2")) got = p.motor_inertia_kg_m2;
+            else if (!strcmp(nm, "vfd_boost_V")) got = p.vfd_boost_V;
+            else if (!strcmp(nm, "instrument_lag_s")) continue; /* the readings', not the machine's */
         } else {
             for (int q = 0; q < e.n; q++) {
                 if (strncmp(e.type[q]->name, nm, (size_t)(dot - nm)) || e.type[q]->name[dot - nm]) continue;

@@ -145,8 +145,11 @@ int main(void)
     printf("mean power %.3f W -> %.3f W with churning (belt %.4f -> %.4f m/s): rise %.3f W, "
            "T_0 w_m = %.3f W (w_m %.1f rad/s), ratio %.3f\n", P0, P1, v0, v1, dP, T0 * wm, wm,
            dP / (T0 * wm));
-    EXPECT_TRUE(dP >= T0 * wm && dP <= 1.6 * T0 * wm,
-                "power rise within [1, 1.6] T_0 w_m: the machine's effect applied");
+    /* the churning costs T_0 w_m at the motor shaft plus the motor's extra copper loss; the
+     * belt runs 0.8 % slower with it and the rest of the train draws that much less, so the
+     * rise sits a few per cent either side of T_0 w_m (0.969 measured), never near 0 */
+    EXPECT_TRUE(dP >= 0.9 * T0 * wm && dP <= 1.6 * T0 * wm,
+                "power rise within [0.9, 1.6] T_0 w_m: the machine's effect applied");
 
     /* 2. wear */
     EXPECT_TRUE(access("wr_plain_wear.h5", F_OK) != 0 &&

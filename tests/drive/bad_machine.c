@@ -73,10 +73,10 @@ int main(void)
     EXPECT_CODE(drive_ctx_create(&p, &c), DRIVE_E_INPUT, "negative EA refused by drive");
     EXPECT_HAS(drive_ctx_errmsg(c), "belt_EA_N = -1", "drive names the parameter");
     drive_ctx_free(&c);
-    /* a key in other units than SI, named as a unit mismatch (line 7: drums.radius_m) */
+    /* a key in other units than SI, named as a unit mismatch (line 6: drums.radius_m) */
     variant(src, "bad_unit.yaml", "  radius_m:", "  radius_mm:");
     EXPECT_CODE(mdl_machine_load(m, "bad_unit.yaml", &p), MDL_E_INPUT, "radius_mm refused");
-    EXPECT_HAS(mdl_ctx_errmsg(m), "bad_unit.yaml:7: drums.radius_mm: unit mismatch: expected "
+    EXPECT_HAS(mdl_ctx_errmsg(m), "bad_unit.yaml:6: drums.radius_mm: unit mismatch: expected "
                "radius_m", "unit hint as in the DEM cases");
     /* an odd pole count (no motor has one), in the file and as an override */
     variant(src, "bad_poles.yaml", "  poles: 4 ", "  poles: 3 ");
