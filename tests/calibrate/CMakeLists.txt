@@ -133,7 +133,7 @@ set_tests_properties(mdl.calibrate.walkthrough_runs_from_any_directory_under_o
 
 # A library effect, a null and an off-library effect of the rig set in the default suite.
 # (label slow: a minute or more each; the sanitized build skips them)
-rig_case(churn_small LABELS unit slow)
+rig_case(bearing_large LABELS unit slow)
 rig_case(null_a LABELS unit slow)
 rig_case(ripple_0.6 LABELS unit slow)
 rig_case(all LABELS long)
