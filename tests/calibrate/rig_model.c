@@ -96,7 +96,7 @@ static double load_losses(const rig *g, double w, double th)
     T += (e->bearing_mu * 0.5 * e->bearing_bore_m * (S_head + S_boot)) * sg + 2 * e->bearing_c_N_m_s * w;
     T += (e->bend_cT * (S_head + S_boot) + 2 * e->bend_F0_N) * r * sg;
     T += p->n_buckets * 0.5 * 1.2 * e->air_Cd * 0.007 * v * fabs(v) * r;
-    T += e->stribeck_N * exp(-(v / 0.3) * (v / 0.3)) * r * sg;
+    T += e->stribeck_N * exp(-(v / 1.0) * (v / 1.0)) * r * sg;
     T += e->ripple_N_m * sin(th);
     return T;
 }

@@ -37,7 +37,7 @@ typedef struct {
     double ripple_N_m;                       /* once-per-revolution head torque ripple (not in the
                                                 library) */
     double stribeck_N;                       /* a seal drag that falls with speed, F_s exp(-(v/v_s)^2)
-                                                at the belt with v_s = 0.3 m/s (not in the library) */
+                                                at the belt with v_s = 1 m/s (not in the library) */
 } rig_effects;
 
 /* Recording settings. */

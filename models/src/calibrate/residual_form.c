@@ -172,7 +172,7 @@ static double rho1(const double *e, size_t n)
     return s0 > 0 ? s1 / s0 : 0;
 }
 
-/* Amplitude and direction (speed form: +1 larger at high speed, -1 at low) of form f. */
+/* Amplitude and direction (speed form: +1 larger in size at high speed, -1 at low) of form f. */
 static double form_amplitude(const pooled *p, const mdl_cal *cal, int f, double base, double *scratch, int *dir)
 {
     double r = rss(p, cal, f, scratch);
@@ -194,7 +194,8 @@ static double form_amplitude(const pooled *p, const mdl_cal *cal, int f, double 
             if (p->w[j] < 0.45) lo += comp, nl++;
             if (p->w[j] > 0.75) hi += comp, nh++;
         }
-        *dir = (nh ? hi / nh : 0) >= (nl ? lo / nl : 0) ? 1 : -1;
+        /* where the missing part is larger in size, whatever its sign on this channel */
+        *dir = fabs(nh ? hi / nh : 0) >= fabs(nl ? lo / nl : 0) ? 1 : -1;
     }
     return sqrt((base - r) / (double)p->n);
 }
