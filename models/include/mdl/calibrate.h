@@ -1,4 +1,4 @@
-/* mdl/calibrate.h: the measurement loop (DESIGN.md "The measurement loop", issue #5).
+/* mdl/calibrate.h: the measurement loop (docs/calibrate.md).
  *
  * Recordings (mdl/recording.h) are replayed through the declared model of their machine; the
  * residual of each output channel is measured (RMSE, NRMSE, fit %, bias, noise level), its
@@ -135,7 +135,7 @@ void mdl_cal_free(mdl_cal **cal);
  * for the cross-check only. MDL_OK, MDL_E_INPUT (machine, override, too many recordings, a
  * recording of another machine than the first). */
 int mdl_cal_add_recording(mdl_cal *cal, const mdl_recording *rec, int use_for_fit);
-/* Run the whole loop (steps 1-5 of issue #5). MDL_OK, MDL_E_INPUT (nothing to compare),
+/* Run the whole loop (docs/calibrate.md, "Method"). MDL_OK, MDL_E_INPUT (nothing to compare),
  * MDL_E_NOCONV (replay failed), MDL_E_NOMEM. */
 int mdl_cal_run(mdl_cal *cal);
 /* The result of mdl_cal_run (borrowed). */

@@ -1,4 +1,4 @@
-/* The measurement loop (issue #5): replay, residuals, candidate ranking with the declared
+/* The measurement loop (docs/calibrate.md): replay, residuals, candidate ranking with the declared
  * parameters' sensitivities projected out, joint NLS refit (GSL gsl_multifit_nlinear), BIC
  * choice, confounding detection, confidence intervals.
  *
