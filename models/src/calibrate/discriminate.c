@@ -1,9 +1,9 @@
 /* Which extra measurement would tell two confounded candidates apart (docs/calibrate.md,
- * "Verdicts"): both fitted models are run on experiments the recordings do not contain, and
- * their predictions compared in units of the noise the measurement would have. The experiments: a head-shaft
- * torque sensor, a belt-speed sensor, the same runs at another take-up force (x0.5, x1.5), and a
- * speed step 20 -> 100 Hz. Sensor noise for channels not recorded is assumed: 0.01 N m for a
- * torque transducer, 1 mm/s for a belt tachometer (typical catalogue resolutions). */
+ * "Verdicts"): both fitted models are run on experiments the recordings do not contain, and their
+ * predictions compared in units of the noise the measurement would have. The experiments: a head-
+ * shaft torque sensor, a belt-speed sensor, the same runs at another take-up force (x0.5, x1.5),
+ * and a speed step 20 -> 100 Hz. Sensor noise for channels not recorded is assumed: 0.01 N m for
+ * a torque transducer, 1 mm/s for a belt tachometer (typical catalogue resolutions). */
 #include "cal_priv.h"
 
 #include <math.h>
