@@ -16,6 +16,7 @@
 
 #include <cpl/discharge.h>
 #include <mdl/bucket.h>
+#include <mdl/table81.h>
 
 int main(void)
 {
@@ -63,13 +64,16 @@ int main(void)
                 "centrifugal just above l_p = r_inner");
     printf("pole-method boundaries as belt speeds: gravity|mixed %.3f m/s, mixed|centrifugal "
            "%.3f m/s (book observed: 0.69 < . < 0.79 and 0.79 < . < 0.89)\n", r * wo, r * wi);
-    const double V[17] = {0.39, 0.49, 0.59, 0.69, 0.79, 0.89, 0.99, 1.09, 1.19,
-                          1.29, 1.38, 1.48, 1.58, 1.68, 1.78, 1.87, 1.97};
-    for (int i = 0; i < 17; i++) {
-        const int reg = cpl_discharge_pole_regime(g, V[i] / r, ri, ro, &lp);
-        printf("  v = %.2f m/s: l_p = %.4f m -> %s (book: %s)\n", V[i], lp,
-               cpl_discharge_regime_name(reg),
-               V[i] <= 0.69 ? "gravity" : V[i] < 0.84 ? "mixed" : "centrifugal");
+    mdl_ctx *mc = NULL;
+    mdl_table81 tab;
+    mdl_ctx_create(&mc);
+    if (mdl_table81_load(mc, NULL, &tab)) return printf("%s\n", mdl_ctx_errmsg(mc)), 1;
+    mdl_ctx_free(&mc);
+    for (int i = 0; i < tab.n; i++) {
+        const double v = tab.row[i].belt_speed_m_s;
+        const int reg = cpl_discharge_pole_regime(g, v / r, ri, ro, &lp);
+        printf("  v = %.2f m/s: l_p = %.4f m -> %s (book: %s)\n", v, lp,
+               cpl_discharge_regime_name(reg), cpl_discharge_regime_name(tab.row[i].regime));
     }
     /* the two slowest speeds are gravity and the fastest centrifugal by both pole and book */
     EXPECT_TRUE(cpl_discharge_pole_regime(g, 0.39 / r, ri, ro, NULL) == CPL_REGIME_GRAVITY,

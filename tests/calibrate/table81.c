@@ -1,5 +1,6 @@
 /* Real data: Table 8.1 of Gelnar & Zegzulka (2019), drum speed of the empty validation rig at 17
- * converter frequencies (laser tachometer), as a recording (examples/calibrate/). The book's
+ * converter frequencies (laser tachometer), as a recording (examples/calibrate/; checked here to
+ * hold the readings of the data directory's table-8.1.yaml). The book's
  * point: the nameplate (1350 min^-1 / 20 = 67.5 min^-1 at 50 Hz) is far from the 76 min^-1
  * measured; the lightly loaded rig runs near synchronous speed (75 min^-1).
  * Checks: the declared model (the sheet's circuit, no load) runs within 0.1 rpm of synchronous
@@ -15,6 +16,7 @@
 
 #include <mdl/calibrate.h>
 #include <mdl/recording.h>
+#include <mdl/table81.h>
 
 #include "check.h"
 
@@ -53,6 +55,14 @@ int main(void)
             EXPECT_ABS(y[i] - b[i], 1.0, 0.1, "error before at 50 Hz (nameplate slip: 8.5 rpm)");
         }
     }
+    /* the recording is Table 8.1 of the data directory, reading for reading */
+    mdl_table81 tab;
+    EXPECT_CODE(mdl_table81_load(ctx, NULL, &tab), MDL_OK, "Table 8.1 of the data directory");
+    int same = 0;
+    for (size_t i = 0; i < n; i++)
+        for (int k = 0; !isnan(y[i]) && k < tab.n; k++)
+            same += tab.row[k].frequency_Hz == f[i] && tab.row[k].drum_speed_rpm == y[i];
+    EXPECT_TRUE(same == tab.n, "the recording holds the 17 readings of table-8.1.yaml");
     const mdl_cal_channel *ch = &R->chan[0];
     printf("  RMSE before %.4g rpm (fit %.2f %%), after %.4g rpm (fit %.2f %%), noise %.3g rpm, floor %.2f %%\n",
            ch->rmse, ch->fit_pct, ch->rmse_after, ch->fit_pct_after, ch->noise, ch->fit_pct_floor);

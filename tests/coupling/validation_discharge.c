@@ -18,7 +18,9 @@
 #include <dem/dem.h>
 #include <dem/part.h>
 #include <drive/ctx.h>
+#include <cpl/discharge.h>
 #include <mdl/elevator.h>
+#include <mdl/table81.h>
 
 static const char *regime_name(double front)
 {
@@ -104,15 +106,18 @@ static int run(const char *case_path, double f, double v, double *front, double 
 
 int main(int argc, char **argv)
 {
-    const double table_f[17] = {20, 25, 30, 35, 40, 45, 50, 55, 60, 65, 70, 75, 80, 85, 90, 95, 100};
-    const double table_v[17] = {0.39, 0.49, 0.59, 0.69, 0.79, 0.89, 0.99, 1.09, 1.19,
-                                1.29, 1.38, 1.48, 1.58, 1.68, 1.78, 1.87, 1.97};
-    double fv[34];
+    mdl_ctx *mc = NULL;
+    mdl_table81 tab;
+    mdl_ctx_create(&mc);
+    if (mdl_table81_load(mc, NULL, &tab)) return printf("%s\n", mdl_ctx_errmsg(mc)), 1;
+    mdl_ctx_free(&mc);
+    double fv[2 * MDL_TABLE81_MAX_ROWS];
     int n = 0;
-    for (int i = 1; i < argc && n < 17; i++)
+    for (int i = 1; i < argc && n < tab.n; i++)
         if (sscanf(argv[i], "%lf:%lf", &fv[2 * n], &fv[2 * n + 1]) == 2) n++;
     if (!n)
-        for (n = 0; n < 17; n++) fv[2 * n] = table_f[n], fv[2 * n + 1] = table_v[n];
+        for (n = 0; n < tab.n; n++)
+            fv[2 * n] = tab.row[n].frequency_Hz, fv[2 * n + 1] = tab.row[n].belt_speed_m_s;
     const char *src = getenv("ELEVSIM_SOURCE_DIR");
     char path[4096];
     snprintf(path, sizeof path, "%s/examples/validation-discharge.yaml", src ? src : "../..");
@@ -123,7 +128,7 @@ int main(int argc, char **argv)
             EXPECT_TRUE(0, "run completes");
             continue;
         }
-        const char *want = v <= 0.69 + 1e-9 ? "gravity" : v < 0.84 ? "mixed" : "centrifugal";
+        const char *want = cpl_discharge_regime_name(mdl_table81_regime(&tab, v));
         const double s = 9.81 / (rs * om * om);
         printf("v = %.2f m/s: over the front lip %.2f -> %s (book: %s); start %.1f deg past the "
                "top; eq 4.8 gamma = %s%.1f deg\n", v, front, regime_name(front), want, start,

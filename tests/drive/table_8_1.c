@@ -12,14 +12,21 @@
 #include "drive_test.h"
 #include "check.h"
 
+#include <mdl/table81.h>
+
 int main(void)
 {
-    static const double f[17] = {20, 25, 30, 35, 40, 45, 50, 55, 60, 65, 70, 75, 80, 85, 90, 95, 100};
-    static const double n1[17] = {29.9, 37.6, 45.3, 53, 60.7, 68.4, 76, 83.7, 91.3,
-                                  98.7, 106.1, 113.6, 121.1, 128.5, 136.1, 143.5, 150.6};
+    mdl_ctx *m = NULL;
+    mdl_table81 tab;
+    mdl_ctx_create(&m);
+    if (mdl_table81_load(m, NULL, &tab)) return printf("%s\n", mdl_ctx_errmsg(m)), 1;
+    mdl_ctx_free(&m);
+    double f[MDL_TABLE81_MAX_ROWS], n1[MDL_TABLE81_MAX_ROWS];
+    for (int i = 0; i < tab.n; i++) f[i] = tab.row[i].frequency_Hz, n1[i] = tab.row[i].drum_speed_rpm;
+    EXPECT_TRUE(tab.n == 17, "Table 8.1 has the 17 frequencies");
     drive_params p = dt_machine();
     double rms = 0;
-    for (int i = 0; i < 17; i++) {
+    for (int i = 0; i < tab.n; i++) {
         drive_ctx *c = NULL;
         drive_ctx_create(&p, &c);
         double n_sync = 60 * f[i] / (p.motor_poles / 2.0) / p.gear_ratio;
@@ -36,7 +43,7 @@ int main(void)
             n += o.head_speed_rad_s * 60 / (2 * M_PI) / 10;
         }
         double res = (n - n1[i]) / n1[i];
-        rms += res * res / 17;
+        rms += res * res / tab.n;
         char what[96];
         snprintf(what, sizeof what, "drum speed at %g Hz (min^-1), residual %+.2f %%", f[i], 100 * res);
         EXPECT_REL(n, n1[i], 0.03, what);

@@ -10,68 +10,10 @@
 
 #include <sys/stat.h>
 
+#include <cpl/case.h>
 #include <cpl/wear_map.h>
 #include <dem/dem.h>
 #include <dem/io.h>
-#include <mdl/machine.h>
-
-cpl_settings cmd_case_cpl_settings(const mdl_elevator_settings *S)
-{
-    cpl_settings cs = cpl_settings_default();
-    cs.exchange_every = S->exchange_every;
-    cs.bucket_material = S->bucket_material;
-    cs.bucket_vert = S->bucket_vert, cs.bucket_nv = S->bucket_nv;
-    cs.bucket_tri = S->bucket_tri, cs.bucket_nt = S->bucket_nt;
-    cs.prescribed_speed_m_s = S->prescribed_speed_m_s;
-    cs.borrow_dem = 1;
-    cs.wear_buckets = S->wear_buckets; /* the case's `wear:` section */
-    cs.wear_k_w = S->wear_k_w, cs.wear_hardness_Pa = S->wear_hardness_Pa;
-    if (S->drum_first_part >= 0) {
-        cs.drum_part[0] = S->drum_first_part + MDL_DRUM_BOOT;
-        cs.drum_part[1] = S->drum_first_part + MDL_DRUM_HEAD;
-        /* the belt on the legs: the drums' belt face, as wide as the belt, and deep enough to
-         * reach past the casing's divider (twice its distance inside the pitch line) while the
-         * span deflects outward, as by up to 13 mm at 1.58 m/s scooping on the 0.125 m rig */
-        cs.belt_legs = (cpl_belt_legs){.on = S->belt_legs, .material = S->bucket_material,
-                                       .width_m = S->belt_width_m,
-                                       .face_m = S->belt_face_m - S->belt_legs_recess_m,
-                                       .back_m = S->belt_legs_depth_m};
-        /* the belt under each parametric bucket's plate: 25 mm deep behind the rear face
-         * (the plate's leading end stands 19.6 mm off the drum on a wrap), the plate's length
-         * and the bucket's width; inside the leg parts on the legs */
-        if (S->belt_legs && S->parametric_bucket)
-            cpl_bucket_backing_box(S->bucket.rear_offset_m, S->bucket.width_m,
-                                   S->bucket.height_m, CPL_BUCKET_BACKING_DEPTH_M,
-                                   cs.bucket_backing);
-    }
-    return cs;
-}
-
-int cmd_case_drive(const char *cmd, const char *case_path, mdl_ctx *m,
-                   const mdl_elevator_settings *S, const drive_params *P, double f_Hz,
-                   double v0_m_s, drive_ctx **out)
-{
-    drive_ctx *drv = NULL;
-    /* a rigid bucket bolted to the belt tilts with the belt's chord over its back plate, not
-     * with the span's slope at one point, which jumps at every grid point of the drive's span
-     * (docs/analyses.md, Discharge, "1.87 m/s"); a machine that sets the plate keeps its own */
-    drive_params Q = *P;
-    if (Q.bucket_height_m <= 0 && S->parametric_bucket) Q.bucket_height_m = S->bucket.height_m;
-    int rc = drive_ctx_create(&Q, &drv);
-    const double t0[1] = {0}, f0[1] = {f_Hz};
-    if (!rc) rc = drive_set_schedule(drv, 1, t0, f0);
-    if (!rc && v0_m_s > 0) rc = drive_set_initial_speed(drv, v0_m_s);
-    int eff = 0; /* the machine effects report through the models context */
-    if (!rc) rc = eff = mdl_machine_effects_apply(m, &S->machine_effects, drv);
-    if (rc) {
-        fprintf(stderr, "%s: %s: drive: %s\n", cmd, case_path,
-                eff || !drv ? mdl_ctx_errmsg(m) : drive_ctx_errmsg(drv));
-        drive_ctx_free(&drv);
-        return 1;
-    }
-    *out = drv;
-    return 0;
-}
 
 void cmd_case_prefix(const mdl_elevator_settings *S, const char *out_prefix, char *prefix,
                      size_t n)
@@ -145,11 +87,12 @@ int cmd_coupled_open(const char *cmd, const cmd_coupled_opts *o, double takeup_N
     cmd_case_prefix(S, o->out_prefix, c->prefix, sizeof c->prefix);
     c->f_Hz = o->frequency_Hz > 0 ? o->frequency_Hz : S->frequency_Hz;
     const double v0 = o->speed_m_s >= 0 ? o->speed_m_s : S->initial_speed_m_s;
-    if (cmd_case_drive(cmd, o->case_path, c->m, S, &c->P, c->f_Hz, v0, &c->drv)) {
+    if (mdl_elevator_drive_create(c->m, S, &c->P, c->f_Hz, v0, &c->drv)) {
+        fprintf(stderr, "%s: %s: %s\n", cmd, o->case_path, mdl_ctx_errmsg(c->m));
         cmd_coupled_close(c);
         return 1;
     }
-    c->cs = cmd_case_cpl_settings(S);
+    c->cs = cpl_case_settings(S);
     c->cs.drum_loads_reported_only = drum_loads_reported_only;
     if (o->exchange_every > 0) c->cs.exchange_every = (int)o->exchange_every;
     if (o->prescribed_m_s >= 0) c->cs.prescribed_speed_m_s = o->prescribed_m_s;

@@ -1,6 +1,6 @@
-/* case_setup.h: what every coupled subcommand (run, fill, synth --coupled, sweep discharge)
- * builds from an elevator case in the same way, so that a case key (wear, drum parts, machine
- * effects) reaches all of them and not only the one command that was edited last. */
+/* case_setup.h: how the coupled subcommands (run, fill) open an elevator case with their shared
+ * options and start its bed; the settings and the drive train themselves are the libraries'
+ * (cpl/case.h, mdl_elevator_drive_create). */
 #ifndef ELEVSIM_CMD_CASE_SETUP_H
 #define ELEVSIM_CMD_CASE_SETUP_H
 
@@ -12,17 +12,6 @@
 #include <mdl/elevator.h>
 
 #include "cmd_opts.h"
-
-/* The coupling settings of case S: bucket mesh and material, the case's exchange interval,
- * wear on the buckets, the boot and head drum parts; the case keeps the DEM (borrow_dem). */
-cpl_settings cmd_case_cpl_settings(const mdl_elevator_settings *S);
-
-/* The drive train of case S on machine P (the case's machine, possibly changed by the caller):
- * the converter held at f_Hz from t = 0, the belt started at v0_m_s (when > 0) and the machine
- * file's `effects:` switched on. 0, or 1 with "<cmd>: <case>: drive: <why>" on stderr. */
-int cmd_case_drive(const char *cmd, const char *case_path, mdl_ctx *m,
-                   const mdl_elevator_settings *S, const drive_params *P, double f_Hz,
-                   double v0_m_s, drive_ctx **out);
 
 /* The bed a coupled run starts from: the DEM state of restart_in (NULL: the case's own
  * insertion) with the audit rebased on it, then settle_s of settling with the machine parked

@@ -16,6 +16,7 @@
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>
 
+#include <cpl/case.h>
 #include <cpl/sim.h>
 #include <drive/drive.h>
 #include <mdl/calibrate.h>
@@ -175,7 +176,7 @@ static int synth_coupled(mdl_ctx *m, mdl_synth_spec *s, const char *case_path, d
         drive_ctx_free(&drv);
         goto out;
     }
-    cpl_settings cs = cmd_case_cpl_settings(S);
+    cpl_settings cs = cpl_case_settings(S);
     cs.prescribed_speed_m_s = 0; /* a recording is of the coupled machine */
     rc = cpl_sim_create(mdl_elevator_case_get_dem(ec), drv, &cs, &sim);
     if (!rc) rc = cpl_sim_init(sim);

@@ -218,6 +218,15 @@ dem_ctx *mdl_elevator_case_get_dem(const mdl_elevator_case *c);
 const drive_params *mdl_elevator_case_get_machine(const mdl_elevator_case *c);
 const mdl_elevator_settings *mdl_elevator_case_get_settings(const mdl_elevator_case *c);
 
+/* The drive train of case S on machine P (the case's machine, possibly changed by the caller):
+ * the converter held at f_Hz from t = 0, the belt started at v0_m_s (when > 0) and the machine
+ * file's `effects:` switched on. A parametric bucket is a rigid plate bolted to the belt: it
+ * tilts with the belt's chord over its height (drive_params.bucket_height_m) unless the machine
+ * gives its own. MDL_OK, or MDL_E_INPUT with the drive's message. */
+int mdl_elevator_drive_create(mdl_ctx *ctx, const mdl_elevator_settings *S,
+                              const drive_params *P, double f_Hz, double v0_m_s,
+                              drive_ctx **out);
+
 #ifdef __cplusplus
 }
 #endif
