@@ -223,9 +223,11 @@ static int read_case(mdl_ctx *m, mdl_elevator_case *c, const char *path, mdl_nod
     c->s.duration_s = c->s.run->duration_s;
     /* machine */
     if ((rc = mdl_node_get_string(m, root, "machine", "validation-elevator", &mname))) return rc;
+    snprintf(c->s.machine, sizeof c->s.machine, "%s", mname);
     if (strchr(mname, '/') || strstr(mname, ".yaml")) {
         resolve(path, mname, buf, sizeof buf);
         mname = buf;
+        if (!realpath(buf, c->s.machine)) snprintf(c->s.machine, sizeof c->s.machine, "%s", buf);
     }
     if ((rc = mdl_machine_path(m, mname, mpath, sizeof mpath)) ||
         (rc = mdl_machine_load(m, mpath, &c->machine)) ||
@@ -242,6 +244,11 @@ static int read_case(mdl_ctx *m, mdl_elevator_case *c, const char *path, mdl_nod
             (rc = mdl_machine_override(m, &c->machine, key, x,
                                        mdl_node_where(v, where, sizeof where))))
             return rc;
+        if (c->s.n_machine_overrides < MDL_ELEVATOR_MAX_OVERRIDES) {
+            const int k = c->s.n_machine_overrides++;
+            snprintf(c->s.machine_override_key[k], sizeof c->s.machine_override_key[k], "%s", key);
+            c->s.machine_override_value[k] = x;
+        }
     }
     /* drive set point */
     mdl_node *dr = mdl_node_child(root, "drive");

@@ -88,9 +88,9 @@ int mdl_synth_add_effect(mdl_ctx *ctx, mdl_synth_spec *s, const char *name, cons
     return MDL_OK;
 }
 
-/* Commanded converter frequency: plateaus joined by ramps at ramp_Hz_s (each ramp starts at
- * the plateau boundary and eats into the next plateau). */
-static double freq_at(const mdl_synth_spec *s, double t)
+/* Plateaus joined by ramps at ramp_Hz_s: each ramp starts at the plateau boundary and eats
+ * into the next plateau. */
+double mdl_synth_frequency_at(const mdl_synth_spec *s, double t)
 {
     int k = (int)floor(t / s->hold_s);
     if (k < 0) return s->steps_Hz[0];
@@ -100,6 +100,18 @@ static double freq_at(const mdl_synth_spec *s, double t)
     double f0 = s->steps_Hz[k - 1], tau = t - k * s->hold_s, dur = fabs(f1 - f0) / s->ramp_Hz_s;
     if (tau >= dur) return f1;
     return f0 + (f1 - f0) * tau / dur;
+}
+
+size_t mdl_synth_schedule(const mdl_synth_spec *s, double *st, double *sf)
+{
+    size_t ns = 0;
+    st[ns] = 0, sf[ns++] = s->steps_Hz[0];
+    for (int k = 1; k < s->n_steps; k++) {
+        double t0 = k * s->hold_s, dur = fabs(s->steps_Hz[k] - s->steps_Hz[k - 1]) / s->ramp_Hz_s;
+        st[ns] = t0, sf[ns++] = s->steps_Hz[k - 1];
+        st[ns] = t0 + dur, sf[ns++] = s->steps_Hz[k];
+    }
+    return ns;
 }
 
 /* Sensor noise and quantisation on the true series y (NCH rows, channels of s), then the file:
@@ -196,7 +208,7 @@ int mdl_synth_write(mdl_ctx *ctx, const mdl_synth_spec *s, const char *path)
         /* the true instant of sample i; the first stays at 0 so the run starts with the file */
         ts[i] = t[i] + (i ? gsl_ran_gaussian(rng, s->jitter_s) : 0);
         if (i && ts[i] <= ts[i - 1]) ts[i] = ts[i - 1] + 1e-6;
-        f[i] = freq_at(s, t[i]);
+        f[i] = mdl_synth_frequency_at(s, t[i]);
         feed[i] = s->feed_kg_s;
     }
     if (!s->use_drive) {
@@ -222,7 +234,7 @@ int mdl_synth_write(mdl_ctx *ctx, const mdl_synth_spec *s, const char *path)
         }
         for (size_t i = 0; i < nf; i++) {
             tf[i] = i * s->step_dt_s;
-            ff[i] = freq_at(s, tf[i]);
+            ff[i] = mdl_synth_frequency_at(s, tf[i]);
             qf[i] = s->feed_kg_s;
         }
         cal_qs_inputs in = {nf, tf, ff, qf, NULL, NULL};
@@ -241,15 +253,8 @@ int mdl_synth_write(mdl_ctx *ctx, const mdl_synth_spec *s, const char *path)
         p.rtol = s->drive_rtol;
         drive_ctx *d = NULL;
         int dr = drive_ctx_create(&p, &d);
-        /* the converter schedule: corner points of the plateaus and ramps */
-        double st[3 * MDL_SYNTH_MAX_STEPS], sf[3 * MDL_SYNTH_MAX_STEPS];
-        size_t ns = 0;
-        st[ns] = 0, sf[ns++] = s->steps_Hz[0];
-        for (int k = 1; k < s->n_steps; k++) {
-            double t0 = k * s->hold_s, dur = fabs(s->steps_Hz[k] - s->steps_Hz[k - 1]) / s->ramp_Hz_s;
-            st[ns] = t0, sf[ns++] = s->steps_Hz[k - 1];
-            st[ns] = t0 + dur, sf[ns++] = s->steps_Hz[k];
-        }
+        double st[MDL_SYNTH_MAX_SCHEDULE], sf[MDL_SYNTH_MAX_SCHEDULE];
+        const size_t ns = mdl_synth_schedule(s, st, sf);
         if (!dr) dr = drive_set_schedule(d, ns, st, sf);
         if (!dr && mdl_machine_effects_apply(ctx, &declared, d)) {
             drive_ctx_free(&d);

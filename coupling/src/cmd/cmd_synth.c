@@ -5,7 +5,6 @@
  * loop of `elevsim run`, cpl/sim.h) of that case with the effects switched on in its drive
  * train: particles in the machine, the header says the case's filling, and the head-shaft
  * torque is written so that `elevsim calibrate` can replay it as the known load. */
-#include "case_setup.h"
 #include "cmd.h"
 
 #include <math.h>
@@ -13,20 +12,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <gsl/gsl_randist.h>
-#include <gsl/gsl_rng.h>
-
-#include <cpl/case.h>
-#include <cpl/sim.h>
-#include <drive/drive.h>
+#include <cpl/synth.h>
 #include <mdl/calibrate.h>
-#include <mdl/cfg.h>
-#include <mdl/elevator.h>
-#include <mdl/machine.h>
-
-#ifndef M_PI
-#define M_PI 3.14159265358979323846
-#endif
 
 /* On stdout for --help, on stderr after a usage error; returns 2. */
 static int usage(FILE *f)
@@ -72,163 +59,116 @@ static int parse_list(const char *s, double *v, int max)
     return n;
 }
 
-/* Converter frequency of plateau k at time t (40 Hz/s ramps between plateaus), as synth.c. */
-static double plateau_f(const mdl_synth_spec *s, double t)
+/* --channels LIST into s->channels. 0, or 2 after a message. */
+static int parse_channels(const char *v, mdl_synth_spec *s)
 {
-    int k = (int)floor(t / s->hold_s);
-    if (k <= 0) return s->steps_Hz[0];
-    if (k >= s->n_steps) return s->steps_Hz[s->n_steps - 1];
-    double f0 = s->steps_Hz[k - 1], f1 = s->steps_Hz[k], dur = fabs(f1 - f0) / s->ramp_Hz_s;
-    double tau = t - k * s->hold_s;
-    return tau >= dur ? f1 : f0 + (f1 - f0) * tau / dur;
+    static const char *const nm[6] = {"power", "current", "speed", "belt", "torque", "takeup"};
+    memset(s->channels, 0, sizeof s->channels);
+    char buf[256];
+    snprintf(buf, sizeof buf, "%s", v);
+    for (char *tok = strtok(buf, ","); tok; tok = strtok(NULL, ",")) {
+        int k = -1;
+        for (int c = 0; c < 6; c++)
+            if (!strcmp(tok, nm[c])) k = c;
+        if (k < 0) return fprintf(stderr, "elevsim synth: --channels: unknown '%s'\n", tok), 2;
+        s->channels[k] = 1;
+    }
+    return 0;
 }
 
-/* The coupled generator: open the case, switch the hidden effects on in its drive train, run
- * the loop and sample the drive's (sensor) outputs at jittered instants. */
-static int synth_coupled(mdl_ctx *m, mdl_synth_spec *s, const char *case_path, double duration_s,
-                         int use_steps, const char *filling, const char *out)
+/* --effect NAME[:k=v,..] into s. 0, or 1 after a message. */
+static int parse_effect(mdl_ctx *ctx, const char *v, mdl_synth_spec *s)
 {
-    mdl_elevator_case *ec = NULL;
-    if (mdl_elevator_case_open(m, case_path, &ec)) {
-        fprintf(stderr, "elevsim synth: %s\n", mdl_ctx_errmsg(m));
-        return 1;
-    }
-    /* the header names the case's machine and its machine_overrides, so that the replay sees
-     * the machine the run had (a name as it is, a file as an absolute path) */
-    {
-        mdl_cfg *cfg = NULL;
-        const char *mn = "validation-elevator";
-        if (mdl_cfg_open(m, case_path, &cfg) == MDL_OK) {
-            mdl_node *root = mdl_cfg_root(cfg);
-            mdl_node_get_string(m, root, "machine", "validation-elevator", &mn);
-            if (strchr(mn, '/') || strstr(mn, ".yaml")) {
-                char dir[4096], rel[8192], abs_[4096];
-                snprintf(dir, sizeof dir, "%s", case_path);
-                char *sl = strrchr(dir, '/');
-                if (mn[0] == '/' || !sl) snprintf(rel, sizeof rel, "%s", mn);
-                else *sl = 0, snprintf(rel, sizeof rel, "%s/%s", dir, mn);
-                const char *mp = realpath(rel, abs_) ? abs_ : rel;
-                if (strlen(mp) >= sizeof s->machine) {
-                    fprintf(stderr, "elevsim synth: %s: machine path %s too long for the header\n", case_path, mp);
-                    mdl_cfg_close(&cfg);
-                    mdl_elevator_case_close(&ec);
-                    return 1;
-                }
-                memcpy(s->machine, mp, strlen(mp) + 1);
-            } else snprintf(s->machine, sizeof s->machine, "%s", mn);
-            mdl_node *ov = mdl_node_child(root, "machine_overrides");
-            for (size_t i = 0; ov && i < mdl_node_len(ov) && s->n_overrides < 8; i++) {
-                const char *key;
-                double x;
-                mdl_node *v = mdl_node_at(ov, i, &key);
-                if (!strcmp(key, "takeup_force_N") && !isnan(s->takeup_force_N)) continue;
-                if (mdl_node_as_double(m, v, key, &x) == MDL_OK) {
-                    snprintf(s->override_key[s->n_overrides], 64, "%s", key);
-                    s->override_value[s->n_overrides++] = x;
-                }
-            }
-            mdl_cfg_close(&cfg);
+    char name[64];
+    const char *colon = strchr(v, ':');
+    snprintf(name, sizeof name, "%.*s", colon ? (int)(colon - v) : (int)strlen(v), v);
+    if (!mdl_synth_add_effect(ctx, s, name, colon ? colon + 1 : "")) return 0;
+    fprintf(stderr, "elevsim synth: %s\n", mdl_ctx_errmsg(ctx));
+    return 1;
+}
+
+typedef struct {
+    const char *out, *coupled, *filling;
+    double duration_s;
+    int steps_given, channels_given, sample_given;
+} opts;
+
+/* An option with a value (a = argv[i], v its value): 0, 1 or 2 after a message, 3 when a is
+ * not one of them. */
+static int parse_valued(mdl_ctx *ctx, const char *a, const char *v, mdl_synth_spec *s, opts *o)
+{
+    if (!strcmp(a, "-o") || !strcmp(a, "--out")) o->out = v;
+    else if (!strcmp(a, "--machine")) snprintf(s->machine, sizeof s->machine, "%s", v);
+    else if (!strcmp(a, "--takeup-force-N")) s->takeup_force_N = atof(v);
+    else if (!strcmp(a, "--steps")) {
+        s->n_steps = parse_list(v, s->steps_Hz, MDL_SYNTH_MAX_STEPS);
+        o->steps_given = 1;
+        if (s->n_steps < 1)
+            return fprintf(stderr, "elevsim synth: --steps '%s': want F1,F2,...\n", v), 2;
+    } else if (!strcmp(a, "--hold-s")) s->hold_s = atof(v);
+    else if (!strcmp(a, "--sample-dt-s")) s->sample_dt_s = atof(v), o->sample_given = 1;
+    else if (!strcmp(a, "--coupled")) o->coupled = v;
+    else if (!strcmp(a, "--duration-s")) o->duration_s = atof(v);
+    else if (!strcmp(a, "--filling")) o->filling = v;
+    else if (!strcmp(a, "--jitter-s")) s->jitter_s = atof(v);
+    else if (!strcmp(a, "--feed-kg-s")) s->feed_kg_s = atof(v);
+    else if (!strcmp(a, "--ripple-N-m")) s->ripple_N_m = atof(v);
+    else if (!strcmp(a, "--seed")) s->seed = strtoul(v, NULL, 10);
+    else if (!strcmp(a, "--nodes")) s->drive_n_nodes = atoi(v);
+    else if (!strcmp(a, "--effect")) return parse_effect(ctx, v, s);
+    else if (!strcmp(a, "--noise")) {
+        if (parse_list(v, s->noise, 6) != 6)
+            return fprintf(stderr, "elevsim synth: --noise: want six values\n"), 2;
+    } else if (!strcmp(a, "--channels")) {
+        o->channels_given = 1;
+        return parse_channels(v, s);
+    } else return 3;
+    return 0;
+}
+
+/* The options into s and o: 0; -1 after --help; 1 or 2 after a message. */
+static int parse_opts(mdl_ctx *ctx, int argc, char **argv, mdl_synth_spec *s, opts *o)
+{
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
+        if (!strcmp(a, "-h") || !strcmp(a, "--help")) return usage(stdout), -1;
+        if (!strcmp(a, "--drive")) {
+            s->use_drive = 1;
+            continue;
         }
+        const int rc = v ? parse_valued(ctx, a, v, s, o) : 3;
+        if (rc == 3) return usage(stderr);
+        if (rc) return rc;
+        i++;
     }
-    const mdl_elevator_settings *S = mdl_elevator_case_get_settings(ec);
-    drive_params P = *mdl_elevator_case_get_machine(ec);
-    if (!isnan(s->takeup_force_N)) P.takeup_force_N = s->takeup_force_N;
-    double T = use_steps ? s->n_steps * s->hold_s : (duration_s > 0 ? duration_s : S->duration_s);
-    size_t n = (size_t)floor(T / s->sample_dt_s + 1e-9);
-    double *t = calloc(n + 1, sizeof *t), *ts = calloc(n + 1, sizeof *ts), *f = calloc(n + 1, sizeof *f);
-    double *y[6] = {0};
-    int rc = !t || !ts || !f;
-    for (int c = 0; c < 6; c++) rc |= !(y[c] = calloc(n + 1, sizeof(double)));
-    drive_ctx *drv = NULL;
-    cpl_sim *sim = NULL;
-    if (!rc) rc = drive_ctx_create(&P, &drv);
-    /* the converter schedule: the case's held frequency, or plateaus with ramps */
-    double st[3 * MDL_SYNTH_MAX_STEPS], sf[3 * MDL_SYNTH_MAX_STEPS];
-    size_t ns = 0;
-    if (use_steps) {
-        st[ns] = 0, sf[ns++] = s->steps_Hz[0];
-        for (int k = 1; k < s->n_steps; k++) {
-            double t0 = k * s->hold_s, dur = fabs(s->steps_Hz[k] - s->steps_Hz[k - 1]) / s->ramp_Hz_s;
-            st[ns] = t0, sf[ns++] = s->steps_Hz[k - 1];
-            st[ns] = t0 + dur, sf[ns++] = s->steps_Hz[k];
-        }
-    } else {
-        st[0] = 0, sf[0] = S->frequency_Hz, ns = 1;
-        s->steps_Hz[0] = S->frequency_Hz, s->n_steps = 1, s->hold_s = T + 1;
-    }
-    if (!rc) rc = drive_set_schedule(drv, ns, st, sf);
-    /* the machine file's own effects (declared), then the hidden ones */
-    mdl_machine_effects declared;
-    char mpath[4096];
-    if (!rc && mdl_machine_path(m, s->machine, mpath, sizeof mpath) == MDL_OK &&
-        mdl_machine_load_effects(m, mpath, &declared) == MDL_OK)
-        rc = mdl_machine_effects_apply(m, &declared, drv);
-    for (int e = 0; !rc && e < s->n_eff; e++) {
-        rc = drive_set_effect(drv, s->eff_name[e], 1);
-        for (int q = 0; !rc && q < s->eff_n_kv[e]; q++)
-            rc = drive_set_effect_param(drv, s->eff_name[e], s->eff_key[e][q], s->eff_val[e][q]);
-    }
-    /* start in steady running at the first frequency's synchronous belt speed (as synth.c) */
-    double v0 = P.drum_radius_m * 2 * M_PI * sf[0] / (0.5 * P.motor_poles) / P.gear_ratio;
-    if (!rc) rc = drive_set_initial_speed(drv, v0);
-    if (rc) {
-        fprintf(stderr, "elevsim synth: %s: drive: %s\n", case_path, drv ? drive_ctx_errmsg(drv) : mdl_ctx_errmsg(m));
-        drive_ctx_free(&drv);
-        goto out;
-    }
-    cpl_settings cs = cpl_case_settings(S);
-    cs.prescribed_speed_m_s = 0; /* a recording is of the coupled machine */
-    rc = cpl_sim_create(mdl_elevator_case_get_dem(ec), drv, &cs, &sim);
-    if (!rc) rc = cpl_sim_init(sim);
-    if (rc) {
-        fprintf(stderr, "elevsim synth: %s: %s\n", case_path, cpl_sim_errmsg(sim));
-        goto out;
-    }
-    /* jittered sampling instants: a Gaussian clock error, as synth.c (its own stream) */
-    gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
-    if (!rng) {
-        rc = 1;
-        goto out;
-    }
-    gsl_rng_set(rng, s->seed + 17); /* not the noise stream (mdl_synth_write_series: seed) */
-    for (size_t i = 0; i < n; i++) {
-        t[i] = i * s->sample_dt_s;
-        ts[i] = t[i] + (i ? gsl_ran_gaussian(rng, s->jitter_s) : 0);
-        if (i && ts[i] <= ts[i - 1]) ts[i] = ts[i - 1] + 1e-6;
-        f[i] = use_steps ? plateau_f(s, t[i]) : S->frequency_Hz;
-    }
-    gsl_rng_free(rng);
-    double w0 = cmd_wall_s();
-    drive_ctx *d = cpl_sim_get_drive(sim);
-    for (size_t i = 0; !rc && i < n; i++) {
-        if (ts[i] > cpl_sim_get_time(sim) && cpl_sim_advance_to(sim, ts[i])) {
-            fprintf(stderr, "\nelevsim synth: t = %.4f s: %s\n", cpl_sim_get_time(sim), cpl_sim_errmsg(sim));
-            rc = 1;
-            break;
-        }
-        drive_outputs o;
-        drive_get_outputs(d, &o);
-        y[0][i] = o.power_meas_W, y[1][i] = o.current_meas_A, y[2][i] = o.drum_speed_meas_rpm;
-        y[3][i] = o.belt_speed_m_s, y[4][i] = o.head_shaft_torque_N_m, y[5][i] = o.takeup_travel_m;
-        double wall = cmd_wall_s() - w0;
-        cmd_progress(10.0, "elevsim synth --coupled: t = %.3f of %.3f s, P = %.1f W, T_shaft = %.3f N m (%.0f s wall)",
-                     cpl_sim_get_time(sim), T, o.power_W, o.head_shaft_torque_N_m, wall);
-    }
-    fprintf(stderr, "\n");
-    if (!rc) {
-        if (!s->note[0])
-            snprintf(s->note, sizeof s->note, "synthetic coupled run of %s (elevsim synth --coupled, seed %lu)",
-                     S->name, s->seed);
-        rc = mdl_synth_write_series(m, s, filling, n, t, f, NULL, (const double *const *)y, out);
-        if (rc) fprintf(stderr, "elevsim synth: %s\n", mdl_ctx_errmsg(m));
-        else printf("elevsim synth: coupled run of %s, %.3f s in %.1f s wall\n", case_path, T, cmd_wall_s() - w0);
-    }
-out:
-    cpl_sim_free(&sim); /* frees the drive too (not the DEM: borrowed from the case) */
-    mdl_elevator_case_close(&ec);
-    free(t), free(ts), free(f);
-    for (int c = 0; c < 6; c++) free(y[c]);
-    return rc ? 1 : 0;
+    return o->out ? 0 : usage(stderr);
+}
+
+static void coupled_progress(void *user, double t, double T, double P, double Tq)
+{
+    const double *w0 = user;
+    cmd_progress(10.0, "elevsim synth --coupled: t = %.3f of %.3f s, P = %.1f W, T_shaft = %.3f "
+                 "N m (%.0f s wall)", t, T, P, Tq, cmd_wall_s() - *w0);
+}
+
+/* --coupled: the recording of a coupled run of the case. */
+static int synth_coupled(mdl_synth_spec *s, const opts *o)
+{
+    if (!o->channels_given) s->channels[4] = 1; /* the head-shaft torque: the replay's load */
+    if (!o->sample_given) s->sample_dt_s = 0.005;
+    double w0 = cmd_wall_s(), T = 0;
+    char err[2048];
+    const cpl_synth_coupled_spec c = {o->coupled, o->duration_s, o->steps_given, o->filling,
+                                      o->out, coupled_progress, &w0};
+    const int rc = cpl_synth_coupled(&c, s, &T, err, sizeof err);
+    /* the progress line ends once the run has sampled (a failed step breaks it at once) */
+    if (rc == CPL_E_NOCONV) fprintf(stderr, "\nelevsim synth: %s\n", err);
+    if (!rc || rc == CPL_E_NOCONV || rc == CPL_E_IO) fprintf(stderr, "\n");
+    if (rc && rc != CPL_E_NOCONV) fprintf(stderr, "elevsim synth: %s\n", err);
+    if (rc) return 1;
+    printf("elevsim synth: coupled run of %s, %.3f s in %.1f s wall\n", o->coupled, T,
+           cmd_wall_s() - w0);
+    return 0;
 }
 
 int cmd_synth(int argc, char **argv)
@@ -237,81 +177,13 @@ int cmd_synth(int argc, char **argv)
     if (mdl_ctx_create(&ctx)) return 1;
     mdl_synth_spec s;
     mdl_synth_spec_default(&s);
-    const char *out = NULL, *coupled = NULL, *filling = "direct-flow";
-    double duration_s = 0;
-    int rc = 0, steps_given = 0, channels_given = 0, sample_given = 0;
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
-        int need = 1;
-        if ((!strcmp(a, "-o") || !strcmp(a, "--out")) && v) out = v;
-        else if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
-            usage(stdout);
-            mdl_ctx_free(&ctx);
-            return 0;
-        }
-        else if (!strcmp(a, "--machine") && v) snprintf(s.machine, sizeof s.machine, "%s", v);
-        else if (!strcmp(a, "--takeup-force-N") && v) s.takeup_force_N = atof(v);
-        else if (!strcmp(a, "--steps") && v) {
-            s.n_steps = parse_list(v, s.steps_Hz, MDL_SYNTH_MAX_STEPS);
-            steps_given = 1;
-            if (s.n_steps < 1) { fprintf(stderr, "elevsim synth: --steps '%s': want F1,F2,...\n", v); rc = 2; break; }
-        } else if (!strcmp(a, "--hold-s") && v) s.hold_s = atof(v);
-        else if (!strcmp(a, "--sample-dt-s") && v) s.sample_dt_s = atof(v), sample_given = 1;
-        else if (!strcmp(a, "--coupled") && v) coupled = v;
-        else if (!strcmp(a, "--duration-s") && v) duration_s = atof(v);
-        else if (!strcmp(a, "--filling") && v) filling = v;
-        else if (!strcmp(a, "--jitter-s") && v) s.jitter_s = atof(v);
-        else if (!strcmp(a, "--feed-kg-s") && v) s.feed_kg_s = atof(v);
-        else if (!strcmp(a, "--ripple-N-m") && v) s.ripple_N_m = atof(v);
-        else if (!strcmp(a, "--seed") && v) s.seed = strtoul(v, NULL, 10);
-        else if (!strcmp(a, "--nodes") && v) s.drive_n_nodes = atoi(v);
-        else if (!strcmp(a, "--effect") && v) {
-            char name[64];
-            const char *colon = strchr(v, ':');
-            snprintf(name, sizeof name, "%.*s", colon ? (int)(colon - v) : (int)strlen(v), v);
-            if (mdl_synth_add_effect(ctx, &s, name, colon ? colon + 1 : "")) {
-                fprintf(stderr, "elevsim synth: %s\n", mdl_ctx_errmsg(ctx));
-                rc = 1;
-                break;
-            }
-        } else if (!strcmp(a, "--noise") && v) {
-            if (parse_list(v, s.noise, 6) != 6) { fprintf(stderr, "elevsim synth: --noise: want six values\n"); rc = 2; break; }
-        } else if (!strcmp(a, "--channels") && v) {
-            static const char *const nm[6] = {"power", "current", "speed", "belt", "torque", "takeup"};
-            memset(s.channels, 0, sizeof s.channels);
-            channels_given = 1;
-            char buf[256];
-            snprintf(buf, sizeof buf, "%s", v);
-            for (char *tok = strtok(buf, ","); tok; tok = strtok(NULL, ",")) {
-                int k = -1;
-                for (int c = 0; c < 6; c++)
-                    if (!strcmp(tok, nm[c])) k = c;
-                if (k < 0) { fprintf(stderr, "elevsim synth: --channels: unknown '%s'\n", tok); rc = 2; break; }
-                s.channels[k] = 1;
-            }
-            if (rc) break;
-        } else if (!strcmp(a, "--drive")) {
-            s.use_drive = 1;
-            need = 0;
-        } else {
-            rc = usage(stderr);
-            break;
-        }
-        i += need;
-    }
-    if (!rc && !out) rc = usage(stderr);
-    if (!rc && coupled) {
-        if (!channels_given) s.channels[4] = 1; /* the head-shaft torque: the replay's load */
-        if (!sample_given) s.sample_dt_s = 0.005;
-        rc = synth_coupled(ctx, &s, coupled, duration_s, steps_given, filling, out);
-        mdl_ctx_free(&ctx);
-        return rc;
-    }
-    if (!rc && mdl_synth_write(ctx, &s, out)) {
+    opts o = {.filling = "direct-flow"};
+    int rc = parse_opts(ctx, argc, argv, &s, &o);
+    if (!rc && o.coupled) rc = synth_coupled(&s, &o);
+    else if (!rc && mdl_synth_write(ctx, &s, o.out)) {
         fprintf(stderr, "elevsim synth: %s\n", mdl_ctx_errmsg(ctx));
         rc = 1;
-    }
-    if (!rc) printf("elevsim synth: wrote %s\n", out);
+    } else if (!rc) printf("elevsim synth: wrote %s\n", o.out);
     mdl_ctx_free(&ctx);
-    return rc;
+    return rc < 0 ? 0 : rc;
 }

@@ -224,6 +224,14 @@ int mdl_synth_add_effect(mdl_ctx *ctx, mdl_synth_spec *s, const char *name, cons
  * MDL_E_INPUT, MDL_E_IO, MDL_E_NOCONV (use_drive: the drive failed). */
 int mdl_synth_write(mdl_ctx *ctx, const mdl_synth_spec *s, const char *path);
 
+/* The converter frequency s commands at time t: its plateaus joined by ramps at ramp_Hz_s
+ * (each ramp starts at the plateau boundary and eats into the next plateau). */
+double mdl_synth_frequency_at(const mdl_synth_spec *s, double t);
+/* The same as drive set points (drive_set_schedule): the corner points of the plateaus and
+ * ramps into st, sf (room for MDL_SYNTH_MAX_SCHEDULE); returns their count. */
+#define MDL_SYNTH_MAX_SCHEDULE (2 * MDL_SYNTH_MAX_STEPS)
+size_t mdl_synth_schedule(const mdl_synth_spec *s, double *st, double *sf);
+
 /* Write a recording from true time series made by a generator outside models/ (the coupled
  * run of `elevsim synth --coupled`): y[c] in the channel order of mdl_synth_spec.channels
  * (power W, current A, drum speed rpm, belt speed m/s, head-shaft torque N m, take-up m; rows

@@ -149,6 +149,8 @@ int mdl_bucket_read_stl(mdl_ctx *ctx, const char *path, double scale, double **v
 /* A coupled case (format tag `elevsim: coupled-case-1`, docs/coupled-run.md). */
 typedef struct mdl_elevator_case mdl_elevator_case;
 
+enum { MDL_ELEVATOR_MAX_OVERRIDES = 32 };
+
 /* What a coupled run needs besides the solvers. Arrays are owned by the case. */
 typedef struct {
     const char *name;             /* case name (file name without directory) */
@@ -205,6 +207,13 @@ typedef struct {
     int wear_buckets, wear_casing; /* 1: those parts get dem_part_set_wear */
     double wear_k_w, wear_hardness_Pa;
     mdl_machine_effects machine_effects; /* the machine file's `effects:` (applied by the run) */
+    /* the machine as a recording's header names it: the case's name as it is, a file as its
+     * absolute path (as given, after the case's directory, when that cannot be resolved) */
+    char machine[4096];
+    /* the case's machine_overrides in their order (the first MDL_ELEVATOR_MAX_OVERRIDES) */
+    int n_machine_overrides;
+    char machine_override_key[MDL_ELEVATOR_MAX_OVERRIDES][64];
+    double machine_override_value[MDL_ELEVATOR_MAX_OVERRIDES];
 } mdl_elevator_settings;
 
 /* Read the coupled case at path: the DEM case it names (opened with mdl_dem_case_open), the
