@@ -20,11 +20,11 @@
 
 #include <dem/dem.h>
 #include <dem/clump.h>
-#include <dem/diag.h>
 #include <dem/insert.h>
 #include <dem/io.h>
 #include <dem/part.h>
 #include <mdl/dem_case.h>
+#include <mdl/dem_run.h>
 
 /* On stdout for --help, on stderr after a usage error; returns 2. */
 static int usage(FILE *f)
@@ -69,16 +69,6 @@ static int parse_long(const char *s, long lo, long hi, long *out)
     return 0;
 }
 
-/* Output writers and their schedules (simulated time of the next write). */
-typedef struct {
-    dem_io_snap *snap;
-    dem_io_partlog *parts;
-    dem_io_statelog *state;
-    char restart_path[4096];
-    double t0; /* the periodic outputs are due at t0 + k every */
-    double next_snap, next_restart, next_parts, next_state;
-} outputs;
-
 /* Live clump bodies and their member spheres now (members: particles with a body index). */
 static void clump_counts(const dem_ctx *d, long *bodies, long *members)
 {
@@ -100,179 +90,109 @@ static void fmt_eta(double s, char *buf, size_t len)
     else snprintf(buf, len, "%.1f h", s / 3600);
 }
 
-static int open_outputs(dem_ctx *d, const mdl_dem_run *R, outputs *o)
+typedef struct {
+    const char *case_path, *restart, *prefix;
+    long steps, threads;
+    double end_s;
+} opts;
+
+/* A valued option (a = argv[*i], its value next): 0, 1 when a is not one, 2 after a message. */
+static int parse_valued(char **argv, int *i, opts *o)
 {
-    const double t = dem_ctx_get_time(d);
-    o->t0 = t;
-    o->next_snap = o->next_restart = o->next_parts = o->next_state = INFINITY;
-    if (!R->output_prefix) return 0;
-    const char *ext = R->log_csv ? "csv" : "h5";
-    const int fmt = R->log_csv ? DEM_IO_CSV : DEM_IO_HDF5;
-    char path[4096];
-    int rc;
-    if (R->snapshot_every_s > 0) {
-        if ((rc = dem_io_snap_open(d, R->output_prefix, &o->snap))) return rc;
-        o->next_snap = t;
-    }
-    if (R->restart_every_s > 0) {
-        snprintf(o->restart_path, sizeof o->restart_path, "%s_restart.h5", R->output_prefix);
-        o->next_restart = t + R->restart_every_s;
-    }
-    if (R->part_loads_every_s > 0 && dem_part_count(d) > 0) {
-        snprintf(path, sizeof path, "%s_part_loads.%s", R->output_prefix, ext);
-        if ((rc = dem_io_partlog_open(d, path, fmt, dem_part_count(d), &o->parts))) return rc;
-        o->next_parts = t;
-    }
-    if (R->n_log_particles > 0) {
-        snprintf(path, sizeof path, "%s_particles.%s", R->output_prefix, ext);
-        if ((rc = dem_io_statelog_open(d, path, fmt, R->n_log_particles, R->log_particles,
-                                       &o->state)))
-            return rc;
-        o->next_state = t;
-    }
+    const char *a = argv[*i];
+    const int out = !strcmp(a, "-o") || !strcmp(a, "--out") || !strcmp(a, "--output");
+    if (!strcmp(a, "--steps") || !strcmp(a, "--threads")) {
+        const int st = !strcmp(a, "--steps");
+        const long lo = st ? 0 : 1, hi = st ? 1000000000000L : 256;
+        if (parse_long(argv[++*i], lo, hi, st ? &o->steps : &o->threads)) {
+            fprintf(stderr, "elevsim dem: %s '%s': not a whole number in [%ld, %ld]\n", a,
+                    argv[*i], lo, hi);
+            return 2;
+        }
+    } else if (!strcmp(a, "--duration-s")) {
+        char *end;
+        errno = 0;
+        o->end_s = strtod(argv[++*i], &end);
+        if (end == argv[*i] || *end || errno || !isfinite(o->end_s) || o->end_s < 0) {
+            fprintf(stderr, "elevsim dem: --duration-s '%s': not a time >= 0\n", argv[*i]);
+            return 2;
+        }
+    } else if (!strcmp(a, "--restart")) {
+        o->restart = argv[++*i];
+    } else if (out) {
+        if (!strcmp(a, "--output")) cmd_opt_deprecated("elevsim dem", "--output", "--out");
+        o->prefix = argv[++*i];
+    } else return 1;
     return 0;
 }
 
-/* Write whatever is due at the current time (half a step of slack: t is a sum of dt). */
-static int write_due(dem_ctx *d, const mdl_dem_run *R, outputs *o)
+/* The options into o; every refusal names the option and the text before the usage text.
+ * 0; -1 after --help; 2 after a usage error. */
+static int parse_opts(int argc, char **argv, opts *o)
 {
-    const double t = dem_ctx_get_time(d), eps = 0.5 * dem_ctx_get_dt(d);
-    int rc;
-    if (o->snap && t >= o->next_snap - eps) {
-        /* no snapshot of an empty box: ParaView's readers fail on a grid without points */
-        if (dem_particle_count(d) > 0 && (rc = dem_io_snap_write(o->snap))) return rc;
-        o->next_snap = cmd_next_due(o->t0, R->snapshot_every_s, t, eps);
-    }
-    if (o->parts && t >= o->next_parts - eps) {
-        if ((rc = dem_io_partlog_append_parts(o->parts))) return rc;
-        o->next_parts = cmd_next_due(o->t0, R->part_loads_every_s, t, eps);
-    }
-    if (o->state && t >= o->next_state - eps) {
-        if ((rc = dem_io_statelog_append(o->state))) return rc;
-        o->next_state = cmd_next_due(o->t0, R->log_every_s, t, eps);
-    }
-    if (o->restart_path[0] && t >= o->next_restart - eps) {
-        if ((rc = dem_io_restart_write(d, o->restart_path))) return rc;
-        o->next_restart = cmd_next_due(o->t0, R->restart_every_s, t, eps);
-    }
-    return 0;
-}
-
-static int close_outputs(outputs *o)
-{
-    int rc = 0, r;
-    dem_io_snap_close(&o->snap);
-    if ((r = dem_io_partlog_close(&o->parts))) rc = r;
-    if ((r = dem_io_statelog_close(&o->state))) rc = r;
-    return rc;
-}
-
-int cmd_dem(int argc, char **argv)
-{
-    const char *case_path = NULL, *restart = NULL, *prefix = NULL;
-    long steps = -1, threads = 0;
-    double end_s = -1;
-    /* every refusal names the option and the text before the usage text */
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
-        const int out = !strcmp(a, "-o") || !strcmp(a, "--out") || !strcmp(a, "--output");
-        const int val = out || !strcmp(a, "--steps") || !strcmp(a, "--threads") ||
+        const int val = !strcmp(a, "-o") || !strcmp(a, "--out") || !strcmp(a, "--output") ||
+                        !strcmp(a, "--steps") || !strcmp(a, "--threads") ||
                         !strcmp(a, "--restart") || !strcmp(a, "--duration-s");
         if (val && i + 1 >= argc) {
             fprintf(stderr, "elevsim dem: option '%s' needs a value\n", a);
             return usage(stderr);
         }
-        if (!strcmp(a, "--steps") || !strcmp(a, "--threads")) {
-            const int st = !strcmp(a, "--steps");
-            const long lo = st ? 0 : 1, hi = st ? 1000000000000L : 256;
-            if (parse_long(argv[++i], lo, hi, st ? &steps : &threads)) {
-                fprintf(stderr, "elevsim dem: %s '%s': not a whole number in [%ld, %ld]\n", a,
-                        argv[i], lo, hi);
-                return usage(stderr);
-            }
-        } else if (!strcmp(a, "--duration-s")) {
-            char *end;
-            errno = 0;
-            end_s = strtod(argv[++i], &end);
-            if (end == argv[i] || *end || errno || !isfinite(end_s) || end_s < 0) {
-                fprintf(stderr, "elevsim dem: --duration-s '%s': not a time >= 0\n", argv[i]);
-                return usage(stderr);
-            }
-        } else if (!strcmp(a, "--restart")) {
-            restart = argv[++i];
-        } else if (out) {
-            if (!strcmp(a, "--output")) cmd_opt_deprecated("elevsim dem", "--output", "--out");
-            prefix = argv[++i];
-        } else if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
-            usage(stdout);
-            return 0;
-        } else if (a[0] == '-') {
+        const int rc = val ? parse_valued(argv, &i, o) : 1;
+        if (rc == 2) return usage(stderr);
+        if (rc == 0) continue;
+        if (!strcmp(a, "-h") || !strcmp(a, "--help")) return usage(stdout), -1;
+        if (a[0] == '-') {
             fprintf(stderr, "elevsim dem: unknown option '%s'\n", a);
             return usage(stderr);
-        } else if (case_path) {
+        }
+        if (o->case_path) {
             fprintf(stderr, "elevsim dem: one case file, not '%s' too\n", a);
             return usage(stderr);
-        } else {
-            case_path = a;
         }
+        o->case_path = a;
     }
-    if (!case_path) {
+    if (!o->case_path) {
         fprintf(stderr, "elevsim dem: no case file given\n");
         return usage(stderr);
     }
+    return 0;
+}
 
-    mdl_ctx *m = NULL;
-    mdl_dem_case *c = NULL;
-    outputs o;
-    memset(&o, 0, sizeof o);
-    int status = 1, rc;
-    if (mdl_ctx_create(&m)) {
-        fprintf(stderr, "elevsim dem: out of memory\n");
-        return 1;
-    }
-    if ((rc = mdl_dem_case_open(m, case_path, &c))) {
-        fprintf(stderr, "elevsim dem: %s\n", mdl_ctx_errmsg(m));
-        goto done;
-    }
-    dem_ctx *d = mdl_dem_case_get_ctx(c);
-    mdl_dem_run run = *mdl_dem_case_get_run(c);
-    const mdl_dem_run *R = &run;
-    if (prefix) run.output_prefix = prefix;
-    if (end_s >= 0) run.duration_s = end_s;
-    if (threads > 0 && dem_ctx_set_threads(d, (int)threads)) {
-        fprintf(stderr, "elevsim dem: --threads: %s\n", dem_ctx_errmsg(d));
-        goto done;
-    }
-    if ((rc = mdl_dem_case_init(m, c))) {
-        fprintf(stderr, "elevsim dem: %s\n", mdl_ctx_errmsg(m));
-        goto done;
-    }
-    if (restart && (rc = dem_io_restart_read(d, restart))) {
-        fprintf(stderr, "elevsim dem: --restart %s: %s\n", restart, dem_ctx_errmsg(d));
-        goto done;
-    }
-    /* the output directory only once the case, its start and the restart are accepted: a
-     * refusal leaves nothing behind */
-    if (run.output_prefix && mkdir_for(run.output_prefix)) {
-        fprintf(stderr, "elevsim dem: cannot create the directory of output prefix %s: %s\n",
-                run.output_prefix, strerror(errno));
-        goto done;
-    }
+/* The case opened and started as the options say: threads, the restart, the output
+ * directory (only once the case, its start and the restart are accepted: a refusal leaves
+ * nothing behind). 0, or 1 after a message. */
+static int open_case(mdl_ctx *m, const opts *o, mdl_dem_case **c, mdl_dem_run *run)
+{
+    if (mdl_dem_case_open(m, o->case_path, c))
+        return fprintf(stderr, "elevsim dem: %s\n", mdl_ctx_errmsg(m)), 1;
+    dem_ctx *d = mdl_dem_case_get_ctx(*c);
+    *run = *mdl_dem_case_get_run(*c);
+    if (o->prefix) run->output_prefix = o->prefix;
+    if (o->end_s >= 0) run->duration_s = o->end_s;
+    if (o->threads > 0 && dem_ctx_set_threads(d, (int)o->threads))
+        return fprintf(stderr, "elevsim dem: --threads: %s\n", dem_ctx_errmsg(d)), 1;
+    if (mdl_dem_case_init(m, *c)) return fprintf(stderr, "elevsim dem: %s\n", mdl_ctx_errmsg(m)), 1;
+    if (o->restart && dem_io_restart_read(d, o->restart))
+        return fprintf(stderr, "elevsim dem: --restart %s: %s\n", o->restart, dem_ctx_errmsg(d)), 1;
+    if (run->output_prefix && mkdir_for(run->output_prefix))
+        return fprintf(stderr, "elevsim dem: cannot create the directory of output prefix %s: "
+                       "%s\n", run->output_prefix, strerror(errno)), 1;
     for (int i = 0; i < dem_insert_count(d); i++) {
         dem_insert_stats st;
         dem_insert_get_stats(d, i, &st);
         if (st.done && st.failed)
             fprintf(stderr, "elevsim dem: warning: %s: insert[%d] placed %ld of %ld particles "
-                    "(no room for %ld)\n", case_path, i, st.placed, st.placed + st.failed,
+                    "(no room for %ld)\n", o->case_path, i, st.placed, st.placed + st.failed,
                     st.failed);
     }
-    const double dt = dem_ctx_get_dt(d), t0 = dem_ctx_get_time(d);
-    long total = steps >= 0 ? steps : (long)ceil((R->duration_s - t0) / dt - 1e-9);
-    if (total < 0) total = 0;
-    if ((rc = open_outputs(d, R, &o)) || (rc = write_due(d, R, &o))) {
-        fprintf(stderr, "elevsim dem: output: %s\n", dem_ctx_errmsg(d));
-        goto done;
-    }
+    return 0;
+}
+
+/* The start line on stderr: particles (and clumps), parts, inserters, the step. */
+static void print_start(const char *case_path, dem_ctx *d, long total)
+{
     long nbody, nmember;
     clump_counts(d, &nbody, &nmember);
     char cl[128] = "";
@@ -284,105 +204,63 @@ int cmd_dem(int argc, char **argv)
                  "%d clump inserters)", nbody, nmember, dem_particle_count(d) - (size_t)nmember,
                  nci);
     }
+    const double dt = dem_ctx_get_dt(d);
     fprintf(stderr, "elevsim dem: %s: %zu particles%s, %d parts, %d inserters, dt = %.4g s "
             "(%.3g of the Rayleigh step), %ld steps\n", case_path, dem_particle_count(d), cl,
             dem_part_count(d), dem_insert_count(d), dt, dt / dem_ctx_get_rayleigh_dt(d), total);
-    /* the sphere-part overlaps for run.max_overlap_R (gathered in the step at no cost) */
-    if (R->max_overlap_R > 0 && dem_diag_enable(d, 1)) {
-        fprintf(stderr, "elevsim dem: %s\n", dem_ctx_errmsg(d));
-        goto done;
+}
+
+static void progress(dem_ctx *d, const mdl_dem_runner *r, const mdl_dem_run *R, double t0,
+                     double w0)
+{
+    const long done = mdl_dem_runner_done(r), total = mdl_dem_runner_total(r);
+    const double wall = cmd_wall_s() - w0, rate = wall > 0 ? done / wall : 0;
+    char eta[32], cl[128] = "";
+    fmt_eta(rate > 0 ? (total - done) / rate : NAN, eta, sizeof eta);
+    if (dem_clump_type_count(d)) {
+        long nbody, nmember;
+        clump_counts(d, &nbody, &nmember);
+        snprintf(cl, sizeof cl, " (%ld bodies)", nbody);
     }
-    const double w0 = cmd_wall_s();
-    long done_steps = 0;
-    while (done_steps < total) {
-        /* chunks end at the next output time, and are short enough for a lively progress line */
-        const double t = dem_ctx_get_time(d);
-        double next = fmin(fmin(o.next_snap, o.next_restart), fmin(o.next_parts, o.next_state));
-        long chunk = 200;
-        if (isfinite(next)) {
-            long to = (long)ceil((next - t) / dt - 0.5);
-            if (to >= 1 && to < chunk) chunk = to;
-        }
-        if (chunk > total - done_steps) chunk = total - done_steps;
-        if ((rc = dem_ctx_step(d, chunk))) {
-            fprintf(stderr, "\nelevsim dem: %s: step %lld, t = %g s: %s\n", case_path,
-                    (long long)dem_ctx_get_step(d), dem_ctx_get_time(d), dem_ctx_errmsg(d));
-            goto done;
-        }
-        done_steps += chunk;
-        if (R->max_overlap_R > 0) {
-            dem_diag_contacts dc;
-            if (!dem_diag_get_contacts(d, &dc) && dc.part_overlap_R > R->max_overlap_R) {
-                fprintf(stderr, "\nelevsim dem: %s: t = %.6g s: sphere %lld is %.3g of its "
-                        "radius inside part %d at (%.4g, %.4g, %.4g) m, beyond run.max_overlap_R "
-                        "= %g%s: the step does not resolve the loads (gravity, speeds, "
-                        "stiffness); the run stops\n", case_path, dc.part_t_s,
-                        (long long)dc.part_id, dc.part_overlap_R, dc.part, dc.part_pos_m[0],
-                        dc.part_pos_m[1], dc.part_pos_m[2], R->max_overlap_R,
-                        R->max_overlap_line ? "" : " (the default)");
-                rc = 1;
-                goto done;
-            }
-        }
-        if ((rc = write_due(d, R, &o))) {
-            fprintf(stderr, "\nelevsim dem: output: %s\n", dem_ctx_errmsg(d));
-            goto done;
-        }
-        const double wall = cmd_wall_s() - w0, rate = wall > 0 ? done_steps / wall : 0;
-        char eta[32];
-        fmt_eta(rate > 0 ? (total - done_steps) / rate : NAN, eta, sizeof eta);
-        cl[0] = '\0';
-        if (dem_clump_type_count(d)) {
-            clump_counts(d, &nbody, &nmember);
-            snprintf(cl, sizeof cl, " (%ld bodies)", nbody);
-        }
-        cmd_progress(R->progress_every_s, "t = %.4f s of %.4f s | %.3g steps/s | %zu particles%s "
-                     "| %ld contacts | ETA %s", dem_ctx_get_time(d), t0 + total * dt, rate,
-                     dem_particle_count(d), cl, dem_ctx_get_contacts(d), eta);
+    cmd_progress(R->progress_every_s, "t = %.4f s of %.4f s | %.3g steps/s | %zu particles%s "
+                 "| %ld contacts | ETA %s", dem_ctx_get_time(d), t0 + total * dem_ctx_get_dt(d),
+                 rate, dem_particle_count(d), cl, dem_ctx_get_contacts(d), eta);
+}
+
+static void print_clumps(dem_ctx *d)
+{
+    long nbody, nmember;
+    clump_counts(d, &nbody, &nmember);
+    printf("clumps         %ld bodies (%ld added, %ld removed), %ld member spheres, %zu free "
+           "spheres\n", nbody, dem_clump_count(d), dem_clump_count(d) - nbody, nmember,
+           dem_particle_count(d) - (size_t)nmember);
+    for (int i = 0;; i++) {
+        dem_clump_insert_stats st;
+        if (dem_clump_insert_get_stats(d, i, &st)) break;
+        printf("clump_insert[%d] placed %ld (%.4g kg), failed %ld%s\n", i, st.placed,
+               st.mass_kg, st.failed, st.done ? ", done" : "");
     }
-    if (isatty(2)) fputc('\n', stderr);
-    if (o.restart_path[0] && (rc = dem_io_restart_write(d, o.restart_path))) {
-        fprintf(stderr, "elevsim dem: restart: %s\n", dem_ctx_errmsg(d));
-        goto done;
-    }
-    if ((rc = close_outputs(&o))) {
-        fprintf(stderr, "elevsim dem: output: %s\n", dem_ctx_errmsg(d));
-        goto done;
-    }
-    const double wall = cmd_wall_s() - w0;
+}
+
+/* The summary on stdout (warnings on stderr). */
+static void print_summary(const char *case_path, dem_ctx *d, const mdl_dem_run *R, long done,
+                          double wall)
+{
     dem_energy e;
     dem_ctx_get_energy(d, &e);
     double lost_kg;
     long lost = dem_ctx_get_lost(d, &lost_kg);
     printf("case           %s\n", case_path);
     printf("time_s         %.6g (%lld steps of %.4g s)\n", dem_ctx_get_time(d),
-           (long long)dem_ctx_get_step(d), dt);
+           (long long)dem_ctx_get_step(d), dem_ctx_get_dt(d));
     printf("wall_s         %.3g (%.3g steps/s, %.3g particle-steps/s)\n", wall,
-           wall > 0 ? done_steps / wall : 0.0,
-           wall > 0 ? (double)done_steps * (double)dem_particle_count(d) / wall : 0.0);
+           wall > 0 ? done / wall : 0.0,
+           wall > 0 ? (double)done * (double)dem_particle_count(d) / wall : 0.0);
     printf("particles      %zu (lost %ld, %.4g kg)\n", dem_particle_count(d), lost, lost_kg);
-    if (dem_clump_type_count(d)) {
-        clump_counts(d, &nbody, &nmember);
-        printf("clumps         %ld bodies (%ld added, %ld removed), %ld member spheres, %zu free "
-               "spheres\n", nbody, dem_clump_count(d), dem_clump_count(d) - nbody, nmember,
-               dem_particle_count(d) - (size_t)nmember);
-        for (int i = 0;; i++) {
-            dem_clump_insert_stats st;
-            if (dem_clump_insert_get_stats(d, i, &st)) break;
-            printf("clump_insert[%d] placed %ld (%.4g kg), failed %ld%s\n", i, st.placed,
-                   st.mass_kg, st.failed, st.done ? ", done" : "");
-        }
-    }
+    if (dem_clump_type_count(d)) print_clumps(d);
     printf("contacts       %ld\n", dem_ctx_get_contacts(d));
     printf("energy_J       kinetic %.6g, rotational %.6g, potential %.6g, dissipated %.6g\n",
            e.kinetic_J, e.rotational_J, e.potential_J, e.dissipated_J);
-    /* the output directory only once the case, its start and the restart are accepted: a
-     * refusal leaves nothing behind */
-    if (run.output_prefix && mkdir_for(run.output_prefix)) {
-        fprintf(stderr, "elevsim dem: cannot create the directory of output prefix %s: %s\n",
-                run.output_prefix, strerror(errno));
-        goto done;
-    }
     for (int i = 0; i < dem_insert_count(d); i++) {
         dem_insert_stats st;
         dem_insert_get_stats(d, i, &st);
@@ -393,9 +271,44 @@ int cmd_dem(int argc, char **argv)
         fprintf(stderr, "elevsim dem: warning: %ld particle placements failed (see insert[] "
                 "above)\n", dem_insert_get_warnings(d));
     if (R->output_prefix) printf("output         %s*\n", R->output_prefix);
-    status = 0;
-done:
-    close_outputs(&o);
+}
+
+/* Run the opened case to its end and report: 0, or 1 after a message. */
+static int run_case(mdl_ctx *m, const opts *o, dem_ctx *d, const mdl_dem_run *R)
+{
+    mdl_dem_runner *r = NULL;
+    const double t0 = dem_ctx_get_time(d);
+    if (mdl_dem_runner_create(m, d, R, o->steps, o->case_path, &r))
+        return fprintf(stderr, "elevsim dem: %s\n", mdl_ctx_errmsg(m)), 1;
+    print_start(o->case_path, d, mdl_dem_runner_total(r));
+    int rc = mdl_dem_runner_watch(r);
+    if (rc) fprintf(stderr, "elevsim dem: %s\n", mdl_ctx_errmsg(m));
+    const double w0 = cmd_wall_s();
+    while (!rc && mdl_dem_runner_done(r) < mdl_dem_runner_total(r)) {
+        if ((rc = mdl_dem_runner_advance(r))) fprintf(stderr, "\nelevsim dem: %s\n", mdl_ctx_errmsg(m));
+        else progress(d, r, R, t0, w0);
+    }
+    if (!rc && isatty(2)) fputc('\n', stderr);
+    if (!rc && (rc = mdl_dem_runner_finish(r))) fprintf(stderr, "elevsim dem: %s\n", mdl_ctx_errmsg(m));
+    if (!rc) print_summary(o->case_path, d, R, mdl_dem_runner_done(r), cmd_wall_s() - w0);
+    mdl_dem_runner_free(&r);
+    return rc ? 1 : 0;
+}
+
+int cmd_dem(int argc, char **argv)
+{
+    opts o = {.steps = -1, .end_s = -1};
+    const int prc = parse_opts(argc, argv, &o);
+    if (prc) return prc < 0 ? 0 : prc;
+    mdl_ctx *m = NULL;
+    mdl_dem_case *c = NULL;
+    mdl_dem_run run;
+    if (mdl_ctx_create(&m)) {
+        fprintf(stderr, "elevsim dem: out of memory\n");
+        return 1;
+    }
+    int status = open_case(m, &o, &c, &run);
+    if (!status) status = run_case(m, &o, mdl_dem_case_get_ctx(c), &run);
     mdl_dem_case_close(&c);
     mdl_ctx_free(&m);
     return status;

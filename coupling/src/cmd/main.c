@@ -14,6 +14,7 @@
 
 #include <gsl/gsl_errno.h>
 #include <mdl/data.h>
+#include <mdl/dem_run.h>
 
 #include "elevsim_version.h"
 
@@ -154,11 +155,7 @@ int cmd_write_atomic(const char *cmd, dem_ctx *d, const char *path, const char *
 
 double cmd_next_due(double t0, double every, double t, double eps)
 {
-    const double k = floor((t + eps - t0) / every) + 1;
-    double next = t0 + k * every;
-    if (!(next > t + eps)) next = t0 + (k + 1) * every; /* k rounded down */
-    if (!(next > t + eps)) next = t + eps + every;      /* every below t's resolution */
-    return next;
+    return mdl_next_due(t0, every, t, eps);
 }
 
 int cmd_progress(double every_s, const char *fmt, ...)

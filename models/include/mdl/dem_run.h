@@ -1,0 +1,45 @@
+/* mdl/dem_run.h: a DEM-only run of a DEM case (mdl/dem_case.h, `elevsim dem`): steps to the
+ * run's end (or a number of steps) in chunks that end at the next output time, writes the
+ * outputs the case asks for at their intervals (snapshots, restart file, part loads, particle
+ * log; dem/io.h) and stops when a sphere sinks deeper into a part than run.max_overlap_R. */
+#ifndef ELEVSIM_MDL_DEM_RUN_H
+#define ELEVSIM_MDL_DEM_RUN_H
+
+#include <dem/ctx.h>
+#include <mdl/ctx.h>
+#include <mdl/dem_case.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct mdl_dem_runner mdl_dem_runner;
+
+/* A run of d (initialised, possibly resumed from a restart) with the settings R (copied; its
+ * strings borrowed) for `steps` steps (< 0: to R->duration_s on the DEM clock); case_path names
+ * the case in messages. Opens the outputs and writes what is due at the start. MDL_OK, or
+ * MDL_E_IO ("output: ...") / MDL_E_INPUT with the message in ctx, which must outlive the run. */
+int mdl_dem_runner_create(mdl_ctx *ctx, dem_ctx *d, const mdl_dem_run *R, long steps,
+                          const char *case_path, mdl_dem_runner **out);
+/* Switch on the diagnostics run.max_overlap_R needs (when it is set). MDL_OK or MDL_E_INPUT. */
+int mdl_dem_runner_watch(mdl_dem_runner *r);
+/* One chunk of steps, the overlap check and the outputs then due. MDL_OK; MDL_E_UNSTABLE (a
+ * failed step or too deep an overlap) or MDL_E_IO with the message in ctx. */
+int mdl_dem_runner_advance(mdl_dem_runner *r);
+/* The last restart file and the outputs closed. MDL_OK or MDL_E_IO ("restart: ..." or
+ * "output: ..."). */
+int mdl_dem_runner_finish(mdl_dem_runner *r);
+/* Close what is open (after a failure too) and free. */
+void mdl_dem_runner_free(mdl_dem_runner **r);
+
+long mdl_dem_runner_total(const mdl_dem_runner *r); /* steps the run makes */
+long mdl_dem_runner_done(const mdl_dem_runner *r);  /* steps made */
+
+/* The first time t0 + k every (k integer) after t + eps, for a periodic output last due at t0.
+ * Computed, not stepped: `next += every` stops moving when every is below next's resolution. */
+double mdl_next_due(double t0, double every, double t, double eps);
+
+#ifdef __cplusplus
+}
+#endif
+#endif
