@@ -136,108 +136,135 @@ static int plot_corr(const char *path, const char *title, int nlag, const double
     return 0;
 }
 
-int cmd_calibrate(int argc, char **argv)
-{
-    const char *dir = "calibrate-out";
+typedef struct {
+    const char *dir;
     const char *paths[MDL_CAL_MAX_REC];
-    int fit[MDL_CAL_MAX_REC], n = 0, plots = 1, verbose = 0;
+    int fit[MDL_CAL_MAX_REC], n, plots, verbose;
+} opts;
+
+/* The options into o: 0; -1 after --help; 2 after a usage error. */
+static int parse_opts(int argc, char **argv, opts *o)
+{
     for (int i = 1; i < argc; i++) {
-        if ((!strcmp(argv[i], "-o") || !strcmp(argv[i], "--out")) && i + 1 < argc) dir = argv[++i];
-        else if (!strcmp(argv[i], "-h") || !strcmp(argv[i], "--help")) return usage(stdout), 0;
-        else if (!strcmp(argv[i], "--no-plots")) plots = 0;
-        else if (!strcmp(argv[i], "-v")) verbose = 1;
-        else if (!strcmp(argv[i], "-vv")) verbose = 2;
+        if ((!strcmp(argv[i], "-o") || !strcmp(argv[i], "--out")) && i + 1 < argc) o->dir = argv[++i];
+        else if (!strcmp(argv[i], "-h") || !strcmp(argv[i], "--help")) return usage(stdout), -1;
+        else if (!strcmp(argv[i], "--no-plots")) o->plots = 0;
+        else if (!strcmp(argv[i], "-v")) o->verbose = 1;
+        else if (!strcmp(argv[i], "-vv")) o->verbose = 2;
         else if ((!strcmp(argv[i], "--check") && i + 1 < argc) || argv[i][0] != '-') {
             int chk = !strcmp(argv[i], "--check");
-            if (n >= MDL_CAL_MAX_REC) {
+            if (o->n >= MDL_CAL_MAX_REC) {
                 fprintf(stderr, "elevsim calibrate: at most %d recordings\n", MDL_CAL_MAX_REC);
                 return 2;
             }
-            paths[n] = chk ? argv[++i] : argv[i];
-            fit[n++] = !chk;
+            o->paths[o->n] = chk ? argv[++i] : argv[i];
+            o->fit[o->n++] = !chk;
         } else return usage(stderr);
     }
-    if (!n) return usage(stderr);
+    return o->n ? 0 : usage(stderr);
+}
+
+/* Every recording read before anything is analysed (one bad file stops the run), then the
+ * calibration run. 0, or 1 (the message in ctx). */
+static int calibrate(mdl_ctx *ctx, const opts *o, mdl_recording **rec, mdl_cal **cal)
+{
+    for (int i = 0; i < o->n; i++)
+        if (mdl_recording_open(ctx, o->paths[i], &rec[i])) return 1;
+    mdl_cal_options co;
+    mdl_cal_options_default(&co);
+    co.verbose = o->verbose;
+    if (mdl_cal_create(ctx, &co, cal)) return 1;
+    for (int i = 0; i < o->n; i++)
+        if (mdl_cal_add_recording(*cal, rec[i], o->fit[i])) return 1;
+    return mdl_cal_run(*cal) ? 1 : 0;
+}
+
+/* The PNGs of one channel of recording r: series and residual correlations; their names
+ * into png (strdup'ed, at most 2). Returns how many. */
+static int channel_plots(const mdl_cal *cal, const char *dir, int r, const char *ch, char **png)
+{
+    size_t m;
+    const double *t, *y, *b, *a;
+    int npng = 0;
+    if (mdl_cal_get_series(cal, r, ch, &m, &t, &y, &b, &a)) return 0;
+    char name[256], title[300], p[4096];
+    snprintf(name, sizeof name, "rec%d_%s.png", r, ch);
+    snprintf(title, sizeof title, "rec %d %s: measured (black), declared (red), fixed (blue)", r, ch);
+    snprintf(p, sizeof p, "%s/%s", dir, name);
+    if (!plot_series(p, title, m, t, y, b, a)) png[npng++] = strdup(name);
+    enum { NL = 40 };
+    double acf_b[NL], acf_a[NL], ccf[2 * NL - 1];
+    if (!mdl_cal_get_correlations(cal, r, ch, 0, NL, 0, acf_b, ccf) &&
+        !mdl_cal_get_correlations(cal, r, ch, 1, NL, 0, acf_a, NULL)) {
+        snprintf(name, sizeof name, "rec%d_%s_acf.png", r, ch);
+        snprintf(title, sizeof title, "rec %d %s: residual ACF, declared (red) and fixed (blue)", r, ch);
+        snprintf(p, sizeof p, "%s/%s", dir, name);
+        if (!plot_corr(p, title, NL, acf_b, acf_a, ccf)) png[npng++] = strdup(name);
+    }
+    return npng;
+}
+
+/* The reports (JSON, Markdown naming the npng PNGs, the fitted machine file). 0 or 1. */
+static int write_reports(mdl_cal *cal, const char *dir, int npng, char **png)
+{
+    char p[4096];
+    snprintf(p, sizeof p, "%s/report.json", dir);
+    if (mdl_cal_write_json(cal, p)) return 1;
+    snprintf(p, sizeof p, "%s/report.md", dir);
+    if (mdl_cal_write_markdown(cal, p, npng, (const char *const *)png)) return 1;
+    snprintf(p, sizeof p, "%s/machine.yaml", dir);
+    return mdl_cal_write_machine(cal, p) ? 1 : 0;
+}
+
+static void print_result(const mdl_cal_result *R, const char *dir)
+{
+    printf("%s\n", R->message);
+    for (int j = 0; j < R->n_par; j++)
+        printf("  %-36s %12.6g  95%% CI [%.6g, %.6g]\n", R->par[j].name, R->par[j].value, R->par[j].ci_lo,
+               R->par[j].ci_hi);
+    printf("  %-4s %-18s %10s %22s %18s %s\n", "rec", "channel", "noise", "RMSE before -> after",
+           "fit % before->after", "(floor)");
+    for (int k = 0; k < R->n_chan; k++) {
+        const mdl_cal_channel *c = &R->chan[k];
+        printf("  %-4d %-18s %10.3g %10.4g -> %-10.4g %8.2f -> %-8.2f (%.2f)%s\n", R->chan_rec[k], c->channel,
+               c->noise, c->rmse, c->rmse_after, c->fit_pct, c->fit_pct_after, c->fit_pct_floor,
+               c->used_for_fit ? "" : " cross-check");
+    }
+    printf("dBIC %.1f; residual white after: %s; reports in %s/\n", R->dbic, R->white_after ? "yes" : "no", dir);
+}
+
+/* Plots, reports and the printed result of a finished calibration: 0, or 1 after a message. */
+static int report(mdl_ctx *ctx, mdl_cal *cal, const opts *o)
+{
+    const mdl_cal_result *R = mdl_cal_get_result(cal);
+    char *png[64];
+    int npng = 0;
+    for (int k = 0; o->plots && k < R->n_chan && npng < 62; k++)
+        npng += channel_plots(cal, o->dir, R->chan_rec[k], R->chan[k].channel, png + npng);
+    const int rc = write_reports(cal, o->dir, npng, png);
+    for (int k = 0; k < npng; k++) free(png[k]);
+    if (rc) return fprintf(stderr, "elevsim calibrate: %s\n", mdl_ctx_errmsg(ctx)), 1;
+    print_result(R, o->dir);
+    return 0;
+}
+
+int cmd_calibrate(int argc, char **argv)
+{
+    opts o = {.dir = "calibrate-out", .plots = 1};
+    int rc = parse_opts(argc, argv, &o);
+    if (rc) return rc < 0 ? 0 : rc;
     mdl_ctx *ctx = NULL;
     if (mdl_ctx_create(&ctx)) return 1;
     mdl_recording *rec[MDL_CAL_MAX_REC] = {0};
     mdl_cal *cal = NULL;
-    int rc = 0;
-    /* read every recording before anything is analysed: one bad file stops the run */
-    for (int i = 0; i < n && !rc; i++)
-        if (mdl_recording_open(ctx, paths[i], &rec[i])) rc = 1;
-    mdl_cal_options o;
-    mdl_cal_options_default(&o);
-    o.verbose = verbose;
-    if (!rc && mdl_cal_create(ctx, &o, &cal)) rc = 1;
-    for (int i = 0; i < n && !rc; i++)
-        if (mdl_cal_add_recording(cal, rec[i], fit[i])) rc = 1;
-    if (!rc && mdl_cal_run(cal)) rc = 1;
-    if (!rc && mkdir(dir, 0777) && errno != EEXIST) {
-        fprintf(stderr, "elevsim calibrate: cannot create %s: %s\n", dir, strerror(errno));
+    rc = calibrate(ctx, &o, rec, &cal);
+    if (!rc && mkdir(o.dir, 0777) && errno != EEXIST) {
+        fprintf(stderr, "elevsim calibrate: cannot create %s: %s\n", o.dir, strerror(errno));
         rc = 1;
-        goto done;
-    }
-    if (rc) {
-        fprintf(stderr, "elevsim calibrate: %s\n", mdl_ctx_errmsg(ctx));
-        goto done;
-    }
-    {
-        const mdl_cal_result *R = mdl_cal_get_result(cal);
-        char p[4096];
-        char *png[64];
-        int npng = 0;
-        if (plots) {
-            for (int k = 0; k < R->n_chan && npng < 62; k++) {
-                int r = R->chan_rec[k];
-                const char *ch = R->chan[k].channel;
-                size_t m;
-                const double *t, *y, *b, *a;
-                if (mdl_cal_get_series(cal, r, ch, &m, &t, &y, &b, &a)) continue;
-                char name[256], title[300];
-                snprintf(name, sizeof name, "rec%d_%s.png", r, ch);
-                snprintf(title, sizeof title, "rec %d %s: measured (black), declared (red), fixed (blue)", r, ch);
-                snprintf(p, sizeof p, "%s/%s", dir, name);
-                if (!plot_series(p, title, m, t, y, b, a)) png[npng++] = strdup(name);
-                enum { NL = 40 };
-                double acf_b[NL], acf_a[NL], ccf[2 * NL - 1];
-                if (!mdl_cal_get_correlations(cal, r, ch, 0, NL, 0, acf_b, ccf) &&
-                    !mdl_cal_get_correlations(cal, r, ch, 1, NL, 0, acf_a, NULL)) {
-                    snprintf(name, sizeof name, "rec%d_%s_acf.png", r, ch);
-                    snprintf(title, sizeof title, "rec %d %s: residual ACF, declared (red) and fixed (blue)", r, ch);
-                    snprintf(p, sizeof p, "%s/%s", dir, name);
-                    if (!plot_corr(p, title, NL, acf_b, acf_a, ccf)) png[npng++] = strdup(name);
-                }
-            }
-        }
-        snprintf(p, sizeof p, "%s/report.json", dir);
-        if (mdl_cal_write_json(cal, p)) rc = 1;
-        snprintf(p, sizeof p, "%s/report.md", dir);
-        if (!rc && mdl_cal_write_markdown(cal, p, npng, (const char *const *)png)) rc = 1;
-        snprintf(p, sizeof p, "%s/machine.yaml", dir);
-        if (!rc && mdl_cal_write_machine(cal, p)) rc = 1;
-        for (int k = 0; k < npng; k++) free(png[k]);
-        if (rc) {
-            fprintf(stderr, "elevsim calibrate: %s\n", mdl_ctx_errmsg(ctx));
-            goto done;
-        }
-        printf("%s\n", R->message);
-        for (int j = 0; j < R->n_par; j++)
-            printf("  %-36s %12.6g  95%% CI [%.6g, %.6g]\n", R->par[j].name, R->par[j].value, R->par[j].ci_lo,
-                   R->par[j].ci_hi);
-        printf("  %-4s %-18s %10s %22s %18s %s\n", "rec", "channel", "noise", "RMSE before -> after",
-               "fit % before->after", "(floor)");
-        for (int k = 0; k < R->n_chan; k++) {
-            const mdl_cal_channel *c = &R->chan[k];
-            printf("  %-4d %-18s %10.3g %10.4g -> %-10.4g %8.2f -> %-8.2f (%.2f)%s\n", R->chan_rec[k], c->channel,
-                   c->noise, c->rmse, c->rmse_after, c->fit_pct, c->fit_pct_after, c->fit_pct_floor,
-                   c->used_for_fit ? "" : " cross-check");
-        }
-        printf("dBIC %.1f; residual white after: %s; reports in %s/\n", R->dbic, R->white_after ? "yes" : "no", dir);
-    }
-done:
+    } else if (rc) fprintf(stderr, "elevsim calibrate: %s\n", mdl_ctx_errmsg(ctx));
+    else rc = report(ctx, cal, &o);
     mdl_cal_free(&cal);
-    for (int i = 0; i < n; i++) mdl_recording_close(&rec[i]);
+    for (int i = 0; i < o.n; i++) mdl_recording_close(&rec[i]);
     mdl_ctx_free(&ctx);
     return rc;
 }
