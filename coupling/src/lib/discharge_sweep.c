@@ -81,8 +81,8 @@ double cpl_dsweep_gravity(const char *name)
            ? DEM_GRAVITY_MARS_M_S2 : !strcmp(name, "moon") ? DEM_GRAVITY_MOON_M_S2 : NAN;
 }
 
-/* The case, its drive train under gravity g (the belt, buckets and take-up feel it too) and
- * the coupled sim with the bucket riding on the drive's belt. */
+/* The case, its drive train under the point's gravity (the belt, buckets and take-up feel it
+ * too) and the coupled sim with the bucket riding on the drive's belt. */
 static int open_run(cpl_dsweep *sw, const cpl_dsweep_point *pt, dsw_run *u)
 {
     const cpl_dsweep_spec *sp = &sw->spec;
@@ -92,21 +92,15 @@ static int open_run(cpl_dsweep *sw, const cpl_dsweep_point *pt, dsw_run *u)
     u->S = mdl_elevator_case_get_settings(u->ec);
     u->P = *mdl_elevator_case_get_machine(u->ec);
     u->P.gravity_m_s2 = pt->g_m_s2;
-    /* the bucket tilts with the belt's chord over its back plate (a rigid plate bolted to the
-     * belt), not with the span's slope at one point: that slope is piecewise constant on the
-     * drive's span grid and jumps at every grid point (docs/analyses.md, Discharge, "1.87 m/s") */
-    u->P.bucket_height_m = u->S->bucket.height_m;
     u->d = mdl_elevator_case_get_dem(u->ec);
     if (!u->S->parametric_bucket)
         return dsw_fail(sw, CPL_E_INPUT, "%s: needs the parametric bucket", sp->case_path);
-    const double t0[1] = {0}, f0[1] = {pt->f_Hz};
-    if (dem_ctx_set_gravity_preset(u->d, pt->gravity) || drive_ctx_create(&u->P, &u->drv) ||
-        drive_set_schedule(u->drv, 1, t0, f0) || drive_set_initial_speed(u->drv, pt->v_m_s)) {
-        dsw_fail(sw, CPL_E_INPUT, "%s %s", dem_ctx_errmsg(u->d),
-                 u->drv ? drive_ctx_errmsg(u->drv) : "");
-        drive_ctx_free(&u->drv);
-        return CPL_E_INPUT;
-    }
+    if (dem_ctx_set_gravity_preset(u->d, pt->gravity))
+        return dsw_fail(sw, CPL_E_INPUT, "%s", dem_ctx_errmsg(u->d));
+    /* the case's drive train (its buckets tilt with the belt's chord over their back plate),
+     * the converter at the point's frequency, the belt at its speed */
+    if (mdl_elevator_drive_create(u->m, u->S, &u->P, pt->f_Hz, pt->v_m_s, &u->drv))
+        return dsw_fail(sw, CPL_E_INPUT, "%s", mdl_ctx_errmsg(u->m));
     cpl_settings cs = cpl_case_settings(u->S);
     cs.prescribed_speed_m_s = 0; /* the bucket rides on the belt of the drive */
     if (sp->exchange_every > 0) cs.exchange_every = sp->exchange_every;
