@@ -24,3 +24,5 @@ elevsim_add_test(mdl.cfg.hostile_yaml_refused_fast_with_line_and_cause cfg_limit
 # issue #16: the motor's circuit from its nameplate, checked against the plate and the declared
 # circuit of the validation elevator
 elevsim_add_test(mdl.motor.nameplate_estimate_meets_the_rated_point motor_nameplate.c VALGRIND)
+# Table 8.1 of the data directory (mdl/table81.h): rows, regime boundaries, refusals.
+elevsim_add_test(mdl.table81.rows_regimes_and_refusals table81.c)

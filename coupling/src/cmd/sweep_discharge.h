@@ -5,7 +5,5 @@
 
 /* Run the sweep; argv[0] is "discharge". Returns the exit status (0, 1 failure, 2 usage). */
 int sweep_discharge(int argc, char **argv);
-/* The regime the book observed at belt speed v [m/s] on Earth (ch. 10; CPL_REGIME_*). */
-int sweep_discharge_book_regime(double v);
 
 #endif
