@@ -70,6 +70,47 @@ int cmd_case_bed(const char *cmd, const char *case_path, cpl_sim *sim, const cha
     return 0;
 }
 
+/* Refused before anything is written: an exchange interval longer than the run would
+ * simulate a whole interval past the requested end, and an output interval below the step
+ * would never advance. 0, or 1 after a message. */
+static int check_intervals(const char *cmd, const cmd_coupled_opts *o, const cmd_coupled *c)
+{
+    const double dt = dem_ctx_get_dt(c->d), span = c->cs.exchange_every * dt;
+    if (span > c->duration_s * (1 + 1e-12)) {
+        if (o->exchange_every > 0)
+            fprintf(stderr, "%s: --exchange-every %ld: %ld steps of dt = %.4g s are %.4g s, "
+                    "longer than the run's duration %.4g s\n", cmd, o->exchange_every,
+                    o->exchange_every, dt, span, c->duration_s);
+        else
+            fprintf(stderr, "%s: %s: coupling.exchange_every = %d: %d steps of dt = %.4g s are "
+                    "%.4g s, longer than the run's duration %.4g s\n", cmd, o->case_path,
+                    c->cs.exchange_every, c->cs.exchange_every, dt, span, c->duration_s);
+        return 1;
+    }
+    if (mdl_dem_run_check_intervals(c->m, c->S->run, dt)) {
+        fprintf(stderr, "%s: %s\n", cmd, mdl_ctx_errmsg(c->m));
+        return 1;
+    }
+    return 0;
+}
+
+/* The DEM case's outputs that only `elevsim dem` writes. */
+static void warn_unused(const char *cmd, const mdl_elevator_settings *S)
+{
+    const struct {
+        const char *key;
+        double every;
+        int line;
+    } unused[] = {{"restart_every_s", S->run->restart_every_s, S->run->restart_line},
+                  {"part_loads_every_s", S->run->part_loads_every_s, S->run->part_loads_line},
+                  {"log_every_s", S->run->log_every_s, S->run->log_line}};
+    for (size_t i = 0; i < sizeof unused / sizeof *unused; i++)
+        if (unused[i].every > 0)
+            fprintf(stderr, "%s: warning: %s:%d: output.%s is written by `elevsim dem` only; "
+                    "%s does not write it\n", cmd, S->run->case_file, unused[i].line,
+                    unused[i].key, cmd);
+}
+
 int cmd_coupled_open(const char *cmd, const cmd_coupled_opts *o, double takeup_N,
                      int drum_loads_reported_only, cmd_coupled *c)
 {
@@ -103,51 +144,25 @@ int cmd_coupled_open(const char *cmd, const cmd_coupled_opts *o, double takeup_N
         return 1;
     }
     int rc = cpl_sim_create(c->d, c->drv, &c->cs, &c->sim);
+    if (!c->sim) c->drv = NULL; /* freed by cpl_sim_create, as on every failure of it */
     if (!rc) rc = cpl_sim_init(c->sim);
     if (rc) {
         fprintf(stderr, "%s: %s: %s\n", cmd, o->case_path, cpl_sim_errmsg(c->sim));
         cmd_coupled_close(c);
         return 1;
     }
-    /* Refused here, before anything is written: an exchange interval longer than the run would
-     * simulate a whole interval past the requested end, and an output interval below the step
-     * would never advance. */
-    const double dt = dem_ctx_get_dt(c->d), span = c->cs.exchange_every * dt;
-    if (span > c->duration_s * (1 + 1e-12)) {
-        if (o->exchange_every > 0)
-            fprintf(stderr, "%s: --exchange-every %ld: %ld steps of dt = %.4g s are %.4g s, "
-                    "longer than the run's duration %.4g s\n", cmd, o->exchange_every,
-                    o->exchange_every, dt, span, c->duration_s);
-        else
-            fprintf(stderr, "%s: %s: coupling.exchange_every = %d: %d steps of dt = %.4g s are "
-                    "%.4g s, longer than the run's duration %.4g s\n", cmd, o->case_path,
-                    c->cs.exchange_every, c->cs.exchange_every, dt, span, c->duration_s);
+    if (check_intervals(cmd, o, c)) {
         cmd_coupled_close(c);
         return 1;
     }
-    if (mdl_dem_run_check_intervals(c->m, S->run, dt)) {
-        fprintf(stderr, "%s: %s\n", cmd, mdl_ctx_errmsg(c->m));
-        cmd_coupled_close(c);
-        return 1;
-    }
-    const struct {
-        const char *key;
-        double every;
-        int line;
-    } unused[] = {{"restart_every_s", S->run->restart_every_s, S->run->restart_line},
-                  {"part_loads_every_s", S->run->part_loads_every_s, S->run->part_loads_line},
-                  {"log_every_s", S->run->log_every_s, S->run->log_line}};
-    for (size_t i = 0; i < sizeof unused / sizeof *unused; i++)
-        if (unused[i].every > 0)
-            fprintf(stderr, "%s: warning: %s:%d: output.%s is written by `elevsim dem` only; "
-                    "%s does not write it\n", cmd, S->run->case_file, unused[i].line,
-                    unused[i].key, cmd);
+    warn_unused(cmd, S);
     return 0;
 }
 
 void cmd_coupled_close(cmd_coupled *c)
 {
-    cpl_sim_free(&c->sim); /* and the drive it owns */
+    if (c->sim) cpl_sim_free(&c->sim); /* and the drive it owns */
+    else drive_ctx_free(&c->drv);     /* a drive the sim never took */
     c->drv = NULL;
     mdl_elevator_case_close(&c->ec);
     mdl_ctx_free(&c->m);

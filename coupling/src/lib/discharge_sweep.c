@@ -105,7 +105,7 @@ static int open_run(cpl_dsweep *sw, const cpl_dsweep_point *pt, dsw_run *u)
     cs.prescribed_speed_m_s = 0; /* the bucket rides on the belt of the drive */
     if (sp->exchange_every > 0) cs.exchange_every = sp->exchange_every;
     int rc = cpl_sim_create(u->d, u->drv, &cs, &u->sim);
-    if (!u->sim) drive_ctx_free(&u->drv);
+    if (!u->sim) u->drv = NULL; /* freed by cpl_sim_create, as on every failure of it */
     if (!rc) rc = cpl_sim_init(u->sim);
     if (rc) return dsw_fail(sw, CPL_E_INPUT, "%s", cpl_sim_errmsg(u->sim));
     return CPL_OK;

@@ -156,8 +156,7 @@ static int open_gen(gen *g, const cpl_synth_coupled_spec *c, mdl_synth_spec *s, 
     if ((rc = make_drive(g, c, s, *T, &drv))) return rc;
     cpl_settings cs = cpl_case_settings(g->S);
     cs.prescribed_speed_m_s = 0; /* a recording is of the coupled machine */
-    rc = cpl_sim_create(mdl_elevator_case_get_dem(g->ec), drv, &cs, &g->sim);
-    if (!g->sim) drive_ctx_free(&drv);
+    rc = cpl_sim_create(mdl_elevator_case_get_dem(g->ec), drv, &cs, &g->sim); /* owns drv */
     if (!rc) rc = cpl_sim_init(g->sim);
     if (rc) return gfail(g, CPL_E_INPUT, "%s: %s", c->case_path, cpl_sim_errmsg(g->sim));
     return CPL_OK;
