@@ -61,6 +61,10 @@ const mdl_table81 *cpl_dsweep_table(const cpl_dsweep *sw);
 
 /* Gravity of a preset name (earth, mars, moon) in m/s^2, NaN for another name. */
 double cpl_dsweep_gravity(const char *preset);
+/* The belt speed at which the pole distance l_p = g / omega^2 (eq 4.3) reaches the radius
+ * r_edge_m of a bucket edge: omega = sqrt(g / r_edge), v = omega r_drum (the boundaries of the
+ * pole method as belt speeds). */
+double cpl_dsweep_pole_speed(double g_m_s2, double r_edge_m, double r_drum_m);
 
 /* Run the point of Table 8.1 row `row` under gravity preset `gravity` into *pt and write its
  * files. CPL_OK; a positive count of per-point files that could not be written (the message

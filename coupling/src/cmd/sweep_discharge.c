@@ -186,8 +186,9 @@ static void plots(const char *out, const mdl_table81 *tab, const cpl_dsweep_poin
             n++;
         }
         if (!n) continue;
-        /* pole-method boundaries as belt speeds: omega = sqrt(g / r_edge), v = omega r_drum */
-        const double vb[4] = {rd * sqrt(g / rout), rd * sqrt(g / rin),
+        /* the pole method's and the book's regime boundaries as belt speeds */
+        const double vb[4] = {cpl_dsweep_pole_speed(g, rout, rd),
+                              cpl_dsweep_pole_speed(g, rin, rd),
                               mdl_table81_regime_end(tab, MDL_REGIME_GRAVITY),
                               mdl_table81_regime_end(tab, MDL_REGIME_MIXED)};
         const char *vl[4] = {"pole: l_p = r_outer", "pole: l_p = r_inner", "book: gravity|mixed",

@@ -81,6 +81,11 @@ double cpl_dsweep_gravity(const char *name)
            ? DEM_GRAVITY_MARS_M_S2 : !strcmp(name, "moon") ? DEM_GRAVITY_MOON_M_S2 : NAN;
 }
 
+double cpl_dsweep_pole_speed(double g, double r_edge, double r_drum)
+{
+    return r_drum * sqrt(g / r_edge);
+}
+
 /* The case, its drive train under the point's gravity (the belt, buckets and take-up feel it
  * too) and the coupled sim with the bucket riding on the drive's belt. */
 static int open_run(cpl_dsweep *sw, const cpl_dsweep_point *pt, dsw_run *u)
