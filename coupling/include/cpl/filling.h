@@ -67,6 +67,11 @@ typedef struct {
 /* Defaults as documented on the fields. */
 cpl_filling_settings cpl_filling_settings_default(void);
 
+/* The direct-flow filling drag of eq 4.11 [N]: F_s = m_b (v_1 + v) v / t_k, with m_b the
+ * content per bucket [kg] (V_k k_phi rho_v), v_1 the material's entry speed into the bucket
+ * and v the belt speed [m/s], t_k the bucket pitch [m]. */
+double cpl_filling_eq411_N(double m_b_kg, double v1_m_s, double v_m_s, double pitch_m);
+
 /* One bucket's pass through the filling zone. */
 typedef struct {
     int bucket;

@@ -54,6 +54,11 @@ cpl_filling_settings cpl_filling_settings_default(void)
     return s;
 }
 
+double cpl_filling_eq411_N(double m_b_kg, double v1_m_s, double v_m_s, double pitch_m)
+{
+    return m_b_kg * (v1_m_s + v_m_s) * v_m_s / pitch_m;
+}
+
 const char *cpl_filling_errmsg(const cpl_filling *f) { return f ? f->msg : ""; }
 
 void cpl_filling_free(cpl_filling **pf)
@@ -434,8 +439,8 @@ int cpl_filling_get_results(const cpl_filling *f, cpl_filling_results *o)
         dem_ctx_get_gravity(f->dem, g);
         const double gm = sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
         const double v1 = sqrt(2 * gm * f->s.fall_height_m), v = o->belt_speed_m_s;
-        o->F_s_eq411_N = f->Vk * o->k_phi_mean * f->s.bulk_density_kg_m3 * (v1 + v) * v /
-                         o->pitch_m;
+        o->F_s_eq411_N = cpl_filling_eq411_N(f->Vk * o->k_phi_mean * f->s.bulk_density_kg_m3,
+                                              v1, v, o->pitch_m);
     }
     return CPL_OK;
 }

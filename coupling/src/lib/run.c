@@ -1,0 +1,277 @@
+/* A coupled run (cpl/run.h): stepping the sim one record interval at a time, the series row of
+ * each interval, and the observations the summary reduces: the buckets' content where they
+ * cross the reference height (filling factor), the filling resistance of the buckets below it,
+ * the particles' entry speed into the buckets, the spill back into the boot and the boot bed
+ * at the start. */
+#include <cpl/run.h>
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include <dem/diag.h>
+#include <dem/part.h>
+
+#include "run_impl.h"
+
+static int rfail(cpl_run *run, int code, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+static int rfail(cpl_run *run, int code, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(run->msg, sizeof run->msg, fmt, ap);
+    va_end(ap);
+    return code;
+}
+
+double cpl_run_wall_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+cpl_run_settings cpl_run_settings_default(void)
+{
+    cpl_run_settings s = {.duration_s = 0, .record_every_s = 1e-3, .snapshot_every_s = 0,
+                          .prefix = "run", .settle_s = 0, .exchange_every = 1,
+                          .prescribed_m_s = 0};
+    return s;
+}
+
+const char *cpl_run_errmsg(const cpl_run *run) { return run ? run->msg : ""; }
+
+void cpl_run_free(cpl_run **prun)
+{
+    if (!prun || !*prun) return;
+    cpl_run *run = *prun;
+    dem_io_snap_close(&run->snap);
+    cpl_geom_close(&run->geo);
+    free(run->flag), free(run->pass), free(run->z_prev), free(run->J_prev), free(run->ser);
+    free(run);
+    *prun = NULL;
+}
+
+static int cmp_dbl(const void *a, const void *b)
+{
+    const double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+/* The boot bed at the start of the run: the height of its surface (95th percentile of the
+ * centres below the boot drum axis within |x| < half, the casing's flat floor between the
+ * slopes) and how deep the buckets' sweep (radius r_sweep about the boot axis, its lowest point
+ * at -r_sweep) reaches into it; the mass inside the swept annulus (r_belt .. r_sweep below the
+ * axis), what the buckets can scoop in one turn at most. */
+static void bed_stats(cpl_run *run, const dem_particle_view *v, double half)
+{
+    const double r_belt = run->r, r_sweep = run->r_sweep;
+    double *z = malloc((v->n + 1) * sizeof *z);
+    size_t n = 0;
+    run->bed_swept = run->bed_kg = 0;
+    for (size_t i = 0; i < v->n; i++) {
+        if (v->z[i] >= 0) continue;
+        run->bed_kg += v->m[i];
+        const double d = hypot(v->x[i], v->z[i]);
+        if (d > r_belt && d < r_sweep) run->bed_swept += v->m[i];
+        if (z && fabs(v->x[i]) < half) z[n++] = v->z[i];
+    }
+    run->bed_top = NAN;
+    if (n) {
+        qsort(z, n, sizeof *z, cmp_dbl);
+        run->bed_top = z[(size_t)(0.95 * (n - 1))];
+    }
+    run->bed_depth = run->bed_top + r_sweep;
+    free(z);
+}
+
+static int open_snapshots(cpl_run *run)
+{
+    if (!(run->s.snapshot_every_s > 0)) return CPL_OK;
+    if (dem_io_snap_open(run->d, run->prefix, &run->snap) ||
+        cpl_geom_open(run->sim, run->prefix, 160, &run->geo))
+        return rfail(run, CPL_E_IO, "output %s: %s", run->prefix, dem_ctx_errmsg(run->d));
+    return CPL_OK;
+}
+
+static int run_init(cpl_run *run)
+{
+    if (open_snapshots(run)) return CPL_E_IO;
+    run->r_sweep = hypot(run->r + run->S->cavity_reach_m, run->S->cavity_height_m);
+    dem_particle_view pv;
+    dem_particle_get_view(run->d, &pv);
+    bed_stats(run, &pv, run->S->boot_half_m);
+    run->z_prev = calloc((size_t)run->nb, sizeof *run->z_prev);
+    run->J_prev = calloc(6 * (size_t)run->nb, sizeof *run->J_prev);
+    if (!run->z_prev || !run->J_prev) return rfail(run, CPL_E_NOMEM, "out of memory");
+    for (int k = 0; k < run->nb; k++) {
+        double pos[3];
+        drive_get_bucket_pose(run->drv, k, pos, NULL, NULL, NULL);
+        run->z_prev[k] = pos[2];
+    }
+    dem_energy de0;
+    dem_ctx_get_energy(run->d, &de0);
+    run->elastic0_J = de0.elastic_J;
+    /* the diagnostics run on the DEM's clock, which a restart or settling starts late */
+    run->t_off = dem_ctx_get_time(run->d) - cpl_sim_get_time(run->sim);
+    run->t = cpl_sim_get_time(run->sim);
+    run->wall0 = cpl_run_wall_s();
+    run->step0 = dem_ctx_get_step(run->d);
+    return CPL_OK;
+}
+
+int cpl_run_create(cpl_sim *sim, const mdl_elevator_settings *S, const cpl_run_settings *s,
+                   cpl_run **out, char *msg, size_t msg_size)
+{
+    *out = NULL;
+    cpl_run *run = calloc(1, sizeof *run);
+    if (!run) {
+        if (msg && msg_size) snprintf(msg, msg_size, "out of memory");
+        return CPL_E_NOMEM;
+    }
+    run->s = *s;
+    snprintf(run->prefix, sizeof run->prefix, "%s", s->prefix ? s->prefix : "run");
+    run->s.prefix = run->prefix;
+    run->sim = sim, run->S = S;
+    run->d = cpl_sim_get_dem(sim), run->drv = cpl_sim_get_drive(sim);
+    const drive_params *P = drive_get_params(run->drv);
+    run->nb = drive_get_n_buckets(run->drv);
+    run->H = P->head_height_m, run->r = P->drum_radius_m, run->dt = dem_ctx_get_dt(run->d);
+    const int rc = run_init(run);
+    if (rc) {
+        if (msg && msg_size) snprintf(msg, msg_size, "%s", run->msg);
+        cpl_run_free(&run);
+        return rc;
+    }
+    *out = run;
+    return CPL_OK;
+}
+
+int cpl_run_advance_sim(cpl_sim *sim, double t1_s, double fallback_s)
+{
+    const double t = cpl_sim_get_time(sim);
+    int rc = cpl_sim_advance_to(sim, t1_s);
+    if (!rc && cpl_sim_get_time(sim) <= t) /* the interval does not fit: one more exchange */
+        rc = cpl_sim_advance_to(sim, t + fallback_s);
+    return rc;
+}
+
+/* The first time k every (k integer) after t + eps. Computed, not stepped: `next += every`
+ * stops moving when every is below next's resolution. */
+static double next_due(double every, double t, double eps)
+{
+    const double k = floor((t + eps) / every) + 1;
+    double next = k * every;
+    if (!(next > t + eps)) next = (k + 1) * every; /* k rounded down */
+    if (!(next > t + eps)) next = t + eps + every; /* every below t's resolution */
+    return next;
+}
+
+/* Particles and machine together, from the first particle on: ParaView's readers fail on a
+ * grid without points, and the two series keep the same times. */
+static int snapshot(cpl_run *run)
+{
+    const int any = dem_particle_count(run->d) > 0;
+    if ((any && (dem_io_snap_write(run->snap) || cpl_geom_write(run->geo))) ||
+        ((run->S->wear_buckets || run->S->wear_casing) && dem_io_wear_write(run->d, run->prefix)))
+        return rfail(run, CPL_E_IO, "snapshot: %s %s", dem_ctx_errmsg(run->d),
+                     cpl_geom_errmsg(run->geo));
+    return CPL_OK;
+}
+
+int cpl_run_step(cpl_run *run)
+{
+    const double dt = run->dt, t = run->t;
+    if (!(t < run->s.duration_s - 0.5 * dt)) return CPL_RUN_DONE;
+    if (run->snap && t >= run->next_snap - 0.5 * dt) {
+        if (snapshot(run)) return CPL_E_IO;
+        run->next_snap = next_due(run->s.snapshot_every_s, t, 0.5 * dt);
+    }
+    const double t1 = fmin(run->s.duration_s, t + run->s.record_every_s);
+    const int rc = cpl_run_advance_sim(run->sim, t1, run->s.exchange_every * dt);
+    if (rc) return rfail(run, rc, "t = %.6f s: %s", t, cpl_sim_errmsg(run->sim));
+    run->t = cpl_sim_get_time(run->sim);
+    return cpl_run_record(run, t);
+}
+
+void cpl_run_get_progress(const cpl_run *run, cpl_run_progress *p)
+{
+    const double wall = cpl_run_wall_s() - run->wall0;
+    p->t_s = run->t, p->duration_s = run->s.duration_s, p->wall_s = wall;
+    p->steps_per_s = (double)(dem_ctx_get_step(run->d) - run->step0) / fmax(wall, 1e-9);
+    p->eta_s = wall / fmax(run->t, 1e-12) * (run->s.duration_s - run->t);
+    p->t_off_s = run->t_off;
+    p->last = run->n ? run->ser[run->n - 1] : NULL;
+}
+
+int cpl_run_next_loss(cpl_run *run, char *buf, size_t n)
+{
+    const dem_diag_loss *L;
+    size_t nl;
+    dem_diag_get_losses(run->d, &L, &nl);
+    if (run->losses_told >= nl) return 0;
+    const dem_diag_loss *l = L + run->losses_told++;
+    char b[64];
+    snprintf(buf, n, "particle %lld left the domain at t = %.5f s from (%.4f, %.4f, %.4f) m at "
+             "(%.3f, %.3f, %.3f) m/s; last touched %s at t = %.5f s", (long long)l->id,
+             l->t_s - run->t_off, l->pos_m[0], l->pos_m[1], l->pos_m[2], l->vel_m_s[0],
+             l->vel_m_s[1], l->vel_m_s[2], cpl_run_part_label(run, l->last_part, b, sizeof b),
+             l->last_part_t_s - run->t_off);
+    return 1;
+}
+
+/* the belt's leg parts, the buckets and their backing boxes (after the casing and the drums) */
+static const char *sim_part_label(const cpl_run *run, int part, char *buf, size_t n)
+{
+    int lf = -1, ln = 0;
+    cpl_sim_get_leg_parts(run->sim, &lf, &ln);
+    if (lf >= 0 && part >= lf && part < lf + 2 * ln) {
+        const int j = part - lf, leg = j / ln, g = j % ln;
+        snprintf(buf, n, "%s-leg belt %d of %d", leg ? "down" : "up", g + 1, ln);
+        return buf;
+    }
+    for (int k = 0; k < run->nb; k++) {
+        int p = -1;
+        if (!cpl_sim_get_bucket_part(run->sim, k, &p) && p == part) {
+            snprintf(buf, n, "bucket %d", k);
+            return buf;
+        }
+        if (!cpl_sim_get_bucket_backing_part(run->sim, k, &p) && p == part) {
+            snprintf(buf, n, "belt under bucket %d", k);
+            return buf;
+        }
+    }
+    snprintf(buf, n, "part %d", part);
+    return buf;
+}
+
+const char *cpl_run_part_label(const cpl_run *run, int part, char *buf, size_t n)
+{
+    const mdl_elevator_settings *S = run->S;
+    if (part < 0) return "none";
+    if (S->casing_first_part >= 0 && part >= S->casing_first_part &&
+        part < S->casing_first_part + MDL_CASING_N)
+        return mdl_casing_part_name(part - S->casing_first_part);
+    if (S->drum_first_part >= 0 && part == S->drum_first_part + MDL_DRUM_BOOT) return "boot drum";
+    if (S->drum_first_part >= 0 && part == S->drum_first_part + MDL_DRUM_HEAD) return "head drum";
+    return sim_part_label(run, part, buf, n);
+}
+
+int cpl_run_finish(cpl_run *run)
+{
+    if (run->snap && dem_particle_count(run->d) > 0 &&
+        (dem_io_snap_write(run->snap) || cpl_geom_write(run->geo)))
+        return rfail(run, CPL_E_IO, "snapshot: %s %s", dem_ctx_errmsg(run->d),
+                     cpl_geom_errmsg(run->geo));
+    if (run->n == 0)
+        return rfail(run, CPL_E_INPUT, "%s: nothing simulated (t = %.6g s, duration %.6g s)",
+                     run->S->name, run->t, run->s.duration_s);
+    run->wall = cpl_run_wall_s() - run->wall0;
+    cpl_run_reduce(run);
+    run->finished = 1;
+    return CPL_OK;
+}
