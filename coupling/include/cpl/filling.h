@@ -20,6 +20,7 @@
 #include <stddef.h>
 
 #include <cpl/sim.h>
+#include <mdl/elevator.h>
 
 #ifdef __cplusplus
 extern "C" {
@@ -66,6 +67,14 @@ typedef struct {
 
 /* Defaults as documented on the fields. */
 cpl_filling_settings cpl_filling_settings_default(void);
+
+/* The settings of case S's analyses on sim: the case's bucket mesh, and its discharge plane x
+ * and bulk density where *fs leaves them NaN; with circulate, the circulation's return box in
+ * the down shaft above the boot (x from the buckets' reach + 8 mm to the outer wall - 0.01 m,
+ * |y| < the bucket's half width + 0.02 m, z from 0.4 r to 2.4 r), the re-entering spheres as
+ * the run's first particle (filling_case.c). */
+void cpl_filling_settings_for_case(cpl_filling_settings *fs, cpl_sim *sim,
+                                   const mdl_elevator_settings *S, int circulate);
 
 /* The direct-flow filling drag of eq 4.11 [N]: F_s = m_b (v_1 + v) v / t_k, with m_b the
  * content per bucket [kg] (V_k k_phi rho_v), v_1 the material's entry speed into the bucket

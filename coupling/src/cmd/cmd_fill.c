@@ -6,11 +6,9 @@
  * the force of every bucket vs time (CSV, JSON, PNG). */
 #include <math.h>
 #include <stdio.h>
-#include <stdlib.h>
-#include <string.h>
-
 
 #include <cpl/filling.h>
+#include <cpl/run.h>
 #include <cpl/sim.h>
 #include <dem/dem.h>
 #include <drive/ctx.h>
@@ -93,95 +91,64 @@ static int fill_opt(void *user, int code, double v, const char *text, int argc, 
     return 0;
 }
 
-int cmd_fill(int argc, char **argv)
+/* The observer of the opened case c with the command line's settings, and the start line. */
+static int open_observer(const cmd_coupled *c, const char *case_path, const fill_own *own,
+                         int quiet, cpl_filling **f)
 {
-    cmd_coupled_opts o;
-    fill_own own = {.obs_every = 1e-3, .fs = cpl_filling_settings_default()};
-    const int prc = cmd_coupled_parse("elevsim fill", argc, argv, fill_opts,
-                                      (int)(sizeof fill_opts / sizeof *fill_opts), fill_opt, &own,
-                                      &o);
-    if (prc) {
-        usage(prc == 1 ? stdout : stderr);
-        return prc == 1 ? 0 : 2;
-    }
-    const char *case_path = o.case_path;
-    const double obs_every = own.obs_every;
-    const int quiet = o.quiet, plots = o.plots, circulate = own.circulate;
-    cpl_filling_settings fs = own.fs;
-    cmd_coupled c;
-    if (cmd_coupled_open("elevsim fill", &o, 0, 0, &c)) return 1;
-    int rc = 0;
-    if (cmd_case_bed("elevsim fill", case_path, c.sim, o.restart_in, o.settle_s, o.restart_out,
-                     quiet)) {
-        cmd_coupled_close(&c);
-        return 1;
-    }
-    fs.bucket_vert = c.S->bucket_vert, fs.bucket_nv = c.S->bucket_nv;
-    fs.bucket_tri = c.S->bucket_tri, fs.bucket_nt = c.S->bucket_nt;
-    if (isnan(fs.discharge_x_m)) fs.discharge_x_m = c.S->discharge_x_m;
-    if (isnan(fs.bulk_density_kg_m3)) fs.bulk_density_kg_m3 = c.S->bulk_density_kg_m3;
-    if (circulate) {
-        /* the down shaft between the down-leg buckets' reach (+ 8 mm) and the outer wall, as
-         * wide as a bucket + 20 mm each side, from 0.4 r to 2.4 r above the boot axis: the
-         * particles slide down the boot slope into the trough, as from a return chute */
-        dem_particle_view v;
-        dem_particle_get_view(c.d, &v);
-        const double r = c.P.drum_radius_m, hy = c.S->cavity_half_width_m + 0.02;
-        const double lo[3] = {r + c.S->cavity_reach_m + 0.008, -hy, 0.4 * r},
-                     hi[3] = {c.S->discharge_x_m - 0.01, hy, 2.4 * r};
-        for (int q = 0; q < 3; q++) fs.return_lo_m[q] = lo[q], fs.return_hi_m[q] = hi[q];
-        fs.return_radius_m = v.n ? v.r[0] : 0.003;
-        fs.return_material = v.n ? v.mat[0] : 0;
-        fs.return_seed = 1;
-    }
-    cpl_filling *f = NULL;
+    cpl_filling_settings fs = own->fs;
+    cpl_filling_settings_for_case(&fs, c->sim, c->S, own->circulate);
     char msg[1024];
-    if (cpl_filling_create(c.sim, &fs, &f, msg, sizeof msg)) {
+    if (cpl_filling_create(c->sim, &fs, f, msg, sizeof msg)) {
         fprintf(stderr, "elevsim fill: %s: %s\n", case_path, msg);
-        cmd_coupled_close(&c);
         return 1;
     }
-    const double dt = dem_ctx_get_dt(c.d);
     if (!quiet)
         fprintf(stderr, "elevsim fill %s: %zu particles, %d buckets, dt = %.3g s, %.3f s at %.1f "
-                "Hz, observing every %.3g s\n", c.S->name, dem_particle_count(c.d),
-                drive_get_n_buckets(c.drv), dt, c.duration_s, c.f_Hz, obs_every);
-    const double wall0 = cmd_wall_s();
-    double t = cpl_sim_get_time(c.sim);
-    while (!rc && t < c.duration_s - 0.5 * dt) {
-        const double t1 = fmin(c.duration_s, t + obs_every);
-        if (cpl_sim_advance_to(c.sim, t1) ||
-            (cpl_sim_get_time(c.sim) <= t &&
-             cpl_sim_advance_to(c.sim, t + c.cs.exchange_every * dt))) {
-            fprintf(stderr, "\nelevsim fill: t = %.6f s: %s\n", t, cpl_sim_errmsg(c.sim));
-            rc = 1;
-            break;
+                "Hz, observing every %.3g s\n", c->S->name, dem_particle_count(c->d),
+                drive_get_n_buckets(c->drv), dem_ctx_get_dt(c->d), c->duration_s, c->f_Hz,
+                own->obs_every);
+    return 0;
+}
+
+/* Advance to the duration, observing every obs_every s, with a progress line; *wall: the
+ * loop's wall time. A failed run prints and writes no summary. */
+static int fill_to_end(const cmd_coupled *c, cpl_filling *f, double obs_every, int quiet,
+                       double *wall)
+{
+    const double dt = dem_ctx_get_dt(c->d), wall0 = cmd_wall_s();
+    double t = cpl_sim_get_time(c->sim);
+    while (t < c->duration_s - 0.5 * dt) {
+        if (cpl_run_advance_sim(c->sim, fmin(c->duration_s, t + obs_every),
+                                c->cs.exchange_every * dt)) {
+            fprintf(stderr, "\nelevsim fill: t = %.6f s: %s\n", t, cpl_sim_errmsg(c->sim));
+            return 1;
         }
-        t = cpl_sim_get_time(c.sim);
-        if (cpl_filling_observe(f, c.sim)) {
+        t = cpl_sim_get_time(c->sim);
+        if (cpl_filling_observe(f, c->sim)) {
             fprintf(stderr, "\nelevsim fill: %s\n", cpl_filling_errmsg(f));
-            rc = 1;
-            break;
+            return 1;
         }
-        if (!quiet) {
-            cpl_filling_results r;
-            cpl_filling_get_results(f, &r);
-            const double wall = cmd_wall_s() - wall0;
-            cmd_progress(10.0, "t = %.4f s of %.3f s | %zu particles | %zu passes, k_phi %.3f | "
-                         "ETA %.0f s", t, c.duration_s, dem_particle_count(c.d), r.n_passes,
-                         r.k_phi_mean, wall / fmax(t, 1e-12) * (c.duration_s - t));
-        }
+        if (quiet) continue;
+        cpl_filling_results r;
+        cpl_filling_get_results(f, &r);
+        const double wall = cmd_wall_s() - wall0;
+        cmd_progress(10.0, "t = %.4f s of %.3f s | %zu particles | %zu passes, k_phi %.3f | "
+                     "ETA %.0f s", t, c->duration_s, dem_particle_count(c->d), r.n_passes,
+                     r.k_phi_mean, wall / fmax(t, 1e-12) * (c->duration_s - t));
     }
     if (!quiet) fprintf(stderr, "\n");
-    if (rc) { /* a failed run prints and writes no summary */
-        cpl_filling_free(&f);
-        cmd_coupled_close(&c);
-        return 1;
-    }
-    const double wall = cmd_wall_s() - wall0;
+    *wall = cmd_wall_s() - wall0;
+    return 0;
+}
+
+/* The observer's results on stdout. */
+static void print_results(const cmd_coupled *c, const cpl_filling *f, const fill_own *own,
+                          double wall)
+{
     cpl_filling_results r;
     cpl_filling_get_results(f, &r);
-    printf("== elevsim fill %s: %.4f s simulated in %.1f s wall\n", c.S->name, t, wall);
+    printf("== elevsim fill %s: %.4f s simulated in %.1f s wall\n", c->S->name,
+           cpl_sim_get_time(c->sim), wall);
     printf("   bucket V_k %.4g m^3 (%.4f L, brim %.4f m); bulk density %.0f kg/m3; pitch t_k "
            "%.4f m; bucket speed %.4f m/s\n", r.V_k_m3, 1e3 * r.V_k_m3, r.brim_m,
            r.bulk_density_kg_m3, r.pitch_m, r.belt_speed_m_s);
@@ -200,21 +167,52 @@ int cmd_fill(int argc, char **argv)
            r.left_domain_kg);
     printf("   work of filling %.4g J for %.4g kg: A_h (eq 4.15, z_k = passes) %.4g J/kg\n",
            r.work_total_J, r.content_total_kg, r.A_h_J_kg);
-    if (circulate)
+    if (own->circulate)
         printf("   circulation: %ld particles (%.4g kg) re-entered in the down shaft, %ld owed\n",
                r.returned, r.returned_kg, r.return_owed);
-    if (fs.fall_height_m > 0) printf("   eq 4.11 direct-flow drag (h1 = %.3f m): %.4g N\n",
-                                     fs.fall_height_m, r.F_s_eq411_N);
+    if (own->fs.fall_height_m > 0)
+        printf("   eq 4.11 direct-flow drag (h1 = %.3f m): %.4g N\n", own->fs.fall_height_m,
+               r.F_s_eq411_N);
     cpl_timing tm;
-    cpl_sim_get_timing(c.sim, &tm);
+    cpl_sim_get_timing(c->sim, &tm);
     printf("   CPU time: DEM %.1f s, drive %.1f s, exchange %.2f s (%ld DEM steps); wall %.1f s\n",
            tm.dem_cpu_s, tm.drive_cpu_s, tm.exchange_cpu_s, tm.n_dem_steps, wall);
-    if (cpl_filling_write(f, c.prefix) || (plots && cpl_filling_plot(f, c.prefix))) {
+}
+
+/* The observer's files and plots, and the list of them. */
+static int write_outputs(const cmd_coupled *c, cpl_filling *f, int plots)
+{
+    if (cpl_filling_write(f, c->prefix) || (plots && cpl_filling_plot(f, c->prefix))) {
         fprintf(stderr, "elevsim fill: %s\n", cpl_filling_errmsg(f));
-        rc = 1;
-    } else {
-        printf("   outputs: %s_fill_passes.csv, _fill_force.csv, _fill_summary.json%s\n", c.prefix,
-               plots ? ", _fill_force_bNN.png, _fill_kphi.png" : "");
+        return 1;
+    }
+    printf("   outputs: %s_fill_passes.csv, _fill_force.csv, _fill_summary.json%s\n", c->prefix,
+           plots ? ", _fill_force_bNN.png, _fill_kphi.png" : "");
+    return 0;
+}
+
+int cmd_fill(int argc, char **argv)
+{
+    cmd_coupled_opts o;
+    fill_own own = {.obs_every = 1e-3, .fs = cpl_filling_settings_default()};
+    const int prc = cmd_coupled_parse("elevsim fill", argc, argv, fill_opts,
+                                      (int)(sizeof fill_opts / sizeof *fill_opts), fill_opt, &own,
+                                      &o);
+    if (prc) {
+        usage(prc == 1 ? stdout : stderr);
+        return prc == 1 ? 0 : 2;
+    }
+    cmd_coupled c;
+    if (cmd_coupled_open("elevsim fill", &o, 0, 0, &c)) return 1;
+    cpl_filling *f = NULL;
+    double wall = 0;
+    int rc = cmd_case_bed("elevsim fill", o.case_path, c.sim, o.restart_in, o.settle_s,
+                          o.restart_out, o.quiet) ||
+             open_observer(&c, o.case_path, &own, o.quiet, &f) ||
+             fill_to_end(&c, f, own.obs_every, o.quiet, &wall);
+    if (!rc) {
+        print_results(&c, f, &own, wall);
+        rc = write_outputs(&c, f, o.plots);
     }
     cpl_filling_free(&f);
     cmd_coupled_close(&c);
