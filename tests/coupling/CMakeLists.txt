@@ -37,6 +37,9 @@ add_dependencies(t_cpl_wear_run_applies_machine_effects_and_writes_wear elevsim)
 elevsim_add_test(cpl.wear.scooping_front_edge_wears_most_ch12 wear_scooping.c
   LIBS elevsim_coupling LABELS long TIMEOUT 3600)
 add_dependencies(t_cpl_wear_scooping_front_edge_wears_most_ch12 elevsim)
+# the coupled run's channel tables, reducers and writers (cpl/run.h)
+elevsim_add_test(cpl.run.summary_channels_reduce_the_series_and_reach_every_writer run_summary.c
+  LIBS elevsim_coupling VALGRIND)
 elevsim_add_test(cpl.directflow.stream_drag_matches_eq_4_11_momentum stream_drag.c
   LIBS elevsim_coupling)
 # issue #4: a sphere squeezed between a driven sheet and a wall stays on its side (dem_part_set_sheet_side)

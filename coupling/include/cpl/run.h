@@ -126,6 +126,10 @@ typedef struct {
 } cpl_run_progress;
 void cpl_run_get_progress(const cpl_run *run, cpl_run_progress *p);
 
+/* The series so far: *n rows of CPL_RUN_SER_N values (row-major), borrowed until the next
+ * step or free. */
+void cpl_run_get_series(const cpl_run *run, size_t *n, const double **rows);
+
 /* "particle .. left the domain at .." for the next loss not yet told (1), or 0 when there is
  * none. */
 int cpl_run_next_loss(cpl_run *run, char *buf, size_t n);

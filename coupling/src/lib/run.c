@@ -208,6 +208,12 @@ void cpl_run_get_progress(const cpl_run *run, cpl_run_progress *p)
     p->last = run->n ? run->ser[run->n - 1] : NULL;
 }
 
+void cpl_run_get_series(const cpl_run *run, size_t *n, const double **rows)
+{
+    *n = run->n;
+    *rows = run->n ? run->ser[0] : NULL;
+}
+
 int cpl_run_next_loss(cpl_run *run, char *buf, size_t n)
 {
     const dem_diag_loss *L;
