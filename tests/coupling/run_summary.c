@@ -88,7 +88,7 @@ static void check_reductions(const cpl_run *run)
     EXPECT_CODE(cpl_run_get(run, "no_such_channel", &res), CPL_E_INPUT, "unknown key");
 }
 
-static void check_files(void)
+static void check_files(size_t rows)
 {
     size_t ns, nm;
     const cpl_run_channel *ser = cpl_run_series_channels(&ns), *sum = cpl_run_summary_channels(&nm);
@@ -99,6 +99,9 @@ static void check_files(void)
     char head[1024] = "";
     for (size_t j = 0; j < ns; j++) strcat(strcat(head, j ? "," : ""), ser[j].key);
     EXPECT_TRUE(!strncmp(csv, head, strlen(head)) && csv[strlen(head)] == '\n', "CSV header");
+    size_t lines = 0;
+    for (const char *c = csv; *c; c++) lines += *c == '\n';
+    EXPECT_TRUE(lines == rows + 1, "CSV: the header and a row per record");
     const char *at = js;
     int order = 0;
     for (size_t i = 0; i < nm; i++) {
@@ -149,7 +152,10 @@ int main(void)
     EXPECT_REL(m, m60, 1e-9, "the pass books the bucket's 60 spheres");
     check_reductions(run);
     EXPECT_CODE(cpl_run_write(run, 0), CPL_OK, "write");
-    check_files();
+    size_t rows;
+    const double *x;
+    cpl_run_get_series(run, &rows, &x);
+    check_files(rows);
     cpl_run_free(&run);
     cpl_sim_free(&sim);
     return check_summary();
