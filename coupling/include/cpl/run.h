@@ -110,8 +110,8 @@ const char *cpl_run_errmsg(const cpl_run *run);
  * CPL_RUN_DONE, or a failure of the sim or the snapshot writers (message in cpl_run_errmsg). */
 int cpl_run_step(cpl_run *run);
 
-/* Advance sim to t1_s; when that is less than one exchange ahead, so the clock did not move,
- * by one exchange of fallback_s instead. CPL_OK or the sim's status. */
+/* Advance sim to t1_s; when that is less than one exchange ahead, so that the clock did not
+ * move, to the time before + fallback_s (one exchange) instead. CPL_OK or the sim's status. */
 int cpl_run_advance_sim(cpl_sim *sim, double t1_s, double fallback_s);
 
 /* Where the run stands: for a progress line. */
