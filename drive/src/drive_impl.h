@@ -143,6 +143,8 @@ int drive_jac_linsys(double t, N_Vector y, N_Vector fy, SUNMatrix A, sunbooleant
                      sunbooleantype *jcur, double gamma, void *user, N_Vector t1, N_Vector t2,
                      N_Vector t3);
 void drive_jac_free(drive_ctx *ctx);
+/* Drop the last Jacobian: the next linear-system call evaluates it (after a state restore). */
+void drive_jac_forget(drive_ctx *ctx);
 /* Entries of the sparse Jacobian's pattern and its allocation (0, 0 without the workspace). */
 void drive_jac_size(const drive_ctx *ctx, long *nnz, long *cap);
 /* Give a serial N_Vector compiled kernels (nvec_fast.c); clones inherit them. */

@@ -73,6 +73,11 @@ void drive_jac_free(drive_ctx *ctx)
     ctx->jac = NULL;
 }
 
+void drive_jac_forget(drive_ctx *ctx)
+{
+    if (ctx->jac) ctx->jac->have_J = 0;
+}
+
 static int ring_dist(int a, int b, int N)
 {
     int d = abs(a - b);

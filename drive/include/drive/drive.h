@@ -9,5 +9,6 @@
 #include <drive/effect.h>
 #include <drive/record.h>
 #include <drive/load.h>
+#include <drive/state.h>
 
 #endif
