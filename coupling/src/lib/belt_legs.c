@@ -240,3 +240,8 @@ void cpl_legs_parts(const cpl_legs *L, int *first, int *per_leg)
     *first = L ? L->first : -1;
     *per_leg = L ? L->nseg : 0;
 }
+
+void cpl_legs_set_work(cpl_legs *L, double work_J)
+{
+    if (L) L->work = work_J;
+}

@@ -41,6 +41,8 @@ int cpl_legs_feed(cpl_legs *L, drive_ctx *drive, int m);
 /* Work of the leg parts on the particles since creation or the last reset [J]. */
 double cpl_legs_work(const cpl_legs *L);
 void cpl_legs_reset_work(cpl_legs *L);
+/* Set the work counter (a checkpoint's value). */
+void cpl_legs_set_work(cpl_legs *L, double work_J);
 /* First part index and parts per leg. */
 void cpl_legs_parts(const cpl_legs *L, int *first, int *per_leg);
 
