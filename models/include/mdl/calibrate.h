@@ -78,10 +78,14 @@ typedef struct {
     int used_for_fit;         /* 0: cross-check recording */
 } mdl_cal_channel;
 
-/* One fitted parameter with its 95 % confidence interval. */
+/* One fitted parameter with its 95 % confidence interval. std_err is the total standard
+ * uncertainty: the statistical one (noise, inflated for a non-white residual) and sys_err,
+ * the part carried in from the declared values that are neither fitted nor determined by the
+ * recordings (masses, drum inertias, leakage reactances: docs/calibrate.md, "intervals"). */
 typedef struct {
     char name[80];            /* "effect.key" or a declared flat name (gear_efficiency) */
     double value, ci_lo, ci_hi, std_err;
+    double sys_err;
 } mdl_cal_param;
 
 /* One candidate effect at a selection step. */

@@ -511,19 +511,13 @@ static int nls_df(const gsl_vector *z, void *data, gsl_matrix *J)
     return rc;
 }
 
-/* Covariance of the physical parameters at the optimum x: a Jacobian in x itself (the
- * transform's derivative vanishes at a bound, so the z Jacobian would give no interval there),
- * scaled by the residual variance chi2 / (N - p); also the Gauss-Newton step the data ask for
- * from x when no bound holds them (x + step: how far past a bound the data would go). */
-static int x_covariance(mdl_cal *cal, const cal_space *s, const double *x, size_t n, cal_fitres *fit)
+/* Forward-difference Jacobian in x of the whole residual at x (f0: the residual there). */
+static int x_jacobian(mdl_cal *cal, const cal_space *s, const double *x, const gsl_vector *f0,
+                      gsl_vector *f1, gsl_matrix *J)
 {
-    size_t p = (size_t)s->np;
-    gsl_matrix *J = gsl_matrix_alloc(n, p), *cov = gsl_matrix_alloc(p, p);
-    gsl_vector *f0 = gsl_vector_alloc(n), *f1 = gsl_vector_alloc(n), *g = gsl_vector_alloc(p);
-    int rc = 0;
-    if (!J || !cov || !f0 || !f1 || !g) rc = -1;
+    const size_t p = (size_t)s->np, n = f0->size;
     double xx[MDL_CAL_MAX_PAR];
-    if (!rc) rc = resid(cal, s, x, f0->data);
+    int rc = 0;
     for (size_t j = 0; !rc && j < p; j++) {
         memcpy(xx, x, sizeof(double) * p);
         double h = 1e-4 * s->sp[j].scale;
@@ -531,6 +525,76 @@ static int x_covariance(mdl_cal *cal, const cal_space *s, const double *x, size_
         rc = resid(cal, s, xx, f1->data);
         for (size_t i = 0; !rc && i < n; i++) gsl_matrix_set(J, i, j, (f1->data[i] - f0->data[i]) / h);
     }
+    return rc;
+}
+
+/* Declared values that are neither refitted nor determined by the recordings, with the
+ * standard uncertainty of a data sheet (relative, 1 sd): weighed masses 5 %, drum inertias
+ * computed from drawings 10 %, the leakage reactances that a locked-rotor test splits only by
+ * convention 10 %, the pitch radius 0.5 %. A structural difference of the rig in them biases
+ * the fit; the intervals carry it as "consider parameters" (Schmidt 1966; Tapley, Schutz and
+ * Born, Statistical Orbit Determination, 2004, sec. 6.2): the optimum's linearised shift when
+ * value c moves by its sd, dx_c = -(J^T J)^-1 J^T dr_c, and the variance sum_c dx_c^2 added
+ * to the statistical one. */
+static const struct {
+    size_t off;
+    double rel;
+} consider[] = {
+    {offsetof(drive_params, belt_mass_kg_m), 0.05},
+    {offsetof(drive_params, bucket_mass_kg), 0.05},
+    {offsetof(drive_params, head_inertia_kg_m2), 0.10},
+    {offsetof(drive_params, boot_inertia_kg_m2), 0.10},
+    {offsetof(drive_params, motor_Xls_ohm), 0.10},
+    {offsetof(drive_params, motor_Xlr_ohm), 0.10},
+    {offsetof(drive_params, drum_radius_m), 0.005},
+};
+
+/* Scale declared value c by (1 + f) in every recording's parameters. */
+static void consider_scale(mdl_cal *cal, int c, double f)
+{
+    for (int i = 0; i < cal->nrec; i++) *(double *)((char *)&cal->r[i].p + consider[c].off) *= 1 + f;
+}
+
+/* var[j] += sum_c dx_c[j]^2 at the optimum x (J, cov = (J^T J)^-1 and f0 from x_covariance). */
+static int consider_var(mdl_cal *cal, const cal_space *s, const double *x, const gsl_matrix *J,
+                        const gsl_matrix *cov, const gsl_vector *f0, gsl_vector *f1,
+                        gsl_vector *g, double *var)
+{
+    const size_t p = (size_t)s->np, n = f0->size;
+    for (size_t c = 0; c < sizeof consider / sizeof consider[0]; c++) {
+        double saved[MDL_CAL_MAX_REC];
+        for (int i = 0; i < cal->nrec && i < MDL_CAL_MAX_REC; i++)
+            saved[i] = *(double *)((char *)&cal->r[i].p + consider[c].off);
+        consider_scale(cal, (int)c, consider[c].rel);
+        int rc = resid(cal, s, x, f1->data);
+        for (int i = 0; i < cal->nrec && i < MDL_CAL_MAX_REC; i++)
+            *(double *)((char *)&cal->r[i].p + consider[c].off) = saved[i];
+        if (rc) continue; /* a replay that runs away at +1 sd: no linear estimate */
+        for (size_t i = 0; i < n; i++) f1->data[i] -= f0->data[i];
+        gsl_blas_dgemv(CblasTrans, 1.0, J, f1, 0.0, g); /* J^T dr */
+        for (size_t j = 0; j < p; j++) {
+            double dx = 0;
+            for (size_t k = 0; k < p; k++) dx -= gsl_matrix_get(cov, j, k) * gsl_vector_get(g, k);
+            var[j] += dx * dx;
+        }
+    }
+    return 0;
+}
+
+/* Covariance of the physical parameters at the optimum x: a Jacobian in x itself (the
+ * transform's derivative vanishes at a bound, so the z Jacobian would give no interval there),
+ * scaled by the residual variance chi2 / (N - p); also the Gauss-Newton step the data ask for
+ * from x when no bound holds them (x + step: how far past a bound the data would go). */
+static int x_covariance(mdl_cal *cal, const cal_space *s, const double *x, size_t n, cal_fitres *fit,
+                        double *sys_var)
+{
+    size_t p = (size_t)s->np;
+    gsl_matrix *J = gsl_matrix_alloc(n, p), *cov = gsl_matrix_alloc(p, p);
+    gsl_vector *f0 = gsl_vector_alloc(n), *f1 = gsl_vector_alloc(n), *g = gsl_vector_alloc(p);
+    int rc = 0;
+    if (!J || !cov || !f0 || !f1 || !g) rc = -1;
+    if (!rc) rc = resid(cal, s, x, f0->data);
+    if (!rc) rc = x_jacobian(cal, s, x, f0, f1, J);
     if (!rc) {
         gsl_multifit_nlinear_covar(J, 1e-12, cov);
         double s2 = fit->chi2 / (double)(fit->N > p ? fit->N - p : 1);
@@ -555,6 +619,10 @@ static int x_covariance(mdl_cal *cal, const cal_space *s, const double *x, size_
             double st = 0;
             for (size_t k = 0; k < p; k++) st -= gsl_matrix_get(cov, j, k) * gsl_vector_get(g, k);
             fit->free_step[j] = st;
+        }
+        if (sys_var) {
+            for (size_t j = 0; j < p; j++) sys_var[j] = 0;
+            rc = consider_var(cal, s, x, J, cov, f0, f1, g, sys_var);
         }
     }
     if (J) gsl_matrix_free(J);
@@ -655,7 +723,7 @@ int cal_fit(mdl_cal *cal, const cal_space *s, const double *x0, cal_fitres *fit)
     fit->bic = (double)N * log(chi2 / (double)N) + (double)p * log((double)N);
     fit->chi2_data = chi2_data(cal, s, fit->x);
     if (!isfinite(chi2) || chi2 >= 1e15) fit->converged = 0;
-    if (fit->converged && x_covariance(cal, s, fit->x, n, fit)) fit->converged = 0;
+    if (fit->converged && x_covariance(cal, s, fit->x, n, fit, NULL)) fit->converged = 0;
     if (cal->o.verbose > 1)
         fprintf(stderr, "  fit: %d parameters, %s after %d iterations (%s), chi2 %g\n", s->np,
                 fit->converged ? "converged" : "NOT converged", fit->niter, gsl_strerror(rc), chi2);
@@ -1163,11 +1231,19 @@ int mdl_cal_run(mdl_cal *cal)
     R->bic_final = curfit.bic;
     R->dbic = R->bic_declared - R->bic_final;
     R->n_par = cur.np;
+    /* the final intervals carry the declared values the fit cannot see (consider_var) */
+    double sys_var[MDL_CAL_MAX_PAR] = {0};
+    if (curfit.converged) {
+        cal_fitres tmp = curfit;
+        if (x_covariance(cal, &cur, curfit.x, n_resid(cal, &cur), &tmp, sys_var))
+            for (int j = 0; j < cur.np; j++) sys_var[j] = 0;
+    }
     for (int j = 0; j < cur.np; j++) {
         mdl_cal_param *p = &R->par[j];
         snprintf(p->name, sizeof p->name, "%s", cur.sp[j].name);
         p->value = curfit.x[j];
-        p->std_err = curfit.se[j];
+        p->sys_err = sqrt(sys_var[j]);
+        p->std_err = sqrt(curfit.se[j] * curfit.se[j] + sys_var[j]);
         p->ci_lo = p->value - 1.96 * p->std_err;
         p->ci_hi = p->value + 1.96 * p->std_err;
         for (int k = 0; k < cur.np; k++) R->corr[j][k] = curfit.corr[j][k];

@@ -149,6 +149,8 @@ int mdl_cal_write_json(const mdl_cal *cal, const char *path)
         jnum(f, R->par[j].value);
         fprintf(f, ", \"std_err\": ");
         jnum(f, R->par[j].std_err);
+        fprintf(f, ", \"systematic_err\": ");
+        jnum(f, R->par[j].sys_err);
         fprintf(f, ", \"ci95\": [");
         jnum(f, R->par[j].ci_lo);
         fprintf(f, ", ");
