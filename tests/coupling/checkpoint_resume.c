@@ -12,6 +12,7 @@
 #include "cpl_fixture.h"
 
 #include <cpl/checkpoint.h>
+#include <dem/diag.h>
 #include <drive/state.h>
 
 #include <stdio.h>
@@ -78,6 +79,13 @@ int main(void)
     EXPECT_TRUE(a.nd == b.nd && !memcmp(a.drive, b.drive, a.nd * sizeof *a.drive),
                 "drive state bit-identical");
     EXPECT_TRUE(!memcmp(&a.e, &b.e, sizeof a.e), "energy audit bit-identical");
+    dem_diag_contacts ca, cb;
+    dem_diag_get_contacts(cpl_sim_get_dem(A), &ca);
+    dem_diag_get_contacts(cpl_sim_get_dem(B), &cb);
+    printf("deepest sphere-part overlap %.6g R / %.6g R at t = %.6g / %.6g s\n", ca.part_overlap_R,
+           cb.part_overlap_R, ca.part_t_s, cb.part_t_s);
+    EXPECT_TRUE(ca.part_overlap_R > 0 && !memcmp(&ca, &cb, sizeof ca),
+                "the diagnostics' record (deepest contacts) carried over");
     printf("resumed audit: in %.6g J, bucket work %.6g J, residual %.4g J (%.3g)\n",
            b.e.electric_in_J, b.e.bucket_work_J, b.e.residual_J, b.e.relative);
     EXPECT_TRUE(b.e.bucket_work_J > 0.01, "the buckets did work on the particles");

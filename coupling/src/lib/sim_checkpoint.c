@@ -4,7 +4,8 @@
  *               n_exchanges, n_dem_steps, and the case's fingerprint (`fp`: bucket count,
  *               exchange interval, prescribed speed, buckets in the DEM, drum parts, belt legs)
  *   datasets    drive_state (drive/state.h), load and impulse (6 per bucket), s0 (per bucket,
- *               prescribed runs), user (the caller's bytes; absent when it gave none). */
+ *               prescribed runs), dem_diag (the DEM diagnostics' record, dem/diag.h), user
+ *               (the caller's bytes; absent when it gave none). */
 #include <cpl/checkpoint.h>
 
 #include "sim_impl.h"
@@ -16,6 +17,7 @@
 #include <string.h>
 
 #include <dem/dem.h>
+#include <dem/diag.h>
 #include <dem/io.h>
 #include <drive/state.h>
 
@@ -127,8 +129,12 @@ static int write_group(cpl_sim *sim, hid_t f, const void *user, size_t user_n)
     e = e || attr_w(g, "max_id", H5T_NATIVE_INT64, &cnt[0]) ||
         attr_w(g, "n_exchanges", H5T_NATIVE_INT64, &cnt[1]) ||
         attr_w(g, "n_dem_steps", H5T_NATIVE_INT64, &cnt[2]);
-    size_t nd = 0;
+    size_t nd = 0, ndg = 0;
     double *dsv = NULL;
+    void *dg = NULL;
+    if (!e) e = dem_diag_pack(sim->dem, &dg, &ndg) != DEM_OK;
+    e = e || ds_w(g, "dem_diag", H5T_NATIVE_UCHAR, ndg, dg);
+    free(dg);
     if (!e && sim->s.prescribed_speed_m_s <= 0) {
         e = drive_state_size(sim->drive, &nd) || !(dsv = malloc(nd * sizeof *dsv)) ||
             drive_state_get(sim->drive, dsv, nd);
@@ -277,10 +283,18 @@ int cpl_sim_checkpoint_read(cpl_sim *sim, const char *path, void **user, size_t 
     int rc = open_coupled(path, &f, &g, err, sizeof err);
     if (rc) return ck_fail(sim, rc, "%s", err);
     rc = read_group(sim, g, path, user, user_n);
+    void *dg = NULL;
+    size_t ndg = 0;
+    if (!rc && ds_r(g, "dem_diag", H5T_NATIVE_UCHAR, 1, &dg, &ndg))
+        rc = ck_fail(sim, CPL_E_INPUT, "%s: /coupled/dem_diag missing", path);
     H5Gclose(g);
     H5Fclose(f);
     if (!rc && dem_io_restart_read(sim->dem, path))
         rc = ck_fail(sim, CPL_E_INPUT, "%s", dem_ctx_errmsg(sim->dem));
+    /* the diagnostics' record after the particles (its table is sized by their ids) */
+    if (!rc && dem_diag_unpack(sim->dem, dg, ndg))
+        rc = ck_fail(sim, CPL_E_INPUT, "%s: %s", path, dem_ctx_errmsg(sim->dem));
+    free(dg);
     if (!rc && drive_get_time(sim->drive) != sim->t && sim->s.prescribed_speed_m_s <= 0)
         rc = ck_fail(sim, CPL_E_INPUT, "%s: drive time %.17g s, coupled time %.17g s", path,
                      drive_get_time(sim->drive), sim->t);

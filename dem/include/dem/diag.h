@@ -84,6 +84,14 @@ int dem_diag_get_contacts(const dem_ctx *ctx, dem_diag_contacts *out);
  * valid until the next call of a dem_diag_ function). */
 int dem_diag_get_losses(const dem_ctx *ctx, const dem_diag_loss **list, size_t *n);
 
+/* The record as bytes, for a checkpoint of a run that uses the diagnostics (cpl/checkpoint.h):
+ * the deepest contacts, the losses, the last-touch table. *buf is malloc'd (free it). A ctx
+ * without parts or with the diagnostics off packs an empty record. DEM_E_NOMEM. */
+int dem_diag_pack(const dem_ctx *ctx, void **buf, size_t *n);
+/* Replace the record by a packed one (after dem_diag_enable and dem_io_restart_read of the
+ * same run). DEM_E_INPUT: not a packed record of this build, or its sizes do not add up. */
+int dem_diag_unpack(dem_ctx *ctx, const void *buf, size_t n);
+
 #ifdef __cplusplus
 }
 #endif

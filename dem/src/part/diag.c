@@ -202,3 +202,68 @@ int dem_diag_get_losses(const dem_ctx *ctx, const dem_diag_loss **list, size_t *
     *n = ctx->parts ? ctx->parts->diag.nloss : 0;
     return DEM_OK;
 }
+
+/* Packed record: magic, lost_seen, the contacts struct, nloss losses, cap_last entries of the
+ * last-touch table (part, time). Native byte order: a checkpoint is read by the build that
+ * wrote it (the layout is checked, not converted). */
+enum { DIAG_MAGIC = 0x64696167 }; /* "diag" */
+
+typedef struct {
+    uint32_t magic, size_contacts, size_loss, pad;
+    int64_t lost_seen;
+    uint64_t nloss, cap_last;
+} diag_head;
+
+int dem_diag_pack(const dem_ctx *ctx, void **buf, size_t *n)
+{
+    const dem_diag_state *d = ctx->parts && ctx->parts->diag.on ? &ctx->parts->diag : NULL;
+    diag_head h = {DIAG_MAGIC, sizeof(dem_diag_contacts), sizeof(dem_diag_loss), 0,
+                   d ? d->lost_seen : 0, d ? d->nloss : 0, d ? d->cap_last : 0};
+    const size_t len = sizeof h + sizeof(dem_diag_contacts) + h.nloss * sizeof(dem_diag_loss) +
+                       h.cap_last * (sizeof(int32_t) + sizeof(double));
+    unsigned char *b = calloc(1, len);
+    if (!b) return DEM_FAIL((dem_ctx *)ctx, DEM_E_NOMEM, "diagnostics: pack");
+    unsigned char *p = b;
+    memcpy(p, &h, sizeof h), p += sizeof h;
+    if (d) {
+        memcpy(p, &d->c, sizeof d->c);
+        p += sizeof d->c;
+        if (h.nloss) memcpy(p, d->loss, h.nloss * sizeof *d->loss), p += h.nloss * sizeof *d->loss;
+        if (h.cap_last) {
+            memcpy(p, d->last_part, h.cap_last * sizeof(int32_t)), p += h.cap_last * sizeof(int32_t);
+            memcpy(p, d->last_t, h.cap_last * sizeof(double));
+        }
+    }
+    *buf = b, *n = len;
+    return DEM_OK;
+}
+
+int dem_diag_unpack(dem_ctx *ctx, const void *buf, size_t n)
+{
+    diag_head h;
+    if (n < sizeof h) return DEM_FAIL(ctx, DEM_E_INPUT, "diagnostics record: %zu bytes", n);
+    memcpy(&h, buf, sizeof h);
+    const size_t want = sizeof h + sizeof(dem_diag_contacts) + h.nloss * sizeof(dem_diag_loss) +
+                        h.cap_last * (sizeof(int32_t) + sizeof(double));
+    if (h.magic != DIAG_MAGIC || h.size_contacts != sizeof(dem_diag_contacts) ||
+        h.size_loss != sizeof(dem_diag_loss) || h.nloss > n || h.cap_last > n || want != n)
+        return DEM_FAIL(ctx, DEM_E_INPUT, "diagnostics record: not one of this build "
+                        "(%zu bytes, %llu losses, table of %llu)", n,
+                        (unsigned long long)h.nloss, (unsigned long long)h.cap_last);
+    if (!ctx->parts || !ctx->parts->diag.on) return DEM_OK; /* nothing to restore into */
+    dem_diag_state *d = &ctx->parts->diag;
+    const unsigned char *p = (const unsigned char *)buf + sizeof h;
+    memcpy(&d->c, p, sizeof d->c), p += sizeof d->c;
+    d->nloss = 0;
+    if (h.nloss && dem_parts_grow((void **)&d->loss, &d->cap_loss, h.nloss, sizeof *d->loss))
+        return DEM_FAIL(ctx, DEM_E_NOMEM, "diagnostics: loss list");
+    if (h.nloss) memcpy(d->loss, p, h.nloss * sizeof *d->loss), p += h.nloss * sizeof *d->loss;
+    d->nloss = h.nloss;
+    d->lost_seen = h.lost_seen;
+    if (size_last(ctx, d)) return DEM_FAIL(ctx, DEM_E_NOMEM, "diagnostics: last-touch table");
+    const size_t m = h.cap_last < d->cap_last ? h.cap_last : d->cap_last;
+    memcpy(d->last_part, p, m * sizeof(int32_t));
+    memcpy(d->last_t, p + h.cap_last * sizeof(int32_t), m * sizeof(double));
+    d->nw = 0;
+    return DEM_OK;
+}
