@@ -44,6 +44,8 @@
 
 #include "check.h"
 
+#include <mdl/table81.h>
+
 #define MAXP 17
 
 typedef struct {
@@ -203,8 +205,15 @@ int main(int argc, char **argv)
                "chute %.1f %%\n", r[i].v, r[i].start, r[i].p01, r[i].p10, r[i].eq48, r[i].tdis,
                100 * r[i].chute / r[i].mass);
     }
+    /* through the gravity and mixed speeds: below the book's mixed|centrifugal boundary */
+    mdl_ctx *mc = NULL;
+    mdl_table81 tab;
+    mdl_ctx_create(&mc);
+    EXPECT_CODE(mdl_table81_load(mc, NULL, &tab), MDL_OK, "Table 8.1 of the data directory");
+    mdl_ctx_free(&mc);
+    const double v_mc = mdl_table81_regime_end(&tab, MDL_REGIME_MIXED);
     for (int i = 1; i < n; i++)
-        if (r[i].v < 0.84 && r[i - 1].v < r[i].v) {
+        if (r[i].v < v_mc && r[i - 1].v < r[i].v) {
             char what[96];
             snprintf(what, sizeof what, "start angle (p01) rises from %.2f to %.2f m/s",
                      r[i - 1].v, r[i].v);
