@@ -149,6 +149,8 @@ int mdl_bucket_read_stl(mdl_ctx *ctx, const char *path, double scale, double **v
 /* A coupled case (format tag `elevsim: coupled-case-1`, docs/coupled-run.md). */
 typedef struct mdl_elevator_case mdl_elevator_case;
 
+enum { MDL_ELEVATOR_MAX_OVERRIDES = 32 };
+
 /* What a coupled run needs besides the solvers. Arrays are owned by the case. */
 typedef struct {
     const char *name;             /* case name (file name without directory) */
@@ -205,6 +207,13 @@ typedef struct {
     int wear_buckets, wear_casing; /* 1: those parts get dem_part_set_wear */
     double wear_k_w, wear_hardness_Pa;
     mdl_machine_effects machine_effects; /* the machine file's `effects:` (applied by the run) */
+    /* the machine as a recording's header names it: the case's name as it is, a file as its
+     * absolute path (as given, after the case's directory, when that cannot be resolved) */
+    char machine[4096];
+    /* the case's machine_overrides in their order (the first MDL_ELEVATOR_MAX_OVERRIDES) */
+    int n_machine_overrides;
+    char machine_override_key[MDL_ELEVATOR_MAX_OVERRIDES][64];
+    double machine_override_value[MDL_ELEVATOR_MAX_OVERRIDES];
 } mdl_elevator_settings;
 
 /* Read the coupled case at path: the DEM case it names (opened with mdl_dem_case_open), the
@@ -217,6 +226,15 @@ void mdl_elevator_case_close(mdl_elevator_case **c);
 dem_ctx *mdl_elevator_case_get_dem(const mdl_elevator_case *c);
 const drive_params *mdl_elevator_case_get_machine(const mdl_elevator_case *c);
 const mdl_elevator_settings *mdl_elevator_case_get_settings(const mdl_elevator_case *c);
+
+/* The drive train of case S on machine P (the case's machine, possibly changed by the caller):
+ * the converter held at f_Hz from t = 0, the belt started at v0_m_s (when > 0) and the machine
+ * file's `effects:` switched on. A parametric bucket is a rigid plate bolted to the belt: it
+ * tilts with the belt's chord over its height (drive_params.bucket_height_m) unless the machine
+ * gives its own. MDL_OK, or MDL_E_INPUT with the drive's message. */
+int mdl_elevator_drive_create(mdl_ctx *ctx, const mdl_elevator_settings *S,
+                              const drive_params *P, double f_Hz, double v0_m_s,
+                              drive_ctx **out);
 
 #ifdef __cplusplus
 }
