@@ -354,8 +354,8 @@ static int clump_contact_time_check(dem_ctx *ctx)
                 if (!pp->set) continue;
                 const double ms[2] = {T->m[k], 0.5 * T->m[k]}, rs[2] = {T->r[k], 0.5 * T->r[k]};
                 for (int q = 0; q < (b == T->material ? 2 : 1); q++) {
-                    const double tc = dem_hertz_contact_time(ms[q], rs[q], pp->E_star,
-                                                             ctx->v_impact_max);
+                    const double tc = dem_pair_law(pp)->contact_time(pp, ms[q], rs[q],
+                                                                     ctx->v_impact_max);
                     if (tc < 10.0 * ctx->dt)
                         return DEM_FAIL(ctx, DEM_E_UNSTABLE,
                                         "dt_s = %g gives %.1f steps per Hertz contact (t_c = %g "
@@ -426,11 +426,10 @@ double dem_elastic_energy(const dem_ctx *ctx)
             const size_t j = (size_t)nl->j[e];
             const double dx = s->x[j] - s->x[i], dy = s->y[j] - s->y[i], dz = s->z[j] - s->z[i];
             const double d = s->r[i] + s->r[j] - sqrt(dx * dx + dy * dy + dz * dz);
-            if (d <= 0) continue;
-            dem_hm_coef c;
-            dem_hm_coef_of(&ctx->pair[s->mat[i] * DEM_MAX_MATERIALS + s->mat[j]], &c);
-            U += dem_hm_elastic_energy(&c, s->r[i] * s->r[j] / (s->r[i] + s->r[j]), d,
-                                       nl->hist + e * DEM_HIST);
+            if (d <= -ctx->contact_reach) continue;
+            U += dem_contact_energy(&ctx->pair[s->mat[i] * DEM_MAX_MATERIALS + s->mat[j]],
+                                    s->r[i] * s->r[j] / (s->r[i] + s->r[j]), d,
+                                    nl->hist + e * DEM_HIST);
         }
     return U;
 }

@@ -23,7 +23,7 @@
 
 #define DEM_MAX_MATERIALS 32
 
-/* Rolling models: index into the rolling registry (contact/rolling_list.h). */
+/* Rolling models of the contact laws (selected by name in material.c). */
 enum { DEM_ROLL_NONE = 0, DEM_ROLL_CDT = 1, DEM_ROLL_EPSD = 2 };
 
 typedef struct {
@@ -40,6 +40,8 @@ typedef struct {
     double E_star, G_star;   /* 1/E* = sum (1-nu^2)/E ; 1/G* = sum 2(2-nu)(1+nu)/E  */
     double beta;             /* normal damping ratio, < 0 (0 for e = 1) */
     double mu_s, mu_r, eta_r;
+    const struct dem_contact_law *law;   /* contact/law.h, selected by name */
+    double law_par[DEM_LAW_MAX_PARAMS];  /* the law's own parameters */
 } dem_pair_rec;
 
 /* Particle store: owned particles [0, n). Capacity grows geometrically, only at insertion. */
@@ -113,6 +115,7 @@ struct dem_ctx {
     /* settings */
     double g[3];
     double dt, dt_user, dt_fraction, t_rayleigh, v_impact_max, skin, skin_user;
+    double contact_reach; /* largest reach of the contact laws beyond touching [m] (timestep.c) */
     double r_min_decl, r_max_decl;
     int n_threads;
     unsigned long seed;

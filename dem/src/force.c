@@ -6,8 +6,11 @@
  * mispredicted about every other time). Pass 2 evaluates the contact law on the compacted
  * pairs only: straight-line work that the CPU can overlap from one contact to the next.
  *
- * Material-pair constants (dem_hm_coef) are derived once per call for the nmat^2 pairs, so a
- * contact pays no square root of a material constant.
+ * Material-pair constants (dem_contact_coef) are derived once per call for the nmat^2 pairs, so
+ * a contact pays no square root of a material constant. Each pair has its contact law
+ * (contact/law.h); the Hertz–Mindlin law is evaluated inline here, in SSE2 lanes when every
+ * pair uses it without EPSD rolling, and any other law through its table. A law that acts
+ * beyond touching (a reach > 0, e.g. an adhesive neck) widens the overlap test of pass 1.
  *
  * Threads: thread t owns a static block [b_t, b_{t+1}) of i, chosen so that each block holds
  * an equal share of the work (listed pairs, contacts, part candidates: own_blocks), fixed
@@ -38,9 +41,11 @@ typedef struct {
 typedef struct {
     const dem_store *s;
     dem_nlist *nl;
-    const dem_hm_coef *coef; /* [nmat * nmat] */
-    int nmat, any_epsd;
-    const dem_hm_coef *cf_one; /* the material pair of every contact, or NULL (mixed) */
+    const dem_contact_coef *coef; /* [nmat * nmat] */
+    int nmat;
+    int lanes;      /* every pair is Hertz–Mindlin without EPSD: the SSE2 kernel applies */
+    double reach;   /* largest reach of the pairs' laws [m] (0: overlap only) */
+    const dem_contact_coef *cf_one; /* the material pair of every contact, or NULL (mixed) */
     double dt;
     size_t own_hi;  /* particles < own_hi are written into the store, the rest into spill */
     double *spill;  /* 6 per particle (fx fy fz tx ty tz), valid on [own_hi, spill_hi) */
@@ -101,9 +106,9 @@ static double eval_scalar(const block_ctx *b, const contact_chunk *restrict c, i
         g.lj = rj - 0.5 * g.delta;
         g.Ri = ri;
         g.Rj = rj;
-        const dem_hm_coef *cf = b->coef + mat[i] * b->nmat + mat[j];
+        const dem_contact_coef *cf = b->coef + mat[i] * b->nmat + mat[j];
         g.I_roll = 0.0;
-        if (b->any_epsd && cf->rolling == DEM_ROLL_EPSD) {
+        if (cf->hm.rolling == DEM_ROLL_EPSD) {
             const double *restrict m_ = s->m, *restrict inv_I = s->inv_I;
             double Ii = 1.0 / inv_I[i] + m_[i] * ri * ri, Ij = 1.0 / inv_I[j] + m_[j] * rj * rj;
             g.I_roll = Ii * Ij / (Ii + Ij);
@@ -121,7 +126,10 @@ static double eval_scalar(const block_ctx *b, const contact_chunk *restrict c, i
         g.wrel[2] = wi2 - wj2;
         dem_cforce o;
         touch[e] = 1;
-        dem_hm_eval_coef(cf, &g, hist + e * DEM_HIST, dt, &o);
+        if (cf->law == &dem_contact_law_hertz_mindlin && g.delta >= 0.0)
+            dem_hm_eval_coef(&cf->hm, &g, hist + e * DEM_HIST, dt, &o);
+        else
+            cf->law->eval(cf, &g, hist + e * DEM_HIST, dt, &o);
         diss += o.Pdiss * dt;
         add_ft(b, fx, fy, fz, tx, ty, tz, i, 1.0, o.F, o.Ti);
         add_ft(b, fx, fy, fz, tx, ty, tz, j, -1.0, o.F, o.Tj);
@@ -135,7 +143,7 @@ static double eval_scalar(const block_ctx *b, const contact_chunk *restrict c, i
  * dem_hm_eval_coef in the same order (IEEE packed arithmetic is bitwise the scalar one), and
  * the branches of the law become per-lane selections, so a contact gets the same bits whichever
  * path evaluates it. Energies and forces are then added lane 0 first, as the scalar loop does.
- * Used when no pair has EPSD rolling (cdt or none only). */
+ * Used when every pair has the Hertz–Mindlin law with cdt or no rolling (block_ctx.lanes). */
 #include <emmintrin.h>
 
 typedef __m128d v2;
@@ -168,7 +176,7 @@ eval_sse2_body(const block_ctx *b, const contact_chunk *restrict c, int m, const
     const v2 dt = _mm_set1_pd(b->dt), zero = _mm_setzero_pd(), one = _mm_set1_pd(1.0);
     const v2 half = _mm_set1_pd(0.5), two3 = _mm_set1_pd(2.0 / 3.0);
     const v2 sign = _mm_set1_pd(-0.0);
-    const dem_hm_coef *co = uni ? b->cf_one : b->coef;
+    const dem_hm_coef *co = uni ? &b->cf_one->hm : &b->coef->hm;
     const v2 kn1 = _mm_set1_pd(co->kn), cn1 = _mm_set1_pd(co->cn), kt1 = _mm_set1_pd(co->kt);
     const v2 ct1 = _mm_set1_pd(co->ct), mu_s1 = _mm_set1_pd(co->mu_s);
     const v2 mu_r1 = _mm_set1_pd(co->mu_r);
@@ -180,8 +188,8 @@ eval_sse2_body(const block_ctx *b, const contact_chunk *restrict c, int m, const
     for (; k + 1 < m; k += 2) {
         const size_t i0 = (size_t)c->i[k], j0 = (size_t)c->j[k], e0 = c->e[k];
         const size_t i1 = (size_t)c->i[k + 1], j1 = (size_t)c->j[k + 1], e1 = c->e[k + 1];
-        const dem_hm_coef *cf0 = uni ? co : b->coef + mat[i0] * b->nmat + mat[j0];
-        const dem_hm_coef *cf1 = uni ? co : b->coef + mat[i1] * b->nmat + mat[j1];
+        const dem_hm_coef *cf0 = uni ? co : &b->coef[mat[i0] * b->nmat + mat[j0]].hm;
+        const dem_hm_coef *cf1 = uni ? co : &b->coef[mat[i1] * b->nmat + mat[j1]].hm;
         /* geometry (eval_scalar) */
         const v2 ri = V2(r[i0], r[i1]), rj = V2(r[j0], r[j1]), rs = VADD(ri, rj);
         const v2 d = _mm_sqrt_pd(_mm_loadu_pd(c->d2 + k)), inv_d = VDIV(one, d);
@@ -339,7 +347,7 @@ static double eval_sse2(const block_ctx *b, const contact_chunk *restrict c, int
 static double eval_chunk(const block_ctx *b, const contact_chunk *restrict c, int m)
 {
 #if defined(__SSE2__) && !defined(DEM_NO_SIMD)
-    if (!b->any_epsd) return b->cf_one ? eval_sse2_one(b, c, m) : eval_sse2(b, c, m);
+    if (b->lanes) return b->cf_one ? eval_sse2_one(b, c, m) : eval_sse2(b, c, m);
 #endif
     return eval_scalar(b, c, 0, m);
 }
@@ -351,6 +359,7 @@ static double pair_block(const block_ctx *b, size_t i0, size_t i1, long *ncont)
     dem_nlist *nl = b->nl;
     const double *restrict x = s->x, *restrict y = s->y, *restrict z = s->z;
     const double *restrict r = s->r;
+    const double reach = b->reach;
     const size_t *restrict start = nl->start;
     const int32_t *restrict jl = nl->j;
     unsigned char *restrict touch = nl->touch;
@@ -363,7 +372,7 @@ static double pair_block(const block_ctx *b, size_t i0, size_t i1, long *ncont)
         for (size_t e = start[i]; e < start[i + 1]; e++) {
             const size_t j = (size_t)jl[e];
             const double dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
-            const double rs = ri + r[j];
+            const double rs = ri + r[j] + reach; /* reach = 0: exactly ri + rj */
             const double d2 = dx * dx + dy * dy + dz * dz;
             const int in = d2 < rs * rs;
             /* written always, kept only when in contact (m advances by `in`) */
@@ -398,7 +407,7 @@ static double pair_block(const block_ctx *b, size_t i0, size_t i1, long *ncont)
  * else NULL. A pass over the materials per call (an OR of differences, no branch): the pair
  * loop then broadcasts that pair's constants (eval_sse2_one). Kept out of the list state, so
  * that no path which changes particles (insertion, removal, a restart) can leave it stale. */
-static const dem_hm_coef *one_pair(const block_ctx *b, size_t i0, size_t i1)
+static const dem_contact_coef *one_pair(const block_ctx *b, size_t i0, size_t i1)
 {
     const int *restrict mat = b->s->mat;
     if (i1 <= i0) return NULL;
@@ -526,15 +535,16 @@ int dem_forces_pairs(dem_ctx *ctx)
         return DEM_OK;
     }
     const int nmat = ctx->nmat;
-    dem_hm_coef coef[DEM_MAX_MATERIALS * DEM_MAX_MATERIALS];
-    int any_epsd = 0;
+    dem_contact_coef coef[DEM_MAX_MATERIALS * DEM_MAX_MATERIALS];
+    int lanes = ctx->contact_reach == 0.0;
     for (int a = 0; a < nmat; a++)
         for (int q = 0; q < nmat; q++) {
-            dem_hm_coef_of(dem_pair_of(ctx, a, q), &coef[a * nmat + q]);
-            any_epsd |= coef[a * nmat + q].rolling == DEM_ROLL_EPSD;
+            dem_contact_coef *c = &coef[a * nmat + q];
+            dem_contact_coef_of(dem_pair_of(ctx, a, q), c);
+            lanes &= c->law == &dem_contact_law_hertz_mindlin && c->hm.rolling != DEM_ROLL_EPSD;
         }
-    block_ctx base = {.s = s, .nl = &ctx->nl, .coef = coef, .nmat = nmat,
-                      .any_epsd = any_epsd, .dt = ctx->dt, .own_hi = n, .spill = NULL,
+    block_ctx base = {.s = s, .nl = &ctx->nl, .coef = coef, .nmat = nmat, .lanes = lanes,
+                      .reach = ctx->contact_reach, .dt = ctx->dt, .own_hi = n, .spill = NULL,
                       .spill_hi = n, .cf_one = NULL};
     const int nt = ctx->n_threads > 256 ? 256 : ctx->n_threads;
     if (nt <= 1 || n < 256) {

@@ -8,6 +8,7 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_roots.h>
 
+#include "contact/law.h"
 #include "dem_impl.h"
 
 dem_pair dem_pair_default(void)
@@ -164,6 +165,30 @@ static int rolling_id(const char *name)
     return -1;
 }
 
+/* The pair's law by name with its parameters checked against their ranges. */
+static int pair_law(dem_ctx *ctx, const dem_pair *p, const char *an, const char *bn,
+                    const dem_contact_law **out)
+{
+    const dem_contact_law *l = dem_contact_law_by_name(p->law);
+    if (!l) {
+        char known[256] = "";
+        dem_law_info li;
+        for (int k = 0; !dem_contact_law_get(k, &li); k++)
+            snprintf(known + strlen(known), sizeof known - strlen(known), "%s%s", k ? ", " : "",
+                     li.name);
+        return DEM_FAIL(ctx, DEM_E_INPUT, "pair %s-%s: contact law '%s' unknown (known: %s)", an,
+                        bn, p->law, known);
+    }
+    for (int k = 0; k < l->n_params; k++) {
+        const dem_law_param *q = &l->params[k];
+        if (!(p->law_param[k] >= q->min && p->law_param[k] <= q->max))
+            return DEM_FAIL(ctx, DEM_E_INPUT, "pair %s-%s: %s %s = %g: must be in [%g, %g]", an,
+                            bn, l->name, q->key, p->law_param[k], q->min, q->max);
+    }
+    *out = l;
+    return DEM_OK;
+}
+
 int dem_pair_set(dem_ctx *ctx, int a, int b, const dem_pair *p)
 {
     if (a < 0 || b < 0 || a >= ctx->nmat || b >= ctx->nmat)
@@ -181,6 +206,9 @@ int dem_pair_set(dem_ctx *ctx, int a, int b, const dem_pair *p)
         return DEM_FAIL(ctx, DEM_E_INPUT,
                         "pair %s-%s: rolling model '%s' unknown (known: none, cdt, epsd)", an, bn,
                         p->rolling);
+    const dem_contact_law *law = NULL;
+    int lrc = pair_law(ctx, p, an, bn, &law);
+    if (lrc) return lrc;
     const char *dmode = p->damping ? p->damping : "exact";
     double beta;
     int rc = dem_damping_beta(dmode, p->restitution, &beta);
@@ -206,6 +234,12 @@ int dem_pair_set(dem_ctx *ctx, int a, int b, const dem_pair *p)
     r.mu_s = p->mu_s;
     r.mu_r = p->mu_r;
     r.eta_r = p->rolling_damping;
+    r.law = law;
+    r.in.law = NULL;
+    for (int k = 0; k < law->n_params; k++) r.law_par[k] = p->law_param[k];
+    char why[256] = "";
+    if (law->check && law->check(&r, why, sizeof why))
+        return DEM_FAIL(ctx, DEM_E_INPUT, "pair %s-%s: %s: %s", an, bn, law->name, why);
     *dem_pair_of(ctx, a, b) = r;
     *dem_pair_of(ctx, b, a) = r;
     return DEM_OK;

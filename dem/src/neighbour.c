@@ -218,7 +218,7 @@ int dem_nlist_build(dem_ctx *ctx, int resort)
     double rmin, rmax;
     dem_radius_range(ctx, &rmin, &rmax);
     if (!isfinite(rmax) || rmax <= 0) rmax = rmin = 1e-3;
-    const double cell = 2.0 * rmax + ctx->skin;
+    const double cell = 2.0 * rmax + ctx->skin + ctx->contact_reach;
     int rc = bin(ctx, cell);
     if (rc) goto fail;
     if (resort && s->n > 1) {
@@ -251,7 +251,7 @@ int dem_nlist_build(dem_ctx *ctx, int resort)
                         size_t j = nl->cell_idx[q];
                         if (j <= i) continue;
                         double ddx = s->x[j] - xi, ddy = s->y[j] - yi, ddz = s->z[j] - zi;
-                        double cut = ri + s->r[j] + ctx->skin;
+                        double cut = ri + s->r[j] + ctx->skin + ctx->contact_reach;
                         if (ddx * ddx + ddy * ddy + ddz * ddz >= cut * cut) continue;
                         if (ne >= nl->cap_entries && grow_entries(nl, ne + 1)) {
                             rc = DEM_E_NOMEM;

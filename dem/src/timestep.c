@@ -10,6 +10,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "contact/law.h"
 #include "dem_impl.h"
 #include "insert/insert_query.h"
 
@@ -35,6 +36,25 @@ int dem_particle_materials(const dem_ctx *ctx, unsigned char used[DEM_MAX_MATERI
     for (int a = 0; a < ctx->nmat; a++) any |= used[a];
     if (!any) memset(used, 1, DEM_MAX_MATERIALS);
     return any;
+}
+
+/* The largest reach beyond touching of the laws of the pairs particles can form, at the
+ * largest radius (R* <= r_max; every reach here grows with R*). The pair loop and the
+ * neighbour list widen their cut-off by it. */
+static double contact_reach(const dem_ctx *ctx, const unsigned char *used, double rmax)
+{
+    double reach = 0.0;
+    for (int a = 0; a < ctx->nmat; a++)
+        for (int b = 0; b < ctx->nmat; b++) {
+            const dem_pair_rec *pp = &ctx->pair[a * DEM_MAX_MATERIALS + b];
+            const dem_contact_law *l = dem_pair_law(pp);
+            if (!used[a] || !used[b] || !pp->set || !l->reach) continue;
+            dem_contact_coef c;
+            l->coef(pp, &c);
+            const double q = l->reach(&c, rmax);
+            if (q > reach) reach = q;
+        }
+    return reach;
 }
 
 int dem_timestep_check(dem_ctx *ctx)
@@ -75,8 +95,8 @@ int dem_timestep_check(dem_ctx *ctx)
             double ma = ctx->mat[a].rho * vol, mb = ctx->mat[b].rho * vol;
             double mstar[2] = {ma, ma * mb / (ma + mb)}, rstar[2] = {rmin, 0.5 * rmin};
             for (int k = 0; k < (used[b] ? 2 : 1); k++) {
-                double tc = dem_hertz_contact_time(mstar[k], rstar[k], pp->E_star,
-                                                   ctx->v_impact_max);
+                double tc = dem_pair_law(pp)->contact_time(pp, mstar[k], rstar[k],
+                                                           ctx->v_impact_max);
                 if (tc < 10.0 * dt)
                     return DEM_FAIL(ctx, DEM_E_UNSTABLE,
                                     "dt_s = %g gives %.1f steps per Hertz contact (t_c = %g s, "
@@ -89,5 +109,6 @@ int dem_timestep_check(dem_ctx *ctx)
     }
     ctx->dt = dt;
     ctx->skin = ctx->skin_user > 0 ? ctx->skin_user : 0.4 * rmin;
+    ctx->contact_reach = contact_reach(ctx, used, rmax);
     return DEM_OK;
 }

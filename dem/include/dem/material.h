@@ -19,6 +19,30 @@ typedef struct {
     double nu;             /* Poisson ratio, dimensionless, in (-1, 0.5) */
 } dem_material;
 
+/* Contact laws are types registered by name (dem/src/contact/law_list.h). A law may take up to
+ * DEM_LAW_MAX_PARAMS parameters of its own, each with a key (the pair-YAML key, SI unit in
+ * the name), a default and a range. */
+#define DEM_LAW_MAX_PARAMS 4
+
+typedef struct {
+    const char *key;      /* e.g. "surface_energy_J_m2" */
+    double def, min, max; /* default and closed range */
+    const char *doc;
+} dem_law_param;
+
+typedef struct {
+    const char *name, *summary, *reference;
+    int n_params;
+    const dem_law_param *params; /* n_params entries, in the order of dem_pair.law_param */
+} dem_law_info;
+
+/* The registered laws: k in [0, dem_contact_law_count()). */
+int dem_contact_law_count(void);
+/* Description of law k (DEM_E_INPUT if out of range). */
+int dem_contact_law_get(int k, dem_law_info *out);
+/* Description of the law called name; DEM_E_INPUT if no law has that name. */
+int dem_contact_law_find(const char *name, dem_law_info *out);
+
 /* Rolling resistance models (selected by name: "none", "cdt" = EDEM type A constant directional
  * torque, "epsd" = type C elastic-plastic spring-dashpot; Ai et al. 2011). */
 typedef struct {
@@ -29,9 +53,12 @@ typedef struct {
     double rolling_damping; /* EPSD viscous damping ratio eta_r (Ai et al. 2011), default 0.3 */
     const char *damping;    /* "exact" (default): normal damping solved so that the Hertz contact
                                restitutes exactly e; "tsuji": the closed form beta of EDEM */
+    const char *law;        /* contact law by name; NULL = "hertz_mindlin" */
+    double law_param[DEM_LAW_MAX_PARAMS]; /* the law's own parameters, in its order */
 } dem_pair;
 
-/* Defaults: e 0.5, mu_s 0.5, mu_r 0, rolling "cdt", eta_r 0.3, damping "exact". */
+/* Defaults: e 0.5, mu_s 0.5, mu_r 0, rolling "cdt", eta_r 0.3, damping "exact", law
+ * "hertz_mindlin". */
 dem_pair dem_pair_default(void);
 
 /* Add a material; *id gets its index. DEM_E_INPUT names the bad field. */

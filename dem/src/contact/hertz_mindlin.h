@@ -32,53 +32,9 @@
 
 #include <math.h>
 
-#include "dem_impl.h"
-
-/* history slots of a contact */
-#define DEM_H_XI 0   /* tangential spring, 3 */
-#define DEM_H_MR 3   /* EPSD rolling spring torque, 3 */
-
-/* Geometry and kinematics of one contact, seen from body i (j may be a wall: lj = 0). */
-typedef struct {
-    double n[3];     /* unit normal from i's centre towards j */
-    double delta;    /* overlap > 0 [m] */
-    double R_star;   /* effective radius [m] */
-    double m_star;   /* effective mass [kg] */
-    double li, lj;   /* centre-to-contact-point distances of i and j [m] */
-    double Ri;       /* radius of i (type A lever) [m]; Rj likewise (0 for walls) */
-    double Rj;
-    double I_roll;   /* EPSD: effective rolling inertia about the contact [kg m^2] */
-    double vrel[3];  /* velocity of i's contact point minus j's [m/s] */
-    double wrel[3];  /* w_i - w_j [rad/s] */
-} dem_cgeom;
-
-typedef struct {
-    double F[3];     /* force on i (on j: -F) [N] */
-    double Ti[3];    /* torque on i [N m] */
-    double Tj[3];    /* torque on j [N m] */
-    double fn;       /* normal force magnitude [N] */
-    double Pdiss;    /* power into damping, sliding and rolling resistance [W], >= 0 */
-} dem_cforce;
+#include "law.h"
 
 static const double DEM_SQRT_5_6 = 0.91287092917527685576;
-
-static inline void dem_cross(const double a[3], const double b[3], double c[3])
-{
-    c[0] = a[1] * b[2] - a[2] * b[1];
-    c[1] = a[2] * b[0] - a[0] * b[2];
-    c[2] = a[0] * b[1] - a[1] * b[0];
-}
-
-/* Per material pair constants of the law, derived once from dem_pair_rec (dem_hm_coef_of) so
- * that a contact costs no square root of a material constant. With s = sqrt(m* sqrt(R* d)):
- *   S_n = kn sqrt(R* d), kn = 2 E*;   gamma_n = -2 sqrt(5/6) beta sqrt(S_n m*) = cn s,
- *   S_t = kt sqrt(R* d), kt = 8 G*;   gamma_t = -2 sqrt(5/6) beta sqrt(S_t m*) = ct s,
- * i.e. cn = -2 sqrt(5/6) beta sqrt(2 E*), ct = -2 sqrt(5/6) beta sqrt(8 G*) (both >= 0). */
-typedef struct {
-    double kn, kt, cn, ct;
-    double mu_s, mu_r, eta_r;
-    int rolling; /* DEM_ROLL_* (mu_r = 0 turns rolling resistance off) */
-} dem_hm_coef;
 
 static inline void dem_hm_coef_of(const dem_pair_rec *pp, dem_hm_coef *c)
 {

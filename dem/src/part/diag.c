@@ -155,12 +155,10 @@ int dem_diag_after_step(dem_ctx *ctx)
             const double ov = s->r[i] + s->r[j] - sqrt(dx * dx + dy * dy + dz * dz);
             const double rm = s->r[i] < s->r[j] ? s->r[i] : s->r[j];
             if (ov > best * rm) best = ov / rm, bi = i, bj = j, hit = 1;
-            if (ov > 0) {
-                dem_hm_coef c;
-                dem_hm_coef_of(&ctx->pair[s->mat[i] * DEM_MAX_MATERIALS + s->mat[j]], &c);
-                Upair += dem_hm_elastic_energy(&c, s->r[i] * s->r[j] / (s->r[i] + s->r[j]), ov,
-                                               nl->hist + e * DEM_HIST);
-            }
+            if (ov > -ctx->contact_reach)
+                Upair += dem_contact_energy(&ctx->pair[s->mat[i] * DEM_MAX_MATERIALS + s->mat[j]],
+                                            s->r[i] * s->r[j] / (s->r[i] + s->r[j]), ov,
+                                            nl->hist + e * DEM_HIST);
         }
     d->c.pair_elastic_J = Upair;
     d->c.part_elastic_J = ctx->U_parts;

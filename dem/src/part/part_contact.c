@@ -7,9 +7,10 @@
  *   cylinder ODE dCollide of the query sphere with the cylinder geom each step;
  *   trimesh  ODE (OPCODE tree, per-triangle callback) lists the triangles within r + skin at a
  *            rebuild; each step the closest point is computed here over those triangles.
- * A wall contact uses the particle-particle law with the wall's side rigid and infinitely
- * massive: m* = m_i, R* = R_i, lever l_i = centre-to-contact-point distance, l_j = R_j = 0
- * (hertz_mindlin.h). R* = R_i ignores the curvature of convex parts (cylinder sides, mesh
+ * A wall contact uses the pair's contact law (contact/law.h) with the wall's side rigid and
+ * infinitely massive: m* = m_i, R* = R_i, lever l_i = centre-to-contact-point distance,
+ * l_j = R_j = 0. It is evaluated while the sphere overlaps the part (a law's reach beyond
+ * touching is not tracked on parts: an adhesive contact lets go of a wall at delta = 0). R* = R_i ignores the curvature of convex parts (cylinder sides, mesh
  * edges); for part radii much larger than particle radii that is the usual approximation.
  *
  * Merging (mesh): a sphere near an edge or vertex touches several triangles; summing one
@@ -470,11 +471,13 @@ int dem_parts_rebuild(dem_ctx *ctx)
         }
     }
     P->nstash = 0;
-    if (!P->coef && !(P->coef = calloc(DEM_MAX_MATERIALS * DEM_MAX_MATERIALS, sizeof(dem_hm_coef))))
+    if (!P->coef &&
+        !(P->coef = calloc(DEM_MAX_MATERIALS * DEM_MAX_MATERIALS, sizeof(dem_contact_coef))))
         return DEM_FAIL(ctx, DEM_E_NOMEM, "part contact constants");
     for (int a = 0; a < ctx->nmat; a++)
         for (int b = 0; b < ctx->nmat; b++)
-            dem_hm_coef_of(dem_pair_of(ctx, a, b), (dem_hm_coef *)P->coef + a * DEM_MAX_MATERIALS + b);
+            dem_contact_coef_of(dem_pair_of(ctx, a, b),
+                                (dem_contact_coef *)P->coef + a * DEM_MAX_MATERIALS + b);
     /* scratch and outputs for the step, per thread: no allocation until the next rebuild */
     if (ensure_scratch(P, ctx->n_threads, max_nt) || ensure_sums(P))
         return DEM_FAIL(ctx, DEM_E_NOMEM, "part contact scratch");
@@ -786,8 +789,8 @@ static int eval_cand(struct dem_parts *P, dem_store *s, double dt, size_t e, dem
         for (int k = 0; k < nc; k++) sd[use[k]] = pc[k].dist;
     }
     if (!nc) return 0;
-    const dem_hm_coef *cf =
-        (const dem_hm_coef *)P->coef + s->mat[i] * DEM_MAX_MATERIALS + r->material;
+    const dem_contact_coef *cf =
+        (const dem_contact_coef *)P->coef + s->mat[i] * DEM_MAX_MATERIALS + r->material;
     const double wi[3] = {s->wx[i], s->wy[i], s->wz[i]}, vi[3] = {s->vx[i], s->vy[i], s->vz[i]};
     const int wear = r->wear_W != NULL;
     for (int k = 0; k < nc; k++) {
@@ -801,7 +804,7 @@ static int eval_cand(struct dem_parts *P, dem_store *s, double dt, size_t e, dem
         g.lj = 0.0;
         g.Ri = rad;
         g.Rj = 0.0;
-        g.I_roll = cf->rolling == DEM_ROLL_EPSD ? 1.0 / s->inv_I[i] + s->m[i] * rad * rad : 0.0;
+        g.I_roll = cf->hm.rolling == DEM_ROLL_EPSD ? 1.0 / s->inv_I[i] + s->m[i] * rad * rad : 0.0;
         /* velocity of the part's material point at q: v + w x (q - pos) */
         const double rq[3] = {pc[k].q[0] - r->pos[0], pc[k].q[1] - r->pos[1],
                               pc[k].q[2] - r->pos[2]};
@@ -813,12 +816,12 @@ static int eval_cand(struct dem_parts *P, dem_store *s, double dt, size_t e, dem
             g.wrel[m] = wi[m] - r->w[m];
         }
         dem_cforce o;
-        dem_hm_eval_coef(cf, &g, slot + use[k] * DEM_PSLOT_D, dt, &o);
+        cf->law->eval(cf, &g, slot + use[k] * DEM_PSLOT_D, dt, &o);
         out->diss = o.Pdiss * dt;
         /* energy account: elastic energy now stored, and the work the moving part does on the
          * particle over the step (reaction -F at the centre c and couple -Ti on a part moving
          * with v + w x (c - pos), w) */
-        out->U = dem_hm_elastic_energy(cf, g.R_star, g.delta, slot + use[k] * DEM_PSLOT_D);
+        out->U = cf->law->energy(cf, g.R_star, g.delta, slot + use[k] * DEM_PSLOT_D);
         {
             const double rcp[3] = {c[0] - r->pos[0], c[1] - r->pos[1], c[2] - r->pos[2]};
             double wxc[3];

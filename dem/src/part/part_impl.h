@@ -194,7 +194,7 @@ struct dem_parts {
     uint32_t *touch_tri;
 
     /* contact-law constants per (particle material, part material), filled at each rebuild
-     * (dem_hm_coef[DEM_MAX_MATERIALS^2], part_contact.c) */
+     * (dem_contact_coef[DEM_MAX_MATERIALS^2], part_contact.c) */
     void *coef;
 
     /* history carried to the next rebuild (from the old list, or a restart) */
