@@ -12,3 +12,4 @@ elevsim_add_test(dem.threads.set_threads_after_init_grows_buffers_deterministic 
 # 4.6); passive waiting changes no result (as tests/dem/verification)
 set_tests_properties(dem.threads.set_threads_after_init_grows_buffers_deterministic PROPERTIES
   ENVIRONMENT "ELEVSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR};ELEVSIM_BINARY_DIR=${PROJECT_BINARY_DIR};OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
+elevsim_add_test(dem.contact.jkr_pulloff_force_against_jkr_1971 contact/jkr_pulloff.c)
