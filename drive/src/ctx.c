@@ -61,7 +61,8 @@ void drive_params_default(drive_params *p)
     for (size_t i = 0; i < sizeof d / sizeof d[0]; i++) *d[i] = nan;
     p->n_buckets = -1;
     p->motor_poles = -1;
-    p->takeup = DRIVE_TAKEUP_GRAVITY;
+    p->takeup = NULL;
+    for (int k = 0; k < DRIVE_TAKEUP_MAX_PARAMS; k++) p->takeup_par[k] = 0.0;
     p->vfd_boost_V = 0;
     p->belt_transverse_damping_N_s_m2 = 0;
     p->slip_velocity_m_s = 1e-2; /* creep below 1e-4 m/s at the empty elevator's traction */
@@ -105,16 +106,13 @@ static int check_params(drive_ctx *tmp, const drive_params *p)
     CHK(slip_velocity_m_s, 1e-7, 1);
     CHK(n_buckets, 0, 10000);
     CHK(bucket_mass_kg, 0, 1e4);
-    CHK(takeup, 0, 1);
     CHK(takeup_mass_kg, 1e-6, 1e6);
     CHK(takeup_travel_min_m, -100, 0);
     CHK(takeup_travel_max_m, 0, 100);
     CHK(takeup_stop_stiffness_N_m, 1, 1e12);
-    if (p->takeup == DRIVE_TAKEUP_GRAVITY) CHK(takeup_force_N, 0, 1e9);
-    else {
-        CHK(takeup_stiffness_N_m, 0, 1e12);
-        CHK(takeup_preload_N, 0, 1e9);
-    }
+    char why[256];
+    if (drive_takeup_resolve(p, &tmp->takeup, why, sizeof why))
+        return drive_fail(tmp, DRIVE_E_INPUT, "drive_ctx_create", "%s", why);
     CHK(motor_poles, 2, 64);
     if (p->motor_poles % 2)
         return drive_fail(tmp, DRIVE_E_INPUT, "drive_ctx_create",
@@ -443,7 +441,7 @@ int drive_ctx_init(drive_ctx *ctx)
     memset(y, 0, (size_t)c->n_state * sizeof *y);
     /* initial state: nodes evenly on the reference path, the belt's extra length 2u chosen so
      * that the mean strain matches the take-up force shared by two legs */
-    double F0 = p->takeup == DRIVE_TAKEUP_GRAVITY ? p->takeup_force_N : p->takeup_preload_N;
+    double F0 = c->takeup->force(p, 0.0);
     double e0 = 0.5 * F0 / p->belt_EA_N;
     double u0 = 0.5 * (p->belt_length_m * (1 + e0) - c->path.L);
     if (u0 > p->takeup_travel_max_m || u0 < p->takeup_travel_min_m)

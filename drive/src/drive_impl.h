@@ -41,6 +41,7 @@ typedef struct {
 
 struct drive_ctx {
     drive_params p;
+    const drive_takeup_type *takeup; /* p.takeup's type (drive/takeup.h) */
     drive_err_handler err_fn;
     void *err_user;
     char errmsg[1024];
@@ -151,5 +152,9 @@ void drive_nvec_fast(N_Vector v);
 static inline int drive_slot(int N, int i) { return i <= (N - 1) / 2 ? 2 * i : 2 * (N - 1 - i) + 1; }
 /* The node in slot k (inverse of drive_slot). */
 static inline int drive_slot_node(int N, int k) { return k & 1 ? N - 1 - (k - 1) / 2 : k / 2; }
+
+/* takeup/registry.c: p's take-up type, its parameters checked (reason in err on failure). */
+int drive_takeup_resolve(const drive_params *p, const drive_takeup_type **out, char *err,
+                         size_t errlen);
 
 #endif

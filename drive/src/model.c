@@ -497,8 +497,7 @@ int drive_model_eval(drive_ctx *ctx, double t, const double *y, double *ydot, do
     }
 
     /* take-up carriage */
-    double Ftu = P->takeup == DRIVE_TAKEUP_GRAVITY ? P->takeup_force_N
-                                                   : P->takeup_preload_N - P->takeup_stiffness_N_m * u;
+    double Ftu = ctx->takeup->force(P, u);
     double pen = u > P->takeup_travel_max_m ? u - P->takeup_travel_max_m
                  : u < P->takeup_travel_min_m ? u - P->takeup_travel_min_m : 0;
     double ks = P->takeup_stop_stiffness_N_m;
@@ -629,8 +628,7 @@ void drive_model_energy(const drive_ctx *ctx, const double *y, double *kin, doub
         double e = D / l0 - 1;
         E += 0.5 * P->belt_EA_N * l0 * e * e;
     }
-    if (P->takeup == DRIVE_TAKEUP_GRAVITY) U -= P->takeup_force_N * u;
-    else U -= P->takeup_preload_N * u - 0.5 * P->takeup_stiffness_N_m * u * u;
+    U += ctx->takeup->energy(P, u);
     double pen = u > P->takeup_travel_max_m ? u - P->takeup_travel_max_m
                  : u < P->takeup_travel_min_m ? u - P->takeup_travel_min_m : 0;
     E += 0.5 * P->takeup_stop_stiffness_N_m * pen * pen;

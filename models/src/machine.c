@@ -2,6 +2,7 @@
  * file, its flat name for overrides, the field and its range, so that parsing, overrides and the
  * docs cannot disagree. */
 #include <mdl/machine.h>
+#include <drive/takeup.h>
 #include <mdl/motor.h>
 
 #include <mdl/data.h>
@@ -39,12 +40,9 @@ static const entry table[] = {
       belt_transverse_damping_N_s_m2, 0, 1e6, 0),
     I("buckets", "count", "bucket_count", n_buckets, 0, 10000, 1),
     D("buckets", "mass_kg", "bucket_mass_kg", bucket_mass_kg, 0, 1e4, 1),
-    D("takeup", "force_N", "takeup_force_N", takeup_force_N, 0, 1e9, 0),
     D("takeup", "carriage_mass_kg", "takeup_mass_kg", takeup_mass_kg, 1e-6, 1e6, 1),
     D("takeup", "travel_min_m", "takeup_travel_min_m", takeup_travel_min_m, -100, 0, 1),
     D("takeup", "travel_max_m", "takeup_travel_max_m", takeup_travel_max_m, 0, 100, 1),
-    D("takeup", "stiffness_N_m", "takeup_stiffness_N_m", takeup_stiffness_N_m, 0, 1e12, 0),
-    D("takeup", "preload_N", "takeup_preload_N", takeup_preload_N, 0, 1e9, 0),
     D("takeup", "stop_stiffness_N_m", "takeup_stop_stiffness_N_m", takeup_stop_stiffness_N_m, 1, 1e12, 0),
     I("motor", "poles", "motor_poles", motor_poles, 2, 64, 1),
     D("motor", "Rs_ohm", "motor_Rs_ohm", motor_Rs_ohm, 0, 1e6, 1),
@@ -71,8 +69,62 @@ static const entry table[] = {
 };
 #define NT (sizeof table / sizeof table[0])
 
-size_t mdl_machine_n_keys(void) { return NT; }
-const char *mdl_machine_key(size_t i) { return i < NT ? table[i].flat : NULL; }
+/* The take-up types' own parameters (drive/takeup.h) follow the table, in registry order. */
+static const drive_takeup_param *takeup_param(size_t i)
+{
+    const drive_takeup_type *const *ty = drive_takeup_types();
+    for (int t = 0; ty[t]; i -= (size_t)ty[t]->n_params, t++)
+        if (i < (size_t)ty[t]->n_params) return &ty[t]->params[i];
+    return NULL;
+}
+
+size_t mdl_machine_n_keys(void)
+{
+    size_t n = NT;
+    for (const drive_takeup_type *const *ty = drive_takeup_types(); *ty; ty++)
+        n += (size_t)(*ty)->n_params;
+    return n;
+}
+
+const char *mdl_machine_key(size_t i)
+{
+    if (i < NT) return table[i].flat;
+    const drive_takeup_param *q = takeup_param(i - NT);
+    return q ? q->flat : NULL;
+}
+
+/* The take-up: its type by name (drive_takeup_type_find) and that type's keys. The doubles of
+ * the other types' parameters that have no value are 0. */
+static int read_takeup(mdl_ctx *ctx, mdl_node *tu, drive_params *p)
+{
+    char wb[512];
+    const char *s = NULL;
+    int rc = mdl_node_get_string(ctx, tu, "type", NULL, &s);
+    if (rc) return rc;
+    const drive_takeup_type *t = drive_takeup_type_find(s);
+    if (!t) {
+        char known[256] = "";
+        const drive_takeup_type *const *ty = drive_takeup_types();
+        for (int k = 0; ty[k]; k++)
+            snprintf(known + strlen(known), sizeof known - strlen(known), "%s%s",
+                     k ? ", " : "", ty[k]->name);
+        return MDL_FAIL(ctx, MDL_E_INPUT, "%s: takeup.type = '%s': one of %s",
+                        mdl_node_where(mdl_node_child(tu, "type"), wb, sizeof wb), s, known);
+    }
+    p->takeup = t->name;
+    for (int k = 0; k < t->n_params; k++) {
+        const drive_takeup_param *q = &t->params[k];
+        double *f = (double *)((char *)p + q->offset);
+        if ((rc = mdl_node_get_double(ctx, tu, q->key, q->required ? MDL_REQUIRED : q->def,
+                                      q->min, q->max, f)))
+            return rc;
+    }
+    for (size_t i = 0; takeup_param(i); i++) {
+        double *f = (double *)((char *)p + takeup_param(i)->offset);
+        if (isnan(*f)) *f = 0.0;
+    }
+    return MDL_OK;
+}
 
 int mdl_machine_path(mdl_ctx *ctx, const char *s, char *buf, size_t len)
 {
@@ -422,8 +474,7 @@ int mdl_machine_read(mdl_ctx *ctx, mdl_node *root, drive_params *p)
         int rc;
         if (e->k == K_DOUBLE) {
             double *f = (double *)((char *)p + e->off);
-            /* an optional key with no numerical default (NaN) defaults to 0 (e.g. spring take-up
-             * values under a gravity take-up) */
+            /* an optional key with no numerical default (NaN) defaults to 0 */
             double def = e->required ? MDL_REQUIRED : (isnan(*f) ? 0.0 : *f);
             if (e->off == offsetof(drive_params, deflection_probe_z_m) &&
                 !mdl_node_child(map, e->key))
@@ -490,23 +541,8 @@ int mdl_machine_read(mdl_ctx *ctx, mdl_node *root, drive_params *p)
         return MDL_FAIL(ctx, MDL_E_INPUT, "%s: motor.model = '%s': quasi-static or dq",
                         mdl_node_where(mdl_node_child(mo, "model"), wb, sizeof wb), s);
     mdl_node_know(bk, "shape");
-    if (!rc) rc = mdl_node_get_string(ctx, tu, "type", NULL, &s);
+    if (!rc) rc = read_takeup(ctx, tu, p);
     if (rc) return rc;
-    if (!strcmp(s, "gravity")) {
-        p->takeup = DRIVE_TAKEUP_GRAVITY;
-        if (!mdl_node_child(tu, "force_N"))
-            return MDL_FAIL(ctx, MDL_E_INPUT, "%s: takeup: type gravity needs force_N",
-                            mdl_node_where(tu, wb, sizeof wb));
-    } else if (!strcmp(s, "spring")) {
-        p->takeup = DRIVE_TAKEUP_SPRING;
-        if (!mdl_node_child(tu, "stiffness_N_m") || !mdl_node_child(tu, "preload_N"))
-            return MDL_FAIL(ctx, MDL_E_INPUT, "%s: takeup: type spring needs stiffness_N_m and preload_N",
-                            mdl_node_where(tu, wb, sizeof wb));
-    } else {
-        mdl_node *tn = mdl_node_child(tu, "type");
-        return MDL_FAIL(ctx, MDL_E_INPUT, "%s: takeup.type = '%s': must be gravity or spring",
-                        mdl_node_where(tn, wb, sizeof wb), s);
-    }
     mdl_node *nu = mdl_node_child(root, "numerics");
     if (nu) {
         rc = mdl_node_get_string(ctx, nu, "linear_solver", drive_linsol_name(p->linsol), &s);
@@ -573,6 +609,15 @@ int mdl_machine_override(mdl_ctx *ctx, drive_params *p, const char *name, double
                                 "pairs)", where, name, value);
             *(int *)((char *)p + e->off) = (int)value;
         }
+        return MDL_OK;
+    }
+    for (size_t i = 0; takeup_param(i); i++) {
+        const drive_takeup_param *q = takeup_param(i);
+        if (strcmp(q->flat, name)) continue;
+        if (!(value >= q->min && value <= q->max))
+            return MDL_FAIL(ctx, MDL_E_INPUT, "%s: %s = %g: must be in [%g, %g]", where, name, value,
+                            q->min, q->max);
+        *(double *)((char *)p + q->offset) = value;
         return MDL_OK;
     }
     return MDL_FAIL(ctx, MDL_E_INPUT,

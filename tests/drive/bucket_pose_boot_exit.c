@@ -23,7 +23,7 @@
 int main(void)
 {
     drive_params p = dt_machine();
-    p.takeup = DRIVE_TAKEUP_GRAVITY;
+    p.takeup = "gravity";
     p.takeup_force_N = 120;
     drive_ctx *c = NULL;
     if (drive_ctx_create(&p, &c)) {

@@ -27,7 +27,7 @@ typedef struct {
 static int run(double head_load, double head_drum, double boot_drum, steady *out)
 {
     drive_params p = dt_machine();
-    p.takeup = DRIVE_TAKEUP_GRAVITY;
+    p.takeup = "gravity";
     p.takeup_force_N = 200;
     drive_ctx *c = dt_empty_at_sync(&p, 60);
     if (drive_set_head_load(c, head_load) || drive_set_drum_loads(c, head_drum, boot_drum)) {

@@ -55,7 +55,7 @@ static int run_k(const double along[2], int g_load, double P, double k_drum, ste
 {
     drive_params p = dt_machine();
     if (k_drum >= 0) p.span_drum_stiffness_N_m = k_drum;
-    p.takeup = DRIVE_TAKEUP_GRAVITY;
+    p.takeup = "gravity";
     p.takeup_force_N = 200;
     /* the machine's spans are undamped across; damping (about critical for the first mode,
      * 3.3 Hz) lets the deflection settle to its static shape, which it does not change */
@@ -145,7 +145,7 @@ int main(void)
     double u = 0; /* the boot axis sits u below z = 0; u is ~2 mm, read as the drive reports it */
     {
         drive_params q = p;
-        q.takeup = DRIVE_TAKEUP_GRAVITY, q.takeup_force_N = 200;
+        q.takeup = "gravity", q.takeup_force_N = 200;
         drive_ctx *c = dt_empty_at_sync(&q, 60);
         dt_advance(c, 0.5);
         drive_get_drum_state(c, NULL, NULL, &u);

@@ -20,7 +20,7 @@
 static void run(double F_takeup_N)
 {
     drive_params p = dt_machine();
-    p.takeup = DRIVE_TAKEUP_GRAVITY;
+    p.takeup = "gravity";
     p.takeup_force_N = F_takeup_N;
     drive_ctx *c = dt_empty_at_sync(&p, 60);
     dt_advance(c, 1.0);

@@ -239,7 +239,7 @@ int cmd_sweep(int argc, char **argv)
     }
     /* limits and take-up range from the machine: a span deflection of H / 320, a belt
      * tension of six times the take-up force, take-up forces 0.1 .. 1.5 x the machine's */
-    const double Fa = p.takeup == DRIVE_TAKEUP_GRAVITY ? p.takeup_force_N : p.takeup_preload_N;
+    const double Fa = drive_takeup_force(&p, 0.0);
     if (isnan(dlim)) dlim = p.head_height_m / 320;
     if (isnan(Tmax)) Tmax = 6 * Fa;
     if (isnan(A0)) A0 = 0.1 * Fa;
@@ -354,7 +354,7 @@ int cmd_sweep(int argc, char **argv)
         printf("  F_A [N]  slip margin  max deflection [m]  max tight tension [N]  ok\n");
         for (int i = 0; i < n && !rc; i++) {
             drive_params q = p;
-            q.takeup = DRIVE_TAKEUP_GRAVITY;
+            q.takeup = "gravity";
             q.takeup_force_N = A0 + i * dA;
             sweep_pt r;
             int sr = 1;

@@ -7,6 +7,7 @@
 #include <drive/ctx.h>
 #include <drive/motor.h>
 #include <drive/effect.h>
+#include <drive/takeup.h>
 #include <drive/record.h>
 #include <drive/load.h>
 

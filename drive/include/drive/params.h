@@ -8,11 +8,9 @@
 extern "C" {
 #endif
 
-/* Take-up (tensioner) on the boot drum axle. */
-typedef enum {
-    DRIVE_TAKEUP_GRAVITY = 0, /* constant force (counterweight), carriage mass, travel limits */
-    DRIVE_TAKEUP_SPRING = 1   /* screw + spring: force = preload - stiffness * travel */
-} drive_takeup_kind;
+/* Take-up (tensioner) on the boot drum axle: a type selected by name (drive/takeup.h). A type
+ * whose parameters have no field of their own below keeps them in takeup_par. */
+#define DRIVE_TAKEUP_MAX_PARAMS 6
 
 /* Linear solver inside CVODE's Newton iteration, selected by name (machine file key
  * numerics.linear_solver). One line per solver: enum tag, name, summary. (A banded direct
@@ -79,7 +77,9 @@ typedef struct {
     int n_buckets;                     /* count, equally spaced along the loop */
     double bucket_mass_kg;             /* each */
     /* take-up */
-    drive_takeup_kind takeup;
+    const char *takeup;                /* take-up type by name: "gravity" (constant force of a
+                                          counterweight), "spring" (screw + spring), ...
+                                          (drive_takeup_types); NULL = the first, gravity */
     double takeup_force_N;             /* gravity: total downward force on the axle */
     double takeup_mass_kg;             /* moving carriage (boot drum + frame) */
     double takeup_travel_min_m;        /* travel limits about nominal, positive down */
@@ -87,6 +87,7 @@ typedef struct {
     double takeup_stiffness_N_m;       /* spring take-up */
     double takeup_preload_N;           /* spring take-up: force at nominal position */
     double takeup_stop_stiffness_N_m;  /* end stops beyond the travel limits */
+    double takeup_par[DRIVE_TAKEUP_MAX_PARAMS]; /* parameters of the other types (their tables) */
     /* motor: per-phase equivalent circuit at the rated frequency (reactances scale with f) */
     int motor_poles;                   /* pole count (4 = 2 pole pairs) */
     double motor_Rs_ohm, motor_Rr_ohm; /* stator, rotor (referred) resistance */

@@ -70,7 +70,7 @@ void cal_discriminate(mdl_cal *cal, const cal_space *sa, const double *xa, const
     /* another take-up force: a constant take-up force input at 0.5 and 1.5 times the header's */
     double *tu = malloc(r->n * sizeof *tu);
     if (tu) {
-        double F = r->p.takeup == DRIVE_TAKEUP_GRAVITY ? r->p.takeup_force_N : r->p.takeup_preload_N;
+        double F = drive_takeup_force(&r->p, 0.0);
         for (int k = 0; k < 2; k++) {
             for (size_t j = 0; j < r->n; j++) tu[j] = F * (k ? 1.5 : 0.5);
             cal_qs_inputs in = r->in;

@@ -30,6 +30,7 @@
 #include <string.h>
 
 #include <drive/motor.h>
+#include <drive/takeup.h>
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -254,7 +255,7 @@ int cal_qs_replay(const cal_qs_model *m, const cal_qs_inputs *in, const double *
     const drive_params *P = &m->p;
     if (!ts) ts = in->t_s, ns = in->n;
     size_t n = in->n, kf = 0, kq = 0, ka = 0, kt = 0;
-    double Fa0 = P->takeup == DRIVE_TAKEUP_GRAVITY ? P->takeup_force_N : P->takeup_preload_N;
+    double Fa0 = drive_takeup_force(P, 0.0);
     double t = in->t_s[0];
     qs_in u = {input_at(in->t_s, in->f_Hz, n, &kf, t, 0), input_at(in->t_s, in->feed_kg_s, n, &kq, t, 0),
                input_at(in->t_s, in->takeup_N, n, &ka, t, Fa0), 0, NAN, NAN};
