@@ -2,3 +2,4 @@
  * type is defined in <name>.c as `const drive_takeup_type drive_takeup_<name>`. */
 DRIVE_TAKEUP(gravity)
 DRIVE_TAKEUP(spring)
+DRIVE_TAKEUP(air_spring)
