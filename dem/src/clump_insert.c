@@ -2,13 +2,15 @@
  * all at once at dem_ctx_init or at a count or mass rate during the steps (the schedules of
  * the sphere inserters, insert/insert.c).
  *
+ * The region is an inserter region type that holds bodies (insert/region.h: box, cylinder) and
+ * the overlap test uses the insertion grid of the sphere inserters (insert/grid.h).
  * A trial pose is a centre of mass uniform in the region and an orientation uniform on SO(3)
  * (Shoemake 1992, "Uniform random rotations", Graphics Gems III, 124-132: from three uniform
  * numbers u1..u3, q = (sqrt(1-u1) sin 2 pi u2, sqrt(1-u1) cos 2 pi u2, sqrt(u1) sin 2 pi u3,
  * sqrt(u1) cos 2 pi u3)), all from the context's RNG stream, so a run is a function of its
  * seed. The pose is kept when every member lies wholly inside the region and overlaps no
- * particle (tested against a cell grid of the particles near the region, updated as members
- * are placed) and no part. */
+ * particle (the grid of the particles near the region, updated as members are placed) and no
+ * part. */
 #include <dem/clump.h>
 
 #include <math.h>
@@ -19,6 +21,21 @@
 #include <gsl/gsl_rng.h>
 
 #include "dem_impl.h"
+#include "insert/grid.h"
+
+/* The names of the region types that hold bodies (volumes), for messages. */
+static const char *volume_names(char *buf, size_t len)
+{
+    buf[0] = '\0';
+    const char *const *names = dem_region_types();
+    size_t n = 0;
+    for (int k = 0; names[k]; k++) {
+        const dem_region_type *t = dem_region_type_find(names[k]);
+        if (t && t->contains && n < len)
+            n += (size_t)snprintf(buf + n, len - n, "%s%s", n ? ", " : "", names[k]);
+    }
+    return buf;
+}
 
 int dem_clump_insert_add(dem_ctx *ctx, const dem_clump_insert_spec *sp, int *id)
 {
@@ -72,27 +89,22 @@ int dem_clump_insert_add(dem_ctx *ctx, const dem_clump_insert_spec *sp, int *id)
     if (sp->max_attempts < 0)
         return DEM_FAIL(ctx, DEM_E_INPUT, "%s: max_attempts = %d: must be >= 0", name,
                         sp->max_attempts);
-    const dem_region *g = &sp->region;
-    const char *t = g->type ? g->type : "";
     for (int a = 0; a < 3; a++)
         if (!isfinite(sp->v_m_s[a]) || !isfinite(sp->w_rad_s[a]))
             return DEM_FAIL(ctx, DEM_E_INPUT, "%s: velocity and spin must be finite", name);
-    if (!strcmp(t, "box")) {
-        for (int a = 0; a < 3; a++)
-            if (!(g->lo_m[a] < g->hi_m[a]) || !isfinite(g->lo_m[a]) || !isfinite(g->hi_m[a]))
-                return DEM_FAIL(ctx, DEM_E_INPUT, "%s: box: need finite lo_m < hi_m on every "
-                                "axis (axis %d: %g, %g)", name, a, g->lo_m[a], g->hi_m[a]);
-    } else if (!strcmp(t, "cylinder")) {
-        const double n = sqrt(g->axis[0] * g->axis[0] + g->axis[1] * g->axis[1] +
-                              g->axis[2] * g->axis[2]);
-        if (!(n > 0) || !(g->radius_m > 0) || !(g->length_m > 0) || !isfinite(g->radius_m) ||
-            !isfinite(g->length_m))
-            return DEM_FAIL(ctx, DEM_E_INPUT, "%s: cylinder: need a non-zero axis, radius_m > 0 "
-                            "and length_m > 0", name);
-    } else {
-        return DEM_FAIL(ctx, DEM_E_INPUT, "%s: region type '%s' unknown for clumps (known: "
-                        "box, cylinder)", name, t);
-    }
+    const char *t = sp->region.type ? sp->region.type : "";
+    const dem_region_type *rt = dem_region_type_find(t);
+    char known[256];
+    if (!rt || !rt->contains)
+        return DEM_FAIL(ctx, DEM_E_INPUT, "%s: region type '%s' unknown for clumps (known: %s)",
+                        name, t, volume_names(known, sizeof known));
+    dem_region_geo geo;
+    memset(&geo, 0, sizeof geo);
+    geo.in = sp->region;
+    char why[256] = "";
+    if (rt->init(&geo, &sp->region, why, sizeof why))
+        return DEM_FAIL(ctx, DEM_E_INPUT, "%s: %s", name, why);
+    geo.in.type = rt->name; /* static strings: not the caller's */
     struct dem_clumps *C = ctx->cl;
     if (C->nins == C->cap_ins) {
         int nc = C->cap_ins ? 2 * C->cap_ins : 4;
@@ -104,12 +116,8 @@ int dem_clump_insert_add(dem_ctx *ctx, const dem_clump_insert_spec *sp, int *id)
     dem_clump_ins *I = &C->ins[C->nins];
     memset(I, 0, sizeof *I);
     snprintf(I->name, sizeof I->name, "%s", name);
-    I->region = *g;
-    I->region.type = !strcmp(t, "box") ? "box" : "cylinder"; /* static strings: not the caller's */
-    if (!strcmp(t, "cylinder")) {
-        double *a = I->region.axis, n = sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
-        for (int q = 0; q < 3; q++) a[q] /= n;
-    }
+    I->rt = rt;
+    I->geo = geo;
     I->type = nt ? sp->types[0] : sp->type;
     I->ntypes = (int)nt;
     if (nt) { /* number fractions ~ mass fraction / body mass */
@@ -153,135 +161,6 @@ int dem_clump_insert_get_stats(const dem_ctx *ctx, int id, dem_clump_insert_stat
     return DEM_OK;
 }
 
-/* A cell grid over the inserter's region (grown by the largest radius) of particle indices. */
-typedef struct {
-    double lo[3], cell;
-    int nc[3];
-    long *head, *next; /* head[cell], next[particle slot] */
-    size_t *idx;       /* slot -> store index */
-    size_t nslot, cap;
-} grid;
-
-static int grid_cell(const grid *G, const double x[3], int c[3])
-{
-    for (int a = 0; a < 3; a++) {
-        c[a] = (int)floor((x[a] - G->lo[a]) / G->cell);
-        if (c[a] < 0 || c[a] >= G->nc[a]) return 0;
-    }
-    return 1;
-}
-
-static int grid_add(grid *G, const dem_store *s, size_t i)
-{
-    const double x[3] = {s->x[i], s->y[i], s->z[i]};
-    int c[3];
-    if (!grid_cell(G, x, c)) return DEM_OK;
-    if (G->nslot == G->cap) {
-        size_t nc = G->cap ? 2 * G->cap : 1024;
-        long *n = realloc(G->next, nc * sizeof *n);
-        if (!n) return DEM_E_NOMEM;
-        G->next = n;
-        size_t *ix = realloc(G->idx, nc * sizeof *ix);
-        if (!ix) return DEM_E_NOMEM;
-        G->idx = ix;
-        G->cap = nc;
-    }
-    const size_t cc = ((size_t)c[2] * (size_t)G->nc[1] + (size_t)c[1]) * (size_t)G->nc[0] +
-                      (size_t)c[0];
-    G->idx[G->nslot] = i;
-    G->next[G->nslot] = G->head[cc];
-    G->head[cc] = (long)G->nslot;
-    G->nslot++;
-    return DEM_OK;
-}
-
-/* 1 if a sphere (x, r) overlaps a particle listed in the grid (all radii <= rmax). */
-static int grid_hit(const grid *G, const dem_store *s, const double x[3], double r)
-{
-    int c[3];
-    for (int a = 0; a < 3; a++) c[a] = (int)floor((x[a] - G->lo[a]) / G->cell);
-    for (int dz = -1; dz <= 1; dz++)
-        for (int dy = -1; dy <= 1; dy++)
-            for (int dx = -1; dx <= 1; dx++) {
-                const int q[3] = {c[0] + dx, c[1] + dy, c[2] + dz};
-                if (q[0] < 0 || q[1] < 0 || q[2] < 0 || q[0] >= G->nc[0] || q[1] >= G->nc[1] ||
-                    q[2] >= G->nc[2])
-                    continue;
-                const size_t cc = ((size_t)q[2] * (size_t)G->nc[1] + (size_t)q[1]) *
-                                      (size_t)G->nc[0] + (size_t)q[0];
-                for (long e = G->head[cc]; e >= 0; e = G->next[e]) {
-                    const size_t i = G->idx[e];
-                    const double ex = s->x[i] - x[0], ey = s->y[i] - x[1], ez = s->z[i] - x[2];
-                    const double rr = s->r[i] + r;
-                    if (ex * ex + ey * ey + ez * ez < rr * rr) return 1;
-                }
-            }
-    return 0;
-}
-
-static void grid_free(grid *G)
-{
-    free(G->head);
-    free(G->next);
-    free(G->idx);
-}
-
-/* Bounding box of the region. */
-static void region_box(const dem_region *g, double lo[3], double hi[3])
-{
-    if (!strcmp(g->type, "box")) {
-        memcpy(lo, g->lo_m, 3 * sizeof *lo);
-        memcpy(hi, g->hi_m, 3 * sizeof *hi);
-        return;
-    }
-    for (int a = 0; a < 3; a++) {
-        const double e = g->base_m[a] + g->length_m * g->axis[a];
-        lo[a] = fmin(g->base_m[a], e) - g->radius_m;
-        hi[a] = fmax(g->base_m[a], e) + g->radius_m;
-    }
-}
-
-/* 1 when the sphere (x, r) lies wholly inside the region. */
-static int inside(const dem_region *g, const double x[3], double r)
-{
-    if (!strcmp(g->type, "box")) {
-        for (int a = 0; a < 3; a++)
-            if (x[a] - r < g->lo_m[a] || x[a] + r > g->hi_m[a]) return 0;
-        return 1;
-    }
-    const double d[3] = {x[0] - g->base_m[0], x[1] - g->base_m[1], x[2] - g->base_m[2]};
-    const double t = d[0] * g->axis[0] + d[1] * g->axis[1] + d[2] * g->axis[2];
-    if (t < r || t > g->length_m - r) return 0;
-    const double p[3] = {d[0] - t * g->axis[0], d[1] - t * g->axis[1], d[2] - t * g->axis[2]};
-    const double rho = sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
-    return rho <= g->radius_m - r;
-}
-
-/* A uniform point of the region. */
-static void sample_point(gsl_rng *rng, const dem_region *g, double x[3])
-{
-    if (!strcmp(g->type, "box")) {
-        for (int a = 0; a < 3; a++)
-            x[a] = g->lo_m[a] + (g->hi_m[a] - g->lo_m[a]) * gsl_rng_uniform(rng);
-        return;
-    }
-    /* perpendicular basis (e1, e2) of the axis */
-    const double *ax = g->axis;
-    double e1[3] = {0, 0, 0};
-    e1[fabs(ax[0]) < 0.9 ? 0 : 1] = 1.0;
-    const double d = e1[0] * ax[0] + e1[1] * ax[1] + e1[2] * ax[2];
-    for (int a = 0; a < 3; a++) e1[a] -= d * ax[a];
-    const double n = sqrt(e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2]);
-    for (int a = 0; a < 3; a++) e1[a] /= n;
-    const double e2[3] = {ax[1] * e1[2] - ax[2] * e1[1], ax[2] * e1[0] - ax[0] * e1[2],
-                          ax[0] * e1[1] - ax[1] * e1[0]};
-    const double t = g->length_m * gsl_rng_uniform(rng);
-    const double rho = g->radius_m * sqrt(gsl_rng_uniform(rng));
-    const double ph = 2.0 * M_PI * gsl_rng_uniform(rng);
-    for (int a = 0; a < 3; a++)
-        x[a] = g->base_m[a] + t * ax[a] + rho * (cos(ph) * e1[a] + sin(ph) * e2[a]);
-}
-
 static void sample_rotation(gsl_rng *rng, double q[4])
 {
     const double u1 = gsl_rng_uniform(rng), u2 = gsl_rng_uniform(rng), u3 = gsl_rng_uniform(rng);
@@ -292,13 +171,13 @@ static void sample_rotation(gsl_rng *rng, double q[4])
     q[3] = b * cos(2.0 * M_PI * u3);
 }
 
-/* The grid over the inserter's region of the store's particles now (cells of twice the largest
- * radius of the store and of the inserter's types). */
-static int grid_make(dem_ctx *ctx, const dem_clump_ins *I, grid *G)
+/* The insertion grid over the inserter's region of the store's particles now (reach: twice
+ * the largest radius of the store and of the inserter's types). */
+static int grid_make(dem_ctx *ctx, const dem_clump_ins *I, dem_insert_grid *G)
 {
     const dem_store *s = &ctx->p;
     double lo[3], hi[3], rmax = 0;
-    region_box(&I->region, lo, hi);
+    I->rt->bbox(&I->geo, lo, hi);
     for (size_t i = 0; i < s->n; i++) rmax = fmax(rmax, s->r[i]);
     const int nty = I->ntypes ? I->ntypes : 1;
     for (int q = 0; q < nty; q++) {
@@ -306,38 +185,16 @@ static int grid_make(dem_ctx *ctx, const dem_clump_ins *I, grid *G)
         for (int k = 0; k < Tq->n; k++) rmax = fmax(rmax, Tq->r[k]);
     }
     memset(G, 0, sizeof *G);
-    G->cell = 2.0 * rmax;
-    size_t ncell = 1;
-    for (int a = 0; a < 3; a++) {
-        G->lo[a] = lo[a] - G->cell;
-        G->nc[a] = (int)ceil((hi[a] - lo[a] + 2 * G->cell) / G->cell) + 1;
-        ncell *= (size_t)G->nc[a];
+    if (dem_insert_grid_build(G, s, lo, hi, 2.0 * rmax, 0)) {
+        dem_insert_grid_free(G);
+        return DEM_FAIL(ctx, DEM_E_NOMEM, "%s: out of memory for the grid", I->name);
     }
-    if (ncell > ((size_t)1 << 27)) {
-        /* a region huge against the grains: coarser cells (a hit test scans more) */
-        const double f = cbrt((double)ncell / (double)((size_t)1 << 27)) * 1.01;
-        G->cell *= f;
-        ncell = 1;
-        for (int a = 0; a < 3; a++) {
-            G->lo[a] = lo[a] - G->cell;
-            G->nc[a] = (int)ceil((hi[a] - lo[a] + 2 * G->cell) / G->cell) + 1;
-            ncell *= (size_t)G->nc[a];
-        }
-    }
-    G->head = malloc(ncell * sizeof *G->head);
-    if (!G->head) return DEM_FAIL(ctx, DEM_E_NOMEM, "%s: out of memory for the grid", I->name);
-    for (size_t c = 0; c < ncell; c++) G->head[c] = -1;
-    for (size_t i = 0; i < s->n; i++)
-        if (grid_add(G, s, i)) {
-            grid_free(G);
-            return DEM_FAIL(ctx, DEM_E_NOMEM, "%s: out of memory for the grid", I->name);
-        }
     return DEM_OK;
 }
 
 /* Try to place one body of `type`: 1 placed (and added to the grid), 0 no room within
  * max_attempts, < 0 an error status. */
-static int place_one(dem_ctx *ctx, dem_clump_ins *I, grid *G, int type)
+static int place_one(dem_ctx *ctx, dem_clump_ins *I, dem_insert_grid *G, int type)
 {
     const dem_store *s = &ctx->p;
     int ok = 0;
@@ -346,7 +203,7 @@ static int place_one(dem_ctx *ctx, dem_clump_ins *I, grid *G, int type)
     memcpy(c.v_m_s, I->v, sizeof c.v_m_s);
     memcpy(c.w_rad_s, I->w, sizeof c.w_rad_s);
     for (int att = 0; att < I->max_attempts && !ok; att++) {
-        sample_point(ctx->rng, &I->region, c.x_m);
+        I->rt->sample(&I->geo, 0.0, ctx->rng, c.x_m); /* the centre of mass, anywhere inside */
         sample_rotation(ctx->rng, c.q);
         double qb[4], R[9];
         dem_quat_mul(c.q, T->qA, qb);
@@ -357,7 +214,8 @@ static int place_one(dem_ctx *ctx, dem_clump_ins *I, grid *G, int type)
             const double x[3] = {c.x_m[0] + R[0] * o[0] + R[1] * o[1] + R[2] * o[2],
                                  c.x_m[1] + R[3] * o[0] + R[4] * o[1] + R[5] * o[2],
                                  c.x_m[2] + R[6] * o[0] + R[7] * o[1] + R[8] * o[2]};
-            ok = inside(&I->region, x, T->r[k]) && !grid_hit(G, s, x, T->r[k]) &&
+            ok = I->rt->contains(&I->geo, x, T->r[k]) &&
+                 !dem_insert_grid_overlaps(G, s, x, T->r[k]) &&
                  !dem_parts_overlap(ctx, x, T->r[k]);
         }
     }
@@ -369,9 +227,9 @@ static int place_one(dem_ctx *ctx, dem_clump_ins *I, grid *G, int type)
     int rc = dem_clump_add(ctx, &c, 0, NULL);
     if (rc) return rc;
     s = &ctx->p;
-    for (size_t i = n0; i < s->n; i++)
-        if (grid_add(G, s, i))
-            return DEM_FAIL(ctx, DEM_E_NOMEM, "%s: out of memory for the grid", I->name);
+    if (dem_insert_grid_reserve(G, s->n))
+        return DEM_FAIL(ctx, DEM_E_NOMEM, "%s: out of memory for the grid", I->name);
+    for (size_t i = n0; i < s->n; i++) dem_insert_grid_add(G, s, i);
     I->placed++;
     I->mass += T->M;
     return 1;
@@ -418,7 +276,7 @@ static long place(dem_ctx *ctx, dem_clump_ins *I)
         for (int q = 0; q < I->ntypes; q++)
             for (long k = 0; k < cnt[rank[q]]; k++) order[b++] = I->types[rank[q]];
     }
-    grid G;
+    dem_insert_grid G;
     int rc = grid_make(ctx, I, &G);
     if (rc) {
         free(order);
@@ -429,7 +287,7 @@ static long place(dem_ctx *ctx, dem_clump_ins *I)
         rc = place_one(ctx, I, &G, order[b]);
         if (rc <= 0) break; /* no room: the region is full, report what was placed */
     }
-    grid_free(&G);
+    dem_insert_grid_free(&G);
     free(order);
     I->done = 1;
     if (rc < 0) return rc;
@@ -465,7 +323,7 @@ static int step_one(dem_ctx *ctx, dem_clump_ins *I, int *added)
         *added += p > 0;
         return DEM_OK;
     }
-    grid G;
+    dem_insert_grid G;
     int built = 0, rc = DEM_OK;
     for (;;) {
         if (I->mass_rate > 0) {
@@ -489,7 +347,7 @@ static int step_one(dem_ctx *ctx, dem_clump_ins *I, int *added)
         I->next_type = -1;
         (*added)++;
     }
-    if (built) grid_free(&G);
+    if (built) dem_insert_grid_free(&G);
     if (rc < 0) return rc;
     if (I->mass_rate > 0 ? el >= I->duration : I->placed >= I->count) I->done = 1;
     return DEM_OK;

@@ -19,6 +19,7 @@
 #include <dem/material.h>
 #include <dem/particle.h>
 
+#include "insert/region.h"
 #include "phase_timers.h"
 
 #define DEM_MAX_MATERIALS 32
@@ -275,7 +276,8 @@ typedef struct {
 
 typedef struct {
     char name[64];
-    dem_region region;
+    const dem_region_type *rt; /* the region's type (insert/region.h) */
+    dem_region_geo geo;        /* and what it precomputed */
     int type, max_attempts;
     int ntypes;                          /* > 0: a distribution over types[] by number */
     int types[DEM_CLUMP_MAX_TYPES_PER_INSERT];

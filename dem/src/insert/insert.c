@@ -8,10 +8,9 @@
  * could hold (solid fraction > 0.6, near random close packing 0.64; covered area > 0.9, near
  * hexagonal 0.907) and otherwise reports a shortfall through the stats.
  *
- * Overlap tests use a cell grid of our own over the region's bounding box, grown by the
+ * Overlap tests use the insertion grid (grid.c) over the region's bounding box, grown by the
  * largest possible contact distance, built from the store when an insertion is due (O(n), only
- * on steps that insert) and extended by each particle placed. Cell edge >= r_new + r_max, so
- * the 27 cells around a trial centre hold every particle it could touch. */
+ * on steps that insert) and extended by each particle placed. */
 #include <dem/insert.h>
 
 #include <math.h>
@@ -19,6 +18,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "grid.h"
 #include "insert_impl.h"
 #include "insert_query.h"
 #include "insert_state.h"
@@ -89,19 +89,11 @@ typedef struct {
     double r_next;        /* radius of the next particle, drawn once and kept across trials */
 } insert_rec;
 
-typedef struct {
-    double lo[3], cell;
-    int nc[3];
-    size_t ncell;
-    long *head;           /* first particle (store index) per cell, -1 if none */
-    long *next;           /* next particle in the same cell, by store index */
-    size_t cap_cells, cap_next;
-} insert_grid;
 
 struct dem_inserts {
     insert_rec *rec;
     int n, cap;
-    insert_grid grid;
+    dem_insert_grid grid;
 };
 
 /* restart state, one per inserter */
@@ -299,121 +291,22 @@ void dem_inserts_free(dem_ctx *ctx)
     struct dem_inserts *I = ctx->ins;
     if (!I) return;
     free(I->rec);
-    free(I->grid.head);
-    free(I->grid.next);
+    dem_insert_grid_free(&I->grid);
     free(I);
     ctx->ins = NULL;
 }
 
-/* ---- the placement grid ---- */
-
-static int grid_cell(const insert_grid *g, const double x[3], int c[3])
-{
-    for (int a = 0; a < 3; a++) {
-        double q = floor((x[a] - g->lo[a]) / g->cell);
-        if (q < 0 || q >= g->nc[a]) return 0;
-        c[a] = (int)q;
-    }
-    return 1;
-}
-
-static size_t grid_index(const insert_grid *g, const int c[3])
-{
-    return ((size_t)c[2] * (size_t)g->nc[1] + (size_t)c[1]) * (size_t)g->nc[0] + (size_t)c[0];
-}
-
-/* Make room for store index k in next[] (geometric growth: insertion may allocate). */
-static int grid_reserve_next(insert_grid *g, size_t n)
-{
-    if (n <= g->cap_next) return DEM_OK;
-    size_t nc = g->cap_next ? g->cap_next : 1024;
-    while (nc < n) nc *= 2;
-    long *p = realloc(g->next, nc * sizeof *p);
-    if (!p) return DEM_E_NOMEM;
-    g->next = p;
-    g->cap_next = nc;
-    return DEM_OK;
-}
-
-static void grid_add(insert_grid *g, const dem_store *s, size_t k)
-{
-    const double x[3] = {s->x[k], s->y[k], s->z[k]};
-    int c[3];
-    if (!grid_cell(g, x, c)) return;
-    size_t q = grid_index(g, c);
-    g->next[k] = g->head[q];
-    g->head[q] = (long)k;
-}
+/* ---- the placement grid (grid.c) ---- */
 
 /* Grid over the region's box grown by the largest contact distance r_new + r_any, holding every
  * particle of the store inside it. */
 static int grid_build(dem_ctx *ctx, insert_rec *r, size_t n_extra)
 {
-    insert_grid *g = &ctx->ins->grid;
-    const dem_store *s = &ctx->p;
-    double rmin, rmax;
+    double rmin, rmax, lo[3], hi[3];
     dem_radius_range(ctx, &rmin, &rmax);
-    const double reach = r->size.r_max + fmax(rmax, r->size.r_max);
-    double lo[3], hi[3];
     r->rt->bbox(&r->geo, lo, hi);
-    /* A large region holding few particles must not clear a huge grid at every insertion:
-     * size the grid by the particles it will hold (~1 per cell at most 8 cells each), growing
-     * the cell edge beyond `reach` -- which only puts more particles in the 27 cells searched. */
-    size_t n_in = 0;
-    for (size_t k = 0; k < s->n; k++)
-        n_in += s->x[k] >= lo[0] - reach && s->x[k] <= hi[0] + reach && s->y[k] >= lo[1] - reach &&
-                s->y[k] <= hi[1] + reach && s->z[k] >= lo[2] - reach && s->z[k] <= hi[2] + reach;
-    const size_t target = 8 * (n_in + n_extra) > 4096 ? 8 * (n_in + n_extra) : 4096;
-    double cell = reach;
-    for (;;) {
-        double ncell = 1;
-        for (int a = 0; a < 3; a++) ncell *= floor((hi[a] - lo[a] + 2.0 * reach) / cell) + 1;
-        if (ncell <= (double)target) break;
-        cell *= 1.25;
-    }
-    g->ncell = 1;
-    for (int a = 0; a < 3; a++) {
-        g->lo[a] = lo[a] - reach;
-        g->nc[a] = (int)floor((hi[a] - lo[a] + 2.0 * reach) / cell) + 1;
-        g->ncell *= (size_t)g->nc[a];
-    }
-    g->cell = cell;
-    if (g->ncell > g->cap_cells) {
-        long *h = realloc(g->head, g->ncell * sizeof *h);
-        if (!h) return DEM_E_NOMEM;
-        g->head = h;
-        g->cap_cells = g->ncell;
-    }
-    for (size_t q = 0; q < g->ncell; q++) g->head[q] = -1;
-    if (grid_reserve_next(g, s->n + n_extra + 1)) return DEM_E_NOMEM;
-    for (size_t k = 0; k < s->n; k++) grid_add(g, s, k);
-    return DEM_OK;
-}
-
-/* 1 if a sphere (x, rad) overlaps a particle in the grid. */
-static int grid_overlaps(const insert_grid *g, const dem_store *s, const double x[3], double rad)
-{
-    int c[3];
-    for (int a = 0; a < 3; a++) c[a] = (int)floor((x[a] - g->lo[a]) / g->cell);
-    for (int dz = -1; dz <= 1; dz++) {
-        int z = c[2] + dz;
-        if (z < 0 || z >= g->nc[2]) continue;
-        for (int dy = -1; dy <= 1; dy++) {
-            int y = c[1] + dy;
-            if (y < 0 || y >= g->nc[1]) continue;
-            for (int dx = -1; dx <= 1; dx++) {
-                int xx = c[0] + dx;
-                if (xx < 0 || xx >= g->nc[0]) continue;
-                const int cc[3] = {xx, y, z};
-                for (long k = g->head[grid_index(g, cc)]; k >= 0; k = g->next[k]) {
-                    const double ddx = s->x[k] - x[0], ddy = s->y[k] - x[1], ddz = s->z[k] - x[2];
-                    const double rr = s->r[k] + rad;
-                    if (ddx * ddx + ddy * ddy + ddz * ddz < rr * rr) return 1;
-                }
-            }
-        }
-    }
-    return 0;
+    return dem_insert_grid_build(&ctx->ins->grid, &ctx->p, lo, hi,
+                                 r->size.r_max + fmax(rmax, r->size.r_max), n_extra);
 }
 
 /* ---- placing particles ---- */
@@ -432,12 +325,12 @@ static double sphere_mass(double rho, double rad) { return rho * 4.0 / 3.0 * M_P
 /* Try to place one particle (radius already drawn). 1 placed, 0 no room, <0 error. */
 static int place_one(dem_ctx *ctx, insert_rec *r)
 {
-    insert_grid *g = &ctx->ins->grid;
+    dem_insert_grid *g = &ctx->ins->grid;
     const double rad = next_radius(ctx, r);
     for (int att = 0; att < r->spec.max_attempts; att++) {
         double x[3];
         r->rt->sample(&r->geo, rad, ctx->rng, x);
-        if (grid_overlaps(g, &ctx->p, x, rad)) continue;
+        if (dem_insert_grid_overlaps(g, &ctx->p, x, rad)) continue;
         if (dem_parts_overlap(ctx, x, rad)) continue;
         dem_particle p;
         memset(&p, 0, sizeof p);
@@ -451,10 +344,10 @@ static int place_one(dem_ctx *ctx, insert_rec *r)
         p.radius_m = rad;
         p.material = r->spec.material;
         long k = dem_store_append(ctx, &p);
-        if (k < 0 || grid_reserve_next(g, (size_t)k + 1))
+        if (k < 0 || dem_insert_grid_reserve(g, (size_t)k + 1))
             return DEM_FAIL(ctx, DEM_E_NOMEM, "%s: out of memory inserting particle %ld",
                             r->name, r->placed + 1);
-        grid_add(g, &ctx->p, (size_t)k);
+        dem_insert_grid_add(g, &ctx->p, (size_t)k);
         r->placed++;
         r->mass += ctx->p.m[k];
         r->have_next = 0;

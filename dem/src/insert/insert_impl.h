@@ -10,29 +10,9 @@
 #include <dem/insert.h>
 
 #include "dem_impl.h"
+#include "region.h"
 
 #define DEM_INSERT_TABLE_MAX 64
-
-/* A region with what its type precomputed (orthonormal basis, measure). */
-typedef struct {
-    dem_region in;       /* as given (type pointer not kept) */
-    double u[3], v[3], w[3]; /* basis: cylinder w = axis; rectangle u, v along the edges */
-    double lu, lv;       /* rectangle edge lengths [m] */
-    double measure;      /* volume [m^3] or area [m^2] */
-} dem_region_geo;
-
-typedef struct {
-    const char *name, *summary;
-    int dim;             /* 3: volume, 2: surface */
-    /* Check and precompute; on failure write the reason into err and return DEM_E_INPUT. */
-    int (*init)(dem_region_geo *g, const dem_region *in, char *err, size_t errlen);
-    /* Axis-aligned bounding box of the region [m]. */
-    void (*bbox)(const dem_region_geo *g, double lo[3], double hi[3]);
-    /* Largest radius a sphere may have to fit (volume: wholly inside; surface: centre inset). */
-    double (*max_radius)(const dem_region_geo *g);
-    /* A uniformly random centre for a sphere of radius r (r <= max_radius). */
-    void (*sample)(const dem_region_geo *g, double r, gsl_rng *rng, double x[3]);
-} dem_region_type;
 
 /* A size distribution with what its type precomputed. */
 typedef struct {
@@ -58,7 +38,6 @@ typedef struct {
 #include "size_list.h"
 #undef DEM_SIZE
 
-const dem_region_type *dem_region_type_find(const char *name);
 const dem_size_type *dem_size_type_find(const char *name);
 
 /* Small vector helpers for the region files. */

@@ -40,6 +40,13 @@ static void box_sample(const dem_region_geo *g, double r, gsl_rng *rng, double x
     }
 }
 
+static int box_contains(const dem_region_geo *g, const double x[3], double r)
+{
+    for (int a = 0; a < 3; a++)
+        if (x[a] - r < g->in.lo_m[a] || x[a] + r > g->in.hi_m[a]) return 0;
+    return 1;
+}
+
 const dem_region_type dem_region_box = {
     .name = "box",
     .summary = "axis-aligned box (lo_m, hi_m); spheres wholly inside",
@@ -48,4 +55,5 @@ const dem_region_type dem_region_box = {
     .bbox = box_bbox,
     .max_radius = box_max_radius,
     .sample = box_sample,
+    .contains = box_contains,
 };

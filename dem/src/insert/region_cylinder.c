@@ -68,6 +68,17 @@ static void cyl_sample(const dem_region_geo *g, double r, gsl_rng *rng, double x
     for (int a = 0; a < 3; a++) x[a] = g->in.base_m[a] + h * g->w[a] + cu * g->u[a] + cv * g->v[a];
 }
 
+/* Axial position t in [r, L - r] and distance from the axis <= R - r. */
+static int cyl_contains(const dem_region_geo *g, const double x[3], double r)
+{
+    const double *b = g->in.base_m, *w = g->w;
+    const double d[3] = {x[0] - b[0], x[1] - b[1], x[2] - b[2]};
+    const double t = d[0] * w[0] + d[1] * w[1] + d[2] * w[2];
+    if (t < r || t > g->in.length_m - r) return 0;
+    const double p[3] = {d[0] - t * w[0], d[1] - t * w[1], d[2] - t * w[2]};
+    return sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]) <= g->in.radius_m - r;
+}
+
 const dem_region_type dem_region_cylinder = {
     .name = "cylinder",
     .summary = "cylinder (base_m, axis, radius_m, length_m); spheres wholly inside",
@@ -76,4 +87,5 @@ const dem_region_type dem_region_cylinder = {
     .bbox = cyl_bbox,
     .max_radius = cyl_max_radius,
     .sample = cyl_sample,
+    .contains = cyl_contains,
 };
