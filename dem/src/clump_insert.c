@@ -37,14 +37,9 @@ static const char *volume_names(char *buf, size_t len)
     return buf;
 }
 
-int dem_clump_insert_add(dem_ctx *ctx, const dem_clump_insert_spec *sp, int *id)
+/* The body type or the type distribution of sp. */
+static int check_types(dem_ctx *ctx, const dem_clump_insert_spec *sp, const char *name)
 {
-    if (ctx->initialised)
-        return DEM_FAIL(ctx, DEM_E_INPUT, "clump inserters must be added before dem_ctx_init");
-    const int k = ctx->cl ? ctx->cl->nins : 0;
-    char name[64];
-    snprintf(name, sizeof name, "%s", sp->name ? sp->name : "");
-    if (!*name) snprintf(name, sizeof name, "clump insert %d", k);
     const size_t nt = sp->n_types;
     if (nt > DEM_CLUMP_MAX_TYPES_PER_INSERT || (nt && (!sp->types || !sp->mass_fraction)))
         return DEM_FAIL(ctx, DEM_E_INPUT, "%s: %zu types: need 1..%d with their mass fractions",
@@ -63,6 +58,12 @@ int dem_clump_insert_add(dem_ctx *ctx, const dem_clump_insert_spec *sp, int *id)
         return DEM_FAIL(ctx, DEM_E_INPUT, "%s: the mass fractions sum to 0", name);
     if (!nt && (!ctx->cl || sp->type < 0 || sp->type >= ctx->cl->ntypes))
         return DEM_FAIL(ctx, DEM_E_INPUT, "%s: clump type %d does not exist", name, sp->type);
+    return DEM_OK;
+}
+
+/* The schedule, velocity and spin of sp. */
+static int check_schedule(dem_ctx *ctx, const dem_clump_insert_spec *sp, const char *name)
+{
     if (!(sp->count_per_s >= 0) || !isfinite(sp->count_per_s))
         return DEM_FAIL(ctx, DEM_E_INPUT, "%s: count_per_s = %g: must be >= 0", name,
                         sp->count_per_s);
@@ -92,19 +93,44 @@ int dem_clump_insert_add(dem_ctx *ctx, const dem_clump_insert_spec *sp, int *id)
     for (int a = 0; a < 3; a++)
         if (!isfinite(sp->v_m_s[a]) || !isfinite(sp->w_rad_s[a]))
             return DEM_FAIL(ctx, DEM_E_INPUT, "%s: velocity and spin must be finite", name);
+    return DEM_OK;
+}
+
+/* The region of sp: a registered region type that holds bodies, with its geometry. */
+static int region_of(dem_ctx *ctx, const dem_clump_insert_spec *sp, const char *name,
+                     const dem_region_type **out, dem_region_geo *geo)
+{
     const char *t = sp->region.type ? sp->region.type : "";
     const dem_region_type *rt = dem_region_type_find(t);
     char known[256];
     if (!rt || !rt->contains)
         return DEM_FAIL(ctx, DEM_E_INPUT, "%s: region type '%s' unknown for clumps (known: %s)",
                         name, t, volume_names(known, sizeof known));
-    dem_region_geo geo;
-    memset(&geo, 0, sizeof geo);
-    geo.in = sp->region;
+    memset(geo, 0, sizeof *geo);
+    geo->in = sp->region;
     char why[256] = "";
-    if (rt->init(&geo, &sp->region, why, sizeof why))
+    if (rt->init(geo, &sp->region, why, sizeof why))
         return DEM_FAIL(ctx, DEM_E_INPUT, "%s: %s", name, why);
-    geo.in.type = rt->name; /* static strings: not the caller's */
+    geo->in.type = rt->name; /* static strings: not the caller's */
+    *out = rt;
+    return DEM_OK;
+}
+
+int dem_clump_insert_add(dem_ctx *ctx, const dem_clump_insert_spec *sp, int *id)
+{
+    if (ctx->initialised)
+        return DEM_FAIL(ctx, DEM_E_INPUT, "clump inserters must be added before dem_ctx_init");
+    const int k = ctx->cl ? ctx->cl->nins : 0;
+    char name[64];
+    snprintf(name, sizeof name, "%s", sp->name ? sp->name : "");
+    if (!*name) snprintf(name, sizeof name, "clump insert %d", k);
+    const size_t nt = sp->n_types;
+    const dem_region_type *rt = NULL;
+    dem_region_geo geo;
+    int rc = check_types(ctx, sp, name);
+    if (!rc) rc = check_schedule(ctx, sp, name);
+    if (!rc) rc = region_of(ctx, sp, name, &rt, &geo);
+    if (rc) return rc;
     struct dem_clumps *C = ctx->cl;
     if (C->nins == C->cap_ins) {
         int nc = C->cap_ins ? 2 * C->cap_ins : 4;
