@@ -23,6 +23,8 @@
 #include <dem/dem.h>
 #include <dem/insert.h>
 #include <dem/part.h>
+
+#include "pair_law.h"
 #include <mdl/cfg.h>
 #include <mdl/data.h>
 
@@ -217,34 +219,6 @@ static const char *const pair_keys[] = {"materials", "restitution", "static_fric
                                         "rolling_friction", "rolling_model", "rolling_damping",
                                         "damping", "contact_law", NULL};
 
-/* The pair's contact law by name (`contact_law`, default the first registered) and the keys
- * of that law's own parameters (dem_contact_law_find): a new law needs no code here. */
-static int pair_law(parser *P, mdl_node *it, const char *what, dem_pair *p)
-{
-    dem_law_info li;
-    if (dem_contact_law_get(0, &li)) return fail_at(P, it, MDL_E_INPUT, "no contact law");
-    const char *law;
-    int rc = mdl_node_get_string(P->m, it, "contact_law", li.name, &law);
-    if (rc) return rc;
-    if (dem_contact_law_find(law, &li)) {
-        char known[256] = "";
-        dem_law_info k;
-        for (int q = 0; !dem_contact_law_get(q, &k); q++)
-            snprintf(known + strlen(known), sizeof known - strlen(known), "%s%s", q ? ", " : "",
-                     k.name);
-        return fail_at(P, mdl_node_child(it, "contact_law"), MDL_E_INPUT,
-                       "%s.contact_law: '%s' unknown (known: %s)", what, law, known);
-    }
-    p->law = li.name;
-    for (int q = 0; q < li.n_params; q++) {
-        const dem_law_param *lp = &li.params[q];
-        if ((rc = mdl_node_get_double(P->m, it, lp->key, lp->def, lp->min, lp->max,
-                                      &p->law_param[q])))
-            return rc;
-    }
-    return 0;
-}
-
 /* One interaction {materials: [a, b], ...}. In the materials file, pairs of materials the case
  * did not load are skipped (`skip_unloaded`). */
 static int add_pair(parser *P, mdl_node *it, const char *what, int skip_unloaded)
@@ -278,7 +252,7 @@ static int add_pair(parser *P, mdl_node *it, const char *what, int skip_unloaded
         (rc = mdl_node_get_double(P->m, it, "rolling_damping", 0.3, 0.0, 100.0,
                                   &p.rolling_damping)) ||
         (rc = mdl_node_get_string(P->m, it, "damping", "exact", &damp)) ||
-        (rc = pair_law(P, it, what, &p)))
+        (rc = mdl_pair_law_read(P->m, it, what, &p)))
         return rc;
     if ((rc = check_keys(P, it, what, pair_keys))) return rc;
     p.rolling = roll;

@@ -58,6 +58,7 @@
 #include <mdl/cfg.h>
 #include <mdl/data.h>
 
+#include "../pair_law.h"
 #include "labtest_impl.h"
 
 
@@ -240,7 +241,8 @@ static int read_pair(mdl_ctx *m, mdl_node *pairs, const char *a, const char *b, 
             (rc = mdl_node_get_string(m, it, "rolling_model", "cdt", &roll)) ||
             (rc = mdl_node_get_double(m, it, "rolling_damping", 0.3, 0.0, 100.0,
                                       &p->rolling_damping)) ||
-            (rc = mdl_node_get_string(m, it, "damping", "exact", &damp)))
+            (rc = mdl_node_get_string(m, it, "damping", "exact", &damp)) ||
+            (rc = mdl_pair_law_read(m, it, "interactions", p)))
             return rc;
         copy_name(rolling, 16, roll);
         copy_name(damping, 16, damp);
@@ -1331,6 +1333,7 @@ static void write_pair(FILE *o, const mdl_labfit *f, const char *b, const dem_pa
             fprintf(o, "    # %s\n", in_file ? "from the input materials file" : "default");
     }
     fprintf(o, "    rolling_model: %s\n    damping: %s\n", rolling, damping);
+    mdl_pair_law_write(o, "    ", p);
 }
 
 int mdl_labfit_write_materials(mdl_ctx *m, const mdl_labfit *f, const char *path)
