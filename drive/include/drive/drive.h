@@ -10,5 +10,6 @@
 #include <drive/takeup.h>
 #include <drive/record.h>
 #include <drive/load.h>
+#include <drive/state.h>
 
 #endif
