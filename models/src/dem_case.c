@@ -23,6 +23,8 @@
 #include <dem/dem.h>
 #include <dem/insert.h>
 #include <dem/part.h>
+
+#include "pair_law.h"
 #include <mdl/cfg.h>
 #include <mdl/data.h>
 
@@ -215,7 +217,7 @@ static int add_material(parser *P, mdl_node *def, const char *name, const char *
 
 static const char *const pair_keys[] = {"materials", "restitution", "static_friction",
                                         "rolling_friction", "rolling_model", "rolling_damping",
-                                        "damping", NULL};
+                                        "damping", "contact_law", NULL};
 
 /* One interaction {materials: [a, b], ...}. In the materials file, pairs of materials the case
  * did not load are skipped (`skip_unloaded`). */
@@ -249,7 +251,8 @@ static int add_pair(parser *P, mdl_node *it, const char *what, int skip_unloaded
         (rc = mdl_node_get_string(P->m, it, "rolling_model", "cdt", &roll)) ||
         (rc = mdl_node_get_double(P->m, it, "rolling_damping", 0.3, 0.0, 100.0,
                                   &p.rolling_damping)) ||
-        (rc = mdl_node_get_string(P->m, it, "damping", "exact", &damp)))
+        (rc = mdl_node_get_string(P->m, it, "damping", "exact", &damp)) ||
+        (rc = mdl_pair_law_read(P->m, it, what, &p)))
         return rc;
     if ((rc = check_keys(P, it, what, pair_keys))) return rc;
     p.rolling = roll;
