@@ -77,3 +77,10 @@ add_test(NAME cmd.every_command_help_version_and_option_names
           ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cmd_convention)
 set_tests_properties(cmd.every_command_help_version_and_option_names
   PROPERTIES LABELS unit TIMEOUT 300 ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
+# a coupled run killed at 30 / 60 / 90 % resumes from its checkpoint to the uninterrupted
+# run's outputs, byte for byte; SIGTERM writes a checkpoint and a valid partial summary
+add_test(NAME cmd.run.killed_run_resumes_to_the_uninterrupted_outputs
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/checkpoint_kill.sh $<TARGET_FILE:elevsim>
+          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/checkpoint_kill)
+set_tests_properties(cmd.run.killed_run_resumes_to_the_uninterrupted_outputs
+  PROPERTIES LABELS unit TIMEOUT 300 ENVIRONMENT OMP_NUM_THREADS=1)

@@ -22,6 +22,11 @@ int cpl_geom_open(cpl_sim *sim, const char *prefix, int n_belt, cpl_geom_out **o
 /* Write the current geometry as the next snapshot and rewrite the XDMF. CPL_E_IO names the
  * path. */
 int cpl_geom_write(cpl_geom_out *g);
+/* Continue the series a checkpointed run wrote: its first n snapshots, at DEM times
+ * times[0 .. n), are on disk and stay; the XDMF is rewritten with exactly them (a later one,
+ * written by the interrupted run after its checkpoint, is dropped and its number reused), and
+ * the next cpl_geom_write is snapshot n. Call on a freshly opened series. CPL_E_IO, CPL_E_NOMEM. */
+int cpl_geom_continue(cpl_geom_out *g, long n, const double *times);
 /* Close (NULL-safe); the files stay. */
 void cpl_geom_close(cpl_geom_out **g);
 /* The message of the last failure. */

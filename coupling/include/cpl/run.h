@@ -36,6 +36,10 @@ typedef struct {
     double settle_s;         /* reported as settle_s (-1: the run started from a restart) */
     int exchange_every;      /* the sim's DEM steps per exchange (reported; the fallback step) */
     double prescribed_m_s;   /* > 0: the belt speed recorded is this (prescribed kinematics) */
+    /* the run's block of a coupled checkpoint (cpl_sim_checkpoint_read, after which sim is at
+     * the checkpoint): the run goes on from there instead of starting; NULL: a new run */
+    const void *resume;
+    size_t resume_n;
 } cpl_run_settings;
 
 /* Defaults as documented on the fields (prefix "run", no snapshots). */
@@ -136,6 +140,12 @@ int cpl_run_next_loss(cpl_run *run, char *buf, size_t n);
 /* Name of DEM part `part` of the run's case: a casing part, "boot drum", "head drum",
  * "bucket k", "belt under bucket k", "up-leg belt g of n", "part p", or "none". */
 const char *cpl_run_part_label(const cpl_run *run, int part, char *buf, size_t n);
+
+/* Write a checkpoint of the run and its sim to path (cpl/checkpoint.h), after the snapshot
+ * due now (so that a resumed run does not write it again). A run resumed from it
+ * (cpl_run_settings.resume) gives the uninterrupted run's series, summary and snapshots; on
+ * the same thread count bit for bit. CPL_E_IO, CPL_E_NOMEM. */
+int cpl_run_checkpoint(cpl_run *run, const char *path);
 
 /* The last snapshot, then the reductions of the summary (call once, after the last step).
  * CPL_E_INPUT when nothing was recorded, CPL_E_IO from the snapshot. */

@@ -6,8 +6,13 @@
  * stdout and has the run write it (<prefix>_summary.txt, _summary.json), the series
  * (<prefix>_series.csv), the plots (<prefix>_power.png, _torque.png, _deflection.png) and the
  * wear outputs (cpl/wear_map.h). */
+#include <math.h>
+#include <signal.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
 
+#include <cpl/checkpoint.h>
 #include <cpl/run.h>
 #include <cpl/sim.h>
 #include <cpl/wear_map.h>
@@ -29,6 +34,7 @@ static void usage(FILE *f)
             "                   [--speed M_S] [--takeup-force-N N] [--threads N]\n"
             "                   [--exchange-every M] [--record-every S] [--settle-s S]\n"
             "                   [--save-restart FILE] [--restart FILE] [--prescribed M_S]\n"
+            "                   [--checkpoint-every-s S] [--checkpoint FILE] [--resume FILE]\n"
             "                   [--sheet-flip] [--no-drum-loads] [--no-plots] [--quiet]\n"
             "                   [--help] [--version]\n"
             "  Runs the coupled case (DEM + drive train) and writes the summary (text and\n"
@@ -44,6 +50,11 @@ static void usage(FILE *f)
             "  and drums at rest, drive not advanced) before the coupled run; --save-restart\n"
             "  writes the settled DEM state (dem/io.h restart) and --restart starts from such a\n"
             "  file (same DEM case); the run's clock, energy audit and counters start there.\n"
+            "  --checkpoint-every-s S writes the whole coupled state (DEM, drive train, the\n"
+            "  series so far) every S s of machine time to --checkpoint FILE (default\n"
+            "  <prefix>_checkpoint.h5, replaced atomically); SIGINT or SIGTERM writes one and\n"
+            "  stops with status 130 / 143. --resume FILE goes on from such a file with the same\n"
+            "  case and options: the outputs are the uninterrupted run's.\n"
             "  --sheet-flip: mesh contacts follow the closest point to either side of a sheet\n"
             "  (dem_part_set_sheet_side(.., 0); for comparison only).\n"
             "  --no-drum-loads: the particles' torques on the drum parts are not fed to the\n"
@@ -53,18 +64,31 @@ static void usage(FILE *f)
 }
 
 /* `elevsim run`'s own options (cmd_opts.h gives the shared ones) */
-enum { OPT_RECORD_EVERY = CMD_OPT_OWN, OPT_TAKEUP_FORCE, OPT_SHEET_FLIP, OPT_NO_DRUM_LOADS };
+enum {
+    OPT_RECORD_EVERY = CMD_OPT_OWN,
+    OPT_TAKEUP_FORCE,
+    OPT_SHEET_FLIP,
+    OPT_NO_DRUM_LOADS,
+    OPT_CK_EVERY,
+    OPT_CK_PATH,
+    OPT_RESUME
+};
 static const cmd_opt_spec run_opts[] = {
     {{"record-every", required_argument, NULL, OPT_RECORD_EVERY}, 1e-9, 1e3, NULL},
     {{"takeup-force-N", required_argument, NULL, OPT_TAKEUP_FORCE}, 1e-9, 1e7, NULL},
     {{"takeup-force", required_argument, NULL, OPT_TAKEUP_FORCE}, 1e-9, 1e7, "takeup-force-N"},
     {{"sheet-flip", no_argument, NULL, OPT_SHEET_FLIP}, 0, 0, NULL},
     {{"no-drum-loads", no_argument, NULL, OPT_NO_DRUM_LOADS}, 0, 0, NULL},
+    {{"checkpoint-every-s", required_argument, NULL, OPT_CK_EVERY}, 1e-9, 1e9, NULL},
+    {{"checkpoint", required_argument, NULL, OPT_CK_PATH}, 0, 0, NULL},
+    {{"resume", required_argument, NULL, OPT_RESUME}, 0, 0, NULL},
 };
 
 typedef struct {
-    double record_every, takeup;
+    double record_every, takeup, ck_every;
     int sheet_flip, no_drum_loads;
+    const char *ck_path, *resume;
+    char ck_default[2100];
 } run_own;
 
 static int run_opt(void *user, int code, double v, const char *text, int argc, char **argv,
@@ -76,6 +100,9 @@ static int run_opt(void *user, int code, double v, const char *text, int argc, c
     else if (code == OPT_TAKEUP_FORCE) r->takeup = v;
     else if (code == OPT_SHEET_FLIP) r->sheet_flip = 1;
     else if (code == OPT_NO_DRUM_LOADS) r->no_drum_loads = 1;
+    else if (code == OPT_CK_EVERY) r->ck_every = v;
+    else if (code == OPT_CK_PATH) r->ck_path = text;
+    else if (code == OPT_RESUME) r->resume = text;
     return 0;
 }
 
@@ -108,17 +135,31 @@ static void show_progress(cpl_run *run, dem_ctx *d)
                  dc.pair_overlap_R, p.eta_s);
 }
 
-/* The run of the opened case c: its settings, the snapshots' ParaView state, the start line. */
-static int open_run(const cmd_coupled *c, const cmd_coupled_opts *o, double record_every,
+/* The run of the opened case c: its settings (from a checkpoint's block when resuming), the
+ * snapshots' ParaView state, the start line. */
+static int open_run(const cmd_coupled *c, const cmd_coupled_opts *o, const run_own *own,
                     cpl_run **run)
 {
     cpl_run_settings rs = cpl_run_settings_default();
-    rs.duration_s = c->duration_s, rs.record_every_s = record_every;
+    rs.duration_s = c->duration_s, rs.record_every_s = own->record_every;
     rs.snapshot_every_s = c->S->run->snapshot_every_s, rs.prefix = c->prefix;
     rs.settle_s = o->restart_in ? -1.0 : o->settle_s, rs.exchange_every = c->cs.exchange_every;
     rs.prescribed_m_s = c->cs.prescribed_speed_m_s;
+    void *blk = NULL;
+    if (own->resume && cpl_sim_checkpoint_read(c->sim, own->resume, &blk, &rs.resume_n)) {
+        fprintf(stderr, "elevsim run: --resume: %s\n", cpl_sim_errmsg(c->sim));
+        return 1;
+    }
+    if (own->resume && !blk) {
+        fprintf(stderr, "elevsim run: --resume %s: a coupled checkpoint without a run's state "
+                "(not written by elevsim run)\n", own->resume);
+        return 1;
+    }
+    rs.resume = blk;
     char msg[1024];
-    if (cpl_run_create(c->sim, c->S, &rs, run, msg, sizeof msg)) {
+    const int rc = cpl_run_create(c->sim, c->S, &rs, run, msg, sizeof msg);
+    free(blk);
+    if (rc) {
         fprintf(stderr, "elevsim run: %s\n", msg);
         return 1;
     }
@@ -126,22 +167,69 @@ static int open_run(const cmd_coupled *c, const cmd_coupled_opts *o, double reco
         return 1;
     if (!o->quiet)
         fprintf(stderr, "elevsim run %s: %zu particles, %d buckets, dt = %.3g s, exchange every "
-                "%d steps, %.3f s at %.1f Hz%s\n", c->S->name, dem_particle_count(c->d),
+                "%d steps, %.3f s at %.1f Hz%s%s\n", c->S->name, dem_particle_count(c->d),
                 drive_get_n_buckets(c->drv), dem_ctx_get_dt(c->d), c->cs.exchange_every,
                 c->duration_s, c->f_Hz,
-                c->S->G_scale != 1 ? " (particle stiffness scaled, see summary)" : "");
+                c->S->G_scale != 1 ? " (particle stiffness scaled, see summary)" : "",
+                own->resume ? ", resumed" : "");
     return 0;
 }
 
-/* Step to the end, then the summary. A failed run prints and writes no summary (text or
- * JSON): its numbers would describe a run that did not happen. */
-static int run_to_end(cpl_run *run, dem_ctx *d, int quiet)
+/* SIGINT / SIGTERM: the run stops at the end of the record interval it is in, with a
+ * checkpoint. The flag is the command's (a library keeps no process state). */
+static volatile sig_atomic_t stop_signal;
+static void on_signal(int sig) { stop_signal = sig; }
+
+static void catch_signals(void)
+{
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_signal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
+}
+
+/* A checkpoint when one is due (every ck_every of machine time, at its multiples, so that a
+ * resumed run checkpoints where the uninterrupted one did) or a signal came. */
+static int checkpoint_due(cpl_run *run, const run_own *own, double *next)
+{
+    cpl_run_progress p;
+    cpl_run_get_progress(run, &p);
+    const int due = own->ck_every > 0 && p.t_s >= *next * (1 - 1e-12);
+    if (!due && !stop_signal) return 0;
+    while (own->ck_every > 0 && *next <= p.t_s * (1 + 1e-12)) *next += own->ck_every;
+    if (cpl_run_checkpoint(run, own->ck_path)) {
+        fprintf(stderr, "\nelevsim run: checkpoint: %s\n", cpl_run_errmsg(run));
+        return -1;
+    }
+    if (stop_signal)
+        fprintf(stderr, "\nelevsim run: stopped by signal %d at t = %.6f s; checkpoint %s (go on "
+                "with the same command and --resume %s)\n", (int)stop_signal, p.t_s,
+                own->ck_path, own->ck_path);
+    return 0;
+}
+
+/* Step to the end (or to a signal), then the summary. A failed run prints and writes no
+ * summary (text or JSON): its numbers would describe a run that did not happen. */
+static int run_to_end(cpl_run *run, dem_ctx *d, int quiet, const run_own *own)
 {
     int st;
-    while ((st = cpl_run_step(run)) == CPL_OK)
+    cpl_run_progress p;
+    cpl_run_get_progress(run, &p);
+    double next = own->ck_every > 0 ? (floor(p.t_s / own->ck_every) + 1) * own->ck_every : 0;
+    /* fault injection for the tests: SIGKILL once the run's clock reaches this time */
+    const char *ka = getenv("ELEVSIM_TEST_KILL_AT_S");
+    const double kill_at = ka ? atof(ka) : 0;
+    while ((st = cpl_run_step(run)) == CPL_OK) {
         if (!quiet) show_progress(run, d);
+        if (checkpoint_due(run, own, &next)) return 1;
+        if (stop_signal) break;
+        cpl_run_get_progress(run, &p);
+        if (kill_at > 0 && p.t_s >= kill_at) raise(SIGKILL);
+    }
     if (!quiet) fprintf(stderr, "\n");
-    if (st != CPL_RUN_DONE || cpl_run_finish(run)) {
+    if ((st != CPL_RUN_DONE && !stop_signal) || cpl_run_finish(run)) {
         fprintf(stderr, "%selevsim run: %s\n", st == CPL_RUN_DONE ? "" : "\n",
                 cpl_run_errmsg(run));
         return 1;
@@ -190,12 +278,19 @@ int cmd_run(int argc, char **argv)
     cmd_coupled c;
     if (cmd_coupled_open("elevsim run", &o, own.takeup, own.no_drum_loads, &c)) return 1;
     if (own.sheet_flip) sheet_flip(c.d);
+    if (!own.ck_path) {
+        snprintf(own.ck_default, sizeof own.ck_default, "%s_checkpoint.h5", c.prefix);
+        own.ck_path = own.ck_default;
+    }
+    catch_signals();
     cpl_run *run = NULL;
-    int rc = cmd_case_bed("elevsim run", o.case_path, c.sim, o.restart_in, o.settle_s,
-                          o.restart_out, o.quiet) ||
-             open_run(&c, &o, own.record_every, &run) || run_to_end(run, c.d, o.quiet) ||
+    /* a resumed run's bed is the checkpoint's: no restart read, no settling */
+    int rc = (!own.resume && cmd_case_bed("elevsim run", o.case_path, c.sim, o.restart_in,
+                                          o.settle_s, o.restart_out, o.quiet)) ||
+             open_run(&c, &o, &own, &run) || run_to_end(run, c.d, o.quiet, &own) ||
              write_outputs(run, &c, o.plots);
     cpl_run_free(&run);
     cmd_coupled_close(&c);
+    if (stop_signal) return 128 + (int)stop_signal;
     return rc ? 1 : 0;
 }

@@ -72,7 +72,12 @@ static int write_ds(hid_t f, const char *name, hid_t type, int rank, const hsize
                     const void *data)
 {
     hid_t sp = H5Screate_simple(rank, dims, NULL);
-    hid_t ds = H5Dcreate2(f, name, type, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    /* no modification times in the file: the same geometry gives the same bytes (a resumed
+     * run's snapshots are the uninterrupted run's, file for file) */
+    hid_t pl = H5Pcreate(H5P_DATASET_CREATE);
+    if (pl >= 0) H5Pset_obj_track_times(pl, 0);
+    hid_t ds = H5Dcreate2(f, name, type, sp, H5P_DEFAULT, pl >= 0 ? pl : H5P_DEFAULT, H5P_DEFAULT);
+    if (pl >= 0) H5Pclose(pl);
     herr_t e = ds < 0 ? -1 : H5Dwrite(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
     if (ds >= 0) H5Dclose(ds);
     H5Sclose(sp);
@@ -180,6 +185,15 @@ static int write_xdmf(cpl_geom_out *g)
     return CPL_OK;
 }
 
+static hid_t untimed_group(hid_t f, const char *name)
+{
+    hid_t pl = H5Pcreate(H5P_GROUP_CREATE);
+    if (pl >= 0) H5Pset_obj_track_times(pl, 0);
+    hid_t g = H5Gcreate2(f, name, H5P_DEFAULT, pl >= 0 ? pl : H5P_DEFAULT, H5P_DEFAULT);
+    if (pl >= 0) H5Pclose(pl);
+    return g;
+}
+
 /* The snapshot's HDF5 file: per part with triangles a group part_K (attribute `name`; xyz_m
  * 3 n x 3, the vertices of every triangle in turn; triangle n x 3, their indices; part n, K
  * per triangle), and the group belt (xyz_m, tension_N, connectivity). */
@@ -204,7 +218,7 @@ static int write_h5(cpl_geom_out *g, const char *tmp, double t, const dem_ctx *d
         const size_t n = nt[p];
         char gn[32];
         snprintf(gn, sizeof gn, "part_%d", p);
-        hid_t gp = H5Gcreate2(f, gn, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+        hid_t gp = untimed_group(f, gn);
         e = gp < 0 || dem_part_get_triangles(d, p, xyz, n);
         for (size_t k = 0; k < 3 * n; k++) idx[k] = (int)k;
         for (size_t k = 0; k < n; k++) pid[k] = p;
@@ -225,7 +239,7 @@ static int write_h5(cpl_geom_out *g, const char *tmp, double t, const dem_ctx *d
         if (gp >= 0) H5Gclose(gp);
     }
     if (!e) {
-        hid_t gb = H5Gcreate2(f, "belt", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+        hid_t gb = untimed_group(f, "belt");
         for (int k = 0; k <= nb; k++) idx[k] = k;
         hsize_t b2[2] = {(hsize_t)nb + 1, 3}, b1 = nb + 1, c2[2] = {1, (hsize_t)nb + 1};
         e = gb < 0 || write_ds(gb, "xyz_m", H5T_NATIVE_DOUBLE, 2, b2, belt) ||
@@ -307,5 +321,26 @@ int cpl_geom_write(cpl_geom_out *g)
     if (rc) return rc;
     if (!x) return gfail(g, CPL_E_NOMEM, "geometry snapshot: out of memory");
     g->step[g->count++] = x;
+    return write_xdmf(g);
+}
+
+int cpl_geom_continue(cpl_geom_out *g, long n, const double *times)
+{
+    if (g->count || n < 0) return gfail(g, CPL_E_INPUT, "cpl_geom_continue on a series in use");
+    const dem_ctx *d = cpl_sim_get_dem(g->sim);
+    const int np = dem_part_count(d);
+    size_t *nt = malloc(((size_t)np + 1) * sizeof *nt);
+    char **s = malloc(((size_t)n + 64) * sizeof *s);
+    int rc = nt && s ? CPL_OK : CPL_E_NOMEM;
+    for (int p = 0; !rc && p < np; p++)
+        if (dem_part_get_triangle_count(d, p, &nt[p])) rc = CPL_E_INTERNAL;
+    if (!rc) g->step = s, g->cap = n + 64, s = NULL;
+    for (long i = 0; !rc && i < n; i++) {
+        g->step[i] = step_xml(g, i, times[i], d, nt);
+        if (!g->step[i]) rc = CPL_E_NOMEM;
+        else g->count = i + 1;
+    }
+    free(nt), free(s);
+    if (rc) return gfail(g, rc, "geometry series: cannot continue (%s)", rc == CPL_E_NOMEM ? "out of memory" : "parts");
     return write_xdmf(g);
 }

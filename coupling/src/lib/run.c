@@ -52,6 +52,7 @@ void cpl_run_free(cpl_run **prun)
     dem_io_snap_close(&run->snap);
     cpl_geom_close(&run->geo);
     free(run->flag), free(run->pass), free(run->z_prev), free(run->J_prev), free(run->ser);
+    free(run->snap_t);
     free(run);
     *prun = NULL;
 }
@@ -92,14 +93,50 @@ static void bed_stats(cpl_run *run, const dem_particle_view *v, double half)
 static int open_snapshots(cpl_run *run)
 {
     if (!(run->s.snapshot_every_s > 0)) return CPL_OK;
-    if (dem_io_snap_open(run->d, run->prefix, &run->snap) ||
+    const int resume = run->s.resume != NULL;
+    if ((resume ? dem_io_snap_open_existing(run->d, run->prefix, &run->snap)
+                : dem_io_snap_open(run->d, run->prefix, &run->snap)) ||
         cpl_geom_open(run->sim, run->prefix, 160, &run->geo))
         return rfail(run, CPL_E_IO, "output %s: %s", run->prefix, dem_ctx_errmsg(run->d));
+    /* a resumed run's geometry series: the snapshots the run wrote before its checkpoint */
+    if (resume && cpl_geom_continue(run->geo, (long)run->nsnap, run->snap_t))
+        return rfail(run, CPL_E_IO, "output %s: %s", run->prefix, cpl_geom_errmsg(run->geo));
+    return CPL_OK;
+}
+
+/* The snapshot's time, for the geometry series of a resumed run. */
+static int note_snapshot(cpl_run *run)
+{
+    if (run->nsnap == run->capsnap) {
+        const size_t cap = run->capsnap ? 2 * run->capsnap : 64;
+        double *t = realloc(run->snap_t, cap * sizeof *t);
+        if (!t) return rfail(run, CPL_E_NOMEM, "out of memory");
+        run->snap_t = t, run->capsnap = cap;
+    }
+    run->snap_t[run->nsnap++] = dem_ctx_get_time(run->d);
+    return CPL_OK;
+}
+
+/* A resumed run: its state from the checkpoint's block, then its snapshot series. */
+static int run_resume(cpl_run *run)
+{
+    run->z_prev = calloc((size_t)run->nb, sizeof *run->z_prev);
+    run->J_prev = calloc(6 * (size_t)run->nb, sizeof *run->J_prev);
+    if (!run->z_prev || !run->J_prev) return rfail(run, CPL_E_NOMEM, "out of memory");
+    int rc = cpl_run_unpack(run, run->s.resume, run->s.resume_n);
+    if (rc) return rc;
+    if (run->t != cpl_sim_get_time(run->sim))
+        return rfail(run, CPL_E_INPUT, "run checkpoint at t = %.17g s, its sim at %.17g s", run->t,
+                     cpl_sim_get_time(run->sim));
+    if (open_snapshots(run)) return CPL_E_IO;
+    run->wall0 = cpl_run_wall_s();
+    run->step0 = dem_ctx_get_step(run->d);
     return CPL_OK;
 }
 
 static int run_init(cpl_run *run)
 {
+    if (run->s.resume) return run_resume(run);
     if (open_snapshots(run)) return CPL_E_IO;
     run->r_sweep = hypot(run->r + run->S->cavity_reach_m, run->S->cavity_height_m);
     dem_particle_view pv;
@@ -180,6 +217,16 @@ static int snapshot(cpl_run *run)
         ((run->S->wear_buckets || run->S->wear_casing) && dem_io_wear_write(run->d, run->prefix)))
         return rfail(run, CPL_E_IO, "snapshot: %s %s", dem_ctx_errmsg(run->d),
                      cpl_geom_errmsg(run->geo));
+    return any ? note_snapshot(run) : CPL_OK;
+}
+
+/* The snapshot due at the run's time, if one is. */
+static int snapshot_due(cpl_run *run)
+{
+    const double dt = run->dt, t = run->t;
+    if (!run->snap || t < run->next_snap - 0.5 * dt) return CPL_OK;
+    if (snapshot(run)) return CPL_E_IO;
+    run->next_snap = next_due(run->s.snapshot_every_s, t, 0.5 * dt);
     return CPL_OK;
 }
 
@@ -187,10 +234,7 @@ int cpl_run_step(cpl_run *run)
 {
     const double dt = run->dt, t = run->t;
     if (!(t < run->s.duration_s - 0.5 * dt)) return CPL_RUN_DONE;
-    if (run->snap && t >= run->next_snap - 0.5 * dt) {
-        if (snapshot(run)) return CPL_E_IO;
-        run->next_snap = next_due(run->s.snapshot_every_s, t, 0.5 * dt);
-    }
+    if (snapshot_due(run)) return CPL_E_IO;
     const double t1 = fmin(run->s.duration_s, t + run->s.record_every_s);
     const int rc = cpl_run_advance_sim(run->sim, t1, run->s.exchange_every * dt);
     if (rc) return rfail(run, rc, "t = %.6f s: %s", t, cpl_sim_errmsg(run->sim));
@@ -267,10 +311,15 @@ const char *cpl_run_part_label(const cpl_run *run, int part, char *buf, size_t n
     return sim_part_label(run, part, buf, n);
 }
 
+int cpl_run_checkpoint_due_snapshot(cpl_run *run) { return snapshot_due(run); }
+
 int cpl_run_finish(cpl_run *run)
 {
-    if (run->snap && dem_particle_count(run->d) > 0 &&
-        (dem_io_snap_write(run->snap) || cpl_geom_write(run->geo)))
+    /* the last snapshot of a run that reached its end (a run stopped at a checkpoint has
+     * written the one due there, and its resumed run writes the rest) */
+    const int at_end = !(run->t < run->s.duration_s - 0.5 * run->dt);
+    if (at_end && run->snap && dem_particle_count(run->d) > 0 &&
+        (dem_io_snap_write(run->snap) || cpl_geom_write(run->geo) || note_snapshot(run)))
         return rfail(run, CPL_E_IO, "snapshot: %s %s", dem_ctx_errmsg(run->d),
                      cpl_geom_errmsg(run->geo));
     if (run->n == 0)

@@ -70,6 +70,8 @@ struct cpl_run {
     dem_io_snap *snap;
     cpl_geom_out *geo;
     double next_snap;
+    double *snap_t;         /* DEM times of the snapshots written (a resumed run's geometry) */
+    size_t nsnap, capsnap;
     double wall0, wall;
     int64_t step0;
     size_t losses_told;
@@ -87,6 +89,10 @@ double cpl_run_wall_s(void);
 int cpl_run_record(cpl_run *run, double tprev);
 /* Reduce the series and fill the summary values (run_summary.c). */
 void cpl_run_reduce(cpl_run *run);
+/* Write the snapshot due at the run's time, if one is (run.c). CPL_OK or CPL_E_IO. */
+int cpl_run_checkpoint_due_snapshot(cpl_run *run);
+/* Replace the run's state by a packed one (run_checkpoint.c): CPL_E_INPUT, CPL_E_NOMEM. */
+int cpl_run_unpack(cpl_run *run, const void *buf, size_t len);
 /* Write the PNG plots (run_plot.c): CPL_OK or CPL_E_IO (the message in run->msg). */
 int cpl_run_plot(cpl_run *run);
 
