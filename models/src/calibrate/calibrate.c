@@ -647,7 +647,8 @@ static double chi2_data(mdl_cal *cal, const cal_space *s, const double *x)
 }
 
 /* Fit space s from x0 (physical values; NULL: declared values and nulls). Fills fit; a fit
- * that did not converge by the driver's own tests within 100 iterations has fit->converged 0
+ * that did not converge by the driver's own tests within max_iter iterations, restarted twice
+ * from where it stopped, has fit->converged 0
  * and is never used as a result. MDL_OK, MDL_E_NOMEM. */
 int cal_fit(mdl_cal *cal, const cal_space *s, const double *x0, cal_fitres *fit)
 {
@@ -689,6 +690,17 @@ int cal_fit(mdl_cal *cal, const cal_space *s, const double *x0, cal_fitres *fit)
     int info = 0;
     int rc = gsl_multifit_nlinear_init(z, &fdf, w);
     if (!rc) rc = gsl_multifit_nlinear_driver(cal->o.max_iter, 1e-6, 1e-6, 1e-10, NULL, NULL, &info, w);
+    /* out of iterations while still moving (a long curved valley, a region shrunk by the
+     * failed steps of a start far from the optimum): restart from where it stopped with a
+     * fresh trust region and scaling, twice at most (More 1978, "The Levenberg-Marquardt
+     * algorithm": the region's radius is a property of the start, not of the problem) */
+    for (int again = 0; again < 2 && rc == GSL_EMAXITER && gsl_multifit_nlinear_niter(w) > 1; again++) {
+        gsl_vector_memcpy(z, gsl_multifit_nlinear_position(w));
+        rc = gsl_multifit_nlinear_init(z, &fdf, w);
+        if (!rc) rc = gsl_multifit_nlinear_driver(cal->o.max_iter, 1e-6, 1e-6, 1e-10, NULL, NULL, &info, w);
+        if (cal->o.verbose > 1)
+            fprintf(stderr, "  fit: restarted after %d iterations: %s\n", cal->o.max_iter, gsl_strerror(rc));
+    }
     /* converged: one of the driver's tests passed (small step, small gradient), or no step
      * lowers the cost any more (GSL_ENOPROG: the trust region shrank to nothing at the
      * optimum, where the difference Jacobian's round-off is all that is left) */

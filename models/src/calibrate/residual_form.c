@@ -32,10 +32,10 @@
 enum { F_DRUM1, F_DRUM2, F_MOTOR, F_LOOP, F_SPEED, F_TENSION, F_ACCEL, NFORM };
 
 static const char *const form_name[NFORM] = {
-    "periodic once per head-drum revolution (drum eccentricity, a splice on the drum)",
-    "periodic twice per head-drum revolution",
-    "periodic once per motor revolution",
-    "periodic once per belt loop (a belt splice)",
+    "is periodic once per head-drum revolution (drum eccentricity, a splice on the drum)",
+    "is periodic twice per head-drum revolution",
+    "is periodic once per motor revolution",
+    "is periodic once per belt loop (a belt splice)",
     "varies with speed in a way no library effect does",
     "changes with the take-up force (tension)",
     "appears during speed changes (with acceleration)"};
@@ -223,7 +223,7 @@ double cal_residual_forms(const mdl_cal *cal, char *buf, size_t len)
         pooled_free(&p);
     }
     if (best_f >= 0)
-        snprintf(buf, len, "the residual is %s%s, %.2f sigma on %s", form_name[best_f],
+        snprintf(buf, len, "the residual %s%s, %.2f sigma on %s", form_name[best_f],
                  best_f == F_SPEED ? (best_dir > 0 ? ", larger at high speed" : ", larger at low speed") : "", best,
                  cal_channel_names[best_c]);
     return best;
