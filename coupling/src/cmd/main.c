@@ -14,6 +14,7 @@
 
 #include <gsl/gsl_errno.h>
 #include <mdl/data.h>
+#include <mdl/dem_run.h>
 
 #include "elevsim_version.h"
 
@@ -154,11 +155,7 @@ int cmd_write_atomic(const char *cmd, dem_ctx *d, const char *path, const char *
 
 double cmd_next_due(double t0, double every, double t, double eps)
 {
-    const double k = floor((t + eps - t0) / every) + 1;
-    double next = t0 + k * every;
-    if (!(next > t + eps)) next = t0 + (k + 1) * every; /* k rounded down */
-    if (!(next > t + eps)) next = t + eps + every;      /* every below t's resolution */
-    return next;
+    return mdl_next_due(t0, every, t, eps);
 }
 
 int cmd_progress(double every_s, const char *fmt, ...)
@@ -179,7 +176,7 @@ int cmd_progress(double every_s, const char *fmt, ...)
 
 int main(int argc, char **argv)
 {
-    /* GSL's default handler aborts; libraries check every GSL status instead (STYLE.md §3). */
+    /* GSL's default handler aborts; the libraries check every GSL status instead */
     gsl_set_error_handler_off();
     if (argc < 2 || !strcmp(argv[1], "-h") || !strcmp(argv[1], "--help")) {
         usage(argc < 2 ? stderr : stdout);
