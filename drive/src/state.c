@@ -32,7 +32,7 @@ int drive_state_size(const drive_ctx *ctx, size_t *n)
 int drive_state_get(const drive_ctx *ctx, double *b, size_t n)
 {
     const drive_ctx *c = ctx;
-    size_t need;
+    size_t need = 0;
     int rc = drive_state_size(c, &need);
     if (rc) return rc;
     if (n < need)
