@@ -8,7 +8,7 @@ set(CMAKE_C_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
-# -O2 -g by default; no -ffast-math (STYLE.md §6: results must be reproducible).
+# -O2 -g by default; no -ffast-math (docs/style.md §6: results must be reproducible).
 set(CMAKE_C_FLAGS_RELWITHDEBINFO "-O2 -g")
 add_compile_options(-Wall -Wextra)
 # POSIX + BSD names (M_PI, strndup, clock_gettime) in strict C11 mode.

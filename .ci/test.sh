@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The README's test command: set up, build, run the default test suite; then the same suite
-# under AddressSanitizer + UBSan in a second build (STYLE.md: clean under ASan/UBSan).
+# under AddressSanitizer + UBSan in a second build (docs/style.md: clean under ASan/UBSan).
 # usage: .ci/test.sh            default suite (not `long`), plain and sanitized
 #        .ci/test.sh -L long    the long validation runs (plain build only)
 set -euo pipefail

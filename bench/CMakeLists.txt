@@ -1,4 +1,4 @@
-# bench/: the boot-fill throughput benchmark (issue #2). Not a test: run bench/run.sh.
+# bench/: the boot-fill throughput benchmark. Not a test: run bench/run.sh.
 add_executable(boot_fill boot_fill.c)
 target_link_libraries(boot_fill PRIVATE elevsim_dem ${MATH_LIB})
 # The box walls need the plane parts of dem/part.h; without them only --no-walls runs.

@@ -1,6 +1,6 @@
-/* boot_fill: the "boot-fill" throughput benchmark of issue #2 as an elevsim case.
+/* boot_fill: the "boot-fill" throughput benchmark as an elevsim case.
  *
- * 20 000 ABS spheres (d = 6 mm, rho 1780 kg/m^3, G 8.89e8 Pa, nu 0.35; seed-facts §3, Table
+ * 20 000 ABS spheres (d = 6 mm, rho 1780 kg/m^3, G 8.89e8 Pa, nu 0.35; the book's Table
  * 6.1) in a 0.2 x 0.2 x 0.6 m steel box (E 2.1e11 Pa, nu 0.30), six plane walls, gravity
  * 9.81 m/s^2 (the value the peer decks use), dt = 2e-6 s, skin 0.4 R. Pair interactions of
  * Table 6.2: ABS-ABS e 0.49, mu_s 0.40, mu_r 0.021; ABS-steel e 0.76, mu_s 0.44, mu_r 0.013;

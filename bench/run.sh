@@ -1,6 +1,6 @@
 #!/bin/bash
 # boot-fill throughput benchmark: elevsim against LIGGGHTS and LAMMPS on the same settled bed,
-# the same machine, in one go (issue #2). Prints particle-steps per second and the ratios.
+# the same machine, in one go. Prints particle-steps per second and the ratios.
 #
 # usage: bench/run.sh [reps] [nsteps] [configs...]
 #   reps     repetitions of each configuration (default 3)
@@ -11,8 +11,8 @@
 # CPU time other processes used during the run, so that a contaminated run can be spotted.
 #
 # Environment:
-#   ELEVSIM_BENCH_DATA  settled bed (LAMMPS data file); default ../shared/peer-bench/settled.data
-#                       relative to the repository. If it does not exist, the settle stage runs
+#   ELEVSIM_BENCH_DATA  settled bed (LAMMPS data file); default $WORK/settled.data. If it does
+#                       not exist, the settle stage runs
 #                       first (elevsim inserts 20 000 spheres and settles 0.45 s; slow: ~10 min
 #                       on 2 threads) and writes $WORK/settled.data.
 #   WORK                scratch directory for logs (default /tmp/elevsim_bench)
@@ -33,7 +33,7 @@ HERE=$(cd "$(dirname "$0")" && pwd)
 REPO=$(cd "$HERE/.." && pwd)
 WORK=${WORK:-/tmp/elevsim_bench}
 BUILD=${BUILD:-$REPO/build-bench-run}
-DATA=${ELEVSIM_BENCH_DATA:-$REPO/../shared/peer-bench/settled.data}
+DATA=${ELEVSIM_BENCH_DATA:-$WORK/settled.data}
 QUIET_MAX=${QUIET_MAX:-300}
 REPS=${1:-3}
 NSTEPS=${2:-20000}

@@ -17,8 +17,8 @@ target_include_directories(elevsim_drive PUBLIC $<BUILD_INTERFACE:${CMAKE_CURREN
                                        $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/elevsim>
                                       
                                          PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${KLU_INCLUDE_DIR})
-# CVODES, not CVODE: same integrator and API (the energy flows used to be its quadratures; they
-# are states now, see ctx.c).
+# CVODES, not CVODE: same integrator and API (the energy flows are states, not quadratures: see
+# ctx.c).
 target_link_libraries(elevsim_drive PRIVATE SUNDIALS::cvodes_shared SUNDIALS::nvecserial_shared
                                     SUNDIALS::sunlinsolband_shared SUNDIALS::sunmatrixband_shared
                                     SUNDIALS::sunlinsolklu_shared SUNDIALS::sunmatrixsparse_shared

@@ -32,7 +32,7 @@ function(elevsim_add_test name src)
 endfunction()
 find_program(VALGRIND_EXE valgrind)
 
-# Every public header compiles alone (STYLE.md §5).
+# Every public header compiles alone (docs/style.md §5).
 file(GLOB_RECURSE PUBLIC_HEADERS CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/dem/include/*.h ${PROJECT_SOURCE_DIR}/drive/include/*.h
   ${PROJECT_SOURCE_DIR}/models/include/*.h ${PROJECT_SOURCE_DIR}/coupling/include/*.h)

@@ -1,5 +1,5 @@
 #!/bin/sh
-# bench/coupling/run.sh: what the coupling costs over the DEM step alone (issue #4: at most
+# bench/coupling/run.sh: what the coupling costs over the DEM step alone (at most
 # 10 %), on the 10 000-sphere scooping case at 0.39 m/s, and the effect of the exchange interval.
 #   bench/coupling/run.sh [build-dir] [simulated seconds]      (default: build, 0.05 s)
 # Runs `elevsim run examples/validation-scooping-0.39.yaml` four times for the same simulated

@@ -1,6 +1,6 @@
 #!/bin/sh
 # bench/coupling/takeup_sweep.sh: the take-up sizing sweep of the drive issue, run coupled
-# (issue #4): the default case (0.79 m/s, 0.3 kg/s direct flow) at each take-up force, then the
+# The default case (0.79 m/s, 0.3 kg/s direct flow) at each take-up force, then the
 # drive-only sweep with the analytic load (`elevsim sweep`, drive/load.h) at the run's own
 # filling factor for comparison. Prints per force: min slip margin, deflection at feed height
 # and max, tension range, mean power.

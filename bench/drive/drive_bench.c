@@ -1,4 +1,4 @@
-/* drive_bench: the drive train's two costs (issue #3 performance, issue #4 coupling cost).
+/* drive_bench: the drive train's two costs (performance, and cost per coupled call).
  *
  *   drive_bench run     [--nodes N] [--solver NAME] [--motor NAME] [--duration-s T]
  *       the empty validation elevator, start-up 0 -> 50 Hz in 1 s, then 50 Hz to T (default 10 s),

@@ -1,9 +1,9 @@
 /* dem_impl.h: the layout of dem_ctx and the solver's internal interfaces. Private to dem/src.
  *
- * Memory layout (STYLE.md §6): particles are a structure of arrays; the neighbour list is a
+ * Memory layout (docs/style.md §6): particles are a structure of arrays; the neighbour list is a
  * half list in CSR form (pairs (i, j) listed once, under i) whose entries carry the contact
  * history. History is keyed by particle ids, not indices, so that it survives neighbour-list
- * rebuilds, re-sorting and -- later -- migration between MPI ranks (DESIGN.md: nothing assumes
+ * rebuilds, re-sorting and -- later -- migration between MPI ranks (docs/design.md: nothing assumes
  * one address space; a rank would hold owned + ghost particles in this same store). */
 #ifndef ELEVSIM_DEM_IMPL_H
 #define ELEVSIM_DEM_IMPL_H
@@ -23,7 +23,8 @@
 
 #define DEM_MAX_MATERIALS 32
 
-/* Rolling models: index into the rolling registry (contact/rolling_list.h). */
+/* Rolling models, selected by name in dem_pair.rolling ("none", "cdt", "epsd"; dem/material.h);
+ * the laws are in contact/hertz_mindlin.h. */
 enum { DEM_ROLL_NONE = 0, DEM_ROLL_CDT = 1, DEM_ROLL_EPSD = 2 };
 
 typedef struct {
@@ -31,7 +32,7 @@ typedef struct {
     double rho, E, G, nu;
 } dem_material_rec;
 
-/* Per material pair, precomputed at init (STYLE.md §6: E*, G*, beta once, not per contact). */
+/* Per material pair, precomputed at init (docs/style.md §6: E*, G*, beta once, not per contact). */
 typedef struct {
     int set;
     dem_pair in;             /* as given (strings are not kept: see rolling/damping ids) */

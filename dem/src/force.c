@@ -16,7 +16,7 @@
  * (no other thread writes there); those beyond it (j >= b_{t+1}, the "spill") go into the
  * thread's buffer, of which only the touched range is zeroed. After a barrier every thread adds
  * the spills of lower threads to its own block, in thread order. The result is bit-identical
- * run to run for a given thread count (STYLE.md §6: no atomic adds on doubles). */
+ * run to run for a given thread count (docs/style.md §6: no atomic adds on doubles). */
 #include <math.h>
 #include <string.h>
 

@@ -1,4 +1,4 @@
-/* Per-thread, per-phase wall-clock timers of the step (issue #2): a bench-only build flag.
+/* Per-thread, per-phase wall-clock timers of the step: a bench-only build flag.
  * Configure with -DELEVSIM_PHASE_TIMERS=ON; the default build compiles every macro to nothing.
  * The sums live in dem_tbuf (dem_impl.h) and are printed to stderr every DEM_PH_EVERY calls of
  * the pair forces. Load-independent evidence for the 2-thread scaling: time in each phase and

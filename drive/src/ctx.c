@@ -7,7 +7,7 @@
  * to whichever nodes are on the wraps at the moment - rows and columns far outside any band. A
  * banded direct solve drops those couplings, and Newton then does not converge in practice (the
  * stuck belt and its drum move as one, and the dropped entries are what says so): 0.2 s of
- * start-up did not finish in 60 s, so "band" was removed. GMRES on the band-preconditioned
+ * start-up does not finish in 60 s. GMRES on the band-preconditioned
  * system recovers them in a few iterations (the preconditioned operator is the identity plus a
  * low-rank part from the few drum/take-up states); KLU holds them in its pattern. */
 #include "drive_impl.h"

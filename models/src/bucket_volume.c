@@ -405,7 +405,7 @@ int mdl_bucket_volume_create(mdl_ctx *ctx, const double *vert, size_t nv, const 
     for (size_t i = 0; i < n; i++) bv->Vtab[i] = exact_V(bv, bv->htab[i], par, area);
     bv->Vtab[0] = 0, bv->Vtab[n - 1] = bv->Vk; /* the ends by definition */
     /* the inputs are made valid above (strictly increasing levels and volumes, n >= 3), so
-     * GSL's handler is not called; the command turns it off for the rest (STYLE.md 3) */
+     * GSL's handler is not called; the command turns it off for the rest (docs/style.md §3) */
     bv->sV = gsl_spline_alloc(gsl_interp_steffen, n);
     bv->sh = gsl_spline_alloc(gsl_interp_steffen, n);
     if (!bv->sV || !bv->sh) {

@@ -78,7 +78,7 @@ static int fail_at(parser *P, const mdl_node *n, int code, const char *fmt, ...)
 }
 
 /* Re-report a dem_* refusal with the location of the value that caused it. The status codes of
- * both libraries follow one scheme (STYLE.md §3), so the code passes through unchanged. */
+ * both libraries follow one scheme (docs/style.md §3), so the code passes through unchanged. */
 static int dem_check(parser *P, int rc, const mdl_node *n, const char *key)
 {
     if (rc == 0) return 0;

@@ -111,7 +111,7 @@ int mdl_machine_path_from(mdl_ctx *ctx, const char *case_path, const char *s, ch
 
 /* ---- effects: section ---- */
 
-/* Unit words of the key suffixes used in elevsim (STYLE.md §2: `viscous_N_m_s`, `torque_N_m`,
+/* Unit words of the key suffixes used in elevsim (docs/style.md §2: `viscous_N_m_s`, `torque_N_m`,
  * `air_density_kg_m3`). The quantity of a key is what precedes its first unit word; two keys of
  * one quantity with different suffixes differ in unit only. */
 static int unit_word(const char *w, size_t n)

@@ -1,4 +1,4 @@
-/* Recordings in the `elevsim-measurement v1` CSV format (shared/measurement-format.md).
+/* Recordings in the `elevsim-measurement v1` CSV format (docs/calibrate.md, "Recordings").
  * The reader parses into private buffers and hands out a recording only when the whole file is
  * valid, so a caller never sees a half-read file. */
 #include <mdl/recording.h>

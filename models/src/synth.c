@@ -1,4 +1,4 @@
-/* The generator of test recordings (issue #5, "Tests on data with an undeclared effect"):
+/* The generator of test recordings ("Tests on data with an undeclared effect"):
  * frequency plateaus through the model with effects switched on that the written header does
  * not declare, sampled with clock jitter, plus Gaussian sensor noise and quantisation. By
  * default it integrates the rigid replay model at a 4x finer step than the analysis; with

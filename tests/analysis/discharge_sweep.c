@@ -13,11 +13,10 @@
  *    bucket's motion (trace-earth-<v>.csv), on the up leg from z = 0.9 m to the wrap (the fill
  *    has settled by 0.9 m at every speed) the bed's kinetic energy relative to the bucket below
  *    1.5e-4 J (the energy that lifts the 0.15 kg content by 0.1 mm) and no sphere centre above
- *    the rim (0.070 m over the bucket floor). What this guards: the drive's bucket used to tilt
- *    with the span slope at its attachment point, which jumps at every span grid point (0.064 m);
- *    at 1.87 m/s the jumps (up to 0.8 deg within 1 ms) shook the bed to 3e-2 J, spheres rose
- *    to 88 mm, and in one sweep 10 % of the content was out at 0.5 deg. The bucket now tilts
- *    with the chord over its back plate (drive_params.bucket_height_m; docs/analyses.md);
+ *    the rim (0.070 m over the bucket floor). What this guards: the bucket tilts with the chord
+ *    over its back plate (drive_params.bucket_height_m; docs/analyses.md); tilting with the
+ *    span slope at its attachment point, which jumps at every span grid point (0.064 m),
+ *    shakes the bed at 1.87 m/s to 3e-2 J and spheres rise to 88 mm;
  *  - eq 4.8 (gamma = asin(g / (r_s omega^2)), the run's r_s and omega): where it has no solution
  *    (r_s omega^2 < g) the first sphere leaves past the top dead centre (> 90 deg); where the
  *    pull is clearly centrifugal (r_s omega^2 >= 1.3 g) before the top (< 90 deg). In between

@@ -1,6 +1,6 @@
 /* Bucket volume vs fill level (mdl/bucket_volume.h) against analytic volumes:
  *  - a box-shaped bucket (the parametric bucket with the front wall upright): V(h) = a b (h - t)
- *    within 0.5 % (issue #6) by the spline and within 1e-9 by exact quadrature;
+ *    within 0.5 % by the spline and within 1e-9 by exact quadrature;
  *  - the sheet's bucket (trapezoid profile, front wall 15 deg): V(h) quadratic in h, the hand
  *    formula from the sheet's dimensions; V_k vs mdl_bucket_volumes (profile area x width);
  *  - a frustum cup with all four walls sloped (cross-section area quadratic, V cubic), a mesh
@@ -171,7 +171,7 @@ int main(void)
                  tilts[it]);
         EXPECT_REL(Vk, cav, 1e-9, what);
         if (it == 0)
-            printf("     sheet bucket (validation-elevator.md gives no V_k): V_k = %.6g m^3 = "
+            printf("     sheet bucket (the machine sheet gives no V_k): V_k = %.6g m^3 = "
                    "%.4f L, brim at %.4f m\n", Vk, 1e3 * Vk, hk);
         double maxs = 0;
         for (int k = 1; k <= 9; k++) {

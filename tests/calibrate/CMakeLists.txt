@@ -1,4 +1,4 @@
-# tests/calibrate: the measurement loop (issue #5): recordings, synth, residuals, attribution, fit.
+# tests/calibrate: the measurement loop: recordings, synth, residuals, attribution, fit.
 elevsim_add_test(mdl.recording.bad_files_name_file_line_column recording_errors.c VALGRIND)
 
 # Identification on synthetic recordings with an undeclared effect (three take-up forces fitted

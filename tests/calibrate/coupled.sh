@@ -1,5 +1,5 @@
 #!/bin/sh
-# Closing the loop on a coupled recording (issue #5): `elevsim synth --coupled` runs the coupled
+# Closing the loop on a coupled recording: `elevsim synth --coupled` runs the coupled
 # case examples/calibrate/coupled-direct-flow.yaml (DEM + drive train, 1.2 s of direct-flow
 # feeding) with a tachometer gain of 1.02 the header does not declare; `elevsim calibrate`
 # replays it with the recorded head-shaft torque as the known load and must find the sensor

@@ -1,4 +1,4 @@
-/* Closing the loop on synthetic recordings with effects the header does not declare (issue #5):
+/* Closing the loop on synthetic recordings with effects the header does not declare:
  * three recordings of the same frequency steps at take-up forces 120, 200 and 300 N, generated
  * by `elevsim synth`'s library call at a 4x finer step than the analysis and with sensor noise,
  * quantisation and clock jitter, are analysed together.

@@ -125,7 +125,7 @@ static int drive_rmse(mdl_ctx *ctx, const char *machine, const mdl_recording *re
     if (!rc) rc = mdl_machine_load_effects(ctx, machine, &e);
     if (!rc) rc = mdl_cal_apply_header(ctx, rec, &p);
     if (rc) return rc;
-    p.n_nodes = 100; /* (40 nodes overflowed the drive's KLU Jacobian workspace at 852d170) */
+    p.n_nodes = 100; /* the drive's node count of the replay */
     size_t n = mdl_recording_get_n_rows(rec);
     const double *t = mdl_recording_get_column(rec, "time_s"), *f = mdl_recording_get_column(rec, "vfd_frequency_Hz");
     const double *y[3] = {mdl_recording_get_column(rec, "motor_power_W"), mdl_recording_get_column(rec, "motor_current_A"),

@@ -15,7 +15,7 @@ elevsim_add_test(cpl.consistency.stiff_belt_loads_equal_prescribed consistency.c
   LIBS elevsim_coupling TIMEOUT 900)
 elevsim_add_test(mdl.casing.buckets_clear_all_walls casing_clearance.c LIBS elevsim_coupling)
 elevsim_add_test(mdl.casing.boot_trough_follows_bucket_sweep scooping_boot.c LIBS elevsim_coupling)
-# issue #16: refusals of derived or given casing dimensions, capacities and motor circuits
+# refusals of derived or given casing dimensions, capacities and motor circuits
 elevsim_add_test(mdl.casing.refusals_name_file_line_key_and_what_fits casing_refusals.c
   LIBS elevsim_coupling VALGRIND)
 elevsim_add_test(mdl.elevator_case.reads_default_and_names_errors elevator_case.c
@@ -39,7 +39,7 @@ elevsim_add_test(cpl.wear.scooping_front_edge_wears_most_ch12 wear_scooping.c
 add_dependencies(t_cpl_wear_scooping_front_edge_wears_most_ch12 elevsim)
 elevsim_add_test(cpl.directflow.stream_drag_matches_eq_4_11_momentum stream_drag.c
   LIBS elevsim_coupling)
-# issue #4: a sphere squeezed between a driven sheet and a wall stays on its side (dem_part_set_sheet_side)
+# a sphere squeezed between a driven sheet and a wall stays on its side (dem_part_set_sheet_side)
 elevsim_add_test(cpl.sheet.squeezed_sphere_stays_on_its_side_and_energy_closes sheet_squeeze.c
   LIBS elevsim_coupling)
 # book ch. 11 Fig. 11.3: the force on a filling bucket, scooping against direct flow
@@ -59,7 +59,7 @@ add_test(NAME cmd.dem_run.intervals_below_the_step_and_long_exchanges_refused
           ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cmd_refusals)
 set_tests_properties(cmd.dem_run.intervals_below_the_step_and_long_exchanges_refused
   PROPERTIES LABELS unit TIMEOUT 120 ENVIRONMENT OMP_NUM_THREADS=1)
-# issue #16: a family of machines (drum radius 0.1-0.6 m, centres 1.6-40 m, 18-400 buckets,
+# a family of machines (drum radius 0.1-0.6 m, centres 1.6-40 m, 18-400 buckets,
 # 0.5-4 m/s) with derived casing, motor circuit and gear ratio loads and runs a short coupled case
 add_test(NAME cpl.family.any_machine_builds_its_casing_and_runs
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/machine_family.sh $<TARGET_FILE:elevsim>

@@ -1,7 +1,7 @@
 /* The belt on the legs as DEM parts (cpl_settings.belt_legs): they move with the belt and what
- * the particles do to them reaches the drive. Before 2026-12-13 the DEM had the belt only on
- * the drums: spheres crossed the belt's plane between them (300-580 of 10 000 in the
- * shaped-boot scooping at 1.58 m/s) and were crushed at the boot drum by the back plates.
+ * the particles do to them reaches the drive. With the belt only on the drums, spheres cross the
+ * belt's plane between them (300-580 of 10 000 in the shaped-boot scooping at 1.58 m/s) and
+ * are crushed at the boot drum by the back plates.
  *
  * Check (a classic of rigid-body mechanics): a sphere set at rest on a belt moving at V slides
  * until its contact point moves with the belt, then rolls; with no rolling resistance the

@@ -1,4 +1,4 @@
-/* Refusals of a machine that is data (issue #16) name the file, the line and the key, and say
+/* Refusals of a machine that is data name the file, the line and the key, and say
  * what would fit: a casing dimension given by the case, one given by the machine file, one
  * derived from the machine; a capacity the buckets cannot carry (with the largest they carry);
  * a machine with half a motor circuit. The industrial example's files are the base. */

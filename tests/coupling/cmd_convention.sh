@@ -72,7 +72,7 @@ else
     bad "old and new spellings differ"
 fi
 
-# sweep (issue #16's options in the convention): --frequencies-Hz, the old --frequencies with
+# sweep (its unit-suffixed options): --frequencies-Hz, the old --frequencies with
 # its message, a frequency outside the converter's range refused with exit 2, both in --help
 "$E" sweep --help > "$W/out" 2>&1
 if grep -q -- "--frequencies-Hz" "$W/out" && grep -q -- "--mass-rate-t-h" "$W/out" &&

@@ -1,7 +1,7 @@
 #!/bin/sh
 # elevsim run / fill / dem (and sweep discharge) refuse a bad command line before any work: each case below must exit with
 # status 2, print a message naming the subcommand, the option and the text, and write nothing.
-# (atof used to take "--duration abc" as 0, i.e. the case's own duration, and "1e-3x" as 1e-3.)
+# (a lax reader would take "--duration abc" as 0, i.e. the case's own duration, and "1e-3x" as 1e-3.)
 # Usage: cmd_options.sh <elevsim> <source dir> <work dir>
 E=$1
 CASE=$2/examples/validation-default.yaml

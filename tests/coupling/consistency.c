@@ -1,4 +1,4 @@
-/* Consistency check (issue #4): with a very stiff belt (EA x 100 = 1e7 N: strain ~1e-5 at the
+/* Consistency check: with a very stiff belt (EA x 100 = 1e7 N: strain ~1e-5 at the
  * belt tensions; x 1000 makes CVODE fail steps and crawl) the coupled run's bucket loads
  * equal those of a DEM run with prescribed bucket kinematics (the rigid nominal path at the
  * coupled run's mean belt speed) within 2 %. 60 spheres (G scaled by 0.01) in a bucket that

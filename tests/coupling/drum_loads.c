@@ -1,8 +1,7 @@
 /* The particles' torques on the drum parts reach the drive (cpl_settings.drum_part,
  * drive_set_drum_loads). The drum parts stand for the belt on the drums; what the particles do
- * to them the drive must feel, or the motor never pays (or gets) that work: before
- * 2026-12-13 it did not (29 J of 189 J electric input in 1.5 s of shaped-boot scooping at
- * 1.58 m/s went unaccounted by the drive, booked as an input of the audit instead).
+ * to them the drive must feel, or the motor never pays (or gets) that work (29 J of 189 J electric
+ * input in 1.5 s of shaped-boot scooping at 1.58 m/s).
  *
  * Check: the validation elevator running at 0.79 m/s (40 Hz), no buckets in the DEM, 38 ABS
  * spheres (G scaled by 0.01, stated) laid at rest in two rows across the top of the head drum:

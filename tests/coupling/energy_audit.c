@@ -1,4 +1,4 @@
-/* Energy audit of a coupled run (issue #4): 60 ABS spheres (G scaled by 0.01, stated) riding in
+/* Energy audit of a coupled run: 60 ABS spheres (G scaled by 0.01, stated) riding in
  * one bucket of the running validation elevator for 0.25 s, exchange every DEM step.
  *   electric_in + inserted = d_stored_drive + d_stored_particles + dissipated_drive +
  *                            dissipated_dem + carried_out        within 2 % of electric_in;

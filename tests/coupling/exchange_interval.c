@@ -1,4 +1,4 @@
-/* How results change with the exchange interval m (issue #4: measure, do not assume): the
+/* How results change with the exchange interval m (measure, do not assume): the
  * fixture's coupled run (60 spheres in a bucket on the up leg, G scaled by 0.01, 0.79 m/s) with
  * m = 1, 10, 100 DEM steps. Printed: the filled bucket's mean load over [0.05, 0.25] s, the
  * exchange energy error, the belt speed and the wall time per DEM step in DEM and drive.

@@ -1,5 +1,5 @@
 #!/bin/sh
-# issue #16: any elevator, not only the laboratory rig. A family of machines spanning drum radius
+# any elevator, not only the laboratory rig. A family of machines spanning drum radius
 # 0.1-0.6 m, centres 1.6-40 m, 18-400 buckets and 0.5-4 m/s, each written as a machine file with
 # no casing, no motor circuit and no gear ratio (all derived: the casing from the drums and
 # buckets, the circuit from the nameplate, the ratio from the belt speed), must load, build its

@@ -1,4 +1,4 @@
-/* Settling before the coupled run (cpl_sim_settle, issue #4: scooping from a settled bed): 60
+/* Settling before the coupled run (cpl_sim_settle: scooping from a settled bed): 60
  * ABS spheres (G scaled by 0.01, stated) thrown upward at the belt speed in a bucket of the
  * parked elevator settle for 0.3 s; then the coupled run goes on for 0.2 s from there.
  *  - parked: the bucket does not move while settling (pose = the drive's initial pose, 1e-12 m)

@@ -1,4 +1,4 @@
-/* Direct-flow filling drag, eq 4.11 of the book in its momentum form (issue #4): a stream of
+/* Direct-flow filling drag, eq 4.11 of the book in its momentum form: a stream of
  * 0.3 kg/s of ABS spheres (G scaled by 0.01, stated), thrown down at 1 m/s from a patch 0.10 m
  * above the rim of a bucket rising on the up leg at v = 0.79 m/s (prescribed kinematics: the
  * bucket speed is exactly v; the patch lies below the next bucket up), for 0.06 s; the run goes

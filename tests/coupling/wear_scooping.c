@@ -1,4 +1,4 @@
-/* The book's paint test (seed-facts, ch. 12: steel grit GH50 at 1.97 m/s, three-layer paint):
+/* The book's paint test (book ch. 12: steel grit GH50 at 1.97 m/s, three-layer paint):
  * the front edge and the front inner surface of a scooping bucket wear most. Here: `elevsim
  * run examples/wear-scooping-1.97.yaml --settle 0.3 --duration 1.0` (2963 ABS spheres of
  * 4.5 mm, the bed as deep as the 10 000-sphere boot of ch. 11; about 9 buckets through the

@@ -1,7 +1,7 @@
 /* dem_ctx_set_threads after dem_ctx_init: the thread count may change between steps, up as well
  * as down. The pair loop's per-thread buffers (force.c, sized at init for the thread count of
  * then) grow at the next step, the part contacts' scratch at the next rebuild (serial until
- * then). Before, more threads than at init read and wrote past the buffers (ASan:
+ * then). Without the growth, more threads than at init read and write past the buffers (ASan:
  * heap-buffer-overflow in dem_forces_pairs).
  * Set-up (ours): 288 ABS spheres (3 mm) on a 6 x 6 x 8 grid overlapping their neighbours by
  * 0.004 R, in a box of five steel plane walls with gravity: every sphere in contact from the

@@ -1,4 +1,4 @@
-/* A warm step allocates nothing (STYLE.md §6): buffers are sized at init and grow only at a
+/* A warm step allocates nothing (docs/style.md §6): buffers are sized at init and grow only at a
  * neighbour rebuild or an insertion. A compressed cluster of touching spheres in zero gravity
  * is stepped without a rebuild; the heap in use (glibc mallinfo2) must not change. */
 #include <dem/dem.h>

@@ -2,17 +2,16 @@
  * moment's load on the drive matches that tilt.
  *
  * Why: on a leg the bucket's back plate follows the chord of the span from its attachment to
- * one plate length Lb on (drive_get_bucket_pose); on a wrap it followed the drum's tangent. At
- * the tangent point the chord starts at w = 0 and ends at w(z1), so a bucket crossing it turned
- * by w(z1) / Lb in one step. In the coupled 1.58 m/s scooping run the discharge stream deflects
- * the down leg near the head; the turn moved bucket 9's lip 6 mm within one 2-ms snapshot and
- * crushed a sphere 1.32 R deep (1.94 R at Table 6.1's stiffness, where the run broke down).
- * Now the plate tilts by w(z1) / Lb already on the wrap once its leading end is on the span, and
+ * one plate length Lb on (drive_get_bucket_pose). At the tangent point the chord starts at
+ * w = 0 and ends at w(z1), so a bucket that followed the drum's tangent on the wrap would turn
+ * by w(z1) / Lb in one step; in the coupled 1.58 m/s scooping run (the discharge stream
+ * deflects the down leg near the head) such a turn moves a lip 6 mm and crushes a sphere. So
+ * the plate tilts by w(z1) / Lb already on the wrap once its leading end is on the span, and
  * the moment's share t_z M / Lb acts on the span there (model.c), as on the leg.
  *
  * Check: the validation elevator's drive alone at 80 Hz (1.58 m/s), every effect off, the down
  * leg pushed outward by 12 N at its top grid point (z = 1.536 m; deflection there printed and
- * asserted > 3 mm, so the old jump would be > 0.04 rad), transverse damping 30 N s/m2 so that
+ * asserted > 3 mm, so a jump would be > 0.04 rad), transverse damping 30 N s/m2 so that
  * the span holds still. Bucket 0 is followed every 0.1 ms from the head wrap's top onto the
  * down leg. At every look:
  *   - angle step <= 1.05 |omega| dt + 2e-5 rad (no jump; the defect: 0.06 rad in one look);

@@ -7,7 +7,7 @@
  * the wrap would shift the ratio by ~1 %). T1 and T2 are read on the free legs two node lengths
  * off the tangent points (without gravity the leg tension is uniform): a node touching the wrap
  * already takes its share of friction, so the tension right at the tangent point is ~0.5 % past
- * the contact's start. Tolerance 2 % (issue #3). */
+ * the contact's start. Tolerance 2 %. */
 #include "drive_test.h"
 #include "check.h"
 

@@ -1,7 +1,7 @@
 /* A resisting torque on the boot drum reaches the head shaft through the belt. The coupled run
  * feeds the particles' torques on the drum parts (which stand for the belt on the drums) to
- * the drive (drive_set_drum_loads); before 2026-12-13 it did not, and their work was missing
- * from the motor's input (29 J of 189 J in 1.5 s of shaped-boot scooping at 1.58 m/s).
+ * the drive (drive_set_drum_loads); without them their work is missing from the motor's input
+ * (29 J of 189 J in 1.5 s of shaped-boot scooping at 1.58 m/s).
  *
  * Statics (a torque balance, no fitting): in steady running at constant speed the boot drum is
  * in equilibrium, so its wrap friction carries the load L_b: the belt's tensions differ by

@@ -1,4 +1,4 @@
-/* Effect registry contract (STYLE.md §8): every listed effect describes itself, has defaults in
+/* Effect registry contract (docs/style.md §8): every listed effect describes itself, has defaults in
  * range, is off in the declared model, can be set by name, and - switched on alone - changes
  * what it should (a loss raises the electric power at 50 Hz; the sensor changes only the
  * measured channels). Unknown names list the known ones. */

@@ -2,7 +2,7 @@
  * elastic, take-up) + all dissipations (motor copper and iron, gearbox, belt damping, belt-drum
  * slip, effects, end stops), over a start-up 0 -> 50 Hz in 1 s and a step 50 -> 60 Hz at 2 s.
  * The flows are integrated as CVODES quadratures of the same right-hand side. Tolerance 0.5 % of
- * the electric input (issue #3); the residual is integration error, ~1e-5 relative. Run twice:
+ * the electric input; the residual is integration error, ~1e-5 relative. Run twice:
  * the declared model, and with every effect of the library switched on. */
 #include "drive_test.h"
 #include "check.h"

@@ -3,7 +3,7 @@
  *    at a fixed rotor speed - the sheet's rated slip 0.10 at 50 Hz, 400 V - from zero flux until
  *    the transient has died out (2 s, > 50 rotor time constants; RK4, dt = 5 us against the
  *    fastest time constant of ~16 us) must give the circuit's torque, current, input power and
- *    power factor within 1 % (issue #3); the residual is the decay left after 2 s, ~1e-9.
+ *    power factor within 1 %; the residual is the decay left after 2 s, ~1e-9.
  * 2. In the drive: a start-up 0 -> 50 Hz in 0.5 s with either model settles to the same belt
  *    speed (0.2 %: both are the same steady state, the difference is the integrator's) and the
  *    dq run closes its energy account (electric input = stored, magnetic energy included, +

@@ -1,4 +1,4 @@
-/* Motor: the sheet's rated point from the equivalent circuit (validation-elevator.md, Drive).
+/* Motor: the sheet's rated point from the equivalent circuit (models/data/validation-elevator.yaml, motor).
  * Tolerance 1 %: the sheet rounds its derived values to 2-3 digits (0.65 A is 0.646 rounded). */
 #include "drive_test.h"
 #include "check.h"

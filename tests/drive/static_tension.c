@@ -2,7 +2,7 @@
  * force plus the weight of the belt and buckets below z on that side (vertical equilibrium of
  * the boot drum, carriage and the belt below a cut; by symmetry both legs carry half):
  *   T(z) = F_A/2 + g [rho' (z + pi r/2) + m_b (buckets below z, the one at the boot bottom half)].
- * Tolerance 0.5 % (issue #3): the residual dynamics after 2 s of settling are ~1e-4 relative. */
+ * Tolerance 0.5 %: the residual dynamics after 2 s of settling are ~1e-4 relative. */
 #include "drive_test.h"
 #include "check.h"
 

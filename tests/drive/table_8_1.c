@@ -2,12 +2,11 @@
  * loaded motor runs near synchronous speed (1500/20 = 75 min^-1 at 50 Hz); the rig read 76. The
  * residual (model - measured) is printed per point and as RMS; asserted: every point within 3 %
  * (the rig runs up to 1.5 % above synchronous - a tachometer/drum-radius offset the declared
- * model has no parameter for; the sensor effect's speed_gain is there to fit it in #5),
+ * model has no parameter for; the sensor effect's speed_gain is there to fit it),
  * and the model not above synchronous beyond 1e-5 (it is not generating). The declared model of
  * the empty drive is nearly lossless (no bearing or air drag: those are effects; gear loss
- * ~ |torque|), so it runs at synchronous speed to ~2e-7, the sign set by integration noise; the
- * slip below synchronous it used to show (up to -1e-4) was the boot-drum drag of the take-up
- * slip bug (tests/drive/takeup_slip.c). Measured on this model: residual -1.5 ... +0.2 %,
+ * ~ |torque|), so it runs at synchronous speed to ~2e-7, the sign set by integration noise (a slip
+ * below synchronous would be a boot-drum drag: tests/drive/takeup_slip.c). Measured on this model: residual -1.5 ... +0.2 %,
  * RMS 1.0 %: the rig reads above synchronous speed from 25 Hz up, which no load can give. */
 #include "drive_test.h"
 #include "check.h"

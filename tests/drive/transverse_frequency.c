@@ -4,7 +4,7 @@
  * natural frequency (higher modes get little of a sine-shaped load). Period from the crossings of
  * the mean over ~8 periods. Verification settings, stated: no gravity (uniform tension F_A/2 on
  * the span) and no bucket mass (rho' is the belt's; with buckets rho_t = rho' + m_b/t_k). Tolerance
- * 2 % (issue #3); the 24-point grid itself is off by (pi/25)^2/24 = 0.07 %. */
+ * 2 %; the 24-point grid itself is off by (pi/25)^2/24 = 0.07 %. */
 #include "drive_test.h"
 #include "check.h"
 

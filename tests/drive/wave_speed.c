@@ -3,7 +3,7 @@
  * the plateau F/(2 rho' c) (the middle of the front; a lumped lattice spreads it by
  * ~(l^2 d)^(1/3), about 1 % of d for l = 1 cm). Verification settings, stated: retardation 0 (a
  * damped front would be smeared over c tau = 0.8 m), no bucket mass and no gravity (so that rho'
- * is the belt's), 400 nodes. Tolerance 2 % (issue #3). */
+ * is the belt's), 400 nodes. Tolerance 2 %. */
 #include "drive_test.h"
 #include "check.h"
 

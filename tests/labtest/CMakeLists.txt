@@ -1,5 +1,5 @@
 # tests/labtest: the virtual lab tests of the material calibration and `elevsim calibrate-material`
-# (issue #6; docs/material-calibration.md).
+# (docs/material-calibration.md).
 elevsim_add_test(mdl.labtest.drop_recovers_restitution_within_1pct drop.c)
 elevsim_add_test(mdl.labtest.tilting_plane_slide_recovers_mu_s_within_1pct slide.c)
 elevsim_add_test(mdl.labtest.tilting_plane_roll_recovers_type_a_mu_r_within_2pct roll.c)

@@ -21,6 +21,6 @@ add_test(NAME cmd.dem.restart_resumes_with_the_same_summary
 set_tests_properties(cmd.dem.restart_resumes_with_the_same_summary
   PROPERTIES LABELS unit TIMEOUT 300 ENVIRONMENT OMP_NUM_THREADS=1)
 elevsim_add_test(mdl.cfg.hostile_yaml_refused_fast_with_line_and_cause cfg_limits.c VALGRIND)
-# issue #16: the motor's circuit from its nameplate, checked against the plate and the declared
+# the motor's circuit from its nameplate, checked against the plate and the declared
 # circuit of the validation elevator
 elevsim_add_test(mdl.motor.nameplate_estimate_meets_the_rated_point motor_nameplate.c VALGRIND)

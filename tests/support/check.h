@@ -1,4 +1,4 @@
-/* tests/support/check.h: assertions that print got, want, error and tolerance (STYLE.md §8).
+/* tests/support/check.h: assertions that print got, want, error and tolerance (docs/style.md §8).
  * Header-only so every test is one .c file. A test returns check_summary() from main. */
 #ifndef ELEVSIM_TESTS_CHECK_H
 #define ELEVSIM_TESTS_CHECK_H

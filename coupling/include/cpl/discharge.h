@@ -22,7 +22,7 @@
  * still undecided when the observer stops; members never leaving are retained (carried down).
  *
  * Not thread-safe; one observer per sim. Frame: x from the up leg to the down leg, z up, head
- * drum axis at (0, 0, head_height_m) (shared/validation-elevator.md). */
+ * drum axis at (0, 0, head_height_m) (models/data/validation-elevator.yaml). */
 #ifndef ELEVSIM_CPL_DISCHARGE_H
 #define ELEVSIM_CPL_DISCHARGE_H
 

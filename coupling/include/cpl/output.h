@@ -4,7 +4,7 @@
  *     `<prefix>_geom_NNNNNN.h5` and a temporal XDMF collection `<prefix>_geom.xdmf` that ParaView
  *     opens next to the particles' `<prefix>.xdmf` (docs/coupled-run.md);
  *   - the run's time series (power, torques, tensions, deflections) as CSV.
- * Only *_io.c files include hdf5.h (STYLE.md). */
+ * Only *_io.c files include hdf5.h (docs/style.md). */
 #ifndef ELEVSIM_CPL_OUTPUT_H
 #define ELEVSIM_CPL_OUTPUT_H
 

@@ -51,9 +51,9 @@ typedef struct {
      * particle that the bucket lips drive along the wrap faster than the belt pushes the belt
      * on. Their work on the particles is reported as drum_work_J. */
     int drum_part[2];
-    /* 1: do not feed the drum parts' (and belt legs') loads to the drive (the coupling before
-     * 2026-12-13; the drive then never pays or gets their work, which enters the audit as an
-     * input). */
+    /* 1: do not feed the drum parts' (and belt legs') loads to the drive: the drive then never
+     * pays or gets their work, which enters the audit as an input. A comparison mode for tests
+     * (cpl_energy.drum_work_is_input). */
     int drum_loads_reported_only;
     cpl_belt_legs belt_legs;   /* the belt between the drums in the DEM (default off) */
     /* The belt under each bucket's back plate, as a box part moving with the bucket: centre

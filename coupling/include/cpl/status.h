@@ -1,5 +1,5 @@
 /* cpl/status.h: status codes of the cpl_ library (the scheme shared by all elevsim libraries,
- * STYLE.md §3). 0 is success, negative is failure, positive is a normal outcome worth reporting. */
+ * docs/style.md §3). 0 is success, negative is failure, positive is a normal outcome worth reporting. */
 #ifndef ELEVSIM_CPL_STATUS_H
 #define ELEVSIM_CPL_STATUS_H
 

@@ -6,7 +6,7 @@
  * map of the bucket is the per-triangle sum over all buckets: what one bucket of the chain
  * has suffered on average times the number of buckets. The triangles are sorted into regions
  * by position and normal in the bucket frame (cpl_wear_classify), so the share of sliding work
- * per region can be compared with the book's paint tests (seed-facts, ch. 12: the front edge
+ * per region can be compared with the book's paint tests (book ch. 12: the front edge
  * and the front inner surface of a scooping bucket wear most).
  *
  * Outputs (cpl_wear_map_write, each written to a temporary name and renamed):

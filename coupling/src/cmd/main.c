@@ -179,7 +179,7 @@ int cmd_progress(double every_s, const char *fmt, ...)
 
 int main(int argc, char **argv)
 {
-    /* GSL's default handler aborts; libraries check every GSL status instead (STYLE.md §3). */
+    /* GSL's default handler aborts; libraries check every GSL status instead (docs/style.md §3). */
     gsl_set_error_handler_off();
     if (argc < 2 || !strcmp(argv[1], "-h") || !strcmp(argv[1], "--help")) {
         usage(argc < 2 ? stderr : stdout);

@@ -298,9 +298,9 @@ static int drums_place(cpl_sim *sim)
     if (sim->s.drum_part[0] < 0 && sim->s.drum_part[1] < 0) return 0;
     /* The drums turn at the drive's own drum speeds, read from its state every interval: the
      * DEM books the drums' work with these, the drive the drum loads' work with its own, and
-     * with the drum loads fed back the two must agree (before, the drums turned with the belt
-     * speed at node 0 between millisecond reads of the outputs, and where the belt slipped or
-     * the boot drum crept the difference went into the exchange error). */
+     * with the drum loads fed back the two must agree: a drum part turning at any other speed
+     * (the belt's, where the belt slips or the boot drum creeps) puts the difference into the
+     * exchange error. */
     double wb = 0, wh = 0, u = 0;
     const double r = drive_get_params(sim->drive)->drum_radius_m;
     if (sim->s.prescribed_speed_m_s > 0) {

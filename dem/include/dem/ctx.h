@@ -1,5 +1,5 @@
 /* dem/ctx.h: the DEM solver object. One dem_ctx is one particle system with its materials,
- * machine parts, inserters, neighbour list, RNG stream and last error (STYLE.md §1). Lifecycle:
+ * machine parts, inserters, neighbour list, RNG stream and last error (docs/style.md §1). Lifecycle:
  * dem_ctx_create -> dem_ctx_set_* / dem_material_add / dem_particle_add / dem_part_* ->
  * dem_ctx_init -> dem_ctx_step ... -> dem_ctx_free. Not thread-safe: one thread drives a ctx
  * (the solver itself runs its loops on n_threads OpenMP threads). */

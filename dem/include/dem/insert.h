@@ -2,7 +2,7 @@
  * count rate or at a mass rate, with a size distribution, an initial velocity and spin, placed
  * at random without overlapping existing particles or machine parts.
  *
- * Region shapes and size distributions are types selected by name (STYLE.md §4): regions "box",
+ * Region shapes and size distributions are types selected by name (docs/style.md §4): regions "box",
  * "cylinder" (volumes) and "rectangle" (a generating surface, e.g. a chute inlet); distributions
  * "constant", "uniform", "normal", "table". dem_region_types()/dem_size_types() list them.
  *

@@ -137,7 +137,7 @@ int dem_part_set_smooth_angle(dem_ctx *ctx, int part, double angle_rad);
 /* Sheet side of a mesh part's contacts: 1 (default) a contact keeps the side of the surface it
  * began on while it lasts. The closest point of a zero-thickness sheet is continuous as a
  * sphere centre passes through the surface, but the direction c - q flips there: with keep = 0
- * (the normal follows c - q, the behaviour before 2026-12-12) a sphere pressed into a sheet
+ * (the normal follows c - q) a sphere pressed into a sheet
  * beyond overlap = radius is pushed out on the far side with the elastic energy of a contact
  * at overlap ~ radius, an unphysical passage through the part (a bucket, a trough). With
  * keep = 1 the signed distance is continued through the surface (overlap = radius + depth

@@ -1,5 +1,5 @@
 /* dem/status.h: status codes of the dem_ library (the scheme shared by all elevsim libraries,
- * STYLE.md §3). 0 is success, negative is failure, positive is a normal outcome worth reporting. */
+ * docs/style.md §3). 0 is success, negative is failure, positive is a normal outcome worth reporting. */
 #ifndef ELEVSIM_DEM_STATUS_H
 #define ELEVSIM_DEM_STATUS_H
 

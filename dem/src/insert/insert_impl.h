@@ -1,4 +1,4 @@
-/* insert_impl.h: inserter internals -- the region and size-distribution types (STYLE.md §4) and
+/* insert_impl.h: inserter internals -- the region and size-distribution types (docs/style.md §4) and
  * the per-inserter records. Private to dem/src/insert. */
 #ifndef ELEVSIM_DEM_INSERT_IMPL_H
 #define ELEVSIM_DEM_INSERT_IMPL_H

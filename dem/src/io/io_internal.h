@@ -1,6 +1,6 @@
 /* io_internal.h: helpers shared by the output and restart writers (private to dem/src/io).
  *
- * STYLE.md §5 keeps hdf5.h out of everything but *_io.c files, so HDF5 handles cross this
+ * docs/style.md §5 keeps hdf5.h out of everything but *_io.c files, so HDF5 handles cross this
  * header as dem_hid (int64_t, which is what hid_t is in HDF5 >= 1.10; h5util_io.c checks it). */
 #ifndef ELEVSIM_DEM_IO_INTERNAL_H
 #define ELEVSIM_DEM_IO_INTERNAL_H
@@ -18,7 +18,7 @@ typedef int64_t dem_hid;
 enum { DEM_H5_F64, DEM_H5_I32, DEM_H5_I64, DEM_H5_U64, DEM_H5_U8 };
 
 /* HDF5's automatic error printing, saved and switched off for the duration of a public call
- * (a library prints nothing, STYLE.md §3), then restored. */
+ * (a library prints nothing, docs/style.md §3), then restored. */
 typedef struct {
     void (*func)(void); /* H5E_auto2_t, as a generic function pointer */
     void *data;

@@ -1,4 +1,4 @@
-/* drive/ctx.h: the drive-train object (STYLE.md §1): create -> set -> init -> advance_to -> get
+/* drive/ctx.h: the drive-train object (docs/style.md §1): create -> set -> init -> advance_to -> get
  * -> free. One drive_ctx is one machine in one run; it owns its CVODE memory, its effects and
  * its last error. Not thread-safe: one thread per context (contexts are independent). */
 #ifndef ELEVSIM_DRIVE_CTX_H

@@ -1,4 +1,4 @@
-/* drive/drive.h: umbrella header of the drive-train library (STYLE.md §5). */
+/* drive/drive.h: umbrella header of the drive-train library (docs/style.md §5). */
 #ifndef ELEVSIM_DRIVE_DRIVE_H
 #define ELEVSIM_DRIVE_DRIVE_H
 

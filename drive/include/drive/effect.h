@@ -1,6 +1,6 @@
 /* drive/effect.h: the effect library - switchable loss and sensor models, off in the declared
- * model (STYLE.md §4: a type per file, one line in drive/src/effects/effect_list.h). Each type
- * describes itself (name, summary, reference, parameter table), so a fit (issue #5) can list,
+ * model (docs/style.md §4: a type per file, one line in drive/src/effects/effect_list.h). Each type
+ * describes itself (name, summary, reference, parameter table), so a fit can list,
  * switch on and set effects by name. */
 #ifndef ELEVSIM_DRIVE_EFFECT_H
 #define ELEVSIM_DRIVE_EFFECT_H

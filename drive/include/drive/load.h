@@ -1,6 +1,6 @@
 /* drive/load.h: an analytic material load for stand-alone drive runs (no particles): bucket
  * content lifted on the up leg, direct-flow filling drag by eq. 4.11 of the source book
- * (seed-facts.md §4) and the sideways push of the feed stream on the up leg. */
+ * (book ch. 4) and the sideways push of the feed stream on the up leg. */
 #ifndef ELEVSIM_DRIVE_LOAD_H
 #define ELEVSIM_DRIVE_LOAD_H
 

@@ -1,4 +1,4 @@
-/* drive/params.h: the plain parameter struct of a drive train (STYLE.md §5: a value struct the
+/* drive/params.h: the plain parameter struct of a drive train (docs/style.md §5: a value struct the
  * user fills). Every physical value comes from a machine file (models/ reads it); this header
  * only fixes names and units. Numerical settings have defaults (drive_params_default). */
 #ifndef ELEVSIM_DRIVE_PARAMS_H
@@ -15,9 +15,9 @@ typedef enum {
 } drive_takeup_kind;
 
 /* Linear solver inside CVODE's Newton iteration, selected by name (machine file key
- * numerics.linear_solver). One line per solver: enum tag, name, summary. (A banded direct
- * solver, "band", was removed: the drum and take-up states couple to whichever nodes are on the
- * wraps, outside any band, and without those entries Newton did not converge.) */
+ * numerics.linear_solver). One line per solver: enum tag, name, summary. There is no banded
+ * direct solver: the drum and take-up states couple to whichever nodes are on the wraps,
+ * outside any band, and without those entries Newton does not converge (drive/src/ctx.c). */
 #define DRIVE_LINSOL_LIST(X)                                                                     \
     X(GMRES_BANDPRE, "gmres-bandpre",                                                            \
       "SPGMR, banded difference-quotient preconditioner (drum/take-up coupling left to GMRES)")  \
@@ -121,7 +121,7 @@ typedef struct {
     /* The drums under the spans: a span grid point next to a drum that would go inside the
      * drum's pitch circle (the belt would wrap the drum there) is pushed out by this penalty
      * stiffness [N/m], a conservative contact counted in the elastic energy. 0: off (the span
-     * passes through the drum, as before 2026-12-13). Default 1e5. */
+     * passes through the drum). Default 1e5. */
     double span_drum_stiffness_N_m;
     /* Height above the boot drum axis where the up leg's deflection is read (the output
      * deflection_feed_m: a probe at the feed inlet); NaN (default): half the centres. */

@@ -1,4 +1,4 @@
-/* mdl/bucket.h: the parametric bucket of the machine sheet (validation-elevator.md) as a
+/* mdl/bucket.h: the parametric bucket of the machine sheet (models/data/validation-elevator.yaml) as a
  * closed, consistently oriented triangle mesh for the DEM (a thin-walled cup: outer faces,
  * inner faces and the rim of the open top).
  *

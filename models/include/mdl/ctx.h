@@ -1,4 +1,4 @@
-/* mdl/ctx.h: the models library's context: last error and error handler (STYLE.md §1, §3). */
+/* mdl/ctx.h: the models library's context: last error and error handler (docs/style.md §1, §3). */
 #ifndef ELEVSIM_MDL_CTX_H
 #define ELEVSIM_MDL_CTX_H
 

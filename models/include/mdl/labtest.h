@@ -1,5 +1,5 @@
 /* mdl/labtest.h: virtual versions of the source book's material lab tests (Gelnar & Zegzulka
- * 2019, ch. 6; seed-facts §3) run in the DEM, and the calibration of DEM material parameters
+ * 2019, ch. 6, Tables 6.1-6.2) run in the DEM, and the calibration of DEM material parameters
  * on measured lab values (`elevsim calibrate-material`, docs/material-calibration.md).
  *
  * Tests (each builds and frees its own dem_ctx; all are deterministic for a given set-up):

@@ -1,9 +1,9 @@
 /* mdl/recording.h: test-rig recordings in the `elevsim-measurement v1` CSV format
- * (shared/measurement-format.md): a header of `# key: value` lines, one line of column names
+ * (docs/calibrate.md, "Recordings"): a header of `# key: value` lines, one line of column names
  * `quantity_unit`, then rows. Reading validates everything before anything is returned: a bad
  * file gives MDL_E_INPUT naming file, line and column, and no recording (nothing half-read).
  *
- * Object model (STYLE.md §1): mdl_recording_open reads and owns a recording; getters borrow
+ * Object model (docs/style.md §1): mdl_recording_open reads and owns a recording; getters borrow
  * from it; mdl_recording_close frees it. Missing samples (empty fields) are NaN. */
 #ifndef ELEVSIM_MDL_RECORDING_H
 #define ELEVSIM_MDL_RECORDING_H

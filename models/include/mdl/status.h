@@ -1,5 +1,5 @@
 /* mdl/status.h: status codes of the mdl_ library (the scheme shared by all elevsim libraries,
- * STYLE.md §3). 0 is success, negative is failure, positive is a normal outcome worth reporting. */
+ * docs/style.md §3). 0 is success, negative is failure, positive is a normal outcome worth reporting. */
 #ifndef ELEVSIM_MDL_STATUS_H
 #define ELEVSIM_MDL_STATUS_H
 

@@ -11,7 +11,7 @@
 
 /* Output channels the replay model predicts, in the order of cal_channel_names. */
 enum { CH_POWER, CH_CURRENT, CH_SPEED, CH_BELT, CH_TORQUE, CH_TAKEUP, NCH };
-/* Model states offered to the cross-correlation (issue #5 step 3). */
+/* Model states offered to the cross-correlation. */
 enum { ST_SPEED, ST_TENSION, ST_TORQUE, ST_BEARING, ST_FEED, ST_ANGLE, NST };
 extern const char *const cal_channel_names[NCH]; /* recording column names */
 extern const char *const cal_state_names[NST];

@@ -121,7 +121,7 @@ int mdl_cal_add_recording(mdl_cal *cal, const mdl_recording *rec, int use_for_fi
                         "needs the converter frequency", mdl_recording_get_path(rec));
     /* A coupled recording (particles in the machine: filling is not "none") carries a load the
      * rigid replay cannot predict (scooping, filling drag, the lift of a filling elevator): its
-     * recorded head-shaft torque is replayed as a known input and is no longer a fitted output
+     * recorded head-shaft torque is replayed as a known input, not a fitted output
      * (qs_model.c, "Coupled recordings"). */
     const double *tsh = mdl_recording_get_column(rec, "shaft_torque_Nm");
     if (h->filling[0] && strcmp(h->filling, "none")) {

@@ -1,5 +1,5 @@
 # dem/ output and restart: bit-identical restarts, determinism, snapshots + XDMF, atomic writes.
-# Tests named *_io.c read the files back with the HDF5 C API (STYLE.md §5: only *_io.c files
+# Tests named *_io.c read the files back with the HDF5 C API (docs/style.md §5: only *_io.c files
 # include hdf5.h).
 elevsim_add_test(dem.io.restart_continues_bit_identically restart_bitwise.c TIMEOUT 600)
 elevsim_add_test(dem.io.snapshot_xdmf_datasets_shapes_values snapshot_xdmf_io.c

@@ -1,7 +1,7 @@
 /* Restart bit-identity: 2N steps straight vs N steps -> dem_io_restart_write -> a fresh ctx of the
  * same case -> dem_io_restart_read -> N steps. Every particle array (position, velocity, spin,
  * force, torque-driven spin, radius, id, order) and every counter must be equal with == : bit
- * identity is the claim (STYLE.md §8). On 1 and 2 threads (343 particles: the 2-thread pair loop
+ * identity is the claim (docs/style.md §8). On 1 and 2 threads (343 particles: the 2-thread pair loop
  * with per-thread buffers runs above 256). The run is checked to be non-trivial at the restart
  * point (contacts with history, rebuilds before and after, particles lost), else the test could
  * not fail. Also: restart read into a ctx on which dem_ctx_init was called already; and a case

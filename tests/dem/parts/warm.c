@@ -1,4 +1,4 @@
-/* A warm step with part contacts allocates nothing (STYLE.md §6): spheres resting on a plane, a
+/* A warm step with part contacts allocates nothing (docs/style.md §6): spheres resting on a plane, a
  * box, a cylinder's cap and a tessellated plane (on a vertex) are stepped without a rebuild;
  * the heap in use (glibc mallinfo2) must not change, and every part keeps its contact. */
 #include <dem/dem.h>

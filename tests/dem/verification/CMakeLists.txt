@@ -1,4 +1,4 @@
-# DEM verification suite (issue #2): Chung & Ooi (2011) impact tests, Ai et al. (2011) rolling
+# DEM verification suite: Chung & Ooi (2011) impact tests, Ai et al. (2011) rolling
 # resistance, conservation and determinism. Public dem headers only; tolerances and sources are
 # in each test's opening comment and in docs/verification.md. Label "slow": skipped under ASan.
 set(V dem.verification)
@@ -15,8 +15,8 @@ elevsim_add_test(${V}.co4_oblique_angles_gross_sliding_within_2pct co4_oblique_a
 elevsim_add_test(${V}.co5_oblique_tangential_speeds_gross_sliding_within_2pct
   co5_oblique_tangential_wall.c LABELS verification)
 # Tests 6-8 run twice: at Chung & Ooi's e = 0.5, and at e = 1 (no damping), which checks the
-# Coulomb impulse alone. The e = 0.5 runs found the sliding-reset fault fixed in 2e21d19
-# (docs/verification.md, "Faults found").
+# Coulomb impulse alone. The e = 0.5 runs guard the sliding reset (docs/verification.md,
+# "What the tests guard").
 foreach(t co6_spinning_sphere_plane:co6_oblique_spin_wall
           co7_equal_spheres_spinning:co7_spheres_spin
           co8_unequal_spheres_spinning:co8_spheres_unequal)

@@ -1,5 +1,5 @@
 /* Same case, seed and thread count give bit-identical output; 1 and 2 threads agree to
- * round-off (STYLE.md §6, DESIGN.md "Determinism").
+ * round-off (docs/style.md §6, docs/design.md "Determinism").
  * Set-up (ours): the colliding cloud of momentum_pairs.c with 1000 spheres (the pair loop runs
  * threaded from 256 particles), e = 0.5, mu_s = 0.5, rolling "cdt" 0.05, at dt = 0.2 T_R. The
  * cloud collapses into a dense cluster: by 2000 steps every sphere has had many contacts, with

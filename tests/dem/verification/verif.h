@@ -1,6 +1,6 @@
 /* tests/dem/verification/verif.h: shared set-up and measurement for the DEM verification tests
  * (Chung & Ooi 2011, Ai et al. 2011, conservation, determinism). Public dem headers only
- * (STYLE.md §8: verification tests use the published interface).
+ * (docs/style.md §8: verification tests use the published interface).
  *
  * Closed forms used by several tests:
  *   Hertz elastic impact (Johnson 1985, §11.4), relative normal speed v:

@@ -17,7 +17,7 @@
 # `density_certain`. A wall or part has no mass in the DEM, so an uncertain density there only
 # enters the time-step check; verify it before using such a material for particles.
 #
-# The peer benchmark (bench/, /work/shared/peer-bench: "boot-fill") uses steel walls with
+# The peer benchmark (bench/: "boot-fill") uses steel walls with
 # E = 2.1e11 Pa, nu = 0.30: that is this steel (E = 2 G (1 + nu) = 2 * 8.08e10 * 1.3 =
 # 2.1008e11 Pa), and its particle-particle (0.49 / 0.40 / 0.021) and particle-wall
 # (0.76 / 0.44 / 0.013) values are the abs-particles rows of Table 6.2 below.

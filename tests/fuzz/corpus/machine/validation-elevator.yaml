@@ -1,5 +1,5 @@
 # validation-elevator: the project's reference machine, value for value from
-# shared/validation-elevator.md (marks there: [book] or [assumed]). SI units; the unit is in
+# the machine sheet (marks: [book] or [assumed]). SI units; the unit is in
 # each key. Read by models/src/machine.c (docs/machine-format.md); unknown keys are errors.
 machine: validation-elevator
 gravity_m_s2: 9.81
