@@ -1,6 +1,17 @@
 elevsim_add_test(dem.contact.hertz_head_on_impact_within_1pct hertz_head_on.c)
 elevsim_add_test(dem.timestep.rayleigh_step_and_unstable_refusals timestep.c VALGRIND)
 elevsim_add_test(dem.step.warm_step_allocates_nothing warm_step_no_alloc.c LABELS unit nosan)
+# The SIMD contact kernel of dem/src/force.c against its scalar form, bit for bit. It compiles a
+# second copy of force.c, so it needs the private dem headers.
+add_executable(t_dem_force_simd_bit_identical_to_scalar simd_matches_scalar.c)
+target_include_directories(t_dem_force_simd_bit_identical_to_scalar PRIVATE
+  ${PROJECT_SOURCE_DIR}/dem/src ${PROJECT_SOURCE_DIR}/tests/support)
+target_link_libraries(t_dem_force_simd_bit_identical_to_scalar PRIVATE elevsim_dem PkgConfig::GSL
+  ${MATH_LIB})
+add_test(NAME dem.force.simd_kernel_bit_identical_to_scalar_1_and_2_threads
+  COMMAND t_dem_force_simd_bit_identical_to_scalar)
+set_tests_properties(dem.force.simd_kernel_bit_identical_to_scalar_1_and_2_threads PROPERTIES
+  LABELS unit TIMEOUT 120)
 add_subdirectory(insert)
 add_subdirectory(io)
 add_subdirectory(parts)

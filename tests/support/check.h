@@ -1,5 +1,6 @@
 /* tests/support/check.h: assertions that print got, want, error and tolerance (docs/style.md §8).
- * Header-only so every test is one .c file. A test returns check_summary() from main. */
+ * Header-only so every test is one .c file. A test returns check_summary() from main: it fails
+ * when a check failed or when no check ran. */
 #ifndef ELEVSIM_TESTS_CHECK_H
 #define ELEVSIM_TESTS_CHECK_H
 
@@ -82,9 +83,15 @@ static inline void check_has_(const char *str, const char *sub, const char *what
     }
 }
 
+/* The test's exit status: 1 if a check failed or none ran (a test that checks nothing has
+ * not shown its claim; a test that skips returns its skip code without calling this). */
 static inline int check_summary(void)
 {
     printf("%d checks, %d failed\n", check_count_, check_failures_);
+    if (check_count_ == 0) {
+        printf("FAIL no check ran\n");
+        return 1;
+    }
     return check_failures_ ? 1 : 0;
 }
 
