@@ -1,8 +1,7 @@
-/* dem_ctx: creation, settings, errors, and the step loop. */
+/* dem_ctx: creation, settings, getters and the step loop (errors: err.c). */
 #include <dem/ctx.h>
 
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -11,30 +10,6 @@
 
 #include "contact/hertz_mindlin.h"
 #include "dem_impl.h"
-
-const char *dem_strerror(int code)
-{
-    switch (code) {
-    case DEM_OK: return "success";
-    case DEM_E_INPUT: return "bad input";
-    case DEM_E_NOMEM: return "out of memory";
-    case DEM_E_IO: return "input/output error";
-    case DEM_E_UNSTABLE: return "numerically unstable";
-    case DEM_E_NOCONV: return "no convergence";
-    case DEM_E_INTERNAL: return "internal error";
-    default: return code > 0 ? "normal outcome" : "unknown error";
-    }
-}
-
-int dem_fail(dem_ctx *ctx, int code, const char *func, const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(ctx->msg, sizeof ctx->msg, fmt, ap);
-    va_end(ap);
-    if (ctx->handler) ctx->handler(code, func, ctx->msg, ctx->handler_user);
-    return code;
-}
 
 int dem_ctx_create(dem_ctx **out)
 {
@@ -92,14 +67,6 @@ void dem_ctx_free(dem_ctx **pctx)
     *pctx = NULL;
 }
 
-int dem_ctx_set_err_handler(dem_ctx *ctx, dem_err_handler fn, void *user)
-{
-    ctx->handler = fn;
-    ctx->handler_user = user;
-    return DEM_OK;
-}
-
-const char *dem_ctx_errmsg(const dem_ctx *ctx) { return ctx->msg; }
 
 static int finite3(const double v[3])
 {
@@ -301,26 +268,6 @@ int dem_ctx_get_momentum(const dem_ctx *ctx, double p[3])
         for (int a = 0; a < 3; a++) p[a] += bp[a];
     }
     return DEM_OK;
-}
-
-void dem_radius_range(const dem_ctx *ctx, double *rmin, double *rmax)
-{
-    double lo = INFINITY, hi = 0;
-    for (size_t i = 0; i < ctx->p.n; i++) {
-        if (ctx->p.r[i] < lo) lo = ctx->p.r[i];
-        if (ctx->p.r[i] > hi) hi = ctx->p.r[i];
-    }
-    if (ctx->r_min_decl > 0) {
-        if (ctx->r_min_decl < lo) lo = ctx->r_min_decl;
-        if (ctx->r_max_decl > hi) hi = ctx->r_max_decl;
-    }
-    double a = INFINITY, b = 0;
-    dem_inserts_radius_range(ctx, &a, &b);
-    dem_clumps_radius_range(ctx, &a, &b);
-    if (a < lo) lo = a;
-    if (b > hi) hi = b;
-    *rmin = lo;
-    *rmax = hi;
 }
 
 static int tbuf_init(dem_ctx *ctx)

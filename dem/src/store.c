@@ -128,3 +128,25 @@ int dem_store_permute(dem_ctx *ctx, const size_t *perm)
     free(tmp);
     return dem_store_index_ids(ctx);
 }
+
+/* Smallest and largest radius the run has or will have: the particles present, the declared
+ * range (dem_ctx_set_radius_range), and what the inserters and clump types can add. */
+void dem_radius_range(const dem_ctx *ctx, double *rmin, double *rmax)
+{
+    double lo = INFINITY, hi = 0;
+    for (size_t i = 0; i < ctx->p.n; i++) {
+        if (ctx->p.r[i] < lo) lo = ctx->p.r[i];
+        if (ctx->p.r[i] > hi) hi = ctx->p.r[i];
+    }
+    if (ctx->r_min_decl > 0) {
+        if (ctx->r_min_decl < lo) lo = ctx->r_min_decl;
+        if (ctx->r_max_decl > hi) hi = ctx->r_max_decl;
+    }
+    double a = INFINITY, b = 0;
+    dem_inserts_radius_range(ctx, &a, &b);
+    dem_clumps_radius_range(ctx, &a, &b);
+    if (a < lo) lo = a;
+    if (b > hi) hi = b;
+    *rmin = lo;
+    *rmax = hi;
+}

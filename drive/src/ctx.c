@@ -25,7 +25,6 @@
 #include <sunmatrix/sunmatrix_band.h>
 #include <sunmatrix/sunmatrix_sparse.h>
 
-
 /* CVodeGetReturnFlagName returns a malloc'ed string (SUNDIALS 6): copy it and free it. */
 static const char *flag_name(int fl, char *buf, size_t len)
 {
@@ -33,17 +32,6 @@ static const char *flag_name(int fl, char *buf, size_t len)
     snprintf(buf, len, "%s", nm ? nm : "?");
     free(nm);
     return buf;
-}
-
-int drive_fail(drive_ctx *ctx, int code, const char *func, const char *fmt, ...)
-{
-    if (!ctx) return code;
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(ctx->errmsg, sizeof ctx->errmsg, fmt, ap);
-    va_end(ap);
-    if (ctx->err_fn) ctx->err_fn(code, func, ctx->errmsg, ctx->err_user);
-    return code;
 }
 
 void drive_params_default(drive_params *p)
@@ -264,14 +252,6 @@ void drive_ctx_free(drive_ctx **ctx)
     *ctx = NULL;
 }
 
-int drive_ctx_set_err_handler(drive_ctx *ctx, drive_err_handler fn, void *user)
-{
-    ctx->err_fn = fn;
-    ctx->err_user = user;
-    return DRIVE_OK;
-}
-
-const char *drive_ctx_errmsg(const drive_ctx *ctx) { return ctx ? ctx->errmsg : ""; }
 
 const drive_params *drive_get_params(const drive_ctx *ctx) { return &ctx->p; }
 
@@ -597,104 +577,6 @@ int drive_advance_to(drive_ctx *ctx, double t_s)
     return DRIVE_OK;
 }
 
-/* Deflection w, its rate w_t, slope w_z and w_tz (wtz may be NULL) of one leg's span at
- * height z, linear between the grid points; the fixed ends (grid 0 and M + 1) and anything
- * beyond them give 0. yw: the leg's (w, w_t) pairs of grid points 1..M. */
-static void span_at(const double *yw, int M, double h, double z, double *w, double *wt,
-                    double *wz, double *wtz)
-{
-    const double f = z / h;
-    const int g0 = (int)floor(f);
-    const double fr = f - g0;
-    const int in0 = g0 >= 1 && g0 <= M, in1 = g0 + 1 >= 1 && g0 + 1 <= M;
-    const double w0 = in0 ? yw[2 * (g0 - 1)] : 0, w1 = in1 ? yw[2 * g0] : 0;
-    const double d0 = in0 ? yw[2 * (g0 - 1) + 1] : 0, d1 = in1 ? yw[2 * g0 + 1] : 0;
-    *w = (1 - fr) * w0 + fr * w1;
-    *wt = (1 - fr) * d0 + fr * d1;
-    *wz = (w1 - w0) / h;
-    if (wtz) *wtz = (d1 - d0) / h;
-}
-
-int drive_get_bucket_pose(const drive_ctx *ctx, int k, double pos_m[3], double *angle_rad,
-                          double vel_m_s[3], double *omega_rad_s)
-{
-    const drive_ctx *c = ctx;
-    if (k < 0 || k >= c->p.n_buckets)
-        return drive_fail((drive_ctx *)c, DRIVE_E_INPUT, __func__, "bucket %d: must be in [0, %d)",
-                          k, c->p.n_buckets);
-    const double *y = N_VGetArrayPointer(c->y);
-    int N = c->N, j = c->bucket_j[k], j1 = (j + 1) % N;
-    double a = c->bucket_a[k];
-    const double *sc = y + c->off_s;
-    double sb = sc[S_X] + (j + a) * c->l_ref + (1 - a) * y[2 * drive_slot(N, j)] +
-                a * y[2 * drive_slot(N, j1)];
-    double vb = (1 - a) * y[2 * drive_slot(N, j) + 1] + a * y[2 * drive_slot(N, j1) + 1];
-    drive_path_pt pt;
-    drive_path_eval_u(&c->path, sb, sc[S_U], &pt);
-    double z = pt.z, x = pt.x, w = 0, wd = 0, slope = 0, sloped = 0, tilt = 0;
-    double om = 0;
-    if (pt.region == 1 || pt.region == 3) {
-        const int leg = pt.region == 3 ? 0 : 1, M = c->M;
-        const double h = c->path.H / (M + 1);
-        const double *yw = y + c->off_w + 2 * leg * M;
-        /* grid points 1..M are states, 0 and M + 1 the fixed ends; with take-up travel u the
-         * legs reach below z = 0 (the extensions of drive_path_eval_u), where the span is
-         * straight at its end: w = 0 (span_at; reading yw[-2] there made the bucket jump) */
-        span_at(yw, M, h, pt.z, &w, &wd, &slope, &sloped);
-        if (c->p.bucket_height_m > 0) {
-            /* the back plate follows the chord of the span between its ends z and z1 (one plate
-             * length on in the running direction); the rates are material derivatives, the
-             * attachment points moving along the span at zdot: D/Dt = d/dt + zdot d/dz */
-            const double Lb = c->p.bucket_height_m, zdot = pt.dzds * vb;
-            const double z1 = pt.z + (pt.tz > 0 ? Lb : -Lb);
-            double wz1, wt1, wzz1;
-            span_at(yw, M, h, z1, &wz1, &wt1, &wzz1, NULL);
-            const double wd_mat = wd + zdot * slope, wt1_mat = wt1 + zdot * wzz1;
-            sloped = (wt1_mat - wd_mat) / (z1 - pt.z);
-            slope = (wz1 - w) / (z1 - pt.z);
-            wd = wd_mat;
-        }
-        om = sloped; /* tilt of the span rotates the bucket about +y */
-    } else {
-        om = vb / c->p.drum_radius_m; /* on a wrap the bucket turns with the belt (both drums +y) */
-        /* The back plate's leading end (one plate length on) may already lie on the next
-         * span: the plate then tilts with that span's deflection there, as it does on the leg
-         * (chord from w = 0 at the attachment, which is on the drum). Without this the bucket
-         * jumped by w(z1)/Lb in angle as it crossed the tangent point -- 6 mm at the lip, which
-         * crushed a sphere 1.32 R at the head-wrap exit (docs/coupled-run.md). */
-        double z1;
-        const int leg = c->p.bucket_height_m > 0
-                            ? drive_path_leg_at(&c->path, sb + c->p.bucket_height_m, sc[S_U], &z1)
-                            : -1;
-        if (leg >= 0) {
-            const int M = c->M;
-            const double h = c->path.H / (M + 1), Lb = c->p.bucket_height_m;
-            double w1, wt1, wz1;
-            span_at(y + c->off_w + 2 * leg * M, M, h, z1, &w1, &wt1, &wz1, NULL);
-            const double zdot1 = leg == 0 ? vb : -vb; /* the leading end runs along its leg */
-            const double del = w1 / Lb, deld = (wt1 + zdot1 * wz1) / Lb;
-            /* direction (t_x + del, t_z), as on a leg, and its exact rate: the tangent turns
-             * at om = vb / r, (t_x, t_z)' = om (t_z, -t_x) */
-            tilt = del;
-            om = (om * (1 + del * pt.tx) + pt.tz * deld) / (1 + 2 * del * pt.tx + del * del);
-        }
-    }
-    if (pos_m) {
-        pos_m[0] = x + w;
-        pos_m[1] = 0;
-        pos_m[2] = z;
-    }
-    /* on a leg the tangent (0, t_z) tilts to (w' t_z, t_z) with the span slope w' = dw/dz */
-    if (angle_rad) *angle_rad = atan2(pt.tz, pt.tx + slope * pt.tz + tilt);
-    if (vel_m_s) {
-        vel_m_s[0] = pt.tx * vb + wd;
-        vel_m_s[1] = 0;
-        vel_m_s[2] = pt.dzds * vb + pt.dzdu * sc[S_UD];
-    }
-    if (omega_rad_s) *omega_rad_s = om;
-    return DRIVE_OK;
-}
-
 int drive_get_n_buckets(const drive_ctx *ctx) { return ctx->p.n_buckets; }
 
 int drive_get_outputs(drive_ctx *ctx, drive_outputs *out)
@@ -722,22 +604,6 @@ int drive_get_tension(const drive_ctx *ctx, double *s_m, double *T_N, int *n_out
     return DRIVE_OK;
 }
 
-int drive_get_deflection(const drive_ctx *ctx, int leg, double z_m, double *w_m)
-{
-    const drive_ctx *c = ctx;
-    if (leg < 0 || leg > 1 || !(z_m >= 0 && z_m <= c->path.H))
-        return drive_fail((drive_ctx *)c, DRIVE_E_INPUT, __func__,
-                          "deflection of leg %d at z = %g m: leg 0 or 1, z in [0, %g]", leg, z_m, c->path.H);
-    const double *yw = N_VGetArrayPointer(c->y) + c->off_w + 2 * leg * c->M;
-    int M = c->M;
-    double h = c->path.H / (M + 1), f = z_m / h;
-    int g0 = (int)floor(f);
-    double fr = f - g0;
-    double w0 = g0 >= 1 && g0 <= M ? yw[2 * (g0 - 1)] : 0, w1 = g0 + 1 >= 1 && g0 + 1 <= M ? yw[2 * g0] : 0;
-    *w_m = (1 - fr) * w0 + fr * w1;
-    return DRIVE_OK;
-}
-
 int drive_get_node(const drive_ctx *ctx, int i, double *s_m, double *v_m_s)
 {
     if (i < 0 || i >= ctx->N)
@@ -757,38 +623,6 @@ int drive_get_drum_state(const drive_ctx *ctx, double *w_head_rad_s, double *w_b
     if (w_head_rad_s) *w_head_rad_s = sc[S_WM] / ctx->p.gear_ratio;
     if (w_boot_rad_s) *w_boot_rad_s = sc[S_WB];
     if (takeup_m) *takeup_m = sc[S_U];
-    return DRIVE_OK;
-}
-
-int drive_get_span_state(const drive_ctx *ctx, int leg, double *z_m, double *w_m,
-                         double *wd_m_s, double *v_along_m_s)
-{
-    if (!ctx->initialised)
-        return drive_fail((drive_ctx *)ctx, DRIVE_E_INPUT, __func__, "span state before init");
-    if (leg < 0 || leg > 1)
-        return drive_fail((drive_ctx *)ctx, DRIVE_E_INPUT, __func__, "leg %d: 0 (up) or 1 (down)",
-                          leg);
-    const double *y = N_VGetArrayPointer(ctx->y);
-    const int M = ctx->M, N = ctx->N;
-    const double *yw = y + ctx->off_w + 2 * leg * M, h = ctx->path.H / (M + 1);
-    for (int g = 0; g <= M + 1; g++) { /* the ends (g = 0, M + 1) are fixed: w = 0 */
-        const int in = g >= 1 && g <= M;
-        if (z_m) z_m[g] = g * h;
-        if (w_m) w_m[g] = in ? yw[2 * (g - 1)] : 0;
-        if (wd_m_s) wd_m_s[g] = in ? yw[2 * (g - 1) + 1] : 0;
-    }
-    if (v_along_m_s) { /* mean speed of the nodes on that leg (all nodes if none is) */
-        const drive_path *pa = &ctx->path;
-        const double X = y[ctx->off_s + S_X];
-        double sum = 0, all = 0;
-        int n = 0;
-        for (int i = 0; i < N; i++) {
-            const double v = y[2 * drive_slot(N, i) + 1];
-            all += v;
-            if (drive_node_leg(pa, X + i * ctx->l_ref + y[2 * drive_slot(N, i)]) == leg) sum += v, n++;
-        }
-        *v_along_m_s = n ? sum / n : all / N;
-    }
     return DRIVE_OK;
 }
 

@@ -4,6 +4,7 @@
 
 #include <drive/drive.h>
 
+#include <math.h>
 #include <stdarg.h>
 
 #ifndef M_PI /* not in strict C11 <math.h> */
@@ -147,9 +148,35 @@ void drive_jac_free(drive_ctx *ctx);
 void drive_jac_size(const drive_ctx *ctx, long *nnz, long *cap);
 /* Give a serial N_Vector compiled kernels (nvec_fast.c); clones inherit them. */
 void drive_nvec_fast(N_Vector v);
+/* p reduced to [0, L). fmod is exact but slow (a tenth of the rhs); the floor form rounds like
+ * s itself, and callers that already hold a reduced p skip it. */
+static inline double drive_path_reduce(const drive_path *pa, double p)
+{
+    if (p >= 0 && p < pa->L) return p;
+    p -= pa->L * floor(p / pa->L);
+    if (p >= pa->L) p -= pa->L;
+    if (p < 0) p += pa->L;
+    return p;
+}
+
+/* path.c: share of a node's length l (centred at p) on the head (which 0) or boot (1) wrap. */
+double drive_wrap_share(const drive_path *pa, double p, double l, int which);
+/* span.c: deflection w, rate w_t, slope w_z and w_tz (wtz may be NULL) of a leg's span at z
+ * (yw: the leg's (w, w_t) pairs); a transverse force f at z onto the grid fq[0..M-1]. */
+void drive_span_at(const double *yw, int M, double h, double z, double *w, double *wt,
+                   double *wz, double *wtz);
+void drive_span_spread(double *fq, int M, double h, double z, double f);
+/* bucket.c: the bucket loads of ctx onto the node accumulators fx (along the belt), fz (wrap
+ * normal) and the span grid fq, for state y (X its reference shift, u the take-up travel). */
+void drive_bucket_loads_spread(const drive_ctx *ctx, const double *y, double X, double u,
+                               double *fx, double *fz, double *fq);
+
 /* Index of node i's (s, v) pair in the state: folded order keeps loop neighbours close. */
 static inline int drive_slot(int N, int i) { return i <= (N - 1) / 2 ? 2 * i : 2 * (N - 1 - i) + 1; }
 /* The node in slot k (inverse of drive_slot). */
 static inline int drive_slot_node(int N, int k) { return k & 1 ? N - 1 - (k - 1) / 2 : k / 2; }
+/* Node i's belt coordinate and velocity in state y. */
+#define SV(y, N, i) ((y)[2 * drive_slot((N), (i))])
+#define VV(y, N, i) ((y)[2 * drive_slot((N), (i)) + 1])
 
 #endif

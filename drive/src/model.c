@@ -41,155 +41,6 @@
 #include <math.h>
 #include <string.h>
 
-/* state layout helpers */
-#define SV(y, N, i) ((y)[2 * drive_slot((N), (i))])
-#define VV(y, N, i) ((y)[2 * drive_slot((N), (i)) + 1])
-#ifndef PHI_WIN
-#define PHI_WIN 1.0
-#endif
-
-/* p reduced to [0, L). fmod is exact but slow (a tenth of the rhs); the floor form rounds like
- * s itself, and callers that already hold a reduced p skip it. */
-static inline double path_reduce(const drive_path *pa, double p)
-{
-    if (p >= 0 && p < pa->L) return p;
-    p -= pa->L * floor(p / pa->L);
-    if (p >= pa->L) p -= pa->L;
-    if (p < 0) p += pa->L;
-    return p;
-}
-
-void drive_path_setup(drive_path *pa, double r, double H)
-{
-    pa->r = r;
-    pa->H = H;
-    pa->a1 = 0.5 * M_PI * r;
-    pa->a2 = pa->a1 + H;
-    pa->a3 = pa->a2 + M_PI * r;
-    pa->a4 = pa->a3 + H;
-    pa->L = pa->a4 + pa->a1;
-}
-
-void drive_path_eval(const drive_path *pa, double p, drive_path_pt *o)
-{
-    double r = pa->r, H = pa->H;
-    p = path_reduce(pa, p);
-    if (p < pa->a1 || p >= pa->a4) { /* head wrap, angle a from the top towards +x */
-        double a = (p < pa->a1 ? p : p - pa->L) / r;
-        double s = sin(a), c = cos(a);
-        *o = (drive_path_pt){r * s, H + r * c, c, -s, s, c, 0, -s, 0};
-    } else if (p < pa->a2) { /* down leg, x = +r, running down */
-        double z = H - (p - pa->a1);
-        *o = (drive_path_pt){r, z, 0, -1, 1, 0, 1, -1, 0};
-    } else if (p < pa->a3) { /* boot wrap, angle b from the +x tangent point */
-        double b = (p - pa->a2) / r;
-        double s = sin(b), c = cos(b);
-        *o = (drive_path_pt){r * c, -r * s, -s, -c, c, -s, 2, -c, 0};
-    } else { /* up leg, x = -r, running up */
-        double z = p - pa->a3;
-        *o = (drive_path_pt){-r, z, 0, 1, 1, 0, 3, 1, 0};
-    }
-}
-
-
-void drive_path_eval_u(const drive_path *pa, double s, double u, drive_path_pt *o)
-{
-    double p = path_reduce(pa, s);
-    if (p <= pa->a2 || p >= pa->a3) {
-        drive_path_eval(pa, p, o); /* head wrap and legs above the boot region do not move */
-        return;
-    }
-    double Phi, dPhi, r = pa->r;
-    drive_phi_eval(pa, p, &Phi, &dPhi);
-    double q = p + 2 * u * Phi - pa->a2; /* real arc length from the down-leg end of the reference */
-    double J = 1 + 2 * u * dPhi;          /* dq/ds */
-    if (q < u) { /* the down leg's extension below z = 0 */
-        *o = (drive_path_pt){r, -q, 0, -1, 1, 0, 1, -J, -2 * Phi};
-    } else if (q <= u + M_PI * r) { /* the lowered boot wrap */
-        double b = (q - u) / r, sb = sin(b), cb = cos(b);
-        *o = (drive_path_pt){r * cb, -u - r * sb, -sb, -cb, cb, -sb, 2, -cb * J, -1 - cb * (2 * Phi - 1)};
-    } else { /* the up leg's extension */
-        *o = (drive_path_pt){-r, q - M_PI * r - 2 * u, 0, 1, 1, 0, 3, J, 2 * Phi - 2};
-    }
-}
-
-int drive_span_drum_contact(const drive_ctx *ctx, int leg, int jj, double w, double u,
-                            double *f_w, double *f_u, double *energy, double *dfw_dw)
-{
-    *f_w = *f_u = *energy = *dfw_dw = 0;
-    const double k = ctx->p.span_drum_stiffness_N_m, r = ctx->path.r, H = ctx->path.H;
-    const double h = H / (ctx->M + 1), z = (jj + 1) * h;
-    if (!(k > 0) || (z >= r && z <= H - r)) return 0;
-    const int boot = z < r;
-    const double zc = boot ? -u : H, x = (leg == 0 ? -r : r) + w, dz = z - zc;
-    const double d = sqrt(x * x + dz * dz), p = r - d;
-    if (!(p > 0) || !(d > 0)) return 0;
-    /* U = k p^2 / 2 with p = r - d(w, u): f_w = -dU/dw = k p x / d; the boot drum's centre
-     * moves down with u, f_u = -dU/du = k p dz / d (pushes the carriage down) */
-    *energy = 0.5 * k * p * p;
-    *f_w = k * p * x / d;
-    *f_u = boot ? k * p * dz / d : 0;
-    *dfw_dw = k * (-(x * x) / (d * d) + p * dz * dz / (d * d * d));
-    return 1;
-}
-
-int drive_node_leg(const drive_path *pa, double s)
-{
-    const double p = path_reduce(pa, s);
-    return p >= pa->a1 && p < pa->a2 ? 1 : p >= pa->a3 && p < pa->a4 ? 0 : -1;
-}
-
-int drive_path_leg_at(const drive_path *pa, double s, double u, double *z)
-{
-    drive_path_pt p;
-    drive_path_eval_u(pa, s, u, &p);
-    if (p.region != 1 && p.region != 3) return -1;
-    *z = p.z;
-    return p.region == 3 ? 0 : 1;
-}
-
-/* A transverse force f at height z of a span onto its interior grid points 1..M (fq[0..M-1],
- * spacing h) by hat functions; the fixed ends and beyond take nothing. */
-static void span_spread(double *fq, int M, double h, double z, double f)
-{
-    const double g = z / h;
-    const int g0 = (int)floor(g);
-    const double fr = g - g0;
-    if (g0 >= 1 && g0 <= M) fq[g0 - 1] += (1 - fr) * f;
-    if (g0 + 1 >= 1 && g0 + 1 <= M) fq[g0] += fr * f;
-}
-
-/* Share of a node's length l (centred at p) on the head (which 0) or boot (1) wrap. */
-static double wrap_share(const drive_path *pa, double p, double l, int which)
-{
-    p = path_reduce(pa, p);
-    double q = which == 0 ? (p < 0.5 * pa->L ? p : p - pa->L) : p - 0.5 * pa->L;
-    double hw = pa->a1; /* half the wrap length (180 deg wraps) */
-    double ov = fmin(q + 0.5 * l, hw) - fmax(q - 0.5 * l, -hw);
-    return ov <= 0 ? 0 : (ov >= l ? 1 : ov / l);
-}
-
-/* Phi: smooth step over the boot wrap, unwrapped so that Phi(s + L) = Phi(s) + 1. */
-void drive_phi_eval(const drive_path *pa, double s, double *Phi, double *dPhi)
-{
-    /* The window is the middle PHI_WIN of the boot wrap. The whole wrap (1.0) spreads the
-     * extra length 2u over ~20 elements: nodes travelling through the window then shift slowly,
-     * which keeps the integrator's steps long (a window of 0.25 cost 3x the run time). The
-     * static tensions are the same within 1e-5 either way. */
-    double k = floor(s / pa->L), p = s - k * pa->L;
-    double w = PHI_WIN * (pa->a3 - pa->a2), b0 = 0.5 * (pa->a2 + pa->a3) - 0.5 * w;
-    if (p <= b0) {
-        *Phi = k;
-        *dPhi = 0;
-    } else if (p >= b0 + w) {
-        *Phi = k + 1;
-        *dPhi = 0;
-    } else {
-        double x = (p - b0) / w; /* smootherstep: Phi' continuous, so strains are C2 */
-        *Phi = k + x * x * x * (x * (6 * x - 15) + 10);
-        *dPhi = 30 * x * x * (1 - x) * (1 - x) / w;
-    }
-}
 
 double drive_frequency_at(const drive_ctx *ctx, double t)
 {
@@ -245,24 +96,15 @@ static double tension_at(const drive_ctx *ctx, const double *y, double X, double
     return (1 - a) * ctx->T_tot[i] + a * ctx->T_tot[im];
 }
 
-/* Gear loss torque, motor side, for gear input torque A at motor speed wm. */
+/* Gear loss torque, motor side, for gear input torque A at motor speed wm (drive/effect.h). */
 static double gear_loss(const drive_ctx *ctx, double A, double wm, double eff_loss)
 {
-    const double eps = 1e-4; /* N m: rounds |A| at 0 so the Newton iteration stays smooth */
-    /* the mesh loss acts on the torque that passes the mesh, A less the load-independent
-     * losses taken before it (churning, seals: ISO/TR 14179-1 splits the two), so those are
-     * charged once, not once more through the mesh efficiency */
-    double Am = A - eff_loss;
-    double absA = sqrt(Am * Am + eps * eps) - eps;
-    return ((1 - ctx->p.gear_efficiency) * absA + eff_loss) * tanh(wm / 0.1);
+    return drive_gear_loss(ctx->p.gear_efficiency, A, wm, eff_loss);
 }
 
 static void effects_eval(const drive_ctx *ctx, const drive_effect_state *es, drive_effect_out *eo)
 {
-    const drive_effect_type *const *ty = drive_effect_types();
-    *eo = (drive_effect_out){0, 0, 0, 0, 1};
-    for (int e = 0; ty[e]; e++)
-        if (ctx->eff_on[e] && ty[e]->eval) ty[e]->eval(ctx->eff_par[e], es, eo);
+    drive_effects_eval(DRIVE_MAX_EFFECTS, ctx->eff_on, ctx->eff_par, es, eo);
 }
 
 int drive_model_eval(drive_ctx *ctx, double t, const double *y, double *ydot, double *q,
@@ -271,7 +113,7 @@ int drive_model_eval(drive_ctx *ctx, double t, const double *y, double *ydot, do
     const drive_params *P = &ctx->p;
     const drive_path *pa = &ctx->path;
     int N = ctx->N, M = ctx->M;
-    double r = pa->r, L = pa->L, H = pa->H, lr = ctx->l_ref, l0 = ctx->l0, g = P->gravity_m_s2;
+    double r = pa->r, H = pa->H, lr = ctx->l_ref, l0 = ctx->l0, g = P->gravity_m_s2;
     double EA = P->belt_EA_N, tau = P->belt_retardation_s, rho = P->belt_mass_kg_m;
     const double *sc = y + ctx->off_s;
     double wm = sc[S_WM], wb = sc[S_WB], u = sc[S_U], ud = sc[S_UD], X = sc[S_X];
@@ -312,53 +154,9 @@ int drive_model_eval(drive_ctx *ctx, double t, const double *y, double *ydot, do
         Fu_belt += ctx->c_fu[i];
     }
 
-    /* bucket loads onto node force accumulators (x, z) and the transverse grid */
-    double h = H / (M + 1);
-    for (int k = 0; k < P->n_buckets; k++) {
-        const double *F = ctx->bucket_F[k], *Mm = ctx->bucket_M[k];
-        if (F[0] == 0 && F[2] == 0 && Mm[1] == 0) continue;
-        int j = ctx->bucket_j[k], j1 = (j + 1) % N;
-        double a = ctx->bucket_a[k];
-        double sb = X + (j + a) * lr + (1 - a) * SV(y, N, j) + a * SV(y, N, j1);
-        drive_path_pt pt;
-        drive_path_eval_u(pa, sb, u, &pt);
-        /* share of the load taken by a wrap (smooth over one node length, so that a loaded
-         * bucket rounding a tangent point gives no jump): along-belt + normal there, the rest
-         * deflects the span */
-        double wrap = wrap_share(pa, sb, lr, 0) + wrap_share(pa, sb, lr, 1);
-        double Ft = F[0] * pt.tx + F[2] * pt.tz + wrap * Mm[1] / r;
-        double Fn = F[0] * pt.nx + F[2] * pt.nz;
-        fx[j] += (1 - a) * Ft; /* fx: along-belt force; fz: outward normal force */
-        fx[j1] += a * Ft;
-        fz[j] += wrap * (1 - a) * Fn;
-        fz[j1] += wrap * a * Fn;
-        int leg1 = -1;
-        double z1;
-        if (wrap > 0 && P->bucket_height_m > 0 && (pt.region == 0 || pt.region == 2))
-            leg1 = drive_path_leg_at(pa, sb + P->bucket_height_m, u, &z1);
-        if (leg1 >= 0) {
-            /* the plate's leading end on the next span (drive_get_bucket_pose): the moment's
-             * share that tilts the plate, t_z M / Lb, acts on the span there */
-            span_spread(fq + leg1 * M, M, h, z1, wrap * pt.tz * Mm[1] / P->bucket_height_m);
-        }
-        if (wrap < 1) {
-            /* on a leg: the x force and the moment (as a couple of forces -+M/h at z -+ h/2)
-             * onto the grid by hat functions, continuous as the bucket moves */
-            double sp = 1 - wrap, p0 = fmod(sb, L);
-            if (p0 < 0) p0 += L;
-            int leg = p0 >= pa->a2 + 0.5 * (pa->a3 - pa->a2) ? 0 : 1;
-            double zz = leg == 0 ? p0 - pa->a3 : H - (p0 - pa->a1);
-            double zs[3] = {zz, zz - 0.5 * h, zz + 0.5 * h};
-            double fs[3] = {sp * F[0], -sp * Mm[1] / h, sp * Mm[1] / h};
-            const double Lb = P->bucket_height_m;
-            if (Lb > 0) { /* the couple at the back plate's ends (drive_get_bucket_pose) */
-                const double z1 = zz + (leg == 0 ? Lb : -Lb);
-                zs[1] = fmin(zz, z1), zs[2] = fmax(zz, z1);
-                fs[1] = -sp * Mm[1] / Lb, fs[2] = sp * Mm[1] / Lb;
-            }
-            for (int q = 0; q < 3; q++) span_spread(fq + leg * M, M, h, zs[q], fs[q]);
-        }
-    }
+    /* bucket loads onto node force accumulators (x, z) and the transverse grid (bucket.c) */
+    const double h = H / (M + 1);
+    drive_bucket_loads_spread(ctx, y, X, u, fx, fz, fq);
 
     /* loads on the free spans from outside (drive_set_span_loads): along each leg spread evenly
      * over its nodes (they move together to within the belt's strain rate), across at the grid
@@ -385,7 +183,7 @@ int drive_model_eval(drive_ctx *ctx, double t, const double *y, double *ydot, do
     vreg *= eo.slip_velocity_factor;
     for (int i = 0; i < N; i++) {
         int im = (i + N - 1) % N;
-        double s = path_reduce(pa, X + i * lr + SV(y, N, i)), v = VV(y, N, i), m = ctx->m_node[i];
+        double s = drive_path_reduce(pa, X + i * lr + SV(y, N, i)), v = VV(y, N, i), m = ctx->m_node[i];
         drive_path_pt pt;
         drive_path_eval_u(pa, s, u, &pt);
         double F = (T[i] - T[im]) * (1 + 2 * u * dPhi[i]) - m * g * pt.dzds + fx[i];
@@ -395,7 +193,7 @@ int drive_model_eval(drive_ctx *ctx, double t, const double *y, double *ydot, do
         Pw[Q_EXT] += fx[i] * v;
         double Tn = 0.5 * (T[i] + T[im]);
         for (int w = 0; w < 2; w++) {
-            double sh = wrap_share(pa, s, lr, w);
+            double sh = drive_wrap_share(pa, s, lr, w);
             if (sh <= 0) continue;
             double Nn = (Tn - rho * v * v) * lr / r + m * g * pt.nz - fz[i];
             Nn = sh * fmax(Nn, 0.0);

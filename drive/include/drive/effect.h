@@ -54,6 +54,21 @@ const drive_effect_type *const *drive_effect_types(void);
 /* Look a type up by name; NULL when unknown. */
 const drive_effect_type *drive_effect_type_find(const char *name);
 
+/* The effects' sum for state s: out starts from no effect (slip factor 1), and each registered
+ * type that is on (on[e] != 0, with parameters par[e]) adds its part, in registry order; n is
+ * the length of on and par. The drive's right-hand side and the calibration replay
+ * (models/src/calibrate/qs_model.c) both evaluate the effects with it. */
+void drive_effects_eval(int n, const int *on, const double (*par)[DRIVE_EFFECT_MAX_PARAMS],
+                        const drive_effect_state *s, drive_effect_out *out);
+
+/* Gear loss torque on the motor side [N m] for gear input torque A_N_m at motor speed wm_rad_s,
+ * mesh efficiency eta and load-independent losses L0_N_m (churning, seals; an effect's
+ * gear_loss_torque_N_m): (1 - eta) |A - L0| + L0, faded in near standstill by
+ * tanh(wm / 0.1 rad/s). The mesh loss acts on the torque that passes the mesh, A less the
+ * losses taken before it (ISO/TR 14179-1 splits the two), so those are charged once; |.| is
+ * rounded at 1e-4 N m so that the Newton iteration on A stays smooth. */
+double drive_gear_loss(double eta, double A_N_m, double wm_rad_s, double L0_N_m);
+
 /* Switch effect `name` on (on=1) or off in ctx. DRIVE_E_INPUT (listing the known names) when
  * unknown. Allowed before and after init. */
 int drive_set_effect(drive_ctx *ctx, const char *name, int on);

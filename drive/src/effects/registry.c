@@ -16,6 +16,14 @@ static const drive_effect_type *const types[] = {
 
 const drive_effect_type *const *drive_effect_types(void) { return types; }
 
+void drive_effects_eval(int n, const int *on, const double (*par)[DRIVE_EFFECT_MAX_PARAMS],
+                        const drive_effect_state *s, drive_effect_out *out)
+{
+    *out = (drive_effect_out){0, 0, 0, 0, 1};
+    for (int e = 0; types[e] && e < n; e++)
+        if (on[e] && types[e]->eval) types[e]->eval(par[e], s, out);
+}
+
 const drive_effect_type *drive_effect_type_find(const char *name)
 {
     for (int i = 0; types[i]; i++)

@@ -81,24 +81,15 @@ typedef struct {
     double T_shaft, S_head, S_boot, v_belt, Pw, I, feed;
 } qs_eval;
 
+/* The effect library's sum and the gear loss, as the drive evaluates them (drive/effect.h). */
 static void effects(const cal_qs_model *m, const drive_effect_state *es, drive_effect_out *eo)
 {
-    const drive_effect_type *const *ty = drive_effect_types();
-    *eo = (drive_effect_out){0, 0, 0, 0, 1};
-    for (int e = 0; ty[e] && e < CAL_MAX_EFF; e++)
-        if (m->eff_on[e] && ty[e]->eval) ty[e]->eval(m->eff_par[e], es, eo);
+    drive_effects_eval(CAL_MAX_EFF, m->eff_on, m->eff_par, es, eo);
 }
 
-/* Gear loss torque (motor side), as drive/src/model.c: rounded |A|, faded in near standstill. */
 static double gear_loss(const drive_params *P, double A, double wm, double eff_loss)
 {
-    const double eps = 1e-4;
-    /* the mesh loss acts on the torque that passes the mesh, A less the load-independent
-     * losses taken before it (churning, seals: ISO/TR 14179-1 splits the two), so those are
-     * charged once, not once more through the mesh efficiency */
-    double Am = A - eff_loss;
-    double absA = sqrt(Am * Am + eps * eps) - eps;
-    return ((1 - P->gear_efficiency) * absA + eff_loss) * tanh(wm / 0.1);
+    return drive_gear_loss(P->gear_efficiency, A, wm, eff_loss);
 }
 
 static void qs_rhs(const cal_qs_model *m, double wm, const qs_in *in, qs_eval *o)
