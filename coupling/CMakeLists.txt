@@ -8,7 +8,7 @@ endif()
 if(CPL_LIB_SOURCES)
   target_include_directories(elevsim_coupling PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                      $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/elevsim>
-                                              PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+                                              PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/common)
   target_link_libraries(elevsim_coupling PUBLIC elevsim_models elevsim_dem elevsim_drive
                                          PRIVATE PkgConfig::HDF5 PkgConfig::GSL PkgConfig::PLPLOT)
 else()

@@ -16,6 +16,7 @@
 
 #include <drive/drive.h>
 #include <mdl/machine.h>
+#include "atomic_file.h"
 
 #define NT 1200
 enum { TORQUE, CURRENT, SPEED, POWER, NCH };
@@ -91,7 +92,7 @@ int main(int argc, char **argv)
     for (int k = 0; k < NT; k++)
         fprintf(f, "%.4f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n", t[k], a[k][0], a[k][1], a[k][2],
                 a[k][3], b[k][0], b[k][1], b[k][2], b[k][3]);
-    if (fclose(f) || rename(tmp, path)) die("cannot write", path);
+    if (fclose(f) || atomic_file_commit(tmp, path, NULL, 0)) die("cannot write", path);
     printf("wrote %s\n", path);
     snprintf(path, sizeof path, "%s/motor-startup.png", dir);
     plsdev("pngcairo");

@@ -1,6 +1,7 @@
 /* Recording of drive outputs: in-memory samples, written as HDF5 (one dataset per channel, the
  * unit in its name; the tension profile as a 2-D dataset) or as CSV in the elevsim-measurement
  * v1 columns. Both are written to <path>.tmp and renamed: a reader never sees half a file. */
+#include "atomic_file.h"
 #include "drive_impl.h"
 
 #include <errno.h>
@@ -130,7 +131,7 @@ int drive_record_write_h5(const drive_record *r, const char *path, char *err, si
         if (f >= 0 && H5Fclose(f) < 0) ok = 0;
     }
     H5E_END_TRY;
-    if (!ok || rename(tmp, path) != 0) {
+    if (!ok || atomic_file_commit(tmp, path, NULL, 0) != 0) {
         remove(tmp);
         if (err) snprintf(err, errlen, "cannot write HDF5 file '%s' (via '%s')", path, tmp);
         return DRIVE_E_IO;
@@ -161,7 +162,7 @@ int drive_record_write_csv(const drive_record *r, const char *path, const char *
                 r->ch[pw][i], r->ch[cu][i], r->ch[sp][i], r->ch[bv][i], r->ch[tq][i], r->ch[tu][i],
                 r->ch[de][i]);
     int bad = ferror(fp);
-    if (fclose(fp) != 0 || bad || rename(tmp, path) != 0) {
+    if (fclose(fp) != 0 || bad || atomic_file_commit(tmp, path, NULL, 0) != 0) {
         remove(tmp);
         if (err) snprintf(err, errlen, "cannot write '%s'", path);
         return DRIVE_E_IO;

@@ -87,6 +87,8 @@ int cpl_discharge_create(const cpl_discharge_geom *g, cpl_discharge **out);
 void cpl_discharge_free(cpl_discharge **o);
 /* Message of the last failure ("" if none). */
 const char *cpl_discharge_errmsg(const cpl_discharge *o);
+/* Install a handler called on every failure of o (NULL: store only). */
+int cpl_discharge_set_err_handler(cpl_discharge *o, cpl_err_handler fn, void *user);
 
 /* Follow only these n buckets (indices of the drive's buckets; copied). Default: all. */
 int cpl_discharge_set_buckets(cpl_discharge *o, int n, const int *buckets);

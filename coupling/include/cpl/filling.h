@@ -114,6 +114,9 @@ int cpl_filling_create(cpl_sim *sim, const cpl_filling_settings *s, cpl_filling 
 void cpl_filling_free(cpl_filling **f);
 /* The message of the last failure. */
 const char *cpl_filling_errmsg(const cpl_filling *f);
+/* Install a handler called on every failure of f (NULL: store only; a new observer reports to
+ * its sim's handler). */
+int cpl_filling_set_err_handler(cpl_filling *f, cpl_err_handler fn, void *user);
 
 /* Observe the sim at its current time (after cpl_sim_advance_to): the window since the last
  * observation gives each bucket's mean force along its running direction, passes are opened

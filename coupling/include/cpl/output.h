@@ -26,6 +26,9 @@ int cpl_geom_write(cpl_geom_out *g);
 void cpl_geom_close(cpl_geom_out **g);
 /* The message of the last failure. */
 const char *cpl_geom_errmsg(const cpl_geom_out *g);
+/* Install a handler called on every failure of g (NULL: store only; a new writer reports to its
+ * sim's handler). */
+int cpl_geom_set_err_handler(cpl_geom_out *g, cpl_err_handler fn, void *user);
 
 #ifdef __cplusplus
 }

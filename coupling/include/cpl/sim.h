@@ -103,7 +103,11 @@ cpl_settings cpl_settings_default(void);
 int cpl_sim_create(struct dem_ctx *dem, struct drive_ctx *drive, const cpl_settings *s,
                    cpl_sim **out);
 void cpl_sim_free(cpl_sim **sim);
+/* The message of the last failure ("" if none). Owned by sim, valid until the next failure. */
 const char *cpl_sim_errmsg(const cpl_sim *sim);
+/* Install a handler called on every failure of sim and of the observers and writers made from
+ * it afterwards (cpl_filling, cpl_geom_out, cpl_wear_run_output); NULL: store only. */
+int cpl_sim_set_err_handler(cpl_sim *sim, cpl_err_handler fn, void *user);
 
 /* Initialise the drive, place one bucket part per bucket at its belt pose, initialise the DEM
  * and take the energy reference. */

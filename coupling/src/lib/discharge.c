@@ -28,6 +28,8 @@
 #include <dem/particle.h>
 #include <drive/ctx.h>
 #include <mdl/elevator.h>
+#include "atomic_file.h"
+#include "err.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -97,19 +99,10 @@ struct cpl_discharge {
     long long track_id;
     double *trk;
     size_t ntrk, captrk;
-    char msg[512];
+    cpl_err err;                  /* last failure and handler (err.h) */
 };
 
-static int dfail(cpl_discharge *o, int code, const char *fmt, ...)
-    __attribute__((format(printf, 3, 4)));
-static int dfail(cpl_discharge *o, int code, const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(o->msg, sizeof o->msg, fmt, ap);
-    va_end(ap);
-    return code;
-}
+#define dfail(o, code, ...) CPL_FAIL(&(o)->err, (code), __VA_ARGS__)
 
 const char *cpl_discharge_regime_name(int regime)
 {
@@ -196,7 +189,13 @@ void cpl_discharge_free(cpl_discharge **po)
     *po = NULL;
 }
 
-const char *cpl_discharge_errmsg(const cpl_discharge *o) { return o ? o->msg : ""; }
+const char *cpl_discharge_errmsg(const cpl_discharge *o) { return o ? o->err.msg : ""; }
+
+int cpl_discharge_set_err_handler(cpl_discharge *o, cpl_err_handler fn, void *user)
+{
+    cpl_err_set_handler(&o->err, fn, user);
+    return CPL_OK;
+}
 
 int cpl_discharge_set_buckets(cpl_discharge *o, int n, const int *k)
 {
@@ -765,7 +764,7 @@ static int write_csv_atomic(cpl_discharge *o, const char *path, int windows)
                         F.window_samples[j * s->n_windows + w], F.frames[j]);
     }
     const int bad = ferror(f);
-    if (fclose(f) || bad || rename(tmp, path)) {
+    if (fclose(f) || bad || atomic_file_commit(tmp, path, NULL, 0)) {
         remove(tmp);
         return dfail(o, CPL_E_IO, "%s: write failed", path);
     }

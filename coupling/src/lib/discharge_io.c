@@ -12,6 +12,7 @@
 #include <string.h>
 
 #include <hdf5.h>
+#include "atomic_file.h"
 
 static int ds(hid_t f, const char *name, hid_t type, int rank, const hsize_t *dims,
               const void *data)
@@ -84,7 +85,7 @@ static int write_field_xdmf(const char *path, const cpl_discharge_field *F)
     }
     fprintf(o, "    </Grid>\n  </Domain>\n</Xdmf>\n");
     const int bad = ferror(o);
-    if (fclose(o) || bad || rename(tmp, xp)) {
+    if (fclose(o) || bad || atomic_file_commit(tmp, xp, NULL, 0)) {
         remove(tmp);
         return CPL_E_IO;
     }
@@ -157,7 +158,7 @@ int cpl_discharge_write_field_h5(cpl_discharge *o, const char *path)
         if (H5Fclose(f) < 0) bad = 1;
     }
     free(ang), free(xs), free(zs), free(names);
-    if (bad || rename(tmp, path)) {
+    if (bad || atomic_file_commit(tmp, path, NULL, 0)) {
         remove(tmp);
         return CPL_E_IO;
     }

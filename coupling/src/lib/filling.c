@@ -35,16 +35,7 @@
 
 #include "filling_impl.h"
 
-static int ffail(cpl_filling *f, int code, const char *fmt, ...)
-    __attribute__((format(printf, 3, 4)));
-static int ffail(cpl_filling *f, int code, const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(f->msg, sizeof f->msg, fmt, ap);
-    va_end(ap);
-    return code;
-}
+#define ffail(f, code, ...) CPL_FAIL(&(f)->err, (code), __VA_ARGS__)
 
 cpl_filling_settings cpl_filling_settings_default(void)
 {
@@ -54,7 +45,13 @@ cpl_filling_settings cpl_filling_settings_default(void)
     return s;
 }
 
-const char *cpl_filling_errmsg(const cpl_filling *f) { return f ? f->msg : ""; }
+const char *cpl_filling_errmsg(const cpl_filling *f) { return f ? f->err.msg : ""; }
+
+int cpl_filling_set_err_handler(cpl_filling *f, cpl_err_handler fn, void *user)
+{
+    cpl_err_set_handler(&f->err, fn, user);
+    return CPL_OK;
+}
 
 void cpl_filling_free(cpl_filling **pf)
 {
@@ -289,6 +286,7 @@ int cpl_filling_create(cpl_sim *sim, const cpl_filling_settings *s, cpl_filling 
         return CPL_E_NOMEM;
     }
     f->s = *s;
+    cpl_err_inherit(&f->err, cpl_sim_err_(sim));
     f->dem = cpl_sim_get_dem(sim);
     int rc = CPL_OK;
     drive_ctx *drv = cpl_sim_get_drive(sim);
@@ -376,7 +374,7 @@ int cpl_filling_create(cpl_sim *sim, const cpl_filling_settings *s, cpl_filling 
         b->in_zone = in_zone(f, b->s);
     }
     if (rc) {
-        if (msg && msg_size) snprintf(msg, msg_size, "%s", f->msg);
+        cpl_err_copy(&f->err, msg, msg_size);
         cpl_filling_free(&f);
         return rc;
     }

@@ -10,6 +10,8 @@
 #include <mdl/bucket_volume.h>
 #include <mdl/ctx.h>
 
+#include "err.h"
+
 typedef struct {
     double J[3];     /* impulse at the last observation */
     double p[3];     /* attachment point at the last observation */
@@ -50,7 +52,7 @@ struct cpl_filling {
     long owed, returned;
     double returned_kg, return_mass;
     unsigned long long rng; /* xorshift64* state for the re-entry points */
-    char msg[1024];
+    cpl_err err;               /* last failure and handler (err.h) */
 };
 
 #endif

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "atomic_file.h"
 #include "filling_impl.h"
 
 typedef int (*writer)(FILE *fp, cpl_filling *f);
@@ -15,18 +16,16 @@ static int write_atomic(cpl_filling *f, const char *prefix, const char *suffix, 
 {
     char path[4096], tmp[4200];
     if (snprintf(path, sizeof path, "%s%s", prefix, suffix) >= (int)sizeof path)
-        return snprintf(f->msg, sizeof f->msg, "%.900s%s: path too long", prefix, suffix),
-               CPL_E_IO;
+        return CPL_FAIL(&f->err, CPL_E_IO, "%.900s%s: path too long", prefix, suffix);
     snprintf(tmp, sizeof tmp, "%s.tmp", path);
     FILE *fp = fopen(tmp, "w");
-    if (!fp) return snprintf(f->msg, sizeof f->msg, "%.1000s: cannot write", tmp), CPL_E_IO;
+    if (!fp) return CPL_FAIL(&f->err, CPL_E_IO, "%.1000s: cannot write", tmp);
     int bad = fn(fp, f);
     bad |= ferror(fp);
     bad |= fclose(fp) != 0;
-    if (bad || rename(tmp, path)) {
+    if (bad || atomic_file_commit(tmp, path, NULL, 0)) {
         remove(tmp);
-        snprintf(f->msg, sizeof f->msg, "%.1000s: write failed", path);
-        return CPL_E_IO;
+        return CPL_FAIL(&f->err, CPL_E_IO, "%.1000s: write failed", path);
     }
     return CPL_OK;
 }

@@ -9,6 +9,7 @@
 
 #include <plplot.h>
 
+#include "atomic_file.h"
 #include "filling_impl.h"
 
 static void frame(const char *path, double x0, double x1, double y0, double y1, const char *xl,
@@ -27,10 +28,9 @@ static void frame(const char *path, double x0, double x1, double y0, double y1, 
 static int finish(cpl_filling *f, const char *tmp, const char *path)
 {
     plend1();
-    if (rename(tmp, path)) {
+    if (atomic_file_commit(tmp, path, NULL, 0)) {
         remove(tmp);
-        snprintf(f->msg, sizeof f->msg, "%.1000s: cannot write", path);
-        return CPL_E_IO;
+        return CPL_FAIL(&f->err, CPL_E_IO, "%.1000s: cannot write", path);
     }
     return CPL_OK;
 }
@@ -42,7 +42,7 @@ int cpl_filling_plot(cpl_filling *f, const char *prefix)
     PLFLT *x = malloc(f->nobs * sizeof *x), *y = malloc(f->nobs * sizeof *y);
     if (!x || !y) {
         free(x), free(y);
-        return snprintf(f->msg, sizeof f->msg, "plots: out of memory"), CPL_E_NOMEM;
+        return CPL_FAIL(&f->err, CPL_E_NOMEM, "plots: out of memory");
     }
     int rc = CPL_OK;
     for (int k = 0; k < f->nb && !rc; k++) {

@@ -20,6 +20,8 @@
 #include <dem/dem.h>
 #include <dem/part.h>
 #include <drive/ctx.h>
+#include "atomic_file.h"
+#include "err.h"
 
 struct cpl_geom_out {
     cpl_sim *sim;
@@ -28,21 +30,18 @@ struct cpl_geom_out {
     int n_belt;
     long count, cap;
     char **step; /* the XDMF text of every step written, kept to rewrite the collection */
-    char msg[1200];
+    cpl_err err; /* last failure and handler (err.h) */
 };
 
-static int gfail(cpl_geom_out *g, int code, const char *fmt, ...)
-    __attribute__((format(printf, 3, 4)));
-static int gfail(cpl_geom_out *g, int code, const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(g->msg, sizeof g->msg, fmt, ap);
-    va_end(ap);
-    return code;
-}
+#define gfail(g, code, ...) CPL_FAIL(&(g)->err, (code), __VA_ARGS__)
 
-const char *cpl_geom_errmsg(const cpl_geom_out *g) { return g ? g->msg : ""; }
+const char *cpl_geom_errmsg(const cpl_geom_out *g) { return g ? g->err.msg : ""; }
+
+int cpl_geom_set_err_handler(cpl_geom_out *g, cpl_err_handler fn, void *user)
+{
+    cpl_err_set_handler(&g->err, fn, user);
+    return CPL_OK;
+}
 
 int cpl_geom_open(cpl_sim *sim, const char *prefix, int n_belt, cpl_geom_out **out)
 {
@@ -51,6 +50,7 @@ int cpl_geom_open(cpl_sim *sim, const char *prefix, int n_belt, cpl_geom_out **o
     cpl_geom_out *g = calloc(1, sizeof *g);
     if (!g) return CPL_E_NOMEM;
     g->sim = sim;
+    cpl_err_inherit(&g->err, cpl_sim_err_(sim));
     snprintf(g->prefix, sizeof g->prefix, "%s", prefix);
     const char *sl = strrchr(g->prefix, '/');
     g->base = sl ? sl + 1 : g->prefix;
@@ -173,7 +173,7 @@ static int write_xdmf(cpl_geom_out *g)
     for (long i = 0; i < g->count; i++) fputs(g->step[i], o);
     fprintf(o, "    </Grid>\n  </Domain>\n</Xdmf>\n");
     const int bad = ferror(o);
-    if (fclose(o) || bad || rename(tmp, path)) {
+    if (fclose(o) || bad || atomic_file_commit(tmp, path, NULL, 0)) {
         remove(tmp);
         return gfail(g, CPL_E_IO, "%s: write failed", path);
     }
@@ -297,7 +297,7 @@ int cpl_geom_write(cpl_geom_out *g)
     void *cd;
     H5Eget_auto2(H5E_DEFAULT, &fn, &cd);
     H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
-    if (write_h5(g, tmp, t, d, nt, nt_max, belt, ten) || rename(tmp, path)) {
+    if (write_h5(g, tmp, t, d, nt, nt_max, belt, ten) || atomic_file_commit(tmp, path, NULL, 0)) {
         remove(tmp);
         rc = gfail(g, CPL_E_IO, "%s: write failed", path);
     }

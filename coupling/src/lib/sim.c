@@ -10,6 +10,7 @@
 #include <cpl/sim.h>
 
 #include "belt_legs.h"
+#include "err.h"
 
 #include <math.h>
 #include <stdarg.h>
@@ -60,32 +61,15 @@ struct cpl_sim {
     double ext0;             /* the drive's external_J at init or the last rebase */
     cpl_timing tm;           /* wall times; the CPU times are estimated in get_timing */
     double smp_wall[3], smp_cpu[3]; /* sampled intervals: DEM, drive, exchange */
-    char msg[1024];
+    cpl_err err;             /* last failure and handler (err.h) */
 };
 
-static int fail(cpl_sim *sim, int code, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
-static int fail(cpl_sim *sim, int code, const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(sim->msg, sizeof sim->msg, fmt, ap);
-    va_end(ap);
-    return code;
-}
+#define fail(sim, code, ...) CPL_FAIL(&(sim)->err, (code), __VA_ARGS__)
 
-const char *cpl_strerror(int code)
-{
-    switch (code) {
-    case CPL_OK: return "success";
-    case CPL_E_INPUT: return "bad input";
-    case CPL_E_NOMEM: return "out of memory";
-    case CPL_E_IO: return "input/output error";
-    case CPL_E_UNSTABLE: return "numerically unstable";
-    case CPL_E_NOCONV: return "no convergence";
-    case CPL_E_INTERNAL: return "internal error";
-    default: return code > 0 ? "normal outcome" : "unknown error";
-    }
-}
+cpl_err *cpl_sim_err_(cpl_sim *sim) { return sim ? &sim->err : NULL; }
+
+
+
 
 cpl_settings cpl_settings_default(void)
 {
@@ -143,7 +127,13 @@ void cpl_sim_free(cpl_sim **psim)
     *psim = NULL;
 }
 
-const char *cpl_sim_errmsg(const cpl_sim *sim) { return sim ? sim->msg : ""; }
+const char *cpl_sim_errmsg(const cpl_sim *sim) { return sim ? sim->err.msg : ""; }
+
+int cpl_sim_set_err_handler(cpl_sim *sim, cpl_err_handler fn, void *user)
+{
+    cpl_err_set_handler(&sim->err, fn, user);
+    return CPL_OK;
+}
 double cpl_sim_get_time(const cpl_sim *sim) { return sim->t; }
 dem_ctx *cpl_sim_get_dem(cpl_sim *sim) { return sim->dem; }
 drive_ctx *cpl_sim_get_drive(cpl_sim *sim) { return sim->drive; }

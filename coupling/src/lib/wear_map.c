@@ -16,6 +16,8 @@
 #include <dem/io.h>
 #include <dem/part.h>
 #include <dem/wear.h>
+#include "atomic_file.h"
+#include "err.h"
 
 static const char *const region_names[CPL_WEAR_N_REGIONS] = {
     "lip", "front_inner", "front_outer", "bottom_inner", "bottom_outer", "back", "belt_side", "sides"};
@@ -25,6 +27,8 @@ const char *cpl_wear_region_name(int r)
     return r >= 0 && r < CPL_WEAR_N_REGIONS ? region_names[r] : "?";
 }
 
+/* The wear map is a value (cpl_wear_map), not an object: its functions return the message in
+ * the caller's buffer err (cpl/wear_map.h); cpl_wear_run_output also records it in the sim. */
 static int msg(char *err, size_t len, int rc, const char *fmt, ...)
 {
     if (err && len) {
@@ -157,7 +161,7 @@ double cpl_wear_map_region_intensity(const cpl_wear_map *m, int r)
 static int finish(FILE *f, const char *tmp, const char *path, char *err, size_t errlen)
 {
     const int bad = ferror(f) | (fclose(f) != 0);
-    if (bad || rename(tmp, path)) {
+    if (bad || atomic_file_commit(tmp, path, NULL, 0)) {
         remove(tmp);
         return msg(err, errlen, CPL_E_IO, "%s: cannot write", path);
     }
@@ -306,7 +310,7 @@ static int write_png(const cpl_wear_map *m, const double *vert, const int *tri,
          "z along the belt [m]");
     plend1();
     free(o);
-    if (rename(tmp, path)) {
+    if (atomic_file_commit(tmp, path, NULL, 0)) {
         remove(tmp);
         return msg(err, errlen, CPL_E_IO, "%s: cannot write", path);
     }
@@ -323,9 +327,9 @@ int cpl_wear_map_write(const cpl_wear_map *m, const double *vert, const int *tri
     return rc;
 }
 
-int cpl_wear_run_output(cpl_sim *sim, int buckets, const double *vert, size_t nv,
-                        const int *tri, size_t nt, const char *prefix, int png,
-                        cpl_wear_map *map, char *err, size_t errlen)
+static int run_output(cpl_sim *sim, int buckets, const double *vert, size_t nv, const int *tri,
+                      size_t nt, const char *prefix, int png, cpl_wear_map *map, char *err,
+                      size_t errlen)
 {
     dem_ctx *dem = cpl_sim_get_dem(sim);
     int any = 0;
@@ -346,6 +350,19 @@ int cpl_wear_run_output(cpl_sim *sim, int buckets, const double *vert, size_t nv
     if (!rc) rc = cpl_wear_map_write(&m, vert, tri, prefix, png, err, errlen);
     if (!rc && map) *map = m;
     else if (!rc) cpl_wear_map_free(&m);
+    return rc;
+}
+
+/* The run's wear outputs; a failure is also the sim's (cpl_sim_errmsg and its handler). */
+int cpl_wear_run_output(cpl_sim *sim, int buckets, const double *vert, size_t nv,
+                        const int *tri, size_t nt, const char *prefix, int png,
+                        cpl_wear_map *map, char *err, size_t errlen)
+{
+    char local[1024] = "";
+    char *e = err && errlen ? err : local;
+    const size_t el = err && errlen ? errlen : sizeof local;
+    int rc = run_output(sim, buckets, vert, nv, tri, nt, prefix, png, map, e, el);
+    if (rc) CPL_FAIL(cpl_sim_err_(sim), rc, "%s", e);
     return rc;
 }
 

@@ -1,15 +1,12 @@
-/* Atomic replacement of output files: write a temporary, fsync it, rename it over the target,
- * fsync the directory. rename(2) is atomic on POSIX file systems, so a reader (or a crash)
- * sees either the old complete file or the new complete file, never a half-written one; the
- * fsync before the rename keeps a power cut from leaving a renamed but empty file (ext4 with
- * delayed allocation would otherwise allow it). */
+/* Atomic replacement of output files, the dem library's side of the one helper
+ * (common/atomic_file.h): commit a temporary over its target with the failure recorded in the
+ * context, and copy a file into place (an appended log's snapshot). */
 #include <errno.h>
-#include <fcntl.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
+#include "atomic_file.h"
 #include "io_internal.h"
 
 char *dem_io_path_with(const char *path, const char *suffix)
@@ -22,50 +19,11 @@ char *dem_io_path_with(const char *path, const char *suffix)
     return s;
 }
 
-static int fsync_path(const char *p, int dir)
-{
-    int fd = open(p, dir ? O_RDONLY | O_DIRECTORY : O_RDONLY);
-    if (fd < 0) return -1;
-    int rc = fsync(fd);
-    close(fd);
-    return rc;
-}
-
-/* Directory part of path ("." when none) into buf. */
-static void dir_of(const char *path, char *buf, size_t cap)
-{
-    const char *slash = strrchr(path, '/');
-    if (!slash) {
-        snprintf(buf, cap, ".");
-        return;
-    }
-    size_t n = (size_t)(slash - path);
-    if (n == 0) n = 1; /* "/file" */
-    if (n >= cap) n = cap - 1;
-    memcpy(buf, path, n);
-    buf[n] = '\0';
-}
-
 int dem_io_commit(dem_ctx *ctx, const char *tmp, const char *path)
 {
-    if (fsync_path(tmp, 0)) {
-        int e = errno;
-        remove(tmp);
-        return DEM_FAIL(ctx, DEM_E_IO, "%s: fsync of '%s' failed: %s", path, tmp, strerror(e));
-    }
-    if (rename(tmp, path)) {
-        int e = errno;
-        remove(tmp);
-        return DEM_FAIL(ctx, DEM_E_IO, "%s: rename from '%s' failed: %s", path, tmp,
-                        strerror(e));
-    }
-    char dir[4096];
-    dir_of(path, dir, sizeof dir);
-    /* Some file systems refuse fsync on a directory (EINVAL); the rename is done, so only a
-     * real I/O error is reported. */
-    if (fsync_path(dir, 1) && errno == EIO)
-        return DEM_FAIL(ctx, DEM_E_IO, "%s: fsync of directory '%s' failed: %s", path, dir,
-                        strerror(errno));
+    char msg[sizeof ctx->msg];
+    if (atomic_file_commit(tmp, path, msg, sizeof msg))
+        return DEM_FAIL(ctx, DEM_E_IO, "%s", msg);
     return DEM_OK;
 }
 

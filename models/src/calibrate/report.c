@@ -1,5 +1,6 @@
 /* Reports of the measurement loop: JSON (docs/calibrate.md), Markdown, and the machine file
  * with the chosen effects added. */
+#include "atomic_file.h"
 #include "cal_priv.h"
 
 #include <math.h>
@@ -20,7 +21,7 @@ static FILE *open_tmp(const char *path, char *tmp, size_t len)
 static int close_tmp(mdl_ctx *ctx, FILE *f, const char *tmp, const char *path)
 {
     int bad = ferror(f);
-    if (fclose(f) || bad || rename(tmp, path)) {
+    if (fclose(f) || bad || atomic_file_commit(tmp, path, NULL, 0)) {
         remove(tmp);
         return MDL_FAIL(ctx, MDL_E_IO, "%s: write failed", path);
     }

@@ -58,6 +58,7 @@
 #include <mdl/cfg.h>
 #include <mdl/data.h>
 
+#include "atomic_file.h"
 #include "labtest_impl.h"
 
 
@@ -1362,7 +1363,7 @@ int mdl_labfit_write_materials(mdl_ctx *m, const mdl_labfit *f, const char *path
         remove(tmp);
         return MDL_FAIL(m, MDL_E_IO, "%s: write failed", tmp);
     }
-    if (rename(tmp, path)) {
+    if (atomic_file_commit(tmp, path, NULL, 0)) {
         int e = errno;
         remove(tmp);
         return MDL_FAIL(m, MDL_E_IO, "%s: cannot rename into place: %s", path, strerror(e));
