@@ -13,6 +13,7 @@
 
 #include <hdf5.h>
 #include "atomic_file.h"
+#include "xdmf_text.h"
 
 static int ds(hid_t f, const char *name, hid_t type, int rank, const hsize_t *dims,
               const void *data)
@@ -61,10 +62,7 @@ static int write_field_xdmf(const char *path, const cpl_discharge_field *F)
     const char *sl = strrchr(path, '/'), *h5 = sl ? sl + 1 : path;
     FILE *o = fopen(tmp, "w");
     if (!o) return CPL_E_IO;
-    fprintf(o, "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
-               "<Xdmf Version=\"2.0\">\n  <Domain>\n"
-               "    <Grid Name=\"discharge_field\" GridType=\"Collection\" "
-               "CollectionType=\"Temporal\">\n");
+    xdmf_text_begin(o, "discharge_field", "Temporal");
     for (int j = 0; j < na; j++) {
         const double a = s->angle0_deg + j * s->angle_step_deg, c = s->cell_m;
         fprintf(o, "      <Grid Name=\"angle %.6g deg\" GridType=\"Uniform\">\n"
@@ -83,7 +81,7 @@ static int write_field_xdmf(const char *path, const cpl_discharge_field *F)
         cells(o, h5, "samples", j, nz, nx, "Int", (int)sizeof(long));
         fprintf(o, "      </Grid>\n");
     }
-    fprintf(o, "    </Grid>\n  </Domain>\n</Xdmf>\n");
+    xdmf_text_end(o);
     const int bad = ferror(o);
     if (fclose(o) || bad || atomic_file_commit(tmp, xp, NULL, 0)) {
         remove(tmp);

@@ -22,6 +22,7 @@
 #include <drive/ctx.h>
 #include "atomic_file.h"
 #include "err.h"
+#include "xdmf_text.h"
 
 struct cpl_geom_out {
     cpl_sim *sim;
@@ -108,8 +109,9 @@ static char *step_xml(const cpl_geom_out *g, long i, double t, const dem_ctx *d,
     FILE *o = open_memstream(&buf, &len);
     if (!o) return NULL;
     snprintf(h5, sizeof h5, "%s_geom_%06ld.h5", g->base, i);
-    fprintf(o, "      <Grid Name=\"t%ld\" GridType=\"Collection\" CollectionType=\"Spatial\">\n"
-               "        <Time Value=\"%.17g\"/>\n", i, t);
+    fprintf(o, "      <Grid Name=\"t%ld\" GridType=\"Collection\" CollectionType=\"Spatial\">\n",
+            i);
+    xdmf_text_time(o, 8, t);
     const int np = dem_part_count(d), nb = g->n_belt;
     for (int p = 0; p < np; p++) {
         if (!nt[p]) continue;
@@ -167,11 +169,9 @@ static int write_xdmf(cpl_geom_out *g)
     snprintf(tmp, sizeof tmp, "%s.tmp", path);
     FILE *o = fopen(tmp, "w");
     if (!o) return gfail(g, CPL_E_IO, "%s: cannot open for writing", tmp);
-    fprintf(o, "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
-               "<Xdmf Version=\"2.0\">\n  <Domain>\n"
-               "    <Grid Name=\"geometry\" GridType=\"Collection\" CollectionType=\"Temporal\">\n");
+    xdmf_text_begin(o, "geometry", "Temporal");
     for (long i = 0; i < g->count; i++) fputs(g->step[i], o);
-    fprintf(o, "    </Grid>\n  </Domain>\n</Xdmf>\n");
+    xdmf_text_end(o);
     const int bad = ferror(o);
     if (fclose(o) || bad || atomic_file_commit(tmp, path, NULL, 0)) {
         remove(tmp);

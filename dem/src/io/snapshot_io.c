@@ -19,6 +19,7 @@
 #include <string.h>
 
 #include "io_internal.h"
+#include "xdmf_text.h"
 
 struct dem_io_snap {
     dem_ctx *ctx;
@@ -297,13 +298,11 @@ static int write_xdmf(dem_ctx *ctx, const dem_io_snap *s)
         rc = DEM_FAIL(ctx, DEM_E_IO, "%s: fopen('%s') failed", path, tmp);
         goto out;
     }
-    fprintf(o, "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
-               "<Xdmf Version=\"2.0\">\n  <Domain>\n"
-               "    <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n");
+    xdmf_text_begin(o, "particles", "Temporal");
     for (long k = 0; k < s->count; k++) {
         const unsigned long long n = (unsigned long long)s->n[k];
         fprintf(o, "      <Grid Name=\"step_%lld\" GridType=\"Uniform\">\n", (long long)s->step[k]);
-        fprintf(o, "        <Time Value=\"%.17g\"/>\n", s->time[k]);
+        xdmf_text_time(o, 8, s->time[k]);
         fprintf(o, "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"%llu\" "
                    "NodesPerElement=\"1\">\n", n);
         data_item(o, s, k, "connectivity", s->n[k], 1, "Int", 4);
@@ -321,7 +320,7 @@ static int write_xdmf(dem_ctx *ctx, const dem_io_snap *s)
         if (dem_has_clumps(ctx)) attribute(o, s, k, "clump", 1, "Int", 4);
         fprintf(o, "      </Grid>\n");
     }
-    fprintf(o, "    </Grid>\n  </Domain>\n</Xdmf>\n");
+    xdmf_text_end(o);
     int bad = ferror(o);
     if (fclose(o) || bad) {
         remove(tmp);

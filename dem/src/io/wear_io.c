@@ -12,6 +12,7 @@
 
 #include "io_internal.h"
 #include "part/part_impl.h"
+#include "xdmf_text.h"
 
 /* World coordinates of the vertices of r at its current pose into v (3 nv). */
 static void world_vertices(const dem_part_rec *r, double *v)
@@ -137,10 +138,8 @@ static int write_xdmf(dem_ctx *ctx, const char *path, const char *h5base)
         free(tmp);
         return rc;
     }
-    fprintf(o, "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
-               "<Xdmf Version=\"2.0\">\n  <Domain>\n"
-               "    <Grid Name=\"wear\" GridType=\"Collection\" CollectionType=\"Spatial\">\n"
-               "      <Time Value=\"%.17g\"/>\n", ctx->t);
+    xdmf_text_begin(o, "wear", "Spatial");
+    xdmf_text_time(o, 6, ctx->t);
     for (int k = 0; k < P->n; k++) {
         const dem_part_rec *r = &P->p[k];
         if (!r->wear_W) continue;
@@ -172,7 +171,7 @@ static int write_xdmf(dem_ctx *ctx, const char *path, const char *h5base)
         }
         fprintf(o, "      </Grid>\n");
     }
-    fprintf(o, "    </Grid>\n  </Domain>\n</Xdmf>\n");
+    xdmf_text_end(o);
     const int bad = ferror(o);
     int rc;
     if (fclose(o) || bad) {
