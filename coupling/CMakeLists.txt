@@ -18,7 +18,8 @@ endif()
 
 file(GLOB CPL_CMD_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cmd/*.c)
 add_executable(elevsim ${CPL_CMD_SOURCES})
-target_include_directories(elevsim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/cmd ${PROJECT_BINARY_DIR})
+target_include_directories(elevsim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/cmd ${PROJECT_BINARY_DIR}
+                                   ${PROJECT_SOURCE_DIR}/common)
 add_dependencies(elevsim elevsim_version)
 target_link_libraries(elevsim PRIVATE elevsim_coupling elevsim_models elevsim_dem elevsim_drive
                               PkgConfig::GSL PkgConfig::PLPLOT ${MATH_LIB})
