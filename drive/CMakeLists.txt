@@ -16,9 +16,10 @@ add_library(elevsim_drive ${DRIVE_SOURCES})
 target_include_directories(elevsim_drive PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                        $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/elevsim>
                                       
-                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${KLU_INCLUDE_DIR})
-# CVODES, not CVODE: same integrator and API (the energy flows used to be its quadratures; they
-# are states now, see ctx.c).
+                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${KLU_INCLUDE_DIR}
+                                                 ${PROJECT_SOURCE_DIR}/common)
+# CVODES, not CVODE: same integrator and API (the energy flows are states, not quadratures: see
+# ctx.c).
 target_link_libraries(elevsim_drive PRIVATE SUNDIALS::cvodes_shared SUNDIALS::nvecserial_shared
                                     SUNDIALS::sunlinsolband_shared SUNDIALS::sunmatrixband_shared
                                     SUNDIALS::sunlinsolklu_shared SUNDIALS::sunmatrixsparse_shared

@@ -125,7 +125,7 @@ int mdl_drive_sweep_set_takeup(mdl_drive_sweep *sw, double dlim, double Tmax, do
                                double A1, double dA)
 {
     const drive_params *p = &sw->p;
-    const double Fa = p->takeup == DRIVE_TAKEUP_GRAVITY ? p->takeup_force_N : p->takeup_preload_N;
+    const double Fa = drive_takeup_force(p, 0.0);
     sw->dlim = isnan(dlim) ? p->head_height_m / 320 : dlim;
     sw->Tmax = isnan(Tmax) ? 6 * Fa : Tmax;
     sw->A0 = isnan(A0) ? 0.1 * Fa : A0;
@@ -291,7 +291,7 @@ int mdl_drive_sweep_run_takeup(const mdl_drive_sweep *sw, int k, double dur,
 {
     drive_params q = sw->p;
     const double f0 = sw->F[sw->nf];
-    q.takeup = DRIVE_TAKEUP_GRAVITY;
+    q.takeup = "gravity";
     q.takeup_force_N = sw->A0 + k * sw->dA;
     const int rc = one_run(sw->ctx, &q, f0, sw->loaded ? &sw->L[sw->nf] : NULL,
                            mdl_drive_sweep_run_s(sw, dur, f0), out);

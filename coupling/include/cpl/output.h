@@ -4,7 +4,7 @@
  *     `<prefix>_geom_NNNNNN.h5` and a temporal XDMF collection `<prefix>_geom.xdmf` that ParaView
  *     opens next to the particles' `<prefix>.xdmf` (docs/coupled-run.md);
  *   - the run's time series (power, torques, tensions, deflections) as CSV.
- * Only *_io.c files include hdf5.h (STYLE.md). */
+ * Only *_io.c files include hdf5.h (docs/style.md). */
 #ifndef ELEVSIM_CPL_OUTPUT_H
 #define ELEVSIM_CPL_OUTPUT_H
 
@@ -31,6 +31,9 @@ int cpl_geom_continue(cpl_geom_out *g, long n, const double *times);
 void cpl_geom_close(cpl_geom_out **g);
 /* The message of the last failure. */
 const char *cpl_geom_errmsg(const cpl_geom_out *g);
+/* Install a handler called on every failure of g (NULL: store only; a new writer reports to its
+ * sim's handler). */
+int cpl_geom_set_err_handler(cpl_geom_out *g, cpl_err_handler fn, void *user);
 
 #ifdef __cplusplus
 }

@@ -106,6 +106,8 @@ int cpl_run_create(cpl_sim *sim, const mdl_elevator_settings *S, const cpl_run_s
                    cpl_run **out, char *msg, size_t msg_size);
 void cpl_run_free(cpl_run **run);
 const char *cpl_run_errmsg(const cpl_run *run);
+/* Install a handler called on every failure of run (NULL: store only). */
+int cpl_run_set_err_handler(cpl_run *run, cpl_err_handler fn, void *user);
 
 /* Returned by cpl_run_step when the duration is reached (nothing advanced). */
 #define CPL_RUN_DONE 1

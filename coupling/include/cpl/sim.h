@@ -51,9 +51,9 @@ typedef struct {
      * particle that the bucket lips drive along the wrap faster than the belt pushes the belt
      * on. Their work on the particles is reported as drum_work_J. */
     int drum_part[2];
-    /* 1: do not feed the drum parts' (and belt legs') loads to the drive (the coupling before
-     * 2026-12-13; the drive then never pays or gets their work, which enters the audit as an
-     * input). */
+    /* 1: do not feed the drum parts' (and belt legs') loads to the drive: the drive then never
+     * pays or gets their work, which enters the audit as an input. A comparison mode for tests
+     * (cpl_energy.drum_work_is_input). */
     int drum_loads_reported_only;
     cpl_belt_legs belt_legs;   /* the belt between the drums in the DEM (default off) */
     /* The belt under each bucket's back plate, as a box part moving with the bucket: centre
@@ -103,7 +103,11 @@ cpl_settings cpl_settings_default(void);
 int cpl_sim_create(struct dem_ctx *dem, struct drive_ctx *drive, const cpl_settings *s,
                    cpl_sim **out);
 void cpl_sim_free(cpl_sim **sim);
+/* The message of the last failure ("" if none). Owned by sim, valid until the next failure. */
 const char *cpl_sim_errmsg(const cpl_sim *sim);
+/* Install a handler called on every failure of sim and of the observers and writers made from
+ * it afterwards (cpl_filling, cpl_geom_out, cpl_wear_run_output); NULL: store only. */
+int cpl_sim_set_err_handler(cpl_sim *sim, cpl_err_handler fn, void *user);
 
 /* Initialise the drive, place one bucket part per bucket at its belt pose, initialise the DEM
  * and take the energy reference. */

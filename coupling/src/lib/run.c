@@ -17,16 +17,7 @@
 
 #include "run_impl.h"
 
-static int rfail(cpl_run *run, int code, const char *fmt, ...)
-    __attribute__((format(printf, 3, 4)));
-static int rfail(cpl_run *run, int code, const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(run->msg, sizeof run->msg, fmt, ap);
-    va_end(ap);
-    return code;
-}
+#define rfail(run, code, ...) CPL_FAIL(&(run)->err, (code), __VA_ARGS__)
 
 double cpl_run_wall_s(void)
 {
@@ -43,7 +34,13 @@ cpl_run_settings cpl_run_settings_default(void)
     return s;
 }
 
-const char *cpl_run_errmsg(const cpl_run *run) { return run ? run->msg : ""; }
+const char *cpl_run_errmsg(const cpl_run *run) { return run ? run->err.msg : ""; }
+
+int cpl_run_set_err_handler(cpl_run *run, cpl_err_handler fn, void *user)
+{
+    cpl_err_set_handler(&run->err, fn, user);
+    return CPL_OK;
+}
 
 void cpl_run_free(cpl_run **prun)
 {
@@ -180,7 +177,7 @@ int cpl_run_create(cpl_sim *sim, const mdl_elevator_settings *S, const cpl_run_s
     run->H = P->head_height_m, run->r = P->drum_radius_m, run->dt = dem_ctx_get_dt(run->d);
     const int rc = run_init(run);
     if (rc) {
-        if (msg && msg_size) snprintf(msg, msg_size, "%s", run->msg);
+        cpl_err_copy(&run->err, msg, msg_size);
         cpl_run_free(&run);
         return rc;
     }

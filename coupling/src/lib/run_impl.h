@@ -12,6 +12,8 @@
 #include <dem/io.h>
 #include <drive/ctx.h>
 
+#include "err.h"
+
 /* The summary channels, in the order of cpl_run_summary_channels (run_summary.c). */
 enum {
     RS_CASE, RS_SIMULATED, RS_WALL, RS_SIM_PER_HOUR, RS_G_SCALE, RS_EXCHANGE_EVERY, RS_DT,
@@ -80,7 +82,7 @@ struct cpl_run {
     size_t n_second_half_passes;
     double val[RS_N][3];
     char label[2][64];      /* deepest part contact, most elastic energy */
-    char msg[1024];
+    cpl_err err;               /* last failure and handler (err.h) */
 };
 
 double cpl_run_wall_s(void);
@@ -93,7 +95,7 @@ void cpl_run_reduce(cpl_run *run);
 int cpl_run_checkpoint_due_snapshot(cpl_run *run);
 /* Replace the run's state by a packed one (run_checkpoint.c): CPL_E_INPUT, CPL_E_NOMEM. */
 int cpl_run_unpack(cpl_run *run, const void *buf, size_t len);
-/* Write the PNG plots (run_plot.c): CPL_OK or CPL_E_IO (the message in run->msg). */
+/* Write the PNG plots (run_plot.c): CPL_OK or CPL_E_IO (the message in run->err). */
 int cpl_run_plot(cpl_run *run);
 
 #endif

@@ -163,7 +163,7 @@ int cpl_run_record(cpl_run *run, double tprev)
     if (run->n == run->capser) {
         const size_t cap = run->capser ? 2 * run->capser : 1024;
         double(*p)[CPL_RUN_SER_N] = realloc(run->ser, cap * sizeof *p);
-        if (!p) return snprintf(run->msg, sizeof run->msg, "out of memory"), CPL_E_NOMEM;
+        if (!p) return CPL_FAIL(&run->err, CPL_E_NOMEM, "out of memory");
         run->ser = p, run->capser = cap;
     }
     double *x = run->ser[run->n];

@@ -1,24 +1,26 @@
 /* The PNG plots of a coupled run (cpl/run.h): series channels against time (PLplot, pngcairo):
  * <prefix>_power.png, _torque.png (total and due to the material) and _deflection.png (largest
- * and at the feed height). */
+ * and at the feed height), each written to a temporary and put in place (common/atomic_file.h). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 
 #include <plplot.h>
 
+#include "atomic_file.h"
 #include "run_impl.h"
 
-/* One plot of series column c1 (and c2 when >= 0) against time. */
-static void plot(const cpl_run *run, const char *path, const char *title, const char *ylab,
+/* One plot of series column c1 (and c2 when >= 0) against time; CPL_E_IO when it cannot be put
+ * in place (the message in run->err). */
+static int plot(cpl_run *run, const char *path, const char *title, const char *ylab,
                  int c1, const char *l1, int c2, const char *l2)
 {
     const size_t n = run->n;
-    if (n < 2) return;
+    if (n < 2) return CPL_OK;
     PLFLT *x = malloc(n * sizeof *x), *y1 = malloc(n * sizeof *y1), *y2 = malloc(n * sizeof *y2);
     if (!x || !y1 || !y2) {
         free(x), free(y1), free(y2);
-        return;
+        return CPL_FAIL(&run->err, CPL_E_NOMEM, "%.1000s: out of memory", path);
     }
     double lo = INFINITY, hi = -INFINITY;
     for (size_t i = 0; i < n; i++) {
@@ -30,8 +32,13 @@ static void plot(const cpl_run *run, const char *path, const char *title, const 
     }
     if (!(hi > lo)) hi = lo + 1;
     const double pad = 0.05 * (hi - lo);
+    char tmp[2300];
+    if (atomic_file_tmp_name(path, tmp, sizeof tmp)) {
+        free(x), free(y1), free(y2);
+        return CPL_FAIL(&run->err, CPL_E_IO, "%.1000s: path too long", path);
+    }
     plsdev("pngcairo");
-    plsfnam(path);
+    plsfnam(tmp);
     plscolbg(255, 255, 255);
     plinit();
     plscol0(15, 0, 0, 0); /* colour 15 (white by default) as the black of axes and labels */
@@ -48,18 +55,23 @@ static void plot(const cpl_run *run, const char *path, const char *title, const 
     }
     plend1();
     free(x), free(y1), free(y2);
+    char msg[sizeof run->err.msg];
+    if (atomic_file_commit(tmp, path, msg, sizeof msg)) return CPL_FAIL(&run->err, CPL_E_IO, "%s", msg);
+    return CPL_OK;
 }
 
 int cpl_run_plot(cpl_run *run)
 {
     char path[2200];
     snprintf(path, sizeof path, "%s_power.png", run->prefix);
-    plot(run, path, "electric input power", "P [W]", CPL_RUN_SER_POWER, "P", -1, NULL);
+    int rc = plot(run, path, "electric input power", "P [W]", CPL_RUN_SER_POWER, "P", -1, NULL);
     snprintf(path, sizeof path, "%s_torque.png", run->prefix);
-    plot(run, path, "head-shaft torque", "T [N m]", CPL_RUN_SER_HEAD_TORQUE, "total",
-         CPL_RUN_SER_MATERIAL_TORQUE, "material");
+    if (!rc)
+        rc = plot(run, path, "head-shaft torque", "T [N m]", CPL_RUN_SER_HEAD_TORQUE, "total",
+                  CPL_RUN_SER_MATERIAL_TORQUE, "material");
     snprintf(path, sizeof path, "%s_deflection.png", run->prefix);
-    plot(run, path, "up-leg deflection", "w [m]", CPL_RUN_SER_DEFLECTION_MAX, "max",
-         CPL_RUN_SER_DEFLECTION_FEED, "at feed height");
-    return CPL_OK;
+    if (!rc)
+        rc = plot(run, path, "up-leg deflection", "w [m]", CPL_RUN_SER_DEFLECTION_MAX, "max",
+                  CPL_RUN_SER_DEFLECTION_FEED, "at feed height");
+    return rc;
 }

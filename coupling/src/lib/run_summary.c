@@ -10,6 +10,7 @@
 #include <cpl/filling.h>
 #include <dem/diag.h>
 
+#include "atomic_file.h"
 #include "run_impl.h"
 
 /* The reducer of channel c over the series (cpl/run.h: CPL_RUN_MEAN_HALF .. _ABS_MAX). */
@@ -307,7 +308,7 @@ static int w_csv(FILE *f, cpl_run *run)
 
 static int w_text(FILE *f, cpl_run *run) { return cpl_run_summary_text(run, f); }
 
-/* <prefix><suffix> through <path>.tmp, fsync and rename (dem_io_commit) */
+/* <prefix><suffix> through <path>.tmp, fsync and rename (common/atomic_file.h) */
 static int write_file(cpl_run *run, const char *suffix, int (*fn)(FILE *, cpl_run *))
 {
     char path[2200], tmp[2300];
@@ -315,23 +316,18 @@ static int write_file(cpl_run *run, const char *suffix, int (*fn)(FILE *, cpl_ru
     snprintf(tmp, sizeof tmp, "%s.tmp", path);
     FILE *f = fopen(tmp, "wb");
     if (!f)
-        return snprintf(run->msg, sizeof run->msg, "%.1000s: cannot write", tmp), CPL_E_IO;
+        return CPL_FAIL(&run->err, CPL_E_IO, "%.1000s: cannot write", tmp);
     int bad = fn(f, run);
-    bad |= ferror(f);
-    bad |= fclose(f) != 0;
-    if (bad) {
-        remove(tmp);
-        return snprintf(run->msg, sizeof run->msg, "%.1000s: write failed", tmp), CPL_E_IO;
-    }
-    if (dem_io_commit(run->d, tmp, path))
-        return snprintf(run->msg, sizeof run->msg, "%.1000s", dem_ctx_errmsg(run->d)), CPL_E_IO;
+    char msg[sizeof run->err.msg];
+    if (atomic_file_close(f, tmp, path, bad, msg, sizeof msg))
+        return CPL_FAIL(&run->err, CPL_E_IO, "%s", msg);
     return CPL_OK;
 }
 
 int cpl_run_write(cpl_run *run, int plots)
 {
     if (!run->finished)
-        return snprintf(run->msg, sizeof run->msg, "summary before the run's end"), CPL_E_INPUT;
+        return CPL_FAIL(&run->err, CPL_E_INPUT, "summary before the run's end");
     int rc = write_file(run, "_summary.txt", w_text);
     if (!rc) rc = write_file(run, "_summary.json", w_json);
     if (!rc) rc = write_file(run, "_series.csv", w_csv);

@@ -10,6 +10,7 @@
 #include <cpl/sim.h>
 
 #include "belt_legs.h"
+#include "err.h"
 #include "sim_impl.h"
 
 #include <math.h>
@@ -25,29 +26,10 @@
 #include <dem/part.h>
 #include <drive/ctx.h>
 
-static int fail(cpl_sim *sim, int code, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
-static int fail(cpl_sim *sim, int code, const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(sim->msg, sizeof sim->msg, fmt, ap);
-    va_end(ap);
-    return code;
-}
+#define fail(sim, code, ...) CPL_FAIL(&(sim)->err, (code), __VA_ARGS__)
 
-const char *cpl_strerror(int code)
-{
-    switch (code) {
-    case CPL_OK: return "success";
-    case CPL_E_INPUT: return "bad input";
-    case CPL_E_NOMEM: return "out of memory";
-    case CPL_E_IO: return "input/output error";
-    case CPL_E_UNSTABLE: return "numerically unstable";
-    case CPL_E_NOCONV: return "no convergence";
-    case CPL_E_INTERNAL: return "internal error";
-    default: return code > 0 ? "normal outcome" : "unknown error";
-    }
-}
+cpl_err *cpl_sim_err_(cpl_sim *sim) { return sim ? &sim->err : NULL; }
+
 
 cpl_settings cpl_settings_default(void)
 {
@@ -105,7 +87,13 @@ void cpl_sim_free(cpl_sim **psim)
     *psim = NULL;
 }
 
-const char *cpl_sim_errmsg(const cpl_sim *sim) { return sim ? sim->msg : ""; }
+const char *cpl_sim_errmsg(const cpl_sim *sim) { return sim ? sim->err.msg : ""; }
+
+int cpl_sim_set_err_handler(cpl_sim *sim, cpl_err_handler fn, void *user)
+{
+    cpl_err_set_handler(&sim->err, fn, user);
+    return CPL_OK;
+}
 double cpl_sim_get_time(const cpl_sim *sim) { return sim->t; }
 dem_ctx *cpl_sim_get_dem(cpl_sim *sim) { return sim->dem; }
 drive_ctx *cpl_sim_get_drive(cpl_sim *sim) { return sim->drive; }
@@ -260,9 +248,9 @@ static int drums_place(cpl_sim *sim)
     if (sim->s.drum_part[0] < 0 && sim->s.drum_part[1] < 0) return 0;
     /* The drums turn at the drive's own drum speeds, read from its state every interval: the
      * DEM books the drums' work with these, the drive the drum loads' work with its own, and
-     * with the drum loads fed back the two must agree (before, the drums turned with the belt
-     * speed at node 0 between millisecond reads of the outputs, and where the belt slipped or
-     * the boot drum crept the difference went into the exchange error). */
+     * with the drum loads fed back the two must agree: a drum part turning at any other speed
+     * (the belt's, where the belt slips or the boot drum creeps) puts the difference into the
+     * exchange error. */
     double wb = 0, wh = 0, u = 0;
     const double r = drive_get_params(sim->drive)->drum_radius_m;
     if (sim->s.prescribed_speed_m_s > 0) {

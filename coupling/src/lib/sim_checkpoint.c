@@ -8,6 +8,7 @@
  *               (the caller's bytes; absent when it gave none). */
 #include <cpl/checkpoint.h>
 
+#include "atomic_file.h"
 #include "sim_impl.h"
 
 #include <hdf5.h>
@@ -23,15 +24,7 @@
 
 enum { LAYOUT = 1 };
 
-static int ck_fail(cpl_sim *sim, int code, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
-static int ck_fail(cpl_sim *sim, int code, const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(sim->msg, sizeof sim->msg, fmt, ap);
-    va_end(ap);
-    return code;
-}
+#define ck_fail(sim, code, ...) CPL_FAIL(&(sim)->err, (code), __VA_ARGS__)
 
 /* The coupling's own doubles that carry over an exchange boundary. */
 typedef struct {
@@ -165,7 +158,7 @@ int cpl_sim_checkpoint_write(cpl_sim *sim, const char *path, const void *user, s
         int e = f < 0 || write_group(sim, f, user, user_n);
         if (f >= 0 && H5Fclose(f) < 0) e = 1;
         if (e) rc = ck_fail(sim, CPL_E_IO, "checkpoint %s: cannot write the coupled state", part);
-        else if (rename(part, path))
+        else if (atomic_file_commit(part, path, NULL, 0))
             rc = ck_fail(sim, CPL_E_IO, "checkpoint: cannot rename %s onto %s", part, path);
     }
     if (rc) remove(part);
@@ -279,7 +272,7 @@ int cpl_sim_checkpoint_read(cpl_sim *sim, const char *path, void **user, size_t 
     if (user) *user = NULL, *user_n = 0;
     if (!sim->initialised) return ck_fail(sim, CPL_E_INPUT, "checkpoint read before cpl_sim_init");
     hid_t f, g;
-    char err[sizeof sim->msg];
+    char err[sizeof sim->err.msg];
     int rc = open_coupled(path, &f, &g, err, sizeof err);
     if (rc) return ck_fail(sim, rc, "%s", err);
     rc = read_group(sim, g, path, user, user_n);

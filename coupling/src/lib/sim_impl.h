@@ -10,6 +10,7 @@
 #include <drive/ctx.h>
 
 #include "belt_legs.h"
+#include "err.h"
 
 typedef struct {
     double pos[3], vel[3], a, om;
@@ -47,7 +48,7 @@ struct cpl_sim {
     double ext0;             /* the drive's external_J at init or the last rebase */
     cpl_timing tm;           /* wall times; the CPU times are estimated in get_timing */
     double smp_wall[3], smp_cpu[3]; /* sampled intervals: DEM, drive, exchange */
-    char msg[1024];
+    cpl_err err;             /* last failure and handler (err.h) */
 };
 
 #endif
