@@ -11,6 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "err.h"
 #include "run_impl.h"
 
 enum { RUN_MAGIC = 0x72756e31 }; /* "run1" */
@@ -76,7 +77,7 @@ int cpl_run_checkpoint(cpl_run *run, const char *path)
     if (pack(run, &b, &n)) return CPL_E_NOMEM;
     const int rc = cpl_sim_checkpoint_write(run->sim, path, b, n);
     free(b);
-    if (rc) snprintf(run->msg, sizeof run->msg, "%s", cpl_sim_errmsg(run->sim));
+    if (rc) CPL_FAIL(&run->err, rc, "%s", cpl_sim_errmsg(run->sim));
     return rc;
 }
 
@@ -101,21 +102,21 @@ static int reserve(cpl_run *r, const run_head *h)
 int cpl_run_unpack(cpl_run *run, const void *buf, size_t len)
 {
     run_head h;
-    if (len < sizeof h) return snprintf(run->msg, sizeof run->msg, "run checkpoint: %zu bytes", len), CPL_E_INPUT;
+    if (len < sizeof h) return CPL_FAIL(&run->err, CPL_E_INPUT, "run checkpoint: %zu bytes", len);
     memcpy(&h, buf, sizeof h);
     if (h.magic != RUN_MAGIC || h.n_ser != CPL_RUN_SER_N || h.size_pass != sizeof(run_pass) ||
         (int)h.nb != run->nb || h.cap > len || h.npass > len || h.n > len || h.nsnap > len)
-        return snprintf(run->msg, sizeof run->msg, "run checkpoint: not one of this build and case "
+        return CPL_FAIL(&run->err, CPL_E_INPUT, "run checkpoint: not one of this build and case "
                         "(%u series channels, %u buckets; this run has %d, %d)", h.n_ser, h.nb,
-                        CPL_RUN_SER_N, run->nb), CPL_E_INPUT;
+                        CPL_RUN_SER_N, run->nb);
     run_arr a[6];
     int na = arrays(run, &h, a);
     size_t want = sizeof h;
     for (int i = 0; i < na; i++) want += a[i].bytes;
     if (want != len)
-        return snprintf(run->msg, sizeof run->msg, "run checkpoint: %zu bytes, its counts say %zu",
-                        len, want), CPL_E_INPUT;
-    if (reserve(run, &h)) return snprintf(run->msg, sizeof run->msg, "out of memory"), CPL_E_NOMEM;
+        return CPL_FAIL(&run->err, CPL_E_INPUT, "run checkpoint: %zu bytes, its counts say %zu",
+                        len, want);
+    if (reserve(run, &h)) return CPL_FAIL(&run->err, CPL_E_NOMEM, "out of memory");
     na = arrays(run, &h, a); /* the pointers after reserve */
     const unsigned char *p = (const unsigned char *)buf + sizeof h;
     for (int i = 0; i < na; i++)
