@@ -27,7 +27,7 @@ elevsim_add_test(cpl.validation.discharge_regime_vs_table_8_1 validation_dischar
   LIBS elevsim_coupling LABELS long TIMEOUT 72000)
 elevsim_add_test(mdl.bucket_stl.reads_back_parametric_bucket bucket_stl.c LIBS elevsim_coupling)
 elevsim_add_test(cpl.settle.parked_bed_settles_and_audit_restarts settle.c LIBS elevsim_coupling)
-elevsim_add_test(cpl.checkpoint.resume_bit_identical checkpoint_resume.c LIBS elevsim_coupling)
+elevsim_add_test(cpl.checkpoint.resume_bit_identical checkpoint_resume.c LIBS elevsim_coupling VALGRIND)
 elevsim_add_test(cpl.validation.directflow_drag_vs_eq_4_11 validation_directflow.c
   LIBS elevsim_coupling LABELS long TIMEOUT 36000)
 # wear (cpl/wear_map.h): the bucket wear map against sliding spheres
