@@ -23,6 +23,18 @@ static inline void xdmf_text_time(FILE *o, int indent, double t_s)
     fprintf(o, "%*s<Time Value=\"%.17g\"/>\n", indent, "", t_s);
 }
 
+/* s XML-escaped into o: safe inside an attribute value and in text (names, file names). */
+static inline void xdmf_text_escaped(FILE *o, const char *s)
+{
+    for (; *s; s++) switch (*s) {
+        case '&': fputs("&amp;", o); break;
+        case '<': fputs("&lt;", o); break;
+        case '>': fputs("&gt;", o); break;
+        case '"': fputs("&quot;", o); break;
+        default: fputc(*s, o);
+        }
+}
+
 /* The end of the collection and of the document. */
 static inline void xdmf_text_end(FILE *o) { fprintf(o, "    </Grid>\n  </Domain>\n</Xdmf>\n"); }
 

@@ -27,25 +27,13 @@ static int ds(hid_t f, const char *name, hid_t type, int rank, const hsize_t *di
     return e < 0 || d < 0 ? -1 : 0;
 }
 
-/* XML-escape a file name into text-safe form. */
-static void put_escaped(FILE *o, const char *s)
-{
-    for (; *s; s++) switch (*s) {
-        case '&': fputs("&amp;", o); break;
-        case '<': fputs("&lt;", o); break;
-        case '>': fputs("&gt;", o); break;
-        case '"': fputs("&quot;", o); break;
-        default: fputc(*s, o);
-        }
-}
-
 static void cells(FILE *o, const char *h5, const char *ds, int j, int nz, int nx,
                   const char *type, int prec)
 {
     fprintf(o, "        <Attribute Name=\"%s\" AttributeType=\"Scalar\" Center=\"Cell\">\n"
                "          <DataItem Dimensions=\"%d 1 %d\" NumberType=\"%s\" Precision=\"%d\" "
                "Format=\"HDF\">", ds, nz, nx, type, prec);
-    put_escaped(o, h5);
+    xdmf_text_escaped(o, h5);
     fprintf(o, ":/angle_%03d/%s</DataItem>\n        </Attribute>\n", j, ds);
 }
 

@@ -85,24 +85,12 @@ static int write_ds(hid_t f, const char *name, hid_t type, int rank, const hsize
     return e < 0 || ds < 0 ? -1 : 0;
 }
 
-/* XML-escape a name or file name into attribute- and text-safe form. */
-static void put_escaped(FILE *o, const char *s)
-{
-    for (; *s; s++) switch (*s) {
-        case '&': fputs("&amp;", o); break;
-        case '<': fputs("&lt;", o); break;
-        case '>': fputs("&gt;", o); break;
-        case '"': fputs("&quot;", o); break;
-        default: fputc(*s, o);
-        }
-}
-
 static void data_item(FILE *o, const char *dims, const char *type, int prec, const char *h5,
                       const char *ds)
 {
     fprintf(o, "            <DataItem Dimensions=\"%s\" NumberType=\"%s\" Precision=\"%d\" "
                "Format=\"HDF\">", dims, type, prec);
-    put_escaped(o, h5);
+    xdmf_text_escaped(o, h5);
     fprintf(o, ":%s</DataItem>\n", ds);
 }
 
@@ -123,7 +111,7 @@ static char *step_xml(const cpl_geom_out *g, long i, double t, const dem_ctx *d,
         const char *name = "";
         dem_part_get_name(d, p, &name);
         fprintf(o, "        <Grid Name=\"");
-        if (*name) put_escaped(o, name);
+        if (*name) xdmf_text_escaped(o, name);
         else fprintf(o, "part %d", p);
         fprintf(o, "\" GridType=\"Uniform\">\n"
                    "          <Topology TopologyType=\"Triangle\" NumberOfElements=\"%zu\">\n",

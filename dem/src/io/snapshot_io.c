@@ -252,18 +252,6 @@ static int write_h5(dem_ctx *ctx, const char *path, double *buf)
     return rc;
 }
 
-/* XML-escape a file name into an attribute-safe / text-safe form. */
-static void put_escaped(FILE *o, const char *s)
-{
-    for (; *s; s++) switch (*s) {
-        case '&': fputs("&amp;", o); break;
-        case '<': fputs("&lt;", o); break;
-        case '>': fputs("&gt;", o); break;
-        case '"': fputs("&quot;", o); break;
-        default: fputc(*s, o);
-        }
-}
-
 static void data_item(FILE *o, const dem_io_snap *s, long k, const char *ds, uint64_t n, int cols,
                       const char *type, int prec)
 {
@@ -271,7 +259,7 @@ static void data_item(FILE *o, const dem_io_snap *s, long k, const char *ds, uin
             prec);
     if (cols > 1) fprintf(o, "Dimensions=\"%llu %d\">", (unsigned long long)n, cols);
     else fprintf(o, "Dimensions=\"%llu\">", (unsigned long long)n);
-    put_escaped(o, s->base);
+    xdmf_text_escaped(o, s->base);
     fprintf(o, "_%06ld.h5:/%s</DataItem>\n", k, ds);
 }
 

@@ -115,18 +115,6 @@ out:
     return rc;
 }
 
-/* XML-escape s into o (attribute- and text-safe). */
-static void put_escaped(FILE *o, const char *s)
-{
-    for (; *s; s++) switch (*s) {
-        case '&': fputs("&amp;", o); break;
-        case '<': fputs("&lt;", o); break;
-        case '>': fputs("&gt;", o); break;
-        case '"': fputs("&quot;", o); break;
-        default: fputc(*s, o);
-        }
-}
-
 static int write_xdmf(dem_ctx *ctx, const char *path, const char *h5base)
 {
     const struct dem_parts *P = ctx->parts;
@@ -147,7 +135,7 @@ static int write_xdmf(dem_ctx *ctx, const char *path, const char *h5base)
         /* named like the part (dem_part_set_name): ParaView shows it as the block name */
         if (r->name[0]) {
             fprintf(o, "      <Grid Name=\"");
-            put_escaped(o, r->name);
+            xdmf_text_escaped(o, r->name);
             fprintf(o, "\" GridType=\"Uniform\">\n");
         } else {
             fprintf(o, "      <Grid Name=\"part_%d\" GridType=\"Uniform\">\n", k);
@@ -155,18 +143,18 @@ static int write_xdmf(dem_ctx *ctx, const char *path, const char *h5base)
         fprintf(o, "        <Topology TopologyType=\"Triangle\" NumberOfElements=\"%llu\">\n"
                    "          <DataItem Format=\"HDF\" NumberType=\"Int\" Precision=\"4\" "
                    "Dimensions=\"%llu 3\">", nt, nt);
-        put_escaped(o, h5base);
+        xdmf_text_escaped(o, h5base);
         fprintf(o, ":/part_%d/triangle</DataItem>\n        </Topology>\n", k);
         fprintf(o, "        <Geometry GeometryType=\"XYZ\">\n"
                    "          <DataItem Format=\"HDF\" NumberType=\"Float\" Precision=\"8\" "
                    "Dimensions=\"%llu 3\">", nv);
-        put_escaped(o, h5base);
+        xdmf_text_escaped(o, h5base);
         fprintf(o, ":/part_%d/vertex_m</DataItem>\n        </Geometry>\n", k);
         for (int q = 0; q < NFIELD; q++) {
             fprintf(o, "        <Attribute Name=\"%s\" AttributeType=\"Scalar\" Center=\"Cell\">\n"
                        "          <DataItem Format=\"HDF\" NumberType=\"Float\" Precision=\"8\" "
                        "Dimensions=\"%llu\">", FIELDS[q], nt);
-            put_escaped(o, h5base);
+            xdmf_text_escaped(o, h5base);
             fprintf(o, ":/part_%d/%s</DataItem>\n        </Attribute>\n", k, FIELDS[q]);
         }
         fprintf(o, "      </Grid>\n");
