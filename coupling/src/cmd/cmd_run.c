@@ -192,20 +192,18 @@ static void catch_signals(void)
 
 /* A checkpoint when one is due (every ck_every of machine time, at its multiples, so that a
  * resumed run checkpoints where the uninterrupted one did) or a signal came. */
-static int checkpoint_due(cpl_run *run, const run_own *own, double *next)
+static int checkpoint_due(cpl_run *run, const run_own *own, double t_s, double *next)
 {
-    cpl_run_progress p;
-    cpl_run_get_progress(run, &p);
-    const int due = own->ck_every > 0 && p.t_s >= *next * (1 - 1e-12);
+    const int due = own->ck_every > 0 && t_s >= *next * (1 - 1e-12);
     if (!due && !stop_signal) return 0;
-    while (own->ck_every > 0 && *next <= p.t_s * (1 + 1e-12)) *next += own->ck_every;
+    while (own->ck_every > 0 && *next <= t_s * (1 + 1e-12)) *next += own->ck_every;
     if (cpl_run_checkpoint(run, own->ck_path)) {
         fprintf(stderr, "\nelevsim run: checkpoint: %s\n", cpl_run_errmsg(run));
         return -1;
     }
     if (stop_signal)
         fprintf(stderr, "\nelevsim run: stopped by signal %d at t = %.6f s; checkpoint %s (go on "
-                "with the same command and --resume %s)\n", (int)stop_signal, p.t_s,
+                "with the same command and --resume %s)\n", (int)stop_signal, t_s,
                 own->ck_path, own->ck_path);
     return 0;
 }
@@ -223,9 +221,9 @@ static int run_to_end(cpl_run *run, dem_ctx *d, int quiet, const run_own *own)
     const double kill_at = ka ? atof(ka) : 0;
     while ((st = cpl_run_step(run)) == CPL_OK) {
         if (!quiet) show_progress(run, d);
-        if (checkpoint_due(run, own, &next)) return 1;
-        if (stop_signal) break;
         cpl_run_get_progress(run, &p);
+        if (checkpoint_due(run, own, p.t_s, &next)) return 1;
+        if (stop_signal) break;
         if (kill_at > 0 && p.t_s >= kill_at) raise(SIGKILL);
     }
     if (!quiet) fprintf(stderr, "\n");
