@@ -12,6 +12,7 @@
 #include <string.h>
 
 #include <dem/dem.h>
+#include <mdl/bucket_catalogue.h>
 #include <mdl/bucket_volume.h>
 #include <mdl/cfg.h>
 #include <mdl/duty.h>
@@ -70,6 +71,38 @@ static int referenced(mdl_ctx *m, int rc, const mdl_node *key, const char *what)
     return MDL_FAIL(m, rc, "%s: %s: %s", mdl_node_where(key, where, sizeof where), what, msg);
 }
 
+/* buckets.shape.catalogue and .size: the catalogue's bucket (mdl/bucket_catalogue.h) as the
+ * defaults of the shape's own keys; a shape without them leaves b as it is. */
+static int shape_of_catalogue(mdl_ctx *m, mdl_node *sh, mdl_bucket *b)
+{
+    const char *fam, *size;
+    int rc = mdl_node_get_string(m, sh, "catalogue", "", &fam);
+    if (rc || !fam[0]) return rc;
+    if ((rc = mdl_node_get_string(m, sh, "size", NULL, &size))) return rc;
+    if ((rc = mdl_bucket_catalogue_find(m, NULL, fam, size, b)))
+        return referenced(m, rc, mdl_node_child(sh, "catalogue"), "buckets.shape.catalogue");
+    return MDL_OK;
+}
+
+/* the shape's dimensions; required unless a catalogue entry gave them */
+static int shape_dimensions(mdl_ctx *m, mdl_node *sh, mdl_bucket *b)
+{
+    const int cat = mdl_node_child(sh, "catalogue") != NULL;
+    double tilt_deg = b->front_tilt_rad * 180 / M_PI;
+    int rc;
+    if ((rc = mdl_node_get_double(m, sh, "width_m", cat ? b->width_m : MDL_REQUIRED, 0, 10,
+                                  &b->width_m)) ||
+        (rc = mdl_node_get_double(m, sh, "projection_m", cat ? b->projection_m : MDL_REQUIRED, 0,
+                                  10, &b->projection_m)) ||
+        (rc = mdl_node_get_double(m, sh, "height_m", cat ? b->height_m : MDL_REQUIRED, 0, 10,
+                                  &b->height_m)) ||
+        (rc = mdl_node_get_double(m, sh, "front_tilt_deg", tilt_deg, 0, 60, &tilt_deg)) ||
+        (rc = mdl_node_get_double(m, sh, "wall_m", b->wall_m, 0, 1, &b->wall_m)))
+        return rc;
+    b->front_tilt_rad = tilt_deg * M_PI / 180;
+    return MDL_OK;
+}
+
 /* The parametric bucket of the machine file (buckets.shape; mdl/elevator.h): its size is the
  * machine's, the tilt and wall thickness default to mdl_bucket_default's. */
 int mdl_bucket_of_machine(mdl_ctx *m, const char *machine_path, mdl_bucket *b)
@@ -83,24 +116,21 @@ int mdl_bucket_of_machine(mdl_ctx *m, const char *machine_path, mdl_bucket *b)
     if (!sh) { /* the size is the machine's: a missing shape is refused, not defaulted */
         char wb[512];
         rc = MDL_FAIL(m, MDL_E_INPUT, "%s: buckets.shape missing: give the parametric bucket "
-                      "(width_m, projection_m, height_m; front_tilt_deg, wall_m) or the case's "
+                      "(width_m, projection_m, height_m; front_tilt_deg, wall_m), a catalogue bucket "
+                      "(catalogue: din15234-deep, size: 160) or the case's "
                       "bucket.stl_file", mdl_node_where(bk ? bk : mdl_cfg_root(cfg), wb,
                                                         sizeof wb));
         mdl_cfg_close(&cfg);
         return rc;
     }
-    {
-        double tilt_deg = b->front_tilt_rad * 180 / M_PI;
-        if ((rc = mdl_node_get_double(m, sh, "width_m", MDL_REQUIRED, 0, 10, &b->width_m)) ||
-            (rc = mdl_node_get_double(m, sh, "projection_m", MDL_REQUIRED, 0, 10,
-                                      &b->projection_m)) ||
-            (rc = mdl_node_get_double(m, sh, "height_m", MDL_REQUIRED, 0, 10, &b->height_m)) ||
-            (rc = mdl_node_get_double(m, sh, "front_tilt_deg", tilt_deg, 0, 60, &tilt_deg)) ||
-            (rc = mdl_node_get_double(m, sh, "wall_m", b->wall_m, 0, 1, &b->wall_m))) {
-            mdl_cfg_close(&cfg);
-            return rc;
-        }
-        b->front_tilt_rad = tilt_deg * M_PI / 180;
+    /* a misspelt key first: `catalog:` is that, not a shape without its width */
+    static const char *const keys[] = {"catalogue", "size", "width_m", "projection_m", "height_m",
+                                       "front_tilt_deg", "wall_m"};
+    for (size_t k = 0; k < sizeof keys / sizeof keys[0]; k++) mdl_node_know(sh, keys[k]);
+    if ((rc = mdl_node_check_known(m, sh, "buckets.shape")) ||
+        (rc = shape_of_catalogue(m, sh, b)) || (rc = shape_dimensions(m, sh, b))) {
+        mdl_cfg_close(&cfg);
+        return rc;
     }
     /* the rear wall sits on the belt's outer face: half the belt thickness off the pitch line */
     mdl_node *belt = mdl_node_child(mdl_cfg_root(cfg), "belt");

@@ -26,3 +26,4 @@ elevsim_add_test(mdl.cfg.hostile_yaml_refused_fast_with_line_and_cause cfg_limit
 elevsim_add_test(mdl.motor.nameplate_estimate_meets_the_rated_point motor_nameplate.c VALGRIND)
 # Table 8.1 of the data directory (mdl/table81.h): rows, regime boundaries, refusals.
 elevsim_add_test(mdl.table81.rows_regimes_and_refusals table81.c)
+elevsim_add_test(mdl.bucket.catalogue_entries_match_the_prism_volume_and_refusals_name_the_key bucket_catalogue.c VALGRIND)
