@@ -25,7 +25,7 @@ P=$W/moved
 for f in bin/elevsim include/elevsim/dem/dem.h include/elevsim/drive/drive.h \
          include/elevsim/mdl/data.h include/elevsim/cpl/sim.h \
          share/elevsim/materials.yaml share/elevsim/validation-elevator.yaml \
-         share/elevsim/bulk-materials.yaml \
+         share/elevsim/bulk-materials.yaml share/elevsim/buckets.yaml \
          lib/cmake/elevsim/elevsimConfig.cmake lib/cmake/elevsim/elevsimConfigVersion.cmake \
          lib/cmake/elevsim/elevsimTargets.cmake lib/pkgconfig/elevsim.pc; do
     if [ -e "$P/$f" ]; then ok "installed $f"; else bad "missing $f"; fi
