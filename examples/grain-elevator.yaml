@@ -19,7 +19,7 @@ casing:
   walls_material: steel
   covers_material: glass
 duty:
-  mass_rate_t_h: 24            # checked: the DEM case feeds 6.67 kg/s; full buckets carry 33.6 t/h
+  mass_rate_t_h: 24            # sets the DEM feed (6.67 kg/s); full buckets carry 33.6 t/h
 summary:
   material: wheat              # bulk density 770 kg/m3 (models/data/bulk-materials.yaml)
   G_scale: 0.01

@@ -233,6 +233,37 @@ static int feed_rate(mdl_ctx *m, const char *dem_path, double *kg_s)
     return MDL_OK;
 }
 
+/* duty.mass_rate_t_h = q sets the feed: the DEM case's mass-rate inserters scaled together
+ * (their ratios kept) so that they feed q. The rates of clump inserters are the DEM case's
+ * own: with one of those the sum must already be q (within 1 %). feed_kg_s is what the case
+ * file states (sphere and clump inserters). */
+static int duty_sets_feed(mdl_ctx *m, dem_ctx *d, const char *where, const char *dem_path,
+                          double q_t_h, double feed_kg_s)
+{
+    double sph = 0, x;
+    const int n = dem_insert_count(d);
+    for (int i = 0; i < n; i++)
+        if (!dem_insert_get_mass_rate(d, i, &x)) sph += x;
+    const double want = q_t_h / 3.6, clumps = feed_kg_s - sph;
+    if (!(sph > 0) && !(feed_kg_s > 0))
+        return MDL_FAIL(m, MDL_E_INPUT, "%s: duty.mass_rate_t_h = %g: the DEM case %s has no "
+                        "inserter with a mass_rate_kg_s to carry it (give the feed inserter one; "
+                        "the duty then sets it to %.4g kg/s)", where, q_t_h, dem_path, want);
+    if (clumps > 1e-12 * feed_kg_s) {
+        if (fabs(want - feed_kg_s) > 0.01 * want)
+            return MDL_FAIL(m, MDL_E_INPUT, "%s: duty.mass_rate_t_h = %g: the DEM case %s feeds "
+                            "%.4g t/h, %.4g kg/s of it from clump inserters, whose rates the duty "
+                            "does not set (%.4g kg/s in all would fit)", where, q_t_h, dem_path,
+                            3.6 * feed_kg_s, clumps, want);
+        return MDL_OK;
+    }
+    for (int i = 0; i < n; i++)
+        if (!dem_insert_get_mass_rate(d, i, &x) && x > 0 &&
+            dem_insert_set_mass_rate(d, i, x * want / sph))
+            return MDL_FAIL(m, MDL_E_INPUT, "%s: duty.mass_rate_t_h: %s", where, dem_ctx_errmsg(d));
+    return MDL_OK;
+}
+
 static int read_case(mdl_ctx *m, mdl_elevator_case *c, const char *path, mdl_node *root)
 {
     char where[256], buf[4096], mpath[4096], dem_path[4096];
@@ -504,7 +535,8 @@ static int read_case(mdl_ctx *m, mdl_elevator_case *c, const char *path, mdl_nod
                (rc = mdl_node_check_known(m, sm, "summary"))))
         return rc;
     /* the duty: what the DEM case feeds against what full buckets carry at the run's speed;
-     * a stated capacity (duty.mass_rate_t_h) is checked against both */
+     * a stated capacity (duty.mass_rate_t_h) is checked against the buckets and sets the
+     * feed */
     {
         double feed = 0;
         if ((rc = feed_rate(m, dem_path, &feed))) return rc;
@@ -531,11 +563,10 @@ static int read_case(mdl_ctx *m, mdl_elevator_case *c, const char *path, mdl_nod
                                               c->s.bucket_cavity_m3, pitch,
                                               c->s.bulk_density_kg_m3, v, &k)))
                 return rc;
-            if (fabs(q - c->s.feed_t_h) > 0.01 * q)
-                return MDL_FAIL(m, MDL_E_INPUT, "%s: duty.mass_rate_t_h = %g: the DEM case %s "
-                                "feeds %.4g t/h (its inserters' mass_rate_kg_s sum to %.4g kg/s; "
-                                "%.4g kg/s would fit)", mdl_node_where(qn, where, sizeof where),
-                                q, dem_path, c->s.feed_t_h, feed, q / 3.6);
+            if ((rc = duty_sets_feed(m, d, mdl_node_where(qn, where, sizeof where), dem_path, q,
+                                     feed)))
+                return rc;
+            c->s.feed_t_h = q;
         }
     }
     mdl_node_know(root, "description");

@@ -84,3 +84,4 @@ add_test(NAME cmd.run.killed_run_resumes_to_the_uninterrupted_outputs
           ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/checkpoint_kill)
 set_tests_properties(cmd.run.killed_run_resumes_to_the_uninterrupted_outputs
   PROPERTIES LABELS unit TIMEOUT 300 ENVIRONMENT OMP_NUM_THREADS=1)
+elevsim_add_test(mdl.elevator_case.duty_sets_the_dem_feed duty_feed.c LIBS elevsim_coupling)

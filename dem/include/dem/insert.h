@@ -82,6 +82,12 @@ dem_insert_spec dem_insert_spec_default(void);
 int dem_insert_add(dem_ctx *ctx, const dem_insert_spec *spec, int *id);
 /* Number of inserters. */
 int dem_insert_count(const dem_ctx *ctx);
+/* The rate of a mass-schedule inserter [kg/s] (0 for a count schedule); DEM_E_INPUT for a bad
+ * id. */
+int dem_insert_get_mass_rate(const dem_ctx *ctx, int id, double *kg_s);
+/* Set that rate (before dem_ctx_init): how a coupled case's duty sets the feed. DEM_E_INPUT
+ * for a bad id, a count schedule, a rate not finite and > 0, or after dem_ctx_init. */
+int dem_insert_set_mass_rate(dem_ctx *ctx, int id, double kg_s);
 
 /* What an inserter has done so far. A particle is "due" when the schedule says it should be in;
  * a due particle that finds no free place within max_attempts is counted in `failed` and tried

@@ -124,6 +124,29 @@ dem_insert_spec dem_insert_spec_default(void)
 
 int dem_insert_count(const dem_ctx *ctx) { return ctx->ins ? ctx->ins->n : 0; }
 
+int dem_insert_get_mass_rate(const dem_ctx *ctx, int id, double *kg_s)
+{
+    if (!ctx->ins || id < 0 || id >= ctx->ins->n) return DEM_E_INPUT;
+    *kg_s = ctx->ins->rec[id].spec.mass_rate_kg_s;
+    return DEM_OK;
+}
+
+int dem_insert_set_mass_rate(dem_ctx *ctx, int id, double kg_s)
+{
+    if (!ctx->ins || id < 0 || id >= ctx->ins->n)
+        return DEM_FAIL(ctx, DEM_E_INPUT, "inserter %d does not exist (%d defined)", id,
+                        dem_insert_count(ctx));
+    insert_rec *r = &ctx->ins->rec[id];
+    if (ctx->initialised)
+        return DEM_FAIL(ctx, DEM_E_INPUT, "%s: its mass rate is set before dem_ctx_init", r->name);
+    if (!(r->spec.mass_rate_kg_s > 0))
+        return DEM_FAIL(ctx, DEM_E_INPUT, "%s: a count schedule has no mass rate to set", r->name);
+    if (!(kg_s > 0) || !isfinite(kg_s))
+        return DEM_FAIL(ctx, DEM_E_INPUT, "%s: mass_rate_kg_s = %g: must be > 0", r->name, kg_s);
+    r->spec.mass_rate_kg_s = kg_s;
+    return DEM_OK;
+}
+
 static int finite3(const double v[3])
 {
     return isfinite(v[0]) && isfinite(v[1]) && isfinite(v[2]);

@@ -1,4 +1,5 @@
-/* Rate schedules. A mass-rate inserter on a generating rectangle (a chute inlet) delivers
+/* Rate schedules. A mass-rate inserter (its rate set after it was added, before init:
+ * dem_insert_set_mass_rate) on a generating rectangle (a chute inlet) delivers
  * rate * t within 2 % at several times, and within half the largest particle's mass at every
  * check (a particle is due once the schedule passes its half mass; the largest, r = 3.5 mm, is
  * 3.2e-4 kg: 1.6 % of the 0.01 kg due at the first check), stops after its duration; a
@@ -20,7 +21,7 @@ int main(void)
     m.size.type = "uniform";
     m.size.min_m = 0.0025;
     m.size.max_m = 0.0035;
-    m.mass_rate_kg_s = 0.2;
+    m.mass_rate_kg_s = 0.4; /* set to 0.2 below, as a coupled case's duty does */
     m.duration_s = 0.1;
     m.v_m_s[2] = -0.5;
     m.v_spread_m_s = 0.05;
@@ -37,7 +38,15 @@ int main(void)
     c.start_s = 0.01;
     c.v_m_s[2] = -0.5;
     EXPECT_CODE(dem_insert_add(ctx, &c, NULL), DEM_OK, "count-rate inserter accepted");
+    EXPECT_CODE(dem_insert_set_mass_rate(ctx, 0, 0.2), DEM_OK, "mass rate set before init");
+    double got = 0;
+    EXPECT_CODE(dem_insert_get_mass_rate(ctx, 0, &got), DEM_OK, "mass rate read");
+    EXPECT_ABS(got, 0.2, 0, "the rate set");
+    EXPECT_CODE(dem_insert_set_mass_rate(ctx, 1, 0.2), DEM_E_INPUT, "a count schedule has no rate");
+    EXPECT_CODE(dem_insert_set_mass_rate(ctx, 0, NAN), DEM_E_INPUT, "NaN rate refused");
+    EXPECT_CODE(dem_insert_set_mass_rate(ctx, 2, 0.2), DEM_E_INPUT, "no such inserter");
     int rc = dem_ctx_init(ctx);
+    EXPECT_CODE(dem_insert_set_mass_rate(ctx, 0, 0.3), DEM_E_INPUT, "no rate change after init");
     if (rc) printf("init: %s\n", dem_ctx_errmsg(ctx));
     EXPECT_CODE(rc, DEM_OK, "init");
     const double dt = dem_ctx_get_dt(ctx);
