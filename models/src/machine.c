@@ -5,6 +5,7 @@
 #include <drive/takeup.h>
 #include <mdl/motor.h>
 
+#include <mdl/bucket_catalogue.h>
 #include <mdl/data.h>
 
 #include <math.h>
@@ -206,6 +207,21 @@ static int quiet_number(const mdl_node *n, double *x)
     return end == t || *end || !isfinite(*x) ? -1 : 0;
 }
 
+/* A catalogue bucket's face (buckets.shape {catalogue, size}: width x height), quietly: 1 when
+ * the shape names an entry that exists, 0 otherwise (the bucket's reader reports the error). */
+static int catalogue_face(mdl_node *sh, double *w, double *h)
+{
+    mdl_node *fn = mdl_node_child(sh, "catalogue"), *sn = mdl_node_child(sh, "size");
+    const char *fam = fn ? mdl_node_text(fn) : NULL, *size = sn ? mdl_node_text(sn) : NULL;
+    mdl_ctx *m = NULL;
+    if (!fam || !size || mdl_ctx_create(&m)) return 0;
+    mdl_bucket b = mdl_bucket_default();
+    const int ok = !mdl_bucket_catalogue_find(m, NULL, fam, size, &b);
+    mdl_ctx_free(&m);
+    if (ok) *w = b.width_m, *h = b.height_m;
+    return ok;
+}
+
 int mdl_machine_effect_defaults(mdl_node *root, const drive_effect_type *t, double *par)
 {
     int n = 0;
@@ -214,15 +230,22 @@ int mdl_machine_effect_defaults(mdl_node *root, const drive_effect_type *t, doub
     mdl_node *sh = mdl_node_child(mdl_node_child(root, "buckets"), "shape");
     for (int k = 0; k < t->n_params; k++) {
         const char *key = t->params[k].key;
-        mdl_node *a = NULL, *b = NULL;
-        double x = 0, y = 0;
-        if (!strcmp(t->name, "drum_bending") && !strcmp(key, "drum_radius_m"))
-            a = mdl_node_child(dr, "radius_m");
-        else if (!strcmp(t->name, "air_drag") && !strcmp(key, "frontal_area_m2"))
-            a = mdl_node_child(sh, "width_m"), b = mdl_node_child(sh, "height_m");
-        if (!a || quiet_number(a, &x)) continue;
-        if (!strcmp(t->name, "air_drag") && (!b || quiet_number(b, &y))) continue;
-        const double v = b ? x * y : x; /* the bucket's face seen along the belt: width x height */
+        double v, x, y;
+        if (!strcmp(t->name, "drum_bending") && !strcmp(key, "drum_radius_m")) {
+            if (quiet_number(mdl_node_child(dr, "radius_m"), &v)) continue;
+        } else if (!strcmp(t->name, "air_drag") && !strcmp(key, "frontal_area_m2")) {
+            /* the bucket's face seen along the belt: width x height, the shape's own keys over
+             * its catalogue entry's */
+            const int cat = catalogue_face(sh, &x, &y);
+            double xv, yv;
+            if (!quiet_number(mdl_node_child(sh, "width_m"), &xv)) x = xv;
+            else if (!cat) continue;
+            if (!quiet_number(mdl_node_child(sh, "height_m"), &yv)) y = yv;
+            else if (!cat) continue;
+            v = x * y;
+        } else {
+            continue;
+        }
         if (v >= t->params[k].min && v <= t->params[k].max) par[k] = v, n++;
     }
     return n;

@@ -6,7 +6,8 @@
  * (bottom depth B, the front's inner face offset t along its normal) -- to 1e-9; the V(h)
  * table's brim is the same volume. A machine file names an entry by family and size, its own
  * keys override the entry's; an unknown family, size or shape key is refused naming the file,
- * line and the known names (a misspelt key before any missing one). */
+ * line and the known names (a misspelt key before any missing one). The air drag's default
+ * frontal area is the catalogue bucket's face. */
 #include "check.h"
 
 #include <math.h>
@@ -19,6 +20,7 @@
 #include <mdl/cfg.h>
 #include <mdl/data.h>
 #include <mdl/elevator.h>
+#include <mdl/machine.h>
 
 static double prism_volume(const mdl_bucket *b)
 {
@@ -103,6 +105,17 @@ int main(void)
     EXPECT_ABS(b.front_tilt_rad * 180 / M_PI, 15, 1e-9, "the family's tilt");
     EXPECT_ABS(b.wall_m, 0.003, 1e-12, "the machine's wall overrides");
     EXPECT_ABS(b.rear_offset_m, 0.003, 1e-12, "rear wall on the belt face");
+    /* the air drag's frontal area follows the catalogue's face, width x height */
+    mdl_cfg *cfg = NULL;
+    EXPECT_CODE(mdl_cfg_open(m, path, &cfg), MDL_OK, "the machine file opens");
+    double par[DRIVE_EFFECT_MAX_PARAMS];
+    const drive_effect_type *ad = drive_effect_type_find("air_drag");
+    EXPECT_TRUE(ad && mdl_machine_effect_defaults(mdl_cfg_root(cfg), ad, par) == 1,
+                "one air-drag default from the machine");
+    for (int k = 0; ad && k < ad->n_params; k++)
+        if (!strcmp(ad->params[k].key, "frontal_area_m2"))
+            EXPECT_REL(par[k], 0.160 * 0.114, 1e-12, "frontal area of din15234-deep 160 [m2]");
+    mdl_cfg_close(&cfg);
     unlink(path);
 
     refused(m, "    catalogue: din15234-dep\n    size: 160\n", "unknown family", "din15234-dep",
