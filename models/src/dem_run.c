@@ -35,12 +35,46 @@ double mdl_next_due(double t0, double every, double t, double eps)
     return next;
 }
 
+/* The first output time of a periodic output: a fresh run writes at its start; a resumed one
+ * continues the grid k * every of the run it resumes (which started at 0) after the restart's
+ * time, where the interrupted run had written all that was due, unless nothing of that output
+ * is on disk (a new prefix): then it starts a series at the restart's time. */
+static double first_due(const mdl_dem_runner *o, double every, int on_disk)
+{
+    const double t = dem_ctx_get_time(o->d), eps = 0.5 * dem_ctx_get_dt(o->d);
+    return o->R.resume && on_disk ? mdl_next_due(o->t0, every, t, eps) : t;
+}
+
+static int exists(const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    if (f) fclose(f);
+    return f != NULL;
+}
+
+/* A resumed run into the prefix of a run that finished (its series reaches run.duration_s)
+ * would cut that series back to the restart's time: refused unless R->overwrite. */
+static int finished_series(mdl_dem_runner *o)
+{
+    long dropped;
+    double end;
+    dem_io_snap_get_dropped(o->snap, &dropped, &end);
+    const double eps = 0.5 * dem_ctx_get_dt(o->d);
+    if (!dropped || o->R.overwrite || !(end >= o->R.duration_s - eps)) return MDL_OK;
+    return MDL_FAIL(o->ctx, MDL_E_INPUT, "%s.xdmf holds a finished run's series (to t = %.6g s): "
+                    "resuming at t = %.6g s would replace its last %ld snapshots and logs; give "
+                    "another output prefix, or --overwrite to replace them",
+                    o->R.output_prefix, end, dem_ctx_get_time(o->d), dropped);
+}
+
+/* 0; a dem status (message in the dem ctx); 1 when finished_series refused (message in the
+ * mdl ctx) */
 static int open_outputs(mdl_dem_runner *o)
 {
     dem_ctx *d = o->d;
     const mdl_dem_run *R = &o->R;
     const double t = dem_ctx_get_time(d);
-    o->t0 = t;
+    o->t0 = R->resume ? 0 : t;
     o->next_snap = o->next_restart = o->next_parts = o->next_state = INFINITY;
     if (!R->output_prefix) return 0;
     const char *ext = R->log_csv ? "csv" : "h5";
@@ -48,24 +82,35 @@ static int open_outputs(mdl_dem_runner *o)
     char path[4096];
     int rc;
     if (R->snapshot_every_s > 0) {
-        if ((rc = dem_io_snap_open(d, R->output_prefix, &o->snap))) return rc;
-        o->next_snap = t;
+        rc = R->resume ? dem_io_snap_open_existing(d, R->output_prefix, &o->snap)
+                       : dem_io_snap_open(d, R->output_prefix, &o->snap);
+        if (rc) return rc;
+        if (R->resume && finished_series(o)) return 1; /* refused, the message in o->ctx */
+        o->next_snap = first_due(o, R->snapshot_every_s, dem_io_snap_get_count(o->snap) > 0);
     }
     if (R->restart_every_s > 0) {
         snprintf(o->restart_path, sizeof o->restart_path, "%s_restart.h5", R->output_prefix);
-        o->next_restart = t + R->restart_every_s;
+        o->next_restart = R->resume ? mdl_next_due(o->t0, R->restart_every_s, t,
+                                                   0.5 * dem_ctx_get_dt(d))
+                                    : t + R->restart_every_s;
     }
     if (R->part_loads_every_s > 0 && dem_part_count(d) > 0) {
         snprintf(path, sizeof path, "%s_part_loads.%s", R->output_prefix, ext);
-        if ((rc = dem_io_partlog_open(d, path, fmt, dem_part_count(d), &o->parts))) return rc;
-        o->next_parts = t;
+        const int on_disk = R->resume && exists(path);
+        rc = on_disk ? dem_io_partlog_open_existing(d, path, fmt, dem_part_count(d), &o->parts)
+                     : dem_io_partlog_open(d, path, fmt, dem_part_count(d), &o->parts);
+        if (rc) return rc;
+        o->next_parts = first_due(o, R->part_loads_every_s, on_disk);
     }
     if (R->n_log_particles > 0) {
         snprintf(path, sizeof path, "%s_particles.%s", R->output_prefix, ext);
-        if ((rc = dem_io_statelog_open(d, path, fmt, R->n_log_particles, R->log_particles,
-                                       &o->state)))
-            return rc;
-        o->next_state = t;
+        const int on_disk = R->resume && exists(path);
+        rc = on_disk ? dem_io_statelog_open_existing(d, path, fmt, R->n_log_particles,
+                                                     R->log_particles, &o->state)
+                     : dem_io_statelog_open(d, path, fmt, R->n_log_particles, R->log_particles,
+                                            &o->state);
+        if (rc) return rc;
+        o->next_state = first_due(o, R->log_every_s, on_disk);
     }
     return 0;
 }
@@ -116,7 +161,12 @@ int mdl_dem_runner_create(mdl_ctx *ctx, dem_ctx *d, const mdl_dem_run *R, long s
     const double dt = dem_ctx_get_dt(d), t0 = dem_ctx_get_time(d);
     r->total = steps >= 0 ? steps : (long)ceil((R->duration_s - t0) / dt - 1e-9);
     if (r->total < 0) r->total = 0;
-    if (open_outputs(r) || write_due(r)) {
+    const int orc = open_outputs(r);
+    if (orc == 1) { /* finished_series refused, its message in ctx */
+        mdl_dem_runner_free(&r);
+        return MDL_E_INPUT;
+    }
+    if (orc || write_due(r)) {
         MDL_FAIL(ctx, MDL_E_IO, "output: %s", dem_ctx_errmsg(d));
         mdl_dem_runner_free(&r);
         return MDL_E_IO;

@@ -1,5 +1,5 @@
-/* elevsim dem <case.yaml> [--duration-s S | --steps N] [--threads N] [--restart file]
- * [-o PREFIX]: a DEM-only run.
+/* elevsim dem <case.yaml> [--duration-s S | --steps N] [--threads N] [--restart file
+ * [--overwrite]] [-o PREFIX]: a DEM-only run.
  *
  * Loads the case (models/include/mdl/dem_case.h), initialises the solver, optionally resumes
  * from a restart file, steps to run.duration_s (or --duration-s, an end time on the DEM clock,
@@ -30,14 +30,19 @@
 static int usage(FILE *f)
 {
     fprintf(f, "usage: elevsim dem <case.yaml> [-o|--out PREFIX] [--duration-s S | --steps N]\n"
-               "                   [--threads N] [--restart FILE] [--help] [--version]\n"
+               "                   [--threads N] [--restart FILE [--overwrite]] [--help]\n"
+               "                   [--version]\n"
                "  -o, --out P      write the case's outputs under prefix P instead of\n"
                "                   output.prefix (--output P: older spelling)\n"
                "  --duration-s S   run to DEM time S instead of run.duration_s; with --restart\n"
                "                   the run continues from the restart's time to S\n"
                "  --steps N        run N steps instead\n"
                "  --threads N      override run.threads\n"
-               "  --restart F      resume from restart file F (written by a run of this case)\n");
+               "  --restart F      resume from restart file F (written by a run of this case);\n"
+               "                   the snapshots and logs under the prefix are continued with\n"
+               "                   the uninterrupted run's times and numbering\n"
+               "  --overwrite      with --restart: a finished run's series under the prefix may\n"
+               "                   be cut back to the restart's time (else refused)\n");
     return 2;
 }
 
@@ -94,6 +99,7 @@ typedef struct {
     const char *case_path, *restart, *prefix;
     long steps, threads;
     double end_s;
+    int overwrite;
 } opts;
 
 /* A valued option (a = argv[*i], its value next): 0, 1 when a is not one, 2 after a message. */
@@ -143,6 +149,10 @@ static int parse_opts(int argc, char **argv, opts *o)
         if (rc == 2) return usage(stderr);
         if (rc == 0) continue;
         if (!strcmp(a, "-h") || !strcmp(a, "--help")) return usage(stdout), -1;
+        if (!strcmp(a, "--overwrite")) {
+            o->overwrite = 1;
+            continue;
+        }
         if (a[0] == '-') {
             fprintf(stderr, "elevsim dem: unknown option '%s'\n", a);
             return usage(stderr);
@@ -170,6 +180,8 @@ static int open_case(mdl_ctx *m, const opts *o, mdl_dem_case **c, mdl_dem_run *r
     dem_ctx *d = mdl_dem_case_get_ctx(*c);
     *run = *mdl_dem_case_get_run(*c);
     if (o->prefix) run->output_prefix = o->prefix;
+    run->resume = o->restart != NULL; /* the series on disk continued (mdl/dem_case.h) */
+    run->overwrite = o->overwrite;
     if (o->end_s >= 0) run->duration_s = o->end_s;
     if (o->threads > 0 && dem_ctx_set_threads(d, (int)o->threads))
         return fprintf(stderr, "elevsim dem: --threads: %s\n", dem_ctx_errmsg(d)), 1;

@@ -52,8 +52,12 @@ int dem_io_snap_open_existing(dem_ctx *ctx, const char *prefix, dem_io_snap **ou
  * order). DEM_E_UNSTABLE (nothing written) when a position or velocity is not finite, naming the
  * particle id; DEM_E_IO; DEM_E_NOMEM. */
 int dem_io_snap_write(dem_io_snap *snap);
-/* Number of snapshots written so far. */
+/* Number of snapshots written so far (after dem_io_snap_open_existing: those kept). */
 long dem_io_snap_get_count(const dem_io_snap *snap);
+/* After dem_io_snap_open_existing: *n snapshots on disk after the ctx's time were dropped from
+ * the list, and *disk_end_s is the last time the series on disk held (NAN: no series there).
+ * A finished run's series dropped is its end overwritten: the caller decides. */
+void dem_io_snap_get_dropped(const dem_io_snap *snap, long *n, double *disk_end_s);
 /* Free the series (NULL-safe; sets *snap = NULL). Files stay. */
 void dem_io_snap_close(dem_io_snap **snap);
 

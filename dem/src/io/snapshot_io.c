@@ -29,6 +29,8 @@ struct dem_io_snap {
     double *time;
     int64_t *step;
     uint64_t *n;
+    long dropped;     /* open_existing: grids on disk after the restart's time */
+    double disk_end;  /* the last time on disk (NAN: no series there) */
 };
 
 int dem_io_snap_open(dem_ctx *ctx, const char *prefix, dem_io_snap **out)
@@ -43,6 +45,7 @@ int dem_io_snap_open(dem_ctx *ctx, const char *prefix, dem_io_snap **out)
         return DEM_FAIL(ctx, DEM_E_NOMEM, "snapshot series '%s': out of memory", prefix);
     }
     s->ctx = ctx;
+    s->disk_end = NAN;
     const char *sl = strrchr(s->prefix, '/');
     s->base = sl ? sl + 1 : s->prefix;
     *out = s;
@@ -83,7 +86,11 @@ static int parse_xdmf(dem_ctx *ctx, dem_io_snap *s, const char *path, const char
             return DEM_FAIL(ctx, DEM_E_INPUT, "%s: grid %ld: cannot read step, Time and "
                             "NumberOfElements", path, s->count);
         p = ne;
-        if (t > t_now) break; /* after the restart point: dropped, and so are all later ones */
+        if (!(t <= s->disk_end)) s->disk_end = t;
+        if (t > t_now || s->dropped) { /* after the restart point: dropped, and all later ones */
+            s->dropped++;
+            continue;
+        }
         if (grow_list(s)) return DEM_FAIL(ctx, DEM_E_NOMEM, "%s: out of memory", path);
         s->time[s->count] = t;
         s->step[s->count] = (int64_t)step;
@@ -124,6 +131,12 @@ int dem_io_snap_open_existing(dem_ctx *ctx, const char *prefix, dem_io_snap **ou
 }
 
 long dem_io_snap_get_count(const dem_io_snap *s) { return s->count; }
+
+void dem_io_snap_get_dropped(const dem_io_snap *s, long *n, double *disk_end_s)
+{
+    *n = s->dropped;
+    *disk_end_s = s->disk_end;
+}
 
 void dem_io_snap_close(dem_io_snap **ps)
 {

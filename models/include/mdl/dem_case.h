@@ -42,6 +42,11 @@ typedef struct {
     double max_overlap_R;       /* run.max_overlap_R: a sphere-part overlap deeper than this
                                    x the sphere radius stops the run (0: no check) */
     int max_overlap_line;       /* line of that key (0: the default) */
+    int resume;                 /* 1: the ctx was resumed from a restart (dem_io_restart_read):
+                                   the outputs on disk under output_prefix are continued, with
+                                   the uninterrupted run's times and numbering */
+    int overwrite;              /* with resume: a finished run's series may be cut back to the
+                                   restart's time (0: refused) */
     const char *case_file;      /* the case file's name, for messages */
     int snapshot_line, restart_line, part_loads_line, log_line; /* those keys' lines (0: absent) */
 } mdl_dem_run;
