@@ -151,7 +151,11 @@ static int run_case(const rig_case *c, int idx, case_out *o, int verbose)
     }
     clock_gettime(CLOCK_MONOTONIC, &t0);
     mdl_cal *cal = NULL;
-    int rc = mdl_cal_create(ctx, NULL, &cal);
+    /* RIG_VERBOSE=1|2: calibrate's progress lines on stderr (the fits' details at 2) */
+    mdl_cal_options opt;
+    mdl_cal_options_default(&opt);
+    opt.verbose = getenv("RIG_VERBOSE") ? atoi(getenv("RIG_VERBOSE")) : 0;
+    int rc = mdl_cal_create(ctx, &opt, &cal);
     for (int k = 0; k < 3 && !rc; k++) rc = mdl_cal_add_recording(cal, rec[k], 1);
     if (!rc) rc = mdl_cal_run(cal);
     clock_gettime(CLOCK_MONOTONIC, &t1);
@@ -180,6 +184,7 @@ static int run_case(const rig_case *c, int idx, case_out *o, int verbose)
         for (int j = 0; j < R->n_par; j++)
             printf("    %-40s %12.6g [%.6g, %.6g]\n", R->par[j].name, R->par[j].value, R->par[j].ci_lo, R->par[j].ci_hi);
         if (R->bounds_note[0]) printf("  bounds: %s\n", R->bounds_note);
+        if (R->declared_note[0]) printf("  declared: %s\n", R->declared_note);
         printf("  %s (%.1f s)\n", o->verdict_ok ? "right" : "WRONG", o->wall_s);
     }
     mdl_cal_free(&cal);

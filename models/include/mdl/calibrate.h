@@ -124,6 +124,9 @@ typedef struct {
     char groups[512];         /* candidate effects equivalent on these recordings, as groups */
     char bounds_note[512];    /* declared values the fit holds at a physical bound, and how far
                                  past it the data would take them ("" if none) */
+    char declared_note[512];  /* the declared model alone could not be fitted (its refit walked
+                                 towards the edge of the values' domain): which values, how far
+                                 from the sheet ("" when its refit converged) */
 } mdl_cal_result;
 
 typedef struct mdl_cal mdl_cal;

@@ -67,6 +67,8 @@ struct mdl_cal {
     cal_space final;
     double xfinal[MDL_CAL_MAX_PAR];
     int decl_held[16];         /* declared parameters these recordings do not determine: held */
+    int sensor_held[DRIVE_EFFECT_MAX_PARAMS]; /* sensor parameters a fit drove to their
+                                                 plausibility bound: held at their null */
     long n_replays;
 };
 

@@ -351,7 +351,7 @@ static void space_build(const mdl_cal *cal, cal_space *s, const int *effs, int n
             const drive_effect_param *pp = &t->params[k];
             if (!key_fitted(pp->key)) continue;
             int sensor = !strcmp(t->name, "sensor");
-            if (sensor && !sensor_key_observed(cal, pp->key)) continue;
+            if (sensor && (!sensor_key_observed(cal, pp->key) || cal->sensor_held[k])) continue;
             if (s->np >= MDL_CAL_MAX_PAR) break;
             char nm[80];
             snprintf(nm, sizeof nm, "%s.%s", t->name, pp->key);
@@ -694,12 +694,26 @@ int cal_fit(mdl_cal *cal, const cal_space *s, const double *x0, cal_fitres *fit)
      * failed steps of a start far from the optimum): restart from where it stopped with a
      * fresh trust region and scaling, twice at most (More 1978, "The Levenberg-Marquardt
      * algorithm": the region's radius is a property of the start, not of the problem) */
+    double c_prev = NAN;
     for (int again = 0; again < 2 && rc == GSL_EMAXITER && gsl_multifit_nlinear_niter(w) > 1; again++) {
+        gsl_blas_ddot(gsl_multifit_nlinear_residual(w), gsl_multifit_nlinear_residual(w), &c_prev);
         gsl_vector_memcpy(z, gsl_multifit_nlinear_position(w));
         rc = gsl_multifit_nlinear_init(z, &fdf, w);
         if (!rc) rc = gsl_multifit_nlinear_driver(cal->o.max_iter, 1e-6, 1e-6, 1e-10, NULL, NULL, &info, w);
         if (cal->o.verbose > 1)
             fprintf(stderr, "  fit: restarted after %d iterations: %s\n", cal->o.max_iter, gsl_strerror(rc));
+    }
+    /* still moving after the restarts, but the cost no longer falls: the steps run along a
+     * direction the data do not determine (a logistic or log parameter walking into its flat
+     * tail). The optimum of the cost is reached (MINPACK's ftol test, More, Garbow & Hillstrom
+     * 1980: relative reduction below 1e-9 over a whole round) */
+    if (rc == GSL_EMAXITER && isfinite(c_prev)) {
+        double c_now;
+        gsl_blas_ddot(gsl_multifit_nlinear_residual(w), gsl_multifit_nlinear_residual(w), &c_now);
+        if (c_prev - c_now <= 1e-9 * c_prev) rc = GSL_SUCCESS;
+        if (cal->o.verbose > 1)
+            fprintf(stderr, "  fit: cost %.12g after the last round, %.12g before: %s\n", c_now, c_prev,
+                    rc == GSL_SUCCESS ? "stalled, converged in the cost" : "still falling");
     }
     /* converged: one of the driver's tests passed (small step, small gradient), or no step
      * lowers the cost any more (GSL_ENOPROG: the trust region shrank to nothing at the
@@ -739,6 +753,9 @@ int cal_fit(mdl_cal *cal, const cal_space *s, const double *x0, cal_fitres *fit)
     if (cal->o.verbose > 1)
         fprintf(stderr, "  fit: %d parameters, %s after %d iterations (%s), chi2 %g\n", s->np,
                 fit->converged ? "converged" : "NOT converged", fit->niter, gsl_strerror(rc), chi2);
+    for (int j = 0; cal->o.verbose > 2 && j < s->np; j++)
+        fprintf(stderr, "    %-40s %.6g (prior %.4g sd %.3g)\n", s->sp[j].name, fit->x[j], s->sp[j].prior_mean,
+                s->sp[j].prior_sd);
     return MDL_OK;
 }
 
@@ -920,16 +937,22 @@ int cal_space_for(const mdl_cal *cal, const int *effs, int neff, cal_space *s)
 }
 
 /* A fit explains a missing effect only when no sensor parameter sits at its plausibility bound
- * (a gain of 0.9 or 1.1, an offset of 5 sd): there it stands in for something else. */
-static int sensor_at_bound(const cal_space *s, const cal_fitres *f)
+ * (a gain of 0.85 or 1.15, an offset of 5 sd): there it stands in for something else. The
+ * number of such parameters; with hold, they are marked in cal->sensor_held, so that the next
+ * fit of the sensor leaves them at their null (a meter that reads right) and fits the others. */
+static int sensor_at_bound(mdl_cal *cal, const cal_space *s, const cal_fitres *f, int hold)
 {
+    int n = 0;
     for (int j = 0; j < s->np; j++) {
         const cal_pspec *q = &s->sp[j];
         if (q->eff < 0 || q->kind != CAL_T_LOGISTIC || !(q->prior_sd > 0)) continue;
         double m = 0.02 * (q->hi - q->lo);
-        if (f->x[j] < q->lo + m || f->x[j] > q->hi - m) return 1;
+        if (f->x[j] < q->lo + m || f->x[j] > q->hi - m) {
+            n++;
+            if (hold) cal->sensor_held[q->key] = 1;
+        }
     }
-    return 0;
+    return n;
 }
 
 /* Start vector for a space: the current fit's values for the effects already in, the sheet's
@@ -1017,11 +1040,37 @@ static void bounds_note(const cal_space *s, const cal_fitres *f, char *buf, size
     }
 }
 
+/* The declared refit that did not converge: the values it moved more than 3 prior sd from the
+ * sheet, or to a bound of their domain, with where they stopped. */
+static void declared_walk_note(const cal_space *s, const cal_fitres *f, char *buf, size_t len)
+{
+    snprintf(buf, len, "the declared model alone does not fit these recordings (its refit did not converge: "
+             "%s after %d iterations)", gsl_strerror(f->status), f->niter);
+    char list[400] = "";
+    for (int j = 0; j < s->np; j++) {
+        const cal_pspec *q = &s->sp[j];
+        if (q->eff >= 0 || !(q->prior_sd > 0)) continue;
+        double nsd = (f->x[j] - q->prior_mean) / q->prior_sd;
+        int at_bound = q->kind == CAL_T_LOGISTIC && (f->x[j] < q->lo + 1e-3 * (q->hi - q->lo) ||
+                                                      f->x[j] > q->hi - 1e-3 * (q->hi - q->lo));
+        if (fabs(nsd) < 3 && !at_bound) continue;
+        char one[120];
+        snprintf(one, sizeof one, "%s %.4g (sheet %.4g, %+.1f sd%s)", q->name, f->x[j], q->prior_mean, nsd,
+                 at_bound ? ", at its bound" : "");
+        names_append(list, sizeof list, one);
+    }
+    if (list[0]) {
+        strncat(buf, ": it walks ", len - strlen(buf) - 1);
+        strncat(buf, list, len - strlen(buf) - 1);
+    }
+}
+
 int mdl_cal_run(mdl_cal *cal)
 {
     mdl_cal_result *R = &cal->res;
     memset(R, 0, sizeof *R);
     memset(cal->decl_held, 0, sizeof cal->decl_held);
+    memset(cal->sensor_held, 0, sizeof cal->sensor_held);
     int nfit = 0;
     for (int i = 0; i < cal->nrec; i++) nfit += cal->r[i].fit;
     if (!nfit) return MDL_FAIL(cal->ctx, MDL_E_INPUT, "calibrate: no recording to fit");
@@ -1079,9 +1128,18 @@ int mdl_cal_run(mdl_cal *cal)
     cal_fitres base;
     int rc = cal_fit(cal, &s0, x0, &base);
     if (rc) return rc;
-    if (!base.converged)
-        return MDL_FAIL(cal->ctx, MDL_E_NOCONV, "calibrate: the refit of the declared parameters did not "
-                        "converge (%s after %d iterations)", gsl_strerror(base.status), base.niter);
+    if (!base.converged) {
+        /* the declared model cannot reach these recordings with its values in their domain (a
+         * tachometer reading 1 % fast asks for a negative slip: the rotor resistance walks to
+         * 0 and the fit never stops). The point reached is the reference every effect must
+         * beat: its cost is an upper bound of the declared model's, and what was still falling
+         * is the declared values' walk, which the note names. */
+        if (!isfinite(base.chi2))
+            return MDL_FAIL(cal->ctx, MDL_E_NOCONV, "calibrate: the refit of the declared parameters went "
+                            "non-finite (%s after %d iterations)", gsl_strerror(base.status), base.niter);
+        declared_walk_note(&s0, &base, R->declared_note, sizeof R->declared_note);
+        if (cal->o.verbose) fprintf(stderr, "calibrate: %s\n", R->declared_note);
+    }
     R->bic_declared = base.bic;
     cal_space cur = s0;
     cal_fitres curfit = base;
@@ -1145,11 +1203,23 @@ int mdl_cal_run(mdl_cal *cal)
                                         step + 1, ty[cand[k]]->name, s.np);
             rc = fit_multistart(cal, &s, &cur, &curfit, xlin[k], &fits[k]);
             if (rc) break;
+            /* the sensor with the values its fit drove to their bound held, until none is
+             * there (each round holds at least one more; a sensor has a handful) */
+            for (int round = 0; round < 6 && fits[k].converged && sensor_at_bound(cal, &s, &fits[k], 1); round++) {
+                space_build(cal, &s, e2, neff + 1);
+                if (cal->o.verbose)
+                    fprintf(stderr, "calibrate: %s: a sensor value at its plausibility bound: held at "
+                            "its null, refit with %d parameters\n", ty[cand[k]]->name, s.np);
+                rc = s.np > cur.np ? fit_multistart(cal, &s, &cur, &curfit, NULL, &fits[k]) : 0;
+                if (rc) break;
+                if (s.np <= cur.np) fits[k].converged = 0;
+            }
+            if (rc) break;
             if (!fits[k].converged) {
                 names_append(noconv, sizeof noconv, ty[cand[k]]->name);
                 continue;
             }
-            if (sensor_at_bound(&s, &fits[k])) {
+            if (sensor_at_bound(cal, &s, &fits[k], 0)) {
                 if (cal->o.verbose) fprintf(stderr, "calibrate: %s: a sensor value at its plausibility bound, dropped\n",
                                             ty[cand[k]]->name);
                 continue;

@@ -116,6 +116,8 @@ int mdl_cal_write_json(const mdl_cal *cal, const char *path)
     jstr(f, R->residual_form);
     fprintf(f, ",\n  \"bounds_note\": ");
     jstr(f, R->bounds_note);
+    fprintf(f, ",\n  \"declared_note\": ");
+    jstr(f, R->declared_note);
     fprintf(f, ",\n  \"ambiguous\": ");
     if (R->ambiguous[0][0]) {
         fprintf(f, "{\"candidates\": [");
@@ -237,6 +239,7 @@ int mdl_cal_write_markdown(const mdl_cal *cal, const char *path, int n_png, cons
     if (R->residual_form[0]) fprintf(f, "What is left: %s.\n\n", R->residual_form);
     if (R->groups[0]) fprintf(f, "Equivalent on these recordings (not told apart, never fitted together): %s.\n\n", R->groups);
     if (R->bounds_note[0]) fprintf(f, "At a bound: %s.\n\n", R->bounds_note);
+    if (R->declared_note[0]) fprintf(f, "Declared model: %s.\n\n", R->declared_note);
     fprintf(f, "Recordings:\n\n");
     for (int i = 0; i < cal->nrec; i++)
         fprintf(f, "- `%s` (%zu rows)%s\n", mdl_recording_get_path(cal->r[i].rec), cal->r[i].n,
