@@ -227,15 +227,44 @@ static int snapshot_due(cpl_run *run)
     return CPL_OK;
 }
 
+/* A contact deeper than the DEM case's run.max_overlap_R x the radius (sphere-part or
+ * sphere-sphere, the deepest of the run so far: dem/diag.h): the step does not resolve the
+ * loads, and what follows would be particles inside parts. The run stops. */
+static int check_overlap(cpl_run *run)
+{
+    const double lim = run->S->run ? run->S->run->max_overlap_R : 0;
+    dem_diag_contacts dc;
+    if (!(lim > 0) || dem_diag_get_contacts(run->d, &dc)) return CPL_OK;
+    const char *pn = "";
+    if (dc.part_overlap_R > lim) {
+        dem_part_get_name(run->d, dc.part, &pn);
+        return rfail(run, CPL_E_UNSTABLE, "t = %.6g s: sphere %lld is %.3g of its radius inside "
+                     "part %d (%s) at (%.4g, %.4g, %.4g) m, beyond run.max_overlap_R = %g of the "
+                     "DEM case: the step does not resolve the loads (gravity, speeds, "
+                     "stiffness); the run stops", dc.part_t_s, (long long)dc.part_id,
+                     dc.part_overlap_R, dc.part, pn[0] ? pn : "unnamed", dc.part_pos_m[0],
+                     dc.part_pos_m[1], dc.part_pos_m[2], lim);
+    }
+    if (dc.pair_overlap_R > lim)
+        return rfail(run, CPL_E_UNSTABLE, "t = %.6g s: spheres %lld and %lld overlap by %.3g of "
+                     "the smaller radius at (%.4g, %.4g, %.4g) m, beyond run.max_overlap_R = %g "
+                     "of the DEM case: the step does not resolve the loads; the run stops",
+                     dc.pair_t_s, (long long)dc.pair_id[0], (long long)dc.pair_id[1],
+                     dc.pair_overlap_R, dc.pair_pos_m[0], dc.pair_pos_m[1], dc.pair_pos_m[2],
+                     lim);
+    return CPL_OK;
+}
+
 int cpl_run_step(cpl_run *run)
 {
     const double dt = run->dt, t = run->t;
     if (!(t < run->s.duration_s - 0.5 * dt)) return CPL_RUN_DONE;
     if (snapshot_due(run)) return CPL_E_IO;
     const double t1 = fmin(run->s.duration_s, t + run->s.record_every_s);
-    const int rc = cpl_run_advance_sim(run->sim, t1, run->s.exchange_every * dt);
+    int rc = cpl_run_advance_sim(run->sim, t1, run->s.exchange_every * dt);
     if (rc) return rfail(run, rc, "t = %.6f s: %s", t, cpl_sim_errmsg(run->sim));
     run->t = cpl_sim_get_time(run->sim);
+    if ((rc = check_overlap(run))) return rc;
     return cpl_run_record(run, t);
 }
 
