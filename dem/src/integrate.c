@@ -176,7 +176,7 @@ static inline double kick_block(dem_store *s, long i0, long i1, double dt, const
 /* Particles of thread t of nt: equal shares. Not the force loop's blocks (force.c), which are
  * cut by the pair and wall work: on the boot-fill bed they give thread 1 15 % more particles
  * than thread 0, and a kick costs the same per particle, so thread 0 waited at the region's end
- * (phase timers, bench/README.md "fourth session": 0.1-0.24 ms of a 1.5 ms step). Equal shares
+ * (phase timers, bench/README.md, "Phase timers": 0.1-0.24 ms of a 1.5 ms step). Equal shares
  * read some forces the other core summed, but measured faster (2-4 %, A/B, 3000 steps). */
 static void block_of(long n, int t, int nt, long *i0, long *i1)
 {
