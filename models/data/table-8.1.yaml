@@ -4,6 +4,8 @@
 # (ch. 10: gravity up to 0.69 m/s, mixed at 0.79, centrifugal from 0.89 m/s). Read by
 # models/src/table81.c (mdl/table81.h, docs/analyses.md); unknown keys are errors.
 table: "8.1"
+# the rows `elevsim sweep discharge --speeds 3` runs: one speed of each regime
+check_speeds_m_s: [0.59, 0.79, 1.19]
 rows:
   - {frequency_Hz: 20,  drum_speed_rpm: 29.9,  belt_speed_m_s: 0.39, regime: gravity}
   - {frequency_Hz: 25,  drum_speed_rpm: 37.6,  belt_speed_m_s: 0.49, regime: gravity}

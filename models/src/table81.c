@@ -39,6 +39,28 @@ static int read_row(mdl_ctx *ctx, mdl_node *e, const mdl_table81_row *prev, mdl_
     return rc;
 }
 
+/* check_speeds_m_s: [v, ...], each a row's belt speed */
+static int read_check(mdl_ctx *ctx, mdl_node *cs, mdl_table81 *t)
+{
+    char wb[512];
+    if (!cs) return MDL_OK;
+    if (mdl_node_get_kind(cs) != MDL_NODE_SEQ || mdl_node_len(cs) > MDL_TABLE81_MAX_ROWS)
+        return MDL_FAIL(ctx, MDL_E_INPUT, "%s: check_speeds_m_s: a list of belt speeds wanted",
+                        mdl_node_where(cs, wb, sizeof wb));
+    for (size_t i = 0; i < mdl_node_len(cs); i++) {
+        mdl_node *e = mdl_node_at(cs, i, NULL);
+        double v;
+        int rc = mdl_node_as_double(ctx, e, "check_speeds_m_s", &v);
+        if (rc) return rc;
+        const int r = mdl_table81_find_speed(t, v, 0.005);
+        if (r < 0)
+            return MDL_FAIL(ctx, MDL_E_INPUT, "%s: check_speeds_m_s: %g m/s is not a belt speed "
+                            "of the table's rows", mdl_node_where(e, wb, sizeof wb), v);
+        t->check_row[t->n_check++] = r;
+    }
+    return MDL_OK;
+}
+
 int mdl_table81_load(mdl_ctx *ctx, const char *path, mdl_table81 *out)
 {
     char def[4096], wb[512];
@@ -63,6 +85,7 @@ int mdl_table81_load(mdl_ctx *ctx, const char *path, mdl_table81 *out)
     for (size_t i = 0; !rc && i < mdl_node_len(rows); i++, out->n++)
         rc = read_row(ctx, mdl_node_at(rows, i, NULL), i ? &out->row[i - 1] : NULL,
                       &out->row[i]);
+    if (!rc) rc = read_check(ctx, mdl_node_child(root, "check_speeds_m_s"), out);
     if (!rc) rc = mdl_node_check_known(ctx, root, "");
     mdl_cfg_close(&cfg);
     return rc;

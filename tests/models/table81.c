@@ -53,6 +53,17 @@ int main(void)
     EXPECT_CODE(read_bad(m, "  - {frequency_Hz: 25, drum_speed_rpm: 37.6, belt_speed_m_s: 0.49, "
                             "regime: gravity, colour: red}", &msg), MDL_E_INPUT, "unknown key refused");
     EXPECT_HAS(msg, "colour", msg);
+    /* the quick check: one speed of each regime (book: 30, 40 and 60 Hz) */
+    EXPECT_TRUE(t.n_check == 3, "three check speeds");
+    EXPECT_TRUE(t.check_row[0] == 2 && t.check_row[1] == 4 && t.check_row[2] == 8,
+                "the 30, 40 and 60 Hz rows");
+    for (int k = 0; k < t.n_check; k++)
+        EXPECT_TRUE(mdl_table81_regime(&t, t.row[t.check_row[k]].belt_speed_m_s) == k + 1,
+                    "one per regime: gravity, mixed, centrifugal");
+    EXPECT_CODE(read_bad(m, "check_speeds_m_s: [0.39, 0.5]", &msg), MDL_E_INPUT,
+                "a check speed not in the table refused");
+    EXPECT_HAS(msg, "table81-bad.yaml:4", msg);
+    EXPECT_HAS(msg, "0.5 m/s is not a belt speed", msg);
     mdl_ctx_free(&m);
     return check_summary();
 }

@@ -37,7 +37,7 @@ static void usage(FILE *f)
             "         [--exchange-every M] [--quiet] [--replot SWEEP.csv] [--trace]\n"
             "         [--help] [--version]\n"
             "  The single-bucket discharge test over the speeds of Table 8.1 (all 17, the 3 of\n"
-            "  the default check 0.59/0.79/1.19, or a list of belt speeds from the table).\n"
+            "  the default check, the table's check_speeds_m_s, or a list of its belt speeds).\n"
             "  --settle-s: how long a pass waits after 250 deg for thrown particles to land\n"
             "  (default 0.5 s; longer under Mars or Moon gravity). --replot redraws the PNGs\n"
             "  of an earlier sweep from its CSV into --out. --trace writes trace-<g>-<v>.csv:\n"
@@ -282,7 +282,7 @@ static int parse_opts(int argc, char **argv, opts *o)
     return 0;
 }
 
-/* The rows of Table 8.1 that --speeds names: all, the 3 of the default check or a list of the
+/* The rows of Table 8.1 that --speeds names: all, the table's check rows or a list of the
  * table's belt speeds. The count, or -1 after a message. */
 static int select_rows(const mdl_table81 *tab, const char *speeds, int *row)
 {
@@ -290,8 +290,9 @@ static int select_rows(const mdl_table81 *tab, const char *speeds, int *row)
     if (!strcmp(speeds, "all"))
         for (ns = 0; ns < tab->n; ns++) row[ns] = ns;
     else if (!strcmp(speeds, "3")) {
-        const double v3[3] = {0.59, 0.79, 1.19};
-        for (ns = 0; ns < 3; ns++) row[ns] = mdl_table81_find_speed(tab, v3[ns], 0.005);
+        if (!tab->n_check)
+            return fprintf(stderr, SWEEP ": --speeds 3: the table gives no check_speeds_m_s\n"), -1;
+        for (ns = 0; ns < tab->n_check; ns++) row[ns] = tab->check_row[ns];
     } else {
         double v[MDL_TABLE81_MAX_ROWS];
         const int n = parse_list(speeds, v, tab->n);

@@ -27,10 +27,14 @@ typedef struct {
 typedef struct {
     int n;
     mdl_table81_row row[MDL_TABLE81_MAX_ROWS];
+    int n_check;                        /* rows of the default check (check_speeds_m_s) */
+    int check_row[MDL_TABLE81_MAX_ROWS]; /* their indices in row[] */
 } mdl_table81;
 
-/* Read the table from path (NULL: the shipped table-8.1.yaml in the data directory). MDL_OK, or
- * MDL_E_INPUT / MDL_E_IO naming file, line and key (speeds not rising are refused too). */
+/* Read the table from path (NULL: the shipped table-8.1.yaml in the data directory), with its
+ * optional check_speeds_m_s (the rows a quick check runs, one per regime; each must be a row's
+ * belt speed within 5 mm/s). MDL_OK, or MDL_E_INPUT / MDL_E_IO naming file, line and key
+ * (speeds not rising are refused too). */
 int mdl_table81_load(mdl_ctx *ctx, const char *path, mdl_table81 *out);
 
 /* The row whose belt speed is within tol_m_s of v_m_s, or -1. */
