@@ -11,14 +11,6 @@
 #include <math.h>
 #include <string.h>
 
-mdl_bucket mdl_bucket_default(void)
-{
-    mdl_bucket b = {.width_m = 0.100, .projection_m = 0.070, .height_m = 0.070,
-                    .front_tilt_rad = 15.0 * M_PI / 180.0, .wall_m = 0.002,
-                    .rear_offset_m = 0.002};
-    return b;
-}
-
 static double bottom_depth(const mdl_bucket *b)
 {
     return b->projection_m - b->height_m * tan(b->front_tilt_rad);

@@ -104,7 +104,8 @@ static int shape_dimensions(mdl_ctx *m, mdl_node *sh, mdl_bucket *b)
 }
 
 /* The parametric bucket of the machine file (buckets.shape; mdl/elevator.h): its size is the
- * machine's, the tilt and wall thickness default to mdl_bucket_default's. */
+ * machine's; the tilt defaults to 15 deg and the wall to 2 mm (a pressed or moulded bucket's,
+ * docs/machine-format.md). */
 int mdl_bucket_of_machine(mdl_ctx *m, const char *machine_path, mdl_bucket *b)
 {
     mdl_cfg *cfg = NULL;
@@ -112,7 +113,7 @@ int mdl_bucket_of_machine(mdl_ctx *m, const char *machine_path, mdl_bucket *b)
     if (rc) return rc;
     mdl_node *bk = mdl_node_child(mdl_cfg_root(cfg), "buckets");
     mdl_node *sh = bk ? mdl_node_child(bk, "shape") : NULL;
-    *b = mdl_bucket_default();
+    *b = (mdl_bucket){.front_tilt_rad = 15.0 * M_PI / 180.0, .wall_m = 0.002};
     if (!sh) { /* the size is the machine's: a missing shape is refused, not defaulted */
         char wb[512];
         rc = MDL_FAIL(m, MDL_E_INPUT, "%s: buckets.shape missing: give the parametric bucket "

@@ -215,7 +215,7 @@ static int catalogue_face(mdl_node *sh, double *w, double *h)
     const char *fam = fn ? mdl_node_text(fn) : NULL, *size = sn ? mdl_node_text(sn) : NULL;
     mdl_ctx *m = NULL;
     if (!fam || !size || mdl_ctx_create(&m)) return 0;
-    mdl_bucket b = mdl_bucket_default();
+    mdl_bucket b = {0};
     const int ok = !mdl_bucket_catalogue_find(m, NULL, fam, size, &b);
     mdl_ctx_free(&m);
     if (ok) *w = b.width_m, *h = b.height_m;

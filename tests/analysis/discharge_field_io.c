@@ -14,6 +14,7 @@
 
 #include <hdf5.h>
 
+#include "lab_bucket.h"
 #include "check.h"
 #include "lab_casing.h"
 #include "../coupling/cpl_fixture.h"
@@ -28,7 +29,7 @@ int main(void)
     cpl_sim *sim = NULL;
     if (fix_sim(&o, &sim)) return 1;
     const double r = 0.125, H = 1.60, w = o.v0_m_s / r;
-    const mdl_bucket b = mdl_bucket_default();
+    const mdl_bucket b = lab_bucket();
     cpl_discharge_geom geo;
     cpl_discharge *ob = NULL;
     const int k = o.fill_bucket;

@@ -11,6 +11,7 @@
 #include <math.h>
 #include <stdio.h>
 
+#include "lab_bucket.h"
 #include "check.h"
 #include "lab_casing.h"
 
@@ -21,7 +22,7 @@
 int main(void)
 {
     const double r = 0.125, H = 1.60, g = 9.80665;
-    const mdl_bucket b = mdl_bucket_default();
+    const mdl_bucket b = lab_bucket();
     cpl_discharge_geom geo;
     mdl_casing cas;
     EXPECT_CODE(lab_casing(&cas), 0, "the lab casing");

@@ -28,6 +28,7 @@
 #include <stdio.h>
 #include <time.h>
 
+#include "lab_bucket.h"
 #include "check.h"
 #include "lab_casing.h"
 #include "../coupling/cpl_fixture.h"
@@ -44,7 +45,7 @@ static int run(double f, double v, int bucket, cpl_discharge_result *res, double
     dem_ctx *d = cpl_sim_get_dem(sim);
     double g3[3];
     dem_ctx_get_gravity(d, g3);
-    const mdl_bucket b = mdl_bucket_default();
+    const mdl_bucket b = lab_bucket();
     cpl_discharge_geom geo;
     cpl_discharge *ob = NULL;
     mdl_casing cas;

@@ -15,6 +15,7 @@
 #include <math.h>
 #include <stdio.h>
 
+#include "lab_bucket.h"
 #include "check.h"
 #include "lab_casing.h"
 #include "../coupling/cpl_fixture.h"
@@ -47,7 +48,7 @@ int main(void)
     double g3[3];
     dem_ctx_get_gravity(d, g3);
     const double g = -g3[2];
-    const mdl_bucket b = mdl_bucket_default();
+    const mdl_bucket b = lab_bucket();
     cpl_discharge_geom geo;
     cpl_discharge *ob = NULL;
     const int k = o.fill_bucket;

@@ -26,6 +26,7 @@
 #include <mdl/bucket_volume.h>
 #include <mdl/machine.h>
 
+#include "lab_bucket.h"
 #include "check.h"
 
 #define V_BELT 0.79
@@ -117,7 +118,7 @@ int main(void)
     const double lo[3] = {-0.5, -0.2, -0.5}, hi[3] = {0.45, 0.2, 2.0};
     if (!rc) rc = dem_ctx_set_seed(d, 3) || dem_ctx_set_radius_range(d, RAD, RAD) ||
                   dem_ctx_set_max_impact_speed(d, 3.0) || dem_ctx_set_domain(d, lo, hi);
-    mdl_bucket b = mdl_bucket_default();
+    mdl_bucket b = lab_bucket();
     double vert[3 * MDL_BUCKET_NV];
     int tri[3 * MDL_BUCKET_NT];
     if (!rc) rc = mdl_bucket_mesh(m, &b, vert, tri);

@@ -19,6 +19,7 @@
 #include <mdl/ctx.h>
 #include <mdl/elevator.h>
 
+#include "lab_bucket.h"
 #include "check.h"
 
 /* V(h) of the parametric bucket's cavity, by hand: inner width W - 2t, rear wall inner face at
@@ -104,7 +105,7 @@ int main(void)
     char what[160];
 
     /* 1. box-shaped bucket: the parametric bucket with the front wall upright */
-    mdl_bucket box = mdl_bucket_default();
+    mdl_bucket box = lab_bucket();
     box.front_tilt_rad = 0;
     mdl_bucket_volume *bv = NULL;
     int rc = mdl_bucket_volume_create_parametric(m, &box, &bv);
@@ -153,7 +154,7 @@ int main(void)
     /* 2. the sheet's bucket: trapezoid profile (front wall 15 deg), and 30 deg */
     const double tilts[] = {15.0, 30.0};
     for (int it = 0; it < 2; it++) {
-        mdl_bucket bk = mdl_bucket_default();
+        mdl_bucket bk = lab_bucket();
         bk.front_tilt_rad = tilts[it] * M_PI / 180;
         if (it) bk.projection_m = 0.09; /* keeps the bottom at least two walls deep */
         rc = mdl_bucket_volume_create_parametric(m, &bk, &bv);
@@ -239,7 +240,7 @@ int main(void)
 
     /* 4. the sheet's bucket turned: mesh rotated by R, up = R e_z */
     {
-        mdl_bucket bk = mdl_bucket_default();
+        mdl_bucket bk = lab_bucket();
         double v[3 * MDL_BUCKET_NV], w[3 * MDL_BUCKET_NV];
         int tri[3 * MDL_BUCKET_NT];
         mdl_bucket_mesh(m, &bk, v, tri);

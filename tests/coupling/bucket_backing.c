@@ -10,6 +10,7 @@
  * to the belt (the drums' belt face, cylinders of radius r + w0, and the belt on the legs): the
  * largest gap = the formula within 0.1 mm, and every gap lies inside the default box (depth >= gap). Teeth: a box 15 mm
  * deep leaves part of the wedge open. */
+#include "lab_bucket.h"
 #include "check.h"
 
 #include <math.h>
@@ -65,7 +66,7 @@ static double max_gap(const mdl_bucket *bk, double r, double H, double depth, in
 int main(void)
 {
     const double r = 0.125, H = 1.60;
-    const mdl_bucket bk = mdl_bucket_default();
+    const mdl_bucket bk = lab_bucket();
     const double R = r + bk.rear_offset_m, h = bk.height_m;
     const double want = R - sqrt(R * R - h * h);
     int open = 0, open15 = 0;

@@ -5,6 +5,7 @@
  * MDL_E_IO naming the path. */
 #include <stdlib.h>
 
+#include "lab_bucket.h"
 #include "check.h"
 
 #include <mdl/bucket.h>
@@ -14,7 +15,7 @@ int main(void)
 {
     mdl_ctx *m;
     mdl_ctx_create(&m);
-    mdl_bucket b = mdl_bucket_default();
+    mdl_bucket b = lab_bucket();
     double v[3 * MDL_BUCKET_NV];
     int t[3 * MDL_BUCKET_NT];
     mdl_bucket_mesh(m, &b, v, t);

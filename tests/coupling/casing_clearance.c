@@ -10,6 +10,7 @@
  * documented one (docs/coupled-run.md, value for value, to the bit), and on the industrial example
  * (examples/grain-elevator.machine.yaml: r 0.3 m, 12 m centres, 2.09 L buckets), with nothing
  * of its casing given, the buckets clear every wall along the whole loop too. */
+#include "lab_bucket.h"
 #include "check.h"
 #include "lab_casing.h"
 
@@ -65,7 +66,7 @@ int main(void)
     const double r = 0.125, H = 1.60;
     mdl_ctx *m;
     mdl_ctx_create(&m);
-    mdl_bucket b = mdl_bucket_default();
+    mdl_bucket b = lab_bucket();
     double vert[3 * MDL_BUCKET_NV];
     int tri[3 * MDL_BUCKET_NT];
     mdl_bucket_mesh(m, &b, vert, tri);

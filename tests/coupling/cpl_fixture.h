@@ -9,6 +9,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 
+#include "lab_bucket.h"
+
 #include <cpl/sim.h>
 #include <dem/dem.h>
 #include <dem/part.h>
@@ -154,7 +156,7 @@ static inline int fix_sim(const fix_opts *o, cpl_sim **out)
     if (!rc) rc = dem_ctx_create(&d);
     int mp = 0, mb = 0;
     if (!rc) rc = fix_abs_dem(d, o->G_scale, 1780, 1, o->seed, &mp, &mb);
-    mdl_bucket b = mdl_bucket_default();
+    mdl_bucket b = lab_bucket();
     double vert[3 * MDL_BUCKET_NV];
     int tri[3 * MDL_BUCKET_NT];
     if (!rc) rc = mdl_bucket_mesh(m, &b, vert, tri);

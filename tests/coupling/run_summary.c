@@ -14,6 +14,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "lab_bucket.h"
 #include "check.h"
 #include "cpl_fixture.h"
 
@@ -127,7 +128,7 @@ int main(void)
     if (fix_sim(&o, &sim)) return 1;
     double pos[3];
     drive_get_bucket_pose(cpl_sim_get_drive(sim), o.fill_bucket, pos, NULL, NULL, NULL);
-    const mdl_bucket b = mdl_bucket_default();
+    const mdl_bucket b = lab_bucket();
     mdl_elevator_settings S = {.name = "run_summary", .fill_reference_z_m = pos[2] + 0.045,
                                .gravity_m_s2 = 9.81, .bulk_density_kg_m3 = 1068,
                                .casing_first_part = -1, .drum_first_part = -1, .G_scale = 0.01,

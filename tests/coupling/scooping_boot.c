@@ -12,6 +12,7 @@
  *  - the bucket's 8 outer corners (2.5 mm spheres) clear every casing part along the whole loop;
  *  - the check refuses a negative clearance and a floor that is not sweep + clearance, naming
  *    the key. */
+#include "lab_bucket.h"
 #include "check.h"
 #include "lab_casing.h"
 
@@ -50,7 +51,7 @@ int main(void)
     const double r = 0.125, H = 1.60, clear = 0.012;
     mdl_ctx *m;
     mdl_ctx_create(&m);
-    mdl_bucket b = mdl_bucket_default();
+    mdl_bucket b = lab_bucket();
     double vert[3 * MDL_BUCKET_NV];
     int tri[3 * MDL_BUCKET_NT];
     mdl_bucket_mesh(m, &b, vert, tri);

@@ -11,6 +11,7 @@
  * impulse counter (cpl_sim_get_bucket_impulse), M_content and v_1 from the particles inside
  * the cavity, checked every step. Tolerance 5 %: the entry speed is taken at the step a centre
  * crosses into the cavity box (the particle still falls a little inside it), and rebounds. */
+#include "lab_bucket.h"
 #include "check.h"
 #include "cpl_fixture.h"
 
@@ -55,7 +56,7 @@ int main(void)
                   dem_pair_set(d, mb, mb, &bb);
     if (!rc) rc = dem_ctx_set_seed(d, o.seed) || dem_ctx_set_radius_range(d, 0.003, 0.003) ||
                   dem_ctx_set_max_impact_speed(d, 3.0);
-    mdl_bucket b = mdl_bucket_default();
+    mdl_bucket b = lab_bucket();
     /* the stream: a patch over the middle of the cavity opening (world x = pos_x - local x on
      * the up leg), 0.10 m above the rim, thrown down at 1 m/s (clear of the patch at once) */
     dem_insert_spec is = dem_insert_spec_default();

@@ -15,6 +15,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 
+#include "lab_bucket.h"
 #include "check.h"
 #include "../dem/parts/parts_common.h"
 
@@ -29,7 +30,7 @@ int main(void)
 {
     mdl_ctx *m;
     mdl_ctx_create(&m);
-    const mdl_bucket b = mdl_bucket_default();
+    const mdl_bucket b = lab_bucket();
     double vert[3 * MDL_BUCKET_NV];
     int tri[3 * MDL_BUCKET_NT], region[MDL_BUCKET_NT];
     if (mdl_bucket_mesh(m, &b, vert, tri)) return 1;

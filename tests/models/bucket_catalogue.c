@@ -45,7 +45,7 @@ static int every_entry(mdl_ctx *m)
         double vlast = 0;
         for (size_t j = 0; sz && j < mdl_node_len(sz); j++, n++) {
             mdl_node_at(sz, j, &size);
-            mdl_bucket b = mdl_bucket_default();
+            mdl_bucket b = (mdl_bucket){0};
             char what[160];
             snprintf(what, sizeof what, "%s %s", fam, size);
             EXPECT_CODE(mdl_bucket_catalogue_find(m, NULL, fam, size, &b), MDL_OK, what);

@@ -6,6 +6,7 @@
 
 #include <drive/params.h>
 #include <mdl/bucket.h>
+#include "lab_bucket.h"
 #include <mdl/elevator.h>
 #include <mdl/machine.h>
 
@@ -15,7 +16,7 @@ static inline int lab_casing(mdl_casing *c)
     mdl_ctx *m = NULL;
     char path[4096];
     drive_params P;
-    const mdl_bucket b = mdl_bucket_default();
+    const mdl_bucket b = lab_bucket();
     int rc = mdl_ctx_create(&m);
     if (!rc) rc = mdl_machine_path(m, "validation-elevator", path, sizeof path);
     if (!rc) rc = mdl_machine_load(m, path, &P);

@@ -29,8 +29,8 @@ extern "C" {
 typedef struct cpl_filling cpl_filling;
 
 typedef struct {
-    /* bucket surface in the bucket frame (mdl/bucket.h), copied; NULL: the sheet's parametric
-     * bucket (mdl_bucket_default) */
+    /* bucket surface in the bucket frame (mdl/bucket.h), copied; required (the coupled case's
+     * bucket: mdl_elevator_settings) */
     const double *bucket_vert;
     size_t bucket_nv;
     const int *bucket_tri;

@@ -352,10 +352,7 @@ int cpl_filling_create(cpl_sim *sim, const cpl_filling_settings *s, cpl_filling 
                 f->reach = fmax(f->reach, sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]));
             }
         } else {
-            const mdl_bucket bk = mdl_bucket_default();
-            mr = mdl_bucket_volume_create_parametric(f->mctx, &bk, &f->bv);
-            f->reach = sqrt(pow(bk.rear_offset_m + bk.projection_m, 2) +
-                            pow(0.5 * bk.width_m, 2) + pow(bk.height_m, 2));
+            mr = MDL_FAIL(f->mctx, MDL_E_INPUT, "no bucket surface in the settings (bucket_vert)");
         }
         if (mr) rc = ffail(f, CPL_E_INPUT, "filling: %s", mdl_ctx_errmsg(f->mctx));
         else mdl_bucket_volume_get_brim(f->bv, &f->brim, &f->Vk);

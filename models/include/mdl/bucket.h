@@ -1,4 +1,4 @@
-/* mdl/bucket.h: the parametric bucket of the machine sheet (models/data/validation-elevator.yaml) as a
+/* mdl/bucket.h: the parametric bucket of a machine file (buckets.shape; mdl_bucket_of_machine) as a
  * closed, consistently oriented triangle mesh for the DEM (a thin-walled cup: outer faces,
  * inner faces and the rim of the open top).
  *
@@ -16,17 +16,14 @@ extern "C" {
 #endif
 
 typedef struct {
-    double width_m;        /* along y (0.100 on the sheet) */
-    double projection_m;   /* outward reach of the open top from the rear wall (0.070) */
-    double height_m;       /* along the belt (0.070) */
-    double front_tilt_rad; /* front wall tilt outward from the belt direction (15 deg) */
-    double wall_m;         /* wall thickness (0.002) */
-    double rear_offset_m;  /* pitch line to rear wall (half the belt thickness, 0.002) */
+    double width_m;        /* along y */
+    double projection_m;   /* outward reach of the open top from the rear wall */
+    double height_m;       /* along the belt */
+    double front_tilt_rad; /* front wall tilt outward from the belt direction */
+    double wall_m;         /* wall thickness */
+    double rear_offset_m;  /* pitch line to rear wall (half the belt thickness) */
 } mdl_bucket;
 
-/* The sheet's bucket: 0.100 x 0.070 x 0.070 m, front wall tilted 15 deg, 2 mm walls, on a
- * 4 mm belt. */
-mdl_bucket mdl_bucket_default(void);
 
 /* Check the dimensions (all > 0, walls thinner than a third of every dimension, tilt in
  * [0, 60 deg), the bottom at least one wall deep). MDL_E_INPUT names the field. */

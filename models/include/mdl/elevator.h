@@ -103,7 +103,8 @@ int mdl_casing_for_machine(mdl_ctx *ctx, const char *machine_path, const drive_p
                            const mdl_bucket *b, mdl_casing *out);
 
 /* The parametric bucket of the machine file at machine_path (its buckets.shape, required; keys
- * not given there as mdl_bucket_default; the rear wall on the belt's outer face), checked. */
+ * given there: front_tilt_deg 15, wall_m 0.002; the rear wall on the belt's outer face),
+ * checked. */
 int mdl_bucket_of_machine(mdl_ctx *ctx, const char *machine_path, mdl_bucket *b);
 
 /* Parts made by mdl_casing_build, in this order (the indices are first + MDL_CASING_*). */

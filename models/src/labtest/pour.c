@@ -133,7 +133,7 @@ int mdl_labtest_repose_eval(mdl_ctx *m, const mdl_lab_setup *s, const mdl_lab_po
     const double z_in = Rt * 0.84 + 6.0 * R;
     dem_ctx *d = NULL;
     lab_mats mt;
-    if ((rc = lab_ctx_create(m, s, sqrt(2 * 9.81 * (z_in + 5 * R)) + 1.0, &d, &mt))) return rc;
+    if ((rc = lab_ctx_create(m, s, sqrt(2 * DEM_GRAVITY_EARTH_M_S2 * (z_in + 5 * R)) + 1.0, &d, &mt))) return rc;
     const double I[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
     const double lo[3] = {-3 * Rt, -3 * Rt, -0.05}, hi[3] = {3 * Rt, 3 * Rt, z_in + 20 * R};
     const double thick = 4.0 * R;
@@ -361,7 +361,7 @@ int mdl_labtest_bulk_eval(mdl_ctx *m, const mdl_lab_setup *s, const mdl_lab_pour
     const double h_tube = h_cloud + 4 * R;
     dem_ctx *d = NULL;
     lab_mats mt;
-    if ((rc = lab_ctx_create(m, s, sqrt(2 * 9.81 * h_tube) + 0.5, &d, &mt))) return rc;
+    if ((rc = lab_ctx_create(m, s, sqrt(2 * DEM_GRAVITY_EARTH_M_S2 * h_tube) + 0.5, &d, &mt))) return rc;
     const double o3[3] = {0, 0, 0}, up[3] = {0, 0, 1};
     int floor_, tube;
     if ((rc = dem_part_create_plane(d, o3, up, mt.mw, &floor_)) ||
