@@ -555,8 +555,9 @@ int mdl_machine_read(mdl_ctx *ctx, mdl_node *root, drive_params *p)
     const char *s = NULL;
     int rc = mdl_node_get_string(ctx, belt, "material", "", &s);
     double d;
-    if (!rc) rc = mdl_node_get_double(ctx, belt, "width_m", 0.1, 0, 100, &d);
-    if (!rc) rc = mdl_node_get_double(ctx, belt, "thickness_m", 0.004, 0, 1, &d);
+    /* the DEM geometry's (mdl_bucket_of_machine, the coupled case): checked here */
+    if (!rc) rc = mdl_node_get_double(ctx, belt, "width_m", 0, 0, 100, &d);
+    if (!rc) rc = mdl_node_get_double(ctx, belt, "thickness_m", 0, 0, 1, &d);
     if (!rc) rc = mdl_node_get_double(ctx, belt, "wrap_deg", 180, 180, 180, &d);
     if (!rc) rc = mdl_node_get_string(ctx, mo, "model", drive_motor_model_name(p->motor_model), &s);
     if (rc) return rc;
