@@ -15,7 +15,7 @@ sed -e "s|^dem_case: .*|dem_case: tight.dem.yaml|" \
 if OMP_NUM_THREADS=1 "$E" run "$W/tight.yaml" --out "$W/out/run" > "$W/stdout.txt" 2> "$W/stderr.txt"; then
     echo "FAIL: the run finished with contacts beyond the limit"; exit 1
 fi
-grep "max_overlap_R = 0.02" "$W/stderr.txt"
+grep -E "beyond 0.02 \(run.max_overlap_R|max_overlap_R = 0.02" "$W/stderr.txt"
 grep -q "the run stops" "$W/stderr.txt"
 if [ -e "$W/out/run_summary.json" ]; then echo "FAIL: a summary was left"; exit 1; fi
 if grep -q "deepest contacts" "$W/stdout.txt"; then echo "FAIL: a summary was printed"; exit 1; fi

@@ -227,25 +227,31 @@ static int snapshot_due(cpl_run *run)
     return CPL_OK;
 }
 
-/* A contact deeper than the DEM case's run.max_overlap_R x the radius (sphere-part or
- * sphere-sphere, the deepest of the run so far: dem/diag.h): the step does not resolve the
- * loads, and what follows would be particles inside parts. The run stops. */
+/* A contact deeper than the limit (the deepest of the run so far: dem/diag.h): the step does
+ * not resolve the loads, and what follows would be particles inside parts. The run stops.
+ * The limit is the DEM case's run.max_overlap_R when the case states it (sphere-part and
+ * sphere-sphere); else 1.5 R for sphere-part contacts only: a coupled machine pinches a few
+ * spheres legitimately deep (1.34 R between the belt's leg parts and the boot drum in the
+ * shaped-boot scooping runs, docs/validation.md), a blown-up step sinks them by several radii. */
 static int check_overlap(cpl_run *run)
 {
-    const double lim = run->S->run ? run->S->run->max_overlap_R : 0;
+    const mdl_dem_run *R = run->S->run;
+    const int stated = R && R->max_overlap_line > 0;
+    const double lim = !R ? 0 : stated ? R->max_overlap_R : R->max_overlap_R > 0 ? 1.5 : 0;
     dem_diag_contacts dc;
     if (!(lim > 0) || dem_diag_get_contacts(run->d, &dc)) return CPL_OK;
     const char *pn = "";
     if (dc.part_overlap_R > lim) {
         dem_part_get_name(run->d, dc.part, &pn);
         return rfail(run, CPL_E_UNSTABLE, "t = %.6g s: sphere %lld is %.3g of its radius inside "
-                     "part %d (%s) at (%.4g, %.4g, %.4g) m, beyond run.max_overlap_R = %g of the "
-                     "DEM case: the step does not resolve the loads (gravity, speeds, "
+                     "part %d (%s) at (%.4g, %.4g, %.4g) m, beyond %g (run.max_overlap_R of the "
+                     "DEM case%s): the step does not resolve the loads (gravity, speeds, "
                      "stiffness); the run stops", dc.part_t_s, (long long)dc.part_id,
                      dc.part_overlap_R, dc.part, pn[0] ? pn : "unnamed", dc.part_pos_m[0],
-                     dc.part_pos_m[1], dc.part_pos_m[2], lim);
+                     dc.part_pos_m[1], dc.part_pos_m[2], lim,
+                     stated ? "" : " not given: a coupled run's default");
     }
-    if (dc.pair_overlap_R > lim)
+    if (stated && dc.pair_overlap_R > lim)
         return rfail(run, CPL_E_UNSTABLE, "t = %.6g s: spheres %lld and %lld overlap by %.3g of "
                      "the smaller radius at (%.4g, %.4g, %.4g) m, beyond run.max_overlap_R = %g "
                      "of the DEM case: the step does not resolve the loads; the run stops",
