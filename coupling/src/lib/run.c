@@ -230,10 +230,10 @@ static int snapshot_due(cpl_run *run)
 /* A contact deeper than the limit (the deepest of the run so far: dem/diag.h): the step does
  * not resolve the loads, and what follows would be particles inside parts. The run stops.
  * The limit is the DEM case's run.max_overlap_R when the case states it (sphere-part and
- * sphere-sphere); else 2 R (a sphere wholly through the part) for sphere-part contacts only: a
- * coupled machine pinches a few
- * spheres legitimately deep (1.34 R between the belt's leg parts and the boot drum in the
- * shaped-boot scooping runs, docs/validation.md), a blown-up step sinks them by several radii. */
+ * sphere-sphere); else 2 R (a sphere wholly through the part) for sphere-part contacts only:
+ * a coupled machine pinches a few spheres legitimately deep (1.34 R between the belt's leg
+ * parts and the boot drum in the shaped-boot scooping runs, docs/validation.md), a blown-up
+ * step sinks them by several radii. */
 static int check_overlap(cpl_run *run)
 {
     const mdl_dem_run *R = run->S->run;
