@@ -120,7 +120,7 @@ int main(void)
     /* 5. half a motor circuit */
     machine_with(src, "refusal.machine.yaml", "");
     {
-        char in[4096], line[1024];
+        char in[4200], line[1024];
         snprintf(in, sizeof in, "%s/examples/grain-elevator.machine.yaml", src);
         FILE *f = fopen(in, "r"), *g = fopen("refusal.machine.yaml", "w");
         while (f && g && fgets(line, sizeof line, f)) {

@@ -1386,7 +1386,7 @@ int mdl_cal_run(mdl_cal *cal)
         if (j + 1 < neff) strncat(list, ", ", sizeof list - strlen(list) - 1);
     }
     if (structured) {
-        char why[200] = "";
+        char why[320] = "";
         if (!neff && noconv[0]) snprintf(why, sizeof why, "; the fits of %s did not converge", noconv);
         else if (!neff) snprintf(why, sizeof why, "; no library effect explains it");
         R->verdict = MDL_CAL_UNRESOLVED;
