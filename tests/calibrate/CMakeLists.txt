@@ -14,7 +14,9 @@ function(cal_case name)
   if(NOT labels)
     set(labels unit)
   endif()
-  set_tests_properties(mdl.calibrate.${name} PROPERTIES LABELS "${labels}" TIMEOUT 600
+  # the sanitized Debug build takes about 7x the plain one (the coupled churning case: 60 s
+  # plain, 407 s sanitized on 2 cores), more on a loaded machine
+  set_tests_properties(mdl.calibrate.${name} PROPERTIES LABELS "${labels}" TIMEOUT 900
     ENVIRONMENT "ELEVSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR};OMP_NUM_THREADS=1")
 endfunction()
 cal_case(no_hidden_effect_says_none_found ARGS none power,current,speed none)
