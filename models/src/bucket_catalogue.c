@@ -8,17 +8,6 @@
 #include <stdio.h>
 #include <string.h>
 
-/* "a, b, c" of the map's keys, for the message of a name not found */
-static void keys_of(mdl_node *map, char *buf, size_t len)
-{
-    buf[0] = '\0';
-    for (size_t i = 0; map && i < mdl_node_len(map); i++) {
-        const char *k;
-        mdl_node_at(map, i, &k);
-        snprintf(buf + strlen(buf), len - strlen(buf), "%s%s", i ? ", " : "", k);
-    }
-}
-
 static int read_size(mdl_ctx *ctx, mdl_node *fam, mdl_node *e, const char *label, mdl_bucket *b)
 {
     double tilt = NAN;
@@ -52,10 +41,10 @@ int mdl_bucket_catalogue_find(mdl_ctx *ctx, const char *path, const char *family
     mdl_node *sz = fam ? mdl_node_child(fam, "sizes") : NULL;
     mdl_node *e = sz ? mdl_node_child(sz, size) : NULL;
     if (!fam) {
-        keys_of(fs, known, sizeof known);
+        mdl_node_keys(fs, known, sizeof known);
         rc = MDL_FAIL(ctx, MDL_E_INPUT, "%s: no bucket family '%s' (known: %s)", path, family, known);
     } else if (!e) {
-        keys_of(sz, known, sizeof known);
+        mdl_node_keys(sz, known, sizeof known);
         rc = MDL_FAIL(ctx, MDL_E_INPUT, "%s: %s: no size '%s' (the nominal width in mm; known: %s)",
                       mdl_node_where(sz ? sz : fam, wb, sizeof wb), family, size, known);
     } else {

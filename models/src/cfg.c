@@ -506,6 +506,18 @@ int mdl_node_line(const mdl_node *n) { return n->line; }
 const char *mdl_node_text(const mdl_node *n) { return n->kind == MDL_NODE_SCALAR ? n->text : NULL; }
 size_t mdl_node_len(const mdl_node *n) { return n->kind == MDL_NODE_SCALAR ? 0 : n->n; }
 
+void mdl_node_keys(const mdl_node *map, char *buf, size_t len)
+{
+    if (!len) return;
+    buf[0] = '\0';
+    for (size_t i = 0; map && map->kind == MDL_NODE_MAP && i < map->n; i++) {
+        const char *k;
+        mdl_node_at(map, i, &k);
+        size_t used = strlen(buf);
+        snprintf(buf + used, len - used, "%s%s", i ? ", " : "", k);
+    }
+}
+
 mdl_node *mdl_node_at(const mdl_node *n, size_t i, const char **key)
 {
     if (n->kind == MDL_NODE_SCALAR || i >= n->n) return NULL;

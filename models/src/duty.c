@@ -26,13 +26,8 @@ int mdl_bulk_material_find(mdl_ctx *ctx, const char *path, const char *name,
     mdl_node *ms = mdl_node_child(mdl_cfg_root(cfg), "materials");
     mdl_node *e = ms ? mdl_node_child(ms, name) : NULL;
     if (!e) {
-        char known[512] = "";
-        for (size_t i = 0; ms && i < mdl_node_len(ms); i++) {
-            const char *k;
-            mdl_node_at(ms, i, &k);
-            snprintf(known + strlen(known), sizeof known - strlen(known), "%s%s", i ? ", " : "",
-                     k);
-        }
+        char known[512];
+        mdl_node_keys(ms, known, sizeof known);
         mdl_cfg_close(&cfg);
         return MDL_FAIL(ctx, MDL_E_INPUT, "%s: no bulk material '%s' (known: %s)", path, name,
                         known);

@@ -77,6 +77,10 @@ int mdl_text_is_decimal(const char *s, int integer);
 /* Parse a scalar node as a finite double (error names file, line, `what`). */
 int mdl_node_as_double(mdl_ctx *ctx, const mdl_node *n, const char *what, double *out);
 
+/* The keys of `map` as "a, b, c" into buf (cut at len; "" for NULL or a non-map), for a
+ * message that lists the known names. */
+void mdl_node_keys(const mdl_node *map, char *buf, size_t len);
+
 /* Reject the first key of `map` that no look-up asked for: MDL_E_INPUT with file, line, key and
  * the known keys. `section` names the map in the message ("" for the top level). */
 int mdl_node_check_known(mdl_ctx *ctx, const mdl_node *map, const char *section);
