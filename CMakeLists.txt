@@ -72,7 +72,7 @@ enable_testing()
 # every build (the script rewrites the header only when the revision changed)
 add_custom_target(elevsim_version
   COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${PROJECT_BINARY_DIR}/elevsim_version.h
-          -DVERSION=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/cmake/version.cmake
+          -DVERSION=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/coupling/cmake/version.cmake
   BYPRODUCTS ${PROJECT_BINARY_DIR}/elevsim_version.h
   COMMENT "" VERBATIM)
 
@@ -82,4 +82,4 @@ add_subdirectory(models)
 add_subdirectory(coupling)
 add_subdirectory(tests)
 add_subdirectory(bench)
-include(cmake/install.cmake)
+include(coupling/cmake/install.cmake)

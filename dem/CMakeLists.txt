@@ -4,6 +4,6 @@ add_library(elevsim_dem ${DEM_SOURCES})
 target_include_directories(elevsim_dem PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                        $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/elevsim>
                                       
-                                       PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/common)
+                                       PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/dem/src/common)
 target_link_libraries(elevsim_dem PRIVATE PkgConfig::ODE PkgConfig::HDF5 PkgConfig::GSL
                                   PUBLIC OpenMP::OpenMP_C ${MATH_LIB})

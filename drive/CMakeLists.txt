@@ -17,7 +17,7 @@ target_include_directories(elevsim_drive PUBLIC $<BUILD_INTERFACE:${CMAKE_CURREN
                                        $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/elevsim>
                                       
                                          PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${KLU_INCLUDE_DIR}
-                                                 ${PROJECT_SOURCE_DIR}/common)
+                                                 ${PROJECT_SOURCE_DIR}/dem/src/common)
 # CVODES, not CVODE: same integrator and API (the energy flows are states, not quadratures: see
 # ctx.c).
 target_link_libraries(elevsim_drive PRIVATE SUNDIALS::cvodes_shared SUNDIALS::nvecserial_shared

@@ -4,7 +4,7 @@ add_library(elevsim_models ${MDL_SOURCES})
 target_include_directories(elevsim_models PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                        $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/elevsim>
                                       
-                                          PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/common)
+                                          PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/dem/src/common)
 target_link_libraries(elevsim_models PUBLIC elevsim_dem elevsim_drive
                                      PRIVATE PkgConfig::YAML PkgConfig::GSL ${MATH_LIB})
 # Where the shipped data files (materials, machines) live when neither ELEVSIM_DATA nor the

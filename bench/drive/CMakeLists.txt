@@ -5,4 +5,4 @@ target_link_libraries(drive_bench PRIVATE elevsim_models elevsim_drive ${MATH_LI
 # Start-up with the quasi-static and the dq motor model side by side: CSV and PNG.
 add_executable(motor_startup motor_startup.c)
 target_link_libraries(motor_startup PRIVATE elevsim_models elevsim_drive PkgConfig::PLPLOT ${MATH_LIB})
-target_include_directories(motor_startup PRIVATE ${PROJECT_SOURCE_DIR}/common)
+target_include_directories(motor_startup PRIVATE ${PROJECT_SOURCE_DIR}/dem/src/common)

@@ -80,7 +80,7 @@ include(CMakePackageConfigHelpers)
 set(ELEVSIM_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/elevsim)
 install(EXPORT elevsimTargets NAMESPACE elevsim:: DESTINATION ${ELEVSIM_CMAKE_DIR})
 set(ELEVSIM_DATA_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/elevsim)
-configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/elevsimConfig.cmake.in
+configure_package_config_file(${PROJECT_SOURCE_DIR}/coupling/cmake/elevsimConfig.cmake.in
   ${PROJECT_BINARY_DIR}/elevsimConfig.cmake INSTALL_DESTINATION ${ELEVSIM_CMAKE_DIR}
   PATH_VARS ELEVSIM_DATA_INSTALL_DIR)
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/elevsimConfigVersion.cmake
@@ -106,7 +106,7 @@ else()
   set(PC_LIBS "${PC_SUNDIALS}")
   set(PC_LIBS_PRIVATE "")
 endif()
-configure_file(${PROJECT_SOURCE_DIR}/cmake/elevsim.pc.in ${PROJECT_BINARY_DIR}/elevsim.pc @ONLY)
+configure_file(${PROJECT_SOURCE_DIR}/coupling/cmake/elevsim.pc.in ${PROJECT_BINARY_DIR}/elevsim.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/elevsim.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
 # man pages: one per command, written from the built binary's --help at build time
@@ -124,11 +124,11 @@ foreach(c IN LISTS ELEVSIM_MAN_CMDS)
   add_custom_command(OUTPUT ${page}
     COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0
             ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:elevsim> "-DCMD=${c}" -DOUT=${page}
-            -DVERSION=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/cmake/manpage.cmake
-    DEPENDS elevsim ${PROJECT_SOURCE_DIR}/cmake/manpage.cmake VERBATIM)
+            -DVERSION=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/coupling/cmake/manpage.cmake
+    DEPENDS elevsim ${PROJECT_SOURCE_DIR}/coupling/cmake/manpage.cmake VERBATIM)
   list(APPEND ELEVSIM_MAN_PAGES ${page})
 endforeach()
 add_custom_target(elevsim_man ALL DEPENDS ${ELEVSIM_MAN_PAGES})
 install(FILES ${ELEVSIM_MAN_PAGES} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
-install(FILES ${PROJECT_SOURCE_DIR}/cmake/elevsim.bash
+install(FILES ${PROJECT_SOURCE_DIR}/coupling/cmake/elevsim.bash
         DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions RENAME elevsim)
