@@ -63,6 +63,7 @@ void drive_params_default(drive_params *p)
     p->linsol = DRIVE_LS_KLU;
     p->motor_model = DRIVE_MOTOR_QUASI_STATIC;
     p->bucket_height_m = 0;
+    p->bucket_frontal_area_m2 = 0;
     p->span_drum_stiffness_N_m = 1e5;
     p->deflection_probe_z_m = __builtin_nan("");
 }
@@ -98,6 +99,7 @@ static int check_params(drive_ctx *tmp, const drive_params *p)
     CHK(takeup_travel_min_m, -100, 0);
     CHK(takeup_travel_max_m, 0, 100);
     CHK(takeup_stop_stiffness_N_m, 1, 1e12);
+    CHK(bucket_frontal_area_m2, 0, 100);
     char why[256];
     if (drive_takeup_resolve(p, &tmp->takeup, why, sizeof why))
         return drive_fail(tmp, DRIVE_E_INPUT, "drive_ctx_create", "%s", why);
@@ -532,6 +534,8 @@ int drive_advance_to(drive_ctx *ctx, double t_s)
 {
     drive_ctx *c = ctx;
     if (!c->initialised) return DRIVE_FAIL(c, DRIVE_E_INPUT, "drive_advance_to before drive_ctx_init");
+    int erc = drive_effects_check(c);
+    if (erc) return erc;
     if (!isfinite(t_s) || t_s < c->t)
         return DRIVE_FAIL(c, DRIVE_E_INPUT, "advance to t = %g s: before the current time %g s", t_s, c->t);
     while (c->t < t_s) {

@@ -125,6 +125,8 @@ void drive_phi_eval(const drive_path *pa, double s, double *Phi, double *dPhi);
 int drive_span_drum_contact(const drive_ctx *ctx, int leg, int jj, double w, double u,
                             double *f_w, double *f_u, double *energy, double *dfw_dw);
 /* Which free span the reference arc length s lies on: 0 up leg, 1 down leg, -1 a wrap. */
+/* DRIVE_OK, or DRIVE_E_INPUT naming the first effect that is on and cannot act (its check). */
+int drive_effects_check(drive_ctx *ctx);
 int drive_node_leg(const drive_path *pa, double s);
 /* The free span the point at reference arc length s lies on with take-up travel u (the real
  * path, drive_path_eval_u): 0 up leg, 1 down leg (its height in *z), -1 a wrap. Used for the

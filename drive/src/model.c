@@ -177,7 +177,8 @@ int drive_model_eval(drive_ctx *ctx, double t, const double *y, double *ydot, do
     /* nodes: gravity, tension, friction */
     double vreg = P->slip_velocity_m_s, mu = P->belt_drum_friction;
     double tq_head = 0, tq_boot = 0, Fu_grav = 0, slip_h = 0, wsum_h = 0;
-    drive_effect_state es = {wm, wh, wb, vbar, 0, 0, 0, 0, 0, vbar};
+    drive_effect_state es = {wm, wh, wb, vbar, 0, 0, 0, 0, 0, vbar, P->drum_radius_m,
+                             P->bucket_frontal_area_m2};
     drive_effect_out eo;
     effects_eval(ctx, &es, &eo);
     vreg *= eo.slip_velocity_factor;

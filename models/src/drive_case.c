@@ -109,10 +109,9 @@ static int read_load(mdl_ctx *m, mdl_node *root, const char *mpath, mdl_drive_ca
     return MDL_OK;
 }
 
-/* One effect of the case's `effects:`: the machine's defaults first (drum radius, bucket
- * face), the case's keys after. */
-static int read_effect(mdl_ctx *m, mdl_node *e, const char *name, const char *mpath,
-                       mdl_drive_case *dc)
+/* One effect of the case's `effects:`: the type's defaults (the machine's geometry, drum radius
+ * and bucket face, reaches the effect through the drive's parameters), the case's keys after. */
+static int read_effect(mdl_ctx *m, mdl_node *e, const char *name, mdl_drive_case *dc)
 {
     char wb[512];
     const drive_effect_type *t = drive_effect_type_find(name);
@@ -120,14 +119,6 @@ static int read_effect(mdl_ctx *m, mdl_node *e, const char *name, const char *mp
         return MDL_FAIL(m, MDL_E_INPUT, "%s: unknown effect '%s' (elevsim drive --list-effects)",
                         mdl_node_where(e, wb, sizeof wb), name);
     snprintf(dc->effect[dc->n_effects++], 64, "%s", name);
-    double par[DRIVE_EFFECT_MAX_PARAMS];
-    mdl_cfg *mc = NULL;
-    if (!mdl_cfg_open(m, mpath, &mc)) {
-        mdl_machine_effect_defaults(mdl_cfg_root(mc), t, par);
-        for (int q = 0; q < t->n_params; q++)
-            if (par[q] != t->params[q].def) add_param(dc, name, t->params[q].key, par[q]);
-        mdl_cfg_close(&mc);
-    }
     for (size_t k = 0; mdl_node_get_kind(e) == MDL_NODE_MAP && k < mdl_node_len(e) &&
                        dc->n_params < MDL_DRIVE_CASE_MAX_EFFECT_PARAMS; k++) {
         const char *key;
@@ -144,14 +135,14 @@ static int read_effect(mdl_ctx *m, mdl_node *e, const char *name, const char *mp
     return MDL_OK;
 }
 
-static int read_effects(mdl_ctx *m, mdl_node *root, const char *mpath, mdl_drive_case *dc)
+static int read_effects(mdl_ctx *m, mdl_node *root, mdl_drive_case *dc)
 {
     mdl_node *ef = mdl_node_child(root, "effects");
     for (size_t i = 0; ef && i < mdl_node_len(ef) && dc->n_effects < MDL_DRIVE_CASE_MAX_EFFECTS;
          i++) {
         const char *name;
         mdl_node *e = mdl_node_at(ef, i, &name);
-        if (read_effect(m, e, name, mpath, dc)) return MDL_E_INPUT;
+        if (read_effect(m, e, name, dc)) return MDL_E_INPUT;
     }
     return MDL_OK;
 }
@@ -194,7 +185,7 @@ int mdl_drive_case_read(mdl_ctx *m, const char *path, mdl_drive_case *dc)
     mdl_node *root = mdl_cfg_root(cfg);
     if (read_machine(m, root, path, dc, mpath, sizeof mpath) || read_overrides(m, root, dc) ||
         read_run(m, root, dc) || read_schedule(m, root, dc) ||
-        read_load(m, root, mpath, dc) || read_effects(m, root, mpath, dc) ||
+        read_load(m, root, mpath, dc) || read_effects(m, root, dc) ||
         read_output(m, root, path, dc) || mdl_node_check_known(m, root, ""))
         rc = MDL_E_INPUT;
     mdl_cfg_close(&cfg);

@@ -222,33 +222,18 @@ static int catalogue_face(mdl_node *sh, double *w, double *h)
     return ok;
 }
 
-int mdl_machine_effect_defaults(mdl_node *root, const drive_effect_type *t, double *par)
+/* A bucket's face seen along the belt, width x height [m^2], from the machine's bucket shape
+ * (its own keys over its catalogue entry's); 0 when the shape does not give both (an STL). */
+static double bucket_face(mdl_node *root)
 {
-    int n = 0;
-    for (int k = 0; k < t->n_params; k++) par[k] = t->params[k].def;
-    mdl_node *dr = mdl_node_child(root, "drums");
     mdl_node *sh = mdl_node_child(mdl_node_child(root, "buckets"), "shape");
-    for (int k = 0; k < t->n_params; k++) {
-        const char *key = t->params[k].key;
-        double v, x, y;
-        if (!strcmp(t->name, "drum_bending") && !strcmp(key, "drum_radius_m")) {
-            if (quiet_number(mdl_node_child(dr, "radius_m"), &v)) continue;
-        } else if (!strcmp(t->name, "air_drag") && !strcmp(key, "frontal_area_m2")) {
-            /* the bucket's face seen along the belt: width x height, the shape's own keys over
-             * its catalogue entry's */
-            const int cat = catalogue_face(sh, &x, &y);
-            double xv, yv;
-            if (!quiet_number(mdl_node_child(sh, "width_m"), &xv)) x = xv;
-            else if (!cat) continue;
-            if (!quiet_number(mdl_node_child(sh, "height_m"), &yv)) y = yv;
-            else if (!cat) continue;
-            v = x * y;
-        } else {
-            continue;
-        }
-        if (v >= t->params[k].min && v <= t->params[k].max) par[k] = v, n++;
-    }
-    return n;
+    double x = 0, y = 0, v;
+    const int cat = catalogue_face(sh, &x, &y);
+    if (!quiet_number(mdl_node_child(sh, "width_m"), &v)) x = v;
+    else if (!cat) return 0;
+    if (!quiet_number(mdl_node_child(sh, "height_m"), &v)) y = v;
+    else if (!cat) return 0;
+    return x > 0 && y > 0 ? x * y : 0;
 }
 
 int mdl_machine_read_effects(mdl_ctx *ctx, mdl_node *root, mdl_machine_effects *out)
@@ -289,7 +274,7 @@ int mdl_machine_read_effects(mdl_ctx *ctx, mdl_node *root, mdl_machine_effects *
         int q = out->n++;
         out->type[q] = t;
         out->line[q] = mdl_node_line(e);
-        mdl_machine_effect_defaults(root, t, out->par[q]); /* the type's, or the machine's */
+        for (int k = 0; k < t->n_params; k++) out->par[q][k] = t->params[k].def;
         if (mdl_node_get_kind(e) == MDL_NODE_SCALAR) {
             const char *tx = mdl_node_text(e);
             if (!tx || !*tx || !strcmp(tx, "~") || !strcmp(tx, "null")) continue; /* defaults */
@@ -549,6 +534,7 @@ int mdl_machine_read(mdl_ctx *ctx, mdl_node *root, drive_params *p)
                         "(give one)", mdl_node_where(mdl_node_child(gb, "belt_speed_m_s"), wb,
                                                      sizeof wb));
     }
+    p->bucket_frontal_area_m2 = bucket_face(root);
     /* keys with no drive-train meaning: informational or read by other parts (DEM geometry) */
     mdl_node *belt = mdl_node_child(root, "belt"), *bk = mdl_node_child(root, "buckets");
     mdl_node *mo = mdl_node_child(root, "motor"), *tu = mdl_node_child(root, "takeup");

@@ -105,17 +105,9 @@ int main(void)
     EXPECT_ABS(b.front_tilt_rad * 180 / M_PI, 15, 1e-9, "the family's tilt");
     EXPECT_ABS(b.wall_m, 0.003, 1e-12, "the machine's wall overrides");
     EXPECT_ABS(b.rear_offset_m, 0.003, 1e-12, "rear wall on the belt face");
-    /* the air drag's frontal area follows the catalogue's face, width x height */
-    mdl_cfg *cfg = NULL;
-    EXPECT_CODE(mdl_cfg_open(m, path, &cfg), MDL_OK, "the machine file opens");
-    double par[DRIVE_EFFECT_MAX_PARAMS];
-    const drive_effect_type *ad = drive_effect_type_find("air_drag");
-    EXPECT_TRUE(ad && mdl_machine_effect_defaults(mdl_cfg_root(cfg), ad, par) == 1,
-                "one air-drag default from the machine");
-    for (int k = 0; ad && k < ad->n_params; k++)
-        if (!strcmp(ad->params[k].key, "frontal_area_m2"))
-            EXPECT_REL(par[k], 0.160 * 0.114, 1e-12, "frontal area of din15234-deep 160 [m2]");
-    mdl_cfg_close(&cfg);
+    /* the face the air drag sees (width x height; tests/models/motor_nameplate.c reads it
+     * from a whole machine file) */
+    EXPECT_REL(b.width_m * b.height_m, 0.160 * 0.114, 1e-12, "face of din15234-deep 160 [m2]");
     unlink(path);
 
     refused(m, "    catalogue: din15234-dep\n    size: 160\n", "unknown family", "din15234-dep",

@@ -114,15 +114,9 @@ int main(void)
     EXPECT_REL(G.motor_Rs_ohm, cb.Rs, 1e-9, "its circuit is the 7.5 kW estimate");
     EXPECT_REL(G.gear_ratio, 1465 * 2 * M_PI / 60 * 0.30 / 2.5, 1e-12,
                "gear ratio from 2.5 m/s at 1465 rpm (18.41)");
-    double par[DRIVE_EFFECT_MAX_PARAMS];
-    EXPECT_CODE(mdl_cfg_open(m, gp, &cfg), MDL_OK, "open");
-    EXPECT_CODE(mdl_machine_effect_defaults(mdl_cfg_root(cfg), drive_effect_type_find("air_drag"),
-                                            par), 1, "air drag: one default from the machine");
-    EXPECT_REL(par[2], 0.20 * 0.11, 1e-12, "frontal area = bucket width x height [m2]");
-    EXPECT_CODE(mdl_machine_effect_defaults(mdl_cfg_root(cfg),
-                                            drive_effect_type_find("drum_bending"), par), 1,
-                "drum bending: one default from the machine");
-    mdl_cfg_close(&cfg);
+    /* the air drag's area is the machine's bucket face (the effect's default 0 defers to it) */
+    EXPECT_REL(G.bucket_frontal_area_m2, 0.20 * 0.11, 1e-12,
+               "bucket face = bucket width x height [m2]");
     mdl_ctx_free(&m);
     return check_summary();
 }

@@ -28,6 +28,9 @@ typedef struct {
     double head_bearing_load_N, boot_bearing_load_N; /* resultant belt force on each axle */
     double head_tension_sum_N, boot_tension_sum_N;   /* sum of the two tangent-point tensions */
     double bucket_speed_m_s;          /* speed of the buckets (= belt speed) */
+    /* the machine's geometry, so that no effect carries one machine's numbers */
+    double drum_radius_m;             /* pitch radius of the drums (drive_params) */
+    double bucket_frontal_area_m2;    /* a bucket's face across the belt (drive_params; 0: unknown) */
 } drive_effect_state;
 
 /* What an effect adds. Torques and forces are signed as they act (a loss opposes motion); the
@@ -47,6 +50,9 @@ typedef struct drive_effect_type {
     void (*eval)(const double *par, const drive_effect_state *s, drive_effect_out *out);
     /* Optional: transform the measured outputs (sensor models). */
     void (*sense)(const double *par, drive_outputs *o);
+    /* Optional: 0 when the effect can act with parameters par on the machine P; else nonzero,
+     * with the reason in why (the drive refuses to advance with such an effect on). */
+    int (*check)(const double *par, const drive_params *P, char *why, size_t n);
 } drive_effect_type;
 
 /* The registered effect types, NULL-terminated, fixed order (as gsl_rng_types_setup). */

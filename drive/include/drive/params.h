@@ -119,6 +119,9 @@ typedef struct {
      * grid point, and so did the bucket's tilt: docs/analyses.md, Discharge). 0 (default): the
      * span slope at the attachment point and a couple over one grid spacing. */
     double bucket_height_m;
+    /* A bucket's face across the belt, width x height [m^2] (the air drag's default area);
+     * 0 (default): not known. */
+    double bucket_frontal_area_m2;
     /* The drums under the spans: a span grid point next to a drum that would go inside the
      * drum's pitch circle (the belt would wrap the drum there) is pushed out by this penalty
      * stiffness [N/m], a conservative contact counted in the elastic energy. 0: off (the span

@@ -21,4 +21,4 @@ const drive_effect_type drive_effect_bearing_friction = {
     {{"friction_coefficient", 0.0015, 0, 0.1, "bearing friction coefficient mu_b (dimensionless)"},
      {"bore_diameter_m", 0.025, 0.001, 1, "bearing bore diameter d"},
      {"viscous_N_m_s", 0.0, 0, 10, "viscous drag per drum c"}},
-    eval, NULL};
+    eval, NULL, NULL};

@@ -14,4 +14,4 @@ const drive_effect_type drive_effect_belt_creep = {
     "belt_creep", "creep below the slip limit: friction regularisation speed x factor",
     "Johnson, Contact Mechanics (1985), sec. 8.5 (belt creep)", 1,
     {{"factor", 10, 1, 1000, "multiplier of slip_velocity_m_s (dimensionless)"}},
-    eval, NULL};
+    eval, NULL, NULL};

@@ -15,4 +15,4 @@ const drive_effect_type drive_effect_gear_churning = {
     "ISO/TR 14179-1 (load-independent gear losses)", 2,
     {{"torque_N_m", 0.02, 0, 10, "constant no-load loss torque T_0"},
      {"viscous_N_m_s", 1e-4, 0, 1, "speed-proportional loss k"}},
-    eval, NULL};
+    eval, NULL, NULL};

@@ -17,4 +17,4 @@ const drive_effect_type drive_effect_gear_load_efficiency = {
     "ISO/TR 14179-1 (load-dependent mesh losses)", 2,
     {{"slope", 0.05, 0, 0.5, "efficiency drop per reference torque k (dimensionless)"},
      {"reference_torque_N_m", 1.31, 0.01, 1000, "reference input torque T_ref"}},
-    eval, NULL};
+    eval, NULL, NULL};

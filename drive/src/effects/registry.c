@@ -60,6 +60,15 @@ static int find_par(const drive_ctx *ctx, int e, const char *key)
     return -1;
 }
 
+int drive_effects_check(drive_ctx *ctx)
+{
+    char why[256];
+    for (int e = 0; types[e] && e < DRIVE_MAX_EFFECTS; e++)
+        if (ctx->eff_on[e] && types[e]->check && types[e]->check(ctx->eff_par[e], &ctx->p, why, sizeof why))
+            return DRIVE_FAIL(ctx, DRIVE_E_INPUT, "effect %s: %s", types[e]->name, why);
+    return DRIVE_OK;
+}
+
 int drive_set_effect(drive_ctx *ctx, const char *name, int on)
 {
     int e = find(ctx, name);

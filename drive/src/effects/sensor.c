@@ -17,4 +17,4 @@ const drive_effect_type drive_effect_sensor = {
      {"current_gain", 1, 0.5, 2, "current clamp gain (dimensionless)"},
      {"current_offset_A", 0, -5, 5, "current clamp offset"},
      {"speed_gain", 1, 0.5, 2, "tachometer gain (dimensionless)"}},
-    NULL, sense};
+    NULL, sense, NULL};

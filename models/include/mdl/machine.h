@@ -42,10 +42,6 @@ int mdl_machine_path_from(mdl_ctx *ctx, const char *case_path, const char *name_
  * errors and unknown keys give MDL_E_INPUT with file:line: key. */
 int mdl_machine_load(mdl_ctx *ctx, const char *path, drive_params *out);
 
-/* The parameters of effect type t for the machine at root: the type's defaults, except those a
- * machine gives (drum_bending.drum_radius_m: drums.radius_m; air_drag.frontal_area_m2: the
- * bucket's width_m x height_m). Returns how many came from the machine. */
-int mdl_machine_effect_defaults(mdl_node *root, const drive_effect_type *t, double *par);
 
 /* The motor's nameplate in the machine file's `motor:` section (mdl/motor.h; the catalogue
  * values starting_current_ratio, iron_loss_fraction, stator_leakage_share default to 6, 0.25,

@@ -109,7 +109,8 @@ static void qs_rhs(const cal_qs_model *m, double wm, const qs_in *in, qs_eval *o
     drive_motor_eval(P, in->f, V, wm, &mp);
     /* direct-feed lift torque on the head shaft (speed floored: no infinite torque at rest) */
     double T_feed = g * H * in->feed / fmax(wh, 0.5) + (m->ripple_N_m != 0 ? m->ripple_N_m * sin(in->theta) : 0);
-    drive_effect_state es = {wm, wh, wh, r * wh, 0, S_head, S_boot, S_head, S_boot, r * wh};
+    drive_effect_state es = {wm, wh, wh, r * wh, 0, S_head, S_boot, S_head, S_boot, r * wh,
+                             r, P->bucket_frontal_area_m2};
     drive_effect_out eo;
     /* Rigid train: Jm wm' = Tm - A ; J_out wm'/n = n (A - Lg(A)) - L_h. Solve for A by Newton
      * (Lg depends on A through |A| and the load-dependent effects), as drive/src/model.c does. */
