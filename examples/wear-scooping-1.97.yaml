@@ -9,6 +9,12 @@ machine: validation-elevator
 drive:
   frequency_Hz: 100             # 1.97 m/s (Table 8.1 scaled linearly from 80 Hz at 1.58 m/s)
   initial_speed_m_s: 1.97
+# The belt as a DEM surface, on the legs and under each bucket's plate (the rig's machine file
+# leaves it out for its validated runs). Without the belt under the plate, the wedge between a
+# bucket's flat back and the boot drum on the wrap traps spheres: pinched to 0.3 R and more,
+# they rattle there and their contacts' dissipation is ten times what the energy balance
+# allows (docs/analyses.md, Wear).
+belt_legs_in_dem: true
 coupling:
   exchange_every: 1
 bucket:

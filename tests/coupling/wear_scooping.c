@@ -5,13 +5,18 @@
  * boot; ~30 s CPU, ~100 s wall on the shared machine), then the region table of the bucket
  * wear map (cpl/wear_map.h), sliding work per unit area, summed over the 18 buckets.
  *
+ * The case has the belt as a DEM surface on the legs and under each bucket's plate: without it
+ * spheres trapped in the wedge between a plate and the boot drum rattle there, pinched, and
+ * take over the account.
+ *
  * Claims (the run is deterministic: one thread, seed 1):
  *  - the lip (front edge) has the largest sliding work per area of all regions;
  *  - lip and front inner surface together have more sliding work per area than any other
- *    exposed region (back inside, front outside, floor, underside, sides).
+ *    exposed region (back inside, front outside, floor, underside, sides);
+ *  - an energy bound from outside the wear account: the buckets' sliding work is at most what
+ *    the DEM dissipated in the run (the summary's energy balance, dissipated_dem).
  * The outside of the rear wall (belt_side) is left out of the second claim and printed: in the
- * machine it is bolted to the belt and cannot wear; the DEM has the belt only on the drums, so
- * on the down leg, ploughing into the bed, spheres reach it (docs/analyses.md, Wear). */
+ * machine it is bolted to the belt and cannot wear (docs/analyses.md, Wear). */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -70,5 +75,18 @@ int main(void)
            "belt side (covered in the machine) %.3f J/m^2\n", qf, cpl_wear_region_name(other),
            qo, qo > 0 ? qf / qo : 0, q[CPL_WEAR_BELT_SIDE]);
     EXPECT_TRUE(qf > qo, "lip + front inner wear most per area of the exposed surfaces");
+    double Wsum = 0, Ddem = -1;
+    for (int r = 0; r < CPL_WEAR_N_REGIONS; r++) Wsum += W[r];
+    FILE *js = fopen("wear_scooping_summary.json", "r");
+    if (js) {
+        static char buf[1 << 20];
+        const size_t nr = fread(buf, 1, sizeof buf - 1, js);
+        buf[nr] = 0;
+        fclose(js);
+        const char *k = strstr(buf, "\"dissipated_dem\":");
+        if (k) Ddem = strtod(k + strlen("\"dissipated_dem\":"), NULL);
+    }
+    printf("buckets' sliding work %.4f J, DEM dissipation (energy balance) %.4f J\n", Wsum, Ddem);
+    EXPECT_TRUE(Ddem > 0 && Wsum <= Ddem, "sliding work within the DEM's dissipation");
     return check_summary();
 }

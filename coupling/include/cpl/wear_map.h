@@ -1,7 +1,8 @@
 /* cpl/wear_map.h: wear maps of the buckets of a coupled run.
  *
  * The DEM keeps an Archard wear account per triangle of every part with wear (dem/wear.h:
- * sliding work W = sum |F_t . v_t| dt, load-distance L = sum F_n |v_t| dt, worn volume
+ * sliding work W = sum -F_t . v_t dt, load-distance L = sum F_n |v_t| dt, both in gross
+ * sliding, worn volume
  * V = k_w W / H). In the bucket frame (mdl/bucket.h) every bucket has the same mesh, so the
  * map of the bucket is the per-triangle sum over all buckets: what one bucket of the chain
  * has suffered on average times the number of buckets. The triangles are sorted into regions

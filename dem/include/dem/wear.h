@@ -4,18 +4,22 @@
  * the volume worn off a surface is proportional to the load and the sliding distance and
  * inversely proportional to the hardness of the softer surface, V = K F_n s / H. We use it in
  * its energy (shear-work) form, V = k_w W_slide / H, with W_slide the work of the tangential
- * contact force over the slip, sum |F_t . v_t| dt. In gross sliding F_t = mu F_n, so the two
- * forms agree with K = mu k_w; the energy form also charges the partial slip of sticking
- * contacts and needs no friction coefficient to be known at the wear stage. The load-distance
- * integral of Archard's own form, sum F_n |v_t| dt, is kept as well, so either can be used.
+ * contact force over the slip, sum -F_t . v_t dt over the steps in gross sliding (|F_t| at the
+ * Coulomb limit mu F_n). Then F_t = mu F_n, so the two forms agree with K = mu k_w, and the
+ * energy form needs no friction coefficient at the wear stage. A sticking contact adds
+ * nothing: its tangential spring loads and unloads elastically and removes no material (and
+ * counting |F_t . v_t| there would charge a sphere at rest in a vibrating bucket). The sliding
+ * work is part of the contacts' dissipation, so the wear account never holds more energy
+ * than the contacts dissipated. The load-distance integral of Archard's own form,
+ * sum F_n |v_t| dt over the same sliding steps, is kept as well, so either can be used.
  *
  * Per part: the constants k_w and H belong to a part (a part has one material; give two parts
  * of one material the same constants). Per triangle of the part's surface (dem/part.h: a
  * mesh's own triangles, the display tessellation of a primitive), from the moment wear is
  * switched on, the solver adds at every step, for each sphere contact whose load goes to that
  * triangle (the triangle nearest the contact point):
- *   sliding work        W [J]     += |F_t . v_t| dt
- *   load-distance       L [N m]   += F_n |v_t| dt
+ *   sliding work        W [J]     += -F_t . v_t dt   (gross sliding; 0 in stick)
+ *   load-distance       L [N m]   += F_n |v_t| dt    (gross sliding; 0 in stick)
  *   normal impulse      J [N s]   += F_n dt
  * with F_n the normal force, F_t the tangential force and v_t the tangential slip velocity of
  * the sphere's surface point relative to the part's material point (part motion included). The

@@ -19,7 +19,7 @@ static void eval(const dem_contact_coef *c, const dem_cgeom *g, double *h, doubl
         return;
     }
     for (int k = 0; k < DEM_HIST; k++) h[k] = 0.0;
-    *out = (dem_cforce){{0, 0, 0}, {0, 0, 0}, {0, 0, 0}, 0.0, 0.0};
+    *out = (dem_cforce){{0, 0, 0}, {0, 0, 0}, {0, 0, 0}, 0.0, 0.0, 0.0};
 }
 
 static double energy(const dem_contact_coef *c, double R_star, double delta, const double *h)

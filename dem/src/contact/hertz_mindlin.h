@@ -125,6 +125,7 @@ static inline void dem_hm_eval_coef(const dem_hm_coef *restrict c, const dem_cge
     double ft0 = -St * x0 - gt * vt0, ft1 = -St * x1 - gt * vt1, ft2_ = -St * x2 - gt * vt2;
     const double ft2 = ft0 * ft0 + ft1 * ft1 + ft2_ * ft2_;
     const double fmax = c->mu_s * fn;
+    double Ps = 0.0;
     if (ft2 > fmax * fmax) { /* gross sliding: |F_t| = mu_s F_n, carried by the spring */
         const double q = fmax / sqrt(ft2);
         const double iSt = 1.0 / St; /* St > 0: d > 0 */
@@ -134,7 +135,8 @@ static inline void dem_hm_eval_coef(const dem_hm_coef *restrict c, const dem_cge
         x0 = -ft0 * iSt;
         x1 = -ft1 * iSt;
         x2 = -ft2_ * iSt;
-        P -= ft0 * vt0 + ft1 * vt1 + ft2_ * vt2; /* sliding work */
+        Ps = -(ft0 * vt0 + ft1 * vt1 + ft2_ * vt2); /* sliding work */
+        P += Ps;
     } else {
         P += gt * (vt0 * vt0 + vt1 * vt1 + vt2 * vt2);
     }
@@ -203,6 +205,7 @@ static inline void dem_hm_eval_coef(const dem_hm_coef *restrict c, const dem_cge
     out->Tj[2] = tj2;
     out->fn = fn;
     out->Pdiss = P;
+    out->Pslide = Ps;
 }
 
 /* Evaluate one contact over a step dt, updating its history h (DEM_HIST doubles). For many

@@ -61,13 +61,15 @@ static double radius_of(double R, double cc, double d)
 static void no_contact(double *h, dem_cforce *out)
 {
     for (int k = 0; k < DEM_HIST; k++) h[k] = 0.0;
-    *out = (dem_cforce){{0, 0, 0}, {0, 0, 0}, {0, 0, 0}, 0.0, 0.0};
+    *out = (dem_cforce){{0, 0, 0}, {0, 0, 0}, {0, 0, 0}, 0.0, 0.0, 0.0};
 }
 
 /* Tangential spring of contact radius a: rotate into the tangent plane keeping its length,
- * increment, limit to mu_s L (L the adhesion-shifted load); returns the power dissipated. */
+ * increment, limit to mu_s L (L the adhesion-shifted load); returns the power dissipated, of
+ * which the Coulomb sliding power in *slide (0 in stick). */
 static double tangential(const dem_contact_coef *c, const dem_cgeom *g, double a, double s,
-                         const double vt[3], double L, double *xi, double dt, double ft[3])
+                         const double vt[3], double L, double *xi, double dt, double ft[3],
+                         double *slide)
 {
     const double *n = g->n;
     const double xn = xi[0] * n[0] + xi[1] * n[1] + xi[2] * n[2];
@@ -81,13 +83,15 @@ static double tangential(const dem_contact_coef *c, const dem_cgeom *g, double a
         ft[k] = -St * xi[k] - gt * vt[k];
     }
     const double f2 = ft[0] * ft[0] + ft[1] * ft[1] + ft[2] * ft[2], fmax = c->hm.mu_s * L;
+    *slide = 0.0;
     if (f2 <= fmax * fmax) return gt * (vt[0] * vt[0] + vt[1] * vt[1] + vt[2] * vt[2]);
     const double r = fmax / sqrt(f2); /* gross sliding: the spring carries mu_s L alone */
     for (int k = 0; k < 3; k++) {
         ft[k] *= r;
         xi[k] = -ft[k] / St;
     }
-    return -(ft[0] * vt[0] + ft[1] * vt[1] + ft[2] * vt[2]);
+    *slide = -(ft[0] * vt[0] + ft[1] * vt[1] + ft[2] * vt[2]);
+    return *slide;
 }
 
 /* The cdt rolling torque on the load L (hertz_mindlin.h, EDEM type A); returns its power. */
@@ -120,8 +124,8 @@ static void eval(const dem_contact_coef *c, const dem_cgeom *g, double *h, doubl
     const double vt[3] = {vr[0] - vn * n[0], vr[1] - vn * n[1], vr[2] - vn * n[2]};
     const double s = sqrt(g->m_star * a); /* damping as hertz_mindlin.h with sqrt(R* d) = a */
     const double fn = fe + c->hm.cn * s * vn, L = fmax(0.0, fn + 2.0 * Fc);
-    double ft[3];
-    double P = (fn - fe) * vn + tangential(c, g, a, s, vt, L, h + DEM_H_XI, dt, ft);
+    double ft[3], Ps;
+    double P = (fn - fe) * vn + tangential(c, g, a, s, vt, L, h + DEM_H_XI, dt, ft, &Ps);
     const double cr[3] = {n[1] * ft[2] - n[2] * ft[1], n[2] * ft[0] - n[0] * ft[2],
                           n[0] * ft[1] - n[1] * ft[0]};
     for (int k = 0; k < 3; k++) {
@@ -132,6 +136,7 @@ static void eval(const dem_contact_coef *c, const dem_cgeom *g, double *h, doubl
     P += rolling(c, g, L, out->Ti, out->Tj);
     out->fn = fn;
     out->Pdiss = P;
+    out->Pslide = Ps;
 }
 
 /* Work of F along the JKR curve from the contact's formation (delta = 0, a_0^3 = c^2 R*^2):

@@ -38,6 +38,8 @@ typedef struct {
     double Tj[3];    /* torque on j [N m] */
     double fn;       /* normal force [N] (repulsion > 0) */
     double Pdiss;    /* power into damping, sliding and rolling resistance [W], >= 0 */
+    double Pslide;   /* of Pdiss: the Coulomb sliding power -F_t . v_t in gross sliding, 0 in
+                        stick [W] (the sliding work of the wear account, dem/wear.h) */
 } dem_cforce;
 
 /* Per material pair constants of the Hertz–Mindlin part, derived once from dem_pair_rec

@@ -849,8 +849,9 @@ static int eval_cand(struct dem_parts *P, dem_store *s, double dt, size_t e, dem
         out->fn = o.fn;
         out->ftm = sqrt(dot3(ft, ft));
         out->vtm = sqrt(dot3(vt, vt));
-        /* wear: friction power |F_t . v_t| (Archard's sliding work, dem/wear.h) */
-        out->slide = wear ? fabs(dot3(ft, vt)) : 0.0;
+        /* wear: Archard's sliding work and load-distance, in gross sliding only (dem/wear.h) */
+        out->slide = wear ? o.Pslide : 0.0;
+        out->lslide = wear && o.Pslide > 0.0 ? o.fn * out->vtm : 0.0;
         out->tri = pc[k].tri;
         out->ovr = g.delta / rad;
         memcpy(out->q, pc[k].q, sizeof out->q);
@@ -1009,6 +1010,7 @@ static void sum_block(struct dem_parts *P, double dt, size_t e0, size_t e1, dem_
             q->archard += o->fn * o->vtm * dt;
             q->imp += o->fn * dt;
             q->slide += o->slide * dt;
+            q->lslide += o->lslide * dt;
         }
     }
     w->diss = diss;
@@ -1036,7 +1038,7 @@ static int stale_scratch(const struct dem_parts *P)
  * keeps a wear account, its energy-form terms), listing the triangle as touched when this is
  * its first load of the step. Both summing paths use it, per contact or per thread total. */
 static void tri_book(struct dem_parts *P, int32_t part, uint32_t t, double fn, double ft,
-                     double shear, double archard, double imp, double slide)
+                     double shear, double archard, double imp, double slide, double lslide)
 {
     dem_part_rec *r = &P->p[part];
     if (r->tri_fn[t] == 0 && r->tri_ft[t] == 0 && P->ntouch < P->cap_touch) {
@@ -1050,7 +1052,7 @@ static void tri_book(struct dem_parts *P, int32_t part, uint32_t t, double fn, d
     r->tri_imp[t] += imp;
     if (r->wear_W) {
         r->wear_W[t] += slide;
-        r->wear_L[t] += archard;
+        r->wear_L[t] += lslide;
         r->wear_J[t] += imp;
     }
 }
@@ -1094,7 +1096,7 @@ static int parts_sum(dem_ctx *ctx)
             }
             r->ncontacts++;
             tri_book(P, P->c_part[e], o->tri, o->fn, o->ftm, o->ftm * o->vtm * dt,
-                     o->fn * o->vtm * dt, o->fn * dt, o->slide * dt);
+                     o->fn * o->vtm * dt, o->fn * dt, o->slide * dt, o->lslide * dt);
         }
     }
     P->sum_diss = diss;
@@ -1142,7 +1144,7 @@ int dem_parts_sum_on_thread(dem_ctx *ctx)
         }
         for (size_t q = 0; q < w->nrec; q++) {
             const dem_ptri *a = w->rec + q;
-            tri_book(P, a->part, a->tri, a->fn, a->ft, a->shear, a->archard, a->imp, a->slide);
+            tri_book(P, a->part, a->tri, a->fn, a->ft, a->shear, a->archard, a->imp, a->slide, a->lslide);
         }
     }
     P->sum_diss = diss;

@@ -73,7 +73,8 @@ typedef struct {
     double *tri_shear, *tri_archard, *tri_imp; /* nt */
 
     /* wear account (dem/wear.h), NULL until dem_part_set_wear: per triangle the sliding work
-     * sum |F_t . v_t| dt [J], the load-distance sum F_n |v_t| dt [N m] and the normal impulse
+     * sum -F_t . v_t dt [J] and the load-distance sum F_n |v_t| dt [N m] over the steps in
+     * gross sliding, and the normal impulse
      * sum F_n dt [N s]; Archard constants k_w (dimensionless) and hardness H [Pa] */
     double *wear_W, *wear_L, *wear_J;
     double wear_k, wear_H;
@@ -84,7 +85,8 @@ typedef struct {
 typedef struct {
     double F[3], Ti[3];     /* force and torque on the particle [N], [N m] */
     double fn, ftm, vtm;    /* normal force, |tangential force|, |tangential slip velocity| */
-    double slide;           /* |F_t . v_t| [W] (only for parts with wear) */
+    double slide, lslide;   /* in gross sliding: -F_t . v_t [W] and F_n |v_t| [N m/s]; 0 in
+                             * stick (only for parts with wear) */
     double diss, U, win;    /* dissipated energy, elastic energy, work of the moving part [J] */
     double ovr;             /* overlap / sphere radius (diagnostics, dem/diag.h) */
     double q[3];            /* contact point (world) */
@@ -101,7 +103,8 @@ typedef struct {
     uint32_t tri;
     double fn, ft;             /* sums of F_n and |F_t| [N] */
     double shear, archard;     /* sums of |F_t| |v_t| dt [J] and F_n |v_t| dt [N m] */
-    double imp, slide;         /* sums of F_n dt [N s] and |F_t . v_t| dt [J] (wear) */
+    double imp, slide, lslide; /* sums of F_n dt [N s], and of the sliding work [J] and
+                                * sliding load-distance [N m] (wear) */
 } dem_ptri;
 
 /* Evaluation scratch of one thread: mesh patch finding (sized for the largest candidate
