@@ -226,6 +226,7 @@ int dem_ctx_get_energy(const dem_ctx *ctx, dem_energy *e)
     e->elastic_J = U;
     e->dissipated_J = ctx->work_parts_in - ctx->work_contacts - (U - ctx->U0);
     e->removed_J = ctx->lost_energy;
+    e->contact_loss_J = ctx->dissipated;
     return DEM_OK;
 }
 

@@ -393,7 +393,7 @@ static int complete_pairs(parser *P, mdl_node *root)
 static const char *const run_keys[] = {
     "duration_s", "dt_s", "dt_fraction", "gravity", "gravity_m_s2", "threads", "seed",
     "max_impact_speed_m_s", "skin_m", "domain", "radius_range_m", "sort_every",
-    "progress_every_s", "coarse_grain", "max_overlap_R", NULL};
+    "progress_every_s", "coarse_grain", "max_overlap_R", "max_energy_gain", NULL};
 static const char *const domain_keys[] = {"lo_m", "hi_m", NULL};
 
 static int read_run(parser *P, mdl_node *root)
@@ -440,6 +440,15 @@ static int read_run(parser *P, mdl_node *root)
     {
         mdl_node *k = mdl_node_child(run, "max_overlap_R");
         R->max_overlap_line = k ? mdl_node_line(k) : 0;
+    }
+    /* Energy the integration creates (a pinched sphere rattling between parts): the contacts
+     * burn it, so their summed loss outruns the balance's dissipation (mdl_dem_energy_gain) */
+    if ((rc = mdl_node_get_double(P->m, run, "max_energy_gain", 1.0, 0.0, 1e6,
+                                  &R->max_energy_gain)))
+        return rc;
+    {
+        mdl_node *k = mdl_node_child(run, "max_energy_gain");
+        R->max_energy_gain_line = k ? mdl_node_line(k) : 0;
     }
     /* where the step was set, for init's "unstable" message */
     mdl_node *kdt = mdl_node_child(run, "dt_s"), *kfr = mdl_node_child(run, "dt_fraction");

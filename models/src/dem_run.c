@@ -212,6 +212,30 @@ static int check_overlap(mdl_dem_runner *r)
                     R->max_overlap_line ? "" : " (the default)");
 }
 
+int mdl_dem_energy_gain(const dem_ctx *d, double limit, double *gain_J, double *dissipated_J)
+{
+    dem_energy e;
+    if (dem_ctx_get_energy(d, &e)) return 0;
+    const double G = e.contact_loss_J - e.dissipated_J;
+    if (gain_J) *gain_J = G;
+    if (dissipated_J) *dissipated_J = e.dissipated_J;
+    return limit > 0 && G > limit * fmax(e.dissipated_J, 0.0) + 1e-3;
+}
+
+/* Energy created by the integration beyond run.max_energy_gain (mdl_dem_energy_gain). */
+static int check_energy(mdl_dem_runner *r)
+{
+    const mdl_dem_run *R = &r->R;
+    double G, D;
+    if (!mdl_dem_energy_gain(r->d, R->max_energy_gain, &G, &D)) return MDL_OK;
+    return MDL_FAIL(r->ctx, MDL_E_UNSTABLE, "%s: t = %.6g s: the contacts burnt %.4g J more than "
+                    "the energy balance lets them dissipate (%.4g J), beyond run.max_energy_gain "
+                    "= %g%s: the integration creates energy (a sphere pinched between parts, a "
+                    "step too long for the stiffness); the run stops", r->case_path,
+                    dem_ctx_get_time(r->d), G, D, R->max_energy_gain,
+                    R->max_energy_gain_line ? "" : " (the default)");
+}
+
 int mdl_dem_runner_advance(mdl_dem_runner *r)
 {
     dem_ctx *d = r->d;
@@ -221,6 +245,7 @@ int mdl_dem_runner_advance(mdl_dem_runner *r)
                         (long long)dem_ctx_get_step(d), dem_ctx_get_time(d), dem_ctx_errmsg(d));
     r->done += chunk;
     int rc = check_overlap(r);
+    if (!rc) rc = check_energy(r);
     if (rc) return rc;
     if (write_due(r)) return MDL_FAIL(r->ctx, MDL_E_IO, "output: %s", dem_ctx_errmsg(d));
     return MDL_OK;

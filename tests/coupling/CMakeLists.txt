@@ -91,3 +91,9 @@ add_test(NAME cmd.run.contact_deeper_than_max_overlap_stops_the_run
           ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/overlap_stop)
 set_tests_properties(cmd.run.contact_deeper_than_max_overlap_stops_the_run
   PROPERTIES LABELS unit TIMEOUT 300)
+# the energy-gain stop (run.max_energy_gain): spheres pinched in the plate-drum wedge
+add_test(NAME cmd.run.pinched_spheres_creating_energy_stop_the_run
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/energy_gain_stop.sh $<TARGET_FILE:elevsim>
+          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/energy_gain_stop)
+set_tests_properties(cmd.run.pinched_spheres_creating_energy_stop_the_run
+  PROPERTIES LABELS slow TIMEOUT 1800)

@@ -14,6 +14,7 @@
 
 #include <dem/diag.h>
 #include <dem/part.h>
+#include <mdl/dem_run.h>
 
 #include "run_impl.h"
 
@@ -262,6 +263,21 @@ static int check_overlap(cpl_run *run)
     return CPL_OK;
 }
 
+/* Energy the integration creates (mdl_dem_energy_gain against the DEM case's
+ * run.max_energy_gain): a sphere pinched between a bucket and a drum rattles there and its
+ * contacts burn ten times what the balance allows (docs/analyses.md, Wear); the run stops. */
+static int check_energy(cpl_run *run)
+{
+    const mdl_dem_run *R = run->S->run;
+    double G, D;
+    if (!R || !mdl_dem_energy_gain(run->d, R->max_energy_gain, &G, &D)) return CPL_OK;
+    return rfail(run, CPL_E_UNSTABLE, "t = %.6g s: the DEM's contacts burnt %.4g J more than the "
+                 "energy balance lets them dissipate (%.4g J), beyond run.max_energy_gain = %g "
+                 "(of the DEM case%s): the integration creates energy (a sphere pinched between "
+                 "parts, a step too long for the stiffness); the run stops", run->t, G, D,
+                 R->max_energy_gain, R->max_energy_gain_line ? "" : "; the default");
+}
+
 int cpl_run_step(cpl_run *run)
 {
     const double dt = run->dt, t = run->t;
@@ -271,7 +287,7 @@ int cpl_run_step(cpl_run *run)
     int rc = cpl_run_advance_sim(run->sim, t1, run->s.exchange_every * dt);
     if (rc) return rfail(run, rc, "t = %.6f s: %s", t, cpl_sim_errmsg(run->sim));
     run->t = cpl_sim_get_time(run->sim);
-    if ((rc = check_overlap(run))) return rc;
+    if ((rc = check_overlap(run)) || (rc = check_energy(run))) return rc;
     return cpl_run_record(run, t);
 }
 

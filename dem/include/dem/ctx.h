@@ -85,9 +85,14 @@ long dem_ctx_get_lost(const dem_ctx *ctx, double *mass_kg);
  * what the contacts took from the bodies and do not hold: work of moving parts on the particles
  * minus the work of all contact forces on the particles minus the change of elastic energy;
  * with velocity Verlet's own work measure it closes the particles' energy balance to the
- * integrator's energy error. */
+ * integrator's energy error. contact_loss_J is the other measure of the same loss: the
+ * contacts' damping, sliding and rolling power summed over the steps (first order in dt). In a
+ * sound run the two agree to some tens of percent; far more contact loss than dissipation is
+ * energy the integration created and the contacts then burnt (a sphere pinched between parts
+ * and rattling there, a step too long for the stiffness): mdl_dem_energy_gain. */
 typedef struct {
     double kinetic_J, rotational_J, potential_J, dissipated_J, removed_J, elastic_J;
+    double contact_loss_J;
 } dem_energy;
 int dem_ctx_get_energy(const dem_ctx *ctx, dem_energy *out);
 /* Energy now of the particles with id > id_after (kinetic_J, rotational_J, potential_J; the

@@ -42,6 +42,10 @@ typedef struct {
     double max_overlap_R;       /* run.max_overlap_R: a sphere-part overlap deeper than this
                                    x the sphere radius stops the run (0: no check) */
     int max_overlap_line;       /* line of that key (0: the default) */
+    double max_energy_gain;     /* run.max_energy_gain: the run stops when the contacts' summed
+                                   loss exceeds the balance's dissipation by more than this
+                                   x the dissipation (mdl_dem_energy_gain; 0: no check) */
+    int max_energy_gain_line;   /* line of that key (0: the default) */
     int resume;                 /* 1: the ctx was resumed from a restart (dem_io_restart_read):
                                    the outputs on disk under output_prefix are continued, with
                                    the uninterrupted run's times and numbering */

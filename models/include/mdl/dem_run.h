@@ -35,6 +35,13 @@ void mdl_dem_runner_free(mdl_dem_runner **r);
 long mdl_dem_runner_total(const mdl_dem_runner *r); /* steps the run makes */
 long mdl_dem_runner_done(const mdl_dem_runner *r);  /* steps made */
 
+/* Energy created by the integration, from the two measures of the contacts' loss (dem_energy):
+ * *gain_J = contact_loss_J - dissipated_J since init. Returns 1 when it exceeds
+ * limit x dissipated_J + 1 mJ (the floor keeps resting beds and small runs, whose balance is
+ * near zero, out of it), else 0; limit 0: never. A sound run stays below limit 1 (docs/
+ * validation.md, "Energy created by the integration"). */
+int mdl_dem_energy_gain(const dem_ctx *d, double limit, double *gain_J, double *dissipated_J);
+
 /* The first time t0 + k every (k integer) after t + eps, for a periodic output last due at t0.
  * Computed, not stepped: `next += every` stops moving when every is below next's resolution. */
 double mdl_next_due(double t0, double every, double t, double eps);
