@@ -72,10 +72,10 @@ int mdl_casing_for_machine(mdl_ctx *ctx, const char *machine_path, const drive_p
     mdl_cfg *cfg = NULL;
     int rc = mdl_cfg_open(ctx, machine_path, &cfg);
     if (rc) return rc;
-    mdl_node *root = mdl_cfg_root(cfg), *belt = mdl_node_child(root, "belt");
-    double w = 0.1;
+    mdl_node *root = mdl_cfg_root(cfg);
+    double w, th;
     mdl_casing_spec s = mdl_casing_spec_none();
-    if (!(rc = mdl_node_get_double(ctx, belt, "width_m", w, 0, 100, &w)) &&
+    if (!(rc = mdl_belt_dims(ctx, root, b->width_m, &w, &th)) &&
         !(rc = mdl_casing_spec_read(ctx, mdl_node_child(root, "casing"), &s))) {
         const mdl_casing_basis bs = {P->drum_radius_m, P->head_height_m,
                                      b->rear_offset_m + b->projection_m, b->projection_m,
@@ -83,6 +83,17 @@ int mdl_casing_for_machine(mdl_ctx *ctx, const char *machine_path, const drive_p
         *out = mdl_casing_derive(&bs, &s);
     }
     mdl_cfg_close(&cfg);
+    return rc;
+}
+
+int mdl_belt_dims(mdl_ctx *m, mdl_node *root, double bucket_width_m, double *width_m,
+                  double *thickness_m)
+{
+    mdl_node *belt = mdl_node_child(root, "belt");
+    *width_m = bucket_width_m + 0.05, *thickness_m = 0.008;
+    if (!belt) return MDL_OK;
+    int rc = mdl_node_get_double(m, belt, "thickness_m", *thickness_m, 0, 1, thickness_m);
+    if (!rc) rc = mdl_node_get_double(m, belt, "width_m", *width_m, 0, 100, width_m);
     return rc;
 }
 

@@ -71,20 +71,6 @@ static int referenced(mdl_ctx *m, int rc, const mdl_node *key, const char *what)
     return MDL_FAIL(m, rc, "%s: %s: %s", mdl_node_where(key, where, sizeof where), what, msg);
 }
 
-/* The belt's width and thickness for the DEM geometry (belt.width_m, belt.thickness_m of the
- * machine file): unless given, 50 mm wider than the buckets and 8 mm thick (a two-ply EP belt
- * with its covers) [assumed]. */
-static int belt_dims(mdl_ctx *m, mdl_node *root, double bucket_width_m, double *width_m,
-                     double *thickness_m)
-{
-    mdl_node *belt = mdl_node_child(root, "belt");
-    *width_m = bucket_width_m + 0.05, *thickness_m = 0.008;
-    if (!belt) return MDL_OK;
-    int rc = mdl_node_get_double(m, belt, "thickness_m", *thickness_m, 0, 1, thickness_m);
-    if (!rc) rc = mdl_node_get_double(m, belt, "width_m", *width_m, 0, 100, width_m);
-    return rc;
-}
-
 /* buckets.shape.catalogue and .size: the catalogue's bucket (mdl/bucket_catalogue.h) as the
  * defaults of the shape's own keys; a shape without them leaves b as it is. */
 static int shape_of_catalogue(mdl_ctx *m, mdl_node *sh, mdl_bucket *b)
@@ -149,7 +135,7 @@ int mdl_bucket_of_machine(mdl_ctx *m, const char *machine_path, mdl_bucket *b)
     }
     /* the rear wall sits on the belt's outer face: half the belt thickness off the pitch line */
     double th, wd;
-    if ((rc = belt_dims(m, mdl_cfg_root(cfg), b->width_m, &wd, &th))) {
+    if ((rc = mdl_belt_dims(m, mdl_cfg_root(cfg), b->width_m, &wd, &th))) {
         mdl_cfg_close(&cfg);
         return rc;
     }
@@ -406,11 +392,10 @@ static int read_case(mdl_ctx *m, mdl_elevator_case *c, const char *path, mdl_nod
     mdl_node *mroot = mdl_cfg_root(mc), *mbelt = mdl_node_child(mroot, "belt");
     mdl_casing_where cw = {mdl_node_child(root, "casing"), mdl_node_child(mroot, "casing"),
                            mpath};
-    double belt_w = 0.1, belt_th = 0.004;
+    double belt_w, belt_th;
     mdl_casing_spec spec = mdl_casing_spec_none();
-    if ((mbelt && ((rc = mdl_node_get_double(m, mbelt, "width_m", belt_w, 0, 100, &belt_w)) ||
-                   (rc = mdl_node_get_double(m, mbelt, "thickness_m", belt_th, 0, 1,
-                                             &belt_th)))) ||
+    (void)mbelt;
+    if ((rc = mdl_belt_dims(m, mroot, 2 * c->s.cavity_half_width_m, &belt_w, &belt_th)) ||
         (rc = mdl_casing_spec_read(m, cw.machine_section, &spec))) {
         mdl_cfg_close(&mc);
         return rc;
@@ -478,7 +463,7 @@ static int read_case(mdl_ctx *m, mdl_elevator_case *c, const char *path, mdl_nod
         mdl_cfg *mc = NULL;
         double th = 0, wd = 0;
         if (!(rc = mdl_cfg_open(m, mpath, &mc))) {
-            rc = belt_dims(m, mdl_cfg_root(mc), 2 * c->s.cavity_half_width_m, &wd, &th);
+            rc = mdl_belt_dims(m, mdl_cfg_root(mc), 2 * c->s.cavity_half_width_m, &wd, &th);
             mdl_cfg_close(&mc);
         }
         if (rc) return rc;

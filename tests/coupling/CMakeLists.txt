@@ -84,6 +84,11 @@ add_test(NAME cmd.run.killed_run_resumes_to_the_uninterrupted_outputs
           ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/checkpoint_kill)
 set_tests_properties(cmd.run.killed_run_resumes_to_the_uninterrupted_outputs
   PROPERTIES LABELS unit TIMEOUT 300 ENVIRONMENT OMP_NUM_THREADS=1)
+add_test(NAME cmd.fill.killed_fill_resumes_to_the_uninterrupted_outputs
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/fill_checkpoint.sh $<TARGET_FILE:elevsim>
+          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/fill_checkpoint)
+set_tests_properties(cmd.fill.killed_fill_resumes_to_the_uninterrupted_outputs
+  PROPERTIES LABELS slow TIMEOUT 900 ENVIRONMENT OMP_NUM_THREADS=1)
 elevsim_add_test(mdl.elevator_case.duty_sets_the_dem_feed duty_feed.c LIBS elevsim_coupling)
 # a coupled run stops at the DEM case's run.max_overlap_R, with no summary
 add_test(NAME cmd.run.contact_deeper_than_max_overlap_stops_the_run

@@ -19,6 +19,7 @@
 #include <mdl/dem_case.h>
 
 #include "check.h"
+#include "lab_setup.h"
 
 #define DEG (M_PI / 180.0)
 
@@ -27,7 +28,7 @@ int main(int argc, char **argv)
     const int full = argc > 1 && !strcmp(argv[1], "full");
     mdl_ctx *m = NULL;
     mdl_ctx_create(&m);
-    mdl_lab_setup s = mdl_lab_setup_default();
+    mdl_lab_setup s = lab_book_setup(m);
     s.pw.restitution = 0.5;
     s.pw.mu_s = 0.44;
     s.pw.mu_r = 0.013;

@@ -17,12 +17,13 @@
 #include <mdl/ctx.h>
 
 #include "check.h"
+#include "lab_setup.h"
 
 int main(void)
 {
     mdl_ctx *m = NULL;
     mdl_ctx_create(&m);
-    mdl_lab_setup s = mdl_lab_setup_default();
+    mdl_lab_setup s = lab_book_setup(m);
     s.dt_fraction = 0.05;
     const double es[] = {0.3, 0.5, 0.7, 0.9};
     const double Hs[] = {0.1, 0.3};

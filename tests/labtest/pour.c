@@ -17,12 +17,13 @@
 #include <mdl/ctx.h>
 
 #include "check.h"
+#include "lab_setup.h"
 
 int main(void)
 {
     mdl_ctx *m = NULL;
     mdl_ctx_create(&m);
-    mdl_lab_setup s = mdl_lab_setup_default();
+    mdl_lab_setup s = lab_book_setup(m);
     mdl_lab_pour_opts o = mdl_lab_pour_default();
     o.n_particles = 1000;
     mdl_lab_bulk_result b[2];
@@ -37,7 +38,7 @@ int main(void)
                     "solid fraction between loose-with-wall and random close packing");
     }
     EXPECT_TRUE(b[1].solid_fraction < b[0].solid_fraction, "more friction packs looser");
-    s = mdl_lab_setup_default();
+    s = lab_book_setup(m);
     mdl_lab_repose_result r[2];
     for (int i = 0; i < 2; i++) {
         s.pp.mu_s = mus[i];

@@ -27,6 +27,7 @@
 #include <mdl/ctx.h>
 
 #include "check.h"
+#include "lab_setup.h"
 
 #define DEG (M_PI / 180.0)
 
@@ -44,7 +45,7 @@ int main(void)
     mdl_ctx_create(&m);
     const clock_t c0 = clock();
     /* the lab: pours at the truth */
-    mdl_lab_setup s = mdl_lab_setup_default();
+    mdl_lab_setup s = lab_book_setup(m);
     s.particle.G_Pa = 8.89e6;
     s.wall.G_Pa = 8.08e8;
     s.dt_fraction = 0.19;

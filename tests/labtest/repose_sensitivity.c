@@ -18,12 +18,13 @@
 #include <mdl/ctx.h>
 
 #include "check.h"
+#include "lab_setup.h"
 
 #define DEG (M_PI / 180.0)
 
 static int pile(mdl_ctx *m, double mus, double mur, int ns, double *mean, double *se)
 {
-    mdl_lab_setup s = mdl_lab_setup_default();
+    mdl_lab_setup s = lab_book_setup(m);
     s.particle.G_Pa *= 0.01;
     s.wall.G_Pa *= 0.01;
     s.dt_fraction = 0.19; /* as validation-discharge.dem.yaml: >= 10 steps per contact */

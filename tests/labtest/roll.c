@@ -17,12 +17,13 @@
 #include <mdl/ctx.h>
 
 #include "check.h"
+#include "lab_setup.h"
 
 int main(int argc, char **argv)
 {
     mdl_ctx *m = NULL;
     mdl_ctx_create(&m);
-    mdl_lab_setup s = mdl_lab_setup_default();
+    mdl_lab_setup s = lab_book_setup(m);
     mdl_lab_tilt_opts o = mdl_lab_tilt_default();
     if (argc > 1 && !strcmp(argv[1], "plate")) {
         s.dt_fraction = 0.05;

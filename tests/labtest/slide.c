@@ -12,12 +12,13 @@
 #include <mdl/ctx.h>
 
 #include "check.h"
+#include "lab_setup.h"
 
 int main(void)
 {
     mdl_ctx *m = NULL;
     mdl_ctx_create(&m);
-    mdl_lab_setup s = mdl_lab_setup_default();
+    mdl_lab_setup s = lab_book_setup(m);
     mdl_lab_tilt_opts o = mdl_lab_tilt_default();
     const double mus[] = {0.30, 0.44, 0.73};
     for (size_t i = 0; i < 3; i++) {

@@ -39,15 +39,17 @@ typedef struct {
                                   (no default: the case's, mdl_elevator_settings) */
     /* The filling zone as nominal belt path coordinates [m] (cpl_path_eval: 0 at the up-leg
      * tangent point of the boot drum, increasing in the running direction, modulo the loop).
-     * Default (both NaN): from z = 0.25 m on the down leg (2H + pi r - 0.25: descending buckets
-     * plough into the boot bed before the wrap) to z = 0.65 m on the up leg (the feed outlet
-     * 0.35 m + 0.30 m, where the run summary samples k_phi). A pass ends, and
+     * Default (both NaN), in drum radii r so that it scales with the machine: from z = 2 r on
+     * the down leg (2H + pi r - 2 r: descending buckets plough into the boot bed before the
+     * wrap) to z = 5.2 r on the up leg (0.25 and 0.65 m on the rig's 0.125 m drums: its feed
+     * outlet 0.35 m + 0.30 m, where the run summary samples k_phi). A pass ends, and
      * its content is taken, when the bucket leaves the zone. */
     double zone_from_m, zone_to_m;
     double heap_m;             /* particles up to this far above the brim count as content (0) */
     /* The discharge plane: a particle counts as delivered when first seen at x > discharge_x_m
-     * and z > discharge_z_m (defaults NaN: x = drum radius + 0.08 m, beyond the down-leg
-     * buckets' reach, z = H / 2). */
+     * and z > discharge_z_m (defaults NaN: x = 1.64 drum radii, beyond the down-leg buckets'
+     * reach on buckets projecting up to 0.6 r (0.205 m on the rig), z = H / 2; a case with
+     * larger buckets gives it). */
     double discharge_x_m, discharge_z_m;
     /* The measured throughput is taken over t >= this [s] (NaN: the second half of the observed
      * span, the first being start-up). */
@@ -139,6 +141,15 @@ int cpl_filling_set_err_handler(cpl_filling *f, cpl_err_handler fn, void *user);
  * new particles). Calls at the same time as the last are ignored. CPL_E_INPUT if the sim went
  * back in time; CPL_E_NOMEM. */
 int cpl_filling_observe(cpl_filling *f, cpl_sim *sim);
+
+/* The observer's whole state as a block for a coupled checkpoint (cpl_sim_checkpoint_write's
+ * user block): *out malloc'd (free it), *len its size. CPL_OK or CPL_E_NOMEM. */
+int cpl_filling_pack(cpl_filling *f, void **out, size_t *len);
+/* Replace the state of f (created on the same case and sim) by a block of cpl_filling_pack,
+ * after cpl_sim_checkpoint_read has restored the sim: the resumed observer continues as the
+ * uninterrupted one. CPL_E_INPUT (not a filling block, or another case's: the message says
+ * which), CPL_E_NOMEM. */
+int cpl_filling_unpack(cpl_filling *f, const void *buf, size_t len);
 
 /* Results so far (see cpl_filling_results). */
 int cpl_filling_get_results(const cpl_filling *f, cpl_filling_results *out);

@@ -5,8 +5,12 @@
  * and k_phi, the specific work A_h, the run's Q_h by eq 4.1 against the measured throughput, and
  * the force of every bucket vs time (CSV, JSON, PNG). */
 #include <math.h>
+#include <signal.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
 
+#include <cpl/checkpoint.h>
 #include <cpl/filling.h>
 #include <cpl/run.h>
 #include <cpl/sim.h>
@@ -27,18 +31,21 @@ static void usage(FILE *f)
             "                    [--prescribed M_S] [--bulk-density KG_M3] [--zone FROM_M TO_M]\n"
             "                    [--heap M] [--fall-height M] [--measure-from S] [--circulate]\n"
             "                    [--settle-s S] [--save-restart FILE] [--restart FILE]\n"
+            "                    [--checkpoint-every-s S] [--checkpoint FILE] [--resume FILE]\n"
             "                    [--threads N] [--no-plots] [--quiet] [--help] [--version]\n"
             "  Runs the coupled case (as elevsim run) with the filling observer and writes\n"
             "  <prefix>_fill_passes.csv, _fill_force.csv, _fill_summary.json and PNG plots.\n"
             "  --zone: the filling zone as belt path coordinates [m] (0 at the up-leg tangent\n"
-            "  point of the boot drum; default: the boot wrap's start to z = 0.65 m on the up\n"
-            "  leg). --fall-height: h1 of eq 4.12 for the eq 4.11 direct-flow drag.\n"
+            "  point of the boot drum; default: z = 2 r on the down leg to z = 5.2 r on the up\n"
+            "  leg, r the drum radius). --fall-height: h1 of eq 4.12 for the eq 4.11 direct-flow drag.\n"
             "  --circulate: particles leaving the domain (past the discharge chute) re-enter at\n"
             "  rest in the down shaft above the boot (x from the buckets' reach + 8 mm to the\n"
             "  outer wall - 0.01 m, |y| < bucket half width + 0.02 m, z 0.4 r .. 2.4 r; on the\n"
             "  rig 0.205 .. 0.25, 0.07, 0.05 .. 0.30 m), as the book's circulation runs.\n"
             "  --settle-s, --save-restart, --restart, --threads, -o: as elevsim run (a settled\n"
-            "  bed for scooping; the observer starts after them). Older spellings --duration,\n"
+            "  bed for scooping; the observer starts after them). --checkpoint-every-s,\n"
+            "  --checkpoint, --resume: as elevsim run (the observer's state is in the\n"
+            "  checkpoint; SIGINT or SIGTERM writes one and stops). Older spellings --duration,\n"
             "  --frequency, --settle still work for one release (with a warning).\n");
 }
 
@@ -50,7 +57,10 @@ enum {
     OPT_HEAP,
     OPT_FALL_HEIGHT,
     OPT_MEASURE_FROM,
-    OPT_CIRCULATE
+    OPT_CIRCULATE,
+    OPT_CK_EVERY,
+    OPT_CK_PATH,
+    OPT_RESUME
 };
 static const cmd_opt_spec fill_opts[] = {
     {{"observe-every", required_argument, NULL, OPT_OBSERVE_EVERY}, 1e-9, 1e3, NULL},
@@ -60,12 +70,17 @@ static const cmd_opt_spec fill_opts[] = {
     {{"fall-height", required_argument, NULL, OPT_FALL_HEIGHT}, 0, 100, NULL},
     {{"measure-from", required_argument, NULL, OPT_MEASURE_FROM}, 0, 1e7, NULL},
     {{"circulate", no_argument, NULL, OPT_CIRCULATE}, 0, 0, NULL},
+    {{"checkpoint-every-s", required_argument, NULL, OPT_CK_EVERY}, 1e-9, 1e9, NULL},
+    {{"checkpoint", required_argument, NULL, OPT_CK_PATH}, 0, 0, NULL},
+    {{"resume", required_argument, NULL, OPT_RESUME}, 0, 0, NULL},
 };
 
 typedef struct {
-    double obs_every;
+    double obs_every, ck_every;
     int circulate;
     cpl_filling_settings fs;
+    const char *ck_path, *resume;
+    char ck_default[2100];
 } fill_own;
 
 static int fill_opt(void *user, int code, double v, const char *text, int argc, char **argv,
@@ -87,6 +102,9 @@ static int fill_opt(void *user, int code, double v, const char *text, int argc, 
     case OPT_FALL_HEIGHT: f->fs.fall_height_m = v; break;
     case OPT_MEASURE_FROM: f->fs.measure_from_s = v; break;
     case OPT_CIRCULATE: f->circulate = 1; break;
+    case OPT_CK_EVERY: f->ck_every = v; break;
+    case OPT_CK_PATH: f->ck_path = text; break;
+    case OPT_RESUME: f->resume = text; break;
     }
     return 0;
 }
@@ -110,13 +128,76 @@ static int open_observer(const cmd_coupled *c, const char *case_path, const fill
     return 0;
 }
 
-/* Advance to the duration, observing every obs_every s, with a progress line; *wall: the
- * loop's wall time. A failed run prints and writes no summary. */
-static int fill_to_end(const cmd_coupled *c, cpl_filling *f, double obs_every, int quiet,
+/* --resume: the sim and the observer from the checkpoint (the observer was created on the
+ * case's start; its state is replaced). */
+static int resume(const cmd_coupled *c, cpl_filling *f, const char *path)
+{
+    void *blk = NULL;
+    size_t n = 0;
+    if (cpl_sim_checkpoint_read(c->sim, path, &blk, &n)) {
+        fprintf(stderr, "elevsim fill: --resume: %s\n", cpl_sim_errmsg(c->sim));
+        return 1;
+    }
+    const int rc = !blk || cpl_filling_unpack(f, blk, n);
+    if (rc)
+        fprintf(stderr, "elevsim fill: --resume %s: %s\n", path,
+                blk ? cpl_filling_errmsg(f) : "a coupled checkpoint without a filling "
+                "observer's state (not written by elevsim fill)");
+    free(blk);
+    return rc;
+}
+
+/* SIGINT / SIGTERM: the run stops at the end of the observation window it is in, with a
+ * checkpoint. The flag is the command's (a library keeps no process state). */
+static volatile sig_atomic_t stop_signal;
+static void on_signal(int sig) { stop_signal = sig; }
+
+static void catch_signals(void)
+{
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_signal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
+}
+
+/* A checkpoint of the sim with the observer's state when one is due (at the multiples of
+ * ck_every of machine time, as a resumed run takes them too) or a signal came. */
+static int checkpoint_due(const cmd_coupled *c, cpl_filling *f, const fill_own *own, double t,
+                          double *next)
+{
+    const int due = own->ck_every > 0 && t >= *next * (1 - 1e-12);
+    if (!due && !stop_signal) return 0;
+    while (own->ck_every > 0 && *next <= t * (1 + 1e-12)) *next += own->ck_every;
+    void *blk = NULL;
+    size_t n = 0;
+    int rc = cpl_filling_pack(f, &blk, &n);
+    if (!rc) rc = cpl_sim_checkpoint_write(c->sim, own->ck_path, blk, n);
+    free(blk);
+    if (rc) {
+        fprintf(stderr, "\nelevsim fill: checkpoint: %s\n",
+                n ? cpl_sim_errmsg(c->sim) : cpl_filling_errmsg(f));
+        return 1;
+    }
+    if (stop_signal)
+        fprintf(stderr, "\nelevsim fill: stopped by signal %d at t = %.6f s; checkpoint %s (go on "
+                "with the same command and --resume %s)\n", (int)stop_signal, t, own->ck_path,
+                own->ck_path);
+    return 0;
+}
+
+/* Advance to the duration, observing every obs_every s, with a progress line and the
+ * checkpoints; *wall: the loop's wall time. A failed run prints and writes no summary. */
+static int fill_to_end(const cmd_coupled *c, cpl_filling *f, const fill_own *own, int quiet,
                        double *wall)
 {
-    const double dt = dem_ctx_get_dt(c->d), wall0 = cmd_wall_s();
+    const double dt = dem_ctx_get_dt(c->d), wall0 = cmd_wall_s(), obs_every = own->obs_every;
     double t = cpl_sim_get_time(c->sim);
+    double next = own->ck_every > 0 ? (floor(t / own->ck_every) + 1) * own->ck_every : 0;
+    /* fault injection for the tests: SIGKILL once the run's clock reaches this time */
+    const char *ka = getenv("ELEVSIM_TEST_KILL_AT_S");
+    const double kill_at = ka ? atof(ka) : 0;
     while (t < c->duration_s - 0.5 * dt) {
         if (cpl_run_advance_sim(c->sim, fmin(c->duration_s, t + obs_every),
                                 c->cs.exchange_every * dt)) {
@@ -128,6 +209,9 @@ static int fill_to_end(const cmd_coupled *c, cpl_filling *f, double obs_every, i
             fprintf(stderr, "\nelevsim fill: %s\n", cpl_filling_errmsg(f));
             return 1;
         }
+        if (checkpoint_due(c, f, own, t, &next)) return 1;
+        if (stop_signal) return 1;
+        if (kill_at > 0 && t >= kill_at) raise(SIGKILL);
         if (quiet) continue;
         cpl_filling_results r;
         cpl_filling_get_results(f, &r);
@@ -204,17 +288,25 @@ int cmd_fill(int argc, char **argv)
     }
     cmd_coupled c;
     if (cmd_coupled_open("elevsim fill", &o, 0, 0, &c)) return 1;
+    if (!own.ck_path) {
+        snprintf(own.ck_default, sizeof own.ck_default, "%s_checkpoint.h5", c.prefix);
+        own.ck_path = own.ck_default;
+    }
+    catch_signals();
     cpl_filling *f = NULL;
     double wall = 0;
-    int rc = cmd_case_bed("elevsim fill", o.case_path, c.sim, o.restart_in, o.settle_s,
-                          o.restart_out, o.quiet) ||
+    /* a resumed run's bed and observer are the checkpoint's: no restart read, no settling */
+    int rc = (!own.resume && cmd_case_bed("elevsim fill", o.case_path, c.sim, o.restart_in,
+                                          o.settle_s, o.restart_out, o.quiet)) ||
              open_observer(&c, o.case_path, &own, o.quiet, &f) ||
-             fill_to_end(&c, f, own.obs_every, o.quiet, &wall);
+             (own.resume && resume(&c, f, own.resume)) ||
+             fill_to_end(&c, f, &own, o.quiet, &wall);
     if (!rc) {
         print_results(&c, f, &own, wall);
         rc = write_outputs(&c, f, o.plots);
     }
     cpl_filling_free(&f);
     cmd_coupled_close(&c);
+    if (stop_signal) return 128 + (int)stop_signal;
     return rc ? 1 : 0;
 }

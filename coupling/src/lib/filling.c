@@ -301,12 +301,15 @@ int cpl_filling_create(cpl_sim *sim, const cpl_filling_settings *s, cpl_filling 
     f->L = 2 * f->H + 2 * M_PI * f->r;
     f->nb = drive_get_n_buckets(drv);
     f->pitch = f->nb > 0 ? P->belt_length_m / f->nb : 0;
-    /* from 0.25 m above the boot drum axis on the down leg: a descending bucket (open side
-     * first) ploughs into the bed on the down side of the trough before the wrap begins
-     * (measured on the 1.58 m/s scooping case: 350 N at 0.04 m above the axis) */
-    if (isnan(f->s.zone_from_m)) f->s.zone_from_m = 2 * f->H + M_PI * f->r - 0.25;
-    if (isnan(f->s.zone_to_m)) f->s.zone_to_m = 0.65;
-    if (isnan(f->s.discharge_x_m)) f->s.discharge_x_m = f->r + 0.08;
+    /* The zone in drum radii, so that it scales with the machine (the rig's r = 0.125 m gives
+     * 0.25, 0.65 and 0.08 m): from 2 r above the boot drum axis on the down leg, where a
+     * descending bucket (open side first) ploughs into the bed on the down side of the trough
+     * before the wrap begins (measured on the rig's 1.58 m/s scooping case: 350 N at 0.04 m
+     * above the axis), to 5.2 r up the up leg (above the feed inlet, 2.8 r on the rig); the
+     * discharge plane 0.64 r outside the drum. */
+    if (isnan(f->s.zone_from_m)) f->s.zone_from_m = 2 * f->H + M_PI * f->r - 2.0 * f->r;
+    if (isnan(f->s.zone_to_m)) f->s.zone_to_m = 5.2 * f->r;
+    if (isnan(f->s.discharge_x_m)) f->s.discharge_x_m = 1.64 * f->r;
     if (isnan(f->s.discharge_z_m)) f->s.discharge_z_m = 0.5 * f->H;
     if (!(f->s.bulk_density_kg_m3 > 0) || !isfinite(f->s.bulk_density_kg_m3))
         rc = ffail(f, CPL_E_INPUT, "filling: bulk_density_kg_m3 = %g: must be > 0",

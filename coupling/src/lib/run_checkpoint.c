@@ -104,7 +104,10 @@ int cpl_run_unpack(cpl_run *run, const void *buf, size_t len)
     run_head h;
     if (len < sizeof h) return CPL_FAIL(&run->err, CPL_E_INPUT, "run checkpoint: %zu bytes", len);
     memcpy(&h, buf, sizeof h);
-    if (h.magic != RUN_MAGIC || h.n_ser != CPL_RUN_SER_N || h.size_pass != sizeof(run_pass) ||
+    if (h.magic != RUN_MAGIC)
+        return CPL_FAIL(&run->err, CPL_E_INPUT, "run checkpoint: not written by elevsim run (the "
+                        "checkpoint's block is another command's)");
+    if (h.n_ser != CPL_RUN_SER_N || h.size_pass != sizeof(run_pass) ||
         (int)h.nb != run->nb || h.cap > len || h.npass > len || h.n > len || h.nsnap > len)
         return CPL_FAIL(&run->err, CPL_E_INPUT, "run checkpoint: not one of this build and case "
                         "(%u series channels, %u buckets; this run has %d, %d)", h.n_ser, h.nb,

@@ -96,6 +96,11 @@ int mdl_casing_spec_read(mdl_ctx *ctx, mdl_node *section, mdl_casing_spec *spec)
 /* The casing for machine b: each value of spec that is given, the others derived from the
  * drums and buckets with the clearances of docs/machine-format.md ("Casing"). */
 mdl_casing mdl_casing_derive(const mdl_casing_basis *b, const mdl_casing_spec *spec);
+/* The belt's width and thickness for the DEM geometry and the casing (belt.width_m,
+ * belt.thickness_m of the machine file at root): unless given, 50 mm wider than the buckets and
+ * 8 mm thick (a two-ply EP belt with its covers) [assumed]. Errors name file, line and key. */
+int mdl_belt_dims(mdl_ctx *m, mdl_node *root, double bucket_width_m, double *width_m,
+                  double *thickness_m);
 
 /* The casing of the machine file at machine_path (drive train P, parametric bucket b): its
  * `casing:` section over the dimensions derived from P, b and the belt width. */

@@ -42,9 +42,15 @@ typedef struct {
     int threads;           /* OpenMP threads (default 1) */
 } mdl_lab_setup;
 
-/* The book's calibration spheres (6 mm ABS, Table 6.1) against steel, with the Table 6.2 pair
- * values (steel: e 0.76, mu_s 0.44, mu_r 0.013; ABS-ABS: 0.49, 0.40, 0.021), rolling "cdt". */
+/* The numerics only (dt_fraction 0.25, seed 1, one thread, default pairs); no materials and no
+ * radius: a test refuses such a set-up until the caller or mdl_lab_setup_load gives them. */
 mdl_lab_setup mdl_lab_setup_default(void);
+/* The set-up of `particle` spheres of radius_m against `wall` from a materials-1 file (path;
+ * NULL: the data directory's materials.yaml, the source book's Tables 6.1 and 6.2): both
+ * materials and the particle-wall and particle-particle interactions. The names are borrowed.
+ * MDL_OK, or MDL_E_INPUT naming the file and the material or pair it lacks. */
+int mdl_lab_setup_load(mdl_ctx *ctx, const char *path, const char *particle, const char *wall,
+                       double radius_m, mdl_lab_setup *s);
 
 /* ---- drop test ---- */
 typedef struct {

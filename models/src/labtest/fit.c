@@ -252,6 +252,55 @@ static int read_pair(mdl_ctx *m, mdl_node *pairs, const char *a, const char *b, 
     return MDL_OK;
 }
 
+/* A mode name read into a buffer, as the static string dem_pair borrows. */
+static const char *mode_name(const char *s)
+{
+    static const char *const known[] = {"none", "cdt", "epsd", "exact", "tsuji", NULL};
+    for (int i = 0; known[i]; i++)
+        if (!strcmp(s, known[i])) return known[i];
+    return NULL;
+}
+
+static int setup_pair(mdl_ctx *m, mdl_node *pairs, const char *a, const char *b,
+                      const char *path, dem_pair *p)
+{
+    char roll[16], damp[16];
+    int found = 0;
+    *p = dem_pair_default();
+    int rc = read_pair(m, pairs, a, b, p, roll, damp, &found);
+    if (rc) return rc;
+    if (!found)
+        return MDL_FAIL(m, MDL_E_INPUT, "%s: interactions: no entry for [%s, %s]", path, a, b);
+    p->rolling = mode_name(roll), p->damping = mode_name(damp);
+    if (!p->rolling || !p->damping)
+        return MDL_FAIL(m, MDL_E_INPUT, "%s: interactions [%s, %s]: rolling_model '%s' or damping "
+                        "'%s' unknown", path, a, b, roll, damp);
+    return MDL_OK;
+}
+
+int mdl_lab_setup_load(mdl_ctx *m, const char *path, const char *particle, const char *wall,
+                       double radius_m, mdl_lab_setup *s)
+{
+    char mpath[1024];
+    if (!path) snprintf(mpath, sizeof mpath, "%s/materials.yaml", mdl_data_dir());
+    else snprintf(mpath, sizeof mpath, "%s", path);
+    mdl_cfg *mc = NULL;
+    int rc = mdl_cfg_open(m, mpath, &mc);
+    if (rc) return rc;
+    mdl_node *root = mdl_cfg_root(mc), *mats = mdl_node_child(root, "materials");
+    mdl_node *pairs = mdl_node_child(root, "interactions");
+    int certain;
+    *s = mdl_lab_setup_default();
+    if (!(rc = read_material(m, mats, particle, mpath, &s->particle, &certain)) &&
+        !(rc = read_material(m, mats, wall, mpath, &s->wall, &certain)) &&
+        !(rc = setup_pair(m, pairs, particle, wall, mpath, &s->pw)))
+        rc = setup_pair(m, pairs, particle, particle, mpath, &s->pp);
+    s->particle.name = particle, s->wall.name = wall;
+    s->radius_m = radius_m;
+    mdl_cfg_close(&mc);
+    return rc;
+}
+
 static int read_fit_list(mdl_ctx *m, mdl_labfit *f, mdl_node *root)
 {
     mdl_node *fl = mdl_node_child(root, "fit");

@@ -21,21 +21,9 @@
 mdl_lab_setup mdl_lab_setup_default(void)
 {
     mdl_lab_setup s;
-    memset(&s, 0, sizeof s);
-    /* Table 6.1: ABS particles and steel. */
-    s.particle = (dem_material){.name = "abs-particles", .density_kg_m3 = 1780, .G_Pa = 8.89e8,
-                                .nu = 0.35};
-    s.wall = (dem_material){.name = "steel", .density_kg_m3 = 7850, .G_Pa = 8.08e10, .nu = 0.30};
-    s.radius_m = 0.003;
-    /* Table 6.2: the ABS spheres against steel and against themselves. */
+    memset(&s, 0, sizeof s); /* no materials and no radius: mdl_lab_setup_load, or the caller's */
     s.pw = dem_pair_default();
-    s.pw.restitution = 0.76;
-    s.pw.mu_s = 0.44;
-    s.pw.mu_r = 0.013;
     s.pp = dem_pair_default();
-    s.pp.restitution = 0.49;
-    s.pp.mu_s = 0.40;
-    s.pp.mu_r = 0.021;
     s.dt_fraction = 0.25;
     s.seed = 1;
     s.threads = 1;
@@ -54,6 +42,9 @@ int lab_ctx_create(mdl_ctx *m, const mdl_lab_setup *s, double v_impact_m_s, dem_
     if (!s) return MDL_FAIL(m, MDL_E_INPUT, "lab test: no set-up");
     if (!(s->radius_m > 0.0) || !isfinite(s->radius_m))
         return MDL_FAIL(m, MDL_E_INPUT, "lab set-up: radius_m = %g: must be > 0", s->radius_m);
+    if (!(s->particle.density_kg_m3 > 0) || !(s->particle.G_Pa > 0) || !(s->wall.G_Pa > 0))
+        return MDL_FAIL(m, MDL_E_INPUT, "lab set-up: no particle or wall material (density, "
+                        "shear modulus): give them, or mdl_lab_setup_load");
     if (s->threads < 1)
         return MDL_FAIL(m, MDL_E_INPUT, "lab set-up: threads = %d: must be >= 1", s->threads);
     dem_ctx *d = NULL;
