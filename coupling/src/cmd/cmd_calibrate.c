@@ -15,6 +15,8 @@
 
 #include <plplot.h>
 
+#include <cpl/plot.h>
+
 #include <mdl/calibrate.h>
 #include <mdl/recording.h>
 
@@ -57,12 +59,11 @@ static int plot_series(const char *path, const char *title, size_t n, const doub
         free(x), free(y1), free(y2), free(y3), free(e);
         return -1;
     }
-    plsdev("pngcairo");
-    plsfnam(path);
-    plspage(0, 0, 1000, 750, 0, 0);
-    plscolbg(255, 255, 255);
-    plssub(1, 2);
-    plinit();
+    cpl_plot_page pg;
+    if (cpl_plot_page_begin(&pg, path, 1000, 750, 1, 2, NULL, 0)) {
+        free(x), free(y1), free(y2), free(y3), free(e);
+        return -1;
+    }
     plscol0(1, 0, 0, 0);
     plscol0(2, 200, 30, 30);
     plscol0(3, 30, 60, 200);
@@ -97,9 +98,8 @@ static int plot_series(const char *path, const char *title, size_t n, const doub
     plline(kb, x, y1);
     plcol0(3);
     plline(kb, x, y2);
-    plend();
     free(x), free(y1), free(y2), free(y3), free(e);
-    return 0;
+    return cpl_plot_page_end(&pg, NULL, 0) ? -1 : 0;
 }
 
 /* ACF of the residual before/after and the CCF with motor speed (declared model). */
@@ -108,12 +108,11 @@ static int plot_corr(const char *path, const char *title, int nlag, const double
 {
     double *x = malloc((size_t)(2 * nlag) * sizeof *x);
     if (!x) return -1;
-    plsdev("pngcairo");
-    plsfnam(path);
-    plspage(0, 0, 1000, 750, 0, 0);
-    plscolbg(255, 255, 255);
-    plssub(1, 2);
-    plinit();
+    cpl_plot_page pg;
+    if (cpl_plot_page_begin(&pg, path, 1000, 750, 1, 2, NULL, 0)) {
+        free(x);
+        return -1;
+    }
     plscol0(1, 0, 0, 0);
     plscol0(2, 200, 30, 30);
     plscol0(3, 30, 60, 200);
@@ -131,9 +130,8 @@ static int plot_corr(const char *path, const char *title, int nlag, const double
     pllab("lag [samples]", "CCF", "declared-model residual vs motor speed");
     plcol0(2);
     plline(2 * nlag - 1, x, ccf);
-    plend();
     free(x);
-    return 0;
+    return cpl_plot_page_end(&pg, NULL, 0) ? -1 : 0;
 }
 
 typedef struct {

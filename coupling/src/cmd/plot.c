@@ -1,5 +1,5 @@
-/* PLplot wrappers: line plots to PNG (pngcairo). PLplot keeps a current stream; each call here
- * opens its own stream, draws and ends it, so that plots do not leak settings into each other. */
+/* Line plots to PNG on a cpl/plot.h page (its own PLplot stream, so that plots do not leak
+ * settings into each other, put in place when complete). */
 #include "plot.h"
 
 #include <math.h>
@@ -7,18 +7,7 @@
 
 #include <plplot/plplot.h>
 
-void plot_page_open(const char *file, int w_px, int h_px)
-{
-    PLINT strm;
-    plmkstrm(&strm);
-    plsdev("pngcairo");
-    plsfnam(file);
-    plspage(0, 0, w_px, h_px, 0, 0);
-    plscolbg(255, 255, 255);
-    plscol0(15, 0, 0, 0);
-    plinit();
-    plcol0(15);
-}
+#include <cpl/plot.h>
 
 int plot_png(const char *path, const char *title, const char *xlabel, const char *ylabel,
              const plot_series *s, int ns, char *err, size_t errlen)
@@ -36,18 +25,13 @@ int plot_png(const char *path, const char *title, const char *xlabel, const char
         snprintf(err, errlen, "%s: nothing to plot", path);
         return -1;
     }
-    FILE *probe = fopen(path, "wb");
-    if (!probe) {
-        snprintf(err, errlen, "cannot write plot '%s'", path);
-        return -1;
-    }
-    fclose(probe);
     if (x1 == x0) x1 = x0 + 1;
     double dy = y1 - y0;
     if (dy <= 0) dy = fabs(y0) > 0 ? 0.1 * fabs(y0) : 1;
     y0 -= 0.05 * dy;
     y1 += 0.05 * dy;
-    plot_page_open(path, 1000, 700);
+    cpl_plot_page pg;
+    if (cpl_plot_page_begin(&pg, path, 1000, 700, 1, 1, err, errlen)) return -1;
     plenv(x0, x1, y0, y1, 0, 2);
     pllab(xlabel, ylabel, title);
     static const int cols[] = {1, 9, 3, 8, 12, 13};
@@ -59,6 +43,5 @@ int plot_png(const char *path, const char *title, const char *xlabel, const char
             plptex(x0 + 0.02 * (x1 - x0), y1 - (0.06 + 0.05 * k) * (y1 - y0), 1, 0, 0, s[k].label);
         }
     }
-    plend1();
-    return 0;
+    return cpl_plot_page_end(&pg, err, errlen) ? -1 : 0;
 }

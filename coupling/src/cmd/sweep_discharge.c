@@ -14,6 +14,8 @@
 
 #include <plplot/plplot.h>
 
+#include <cpl/plot.h>
+
 #include <cpl/discharge_sweep.h>
 #include <dem/ctx.h>
 
@@ -46,13 +48,12 @@ static void usage(FILE *f)
 }
 
 /* PNG of the head at one angle: particles coloured by in-plane speed, drum, bucket outline,
- * casing walls. Written to path.tmp and renamed. */
+ * casing walls (a cpl/plot.h page: put in place when complete). */
 static int head_png(const char *path, const cpl_discharge_image *im, const mdl_casing *c,
                     double r, double H, double vmax, const char *title)
 {
-    char tmp[4200];
-    snprintf(tmp, sizeof tmp, "%s.tmp.png", path);
-    plot_page_open(tmp, 800, 700);
+    cpl_plot_page pg;
+    if (cpl_plot_page_begin(&pg, path, 800, 700, 1, 1, NULL, 0)) return -1;
     const double X = c->outer_x_m, xe = X + 0.04, zr = c->roof_z_m;
     plenv(-xe, xe, H - (X - 0.01), zr + 0.05, 1, 0);
     pllab("x [m]", "z [m]", title);
@@ -91,12 +92,7 @@ static int head_png(const char *path, const cpl_discharge_image *im, const mdl_c
     char lab[96];
     snprintf(lab, sizeof lab, "colour: in-plane speed 0 (blue) .. %.2f m/s (red)", vmax);
     plptex(-0.28, H + 0.27, 1, 0, 0, lab);
-    plend1();
-    if (rename(tmp, path)) {
-        remove(tmp);
-        return -1;
-    }
-    return 0;
+    return cpl_plot_page_end(&pg, NULL, 0) ? -1 : 0;
 }
 
 /* Line plot with vertical marker lines (pole-method boundaries), atomic. */
@@ -123,9 +119,8 @@ static int lines_png(const char *path, const char *title, const char *xl, const 
     y0 -= 0.08 * dy, y1 += 0.30 * dy;
     const double dx = x1 - x0;
     x0 -= 0.03 * dx, x1 += 0.03 * dx;
-    char tmp[4200];
-    snprintf(tmp, sizeof tmp, "%s.tmp.png", path);
-    plot_page_open(tmp, 1000, 700);
+    cpl_plot_page pg;
+    if (cpl_plot_page_begin(&pg, path, 1000, 700, 1, 1, NULL, 0)) return -1;
     plenv(x0, x1, y0, y1, 0, 2);
     pllab(xl, yl, title);
     for (int k = 0; k < nv; k++) {
@@ -149,12 +144,7 @@ static int lines_png(const char *path, const char *title, const char *xl, const 
         plptex(x0 + 0.02 * (x1 - x0), y1 - (0.14 + 0.045 * k) * (y1 - y0), 1, 0, 0, c[k].label);
         free(px), free(py);
     }
-    plend1();
-    if (rename(tmp, path)) {
-        remove(tmp);
-        return -1;
-    }
-    return 0;
+    return cpl_plot_page_end(&pg, NULL, 0) ? -1 : 0;
 }
 
 /* The sweep's PNGs, one pair per gravity preset present in pts. */

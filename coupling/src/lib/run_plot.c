@@ -7,7 +7,8 @@
 
 #include <plplot.h>
 
-#include "atomic_file.h"
+#include <cpl/plot.h>
+
 #include "run_impl.h"
 
 /* One plot of series column c1 (and c2 when >= 0) against time; CPL_E_IO when it cannot be put
@@ -32,17 +33,12 @@ static int plot(cpl_run *run, const char *path, const char *title, const char *y
     }
     if (!(hi > lo)) hi = lo + 1;
     const double pad = 0.05 * (hi - lo);
-    char tmp[2300];
-    if (atomic_file_tmp_name(path, tmp, sizeof tmp)) {
+    cpl_plot_page pg;
+    char msg[sizeof run->err.msg];
+    if (cpl_plot_page_begin(&pg, path, 0, 0, 1, 1, msg, sizeof msg)) {
         free(x), free(y1), free(y2);
-        return CPL_FAIL(&run->err, CPL_E_IO, "%.1000s: path too long", path);
+        return CPL_FAIL(&run->err, CPL_E_IO, "%s", msg);
     }
-    plsdev("pngcairo");
-    plsfnam(tmp);
-    plscolbg(255, 255, 255);
-    plinit();
-    plscol0(15, 0, 0, 0); /* colour 15 (white by default) as the black of axes and labels */
-    plcol0(15);
     plenv(x[0], x[n - 1], lo - pad, hi + pad, 0, 0);
     pllab("time [s]", ylab, title);
     plcol0(1);
@@ -53,10 +49,8 @@ static int plot(cpl_run *run, const char *path, const char *title, const char *y
         plline((PLINT)n, x, y2);
         plptex(x[0] + 0.02 * (x[n - 1] - x[0]), hi - 2.5 * pad, 1, 0, 0, l2);
     }
-    plend1();
     free(x), free(y1), free(y2);
-    char msg[sizeof run->err.msg];
-    if (atomic_file_commit(tmp, path, msg, sizeof msg)) return CPL_FAIL(&run->err, CPL_E_IO, "%s", msg);
+    if (cpl_plot_page_end(&pg, msg, sizeof msg)) return CPL_FAIL(&run->err, CPL_E_IO, "%s", msg);
     return CPL_OK;
 }
 

@@ -11,6 +11,8 @@
 
 #include <plplot.h>
 
+#include <cpl/plot.h>
+
 #include <cpl/sim.h>
 #include <dem/ctx.h>
 #include <dem/io.h>
@@ -280,7 +282,7 @@ static void view(const cpl_wear_map *m, const double *vert, const int *tri, int 
 static int write_png(const cpl_wear_map *m, const double *vert, const int *tri,
                      const char *prefix, char *err, size_t errlen)
 {
-    char path[4096], tmp[4200], title[160];
+    char path[4096], title[160];
     order *o = malloc((m->nt + 1) * sizeof *o);
     if (!o) return msg(err, errlen, CPL_E_NOMEM, "wear map: out of memory");
     const double nb = m->n_buckets > 0 ? m->n_buckets : 1;
@@ -288,14 +290,11 @@ static int write_png(const cpl_wear_map *m, const double *vert, const int *tri,
     for (size_t t = 0; t < m->nt; t++)
         if (m->area_m2[t] > 0) qmax = fmax(qmax, m->sliding_work_J[t] / (nb * m->area_m2[t]));
     snprintf(path, sizeof path, "%s_wear_map.png", prefix);
-    snprintf(tmp, sizeof tmp, "%s.tmp.png", path);
-    plsdev("pngcairo");
-    plsfnam(tmp);
-    plscolbg(255, 255, 255);
-    plspage(0, 0, 1200, 600, 0, 0);
-    plssub(2, 1);
-    plinit();
-    plscol0(15, 0, 0, 0);
+    cpl_plot_page pg;
+    if (cpl_plot_page_begin(&pg, path, 1200, 600, 2, 1, err, errlen)) {
+        free(o);
+        return CPL_E_IO;
+    }
     /* colour map 1: white (no work) -> yellow -> red -> black (most) */
     PLFLT pos[4] = {0, 0.33, 0.67, 1}, rr[4] = {1, 1, 0.85, 0.1}, gg[4] = {1, 0.9, 0.1, 0},
           bb[4] = {1, 0.2, 0.05, 0};
@@ -308,13 +307,8 @@ static int write_png(const cpl_wear_map *m, const double *vert, const int *tri,
              m->n_buckets);
     view(m, vert, tri, 0, 1, 2, qmax, o, title, "y across the belt [m]",
          "z along the belt [m]");
-    plend1();
     free(o);
-    if (atomic_file_commit(tmp, path, NULL, 0)) {
-        remove(tmp);
-        return msg(err, errlen, CPL_E_IO, "%s: cannot write", path);
-    }
-    return CPL_OK;
+    return cpl_plot_page_end(&pg, err, errlen);
 }
 
 int cpl_wear_map_write(const cpl_wear_map *m, const double *vert, const int *tri,
