@@ -226,12 +226,30 @@ if check(os.path.exists(state), "elevsim run wrote %s" % os.path.basename(state)
         check("bucket 0" in nm and not builtins.any(n.startswith("cover") for n in nm),
               "state: the machine's blocks without the covers (%d blocks: %s, ...)" %
               (len(nm), ", ".join(sorted(nm)[:4])))
+    ann = list(pv.GetColorTransferFunction("part").Annotations)
+    named = dict(zip(ann[0::2], ann[1::2]))
+    check(named.get("0") is None and "bucket 0" in named.values() and len(named) >= 20,
+          "state: the part legend names the parts (%d annotations: %s, ...)" %
+          (len(named), ", ".join("%s %s" % kv for kv in sorted(named.items())[:3])))
     sv.ViewSize = [400, 600]
     sv.ViewTime = want[-1]
     spng = os.path.join(frames, "state.png")
     pv.SaveScreenshot(spng, sv, ImageResolution=[400, 600])
     check(os.path.getsize(spng) > 10000, "state renders %s (%d bytes)" %
           (spng, os.path.getsize(spng)))
+# `pvpython <prefix>_paraview.py --pvsm` saves ParaView's XML state beside it, which loads back
+pvsm = prefix + ".pvsm"
+if os.path.exists(pvsm):
+    os.remove(pvsm)
+subprocess.run([shutil.which("pvpython") or "pvpython", state, "--pvsm"], check=False, timeout=240,
+               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+if check(os.path.exists(pvsm) and os.path.getsize(pvsm) > 1000,
+         "pvpython %s --pvsm wrote %s" % (os.path.basename(state), os.path.basename(pvsm))):
+    for s_ in list(pv.GetSources().values()):
+        pv.Delete(s_)
+    pv.LoadState(pvsm)
+    check(pv.FindSource("spheres") is not None and pv.FindSource("machine without covers") is not None,
+          "the .pvsm loads back with the spheres and the machine")
 print("%d failed" % fails)
 sys.stdout.flush()
 # leave without tearing down the render window: Debian's pvpython under xvfb aborts there

@@ -4,14 +4,19 @@
  * coloured by part, with the two side covers left out so that the inside shows. ParaView loads
  * it with File > Load State (a Python state file), `paraview --state=FILE` or `pvpython FILE`.
  * The files are found beside the state file when ParaView says where it is, else at the
- * absolute directory written into it. Python state files rather than .pvsm: a .pvsm lists every
- * property of every proxy of one ParaView version, this uses paraview.simple only. */
+ * absolute directory written into it. The part colours are categories annotated with the part
+ * names (PART_NAMES), so the legend names the parts whatever reader opened the machine.
+ * Python state files rather than .pvsm: a .pvsm lists every property of every proxy of one
+ * ParaView version, this uses paraview.simple only; `pvpython FILE --pvsm` saves the loaded
+ * state as <prefix>.pvsm for the ParaView at hand. */
 #include "cmd.h"
 
 #include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include <dem/part.h>
 
 static const char *const body =
     "import os\n"
@@ -58,13 +63,21 @@ static const char *const body =
     "'''\n"
     "md = pv.Show(inside, view)\n"
     "pv.ColorBy(md, ('CELLS', 'part'))\n"
-    "pv.GetColorTransferFunction('part').ApplyPreset('Rainbow Uniform', True)\n"
+    "lut = pv.GetColorTransferFunction('part')\n"
+    "lut.ApplyPreset('Rainbow Uniform', True)\n"
+    "lut.InterpretValuesAsCategories = 1\n"
+    "lut.Annotations = [x for i, n in enumerate(PART_NAMES) if not n.startswith('cover')\n"
+    "                   for x in (str(i), n)]\n"
+    "md.SetScalarBarVisibility(view, True)\n"
     "view.CameraPosition = [0, -6, 0.8]\n"
     "view.CameraFocalPoint = [0, 0, 0.8]\n"
     "view.CameraViewUp = [0, 0, 1]\n"
     "view.ResetCamera()\n"
     "pv.GetAnimationScene().UpdateAnimationUsingDataTimeSteps()\n"
-    "pv.Render(view)\n";
+    "pv.Render(view)\n"
+    "import sys\n"
+    "if '--pvsm' in getattr(sys, 'argv', []):  # ParaView's XML state for this ParaView\n"
+    "    pv.SaveState(prefix + '.pvsm')\n";
 
 /* A Python string literal of s (quotes and backslashes escaped). */
 static void py_str(FILE *o, const char *s)
@@ -98,7 +111,15 @@ int cmd_write_paraview_state(const char *cmd, dem_ctx *d, const char *prefix)
     py_str(o, base);
     fputs("\nDIR = ", o);
     py_str(o, dir);
-    fputs("\n", o);
+    fputs("\nPART_NAMES = [", o); /* by part index: the cell attribute `part` */
+    for (int k = 0; k < dem_part_count(d); k++) {
+        const char *nm = "";
+        char un[32];
+        if (dem_part_get_name(d, k, &nm) || !nm || !*nm) snprintf(un, sizeof un, "part %d", k), nm = un;
+        if (k) fputs(", ", o);
+        py_str(o, nm);
+    }
+    fputs("]\n", o);
     fputs(body, o);
     snprintf(path, sizeof path, "%s_paraview.py", prefix);
     if (fclose(o)) {

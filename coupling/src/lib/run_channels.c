@@ -137,6 +137,11 @@ static const cpl_run_channel summary_tab[RS_N] = {
     RUN(RS_PAIR_SPHERES, "deepest_pair_contact.spheres", "", CPL_RUN_INT, 2, ""),
     RUN(RS_PAIR_TIME, "deepest_pair_contact.time_s", "s", CPL_RUN_G9, 1, ""),
     RUN(RS_PAIR_POINT, "deepest_pair_contact.point_m", "m", CPL_RUN_G6, 3, ""),
+    RUN(RS_CONTACT_LOSS, "dem_contact_loss_J", "J", CPL_RUN_G9, 1,
+        "the contacts' loss summed per step since the DEM's start (dem_energy.contact_loss_J)"),
+    RUN(RS_ENERGY_GAIN, "dem_energy_gain_J", "J", CPL_RUN_G9, 1,
+        "contact loss - the balance's dissipation since the DEM's start: energy the integration "
+        "created (run.max_energy_gain)"),
     RUN(RS_BEHIND_STEPS, "behind_sheet_contact_steps", "", CPL_RUN_INT, 1,
         "contact-steps with a sphere centre behind a sheet"),
     RUN(RS_U_START, "contact_elastic_J.start", "J", CPL_RUN_G9, 1,

@@ -93,6 +93,8 @@ static void reduce_contacts(cpl_run *run)
     v[RS_PAIR_SPHERES][0] = (double)dc.pair_id[0], v[RS_PAIR_SPHERES][1] = (double)dc.pair_id[1];
     v[RS_PAIR_TIME][0] = dc.pair_t_s - to, set3(v[RS_PAIR_POINT], dc.pair_pos_m, 3);
     v[RS_BEHIND_STEPS][0] = (double)dc.behind_steps;
+    v[RS_CONTACT_LOSS][0] = de1.contact_loss_J;
+    v[RS_ENERGY_GAIN][0] = de1.contact_loss_J - de1.dissipated_J;
     v[RS_U_START][0] = run->elastic0_J, v[RS_U_END][0] = de1.elastic_J;
     v[RS_U_PAIR][0] = dc.pair_elastic_J, v[RS_U_PART][0] = dc.part_elastic_J;
     v[RS_U_MOST_ON_J][0] = dc.part_elastic_max_J;

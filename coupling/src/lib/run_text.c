@@ -86,12 +86,14 @@ static void text_contacts(const cpl_run *run, FILE *f)
     const double(*v)[3] = (const double(*)[3])run->val;
     fprintf(f, "   deepest contacts: sphere-part overlap %.4f R (%s, sphere %lld, t = %.5f s, at "
             "(%.4f, %.4f, %.4f) m); sphere-sphere %.4f R (spheres %lld, %lld, t = %.5f s, at "
-            "(%.4f, %.4f, %.4f) m); contact-steps with a centre behind a sheet %ld\n",
+            "(%.4f, %.4f, %.4f) m); contact-steps with a centre behind a sheet %ld; the "
+            "contacts' summed loss %.4g J, %.4g J beyond the balance's dissipation (the "
+            "integration's energy gain, since the DEM's start)\n",
             V(RS_PART_OVERLAP), run->label[0], (long long)V(RS_PART_SPHERE), V(RS_PART_TIME),
             v[RS_PART_POINT][0], v[RS_PART_POINT][1], v[RS_PART_POINT][2], V(RS_PAIR_OVERLAP),
             (long long)v[RS_PAIR_SPHERES][0], (long long)v[RS_PAIR_SPHERES][1], V(RS_PAIR_TIME),
             v[RS_PAIR_POINT][0], v[RS_PAIR_POINT][1], v[RS_PAIR_POINT][2],
-            (long)V(RS_BEHIND_STEPS));
+            (long)V(RS_BEHIND_STEPS), V(RS_CONTACT_LOSS), V(RS_ENERGY_GAIN));
     dem_diag_contacts dc;
     dem_diag_get_contacts(run->d, &dc);
     char lb[64];
