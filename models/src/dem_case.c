@@ -443,7 +443,7 @@ static int read_run(parser *P, mdl_node *root)
     }
     /* Energy the integration creates (a pinched sphere rattling between parts): the contacts
      * burn it, so their summed loss outruns the balance's dissipation (mdl_dem_energy_gain) */
-    if ((rc = mdl_node_get_double(P->m, run, "max_energy_gain", 1.0, 0.0, 1e6,
+    if ((rc = mdl_node_get_double(P->m, run, "max_energy_gain", 3.0, 0.0, 1e6,
                                   &R->max_energy_gain)))
         return rc;
     {

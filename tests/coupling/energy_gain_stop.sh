@@ -20,7 +20,7 @@ if OMP_NUM_THREADS=1 "$E" run "$W/nobelt.yaml" --settle-s 0.3 --duration-s 1.0 -
     echo "FAIL: the run finished though its contacts burnt more than the balance allows"; exit 1
 fi
 cat "$W/stderr.txt"
-grep -q "beyond run.max_energy_gain = 1" "$W/stderr.txt"
+grep -q "beyond run.max_energy_gain = 3" "$W/stderr.txt"
 grep -q "the integration creates energy" "$W/stderr.txt"
 if [ -e "$W/out/run_summary.json" ]; then echo "FAIL: a summary was left"; exit 1; fi
 if grep -q "energy audit" "$W/stdout.txt"; then echo "FAIL: a summary was printed"; exit 1; fi

@@ -38,8 +38,10 @@ long mdl_dem_runner_done(const mdl_dem_runner *r);  /* steps made */
 /* Energy created by the integration, from the two measures of the contacts' loss (dem_energy):
  * *gain_J = contact_loss_J - dissipated_J since init. Returns 1 when it exceeds
  * limit x dissipated_J + 1 mJ (the floor keeps resting beds and small runs, whose balance is
- * near zero, out of it), else 0; limit 0: never. A sound run stays below limit 1 (docs/
- * validation.md, "Energy created by the integration"). */
+ * near zero, out of it), else 0; limit 0: never. The summed loss is first order in dt and runs
+ * ahead of the balance by up to about its size in sound fed runs (gain / dissipation 1.0 after
+ * 2.1 s of direct-flow feeding, 0.2 in short runs); a sphere pinched between parts drives it to
+ * 3 within a tenth of a second and to 9 in a second (the case default run.max_energy_gain is 3). */
 int mdl_dem_energy_gain(const dem_ctx *d, double limit, double *gain_J, double *dissipated_J);
 
 /* The first time t0 + k every (k integer) after t + eps, for a periodic output last due at t0.
