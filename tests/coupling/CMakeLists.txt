@@ -102,3 +102,9 @@ add_test(NAME cmd.run.pinched_spheres_creating_energy_stop_the_run
           ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/energy_gain_stop)
 set_tests_properties(cmd.run.pinched_spheres_creating_energy_stop_the_run
   PROPERTIES LABELS slow TIMEOUT 1800)
+# white-box tests: the internal test hook of coupling/src/lib/sim_testing.h
+foreach(t t_cpl_drums_particle_torque_on_drums_reaches_drive
+          t_cpl_belt_legs_sphere_on_moving_leg_rolls_at_two_sevenths_and_work_reaches_drive
+          t_cpl_belt_legs_end_segment_leaves_drum_tangentially_when_span_bends_in)
+  target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/coupling/src/lib)
+endforeach()

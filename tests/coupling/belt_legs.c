@@ -18,6 +18,7 @@
  *  - with drum_loads_reported_only the drive sees nothing (load work 0 within 1e-9 J) and the
  *    legs' work is an input (drum_work_is_input). */
 #include "check.h"
+#include "sim_testing.h"
 #include "cpl_fixture.h"
 
 #include <math.h>
@@ -52,11 +53,14 @@ static int run(int reported_only, result *out)
     cpl_settings s = cpl_settings_default();
     s.buckets_in_dem = 0;
     s.bucket_material = mb;
-    s.drum_loads_reported_only = reported_only;
     s.belt_legs = (cpl_belt_legs){.on = 1, .material = mb, .width_m = 0.12, .face_m = face,
                                   .back_m = 0.030};
     cpl_sim *sim = NULL;
-    rc = fix_run_sim(d, drv, &s, 0.12, &sim);
+    rc = cpl_sim_create(d, drv, &s, &sim);
+    if (!rc) rc = cpl_sim_set_drum_loads_reported_only(sim, reported_only);
+    if (!rc) rc = cpl_sim_init(sim);
+    if (!rc) rc = cpl_sim_advance_to(sim, 0.12);
+    if (rc) fprintf(stderr, "cpl: %s\n", cpl_sim_errmsg(sim));
     if (!rc) {
         cpl_sim_get_energy(sim, &out->e);
         drive_get_span_state(cpl_sim_get_drive(sim), 1, NULL, NULL, NULL, &out->V);

@@ -22,6 +22,7 @@
  *    stiffness), the end segment's face still stays outside the drum's belt face (its nearest
  *    approach to the axis >= r + face - 1 um); the chord from the pressed point cut 0.8 mm in. */
 #include "check.h"
+#include "sim_testing.h"
 #include "cpl_fixture.h"
 
 #include <math.h>
@@ -50,11 +51,11 @@ static int scenario(double load_N, int pressed)
     cpl_settings s = cpl_settings_default();
     s.buckets_in_dem = 0;
     s.bucket_material = mb;
-    s.drum_loads_reported_only = 1; /* the span loads below stay as set */
     s.belt_legs = (cpl_belt_legs){.on = 1, .material = mb, .width_m = 0.12, .face_m = face,
                                   .back_m = back};
     cpl_sim *sim = NULL;
     rc = cpl_sim_create(d, drv, &s, &sim);
+    if (!rc) rc = cpl_sim_set_drum_loads_reported_only(sim, 1); /* the span loads below stay */
     if (!rc) rc = cpl_sim_init(sim);
     double fn[2 * 64] = {0}, along[2] = {0, 0};
     /* +x on the up leg (x = -r) and -x on the down leg (x = +r) is inward */

@@ -14,6 +14,7 @@
  *  - with drum_loads_reported_only the drive sees nothing (load_work 0 within 1e-9 J) and the
  *    drum work is an input of the balance (drum_work_is_input). */
 #include "check.h"
+#include "sim_testing.h"
 #include "cpl_fixture.h"
 
 #include <mdl/elevator.h>
@@ -51,9 +52,12 @@ static int run(int reported_only, cpl_energy *e)
     s.bucket_material = mb;
     s.drum_part[0] = first + MDL_DRUM_BOOT;
     s.drum_part[1] = first + MDL_DRUM_HEAD;
-    s.drum_loads_reported_only = reported_only;
     cpl_sim *sim = NULL;
-    rc = fix_run_sim(d, drv, &s, 0.12, &sim);
+    rc = cpl_sim_create(d, drv, &s, &sim);
+    if (!rc) rc = cpl_sim_set_drum_loads_reported_only(sim, reported_only);
+    if (!rc) rc = cpl_sim_init(sim);
+    if (!rc) rc = cpl_sim_advance_to(sim, 0.12);
+    if (rc) fprintf(stderr, "cpl: %s\n", cpl_sim_errmsg(sim));
     if (!rc) cpl_sim_get_energy(sim, e);
     cpl_sim_free(&sim);
     return rc;

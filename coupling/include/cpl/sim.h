@@ -20,7 +20,7 @@ struct drive_ctx;
 
 /* The belt on the legs as DEM parts (coupling/src/lib/belt_legs.h): each free span as boxes on
  * the chords of the drive's span grid, moving with the belt; their loads go to the drive as
- * span loads (drive_set_span_loads) unless drum_loads_reported_only. Off by default. */
+ * span loads (drive_set_span_loads). Off by default. */
 typedef struct {
     int on;
     int material;              /* DEM material of the belt face */
@@ -51,10 +51,6 @@ typedef struct {
      * particle that the bucket lips drive along the wrap faster than the belt pushes the belt
      * on. Their work on the particles is reported as drum_work_J. */
     int drum_part[2];
-    /* 1: do not feed the drum parts' (and belt legs') loads to the drive: the drive then never
-     * pays or gets their work, which enters the audit as an input. A comparison mode for tests
-     * (cpl_energy.drum_work_is_input). */
-    int drum_loads_reported_only;
     cpl_belt_legs belt_legs;   /* the belt between the drums in the DEM (default off) */
     /* The belt under each bucket's back plate, as a box part moving with the bucket: centre
      * (x, y, z) and half extents (x, y, z) in the bucket frame [m]; off while the x half
@@ -151,9 +147,8 @@ int cpl_sim_get_bucket_impulse(const cpl_sim *sim, int k, double J_N_s[3], doubl
  *                            dissipated_drive + dissipated_dem + carried_out
  * The two sides meet through the buckets, the drums and the belt's leg parts: the drive sees
  * the held loads' work load_work, the DEM the parts' work bucket_work + drum_work + leg_work;
- * their sum exchange_J is the coupling's own error and is part of residual_J. With
- * drum_loads_reported_only (or a prescribed run) drum_work and leg_work are not seen by the
- * drive and are an input on the left instead.
+ * their sum exchange_J is the coupling's own error and is part of residual_J. In a prescribed
+ * run drum_work and leg_work are not seen by the drive and are an input on the left instead.
  * `residual_J` is left minus right; `relative` is residual / electric_in. */
 typedef struct {
     double electric_in_J;

@@ -112,7 +112,7 @@ static void warn_unused(const char *cmd, const mdl_elevator_settings *S)
 }
 
 int cmd_coupled_open(const char *cmd, const cmd_coupled_opts *o, double takeup_N,
-                     int drum_loads_reported_only, cmd_coupled *c)
+                     cmd_coupled *c)
 {
     memset(c, 0, sizeof *c);
     if (mdl_ctx_create(&c->m)) return 1;
@@ -134,7 +134,6 @@ int cmd_coupled_open(const char *cmd, const cmd_coupled_opts *o, double takeup_N
         return 1;
     }
     c->cs = cpl_case_settings(S);
-    c->cs.drum_loads_reported_only = drum_loads_reported_only;
     if (o->exchange_every > 0) c->cs.exchange_every = (int)o->exchange_every;
     if (o->prescribed_m_s >= 0) c->cs.prescribed_speed_m_s = o->prescribed_m_s;
     c->d = mdl_elevator_case_get_dem(c->ec);

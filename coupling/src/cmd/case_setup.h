@@ -44,11 +44,10 @@ typedef struct {
 
 /* Open o->case_path for `cmd` with the shared options applied (duration, frequency, speed,
  * exchange interval, prescribed path, output prefix), takeup_N (> 0: the machine's take-up
- * force) and drum_loads_reported_only (cpl_settings): the case, the drive and the initialised
- * coupled sim; the bed is the caller's (cmd_case_bed). 0, or 1 with "<cmd>: <case>: <why>" on
- * stderr and nothing left open. */
+ * force): the case, the drive and the initialised coupled sim; the bed is the caller's
+ * (cmd_case_bed). 0, or 1 with "<cmd>: <case>: <why>" on stderr and nothing left open. */
 int cmd_coupled_open(const char *cmd, const cmd_coupled_opts *o, double takeup_N,
-                     int drum_loads_reported_only, cmd_coupled *c);
+                     cmd_coupled *c);
 /* Free what cmd_coupled_open made (safe on a zeroed or closed one). */
 void cmd_coupled_close(cmd_coupled *c);
 

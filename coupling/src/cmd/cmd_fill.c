@@ -287,7 +287,7 @@ int cmd_fill(int argc, char **argv)
         return prc == 1 ? 0 : 2;
     }
     cmd_coupled c;
-    if (cmd_coupled_open("elevsim fill", &o, 0, 0, &c)) return 1;
+    if (cmd_coupled_open("elevsim fill", &o, 0, &c)) return 1;
     if (!own.ck_path) {
         snprintf(own.ck_default, sizeof own.ck_default, "%s_checkpoint.h5", c.prefix);
         own.ck_path = own.ck_default;

@@ -55,10 +55,6 @@ static void usage(FILE *f)
             "  <prefix>_checkpoint.h5, replaced atomically); SIGINT or SIGTERM writes one and\n"
             "  stops with status 130 / 143. --resume FILE goes on from such a file with the same\n"
             "  case and options: the outputs are the uninterrupted run's.\n"
-            "  --sheet-flip: mesh contacts follow the closest point to either side of a sheet\n"
-            "  (dem_part_set_sheet_side(.., 0); for comparison only).\n"
-            "  --no-drum-loads: the particles' torques on the drum parts are not fed to the\n"
-            "  drive (for comparison only).\n"
             "  Older spellings --duration, --frequency, --takeup-force, --settle still work\n"
             "  for one release (with a warning). Conventions: docs/command-line.md.\n");
 }
@@ -67,8 +63,6 @@ static void usage(FILE *f)
 enum {
     OPT_RECORD_EVERY = CMD_OPT_OWN,
     OPT_TAKEUP_FORCE,
-    OPT_SHEET_FLIP,
-    OPT_NO_DRUM_LOADS,
     OPT_CK_EVERY,
     OPT_CK_PATH,
     OPT_RESUME
@@ -77,8 +71,6 @@ static const cmd_opt_spec run_opts[] = {
     {{"record-every", required_argument, NULL, OPT_RECORD_EVERY}, 1e-9, 1e3, NULL},
     {{"takeup-force-N", required_argument, NULL, OPT_TAKEUP_FORCE}, 1e-9, 1e7, NULL},
     {{"takeup-force", required_argument, NULL, OPT_TAKEUP_FORCE}, 1e-9, 1e7, "takeup-force-N"},
-    {{"sheet-flip", no_argument, NULL, OPT_SHEET_FLIP}, 0, 0, NULL},
-    {{"no-drum-loads", no_argument, NULL, OPT_NO_DRUM_LOADS}, 0, 0, NULL},
     {{"checkpoint-every-s", required_argument, NULL, OPT_CK_EVERY}, 1e-9, 1e9, NULL},
     {{"checkpoint", required_argument, NULL, OPT_CK_PATH}, 0, 0, NULL},
     {{"resume", required_argument, NULL, OPT_RESUME}, 0, 0, NULL},
@@ -86,7 +78,6 @@ static const cmd_opt_spec run_opts[] = {
 
 typedef struct {
     double record_every, takeup, ck_every;
-    int sheet_flip, no_drum_loads;
     const char *ck_path, *resume;
     char ck_default[2100];
 } run_own;
@@ -98,23 +89,10 @@ static int run_opt(void *user, int code, double v, const char *text, int argc, c
     run_own *r = user;
     if (code == OPT_RECORD_EVERY) r->record_every = v;
     else if (code == OPT_TAKEUP_FORCE) r->takeup = v;
-    else if (code == OPT_SHEET_FLIP) r->sheet_flip = 1;
-    else if (code == OPT_NO_DRUM_LOADS) r->no_drum_loads = 1;
     else if (code == OPT_CK_EVERY) r->ck_every = v;
     else if (code == OPT_CK_PATH) r->ck_path = text;
     else if (code == OPT_RESUME) r->resume = text;
     return 0;
-}
-
-/* --sheet-flip: every mesh part takes its contacts on the side of the closest point
- * (dem_part_set_sheet_side(.., 0)), for comparison with the sided contact. */
-static void sheet_flip(dem_ctx *d)
-{
-    for (int k = 0; k < dem_part_count(d); k++) {
-        int shape = -1;
-        if (!dem_part_get_shape(d, k, &shape) && shape == DEM_PART_TRIMESH)
-            dem_part_set_sheet_side(d, k, 0);
-    }
 }
 
 /* The particles lost since the last call and the progress line, on stderr. */
@@ -274,8 +252,7 @@ int cmd_run(int argc, char **argv)
         return prc == 1 ? 0 : 2;
     }
     cmd_coupled c;
-    if (cmd_coupled_open("elevsim run", &o, own.takeup, own.no_drum_loads, &c)) return 1;
-    if (own.sheet_flip) sheet_flip(c.d);
+    if (cmd_coupled_open("elevsim run", &o, own.takeup, &c)) return 1;
     if (!own.ck_path) {
         snprintf(own.ck_default, sizeof own.ck_default, "%s_checkpoint.h5", c.prefix);
         own.ck_path = own.ck_default;

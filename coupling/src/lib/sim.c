@@ -272,6 +272,13 @@ static int drums_place(cpl_sim *sim)
     return 0;
 }
 
+int cpl_sim_set_drum_loads_reported_only(cpl_sim *sim, int on)
+{
+    if (sim->initialised) return fail(sim, CPL_E_INPUT, "drum_loads_reported_only after init");
+    sim->drum_loads_reported_only = on != 0;
+    return CPL_OK;
+}
+
 int cpl_sim_init(cpl_sim *sim)
 {
     int rc = drive_ctx_init(sim->drive);
@@ -427,7 +434,7 @@ static int exchange(cpl_sim *sim, int m)
         return fail(sim, CPL_E_INPUT, "belt legs: %s", dem_ctx_errmsg(sim->dem));
     memset(sim->acc, 0, 6 * (size_t)sim->nb * sizeof *sim->acc);
     const int coupled = !(sim->s.prescribed_speed_m_s > 0);
-    const int drums_fed = coupled && !sim->s.drum_loads_reported_only;
+    const int drums_fed = coupled && !sim->drum_loads_reported_only;
     sim->drum_acc[0] = sim->drum_acc[1] = 0;
     const double bw0 = sim->bucket_work +
                        (drums_fed ? sim->drum_work + cpl_legs_work(sim->legs) : 0);
@@ -642,7 +649,7 @@ int cpl_sim_get_energy(cpl_sim *sim, cpl_energy *e)
     e->leg_work_J = cpl_legs_work(sim->legs);
     e->load_work_J = de.external_J - sim->ext0;
     e->exchange_correction_J = sim->corr_work;
-    e->drum_work_is_input = sim->s.prescribed_speed_m_s > 0 || sim->s.drum_loads_reported_only;
+    e->drum_work_is_input = sim->s.prescribed_speed_m_s > 0 || sim->drum_loads_reported_only;
     const double belt_J = e->drum_work_J + e->leg_work_J;
     const double drum_in = e->drum_work_is_input ? belt_J : 0;
     e->exchange_J = e->bucket_work_J + e->load_work_J + (belt_J - drum_in);

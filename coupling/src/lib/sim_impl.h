@@ -20,6 +20,7 @@ struct cpl_sim {
     dem_ctx *dem;
     drive_ctx *drive;
     cpl_settings s;
+    int drum_loads_reported_only; /* cpl_sim_set_drum_loads_reported_only */
     double *vert;
     int *tri;
     int nb;
@@ -50,5 +51,7 @@ struct cpl_sim {
     double smp_wall[3], smp_cpu[3]; /* sampled intervals: DEM, drive, exchange */
     cpl_err err;             /* last failure and handler (err.h) */
 };
+
+#include "sim_testing.h"
 
 #endif
