@@ -80,8 +80,9 @@ int dem_io_restart_write(dem_ctx *ctx, const char *path);
  * checked: another count continues correctly but not bit for bit).
  * DEM_E_IO: the file cannot be opened or is not HDF5 (truncated, garbage). DEM_E_INPUT: it is
  * not an elevsim restart, is inconsistent (dataset sizes, ids, indices out of range), or does
- * not match the case (material count, names or properties; pair properties; part count; RNG
- * type; more ids in the case than in the file) -- the message names the item and the numbers.
+ * not match the case (material count, names or properties; pair properties, contact law and
+ * its parameters (version-3 files); part count; RNG type; more ids in the case than in the
+ * file) -- the message names the item and the numbers.
  * On failure before the state is applied, the ctx is unchanged except for the init. */
 int dem_io_restart_read(dem_ctx *ctx, const char *path);
 

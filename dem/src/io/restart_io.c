@@ -24,13 +24,16 @@
 
 #include "io_internal.h"
 
+#include "contact/law.h"
 #include "insert/insert_state.h"
 #include "part/part_impl.h"
 #include "part/part_state.h"
 
 #define RESTART_FORMAT "elevsim-dem-restart"
-/* 2: adds /clumps (clump bodies); version-1 files (no clumps) are still read */
-#define RESTART_VERSION 2
+/* 2: adds /clumps (clump bodies); 3: adds each pair's contact law and its parameters
+ * (/materials/pair_laws, pair_law_params). Versions 1 and 2 are still read (without the law
+ * check: they hold only the Hertz-Mindlin constants of a pair). */
+#define RESTART_VERSION 3
 
 /* The double arrays of the store, in file order, with their dataset names. */
 #define STORE_DOUBLES(X)                                                                          \
@@ -40,7 +43,15 @@
 enum { N_STORE_DOUBLES = 0 STORE_DOUBLES(COUNT_ONE) };
 
 /* Per material: rho E G nu; per pair: E* G* beta mu_s mu_r eta_r rolling damping_exact. */
-enum { MAT_COLS = 4, PAIR_COLS = 8, NAME_LEN = 64 };
+enum { MAT_COLS = 4, PAIR_COLS = 8, NAME_LEN = 64, LAW_LEN = 32 };
+
+/* The law's name of pair (a, b) into 32 bytes, and its parameters. */
+static void pair_law_row(const dem_pair_rec *p, char *name, double *par)
+{
+    memset(name, 0, LAW_LEN);
+    snprintf(name, LAW_LEN, "%s", p->law ? p->law->name : "hertz_mindlin");
+    for (int k = 0; k < DEM_LAW_MAX_PARAMS; k++) par[k] = p->law_par[k];
+}
 
 static void pair_row(const dem_pair_rec *p, double *row)
 {
@@ -101,8 +112,8 @@ static int write_file(dem_ctx *ctx, dem_hid f, const char *path)
     size_t pn = 0, in = 0, cn = 0;
     const dem_store *s = &ctx->p;
     const dem_nlist *nl = &ctx->nl;
-    double *mat = NULL, *pairs = NULL;
-    char *names = NULL;
+    double *mat = NULL, *pairs = NULL, *lawp = NULL;
+    char *names = NULL, *lawn = NULL;
 
     /* scalars */
     int32_t ver = RESTART_VERSION, nthr = ctx->n_threads, nmat = ctx->nmat;
@@ -135,7 +146,9 @@ static int write_file(dem_ctx *ctx, dem_hid f, const char *path)
     mat = malloc((size_t)(nmat ? nmat : 1) * MAT_COLS * sizeof *mat);
     pairs = malloc((size_t)(nmat ? nmat * nmat : 1) * PAIR_COLS * sizeof *pairs);
     names = calloc((size_t)(nmat ? nmat : 1), NAME_LEN);
-    if (!mat || !pairs || !names) {
+    lawn = calloc((size_t)(nmat ? nmat * nmat : 1), LAW_LEN);
+    lawp = malloc((size_t)(nmat ? nmat * nmat : 1) * DEM_LAW_MAX_PARAMS * sizeof *lawp);
+    if (!mat || !pairs || !names || !lawn || !lawp) {
         rc = DEM_FAIL(ctx, DEM_E_NOMEM, "%s: out of memory", path);
         goto done;
     }
@@ -147,8 +160,11 @@ static int write_file(dem_ctx *ctx, dem_hid f, const char *path)
         row[2] = m->G;
         row[3] = m->nu;
         snprintf(names + a * NAME_LEN, NAME_LEN, "%s", m->name);
-        for (int b = 0; b < nmat; b++)
+        for (int b = 0; b < nmat; b++) {
             pair_row(dem_pair_of(ctx, a, b), pairs + (a * nmat + b) * PAIR_COLS);
+            pair_law_row(dem_pair_of(ctx, a, b), lawn + (a * nmat + b) * LAW_LEN,
+                         lawp + (a * nmat + b) * DEM_LAW_MAX_PARAMS);
+        }
     }
     TRY(dem_h5_group(ctx, f, "materials", path, &g));
     {
@@ -158,6 +174,10 @@ static int write_file(dem_ctx *ctx, dem_hid f, const char *path)
         TRY(dem_h5_write_sum(ctx, g, "properties", DEM_H5_F64, 2, d1, mat, path));
         TRY(dem_h5_write_sum(ctx, g, "pairs", DEM_H5_F64, 3, d2, pairs, path));
         TRY(dem_h5_write_sum(ctx, g, "names", DEM_H5_U8, 2, d3, names, path));
+        const uint64_t d4[3] = {(uint64_t)nmat, (uint64_t)nmat, LAW_LEN},
+                       d5[3] = {(uint64_t)nmat, (uint64_t)nmat, DEM_LAW_MAX_PARAMS};
+        TRY(dem_h5_write_sum(ctx, g, "pair_laws", DEM_H5_U8, 3, d4, lawn, path));
+        TRY(dem_h5_write_sum(ctx, g, "pair_law_params", DEM_H5_F64, 3, d5, lawp, path));
     }
     dem_h5_group_close(g);
     g = -1;
@@ -229,6 +249,8 @@ done:
     free(mat);
     free(pairs);
     free(names);
+    free(lawn);
+    free(lawp);
     return rc;
 }
 
@@ -336,7 +358,48 @@ static int read_any(dem_ctx *ctx, dem_hid g, const char *name, int type, size_t 
     return DEM_OK;
 }
 
-static int check_case(dem_ctx *ctx, dem_hid f, const char *path)
+/* Version >= 3: each pair's contact law and its parameters as in the case. */
+static int check_laws(dem_ctx *ctx, dem_hid g, const char *path)
+{
+    const size_t np = (size_t)ctx->nmat * (size_t)ctx->nmat;
+    char *lawn = malloc((np ? np : 1) * LAW_LEN);
+    double *lawp = malloc((np ? np : 1) * DEM_LAW_MAX_PARAMS * sizeof *lawp);
+    int rc = DEM_OK;
+    if (!lawn || !lawp) rc = DEM_FAIL(ctx, DEM_E_NOMEM, "%s: out of memory", path);
+    if (!rc) rc = dem_h5_read(ctx, g, "pair_laws", DEM_H5_U8, np * LAW_LEN, lawn, path);
+    if (!rc)
+        rc = dem_h5_read(ctx, g, "pair_law_params", DEM_H5_F64, np * DEM_LAW_MAX_PARAMS, lawp, path);
+    for (int a = 0; !rc && a < ctx->nmat; a++)
+        for (int b = 0; !rc && b < ctx->nmat; b++) {
+            char name[LAW_LEN];
+            double par[DEM_LAW_MAX_PARAMS];
+            const dem_pair_rec *pr = dem_pair_of(ctx, a, b);
+            pair_law_row(pr, name, par);
+            const size_t q = (size_t)a * (size_t)ctx->nmat + (size_t)b;
+            char *fn = lawn + q * LAW_LEN;
+            fn[LAW_LEN - 1] = '\0';
+            if (strcmp(fn, name)) {
+                rc = DEM_FAIL(ctx, DEM_E_INPUT, "%s: interaction '%s'-'%s': contact law '%s' in "
+                              "the restart, '%s' in the case", path, ctx->mat[a].name,
+                              ctx->mat[b].name, fn, name);
+                break;
+            }
+            const int n = pr->law ? pr->law->n_params : 0;
+            for (int k = 0; k < n; k++)
+                if (lawp[q * DEM_LAW_MAX_PARAMS + k] != par[k]) {
+                    rc = DEM_FAIL(ctx, DEM_E_INPUT, "%s: interaction '%s'-'%s': %s.%s = %.17g in "
+                                  "the restart, %.17g in the case", path, ctx->mat[a].name,
+                                  ctx->mat[b].name, name, pr->law->params[k].key,
+                                  lawp[q * DEM_LAW_MAX_PARAMS + k], par[k]);
+                    break;
+                }
+        }
+    free(lawn);
+    free(lawp);
+    return rc;
+}
+
+static int check_case(dem_ctx *ctx, dem_hid f, const char *path, int ver)
 {
     int rc = DEM_OK;
     dem_hid g = -1;
@@ -394,6 +457,7 @@ static int check_case(dem_ctx *ctx, dem_hid f, const char *path)
                     goto done;
                 }
         }
+    if (ver >= 3) rc = check_laws(ctx, g, path);
 done:
     dem_h5_group_close(g);
     free(mat);
@@ -412,10 +476,10 @@ static int read_state(dem_ctx *ctx, dem_hid f, const char *path, rstate *r)
         return DEM_FAIL(ctx, DEM_E_INPUT, "%s: not an elevsim DEM restart (@format = '%s')", path,
                         fmt);
     TRY(dem_h5_read_attr(ctx, f, "version", DEM_H5_I32, 1, &ver, path));
-    if (ver != RESTART_VERSION && ver != 1)
+    if (ver < 1 || ver > RESTART_VERSION)
         return DEM_FAIL(ctx, DEM_E_INPUT, "%s: restart version %d, this build reads 1..%d",
                         path, (int)ver, RESTART_VERSION);
-    TRY(check_case(ctx, f, path));
+    TRY(check_case(ctx, f, path, ver));
     TRY(dem_h5_read_attr(ctx, f, "time_s", DEM_H5_F64, 1, &r->t, path));
     TRY(dem_h5_read_attr(ctx, f, "step", DEM_H5_I64, 1, &r->step, path));
     TRY(dem_h5_read_attr(ctx, f, "next_id", DEM_H5_I64, 1, &r->next_id, path));

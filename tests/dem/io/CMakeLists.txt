@@ -2,6 +2,7 @@
 # Tests named *_io.c read the files back with the HDF5 C API (docs/style.md §5: only *_io.c files
 # include hdf5.h).
 elevsim_add_test(dem.io.restart_continues_bit_identically restart_bitwise.c TIMEOUT 600)
+elevsim_add_test(dem.io.restart_refuses_another_contact_law_or_its_parameter restart_law.c VALGRIND)
 elevsim_add_test(dem.io.snapshot_xdmf_datasets_shapes_values snapshot_xdmf_io.c
   LIBS PkgConfig::HDF5)
 set_tests_properties(dem.io.snapshot_xdmf_datasets_shapes_values PROPERTIES
