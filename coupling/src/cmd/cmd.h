@@ -37,5 +37,11 @@ int cmd_write_atomic(const char *cmd, dem_ctx *d, const char *path, const char *
 double cmd_next_due(double t0, double every, double t, double eps);
 /* "elevsim <version> (git <revision>)\ndata: <data directory>\n" on f. */
 void cmd_print_version(FILE *f);
+/* SIGINT and SIGTERM set a flag instead of ending the process, so that a long run stops at its
+ * next checkpoint boundary with a checkpoint (run, fill). The flag is the command layer's (a
+ * library keeps no process state). */
+void cmd_catch_stop_signals(void);
+/* The signal that asked the run to stop, or 0. */
+int cmd_stop_signal(void);
 
 #endif

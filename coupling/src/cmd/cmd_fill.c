@@ -147,28 +147,13 @@ static int resume(const cmd_coupled *c, cpl_filling *f, const char *path)
     return rc;
 }
 
-/* SIGINT / SIGTERM: the run stops at the end of the observation window it is in, with a
- * checkpoint. The flag is the command's (a library keeps no process state). */
-static volatile sig_atomic_t stop_signal;
-static void on_signal(int sig) { stop_signal = sig; }
-
-static void catch_signals(void)
-{
-    struct sigaction sa;
-    memset(&sa, 0, sizeof sa);
-    sa.sa_handler = on_signal;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, NULL);
-    sigaction(SIGTERM, &sa, NULL);
-}
-
 /* A checkpoint of the sim with the observer's state when one is due (at the multiples of
  * ck_every of machine time, as a resumed run takes them too) or a signal came. */
 static int checkpoint_due(const cmd_coupled *c, cpl_filling *f, const fill_own *own, double t,
                           double *next)
 {
     const int due = own->ck_every > 0 && t >= *next * (1 - 1e-12);
-    if (!due && !stop_signal) return 0;
+    if (!due && !cmd_stop_signal()) return 0;
     while (own->ck_every > 0 && *next <= t * (1 + 1e-12)) *next += own->ck_every;
     void *blk = NULL;
     size_t n = 0;
@@ -180,9 +165,9 @@ static int checkpoint_due(const cmd_coupled *c, cpl_filling *f, const fill_own *
                 n ? cpl_sim_errmsg(c->sim) : cpl_filling_errmsg(f));
         return 1;
     }
-    if (stop_signal)
+    if (cmd_stop_signal())
         fprintf(stderr, "\nelevsim fill: stopped by signal %d at t = %.6f s; checkpoint %s (go on "
-                "with the same command and --resume %s)\n", (int)stop_signal, t, own->ck_path,
+                "with the same command and --resume %s)\n", cmd_stop_signal(), t, own->ck_path,
                 own->ck_path);
     return 0;
 }
@@ -210,7 +195,7 @@ static int fill_to_end(const cmd_coupled *c, cpl_filling *f, const fill_own *own
             return 1;
         }
         if (checkpoint_due(c, f, own, t, &next)) return 1;
-        if (stop_signal) return 1;
+        if (cmd_stop_signal()) return 1;
         if (kill_at > 0 && t >= kill_at) raise(SIGKILL);
         if (quiet) continue;
         cpl_filling_results r;
@@ -292,7 +277,7 @@ int cmd_fill(int argc, char **argv)
         snprintf(own.ck_default, sizeof own.ck_default, "%s_checkpoint.h5", c.prefix);
         own.ck_path = own.ck_default;
     }
-    catch_signals();
+    cmd_catch_stop_signals();
     cpl_filling *f = NULL;
     double wall = 0;
     /* a resumed run's bed and observer are the checkpoint's: no restart read, no settling */
@@ -307,6 +292,6 @@ int cmd_fill(int argc, char **argv)
     }
     cpl_filling_free(&f);
     cmd_coupled_close(&c);
-    if (stop_signal) return 128 + (int)stop_signal;
+    if (cmd_stop_signal()) return 128 + cmd_stop_signal();
     return rc ? 1 : 0;
 }

@@ -152,35 +152,20 @@ static int open_run(const cmd_coupled *c, const cmd_coupled_opts *o, const run_o
     return 0;
 }
 
-/* SIGINT / SIGTERM: the run stops at the end of the record interval it is in, with a
- * checkpoint. The flag is the command's (a library keeps no process state). */
-static volatile sig_atomic_t stop_signal;
-static void on_signal(int sig) { stop_signal = sig; }
-
-static void catch_signals(void)
-{
-    struct sigaction sa;
-    memset(&sa, 0, sizeof sa);
-    sa.sa_handler = on_signal;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, NULL);
-    sigaction(SIGTERM, &sa, NULL);
-}
-
 /* A checkpoint when one is due (every ck_every of machine time, at its multiples, so that a
  * resumed run checkpoints where the uninterrupted one did) or a signal came. */
 static int checkpoint_due(cpl_run *run, const run_own *own, double t_s, double *next)
 {
     const int due = own->ck_every > 0 && t_s >= *next * (1 - 1e-12);
-    if (!due && !stop_signal) return 0;
+    if (!due && !cmd_stop_signal()) return 0;
     while (own->ck_every > 0 && *next <= t_s * (1 + 1e-12)) *next += own->ck_every;
     if (cpl_run_checkpoint(run, own->ck_path)) {
         fprintf(stderr, "\nelevsim run: checkpoint: %s\n", cpl_run_errmsg(run));
         return -1;
     }
-    if (stop_signal)
+    if (cmd_stop_signal())
         fprintf(stderr, "\nelevsim run: stopped by signal %d at t = %.6f s; checkpoint %s (go on "
-                "with the same command and --resume %s)\n", (int)stop_signal, t_s,
+                "with the same command and --resume %s)\n", cmd_stop_signal(), t_s,
                 own->ck_path, own->ck_path);
     return 0;
 }
@@ -200,11 +185,11 @@ static int run_to_end(cpl_run *run, dem_ctx *d, int quiet, const run_own *own)
         if (!quiet) show_progress(run, d);
         cpl_run_get_progress(run, &p);
         if (checkpoint_due(run, own, p.t_s, &next)) return 1;
-        if (stop_signal) break;
+        if (cmd_stop_signal()) break;
         if (kill_at > 0 && p.t_s >= kill_at) raise(SIGKILL);
     }
     if (!quiet) fprintf(stderr, "\n");
-    if ((st != CPL_RUN_DONE && !stop_signal) || cpl_run_finish(run)) {
+    if ((st != CPL_RUN_DONE && !cmd_stop_signal()) || cpl_run_finish(run)) {
         fprintf(stderr, "%selevsim run: %s\n", st == CPL_RUN_DONE ? "" : "\n",
                 cpl_run_errmsg(run));
         return 1;
@@ -256,7 +241,7 @@ int cmd_run(int argc, char **argv)
         snprintf(own.ck_default, sizeof own.ck_default, "%s_checkpoint.h5", c.prefix);
         own.ck_path = own.ck_default;
     }
-    catch_signals();
+    cmd_catch_stop_signals();
     cpl_run *run = NULL;
     /* a resumed run's bed is the checkpoint's: no restart read, no settling */
     int rc = (!own.resume && cmd_case_bed("elevsim run", o.case_path, c.sim, o.restart_in,
@@ -265,6 +250,6 @@ int cmd_run(int argc, char **argv)
              write_outputs(run, &c, o.plots);
     cpl_run_free(&run);
     cmd_coupled_close(&c);
-    if (stop_signal) return 128 + (int)stop_signal;
+    if (cmd_stop_signal()) return 128 + cmd_stop_signal();
     return rc ? 1 : 0;
 }

@@ -7,6 +7,7 @@
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
+#include <signal.h>
 #include <stdio.h>
 #include <string.h>
 #include <time.h>
@@ -72,6 +73,21 @@ static void find_data(void)
     snprintf(dir, sizeof dir, "%s/../share/elevsim", exe);
     if (mdl_data_dir_is_valid(dir)) mdl_data_set_dir(dir);
 }
+
+static volatile sig_atomic_t stop_signal;
+static void on_stop_signal(int sig) { stop_signal = sig; }
+
+void cmd_catch_stop_signals(void)
+{
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_stop_signal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
+}
+
+int cmd_stop_signal(void) { return (int)stop_signal; }
 
 double cmd_wall_s(void)
 {
