@@ -73,6 +73,31 @@ void cpl_filling_free(cpl_filling **pf)
     *pf = NULL;
 }
 
+int cpl_filling_reserve(cpl_filling *f, size_t cap)
+{
+    if (cap < 1) cap = 1;
+    int bad = 0;
+#define GROW(ptr, size)                                                                          \
+    do {                                                                                         \
+        void *q_ = realloc((ptr), cap * (size));                                                 \
+        if (q_) (ptr) = q_;                                                                      \
+        else bad = 1;                                                                            \
+    } while (0)
+    GROW(f->ts, sizeof(double));
+    GROW(f->dlv_t, sizeof(double));
+    GROW(f->dlv_m, sizeof(double));
+    for (int k = 0; k < f->nb; k++) {
+        GROW(f->b[k].F, sizeof(double));
+        GROW(f->b[k].S, sizeof(double));
+        GROW(f->b[k].W, sizeof(double));
+        GROW(f->b[k].Z, 1);
+    }
+#undef GROW
+    if (bad) return CPL_E_NOMEM;
+    f->capobs = cap;
+    return CPL_OK;
+}
+
 /* (s - from) mod L < (to - from) mod L: the zone may wrap through s = 0 */
 static int in_zone(const cpl_filling *f, double s)
 {
@@ -208,28 +233,8 @@ int cpl_filling_observe(cpl_filling *f, cpl_sim *sim)
     dem_ctx *d = cpl_sim_get_dem(sim);
     const double dt = t - f->t;
     const size_t w = f->nobs;
-    if (w + 1 > f->capobs) { /* every series grows to the same capacity */
-        const size_t cap = f->capobs ? 2 * f->capobs : 1024;
-        int bad = 0;
-#define GROW(ptr, size)                                                                          \
-    do {                                                                                         \
-        void *q_ = realloc((ptr), cap * (size));                                                 \
-        if (q_) (ptr) = q_;                                                                      \
-        else bad = 1;                                                                            \
-    } while (0)
-        GROW(f->ts, sizeof(double));
-        GROW(f->dlv_t, sizeof(double));
-        GROW(f->dlv_m, sizeof(double));
-        for (int k = 0; k < f->nb; k++) {
-            GROW(f->b[k].F, sizeof(double));
-            GROW(f->b[k].S, sizeof(double));
-            GROW(f->b[k].W, sizeof(double));
-            GROW(f->b[k].Z, 1);
-        }
-#undef GROW
-        if (bad) return ffail(f, CPL_E_NOMEM, "filling series: out of memory");
-        f->capobs = cap;
-    }
+    if (w + 1 > f->capobs && cpl_filling_reserve(f, f->capobs ? 2 * f->capobs : 1024))
+        return ffail(f, CPL_E_NOMEM, "filling series: out of memory");
     dem_particle_view v;
     dem_particle_get_view(d, &v);
     f->t = t;

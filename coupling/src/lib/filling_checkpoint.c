@@ -89,29 +89,10 @@ int cpl_filling_pack(cpl_filling *f, void **out, size_t *len)
     return CPL_OK;
 }
 
-/* Every series with room for n windows (n >= 1), the passes for np, the flags for nf. */
+/* Every series with room for n windows, the passes for np, the flags for nf. */
 static int reserve(cpl_filling *f, size_t n, size_t np, size_t nf)
 {
-    if (n < 1) n = 1;
-    int bad = 0;
-#define RES(ptr, size)                                                                           \
-    do {                                                                                         \
-        void *q_ = realloc((ptr), n * (size));                                                   \
-        if (q_) (ptr) = q_;                                                                      \
-        else bad = 1;                                                                            \
-    } while (0)
-    RES(f->ts, sizeof(double));
-    RES(f->dlv_t, sizeof(double));
-    RES(f->dlv_m, sizeof(double));
-    for (int k = 0; k < f->nb; k++) {
-        RES(f->b[k].F, sizeof(double));
-        RES(f->b[k].S, sizeof(double));
-        RES(f->b[k].W, sizeof(double));
-        RES(f->b[k].Z, 1);
-    }
-#undef RES
-    if (bad) return CPL_E_NOMEM;
-    f->capobs = n;
+    if (cpl_filling_reserve(f, n)) return CPL_E_NOMEM;
     cpl_filling_pass *p = realloc(f->pass, (np ? np : 1) * sizeof *p);
     if (!p) return CPL_E_NOMEM;
     f->pass = p, f->cappass = np;

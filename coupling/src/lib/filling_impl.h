@@ -55,4 +55,9 @@ struct cpl_filling {
     cpl_err err;               /* last failure and handler (err.h) */
 };
 
+/* Every series (times, delivered mass, each bucket's force, path, work, zone flag) with room
+ * for cap windows (filling.c; the observer and the checkpoint's unpack). CPL_OK or
+ * CPL_E_NOMEM (the series that grew keep their contents). */
+int cpl_filling_reserve(cpl_filling *f, size_t cap);
+
 #endif
