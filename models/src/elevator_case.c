@@ -389,12 +389,11 @@ static int read_case(mdl_ctx *m, mdl_elevator_case *c, const char *path, mdl_nod
     const double reach = c->s.cavity_reach_m, hb = c->s.cavity_height_m;
     mdl_cfg *mc = NULL;
     if ((rc = mdl_cfg_open(m, mpath, &mc))) return rc;
-    mdl_node *mroot = mdl_cfg_root(mc), *mbelt = mdl_node_child(mroot, "belt");
+    mdl_node *mroot = mdl_cfg_root(mc);
     mdl_casing_where cw = {mdl_node_child(root, "casing"), mdl_node_child(mroot, "casing"),
                            mpath};
-    double belt_w, belt_th;
+    double belt_w, belt_th; /* the belt: the casing's width here, the drums' belt face below */
     mdl_casing_spec spec = mdl_casing_spec_none();
-    (void)mbelt;
     if ((rc = mdl_belt_dims(m, mroot, 2 * c->s.cavity_half_width_m, &belt_w, &belt_th)) ||
         (rc = mdl_casing_spec_read(m, cw.machine_section, &spec))) {
         mdl_cfg_close(&mc);
@@ -460,15 +459,8 @@ static int read_case(mdl_ctx *m, mdl_elevator_case *c, const char *path, mdl_nod
     int drums = 1;
     if (dn && (rc = mdl_node_get_bool(m, root, "drums_in_dem", 1, &drums))) return rc;
     if (drums) {
-        mdl_cfg *mc = NULL;
-        double th = 0, wd = 0;
-        if (!(rc = mdl_cfg_open(m, mpath, &mc))) {
-            rc = mdl_belt_dims(m, mdl_cfg_root(mc), 2 * c->s.cavity_half_width_m, &wd, &th);
-            mdl_cfg_close(&mc);
-        }
-        if (rc) return rc;
-        c->s.drum_outer_radius_m = r + 0.5 * th;
-        c->s.belt_width_m = wd, c->s.belt_face_m = 0.5 * th;
+        c->s.drum_outer_radius_m = r + 0.5 * belt_th;
+        c->s.belt_width_m = belt_w, c->s.belt_face_m = 0.5 * belt_th;
         /* the belt on the legs (cpl_settings.belt_legs): without it a sphere can cross the
          * belt's plane between the drums and be crushed at the boot drum; with it the
          * string-shaped span and the rigid plate's chord can pinch a sphere where the span
@@ -490,7 +482,7 @@ static int read_case(mdl_ctx *m, mdl_elevator_case *c, const char *path, mdl_nod
             (rc = mdl_node_get_double(m, root, "belt_legs_depth_m", 0, 1e-3, 1,
                                       &c->s.belt_legs_depth_m)))
             return rc;
-        if ((rc = mdl_drums_build(m, d, r, H, 0.5 * th, wd, c->s.bucket_material,
+        if ((rc = mdl_drums_build(m, d, r, H, 0.5 * belt_th, belt_w, c->s.bucket_material,
                                   &c->s.drum_first_part)))
             return rc;
     }

@@ -4,6 +4,8 @@
 #include "cmd.h"
 
 #include <limits.h>
+#include <math.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -126,6 +128,8 @@ int cmd_coupled_open(const char *cmd, const cmd_coupled_opts *o, double takeup_N
     if (takeup_N > 0) c->P.takeup_force_N = takeup_N;
     c->duration_s = o->duration_s > 0 ? o->duration_s : S->duration_s;
     cmd_case_prefix(S, o->out_prefix, c->prefix, sizeof c->prefix);
+    if (o->ck_path) snprintf(c->ck_path, sizeof c->ck_path, "%s", o->ck_path);
+    else snprintf(c->ck_path, sizeof c->ck_path, "%s_checkpoint.h5", c->prefix);
     c->f_Hz = o->frequency_Hz > 0 ? o->frequency_Hz : S->frequency_Hz;
     const double v0 = o->speed_m_s >= 0 ? o->speed_m_s : S->initial_speed_m_s;
     if (mdl_elevator_drive_create(c->m, S, &c->P, c->f_Hz, v0, &c->drv)) {
@@ -165,4 +169,32 @@ void cmd_coupled_close(cmd_coupled *c)
     c->drv = NULL;
     mdl_elevator_case_close(&c->ec);
     mdl_ctx_free(&c->m);
+}
+
+void cmd_ckpt_start(cmd_ckpt *k, double every_s, double t_s)
+{
+    const char *ka = getenv("ELEVSIM_TEST_KILL_AT_S");
+    k->every_s = every_s;
+    k->next_s = every_s > 0 ? (floor(t_s / every_s) + 1) * every_s : 0;
+    k->kill_at_s = ka ? atof(ka) : 0;
+}
+
+int cmd_ckpt_due(cmd_ckpt *k, double t_s)
+{
+    const int due = k->every_s > 0 && t_s >= k->next_s * (1 - 1e-12);
+    if (!due && !cmd_stop_signal()) return 0;
+    while (k->every_s > 0 && k->next_s <= t_s * (1 + 1e-12)) k->next_s += k->every_s;
+    return 1;
+}
+
+void cmd_ckpt_written(const char *cmd, const char *path, double t_s)
+{
+    if (cmd_stop_signal())
+        fprintf(stderr, "\n%s: stopped by signal %d at t = %.6f s; checkpoint %s (go on with the "
+                "same command and --resume %s)\n", cmd, cmd_stop_signal(), t_s, path, path);
+}
+
+void cmd_ckpt_fault(const cmd_ckpt *k, double t_s)
+{
+    if (k->kill_at_s > 0 && t_s >= k->kill_at_s) raise(SIGKILL);
 }

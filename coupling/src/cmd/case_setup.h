@@ -40,7 +40,25 @@ typedef struct {
     cpl_settings cs;
     double f_Hz, duration_s;
     char prefix[2048];
+    char ck_path[2100]; /* --checkpoint, else <prefix>_checkpoint.h5 */
 } cmd_coupled;
+
+/* The checkpoint schedule of a coupled command (run, fill): a checkpoint at the multiples of
+ * every_s of machine time (so that a resumed run takes them where the uninterrupted one did)
+ * and at a stop signal (cmd_stop_signal). */
+typedef struct {
+    double every_s, next_s;
+    double kill_at_s; /* fault injection for the tests (ELEVSIM_TEST_KILL_AT_S): SIGKILL there */
+} cmd_ckpt;
+/* The schedule of every_s (0: signals only) for a run whose clock is at t_s. */
+void cmd_ckpt_start(cmd_ckpt *k, double every_s, double t_s);
+/* 1 when a checkpoint is due at t_s (the schedule or a signal), the schedule moved past t_s. */
+int cmd_ckpt_due(cmd_ckpt *k, double t_s);
+/* After a checkpoint written to path at t_s: with a stop signal, say where it stopped and how
+ * to go on. */
+void cmd_ckpt_written(const char *cmd, const char *path, double t_s);
+/* The tests' fault injection: SIGKILL once the clock reaches kill_at_s. */
+void cmd_ckpt_fault(const cmd_ckpt *k, double t_s);
 
 /* Open o->case_path for `cmd` with the shared options applied (duration, frequency, speed,
  * exchange interval, prescribed path, output prefix), takeup_N (> 0: the machine's take-up

@@ -57,10 +57,7 @@ enum {
     OPT_HEAP,
     OPT_FALL_HEIGHT,
     OPT_MEASURE_FROM,
-    OPT_CIRCULATE,
-    OPT_CK_EVERY,
-    OPT_CK_PATH,
-    OPT_RESUME
+    OPT_CIRCULATE
 };
 static const cmd_opt_spec fill_opts[] = {
     {{"observe-every", required_argument, NULL, OPT_OBSERVE_EVERY}, 1e-9, 1e3, NULL},
@@ -70,17 +67,12 @@ static const cmd_opt_spec fill_opts[] = {
     {{"fall-height", required_argument, NULL, OPT_FALL_HEIGHT}, 0, 100, NULL},
     {{"measure-from", required_argument, NULL, OPT_MEASURE_FROM}, 0, 1e7, NULL},
     {{"circulate", no_argument, NULL, OPT_CIRCULATE}, 0, 0, NULL},
-    {{"checkpoint-every-s", required_argument, NULL, OPT_CK_EVERY}, 1e-9, 1e9, NULL},
-    {{"checkpoint", required_argument, NULL, OPT_CK_PATH}, 0, 0, NULL},
-    {{"resume", required_argument, NULL, OPT_RESUME}, 0, 0, NULL},
 };
 
 typedef struct {
-    double obs_every, ck_every;
+    double obs_every;
     int circulate;
     cpl_filling_settings fs;
-    const char *ck_path, *resume;
-    char ck_default[2100];
 } fill_own;
 
 static int fill_opt(void *user, int code, double v, const char *text, int argc, char **argv,
@@ -102,9 +94,6 @@ static int fill_opt(void *user, int code, double v, const char *text, int argc, 
     case OPT_FALL_HEIGHT: f->fs.fall_height_m = v; break;
     case OPT_MEASURE_FROM: f->fs.measure_from_s = v; break;
     case OPT_CIRCULATE: f->circulate = 1; break;
-    case OPT_CK_EVERY: f->ck_every = v; break;
-    case OPT_CK_PATH: f->ck_path = text; break;
-    case OPT_RESUME: f->resume = text; break;
     }
     return 0;
 }
@@ -147,42 +136,35 @@ static int resume(const cmd_coupled *c, cpl_filling *f, const char *path)
     return rc;
 }
 
-/* A checkpoint of the sim with the observer's state when one is due (at the multiples of
- * ck_every of machine time, as a resumed run takes them too) or a signal came. */
-static int checkpoint_due(const cmd_coupled *c, cpl_filling *f, const fill_own *own, double t,
-                          double *next)
+/* A checkpoint of the sim with the observer's state, when the schedule or a signal asks for
+ * one (cmd_ckpt). */
+static int checkpoint_due(const cmd_coupled *c, cpl_filling *f, cmd_ckpt *k, double t)
 {
-    const int due = own->ck_every > 0 && t >= *next * (1 - 1e-12);
-    if (!due && !cmd_stop_signal()) return 0;
-    while (own->ck_every > 0 && *next <= t * (1 + 1e-12)) *next += own->ck_every;
+    if (!cmd_ckpt_due(k, t)) return 0;
     void *blk = NULL;
     size_t n = 0;
     int rc = cpl_filling_pack(f, &blk, &n);
-    if (!rc) rc = cpl_sim_checkpoint_write(c->sim, own->ck_path, blk, n);
+    if (!rc) rc = cpl_sim_checkpoint_write(c->sim, c->ck_path, blk, n);
     free(blk);
     if (rc) {
         fprintf(stderr, "\nelevsim fill: checkpoint: %s\n",
                 n ? cpl_sim_errmsg(c->sim) : cpl_filling_errmsg(f));
         return 1;
     }
-    if (cmd_stop_signal())
-        fprintf(stderr, "\nelevsim fill: stopped by signal %d at t = %.6f s; checkpoint %s (go on "
-                "with the same command and --resume %s)\n", cmd_stop_signal(), t, own->ck_path,
-                own->ck_path);
+    cmd_ckpt_written("elevsim fill", c->ck_path, t);
     return 0;
 }
 
 /* Advance to the duration, observing every obs_every s, with a progress line and the
  * checkpoints; *wall: the loop's wall time. A failed run prints and writes no summary. */
-static int fill_to_end(const cmd_coupled *c, cpl_filling *f, const fill_own *own, int quiet,
-                       double *wall)
+static int fill_to_end(const cmd_coupled *c, cpl_filling *f, double obs_every,
+                       const cmd_coupled_opts *o, double *wall)
 {
-    const double dt = dem_ctx_get_dt(c->d), wall0 = cmd_wall_s(), obs_every = own->obs_every;
+    const double dt = dem_ctx_get_dt(c->d), wall0 = cmd_wall_s();
+    const int quiet = o->quiet;
     double t = cpl_sim_get_time(c->sim);
-    double next = own->ck_every > 0 ? (floor(t / own->ck_every) + 1) * own->ck_every : 0;
-    /* fault injection for the tests: SIGKILL once the run's clock reaches this time */
-    const char *ka = getenv("ELEVSIM_TEST_KILL_AT_S");
-    const double kill_at = ka ? atof(ka) : 0;
+    cmd_ckpt k;
+    cmd_ckpt_start(&k, o->ck_every_s, t);
     while (t < c->duration_s - 0.5 * dt) {
         if (cpl_run_advance_sim(c->sim, fmin(c->duration_s, t + obs_every),
                                 c->cs.exchange_every * dt)) {
@@ -194,9 +176,9 @@ static int fill_to_end(const cmd_coupled *c, cpl_filling *f, const fill_own *own
             fprintf(stderr, "\nelevsim fill: %s\n", cpl_filling_errmsg(f));
             return 1;
         }
-        if (checkpoint_due(c, f, own, t, &next)) return 1;
+        if (checkpoint_due(c, f, &k, t)) return 1;
         if (cmd_stop_signal()) return 1;
-        if (kill_at > 0 && t >= kill_at) raise(SIGKILL);
+        cmd_ckpt_fault(&k, t);
         if (quiet) continue;
         cpl_filling_results r;
         cpl_filling_get_results(f, &r);
@@ -273,19 +255,15 @@ int cmd_fill(int argc, char **argv)
     }
     cmd_coupled c;
     if (cmd_coupled_open("elevsim fill", &o, 0, &c)) return 1;
-    if (!own.ck_path) {
-        snprintf(own.ck_default, sizeof own.ck_default, "%s_checkpoint.h5", c.prefix);
-        own.ck_path = own.ck_default;
-    }
     cmd_catch_stop_signals();
     cpl_filling *f = NULL;
     double wall = 0;
     /* a resumed run's bed and observer are the checkpoint's: no restart read, no settling */
-    int rc = (!own.resume && cmd_case_bed("elevsim fill", o.case_path, c.sim, o.restart_in,
+    int rc = (!o.resume && cmd_case_bed("elevsim fill", o.case_path, c.sim, o.restart_in,
                                           o.settle_s, o.restart_out, o.quiet)) ||
              open_observer(&c, o.case_path, &own, o.quiet, &f) ||
-             (own.resume && resume(&c, f, own.resume)) ||
-             fill_to_end(&c, f, &own, o.quiet, &wall);
+             (o.resume && resume(&c, f, o.resume)) ||
+             fill_to_end(&c, f, own.obs_every, &o, &wall);
     if (!rc) {
         print_results(&c, f, &own, wall);
         rc = write_outputs(&c, f, o.plots);

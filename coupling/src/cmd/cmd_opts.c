@@ -49,6 +49,9 @@ static const cmd_opt_spec shared[] = {
     {{"quiet", no_argument, NULL, CMD_OPT_QUIET}, 0, 0, NULL},
     {{"help", no_argument, NULL, CMD_OPT_HELP}, 0, 0, NULL},
     {{"threads", required_argument, NULL, CMD_OPT_THREADS}, 1, 256, NULL},
+    {{"checkpoint-every-s", required_argument, NULL, CMD_OPT_CK_EVERY}, 1e-9, 1e9, NULL},
+    {{"checkpoint", required_argument, NULL, CMD_OPT_CK_PATH}, 0, 0, NULL},
+    {{"resume", required_argument, NULL, CMD_OPT_RESUME}, 0, 0, NULL},
 };
 enum { N_SHARED = sizeof shared / sizeof *shared };
 
@@ -67,6 +70,9 @@ static void set_shared(cmd_coupled_opts *o, int code, double v, const char *text
     case CMD_OPT_NO_PLOTS: o->plots = 0; break;
     case CMD_OPT_QUIET: o->quiet = 1; break;
     case CMD_OPT_THREADS: o->threads = (int)v; break;
+    case CMD_OPT_CK_EVERY: o->ck_every_s = v; break;
+    case CMD_OPT_CK_PATH: o->ck_path = text; break;
+    case CMD_OPT_RESUME: o->resume = text; break;
     }
 }
 

@@ -26,6 +26,9 @@ typedef struct {
     long exchange_every; /* 0: the case's coupling.exchange_every */
     int threads;         /* 0: the DEM case's run.threads */
     int plots, quiet;
+    double ck_every_s;   /* --checkpoint-every-s (0: only on a stop signal) */
+    const char *ck_path; /* --checkpoint (NULL: <prefix>_checkpoint.h5, cmd_coupled.ck_path) */
+    const char *resume;  /* --resume FILE */
 } cmd_coupled_opts;
 
 /* getopt_long codes of the shared options (above any short option's character) */
@@ -43,6 +46,9 @@ enum {
     CMD_OPT_QUIET,
     CMD_OPT_HELP,
     CMD_OPT_THREADS,
+    CMD_OPT_CK_EVERY,
+    CMD_OPT_CK_PATH,
+    CMD_OPT_RESUME,
     CMD_OPT_OWN /* a subcommand numbers its own options from here */
 };
 

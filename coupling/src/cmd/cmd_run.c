@@ -61,24 +61,16 @@ static void usage(FILE *f)
 /* `elevsim run`'s own options (cmd_opts.h gives the shared ones) */
 enum {
     OPT_RECORD_EVERY = CMD_OPT_OWN,
-    OPT_TAKEUP_FORCE,
-    OPT_CK_EVERY,
-    OPT_CK_PATH,
-    OPT_RESUME
+    OPT_TAKEUP_FORCE
 };
 static const cmd_opt_spec run_opts[] = {
     {{"record-every", required_argument, NULL, OPT_RECORD_EVERY}, 1e-9, 1e3, NULL},
     {{"takeup-force-N", required_argument, NULL, OPT_TAKEUP_FORCE}, 1e-9, 1e7, NULL},
     {{"takeup-force", required_argument, NULL, OPT_TAKEUP_FORCE}, 1e-9, 1e7, "takeup-force-N"},
-    {{"checkpoint-every-s", required_argument, NULL, OPT_CK_EVERY}, 1e-9, 1e9, NULL},
-    {{"checkpoint", required_argument, NULL, OPT_CK_PATH}, 0, 0, NULL},
-    {{"resume", required_argument, NULL, OPT_RESUME}, 0, 0, NULL},
 };
 
 typedef struct {
-    double record_every, takeup, ck_every;
-    const char *ck_path, *resume;
-    char ck_default[2100];
+    double record_every, takeup;
 } run_own;
 
 static int run_opt(void *user, int code, double v, const char *text, int argc, char **argv,
@@ -88,9 +80,6 @@ static int run_opt(void *user, int code, double v, const char *text, int argc, c
     run_own *r = user;
     if (code == OPT_RECORD_EVERY) r->record_every = v;
     else if (code == OPT_TAKEUP_FORCE) r->takeup = v;
-    else if (code == OPT_CK_EVERY) r->ck_every = v;
-    else if (code == OPT_CK_PATH) r->ck_path = text;
-    else if (code == OPT_RESUME) r->resume = text;
     return 0;
 }
 
@@ -123,13 +112,13 @@ static int open_run(const cmd_coupled *c, const cmd_coupled_opts *o, const run_o
     rs.settle_s = o->restart_in ? -1.0 : o->settle_s, rs.exchange_every = c->cs.exchange_every;
     rs.prescribed_m_s = c->cs.prescribed_speed_m_s;
     void *blk = NULL;
-    if (own->resume && cpl_sim_checkpoint_read(c->sim, own->resume, &blk, &rs.resume_n)) {
+    if (o->resume && cpl_sim_checkpoint_read(c->sim, o->resume, &blk, &rs.resume_n)) {
         fprintf(stderr, "elevsim run: --resume: %s\n", cpl_sim_errmsg(c->sim));
         return 1;
     }
-    if (own->resume && !blk) {
+    if (o->resume && !blk) {
         fprintf(stderr, "elevsim run: --resume %s: a coupled checkpoint without a run's state "
-                "(not written by elevsim run)\n", own->resume);
+                "(not written by elevsim run)\n", o->resume);
         return 1;
     }
     rs.resume = blk;
@@ -148,45 +137,38 @@ static int open_run(const cmd_coupled *c, const cmd_coupled_opts *o, const run_o
                 drive_get_n_buckets(c->drv), dem_ctx_get_dt(c->d), c->cs.exchange_every,
                 c->duration_s, c->f_Hz,
                 c->S->G_scale != 1 ? " (particle stiffness scaled, see summary)" : "",
-                own->resume ? ", resumed" : "");
+                o->resume ? ", resumed" : "");
     return 0;
 }
 
-/* A checkpoint when one is due (every ck_every of machine time, at its multiples, so that a
- * resumed run checkpoints where the uninterrupted one did) or a signal came. */
-static int checkpoint_due(cpl_run *run, const run_own *own, double t_s, double *next)
+/* The checkpoint, when the schedule or a signal asks for one (cmd_ckpt). */
+static int checkpoint_due(cpl_run *run, const cmd_coupled *c, cmd_ckpt *k, double t_s)
 {
-    const int due = own->ck_every > 0 && t_s >= *next * (1 - 1e-12);
-    if (!due && !cmd_stop_signal()) return 0;
-    while (own->ck_every > 0 && *next <= t_s * (1 + 1e-12)) *next += own->ck_every;
-    if (cpl_run_checkpoint(run, own->ck_path)) {
+    if (!cmd_ckpt_due(k, t_s)) return 0;
+    if (cpl_run_checkpoint(run, c->ck_path)) {
         fprintf(stderr, "\nelevsim run: checkpoint: %s\n", cpl_run_errmsg(run));
         return -1;
     }
-    if (cmd_stop_signal())
-        fprintf(stderr, "\nelevsim run: stopped by signal %d at t = %.6f s; checkpoint %s (go on "
-                "with the same command and --resume %s)\n", cmd_stop_signal(), t_s,
-                own->ck_path, own->ck_path);
+    cmd_ckpt_written("elevsim run", c->ck_path, t_s);
     return 0;
 }
 
 /* Step to the end (or to a signal), then the summary. A failed run prints and writes no
  * summary (text or JSON): its numbers would describe a run that did not happen. */
-static int run_to_end(cpl_run *run, dem_ctx *d, int quiet, const run_own *own)
+static int run_to_end(cpl_run *run, const cmd_coupled *c, const cmd_coupled_opts *o)
 {
     int st;
     cpl_run_progress p;
     cpl_run_get_progress(run, &p);
-    double next = own->ck_every > 0 ? (floor(p.t_s / own->ck_every) + 1) * own->ck_every : 0;
-    /* fault injection for the tests: SIGKILL once the run's clock reaches this time */
-    const char *ka = getenv("ELEVSIM_TEST_KILL_AT_S");
-    const double kill_at = ka ? atof(ka) : 0;
+    cmd_ckpt k;
+    cmd_ckpt_start(&k, o->ck_every_s, p.t_s);
+    const int quiet = o->quiet;
     while ((st = cpl_run_step(run)) == CPL_OK) {
-        if (!quiet) show_progress(run, d);
+        if (!quiet) show_progress(run, c->d);
         cpl_run_get_progress(run, &p);
-        if (checkpoint_due(run, own, p.t_s, &next)) return 1;
+        if (checkpoint_due(run, c, &k, p.t_s)) return 1;
         if (cmd_stop_signal()) break;
-        if (kill_at > 0 && p.t_s >= kill_at) raise(SIGKILL);
+        cmd_ckpt_fault(&k, p.t_s);
     }
     if (!quiet) fprintf(stderr, "\n");
     if ((st != CPL_RUN_DONE && !cmd_stop_signal()) || cpl_run_finish(run)) {
@@ -237,16 +219,12 @@ int cmd_run(int argc, char **argv)
     }
     cmd_coupled c;
     if (cmd_coupled_open("elevsim run", &o, own.takeup, &c)) return 1;
-    if (!own.ck_path) {
-        snprintf(own.ck_default, sizeof own.ck_default, "%s_checkpoint.h5", c.prefix);
-        own.ck_path = own.ck_default;
-    }
     cmd_catch_stop_signals();
     cpl_run *run = NULL;
     /* a resumed run's bed is the checkpoint's: no restart read, no settling */
-    int rc = (!own.resume && cmd_case_bed("elevsim run", o.case_path, c.sim, o.restart_in,
+    int rc = (!o.resume && cmd_case_bed("elevsim run", o.case_path, c.sim, o.restart_in,
                                           o.settle_s, o.restart_out, o.quiet)) ||
-             open_run(&c, &o, &own, &run) || run_to_end(run, c.d, o.quiet, &own) ||
+             open_run(&c, &o, &own, &run) || run_to_end(run, &c, &o) ||
              write_outputs(run, &c, o.plots);
     cpl_run_free(&run);
     cmd_coupled_close(&c);
