@@ -24,10 +24,6 @@
 
 #define DEM_MAX_MATERIALS 32
 
-/* Rolling models, selected by name in dem_pair.rolling ("none", "cdt", "epsd"; dem/material.h);
- * the contact laws are registered types (contact/law.h). */
-enum { DEM_ROLL_NONE = 0, DEM_ROLL_CDT = 1, DEM_ROLL_EPSD = 2 };
-
 typedef struct {
     char name[64];
     double rho, E, G, nu;
@@ -36,8 +32,8 @@ typedef struct {
 /* Per material pair, precomputed at init (docs/style.md §6: E*, G*, beta once, not per contact). */
 typedef struct {
     int set;
-    dem_pair in;             /* as given (strings are not kept: see rolling/damping ids) */
-    int rolling;             /* DEM_ROLL_* */
+    dem_pair in;             /* as given (strings are not kept: see roll, law, damping_exact) */
+    const struct dem_rolling_model *roll; /* rolling/rolling.h, selected by name */
     int damping_exact;
     double E_star, G_star;   /* 1/E* = sum (1-nu^2)/E ; 1/G* = sum 2(2-nu)(1+nu)/E  */
     double beta;             /* normal damping ratio, < 0 (0 for e = 1) */

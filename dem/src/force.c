@@ -9,7 +9,8 @@
  * Material-pair constants (dem_contact_coef) are derived once per call for the nmat^2 pairs, so
  * a contact pays no square root of a material constant. Each pair has its contact law
  * (contact/law.h); the Hertz–Mindlin law is evaluated inline here, in SSE2 lanes when every
- * pair uses it without EPSD rolling, and any other law through its table. A law that acts
+ * pair uses it with the cdt rolling model or none, and any other law or rolling model through its
+ * table. A law that acts
  * beyond touching (a reach > 0, e.g. an adhesive neck) widens the overlap test of pass 1.
  *
  * Threads: thread t owns a static block [b_t, b_{t+1}) of i, chosen so that each block holds
@@ -43,7 +44,7 @@ typedef struct {
     dem_nlist *nl;
     const dem_contact_coef *coef; /* [nmat * nmat] */
     int nmat;
-    int lanes;      /* every pair is Hertz–Mindlin without EPSD: the SSE2 kernel applies */
+    int lanes;      /* every pair is Hertz–Mindlin with cdt or no rolling: the SSE2 kernel */
     double reach;   /* largest reach of the pairs' laws [m] (0: overlap only) */
     const dem_contact_coef *cf_one; /* the material pair of every contact, or NULL (mixed) */
     double dt;
@@ -108,7 +109,7 @@ static double eval_scalar(const block_ctx *b, const contact_chunk *restrict c, i
         g.Rj = rj;
         const dem_contact_coef *cf = b->coef + mat[i] * b->nmat + mat[j];
         g.I_roll = 0.0;
-        if (cf->hm.rolling == DEM_ROLL_EPSD) {
+        if (cf->hm.roll && cf->hm.roll->inertia) {
             const double *restrict m_ = s->m, *restrict inv_I = s->inv_I;
             double Ii = 1.0 / inv_I[i] + m_[i] * ri * ri, Ij = 1.0 / inv_I[j] + m_[j] * rj * rj;
             g.I_roll = Ii * Ij / (Ii + Ij);
@@ -180,7 +181,7 @@ eval_sse2_body(const block_ctx *b, const contact_chunk *restrict c, int m, const
     const v2 kn1 = _mm_set1_pd(co->kn), cn1 = _mm_set1_pd(co->cn), kt1 = _mm_set1_pd(co->kt);
     const v2 ct1 = _mm_set1_pd(co->ct), mu_s1 = _mm_set1_pd(co->mu_s);
     const v2 mu_r1 = _mm_set1_pd(co->mu_r);
-    const v2 cdt1 = _mm_castsi128_pd(_mm_set1_epi64x(co->rolling == DEM_ROLL_CDT ? -1 : 0));
+    const v2 cdt1 = _mm_castsi128_pd(_mm_set1_epi64x(co->roll == &dem_rolling_cdt ? -1 : 0));
 /* constant `f` of the two contacts' material pairs */
 #define CF2(f) (uni ? f##1 : V2(cf0->f, cf1->f))
     double diss = 0.0;
@@ -300,8 +301,8 @@ eval_sse2_body(const block_ctx *b, const contact_chunk *restrict c, int m, const
         /* rolling, cdt: lanes with rolling on and w_rel != 0 */
         const v2 ww = VADD(VADD(VMUL(w0, w0), VMUL(w1, w1)), VMUL(w2, w2));
         const v2 cdt = uni ? cdt1
-                           : _mm_castsi128_pd(_mm_set_epi64x(cf1->rolling == DEM_ROLL_CDT ? -1 : 0,
-                                                             cf0->rolling == DEM_ROLL_CDT ? -1 : 0));
+                           : _mm_castsi128_pd(_mm_set_epi64x(cf1->roll == &dem_rolling_cdt ? -1 : 0,
+                                                             cf0->roll == &dem_rolling_cdt ? -1 : 0));
         const v2 on = _mm_and_pd(cdt, _mm_cmpgt_pd(ww, zero));
         if (_mm_movemask_pd(on)) {
             const v2 f = VDIV(VMUL(CF2(mu_r), fn), _mm_sqrt_pd(ww));
@@ -541,7 +542,9 @@ int dem_forces_pairs(dem_ctx *ctx)
         for (int q = 0; q < nmat; q++) {
             dem_contact_coef *c = &coef[a * nmat + q];
             dem_contact_coef_of(dem_pair_of(ctx, a, q), c);
-            lanes &= c->law == &dem_contact_law_hertz_mindlin && c->hm.rolling != DEM_ROLL_EPSD;
+            /* the SSE2 kernel carries Hertz–Mindlin with the cdt rolling model or none */
+            lanes &= c->law == &dem_contact_law_hertz_mindlin &&
+                     (!c->hm.roll || c->hm.roll == &dem_rolling_cdt);
         }
     block_ctx base = {.s = s, .nl = &ctx->nl, .coef = coef, .nmat = nmat, .lanes = lanes,
                       .reach = ctx->contact_reach, .dt = ctx->dt, .own_hi = n, .spill = NULL,

@@ -10,6 +10,7 @@
 
 #include "contact/law.h"
 #include "dem_impl.h"
+#include "rolling/rolling.h"
 
 dem_pair dem_pair_default(void)
 {
@@ -157,14 +158,6 @@ int dem_damping_beta(const char *mode, double e, double *beta)
     return status == GSL_SUCCESS ? DEM_OK : DEM_E_NOCONV;
 }
 
-static int rolling_id(const char *name)
-{
-    if (!name || !strcmp(name, "cdt")) return DEM_ROLL_CDT;
-    if (!strcmp(name, "none")) return DEM_ROLL_NONE;
-    if (!strcmp(name, "epsd")) return DEM_ROLL_EPSD;
-    return -1;
-}
-
 /* The pair's law by name with its parameters checked against their ranges. */
 static int pair_law(dem_ctx *ctx, const dem_pair *p, const char *an, const char *bn,
                     const dem_contact_law **out)
@@ -201,11 +194,13 @@ int dem_pair_set(dem_ctx *ctx, int a, int b, const dem_pair *p)
         return DEM_FAIL(ctx, DEM_E_INPUT, "pair %s-%s: friction must be finite and >= 0", an, bn);
     if (!(p->rolling_damping >= 0.0) || !isfinite(p->rolling_damping))
         return DEM_FAIL(ctx, DEM_E_INPUT, "pair %s-%s: rolling_damping must be >= 0", an, bn);
-    int roll = rolling_id(p->rolling);
-    if (roll < 0)
-        return DEM_FAIL(ctx, DEM_E_INPUT,
-                        "pair %s-%s: rolling model '%s' unknown (known: none, cdt, epsd)", an, bn,
-                        p->rolling);
+    const dem_rolling_model *roll = dem_rolling_by_name(p->rolling);
+    if (!roll) {
+        char known[256];
+        dem_rolling_names(known, sizeof known);
+        return DEM_FAIL(ctx, DEM_E_INPUT, "pair %s-%s: rolling model '%s' unknown (known: %s)",
+                        an, bn, p->rolling, known);
+    }
     const dem_contact_law *law = NULL;
     int lrc = pair_law(ctx, p, an, bn, &law);
     if (lrc) return lrc;
@@ -224,7 +219,7 @@ int dem_pair_set(dem_ctx *ctx, int a, int b, const dem_pair *p)
     r.in = *p;
     r.in.rolling = NULL;
     r.in.damping = NULL;
-    r.rolling = roll;
+    r.roll = roll;
     r.damping_exact = !strcmp(dmode, "exact");
     /* 1/E* = (1-nu_i^2)/E_i + (1-nu_j^2)/E_j  (eq 2.3) */
     r.E_star = 1.0 / ((1 - ma->nu * ma->nu) / ma->E + (1 - mb->nu * mb->nu) / mb->E);

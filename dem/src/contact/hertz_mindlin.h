@@ -5,9 +5,8 @@
  *   F_nd = -2 sqrt(5/6) beta sqrt(S_n m*) v_n,  S_n = 2 E* sqrt(R* d)     Tsuji et al. (1992)
  *   F_t  = -S_t xi_t,  S_t = 8 G* sqrt(R* d);  F_td = -2 sqrt(5/6) beta sqrt(S_t m*) v_t
  *   |F_t| <= mu_s F_n                                    Coulomb; Mindlin (1949) no-slip form
- *   rolling "cdt" (EDEM type A): M_r = -mu_r F_n R_i w_rel/|w_rel|            eq 2.15
- *   rolling "epsd" (type C): spring k_r = 2.25 S_n mu_r^2 R*^2, limit mu_r R* F_n, viscous
- *     damping 2 eta_r sqrt(I_r k_r) while below the limit            Ai et al. (2011), eq 13–20
+ *   rolling resistance: the pair's rolling model on the load F_n (rolling/: "cdt", EDEM type
+ *     A, eq 2.15, the default; "epsd", type C, Ai et al. 2011; "none")
  * The book prints the damping as "2·5/6·β"; the EDEM manual and Tsuji et al. use sqrt(5/6):
  * the standard form is used. beta comes from the pair's restitution (material.c): either the
  * closed form ln e / sqrt(ln^2 e + pi^2) ("tsuji") or the value that makes this Hertzian law
@@ -33,6 +32,7 @@
 #include <math.h>
 
 #include "law.h"
+#include "rolling/rolling.h"
 
 static const double DEM_SQRT_5_6 = 0.91287092917527685576;
 
@@ -45,7 +45,7 @@ static inline void dem_hm_coef_of(const dem_pair_rec *pp, dem_hm_coef *c)
     c->mu_s = pp->mu_s;
     c->mu_r = pp->mu_r;
     c->eta_r = pp->eta_r;
-    c->rolling = pp->mu_r > 0.0 ? pp->rolling : DEM_ROLL_NONE;
+    c->roll = pp->mu_r > 0.0 && pp->roll && pp->roll->torque ? pp->roll : NULL;
 }
 
 /* Elastic energy stored in a contact [J]: normal Hertz potential (8/15) E* sqrt(R*) d^(5/2) =
@@ -60,11 +60,7 @@ static inline double dem_hm_elastic_energy(const dem_hm_coef *c, double R_star, 
     const double *xi = h + DEM_H_XI;
     double U = (4.0 / 15.0) * c->kn * sRd * d * d +
                0.5 * c->kt * sRd * (xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2]);
-    if (c->rolling == DEM_ROLL_EPSD) {
-        const double kr = 2.25 * c->kn * sRd * c->mu_r * c->mu_r * R_star * R_star;
-        const double *m = h + DEM_H_MR;
-        if (kr > 0) U += 0.5 * (m[0] * m[0] + m[1] * m[1] + m[2] * m[2]) / kr;
-    }
+    if (c->roll && c->roll->energy) U += c->roll->energy(c, sRd, R_star, h);
     return U;
 }
 
@@ -153,49 +149,12 @@ static inline void dem_hm_eval_coef(const dem_hm_coef *restrict c, const dem_cge
     double ti0 = li * c0, ti1 = li * c1, ti2 = li * c2;
     double tj0 = lj * c0, tj1 = lj * c1, tj2 = lj * c2;
 
-    /* rolling resistance */
-    const double w0 = g->wrel[0], w1 = g->wrel[1], w2 = g->wrel[2];
-    if (c->rolling == DEM_ROLL_CDT) {
-        const double ww = w0 * w0 + w1 * w1 + w2 * w2;
-        if (ww > 0.0) {
-            const double wm = sqrt(ww), f = c->mu_r * fn / wm;
-            const double ci = f * g->Ri, cj = f * g->Rj;
-            ti0 -= ci * w0;
-            ti1 -= ci * w1;
-            ti2 -= ci * w2;
-            tj0 += cj * w0;
-            tj1 += cj * w1;
-            tj2 += cj * w2;
-            P += (ci + cj) * ww;
-        }
-    } else if (c->rolling == DEM_ROLL_EPSD) {
-        double *mr = h + DEM_H_MR;
-        const double wn = w0 * n0 + w1 * n1 + w2 * n2;
-        const double wr[3] = {w0 - wn * n0, w1 - wn * n1, w2 - wn * n2};
-        const double nv[3] = {n0, n1, n2};
-        const double mn = mr[0] * n0 + mr[1] * n1 + mr[2] * n2;
-        for (int k = 0; k < 3; k++) mr[k] -= mn * nv[k];
-        const double Rr = g->R_star;
-        const double kr = 2.25 * Sn * c->mu_r * c->mu_r * Rr * Rr;
-        for (int k = 0; k < 3; k++) mr[k] -= kr * wr[k] * dt;
-        const double mmax = c->mu_r * Rr * fn;
-        const double m2 = mr[0] * mr[0] + mr[1] * mr[1] + mr[2] * mr[2];
-        double md[3] = {0, 0, 0};
-        if (m2 > mmax * mmax) {
-            const double q = mmax / sqrt(m2);
-            for (int k = 0; k < 3; k++) mr[k] *= q; /* full mobilisation: damping off (f = 0) */
-            P -= mr[0] * wr[0] + mr[1] * wr[1] + mr[2] * wr[2];
-        } else {
-            const double cr = 2.0 * c->eta_r * sqrt(g->I_roll * kr);
-            for (int k = 0; k < 3; k++) md[k] = -cr * wr[k];
-            P += cr * (wr[0] * wr[0] + wr[1] * wr[1] + wr[2] * wr[2]);
-        }
-        ti0 += mr[0] + md[0];
-        ti1 += mr[1] + md[1];
-        ti2 += mr[2] + md[2];
-        tj0 -= mr[0] + md[0];
-        tj1 -= mr[1] + md[1];
-        tj2 -= mr[2] + md[2];
+    /* rolling resistance: the pair's model (rolling/rolling.h) on the normal force */
+    if (c->roll) {
+        double ti[3] = {ti0, ti1, ti2}, tj[3] = {tj0, tj1, tj2};
+        P += c->roll->torque(c, g, sRd, fn, h, dt, ti, tj);
+        ti0 = ti[0], ti1 = ti[1], ti2 = ti[2];
+        tj0 = tj[0], tj1 = tj[1], tj2 = tj[2];
     }
     out->Ti[0] = ti0;
     out->Ti[1] = ti1;

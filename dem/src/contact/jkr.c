@@ -13,17 +13,18 @@
  * the neck holds on to delta_f = -3/4 c x_f, x_f^3 = R* c / 4 (where d delta / d a = 0), at a
  * force of -5/9 F_c. Hysteresis (Thornton & Yin, Powder Technol. 65 (1991) 153-166): a
  * contact forms when the spheres touch (delta >= 0), jumping to F(delta = 0) = -8/9 F_c, and
- * ends when delta < delta_f; the bond flag is kept in the EPSD history slot, so this law takes
- * the cdt rolling model or none.
+ * ends when delta < delta_f; the bond flag is kept in the rolling history slot (DEM_H_MR), so
+ * this law takes a rolling model without history (cdt or none).
  * The normal and tangential stiffnesses are those of the contact circle, S_n = 2 E* a and
  * S_t = 8 G* a (= Hertz-Mindlin's with a = sqrt(R* delta)); the damping of hertz_mindlin.h
- * with them; the Coulomb limit and the cdt rolling torque act on the adhesion-shifted load
+ * with them; the Coulomb limit and the rolling model's torque act on the adhesion-shifted load
  * F + 2 F_c (Thornton & Yin 1991), which is >= F_c > 0 in quasi-static contact.
  * On parts (walls) the contact is evaluated while the sphere overlaps the part. */
 #include <math.h>
 #include <stdio.h>
 
 #include "law.h"
+#include "rolling/rolling.h"
 
 #define H_BOND DEM_H_MR /* 1 while the contact (the neck) exists */
 
@@ -94,20 +95,6 @@ static double tangential(const dem_contact_coef *c, const dem_cgeom *g, double a
     return *slide;
 }
 
-/* The cdt rolling torque on the load L (hertz_mindlin.h, EDEM type A); returns its power. */
-static double rolling(const dem_contact_coef *c, const dem_cgeom *g, double L, double Ti[3],
-                      double Tj[3])
-{
-    const double *w = g->wrel, ww = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
-    if (c->hm.rolling != DEM_ROLL_CDT || !(ww > 0.0)) return 0.0;
-    const double f = c->hm.mu_r * L / sqrt(ww), ci = f * g->Ri, cj = f * g->Rj;
-    for (int k = 0; k < 3; k++) {
-        Ti[k] -= ci * w[k];
-        Tj[k] += cj * w[k];
-    }
-    return (ci + cj) * ww;
-}
-
 static void eval(const dem_contact_coef *c, const dem_cgeom *g, double *h, double dt,
                  dem_cforce *out)
 {
@@ -133,7 +120,7 @@ static void eval(const dem_contact_coef *c, const dem_cgeom *g, double *h, doubl
         out->Ti[k] = g->li * cr[k];
         out->Tj[k] = g->lj * cr[k];
     }
-    P += rolling(c, g, L, out->Ti, out->Tj);
+    if (c->hm.roll) P += c->hm.roll->torque(&c->hm, g, a, L, h, dt, out->Ti, out->Tj);
     out->fn = fn;
     out->Pdiss = P;
     out->Pslide = Ps;
@@ -157,8 +144,9 @@ static double energy(const dem_contact_coef *c, double R, double d, const double
 
 static int check(const dem_pair_rec *pp, char *err, size_t errlen)
 {
-    if (pp->rolling != DEM_ROLL_EPSD || !(pp->mu_r > 0.0)) return 0;
-    snprintf(err, errlen, "rolling model 'epsd' is not available with this law (cdt or none)");
+    if (!pp->roll || !pp->roll->history || !(pp->mu_r > 0.0)) return 0;
+    snprintf(err, errlen, "rolling model '%s' keeps a history where this law keeps its bond "
+             "(take one without: cdt or none)", pp->roll->name);
     return DEM_E_INPUT;
 }
 

@@ -51,7 +51,7 @@ typedef struct {
 typedef struct {
     double kn, kt, cn, ct;
     double mu_s, mu_r, eta_r;
-    int rolling; /* DEM_ROLL_* (mu_r = 0 turns rolling resistance off) */
+    const struct dem_rolling_model *roll; /* rolling/rolling.h; NULL: none (or mu_r = 0) */
 } dem_hm_coef;
 
 struct dem_contact_law;

@@ -25,6 +25,7 @@
 #include "io_internal.h"
 
 #include "contact/law.h"
+#include "rolling/rolling.h"
 #include "insert/insert_state.h"
 #include "part/part_impl.h"
 #include "part/part_state.h"
@@ -61,7 +62,7 @@ static void pair_row(const dem_pair_rec *p, double *row)
     row[3] = p->mu_s;
     row[4] = p->mu_r;
     row[5] = p->eta_r;
-    row[6] = p->rolling;
+    row[6] = p->roll ? dem_rolling_index(p->roll) : 0; /* rolling/rolling_list.h; unset: none */
     row[7] = p->damping_exact;
 }
 

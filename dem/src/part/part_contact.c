@@ -804,7 +804,8 @@ static int eval_cand(struct dem_parts *P, dem_store *s, double dt, size_t e, dem
         g.lj = 0.0;
         g.Ri = rad;
         g.Rj = 0.0;
-        g.I_roll = cf->hm.rolling == DEM_ROLL_EPSD ? 1.0 / s->inv_I[i] + s->m[i] * rad * rad : 0.0;
+        g.I_roll = cf->hm.roll && cf->hm.roll->inertia ? 1.0 / s->inv_I[i] + s->m[i] * rad * rad
+                                                        : 0.0;
         /* velocity of the part's material point at q: v + w x (q - pos) */
         const double rq[3] = {pc[k].q[0] - r->pos[0], pc[k].q[1] - r->pos[1],
                               pc[k].q[2] - r->pos[2]};
