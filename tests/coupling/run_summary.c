@@ -129,6 +129,11 @@ int main(void)
     double pos[3];
     drive_get_bucket_pose(cpl_sim_get_drive(sim), o.fill_bucket, pos, NULL, NULL, NULL);
     const mdl_bucket b = lab_bucket();
+    double vert[3 * MDL_BUCKET_NV];
+    int tri[3 * MDL_BUCKET_NT];
+    mdl_ctx *mc = NULL;
+    if (mdl_ctx_create(&mc) || mdl_bucket_mesh(mc, &b, vert, tri)) return 1;
+    mdl_ctx_free(&mc);
     mdl_elevator_settings S = {.name = "run_summary", .fill_reference_z_m = pos[2] + 0.045,
                                .gravity_m_s2 = 9.81, .bulk_density_kg_m3 = 1068,
                                .casing_first_part = -1, .drum_first_part = -1, .G_scale = 0.01,
@@ -136,7 +141,9 @@ int main(void)
                                .cavity_rear_m = b.rear_offset_m,
                                .cavity_reach_m = b.rear_offset_m + b.projection_m,
                                .cavity_half_width_m = 0.5 * b.width_m,
-                               .cavity_height_m = b.height_m, .bucket_cavity_m3 = 3.7e-4};
+                               .cavity_height_m = b.height_m, .bucket_vert = vert,
+                               .bucket_nv = MDL_BUCKET_NV, .bucket_tri = tri,
+                               .bucket_nt = MDL_BUCKET_NT};
     cpl_run_settings rs = cpl_run_settings_default();
     rs.duration_s = 0.08, rs.prefix = "run_summary";
     cpl_run *run = NULL;

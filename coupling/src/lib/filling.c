@@ -62,8 +62,7 @@ void cpl_filling_free(cpl_filling **pf)
 {
     if (!pf || !*pf) return;
     cpl_filling *f = *pf;
-    mdl_bucket_volume_free(&f->bv);
-    mdl_ctx_free(&f->mctx);
+    cpl_bucket_content_free(&f->bc);
     for (int k = 0; f->b && k < f->nb; k++)
         free(f->b[k].F), free(f->b[k].S), free(f->b[k].W), free(f->b[k].Z);
     free(f->part), free(f->b);
@@ -113,22 +112,7 @@ static void content(const cpl_filling *f, dem_ctx *d, int k, const dem_particle_
 {
     double p[3], R[9];
     dem_part_get_pose(d, f->part[k], p, R);
-    const double r2 = (f->reach + f->s.heap_m) * (f->reach + f->s.heap_m);
-    double m = 0;
-    long n = 0;
-    for (size_t i = 0; i < v->n; i++) {
-        const double dx = v->x[i] - p[0], dy = v->y[i] - p[1], dz = v->z[i] - p[2];
-        if (dx * dx + dy * dy + dz * dz > r2) continue;
-        double l[3] = {R[0] * dx + R[3] * dy + R[6] * dz, /* R^T (x - p): bucket frame */
-                       R[1] * dx + R[4] * dy + R[7] * dz, R[2] * dx + R[5] * dy + R[8] * dz};
-        /* the heap above the brim is judged on the brim's cross-section */
-        if (l[2] >= f->brim && l[2] <= f->brim + f->s.heap_m) l[2] = f->brim - 1e-9;
-        int in = 0;
-        mdl_bucket_volume_eval_inside(f->bv, l, &in);
-        if (in) m += v->m[i], n++;
-    }
-    *mass = m;
-    *count = n;
+    *mass = cpl_bucket_content_of(&f->bc, p, R, v, count, NULL, NULL);
 }
 
 static int grow(void **p, size_t *cap, size_t need, size_t size)
@@ -170,7 +154,7 @@ static void close_pass(cpl_filling *f, int k, cpl_sim *sim, const dem_particle_v
     cpl_filling_pass *c = &b->cur;
     c->t_out_s = f->t;
     content(f, cpl_sim_get_dem(sim), k, v, &c->content_kg, &c->content_count);
-    const double mv = f->Vk * f->s.bulk_density_kg_m3;
+    const double mv = f->bc.Vk * f->s.bulk_density_kg_m3;
     c->k_phi = mv > 0 ? c->content_kg / mv : 0;
     c->force_mean_N = c->path_m > 0 ? c->work_J / c->path_m : 0;
     c->A_h_J_kg = c->content_kg > 0 ? c->work_J / c->content_kg : 0; /* eq 4.15, z_k = 1 */
@@ -305,7 +289,7 @@ int cpl_filling_create(cpl_sim *sim, const cpl_filling_settings *s, cpl_filling 
     f->r = P->drum_radius_m, f->H = P->head_height_m;
     f->L = 2 * f->H + 2 * M_PI * f->r;
     f->nb = drive_get_n_buckets(drv);
-    f->pitch = f->nb > 0 ? P->belt_length_m / f->nb : 0;
+    f->pitch = cpl_bucket_pitch_m(P->belt_length_m, f->nb);
     /* The zone in drum radii, so that it scales with the machine (the rig's r = 0.125 m gives
      * 0.25, 0.65 and 0.08 m): from 2 r above the boot drum axis on the down leg, where a
      * descending bucket (open side first) ploughs into the bed on the down side of the trough
@@ -348,22 +332,11 @@ int cpl_filling_create(cpl_sim *sim, const cpl_filling_settings *s, cpl_filling 
             f->lost_seen = dem_ctx_get_lost(d, NULL);
         }
     }
-    if (!rc && mdl_ctx_create(&f->mctx)) rc = ffail(f, CPL_E_NOMEM, "out of memory");
     if (!rc) {
-        const double up[3] = {0, 0, 1};
-        int mr;
-        if (s->bucket_vert) {
-            mr = mdl_bucket_volume_create(f->mctx, s->bucket_vert, s->bucket_nv, s->bucket_tri,
-                                          s->bucket_nt, up, &f->bv);
-            for (size_t i = 0; !mr && i < s->bucket_nv; i++) {
-                const double *x = s->bucket_vert + 3 * i;
-                f->reach = fmax(f->reach, sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]));
-            }
-        } else {
-            mr = MDL_FAIL(f->mctx, MDL_E_INPUT, "no bucket surface in the settings (bucket_vert)");
-        }
-        if (mr) rc = ffail(f, CPL_E_INPUT, "filling: %s", mdl_ctx_errmsg(f->mctx));
-        else mdl_bucket_volume_get_brim(f->bv, &f->brim, &f->Vk);
+        char why[256];
+        if (cpl_bucket_content_init(&f->bc, s->bucket_vert, s->bucket_nv, s->bucket_tri,
+                                    s->bucket_nt, f->s.heap_m, why, sizeof why))
+            rc = ffail(f, CPL_E_INPUT, "filling: %s", why);
     }
     if (!rc) {
         f->part = calloc((size_t)f->nb, sizeof *f->part);
@@ -405,8 +378,8 @@ int cpl_filling_create(cpl_sim *sim, const cpl_filling_settings *s, cpl_filling 
 int cpl_filling_get_results(const cpl_filling *f, cpl_filling_results *o)
 {
     memset(o, 0, sizeof *o);
-    o->V_k_m3 = f->Vk;
-    o->brim_m = f->brim;
+    o->V_k_m3 = f->bc.Vk;
+    o->brim_m = f->bc.brim;
     o->bulk_density_kg_m3 = f->s.bulk_density_kg_m3;
     o->pitch_m = f->pitch;
     o->belt_speed_m_s = f->v_n ? f->v_sum / f->v_n : 0;
@@ -419,7 +392,7 @@ int cpl_filling_get_results(const cpl_filling *f, cpl_filling_results *o)
     }
     o->A_h_J_kg = o->content_total_kg > 0 ? o->work_total_J / o->content_total_kg : 0;
     /* eq 4.1: Q_h = V_k k_phi (v / t_k) 3.6 rho_s [t/h] */
-    o->Q_h_eq41_t_h = o->pitch_m > 0 ? f->Vk * o->k_phi_mean * o->belt_speed_m_s / o->pitch_m *
+    o->Q_h_eq41_t_h = o->pitch_m > 0 ? f->bc.Vk * o->k_phi_mean * o->belt_speed_m_s / o->pitch_m *
                                            3.6 * f->s.bulk_density_kg_m3
                                      : 0;
     o->delivered_kg = f->delivered;
@@ -442,7 +415,7 @@ int cpl_filling_get_results(const cpl_filling *f, cpl_filling_results *o)
         dem_ctx_get_gravity(f->dem, g);
         const double gm = sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
         const double v1 = sqrt(2 * gm * f->s.fall_height_m), v = o->belt_speed_m_s;
-        o->F_s_eq411_N = cpl_filling_eq411_N(f->Vk * o->k_phi_mean * f->s.bulk_density_kg_m3,
+        o->F_s_eq411_N = cpl_filling_eq411_N(f->bc.Vk * o->k_phi_mean * f->s.bulk_density_kg_m3,
                                               v1, v, o->pitch_m);
     }
     return CPL_OK;

@@ -25,7 +25,7 @@ typedef struct {
 static void scalars(cpl_filling *f, double *v[FILL_NS])
 {
     double *t[FILL_NS] = {&f->t, &f->t_first, &f->v_sum, &f->delivered, &f->returned_kg,
-                          &f->return_mass, &f->Vk, &f->brim, &f->pitch};
+                          &f->return_mass, &f->bc.Vk, &f->bc.brim, &f->pitch};
     memcpy(v, t, sizeof t);
 }
 

@@ -10,6 +10,7 @@
 #include <mdl/bucket_volume.h>
 #include <mdl/ctx.h>
 
+#include "bucket_content.h"
 #include "err.h"
 
 typedef struct {
@@ -26,9 +27,7 @@ typedef struct {
 
 struct cpl_filling {
     cpl_filling_settings s;
-    mdl_ctx *mctx;
-    mdl_bucket_volume *bv;
-    double Vk, brim, reach; /* reach: farthest mesh vertex from the bucket origin */
+    cpl_bucket_content bc;  /* the content test, V_k and brim (bucket_content.h) */
     double r, H, L;         /* drum radius, head height, loop length of the nominal path */
     double pitch;
     int nb;

@@ -51,6 +51,7 @@ void cpl_run_free(cpl_run **prun)
     cpl_geom_close(&run->geo);
     free(run->flag), free(run->pass), free(run->z_prev), free(run->J_prev), free(run->ser);
     free(run->snap_t);
+    cpl_bucket_content_free(&run->bc);
     free(run);
     *prun = NULL;
 }
@@ -176,6 +177,11 @@ int cpl_run_create(cpl_sim *sim, const mdl_elevator_settings *S, const cpl_run_s
     const drive_params *P = drive_get_params(run->drv);
     run->nb = drive_get_n_buckets(run->drv);
     run->H = P->head_height_m, run->r = P->drum_radius_m, run->dt = dem_ctx_get_dt(run->d);
+    run->pitch = cpl_bucket_pitch_m(P->belt_length_m, run->nb);
+    char why[256];
+    if (cpl_bucket_content_init(&run->bc, S->bucket_vert, S->bucket_nv, S->bucket_tri,
+                                S->bucket_nt, 0, why, sizeof why))
+        cpl_bucket_content_free(&run->bc); /* an open cup: no content, k_phi not reckoned */
     const int rc = run_init(run);
     if (rc) {
         cpl_err_copy(&run->err, msg, msg_size);

@@ -12,6 +12,7 @@
 #include <dem/io.h>
 #include <drive/ctx.h>
 
+#include "bucket_content.h"
 #include "err.h"
 
 /* The summary channels, in the order of cpl_run_summary_channels (run_summary.c). */
@@ -23,7 +24,7 @@ enum {
     RS_DEFLECTION_MAX, RS_DEFLECTION_FEED, RS_FEED_HEIGHT, RS_BELT_SPEED, RS_THROUGHPUT,
     RS_KPHI_MEAN, RS_FILL_RES, RS_BOOT_RES, RS_CONTENT, RS_V1, RS_EQ411, RS_PITCH, RS_SETTLE,
     RS_BED_KG, RS_BED_TOP, RS_DIG_DEPTH, RS_BED_SWEPT, RS_FEED_T_H, RS_CAPACITY_T_H,
-    RS_BULK_DENSITY, RS_PASSES,
+    RS_BULK_DENSITY, RS_BUCKET_VOLUME, RS_PASSES,
     RS_E_ELECTRIC, RS_E_INSERTED, RS_E_DRUM, RS_E_LEG, RS_E_STORED_DRIVE, RS_E_STORED_PART,
     RS_E_DISS_DRIVE, RS_E_DISS_DEM, RS_E_CARRIED, RS_E_BUCKET, RS_E_LOAD, RS_E_EXCHANGE,
     RS_E_RESIDUAL, RS_E_RELATIVE, RS_E_CORRECTION, RS_E_DRUM_INPUT,
@@ -64,6 +65,8 @@ struct cpl_run {
     double *J_prev;         /* per bucket: impulse (force 3, moment 3) at the previous look */
     double v1_mom, v1_mass; /* particles entering an up-leg bucket: sum m (-v_z), sum m */
     double bed_top, bed_depth, bed_swept, bed_kg, r_sweep;
+    cpl_bucket_content bc;  /* the content test, V_k (bucket_content.h; no V_k: an open cup) */
+    double pitch;           /* t_k [m] */
     /* series */
     double (*ser)[CPL_RUN_SER_N];
     size_t n, capser;

@@ -24,34 +24,24 @@ static int grow_flags(cpl_run *run, int64_t id)
     return 0;
 }
 
-/* Mass of the particles whose centre is inside the cavity of the bucket part (bucket frame:
- * x outward within [rear wall, projection], |y| < width/2, z within [0, height]). book_entry:
- * also book the entry speed of each particle seen inside for the first time (flag bit 4). */
-static double cavity_mass(cpl_run *run, int part, const dem_particle_view *v, int book_entry)
+/* A particle seen inside an up-leg bucket for the first time: book its entry speed v_1. */
+static void book_entry(void *u, const dem_particle_view *v, size_t i)
 {
-    const mdl_elevator_settings *S = run->S;
+    cpl_run *run = u;
+    unsigned char *f = (size_t)v->id[i] < run->cap ? &run->flag[v->id[i]] : NULL;
+    if (!f || (*f & 4)) return;
+    *f |= 4;
+    run->v1_mom += v->m[i] * -v->vz[i];
+    run->v1_mass += v->m[i];
+}
+
+/* Mass of the particles inside the bucket part (bucket_content.h); book_entry: also book the
+ * entry speed of each particle seen inside for the first time (flag bit 4). */
+static double cavity_mass(cpl_run *run, int part, const dem_particle_view *v, int book)
+{
     double p[3], R[9];
     dem_part_get_pose(run->d, part, p, R);
-    const double xr = S->cavity_rear_m, xp = S->cavity_reach_m;
-    const double hw = S->cavity_half_width_m, hh = S->cavity_height_m;
-    const double far2 = xp * xp + hw * hw + hh * hh; /* beyond the cavity's farthest corner */
-    double m = 0;
-    for (size_t i = 0; i < v->n; i++) {
-        const double dx = v->x[i] - p[0], dy = v->y[i] - p[1], dz = v->z[i] - p[2];
-        if (dx * dx + dy * dy + dz * dz > far2) continue;
-        const double lx = R[0] * dx + R[3] * dy + R[6] * dz; /* R^T (x - p) */
-        const double ly = R[1] * dx + R[4] * dy + R[7] * dz;
-        const double lz = R[2] * dx + R[5] * dy + R[8] * dz;
-        if (!(lx > xr && lx < xp && fabs(ly) < hw && lz > 0 && lz < hh)) continue;
-        m += v->m[i];
-        unsigned char *f = (size_t)v->id[i] < run->cap ? &run->flag[v->id[i]] : NULL;
-        if (book_entry && f && !(*f & 4)) {
-            *f |= 4;
-            run->v1_mom += v->m[i] * -v->vz[i];
-            run->v1_mass += v->m[i];
-        }
-    }
-    return m;
+    return cpl_bucket_content_of(&run->bc, p, R, v, NULL, book ? book_entry : NULL, run);
 }
 
 /* Filling resistance [N] over the last record interval dt: for every bucket whose attachment

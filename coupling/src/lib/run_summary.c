@@ -38,7 +38,7 @@ static double reduce(const cpl_run *run, const cpl_run_channel *c)
 static void reduce_filling(cpl_run *run)
 {
     const mdl_elevator_settings *S = run->S;
-    const double t = run->t, rho = S->bulk_density_kg_m3, Vk = S->bucket_cavity_m3;
+    const double t = run->t, rho = S->bulk_density_kg_m3, Vk = run->bc.Vk;
     double kphi = 0, mb = 0;
     size_t nk = 0, nmb = 0;
     for (size_t i = 0; i < run->npass; i++)
@@ -48,7 +48,7 @@ static void reduce_filling(cpl_run *run)
         if (run->pass[i].t_s >= 0.5 * t) mb += run->pass[i].mass_kg, nmb++;
     if (nmb) mb /= nmb;
     const double v1 = run->v1_mass > 0 ? run->v1_mom / run->v1_mass : 0;
-    const double tkp = (2 * run->H + 2 * M_PI * run->r) / run->nb;
+    const double tkp = run->pitch;
     const double v = fabs(run->val[RS_BELT_SPEED][0]);
     run->n_second_half_passes = nk;
     run->val[RS_KPHI_MEAN][0] = kphi, run->val[RS_CONTENT][0] = mb, run->val[RS_V1][0] = v1;
@@ -128,6 +128,7 @@ void cpl_run_reduce(cpl_run *run)
     v[RS_DIG_DEPTH][0] = run->bed_kg > 0 ? run->bed_depth : 0;
     v[RS_BED_SWEPT][0] = run->bed_swept, v[RS_FEED_T_H][0] = S->feed_t_h;
     v[RS_CAPACITY_T_H][0] = S->capacity_t_h, v[RS_BULK_DENSITY][0] = S->bulk_density_kg_m3;
+    v[RS_BUCKET_VOLUME][0] = run->bc.Vk;
     reduce_filling(run);
     reduce_energy(run);
     reduce_contacts(run);
@@ -202,7 +203,7 @@ static void json_record(FILE *f, const cpl_run_channel *tab, size_t n, double (*
 static void pass_record(const cpl_run *run, size_t i, double (*v)[3], const char **s)
 {
     const run_pass *p = &run->pass[i];
-    const double Vk = run->S->bucket_cavity_m3, rho = run->S->bulk_density_kg_m3;
+    const double Vk = run->bc.Vk, rho = run->S->bulk_density_kg_m3;
     v[0][0] = p->bucket, v[1][0] = p->t_s, v[2][0] = p->mass_kg;
     v[3][0] = Vk > 0 ? p->mass_kg / (rho * Vk) : 0;
     s[0] = s[1] = s[2] = s[3] = NULL;
