@@ -19,7 +19,8 @@
  * S_t = 8 G* a (= Hertz-Mindlin's with a = sqrt(R* delta)); the damping of hertz_mindlin.h
  * with them; the Coulomb limit and the rolling model's torque act on the adhesion-shifted load
  * F + 2 F_c (Thornton & Yin 1991), which is >= F_c > 0 in quasi-static contact.
- * On parts (walls) the contact is evaluated while the sphere overlaps the part. */
+ * On parts (walls) the same, with R* = R_i: the part contacts test the sphere's radius plus
+ * this law's reach (part_contact.c). */
 #include <math.h>
 #include <stdio.h>
 

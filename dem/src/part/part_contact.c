@@ -9,9 +9,10 @@
  *            rebuild; each step the closest point is computed here over those triangles.
  * A wall contact uses the pair's contact law (contact/law.h) with the wall's side rigid and
  * infinitely massive: m* = m_i, R* = R_i, lever l_i = centre-to-contact-point distance,
- * l_j = R_j = 0. It is evaluated while the sphere overlaps the part (a law's reach beyond
- * touching is not tracked on parts: an adhesive contact lets go of a wall at delta = 0). R* = R_i ignores the curvature of convex parts (cylinder sides, mesh
- * edges); for part radii much larger than particle radii that is the usual approximation.
+ * l_j = R_j = 0. It is evaluated while the sphere is within the law's reach of the part (its
+ * reach beyond touching for R* = R_i, 0 for a law acting only in overlap: an adhesive neck holds
+ * on to a wall as to a sphere). R* = R_i ignores the curvature of convex parts (cylinder sides,
+ * mesh edges); for part radii much larger than particle radii that is the usual approximation.
  *
  * Merging (mesh): a sphere near an edge or vertex touches several triangles; summing one
  * contact per triangle would double the stiffness there. The in-contact triangles are grouped
@@ -174,6 +175,14 @@ int dem_parts_tri_callback(dGeomID mesh, dGeomID sphere, int t)
     }
     P->col[P->ncol++] = (uint32_t)t;
     return 0;
+}
+
+/* How far beyond touching a contact of sphere material a (radius rad) with part material b
+ * still carries force: the law's reach for R* = rad (contact/law.h), 0 for most laws. */
+static inline double wall_reach(const struct dem_parts *P, int a, int b, double rad)
+{
+    const dem_contact_coef *cf = (const dem_contact_coef *)P->coef + a * DEM_MAX_MATERIALS + b;
+    return cf->law->reach ? cf->law->reach(cf, rad) : 0.0;
 }
 
 static int cmp_u32(const void *a, const void *b)
@@ -408,11 +417,20 @@ int dem_parts_rebuild(dem_ctx *ctx)
         else if (r->shape == DEM_PART_TRIMESH) dGeomGetAABB(r->geom, r->bb);
         r->plane_reach = 0;
     }
+    /* the pair constants first: a law's reach widens the candidate test */
+    if (!P->coef &&
+        !(P->coef = calloc(DEM_MAX_MATERIALS * DEM_MAX_MATERIALS, sizeof(dem_contact_coef))))
+        return DEM_FAIL(ctx, DEM_E_NOMEM, "part contact constants");
+    for (int a = 0; a < ctx->nmat; a++)
+        for (int b = 0; b < ctx->nmat; b++)
+            dem_contact_coef_of(dem_pair_of(ctx, a, b),
+                                (dem_contact_coef *)P->coef + a * DEM_MAX_MATERIALS + b);
     size_t max_nt = 0;
     for (size_t i = 0; i < s->n; i++) {
-        const double c[3] = {s->x[i], s->y[i], s->z[i]}, rad = s->r[i];
+        const double c[3] = {s->x[i], s->y[i], s->z[i]}, r0 = s->r[i];
         for (int k = 0; k < P->n; k++) {
             dem_part_rec *r = &P->p[k];
+            const double rad = r0 + wall_reach(P, s->mat[i], r->material, r0);
             double l[3], q[3], nn[3], gap;
             int rc = DEM_OK;
             switch (r->shape) {
@@ -471,13 +489,6 @@ int dem_parts_rebuild(dem_ctx *ctx)
         }
     }
     P->nstash = 0;
-    if (!P->coef &&
-        !(P->coef = calloc(DEM_MAX_MATERIALS * DEM_MAX_MATERIALS, sizeof(dem_contact_coef))))
-        return DEM_FAIL(ctx, DEM_E_NOMEM, "part contact constants");
-    for (int a = 0; a < ctx->nmat; a++)
-        for (int b = 0; b < ctx->nmat; b++)
-            dem_contact_coef_of(dem_pair_of(ctx, a, b),
-                                (dem_contact_coef *)P->coef + a * DEM_MAX_MATERIALS + b);
     /* scratch and outputs for the step, per thread: no allocation until the next rebuild */
     if (ensure_scratch(P, ctx->n_threads, max_nt) || ensure_sums(P))
         return DEM_FAIL(ctx, DEM_E_NOMEM, "part contact scratch");
@@ -716,13 +727,17 @@ static int eval_cand(struct dem_parts *P, dem_store *s, double dt, size_t e, dem
     if (i >= s->n || s->id[i] != P->c_id[e]) return -1;
     const dem_part_rec *r = &P->p[P->c_part[e]];
     const double c[3] = {s->x[i], s->y[i], s->z[i]}, rad = s->r[i];
+    const dem_contact_coef *cf =
+        (const dem_contact_coef *)P->coef + s->mat[i] * DEM_MAX_MATERIALS + r->material;
+    /* the contact test's radius: the sphere's, widened by the law's reach (an adhesive neck) */
+    const double rc = rad + (cf->law->reach ? cf->law->reach(cf, rad) : 0.0);
     pcontact pc[DEM_PSLOTS];
     int nc = 0;
     switch (r->shape) {
     case DEM_PART_PLANE: {
         const double *n = r->wn;
         const double sd = dot3(n, c) - r->wd;
-        if (sd < rad) {
+        if (sd < rc) {
             memcpy(pc[0].n, n, sizeof pc[0].n);
             pc[0].dist = sd;
             for (int m = 0; m < 3; m++) pc[0].q[m] = c[m] - sd * n[m];
@@ -737,7 +752,7 @@ static int eval_cand(struct dem_parts *P, dem_store *s, double dt, size_t e, dem
         double l[3], ql[3], nl[3];
         to_local(r, c, l);
         const double d = box_closest(r->half, l, ql, nl);
-        if (d < rad) {
+        if (d < rc) {
             pc[0].dist = d;
             rot(r->R, nl, pc[0].n);
             to_world(r, ql, pc[0].q);
@@ -747,16 +762,16 @@ static int eval_cand(struct dem_parts *P, dem_store *s, double dt, size_t e, dem
         break;
     }
     case DEM_PART_CYLINDER: {
-        dGeomSphereSetRadius(w->sphere, rad);
+        dGeomSphereSetRadius(w->sphere, rc);
         dGeomSetPosition(w->sphere, c[0], c[1], c[2]);
         dContactGeom cg;
         /* dCollide(sphere, cylinder): normal points from the cylinder into the sphere, depth is
-         * the overlap */
+         * the overlap of the query sphere (radius rc) */
         if (dCollide(w->sphere, r->geom, 1, &cg, sizeof cg) > 0 && cg.depth > 0) {
             double nn = sqrt(cg.normal[0] * cg.normal[0] + cg.normal[1] * cg.normal[1] +
                              cg.normal[2] * cg.normal[2]);
             for (int m = 0; m < 3; m++) pc[0].n[m] = cg.normal[m] / nn;
-            pc[0].dist = rad - cg.depth;
+            pc[0].dist = rc - cg.depth;
             for (int m = 0; m < 3; m++) pc[0].q[m] = c[m] - pc[0].dist * pc[0].n[m];
             double ql[3];
             to_local(r, pc[0].q, ql);
@@ -766,7 +781,7 @@ static int eval_cand(struct dem_parts *P, dem_store *s, double dt, size_t e, dem
         break;
     }
     default:
-        nc = mesh_contacts(w, r, c, rad, P->ctri + P->c_t0[e], P->c_nt[e], pc);
+        nc = mesh_contacts(w, r, c, rc, P->ctri + P->c_t0[e], P->c_nt[e], pc);
         break;
     }
     double *slot = P->c_slot + e * DEM_PSLOTS * DEM_PSLOT_D;
@@ -789,8 +804,6 @@ static int eval_cand(struct dem_parts *P, dem_store *s, double dt, size_t e, dem
         for (int k = 0; k < nc; k++) sd[use[k]] = pc[k].dist;
     }
     if (!nc) return 0;
-    const dem_contact_coef *cf =
-        (const dem_contact_coef *)P->coef + s->mat[i] * DEM_MAX_MATERIALS + r->material;
     const double wi[3] = {s->wx[i], s->wy[i], s->wz[i]}, vi[3] = {s->vx[i], s->vy[i], s->vz[i]};
     const int wear = r->wear_W != NULL;
     for (int k = 0; k < nc; k++) {

@@ -8,8 +8,12 @@
  * Tolerances: F_c 0.1 % (the curve is flat at its minimum, sampled every 4.3 nm of travel);
  * first touch 1 %, break separation 1 % (one step of travel is 0.5 % of it). (The force at the
  * break, -5/9 F_c, is not checked: the curve is vertical there, so a sample one step before
- * it is off by the order of sqrt(step / delta_f), 10 %.) */
+ * it is off by the order of sqrt(step / delta_f), 10 %.)
+ * The same against a wall (R* = R, the wall of the same material): a sphere driven onto a plane
+ * part and onto a flat triangle-mesh part and back, with the same three checks; the neck holds
+ * on to the wall beyond touching as it does to a sphere. */
 #include <dem/dem.h>
+#include <dem/part.h>
 
 #include <math.h>
 #include <stdio.h>
@@ -83,6 +87,59 @@ static pulloff run(void)
     return r;
 }
 
+/* A sphere driven at V/2 onto a wall (plane or a flat two-triangle mesh at z = 0) to an overlap
+ * of 1 um and back out to a gap of 2 um. */
+static pulloff run_wall(int mesh)
+{
+    dem_ctx *ctx;
+    dem_ctx_create(&ctx);
+    dem_material m = {.name = "soft", .density_kg_m3 = 2500, .E_Pa = 1e7, .nu = 0.3};
+    int mat, part;
+    dem_material_add(ctx, &m, &mat);
+    dem_pair p = dem_pair_default();
+    p.restitution = 1.0;
+    p.mu_s = 0.0;
+    p.law = "jkr";
+    p.law_param[0] = W;
+    dem_pair_set(ctx, mat, mat, &p);
+    const double g0[3] = {0, 0, 0}, p0[3] = {0, 0, 0}, n[3] = {0, 0, 1};
+    if (mesh) {
+        const double v[12] = {-0.01, -0.01, 0, 0.01, -0.01, 0, 0.01, 0.01, 0, -0.01, 0.01, 0};
+        const int t[6] = {0, 1, 2, 0, 2, 3};
+        dem_part_create_trimesh(ctx, v, 4, t, 2, mat, &part);
+    } else {
+        dem_part_create_plane(ctx, p0, n, mat, &part);
+    }
+    dem_ctx_set_gravity(ctx, g0);
+    dem_ctx_set_dt_fraction(ctx, 0.05);
+    dem_ctx_set_max_impact_speed(ctx, 0.01);
+    int64_t id;
+    dem_particle a = {.x_m = {0.001, 0.002, R + 5e-7}, .radius_m = R};
+    dem_particle_add(ctx, &a, 1, &id);
+    if (dem_ctx_init(ctx)) printf("init: %s\n", dem_ctx_errmsg(ctx));
+    pulloff r = {0, NAN, NAN};
+    int out = 0, touched = 0;
+    double f_prev = 0, sep_prev = 0;
+    for (int s = 0; s < 40000; s++) {
+        const double va[3] = {0, 0, out ? 0.5 * V : -0.5 * V}, w0[3] = {0, 0, 0};
+        dem_particle_set_velocity(ctx, id, va, w0);
+        dem_ctx_step(ctx, 1);
+        dem_particle_view v;
+        dem_particle_get_view(ctx, &v);
+        const double sep = v.z[0] - R, fn = v.fz[0]; /* repulsion > 0 */
+        if (!touched && fn != 0.0) touched = 1, r.f_touch = fn;
+        if (fn < r.f_min) r.f_min = fn;
+        if (out && touched && fn == 0.0 && f_prev != 0.0 && isnan(r.sep_break))
+            r.sep_break = sep_prev;
+        f_prev = fn;
+        sep_prev = sep;
+        if (sep < -1e-6) out = 1;
+        if (out && sep > 2e-6) break;
+    }
+    dem_ctx_free(&ctx);
+    return r;
+}
+
 int main(void)
 {
     const double nu = 0.3, Es = 1e7 / (2 * (1 - nu * nu)), Rs = 0.5 * R;
@@ -93,5 +150,20 @@ int main(void)
     EXPECT_REL(-r.f_min, Fc, 1e-3, "pull-off force 3/2 pi w R*");
     EXPECT_REL(r.f_touch, -8.0 / 9.0 * Fc, 1e-2, "force at first touch -8/9 F_c");
     EXPECT_REL(r.sep_break, sep_f, 1e-2, "separation at which the neck breaks");
+    const double Fw = 1.5 * M_PI * W * R, cw = sqrt(2 * M_PI * W / Es);
+    const double sep_w = 0.75 * cw * cbrt(0.25 * R * cw);
+    for (int mesh = 0; mesh < 2; mesh++) {
+        const char *on = mesh ? "mesh" : "plane";
+        pulloff q = run_wall(mesh);
+        printf("%s: F_c = %.6g N (got %.6g), -delta_f = %.6g m (got %.6g)\n", on, Fw, -q.f_min,
+               sep_w, q.sep_break);
+        char what[96];
+        snprintf(what, sizeof what, "%s: pull-off force 3/2 pi w R", on);
+        EXPECT_REL(-q.f_min, Fw, 1e-3, what);
+        snprintf(what, sizeof what, "%s: force at first touch -8/9 F_c", on);
+        EXPECT_REL(q.f_touch, -8.0 / 9.0 * Fw, 1e-2, what);
+        snprintf(what, sizeof what, "%s: separation at which the neck breaks", on);
+        EXPECT_REL(q.sep_break, sep_w, 1e-2, what);
+    }
     return check_summary();
 }
