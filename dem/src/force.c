@@ -15,8 +15,9 @@
  *
  * Threads: thread t owns a static block [b_t, b_{t+1}) of i, chosen so that each block holds
  * an equal share of the work (listed pairs, contacts, part candidates: own_blocks), fixed
- * between rebuilds and used by the part contacts too (the kicks, integrate.c, split by count). Since the list is a half list (j > i), thread t writes
- * forces only to particles >= b_t. Those inside its own block go straight into the store
+ * between rebuilds and used by the part contacts too (the kicks, integrate.c, split by
+ * count). Since the list is a half list (j > i), thread t writes forces only to particles
+ * >= b_t. Those inside its own block go straight into the store
  * (no other thread writes there); those beyond it (j >= b_{t+1}, the "spill") go into the
  * thread's buffer, of which only the touched range is zeroed. After a barrier every thread adds
  * the spills of lower threads to its own block, in thread order. The result is bit-identical
@@ -301,8 +302,9 @@ eval_sse2_body(const block_ctx *b, const contact_chunk *restrict c, int m, const
         /* rolling, cdt: lanes with rolling on and w_rel != 0 */
         const v2 ww = VADD(VADD(VMUL(w0, w0), VMUL(w1, w1)), VMUL(w2, w2));
         const v2 cdt = uni ? cdt1
-                           : _mm_castsi128_pd(_mm_set_epi64x(cf1->roll == &dem_rolling_cdt ? -1 : 0,
-                                                             cf0->roll == &dem_rolling_cdt ? -1 : 0));
+                           : _mm_castsi128_pd(
+                                 _mm_set_epi64x(cf1->roll == &dem_rolling_cdt ? -1 : 0,
+                                                cf0->roll == &dem_rolling_cdt ? -1 : 0));
         const v2 on = _mm_and_pd(cdt, _mm_cmpgt_pd(ww, zero));
         if (_mm_movemask_pd(on)) {
             const v2 f = VDIV(VMUL(CF2(mu_r), fn), _mm_sqrt_pd(ww));

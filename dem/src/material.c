@@ -122,6 +122,14 @@ static double restitution_error(double beta, void *target)
     return restitution_of_beta(beta) - *(const double *)target;
 }
 
+const char *dem_damping_mode_name(const char *name)
+{
+    static const char *const modes[] = {"exact", "tsuji"};
+    for (int k = 0; name && k < 2; k++)
+        if (!strcmp(name, modes[k])) return modes[k];
+    return NULL;
+}
+
 int dem_damping_beta(const char *mode, double e, double *beta)
 {
     if (!(e > 0.0 && e <= 1.0)) return DEM_E_INPUT;

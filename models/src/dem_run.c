@@ -222,18 +222,25 @@ int mdl_dem_energy_gain(const dem_ctx *d, double limit, double *gain_J, double *
     return limit > 0 && G > limit * fmax(e.dissipated_J, 0.0) + 1e-3;
 }
 
-/* Energy created by the integration beyond run.max_energy_gain (mdl_dem_energy_gain). */
+int mdl_dem_energy_gain_check(const dem_ctx *d, const mdl_dem_run *R, double t_s, char *msg,
+                              size_t len)
+{
+    double G, D;
+    if (!R || !mdl_dem_energy_gain(d, R->max_energy_gain, &G, &D)) return 0;
+    snprintf(msg, len, "t = %.6g s: the DEM's contacts burnt %.4g J more than the energy balance "
+             "lets them dissipate (%.4g J), beyond run.max_energy_gain = %g (of the DEM case%s): "
+             "the integration creates energy (a sphere pinched between parts, a step too long "
+             "for the stiffness); the run stops", t_s, G, D, R->max_energy_gain,
+             R->max_energy_gain_line ? "" : "; the default");
+    return 1;
+}
+
+/* Energy created by the integration beyond run.max_energy_gain. */
 static int check_energy(mdl_dem_runner *r)
 {
-    const mdl_dem_run *R = &r->R;
-    double G, D;
-    if (!mdl_dem_energy_gain(r->d, R->max_energy_gain, &G, &D)) return MDL_OK;
-    return MDL_FAIL(r->ctx, MDL_E_UNSTABLE, "%s: t = %.6g s: the contacts burnt %.4g J more than "
-                    "the energy balance lets them dissipate (%.4g J), beyond run.max_energy_gain "
-                    "= %g%s: the integration creates energy (a sphere pinched between parts, a "
-                    "step too long for the stiffness); the run stops", r->case_path,
-                    dem_ctx_get_time(r->d), G, D, R->max_energy_gain,
-                    R->max_energy_gain_line ? "" : " (the default)");
+    char why[512];
+    if (!mdl_dem_energy_gain_check(r->d, &r->R, dem_ctx_get_time(r->d), why, sizeof why)) return MDL_OK;
+    return MDL_FAIL(r->ctx, MDL_E_UNSTABLE, "%s: %s", r->case_path, why);
 }
 
 int mdl_dem_runner_advance(mdl_dem_runner *r)

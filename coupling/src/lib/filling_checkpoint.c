@@ -1,15 +1,16 @@
 /* Checkpoint and resume of the filling observer (cpl/filling.h): its whole state (the
  * per-bucket looks and open passes, the series so far, the passes, the delivered-particle flags
  * and masses, the circulation counters and RNG) packed as the caller's block of a coupled
- * checkpoint (cpl/checkpoint.h), as run_checkpoint.c packs a run's. Layout: a header of counts
- * and scalars, the buckets' fixed parts, then the arrays in the order of `arrays`. The block is
- * read by the build that wrote it: sizes are checked, not converted. */
+ * checkpoint (cpl/checkpoint.h), as run_checkpoint.c packs a run's. Layout (blob.h): a header
+ * of counts and scalars, then the arrays in the order of `arrays` (the buckets' fixed parts
+ * first). */
 #include <cpl/filling.h>
 
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "blob.h"
 #include "filling_impl.h"
 
 enum { FILL_MAGIC = 0x66696c31, FILL_NS = 9 }; /* "fil1" */
@@ -29,25 +30,22 @@ static void scalars(cpl_filling *f, double *v[FILL_NS])
     memcpy(v, t, sizeof t);
 }
 
-typedef struct {
-    void *ptr;
-    size_t bytes;
-} fill_arr;
-
-/* The arrays of the block for counts h: 5 of the observer's, 4 per bucket. */
-static size_t arrays(cpl_filling *f, const fill_head *h, fill_arr *a)
+/* The arrays of the block for counts h: the buckets' fixed parts (fixed, nb of them: the series
+ * pointers are left out, they are arrays), 5 of the observer's, 4 per bucket. */
+static size_t arrays(cpl_filling *f, const fill_head *h, bucket_obs *fixed, cpl_blob_arr *a)
 {
     size_t n = 0;
-    a[n++] = (fill_arr){f->ts, h->nobs * sizeof(double)};
-    a[n++] = (fill_arr){f->dlv_t, h->nobs * sizeof(double)};
-    a[n++] = (fill_arr){f->dlv_m, h->nobs * sizeof(double)};
-    a[n++] = (fill_arr){f->pass, h->npass * sizeof *f->pass};
-    a[n++] = (fill_arr){f->flag, h->capflag};
+    a[n++] = (cpl_blob_arr){fixed, h->nb * sizeof *fixed};
+    a[n++] = (cpl_blob_arr){f->ts, h->nobs * sizeof(double)};
+    a[n++] = (cpl_blob_arr){f->dlv_t, h->nobs * sizeof(double)};
+    a[n++] = (cpl_blob_arr){f->dlv_m, h->nobs * sizeof(double)};
+    a[n++] = (cpl_blob_arr){f->pass, h->npass * sizeof *f->pass};
+    a[n++] = (cpl_blob_arr){f->flag, h->capflag};
     for (uint32_t k = 0; k < h->nb; k++) {
-        a[n++] = (fill_arr){f->b[k].F, h->nobs * sizeof(double)};
-        a[n++] = (fill_arr){f->b[k].S, h->nobs * sizeof(double)};
-        a[n++] = (fill_arr){f->b[k].W, h->nobs * sizeof(double)};
-        a[n++] = (fill_arr){f->b[k].Z, h->nobs};
+        a[n++] = (cpl_blob_arr){f->b[k].F, h->nobs * sizeof(double)};
+        a[n++] = (cpl_blob_arr){f->b[k].S, h->nobs * sizeof(double)};
+        a[n++] = (cpl_blob_arr){f->b[k].W, h->nobs * sizeof(double)};
+        a[n++] = (cpl_blob_arr){f->b[k].Z, h->nobs};
     }
     return n;
 }
@@ -59,34 +57,35 @@ static fill_head head_of(cpl_filling *f)
                    f->rng, {0}};
     double *v[FILL_NS];
     scalars(f, v);
-    for (int i = 0; i < FILL_NS; i++) h.scal[i] = *v[i];
+    cpl_blob_scalars_out(v, h.scal, FILL_NS);
     return h;
+}
+
+/* Room for the array list and the buckets' fixed parts of f. */
+static int lists(cpl_filling *f, cpl_blob_arr **a, bucket_obs **fixed)
+{
+    *a = malloc((6 + 4 * (size_t)f->nb) * sizeof **a);
+    *fixed = malloc((f->nb ? (size_t)f->nb : 1) * sizeof **fixed);
+    if (*a && *fixed) return 0;
+    free(*a), free(*fixed);
+    return -1;
 }
 
 int cpl_filling_pack(cpl_filling *f, void **out, size_t *len)
 {
     const fill_head h = head_of(f);
-    fill_arr *a = malloc((5 + 4 * (size_t)f->nb) * sizeof *a);
-    if (!a) return CPL_FAIL(&f->err, CPL_E_NOMEM, "filling checkpoint: out of memory");
-    const size_t na = arrays(f, &h, a);
-    size_t n = sizeof h + (size_t)f->nb * sizeof(bucket_obs);
-    for (size_t i = 0; i < na; i++) n += a[i].bytes;
-    unsigned char *b = malloc(n), *p = b;
-    if (!b) {
-        free(a);
+    cpl_blob_arr *a;
+    bucket_obs *fixed;
+    if (lists(f, &a, &fixed))
         return CPL_FAIL(&f->err, CPL_E_NOMEM, "filling checkpoint: out of memory");
+    for (int k = 0; k < f->nb; k++) {
+        fixed[k] = f->b[k];
+        fixed[k].F = fixed[k].S = fixed[k].W = NULL, fixed[k].Z = NULL;
     }
-    memcpy(p, &h, sizeof h), p += sizeof h;
-    for (int k = 0; k < f->nb; k++) { /* the fixed part; the series pointers are the arrays */
-        bucket_obs o = f->b[k];
-        o.F = o.S = o.W = NULL, o.Z = NULL;
-        memcpy(p, &o, sizeof o), p += sizeof o;
-    }
-    for (size_t i = 0; i < na; i++)
-        if (a[i].bytes) memcpy(p, a[i].ptr, a[i].bytes), p += a[i].bytes;
-    free(a);
-    *out = b, *len = n;
-    return CPL_OK;
+    const size_t na = arrays(f, &h, fixed, a);
+    *out = cpl_blob_pack(&h, sizeof h, a, na, len);
+    free(a), free(fixed);
+    return *out ? CPL_OK : CPL_FAIL(&f->err, CPL_E_NOMEM, "filling checkpoint: out of memory");
 }
 
 /* Every series with room for n windows, the passes for np, the flags for nf. */
@@ -100,6 +99,34 @@ static int reserve(cpl_filling *f, size_t n, size_t np, size_t nf)
     if (!fl) return CPL_E_NOMEM;
     f->flag = fl, f->capflag = nf;
     return CPL_OK;
+}
+
+/* Read the arrays of a checked block into f; the buckets keep their series pointers. */
+static int read_arrays(cpl_filling *f, const fill_head *h, const void *buf, size_t len)
+{
+    cpl_blob_arr *a;
+    bucket_obs *fixed;
+    if (lists(f, &a, &fixed))
+        return CPL_FAIL(&f->err, CPL_E_NOMEM, "filling checkpoint: out of memory");
+    size_t na = arrays(f, h, fixed, a);
+    const size_t want = cpl_blob_size(sizeof *h, a, na);
+    int rc = CPL_OK;
+    if (want != len)
+        rc = CPL_FAIL(&f->err, CPL_E_INPUT, "filling checkpoint: %zu bytes, its counts say %zu",
+                      len, want);
+    else if (reserve(f, h->nobs, h->npass, h->capflag))
+        rc = CPL_FAIL(&f->err, CPL_E_NOMEM, "filling checkpoint: out of memory");
+    if (!rc) {
+        na = arrays(f, h, fixed, a); /* the pointers after reserve */
+        cpl_blob_read(buf, sizeof *h, a, na);
+        for (int k = 0; k < f->nb; k++) {
+            bucket_obs o = fixed[k];
+            o.F = f->b[k].F, o.S = f->b[k].S, o.W = f->b[k].W, o.Z = f->b[k].Z;
+            f->b[k] = o;
+        }
+    }
+    free(a), free(fixed);
+    return rc;
 }
 
 int cpl_filling_unpack(cpl_filling *f, const void *buf, size_t len)
@@ -116,30 +143,11 @@ int cpl_filling_unpack(cpl_filling *f, const void *buf, size_t len)
         h.npass > len || h.capflag > len)
         return CPL_FAIL(&f->err, CPL_E_INPUT, "filling checkpoint: not one of this build and case "
                         "(%u buckets; this run has %d)", h.nb, f->nb);
-    size_t want = sizeof h + (size_t)f->nb * sizeof(bucket_obs);
-    want += 3 * h.nobs * sizeof(double) + h.npass * sizeof(cpl_filling_pass) + h.capflag;
-    want += (size_t)f->nb * h.nobs * (3 * sizeof(double) + 1);
-    if (want != len)
-        return CPL_FAIL(&f->err, CPL_E_INPUT, "filling checkpoint: %zu bytes, its counts say %zu",
-                        len, want);
-    if (reserve(f, h.nobs, h.npass, h.capflag))
-        return CPL_FAIL(&f->err, CPL_E_NOMEM, "filling checkpoint: out of memory");
-    const unsigned char *p = (const unsigned char *)buf + sizeof h;
-    for (int k = 0; k < f->nb; k++) {
-        bucket_obs o;
-        memcpy(&o, p, sizeof o), p += sizeof o;
-        o.F = f->b[k].F, o.S = f->b[k].S, o.W = f->b[k].W, o.Z = f->b[k].Z;
-        f->b[k] = o;
-    }
-    fill_arr *a = malloc((5 + 4 * (size_t)f->nb) * sizeof *a);
-    if (!a) return CPL_FAIL(&f->err, CPL_E_NOMEM, "filling checkpoint: out of memory");
-    const size_t na = arrays(f, &h, a);
-    for (size_t i = 0; i < na; i++)
-        if (a[i].bytes) memcpy(a[i].ptr, p, a[i].bytes), p += a[i].bytes;
-    free(a);
+    int rc = read_arrays(f, &h, buf, len);
+    if (rc) return rc;
     double *v[FILL_NS];
     scalars(f, v);
-    for (int i = 0; i < FILL_NS; i++) *v[i] = h.scal[i];
+    cpl_blob_scalars_in(h.scal, v, FILL_NS);
     f->nobs = h.nobs, f->npass = h.npass, f->v_n = h.v_n;
     f->lost_seen = h.lost_seen, f->owed = h.owed, f->returned = h.returned, f->rng = h.rng;
     return CPL_OK;

@@ -274,14 +274,9 @@ static int check_overlap(cpl_run *run)
  * contacts burn ten times what the balance allows (docs/analyses.md, Wear); the run stops. */
 static int check_energy(cpl_run *run)
 {
-    const mdl_dem_run *R = run->S->run;
-    double G, D;
-    if (!R || !mdl_dem_energy_gain(run->d, R->max_energy_gain, &G, &D)) return CPL_OK;
-    return rfail(run, CPL_E_UNSTABLE, "t = %.6g s: the DEM's contacts burnt %.4g J more than the "
-                 "energy balance lets them dissipate (%.4g J), beyond run.max_energy_gain = %g "
-                 "(of the DEM case%s): the integration creates energy (a sphere pinched between "
-                 "parts, a step too long for the stiffness); the run stops", run->t, G, D,
-                 R->max_energy_gain, R->max_energy_gain_line ? "" : "; the default");
+    char why[512];
+    if (!mdl_dem_energy_gain_check(run->d, run->S->run, run->t, why, sizeof why)) return CPL_OK;
+    return rfail(run, CPL_E_UNSTABLE, "%s", why);
 }
 
 int cpl_run_step(cpl_run *run)

@@ -1,8 +1,8 @@
 /* Checkpoint and resume of a coupled run (cpl/run.h): the run's own state (the series so far,
  * the bucket passes, the per-bucket looks, the entry-speed and spill sums, the boot bed as it
- * was at the start, the snapshot clock and times) packed as the caller's block of the coupled checkpoint
- * (cpl/checkpoint.h). Layout: a header of counts, then the arrays in the order of `pack`. The
- * block is read by the build that wrote it: sizes are checked, not converted. */
+ * was at the start, the snapshot clock and times) packed as the caller's block of the coupled
+ * checkpoint (cpl/checkpoint.h). Layout (blob.h): a header of counts, then the arrays in the
+ * order of `arrays`. */
 #include <cpl/checkpoint.h>
 #include <cpl/run.h>
 
@@ -11,6 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "blob.h"
 #include "err.h"
 #include "run_impl.h"
 
@@ -31,15 +32,9 @@ static void scalars(cpl_run *r, double *v[13])
     memcpy(v, t, sizeof t);
 }
 
-/* One array of the block: its bytes at p (write) or from p (read). */
-typedef struct {
-    void *ptr;
-    size_t bytes;
-} run_arr;
-
-static int arrays(cpl_run *r, const run_head *h, run_arr a[6])
+static int arrays(cpl_run *r, const run_head *h, cpl_blob_arr a[6])
 {
-    const run_arr t[6] = {{r->flag, h->cap},
+    const cpl_blob_arr t[6] = {{r->flag, h->cap},
                           {r->pass, h->npass * sizeof *r->pass},
                           {r->z_prev, h->nb * sizeof *r->z_prev},
                           {r->J_prev, 6 * (size_t)h->nb * sizeof *r->J_prev},
@@ -55,18 +50,11 @@ static int pack(cpl_run *r, unsigned char **out, size_t *len)
                   r->npass, r->n, r->losses_told, r->nsnap, {0}};
     double *v[13];
     scalars(r, v);
-    for (int i = 0; i < 13; i++) h.scal[i] = *v[i];
-    run_arr a[6];
+    cpl_blob_scalars_out(v, h.scal, 13);
+    cpl_blob_arr a[6];
     const int na = arrays(r, &h, a);
-    size_t n = sizeof h;
-    for (int i = 0; i < na; i++) n += a[i].bytes;
-    unsigned char *b = malloc(n), *p = b;
-    if (!b) return CPL_E_NOMEM;
-    memcpy(p, &h, sizeof h), p += sizeof h;
-    for (int i = 0; i < na; i++)
-        if (a[i].bytes) memcpy(p, a[i].ptr, a[i].bytes), p += a[i].bytes;
-    *out = b, *len = n;
-    return CPL_OK;
+    *out = cpl_blob_pack(&h, sizeof h, a, (size_t)na, len);
+    return *out ? CPL_OK : CPL_E_NOMEM;
 }
 
 int cpl_run_checkpoint(cpl_run *run, const char *path)
@@ -112,21 +100,18 @@ int cpl_run_unpack(cpl_run *run, const void *buf, size_t len)
         return CPL_FAIL(&run->err, CPL_E_INPUT, "run checkpoint: not one of this build and case "
                         "(%u series channels, %u buckets; this run has %d, %d)", h.n_ser, h.nb,
                         CPL_RUN_SER_N, run->nb);
-    run_arr a[6];
+    cpl_blob_arr a[6];
     int na = arrays(run, &h, a);
-    size_t want = sizeof h;
-    for (int i = 0; i < na; i++) want += a[i].bytes;
+    const size_t want = cpl_blob_size(sizeof h, a, (size_t)na);
     if (want != len)
         return CPL_FAIL(&run->err, CPL_E_INPUT, "run checkpoint: %zu bytes, its counts say %zu",
                         len, want);
     if (reserve(run, &h)) return CPL_FAIL(&run->err, CPL_E_NOMEM, "out of memory");
     na = arrays(run, &h, a); /* the pointers after reserve */
-    const unsigned char *p = (const unsigned char *)buf + sizeof h;
-    for (int i = 0; i < na; i++)
-        if (a[i].bytes) memcpy(a[i].ptr, p, a[i].bytes), p += a[i].bytes;
+    cpl_blob_read(buf, sizeof h, a, (size_t)na);
     double *v[13];
     scalars(run, v);
-    for (int i = 0; i < 13; i++) *v[i] = h.scal[i];
+    cpl_blob_scalars_in(h.scal, v, 13);
     run->npass = h.npass, run->n = h.n, run->losses_told = h.losses_told, run->nsnap = h.nsnap;
     return CPL_OK;
 }

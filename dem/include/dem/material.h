@@ -61,6 +61,12 @@ typedef struct {
  * "hertz_mindlin". */
 dem_pair dem_pair_default(void);
 
+/* The library's own string for a rolling model's or a damping mode's name (a dem_pair may
+ * borrow it beyond the life of the caller's string), or NULL when there is none by that name
+ * (the rolling models are the registry of dem/src/rolling/; the damping modes exact, tsuji). */
+const char *dem_rolling_model_name(const char *name);
+const char *dem_damping_mode_name(const char *name);
+
 /* Add a material; *id gets its index. DEM_E_INPUT names the bad field. */
 int dem_material_add(dem_ctx *ctx, const dem_material *m, int *id);
 /* Index of a material by name, or DEM_E_INPUT listing the known names. */

@@ -2,6 +2,8 @@
 #include <stdio.h>
 #include <string.h>
 
+#include <dem/material.h>
+
 #include "rolling.h"
 
 static const dem_rolling_model *const models[] = {
@@ -33,4 +35,10 @@ void dem_rolling_names(char *buf, size_t len)
         size_t u = strlen(buf);
         snprintf(buf + u, len - u, "%s%s", k ? ", " : "", models[k]->name);
     }
+}
+
+const char *dem_rolling_model_name(const char *name)
+{
+    const dem_rolling_model *m = name ? dem_rolling_by_name(name) : NULL;
+    return m ? m->name : NULL;
 }

@@ -43,6 +43,11 @@ long mdl_dem_runner_done(const mdl_dem_runner *r);  /* steps made */
  * 2.1 s of direct-flow feeding, 0.2 in short runs); a sphere pinched between parts drives it to
  * 3 within a tenth of a second and to 9 in a second (the case default run.max_energy_gain is 3). */
 int mdl_dem_energy_gain(const dem_ctx *d, double limit, double *gain_J, double *dissipated_J);
+/* The same against the case's run.max_energy_gain (R may be NULL: no check) at the caller's
+ * time t_s: 1 with the message ("t = ... s: ...; the run stops", naming the key and whether it is the default) in
+ * msg, else 0. The one wording of the stop for `elevsim dem`, `run` and `fill`. */
+int mdl_dem_energy_gain_check(const dem_ctx *d, const mdl_dem_run *R, double t_s, char *msg,
+                              size_t len);
 
 /* The first time t0 + k every (k integer) after t + eps, for a periodic output last due at t0.
  * Computed, not stepped: `next += every` stops moving when every is below next's resolution. */

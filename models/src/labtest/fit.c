@@ -252,15 +252,6 @@ static int read_pair(mdl_ctx *m, mdl_node *pairs, const char *a, const char *b, 
     return MDL_OK;
 }
 
-/* A mode name read into a buffer, as the static string dem_pair borrows. */
-static const char *mode_name(const char *s)
-{
-    static const char *const known[] = {"none", "cdt", "epsd", "exact", "tsuji", NULL};
-    for (int i = 0; known[i]; i++)
-        if (!strcmp(s, known[i])) return known[i];
-    return NULL;
-}
-
 static int setup_pair(mdl_ctx *m, mdl_node *pairs, const char *a, const char *b,
                       const char *path, dem_pair *p)
 {
@@ -271,7 +262,8 @@ static int setup_pair(mdl_ctx *m, mdl_node *pairs, const char *a, const char *b,
     if (rc) return rc;
     if (!found)
         return MDL_FAIL(m, MDL_E_INPUT, "%s: interactions: no entry for [%s, %s]", path, a, b);
-    p->rolling = mode_name(roll), p->damping = mode_name(damp);
+    /* the library's own strings: the file's are gone with the configuration */
+    p->rolling = dem_rolling_model_name(roll), p->damping = dem_damping_mode_name(damp);
     if (!p->rolling || !p->damping)
         return MDL_FAIL(m, MDL_E_INPUT, "%s: interactions [%s, %s]: rolling_model '%s' or damping "
                         "'%s' unknown", path, a, b, roll, damp);
