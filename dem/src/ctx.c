@@ -189,6 +189,12 @@ long dem_ctx_get_lost(const dem_ctx *ctx, double *mass)
     return ctx->lost;
 }
 
+long dem_ctx_get_taken(const dem_ctx *ctx, double *mass)
+{
+    if (mass) *mass = ctx->taken_mass;
+    return ctx->taken;
+}
+
 int dem_ctx_get_energy(const dem_ctx *ctx, dem_energy *e)
 {
     const dem_store *s = &ctx->p;
@@ -411,10 +417,7 @@ static int remove_escaped(dem_ctx *ctx) /* 1 if some removed, -1 out of memory *
         if (!cl || s->clump[k] < 0) {
             ctx->lost++;
             ctx->lost_mass += s->m[k];
-            ctx->lost_energy +=
-                0.5 * s->m[k] * (s->vx[k] * s->vx[k] + s->vy[k] * s->vy[k] + s->vz[k] * s->vz[k]) +
-                0.5 / s->inv_I[k] * (s->wx[k] * s->wx[k] + s->wy[k] * s->wy[k] + s->wz[k] * s->wz[k]) -
-                s->m[k] * (ctx->g[0] * s->x[k] + ctx->g[1] * s->y[k] + ctx->g[2] * s->z[k]);
+            ctx->lost_energy += dem_store_energy(ctx, k);
         }
         dem_store_remove(ctx, k);
         removed = 1;

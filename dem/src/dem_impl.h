@@ -126,8 +126,8 @@ struct dem_ctx {
     double t;
     int64_t step;
     int64_t next_id;
-    long rebuilds, lost;
-    double lost_mass, lost_energy, dissipated;
+    long rebuilds, lost, taken;
+    double lost_mass, lost_energy, dissipated, taken_mass; /* lost_energy: also the taken's */
     /* exact energy account (dem_ctx_get_energy): work of all contact forces on the particles
      * (integrate.c), work of moving parts on the particles and elastic energy stored in part
      * contacts at the last evaluation (part/), elastic energy of all contacts at init */
@@ -172,6 +172,8 @@ long dem_store_append(dem_ctx *ctx, const dem_particle *p);
 /* Remove particle at index k (swap with the last one); history entries of it are dropped at
  * the next rebuild, which the caller must force (dem_nlist_invalidate). */
 void dem_store_remove(dem_ctx *ctx, size_t k);
+/* Kinetic, rotational and potential energy of particle k [J] (what its removal takes away). */
+double dem_store_energy(const dem_ctx *ctx, size_t k);
 /* Rebuild idx_of_id from the store. */
 int dem_store_index_ids(dem_ctx *ctx);
 /* Permute the store by `perm` (new index k holds old perm[k]); uses scratch of n doubles. */

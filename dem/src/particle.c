@@ -85,6 +85,23 @@ int dem_particle_get(const dem_ctx *ctx, int64_t id, dem_particle *out)
     return DEM_OK;
 }
 
+int dem_particle_remove(dem_ctx *ctx, int64_t id)
+{
+    long k = index_of(ctx, id);
+    if (k < 0) return DEM_FAIL(ctx, DEM_E_INPUT, "particle %lld does not exist", (long long)id);
+    dem_store *s = &ctx->p;
+    if (s->clump[k] >= 0)
+        return DEM_FAIL(ctx, DEM_E_INPUT, "particle %lld is a clump member: remove its body",
+                        (long long)id);
+    if (dem_nlist_stash_history(ctx)) return DEM_FAIL(ctx, DEM_E_NOMEM, "removing particles");
+    ctx->taken++;
+    ctx->taken_mass += s->m[k];
+    ctx->lost_energy += dem_store_energy(ctx, (size_t)k);
+    dem_store_remove(ctx, (size_t)k);
+    dem_nlist_invalidate(ctx);
+    return DEM_OK;
+}
+
 int dem_particle_set_velocity(dem_ctx *ctx, int64_t id, const double v[3], const double w[3])
 {
     long k = index_of(ctx, id);

@@ -80,6 +80,14 @@ long dem_store_append(dem_ctx *ctx, const dem_particle *p)
     return (long)k;
 }
 
+double dem_store_energy(const dem_ctx *ctx, size_t k)
+{
+    const dem_store *s = &ctx->p;
+    return 0.5 * s->m[k] * (s->vx[k] * s->vx[k] + s->vy[k] * s->vy[k] + s->vz[k] * s->vz[k]) +
+           0.5 / s->inv_I[k] * (s->wx[k] * s->wx[k] + s->wy[k] * s->wy[k] + s->wz[k] * s->wz[k]) -
+           s->m[k] * (ctx->g[0] * s->x[k] + ctx->g[1] * s->y[k] + ctx->g[2] * s->z[k]);
+}
+
 void dem_store_remove(dem_ctx *ctx, size_t k)
 {
     dem_store *s = &ctx->p;

@@ -9,6 +9,8 @@ elevsim_add_test(cpl.belt_legs.belt_under_bucket_fills_wedge_on_wraps bucket_bac
   LIBS elevsim_coupling)
 elevsim_add_test(cpl.belt_legs.end_segment_leaves_drum_tangentially_when_span_bends_in
   belt_legs_ends.c LIBS elevsim_coupling)
+elevsim_add_test(cpl.belt_legs.spheres_inside_the_loop_leave_with_their_energy
+  belt_legs_loop.c LIBS elevsim_coupling)
 elevsim_add_test(cpl.exchange_interval.m10_matches_m1 exchange_interval.c LIBS elevsim_coupling
   TIMEOUT 600)
 elevsim_add_test(cpl.consistency.stiff_belt_loads_equal_prescribed consistency.c

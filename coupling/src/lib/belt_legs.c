@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include <dem/part.h>
+#include <dem/particle.h>
 
 /* one segment: the box between grid points g and g + 1 of a leg, over the current interval */
 typedef struct {
@@ -26,6 +27,9 @@ struct cpl_legs {
     double *z, *w, *wd; /* M + 2 scratch */
     double *fn;       /* 2 M transverse grid forces for the drive */
     double work;
+    double u;         /* the boot drum's take-up travel at the last placing (down) [m] */
+    int64_t *ids;     /* scratch of cpl_legs_take_inside */
+    size_t cap_ids;
 };
 
 int cpl_legs_create(dem_ctx *d, const drive_ctx *drive, const cpl_belt_legs *cfg,
@@ -76,7 +80,7 @@ void cpl_legs_free(cpl_legs **legs)
 {
     if (!legs || !*legs) return;
     cpl_legs *L = *legs;
-    free(L->s), free(L->z), free(L->w), free(L->wd), free(L->fn);
+    free(L->s), free(L->z), free(L->w), free(L->wd), free(L->fn), free(L->ids);
     free(L);
     *legs = NULL;
 }
@@ -161,6 +165,7 @@ int cpl_legs_place(cpl_legs *L, dem_ctx *d, const drive_ctx *drive, double presc
     double u = 0; /* the boot drum's take-up travel (down) */
     if (!(prescribed_v > 0) && drive_get_drum_state(drive, NULL, NULL, &u)) return DEM_E_INPUT;
     const double face = L->cfg.face_m;
+    L->u = u;
     for (int leg = 0; leg < 2; leg++) {
         double v = prescribed_v;
         if (prescribed_v > 0) {
@@ -226,6 +231,41 @@ int cpl_legs_feed(cpl_legs *L, drive_ctx *drive, int m)
         }
     }
     return drive_set_span_loads(drive, along, L->fn);
+}
+
+/* Inside the belt loop: within the belt's width, between the legs' inner faces, between the
+ * drum axes and outside both drums' belt-face circles. */
+static int inside_loop(const cpl_legs *L, double x, double y, double z)
+{
+    const double rho = L->r + L->cfg.face_m, zb = -L->u, zh = L->H;
+    if (!(fabs(y) < 0.5 * L->cfg.width_m && fabs(x) < rho - L->cfg.back_m && z > zb && z < zh))
+        return 0;
+    return hypot(x, z - zb) > rho && hypot(x, z - zh) > rho;
+}
+
+int cpl_legs_take_inside(cpl_legs *L, dem_ctx *d, long *n, double *mass_kg)
+{
+    *n = 0, *mass_kg = 0;
+    dem_particle_view v;
+    dem_particle_get_view(d, &v);
+    size_t k = 0;
+    for (size_t i = 0; i < v.n; i++) {
+        if (!inside_loop(L, v.x[i], v.y[i], v.z[i]) || (v.clump && v.clump[i] >= 0)) continue;
+        if (k == L->cap_ids) {
+            const size_t cap = L->cap_ids ? 2 * L->cap_ids : 64;
+            int64_t *p = realloc(L->ids, cap * sizeof *p);
+            if (!p) return DEM_E_NOMEM;
+            L->ids = p, L->cap_ids = cap;
+        }
+        L->ids[k++] = v.id[i];
+        *mass_kg += v.m[i];
+    }
+    for (size_t j = 0; j < k; j++) {
+        const int rc = dem_particle_remove(d, L->ids[j]);
+        if (rc) return rc;
+    }
+    *n = (long)k;
+    return DEM_OK;
 }
 
 double cpl_legs_work(const cpl_legs *L) { return L ? L->work : 0; }

@@ -43,6 +43,12 @@ double cpl_legs_work(const cpl_legs *L);
 void cpl_legs_reset_work(cpl_legs *L);
 /* Set the work counter (a checkpoint's value). */
 void cpl_legs_set_work(cpl_legs *L, double work_J);
+/* Take out of the DEM the free spheres whose centre lies inside the belt loop (within the
+ * belt's width, between the legs' inner faces and outside the drums): there the belt runs onto
+ * each drum (the up leg at the head, the down leg at the boot) and drags them into the nip
+ * between its back and the drum, where two rigid surfaces close on them; the belt would lift
+ * over them, which these parts cannot. *n and *mass_kg: what was taken now. DEM_E_*. */
+int cpl_legs_take_inside(cpl_legs *L, dem_ctx *d, long *n, double *mass_kg);
 /* First part index and parts per leg. */
 void cpl_legs_parts(const cpl_legs *L, int *first, int *per_leg);
 

@@ -122,6 +122,8 @@ void cpl_run_reduce(cpl_run *run)
     v[RS_DT][0] = run->dt, v[RS_PARTICLES][0] = (double)dem_particle_count(run->d);
     v[RS_DISCHARGED][0] = (double)lost, v[RS_DISCHARGED_KG][0] = lost_kg;
     v[RS_SPILLED_KG][0] = run->spilled_kg, v[RS_FEED_HEIGHT][0] = S->feed_height_m;
+    double loop_kg = 0;
+    v[RS_LOOP_TAKEN][0] = (double)dem_ctx_get_taken(run->d, &loop_kg), v[RS_LOOP_KG][0] = loop_kg;
     v[RS_THROUGHPUT][0] = t > 0 ? lost_kg / t * 3.6 : 0; /* t/h */
     v[RS_SETTLE][0] = run->s.settle_s, v[RS_BED_KG][0] = run->bed_kg;
     v[RS_BED_TOP][0] = run->bed_kg > 0 ? run->bed_top : 0;

@@ -21,6 +21,10 @@ static void text_run(const cpl_run *run, FILE *f)
     fprintf(f, "   %zu particles now, %ld discharged (%.4f kg), %.4f kg spilled back to the "
             "boot\n", (size_t)V(RS_PARTICLES), (long)V(RS_DISCHARGED), V(RS_DISCHARGED_KG),
             V(RS_SPILLED_KG));
+    if (V(RS_LOOP_TAKEN) > 0)
+        fprintf(f, "   %ld spheres (%.4f kg) fell inside the belt loop and were taken out before "
+                "the belt-drum nip (the belt cannot lift over them in the model)\n",
+                (long)V(RS_LOOP_TAKEN), V(RS_LOOP_KG));
     if (run->bed_kg > 0)
         fprintf(f, "   boot bed at the start: %.3f kg below the boot axis, surface z = %.4f m; "
                 "the buckets' sweep (radius %.4f m) reaches %.1f mm into it; %.3f kg inside the "

@@ -479,6 +479,12 @@ static int exchange(cpl_sim *sim, int m)
     }
     if (rc) return fail(sim, CPL_E_UNSTABLE, "dem at t = %.6g s: %s", sim->t,
                         dem_ctx_errmsg(sim->dem));
+    /* spheres fallen inside the belt loop leave the DEM before the nips close on them
+     * (belt_legs.h); dem_ctx_get_taken counts them, the audit carries their energy out */
+    long taken;
+    double taken_kg;
+    if (sim->legs && cpl_legs_take_inside(sim->legs, sim->dem, &taken, &taken_kg))
+        return fail(sim, CPL_E_NOMEM, "belt legs: %s", dem_ctx_errmsg(sim->dem));
     /* the drums turn about world +y at the drive's speeds (drums_place): the particles' power
      * on drum k is M_y w, i.e. a resisting torque -M_y in the drive's sense; [0] is the boot
      * part, the drive's order is head, boot */

@@ -77,6 +77,8 @@ int64_t dem_ctx_get_step(const dem_ctx *ctx);
 long dem_ctx_get_rebuilds(const dem_ctx *ctx);
 /* Particles removed on leaving the domain, and their total mass [kg]. */
 long dem_ctx_get_lost(const dem_ctx *ctx, double *mass_kg);
+/* Particles taken out with dem_particle_remove, and their total mass [kg]. */
+long dem_ctx_get_taken(const dem_ctx *ctx, double *mass_kg);
 
 /* Energies [J]: translational + rotational kinetic, gravitational potential (about z = 0), the
  * energy dissipated since init by the contacts (damping, sliding, rolling resistance; particle-

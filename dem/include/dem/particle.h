@@ -51,6 +51,12 @@ int dem_particle_get(const dem_ctx *ctx, int64_t id, dem_particle *out);
  * body's motion overwrites it at the next step: set the body instead (dem/clump.h). */
 int dem_particle_set_velocity(dem_ctx *ctx, int64_t id, const double v_m_s[3],
                               const double w_rad_s[3]);
+/* Take a free sphere out of the simulation between steps (a sink: where a caller's model does
+ * not follow the material). Its kinetic and potential energy join the energy removed with the
+ * particles (dem_energy.removed_J) and it is counted by dem_ctx_get_taken, not as lost; the
+ * neighbour list is rebuilt at the next step. DEM_E_INPUT for no such particle or a clump
+ * member; DEM_E_NOMEM. */
+int dem_particle_remove(dem_ctx *ctx, int64_t id);
 
 #ifdef __cplusplus
 }

@@ -34,7 +34,7 @@
 /* 2: adds /clumps (clump bodies); 3: adds each pair's contact law and its parameters
  * (/materials/pair_laws, pair_law_params). Versions 1 and 2 are still read (without the law
  * check: they hold only the Hertz-Mindlin constants of a pair). */
-#define RESTART_VERSION 3
+#define RESTART_VERSION 4
 
 /* The double arrays of the store, in file order, with their dataset names. */
 #define STORE_DOUBLES(X)                                                                          \
@@ -130,6 +130,9 @@ static int write_file(dem_ctx *ctx, dem_hid f, const char *path)
     TRY(dem_h5_attr(ctx, f, "contacts", DEM_H5_I64, 1, &i64[4], path));
     TRY(dem_h5_attr(ctx, f, "lost_mass_kg", DEM_H5_F64, 1, &ctx->lost_mass, path));
     TRY(dem_h5_attr(ctx, f, "lost_energy_J", DEM_H5_F64, 1, &ctx->lost_energy, path));
+    const int64_t taken = ctx->taken;
+    TRY(dem_h5_attr(ctx, f, "taken", DEM_H5_I64, 1, &taken, path));
+    TRY(dem_h5_attr(ctx, f, "taken_mass_kg", DEM_H5_F64, 1, &ctx->taken_mass, path));
     TRY(dem_h5_attr(ctx, f, "dissipated_J", DEM_H5_F64, 1, &ctx->dissipated, path));
     TRY(dem_h5_attr(ctx, f, "work_contacts_J", DEM_H5_F64, 1, &ctx->work_contacts, path));
     TRY(dem_h5_attr(ctx, f, "work_parts_in_J", DEM_H5_F64, 1, &ctx->work_parts_in, path));
@@ -282,9 +285,9 @@ int dem_io_restart_write(dem_ctx *ctx, const char *path)
 
 /* Everything read from the file before it is applied. */
 typedef struct {
-    double t, lost_mass, lost_energy, dissipated, dt, t_rayleigh, skin;
+    double t, lost_mass, lost_energy, dissipated, dt, t_rayleigh, skin, taken_mass;
     double work_contacts, work_parts_in, U_parts, U0;
-    int64_t step, next_id, rebuilds, lost, contacts;
+    int64_t step, next_id, rebuilds, lost, contacts, taken;
     uint64_t n, seed;
     int32_t nthreads;
     double *d[N_STORE_DOUBLES];
@@ -489,6 +492,11 @@ static int read_state(dem_ctx *ctx, dem_hid f, const char *path, rstate *r)
     TRY(dem_h5_read_attr(ctx, f, "contacts", DEM_H5_I64, 1, &r->contacts, path));
     TRY(dem_h5_read_attr(ctx, f, "lost_mass_kg", DEM_H5_F64, 1, &r->lost_mass, path));
     TRY(dem_h5_read_attr(ctx, f, "lost_energy_J", DEM_H5_F64, 1, &r->lost_energy, path));
+    r->taken = 0, r->taken_mass = 0; /* version 4: particles taken out (dem_particle_remove) */
+    if (ver >= 4) {
+        TRY(dem_h5_read_attr(ctx, f, "taken", DEM_H5_I64, 1, &r->taken, path));
+        TRY(dem_h5_read_attr(ctx, f, "taken_mass_kg", DEM_H5_F64, 1, &r->taken_mass, path));
+    }
     TRY(dem_h5_read_attr(ctx, f, "dissipated_J", DEM_H5_F64, 1, &r->dissipated, path));
     TRY(dem_h5_read_attr(ctx, f, "work_contacts_J", DEM_H5_F64, 1, &r->work_contacts, path));
     TRY(dem_h5_read_attr(ctx, f, "work_parts_in_J", DEM_H5_F64, 1, &r->work_parts_in, path));
@@ -761,6 +769,8 @@ static int apply(dem_ctx *ctx, rstate *r, const char *path)
     ctx->contacts = (long)r->contacts;
     ctx->lost_mass = r->lost_mass;
     ctx->lost_energy = r->lost_energy;
+    ctx->taken = (long)r->taken;
+    ctx->taken_mass = r->taken_mass;
     ctx->dissipated = r->dissipated;
     ctx->work_contacts = r->work_contacts;
     ctx->work_parts_in = r->work_parts_in;
