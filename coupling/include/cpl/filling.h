@@ -118,6 +118,11 @@ typedef struct {
     long returned;               /* circulation: particles re-entered, their mass [kg], and */
     double returned_kg;          /* those still owed (no free point found yet) */
     long return_owed;
+    /* over the measuring window: the drive's electric power and head-shaft torque, the boot bed
+     * (particles below the boot axis); the power's scatter is the standard deviation of its
+     * means over successive bucket pitches (power_pitch_means of them) */
+    double power_mean_W, power_sd_W, torque_mean_N_m, bed_mean_kg;
+    size_t power_pitch_means;
 } cpl_filling_results;
 
 /* Create an observer of sim (borrowed: must be initialised and outlive the observer; the

@@ -218,6 +218,9 @@ static void print_results(const cmd_coupled *c, const cpl_filling *f, const fill
            r.left_domain_kg);
     printf("   work of filling %.4g J for %.4g kg: A_h (eq 4.15, z_k = passes) %.4g J/kg\n",
            r.work_total_J, r.content_total_kg, r.A_h_J_kg);
+    printf("   over the window: electric power %.2f W (scatter of its means over %zu bucket "
+           "pitches %.2f W), head-shaft torque %.3f N m, boot bed %.3f kg\n", r.power_mean_W,
+           r.power_pitch_means, r.power_sd_W, r.torque_mean_N_m, r.bed_mean_kg);
     if (own->circulate)
         printf("   circulation: %ld particles (%.4g kg) re-entered in the down shaft, %ld owed\n",
                r.returned, r.returned_kg, r.return_owed);
@@ -237,7 +240,8 @@ static int write_outputs(const cmd_coupled *c, cpl_filling *f, int plots)
         fprintf(stderr, "elevsim fill: %s\n", cpl_filling_errmsg(f));
         return 1;
     }
-    printf("   outputs: %s_fill_passes.csv, _fill_force.csv, _fill_summary.json%s\n", c->prefix,
+    printf("   outputs: %s_fill_passes.csv, _fill_force.csv, _fill_series.csv, "
+           "_fill_summary.json%s\n", c->prefix,
            plots ? ", _fill_force_bNN.png, _fill_kphi.png" : "");
     return 0;
 }

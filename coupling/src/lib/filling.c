@@ -68,8 +68,36 @@ void cpl_filling_free(cpl_filling **pf)
     free(f->part), free(f->b);
     free(f->ts);
     free(f->pass), free(f->flag), free(f->dlv_t), free(f->dlv_m);
+    free(f->pw), free(f->tq), free(f->bed);
     free(f);
     *pf = NULL;
+}
+
+/* Means of the power, torque and bed series over the observations after ta (the measuring
+ * window), and the power's scatter: the standard deviation of its means over successive bucket
+ * pitches (one bucket passage each). */
+static void window_means(const cpl_filling *f, double ta, cpl_filling_results *o)
+{
+    double P = 0, T = 0, B = 0;
+    size_t n = 0;
+    for (size_t i = 0; i < f->nobs; i++)
+        if (f->ts[i] > ta) P += f->pw[i], T += f->tq[i], B += f->bed[i], n++;
+    o->power_mean_W = n ? P / n : 0, o->torque_mean_N_m = n ? T / n : 0;
+    o->bed_mean_kg = n ? B / n : 0;
+    const double v = f->v_n ? f->v_sum / f->v_n : 0, tp = v > 0 ? f->pitch / v : 0;
+    double s1 = 0, s2 = 0, acc = 0, t_open = ta;
+    size_t m = 0, na = 0;
+    for (size_t i = 0; tp > 0 && i < f->nobs; i++) {
+        if (!(f->ts[i] > ta)) continue;
+        acc += f->pw[i], na++;
+        if (f->ts[i] >= t_open + tp) {
+            const double mean = acc / na;
+            s1 += mean, s2 += mean * mean, m++;
+            acc = 0, na = 0, t_open = f->ts[i];
+        }
+    }
+    o->power_pitch_means = m;
+    o->power_sd_W = m > 1 ? sqrt(fmax(0, (s2 - s1 * s1 / m) / (m - 1))) : 0;
 }
 
 int cpl_filling_reserve(cpl_filling *f, size_t cap)
@@ -85,6 +113,9 @@ int cpl_filling_reserve(cpl_filling *f, size_t cap)
     GROW(f->ts, sizeof(double));
     GROW(f->dlv_t, sizeof(double));
     GROW(f->dlv_m, sizeof(double));
+    GROW(f->pw, sizeof(double));
+    GROW(f->tq, sizeof(double));
+    GROW(f->bed, sizeof(double));
     for (int k = 0; k < f->nb; k++) {
         GROW(f->b[k].F, sizeof(double));
         GROW(f->b[k].S, sizeof(double));
@@ -266,6 +297,14 @@ int cpl_filling_observe(cpl_filling *f, cpl_sim *sim)
     if (f->s.return_radius_m > 0) recirculate(f); /* v is stale from here on */
     f->ts[w] = t;
     f->dlv_t[w] = t, f->dlv_m[w] = f->delivered;
+    drive_outputs o;
+    drive_get_outputs(cpl_sim_get_drive(sim), &o);
+    f->pw[w] = o.power_W, f->tq[w] = o.head_shaft_torque_N_m;
+    dem_particle_get_view(d, &v); /* after the recirculation */
+    double bed = 0;
+    for (size_t i = 0; i < v.n; i++)
+        if (v.z[i] < 0) bed += v.m[i];
+    f->bed[w] = bed;
     f->nobs++;
     return CPL_OK;
 }
@@ -405,6 +444,7 @@ int cpl_filling_get_results(const cpl_filling *f, cpl_filling_results *o)
     o->measure_from_s = ta;
     o->measure_to_s = t1;
     o->Q_h_measured_t_h = t1 > ta ? (f->delivered - m0) / (t1 - ta) * 3.6 : 0;
+    window_means(f, ta, o);
     dem_ctx_get_lost(f->dem, &o->left_domain_kg);
     o->returned = f->returned;
     o->returned_kg = f->returned_kg;

@@ -13,7 +13,7 @@
 #include "blob.h"
 #include "filling_impl.h"
 
-enum { FILL_MAGIC = 0x66696c31, FILL_NS = 9 }; /* "fil1" */
+enum { FILL_MAGIC = 0x66696c32, FILL_NS = 9 }; /* "fil2" */
 
 typedef struct {
     uint32_t magic, nb, size_bucket, size_pass;
@@ -31,7 +31,7 @@ static void scalars(cpl_filling *f, double *v[FILL_NS])
 }
 
 /* The arrays of the block for counts h: the buckets' fixed parts (fixed, nb of them: the series
- * pointers are left out, they are arrays), 5 of the observer's, 4 per bucket. */
+ * pointers are left out, they are arrays), 8 of the observer's, 4 per bucket. */
 static size_t arrays(cpl_filling *f, const fill_head *h, bucket_obs *fixed, cpl_blob_arr *a)
 {
     size_t n = 0;
@@ -39,6 +39,9 @@ static size_t arrays(cpl_filling *f, const fill_head *h, bucket_obs *fixed, cpl_
     a[n++] = (cpl_blob_arr){f->ts, h->nobs * sizeof(double)};
     a[n++] = (cpl_blob_arr){f->dlv_t, h->nobs * sizeof(double)};
     a[n++] = (cpl_blob_arr){f->dlv_m, h->nobs * sizeof(double)};
+    a[n++] = (cpl_blob_arr){f->pw, h->nobs * sizeof(double)};
+    a[n++] = (cpl_blob_arr){f->tq, h->nobs * sizeof(double)};
+    a[n++] = (cpl_blob_arr){f->bed, h->nobs * sizeof(double)};
     a[n++] = (cpl_blob_arr){f->pass, h->npass * sizeof *f->pass};
     a[n++] = (cpl_blob_arr){f->flag, h->capflag};
     for (uint32_t k = 0; k < h->nb; k++) {
@@ -64,7 +67,7 @@ static fill_head head_of(cpl_filling *f)
 /* Room for the array list and the buckets' fixed parts of f. */
 static int lists(cpl_filling *f, cpl_blob_arr **a, bucket_obs **fixed)
 {
-    *a = malloc((6 + 4 * (size_t)f->nb) * sizeof **a);
+    *a = malloc((9 + 4 * (size_t)f->nb) * sizeof **a);
     *fixed = malloc((f->nb ? (size_t)f->nb : 1) * sizeof **fixed);
     if (*a && *fixed) return 0;
     free(*a), free(*fixed);

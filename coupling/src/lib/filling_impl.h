@@ -47,6 +47,8 @@ struct cpl_filling {
     size_t capflag;
     double delivered;
     double *dlv_t, *dlv_m;  /* delivered mass (cumulative) at each observation */
+    double *pw, *tq, *bed;  /* at each observation: electric power [W], head-shaft torque
+                               [N m], the boot bed (particles below the boot axis) [kg] */
     long lost_seen;         /* circulation: the DEM's removed count at the last look */
     long owed, returned;
     double returned_kg, return_mass;

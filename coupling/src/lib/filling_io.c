@@ -55,6 +55,15 @@ static int w_force(FILE *fp, cpl_filling *f)
     return 0;
 }
 
+static int w_series(FILE *fp, cpl_filling *f)
+{
+    fprintf(fp, "time_s,power_W,head_shaft_torque_N_m,boot_bed_kg,delivered_kg\n");
+    for (size_t w = 0; w < f->nobs; w++)
+        fprintf(fp, "%.9g,%.6g,%.6g,%.6g,%.6g\n", f->ts[w], f->pw[w], f->tq[w], f->bed[w],
+                f->dlv_m[w]);
+    return 0;
+}
+
 static int w_summary(FILE *fp, cpl_filling *f)
 {
     cpl_filling_results r;
@@ -67,12 +76,15 @@ static int w_summary(FILE *fp, cpl_filling *f)
                 "  \"work_total_J\": %.6g,\n  \"content_total_kg\": %.6g,\n"
                 "  \"A_h_J_kg\": %.6g,\n  \"fall_height_m\": %.6g,\n  \"F_s_eq411_N\": %.6g,\n"
                 "  \"returned\": %ld,\n  \"returned_kg\": %.6g,\n  \"return_owed\": %ld,\n"
+                "  \"power_mean_W\": %.6g,\n  \"power_sd_W\": %.6g,\n  \"power_pitch_means\": %zu,\n"
+                "  \"head_shaft_torque_mean_N_m\": %.6g,\n  \"boot_bed_mean_kg\": %.6g,\n"
                 "  \"pass\": [",
             r.V_k_m3, r.brim_m, r.bulk_density_kg_m3, r.pitch_m, r.belt_speed_m_s,
             f->s.zone_from_m, f->s.zone_to_m, r.n_passes, r.k_phi_mean, r.Q_h_eq41_t_h,
             r.delivered_kg, r.measure_from_s, r.measure_to_s, r.Q_h_measured_t_h,
             r.left_domain_kg, r.work_total_J, r.content_total_kg, r.A_h_J_kg, f->s.fall_height_m,
-            r.F_s_eq411_N, r.returned, r.returned_kg, r.return_owed);
+            r.F_s_eq411_N, r.returned, r.returned_kg, r.return_owed, r.power_mean_W,
+            r.power_sd_W, r.power_pitch_means, r.torque_mean_N_m, r.bed_mean_kg);
     for (size_t i = 0; i < r.n_passes; i++) {
         const cpl_filling_pass *p = &r.pass[i];
         fprintf(fp, "%s\n    {\"bucket\": %d, \"t_in_s\": %.6g, \"t_out_s\": %.6g, \"path_m\": "
@@ -91,6 +103,7 @@ int cpl_filling_write(cpl_filling *f, const char *prefix)
 {
     int rc = write_atomic(f, prefix, "_fill_passes.csv", w_passes);
     if (!rc) rc = write_atomic(f, prefix, "_fill_force.csv", w_force);
+    if (!rc) rc = write_atomic(f, prefix, "_fill_series.csv", w_series);
     if (!rc) rc = write_atomic(f, prefix, "_fill_summary.json", w_summary);
     return rc;
 }
