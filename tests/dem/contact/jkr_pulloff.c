@@ -28,6 +28,25 @@ typedef struct {
     double f_min, f_touch, sep_break;
 } pulloff;
 
+/* The drive in and out and what it records: out turns 1 past the overlap `in_m`; returns 1 when
+ * the gap has opened to 2 um on the way out (the run is over). */
+typedef struct {
+    int out, touched;
+    double f_prev, sep_prev;
+} drive_state;
+
+static int record(pulloff *r, drive_state *q, double fn, double sep, double in_m)
+{
+    if (!q->touched && fn != 0.0) q->touched = 1, r->f_touch = fn;
+    if (fn < r->f_min) r->f_min = fn;
+    if (q->out && q->touched && fn == 0.0 && q->f_prev != 0.0 && isnan(r->sep_break))
+        r->sep_break = q->sep_prev;
+    q->f_prev = fn;
+    q->sep_prev = sep;
+    if (sep < -in_m) q->out = 1;
+    return q->out && sep > 2e-6;
+}
+
 static dem_ctx *setup(int64_t id[2])
 {
     dem_ctx *ctx;
@@ -59,10 +78,9 @@ static pulloff run(void)
     int64_t id[2];
     dem_ctx *ctx = setup(id);
     pulloff r = {0, NAN, NAN};
-    int out = 0, touched = 0;
-    double f_prev = 0, sep_prev = 0;
+    drive_state q = {0};
     for (int s = 0; s < 20000; s++) {
-        const double va[3] = {out ? -0.5 * V : 0.5 * V, 0, 0}, vb[3] = {-va[0], 0, 0};
+        const double va[3] = {q.out ? -0.5 * V : 0.5 * V, 0, 0}, vb[3] = {-va[0], 0, 0};
         const double w0[3] = {0, 0, 0};
         dem_particle_set_velocity(ctx, id[0], va, w0);
         dem_particle_set_velocity(ctx, id[1], vb, w0);
@@ -74,14 +92,7 @@ static pulloff run(void)
         dem_particle_view v;
         dem_particle_get_view(ctx, &v);
         const double fn = id[0] == v.id[0] ? -v.fx[0] : -v.fx[1]; /* on a (left): repulsion > 0 */
-        if (!touched && fn != 0.0) touched = 1, r.f_touch = fn;
-        if (fn < r.f_min) r.f_min = fn;
-        if (out && touched && fn == 0.0 && f_prev != 0.0 && isnan(r.sep_break))
-            r.sep_break = sep_prev;
-        f_prev = fn;
-        sep_prev = sep;
-        if (sep < -2e-6) out = 1;
-        if (out && sep > 2e-6) break;
+        if (record(&r, &q, fn, sep, 2e-6)) break;
     }
     dem_ctx_free(&ctx);
     return r;
@@ -118,23 +129,15 @@ static pulloff run_wall(int mesh)
     dem_particle_add(ctx, &a, 1, &id);
     if (dem_ctx_init(ctx)) printf("init: %s\n", dem_ctx_errmsg(ctx));
     pulloff r = {0, NAN, NAN};
-    int out = 0, touched = 0;
-    double f_prev = 0, sep_prev = 0;
+    drive_state q = {0};
     for (int s = 0; s < 40000; s++) {
-        const double va[3] = {0, 0, out ? 0.5 * V : -0.5 * V}, w0[3] = {0, 0, 0};
+        const double va[3] = {0, 0, q.out ? 0.5 * V : -0.5 * V}, w0[3] = {0, 0, 0};
         dem_particle_set_velocity(ctx, id, va, w0);
         dem_ctx_step(ctx, 1);
         dem_particle_view v;
         dem_particle_get_view(ctx, &v);
         const double sep = v.z[0] - R, fn = v.fz[0]; /* repulsion > 0 */
-        if (!touched && fn != 0.0) touched = 1, r.f_touch = fn;
-        if (fn < r.f_min) r.f_min = fn;
-        if (out && touched && fn == 0.0 && f_prev != 0.0 && isnan(r.sep_break))
-            r.sep_break = sep_prev;
-        f_prev = fn;
-        sep_prev = sep;
-        if (sep < -1e-6) out = 1;
-        if (out && sep > 2e-6) break;
+        if (record(&r, &q, fn, sep, 1e-6)) break;
     }
     dem_ctx_free(&ctx);
     return r;
