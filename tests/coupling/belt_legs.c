@@ -50,11 +50,7 @@ static int run(int reported_only, result *out)
         drive_ctx_free(&drv);
         return -1;
     }
-    cpl_settings s = cpl_settings_default();
-    s.buckets_in_dem = 0;
-    s.bucket_material = mb;
-    s.belt_legs = (cpl_belt_legs){.on = 1, .material = mb, .width_m = 0.12, .face_m = face,
-                                  .back_m = 0.030};
+    cpl_settings s = fix_legs_settings(mb, face, 0.030);
     cpl_sim *sim = NULL;
     rc = cpl_sim_create(d, drv, &s, &sim);
     if (!rc) rc = cpl_sim_set_drum_loads_reported_only(sim, reported_only);

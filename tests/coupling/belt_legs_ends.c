@@ -48,11 +48,7 @@ static int scenario(double load_N, int pressed)
     const drive_params *P = drive_get_params(drv);
     const double r = P->drum_radius_m, H = P->head_height_m, face = 0.002, back = 0.030;
     const int M = P->n_span_points;
-    cpl_settings s = cpl_settings_default();
-    s.buckets_in_dem = 0;
-    s.bucket_material = mb;
-    s.belt_legs = (cpl_belt_legs){.on = 1, .material = mb, .width_m = 0.12, .face_m = face,
-                                  .back_m = back};
+    cpl_settings s = fix_legs_settings(mb, face, back);
     cpl_sim *sim = NULL;
     rc = cpl_sim_create(d, drv, &s, &sim);
     if (!rc) rc = cpl_sim_set_drum_loads_reported_only(sim, 1); /* the span loads below stay */

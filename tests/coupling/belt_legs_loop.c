@@ -38,11 +38,7 @@ int main(void)
         fprintf(stderr, "set-up: %s\n", d ? dem_ctx_errmsg(d) : "");
         return 1;
     }
-    cpl_settings s = cpl_settings_default();
-    s.buckets_in_dem = 0;
-    s.bucket_material = mb;
-    s.belt_legs = (cpl_belt_legs){.on = 1, .material = mb, .width_m = 0.12, .face_m = face,
-                                  .back_m = back};
+    cpl_settings s = fix_legs_settings(mb, face, back);
     cpl_sim *sim = NULL;
     rc = cpl_sim_create(d, drv, &s, &sim);
     if (!rc) rc = cpl_sim_init(sim);

@@ -95,6 +95,18 @@ static inline int fix_drive_dem(int rolling, drive_ctx **drv, dem_ctx **d, int *
     return rc;
 }
 
+/* The settings of the belt-leg tests: no buckets in the DEM, the belt on the legs as DEM parts
+ * of material mb, 0.12 m wide, its face `face` outward of the pitch line, `back` deep. */
+static inline cpl_settings fix_legs_settings(int mb, double face, double back)
+{
+    cpl_settings s = cpl_settings_default();
+    s.buckets_in_dem = 0;
+    s.bucket_material = mb;
+    s.belt_legs = (cpl_belt_legs){.on = 1, .material = mb, .width_m = 0.12, .face_m = face,
+                                  .back_m = back};
+    return s;
+}
+
 /* Create, init and run the coupled sim of d and drv (both handed over) to t_end_s; prints the
  * coupling's message on failure. The caller frees *sim in any case. */
 static inline int fix_run_sim(dem_ctx *d, drive_ctx *drv, const cpl_settings *s, double t_end_s,
