@@ -25,6 +25,8 @@ elevsim_add_test(mdl.elevator_case.reads_default_and_names_errors elevator_case.
 # Validation against the book (long: hours on 2 cores; ctest -L long).
 elevsim_add_test(cpl.validation.scooping_power_ratio_vs_book validation_scooping.c
   LIBS elevsim_coupling LABELS long TIMEOUT 36000)
+elevsim_add_test(cpl.validation.scooping_circulated_steady_state_vs_book
+  validation_scooping_circulated.c LIBS elevsim_coupling LABELS long TIMEOUT 36000)
 elevsim_add_test(cpl.validation.discharge_regime_vs_table_8_1 validation_discharge.c
   LIBS elevsim_coupling LABELS long TIMEOUT 72000)
 elevsim_add_test(mdl.bucket_stl.reads_back_parametric_bucket bucket_stl.c LIBS elevsim_coupling)
