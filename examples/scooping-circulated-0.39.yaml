@@ -1,7 +1,7 @@
 # the book's scooping rig in a steady state (ch. 11): the shaped boot scooped at 0.39 m/s while the
 # discharged material returns into the down shaft above the boot (elevsim fill --circulate); the belt
 # as a DEM surface (on the legs, under each bucket's plate, and what falls inside the loop taken out)
-# Run: build/elevsim fill examples/scooping-circulated-0.39.yaml --circulate --duration-s 7 --measure-from 3
+# Run: build/elevsim fill examples/scooping-circulated-0.39.yaml --circulate --duration-s 24 --measure-from 12
 elevsim: coupled-case-1
 description: "circulated scooping boot at 0.39 m/s (book ch. 11: extra input ~6 W at 0.39, ~143 W at 1.58 m/s)"
 dem_case: scooping-circulated.dem.yaml

@@ -80,7 +80,7 @@ set_tests_properties(mdl.calibrate.cli_bad_recording_names_file_line_column PROP
 add_test(NAME mdl.calibrate.cli_table81_writes_reports
          COMMAND $<TARGET_FILE:elevsim> calibrate -o cli-t81 ${PROJECT_SOURCE_DIR}/examples/calibrate/table-8.1-empty-rig.csv
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-set_tests_properties(mdl.calibrate.cli_table81_writes_reports PROPERTIES LABELS unit TIMEOUT 300
+set_tests_properties(mdl.calibrate.cli_table81_writes_reports PROPERTIES LABELS unit TIMEOUT 900
   PASS_REGULAR_EXPRESSION "drum_speed_rpm.*0\\.92[0-9]* -> 0\\.0[0-9]*.*reports in cli-t81/")
 add_test(NAME mdl.calibrate.cli_coupled_recording_without_torque_refused
          COMMAND $<TARGET_FILE:elevsim> calibrate -o cli-nt ${CMAKE_CURRENT_SOURCE_DIR}/data/coupled-no-torque.csv

@@ -3,7 +3,9 @@
  * force ~6x at 1.58 m/s). examples/scooping-circulated-*.yaml: the shaped boot's 10 000 spheres
  * and 1.2 kg more fed over the first 2 s, the belt as a DEM surface, and `elevsim fill
  * --circulate` returning the discharge into the down shaft above the boot, so 3.2 kg circulate:
- *  1. the run at 0.39 and at 1.58 m/s for 7 s, measured over 3-7 s (T = argv[1] scales both);
+ *  1. the run at 1.58 m/s for 7 s, measured over 3-7 s (1.7 belt loops), and at 0.39 m/s for
+ *     24 s, measured over 12-24 s (the first returns reach the boot after ~6 s there; over
+ *     3-7 s its bed still fell from 1.06 to 0.85 kg); argv[1] scales the durations;
  *  2. the empty elevator's power at the same converter frequency over the same window;
  *  3. per speed: the extra input (loaded - empty), its scatter (the standard deviation of its
  *     means over successive bucket pitches), the boot bed (mass below the boot axis) in the
@@ -44,9 +46,11 @@ int main(int argc, char **argv)
         EXPECT_TRUE(0, "ELEVSIM_SOURCE_DIR and ELEVSIM_BINARY_DIR set (ctest does)");
         return check_summary();
     }
-    const double v[2] = {0.39, 1.58}, f[2] = {20, 80}, T = 7 * scale, t0 = 3 * scale;
+    const double v[2] = {0.39, 1.58}, f[2] = {20, 80};
+    const double Ts[2] = {24 * scale, 7 * scale}, t0s[2] = {12 * scale, 3 * scale};
     double extra[2], force[2];
     for (int i = 0; i < 2; i++) {
+        const double T = Ts[i], t0 = t0s[i];
         char cmd[8192], series[64], passes[64], json[64];
         snprintf(cmd, sizeof cmd,
                  "%s/elevsim fill %s/examples/scooping-circulated-%.2f.yaml --circulate "
