@@ -33,6 +33,7 @@
 #include <mdl/bucket.h>
 #include <mdl/bucket_volume.h>
 
+#include "boot_bed.h"
 #include "filling_impl.h"
 
 #define ffail(f, code, ...) CPL_FAIL(&(f)->err, (code), __VA_ARGS__)
@@ -301,10 +302,7 @@ int cpl_filling_observe(cpl_filling *f, cpl_sim *sim)
     drive_get_outputs(cpl_sim_get_drive(sim), &o);
     f->pw[w] = o.power_W, f->tq[w] = o.head_shaft_torque_N_m;
     dem_particle_get_view(d, &v); /* after the recirculation */
-    double bed = 0;
-    for (size_t i = 0; i < v.n; i++)
-        if (v.z[i] < 0) bed += v.m[i];
-    f->bed[w] = bed;
+    f->bed[w] = cpl_boot_bed_kg(&v);
     f->nobs++;
     return CPL_OK;
 }

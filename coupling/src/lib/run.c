@@ -16,6 +16,7 @@
 #include <dem/part.h>
 #include <mdl/dem_run.h>
 
+#include "boot_bed.h"
 #include "run_impl.h"
 
 #define rfail(run, code, ...) CPL_FAIL(&(run)->err, (code), __VA_ARGS__)
@@ -74,7 +75,7 @@ static void bed_stats(cpl_run *run, const dem_particle_view *v, double half)
     size_t n = 0;
     run->bed_swept = run->bed_kg = 0;
     for (size_t i = 0; i < v->n; i++) {
-        if (v->z[i] >= 0) continue;
+        if (!cpl_in_boot_bed(v, i)) continue;
         run->bed_kg += v->m[i];
         const double d = hypot(v->x[i], v->z[i]);
         if (d > r_belt && d < r_sweep) run->bed_swept += v->m[i];
