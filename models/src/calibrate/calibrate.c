@@ -1390,9 +1390,14 @@ int mdl_cal_run(mdl_cal *cal)
         if (!neff && noconv[0]) snprintf(why, sizeof why, "; the fits of %s did not converge", noconv);
         else if (!neff) snprintf(why, sizeof why, "; no library effect explains it");
         R->verdict = MDL_CAL_UNRESOLVED;
-        snprintf(R->message, sizeof R->message, "unresolved: the residual stays structured%s%s%s: %s",
-                 neff ? " after adding " : "", neff ? list : "", why,
-                 R->residual_form[0] ? R->residual_form : "not white (see the channels' Ljung-Box)");
+        /* a long effect list can fill the message: it is then cut at its size */
+        if (snprintf(R->message, sizeof R->message,
+                     "unresolved: the residual stays structured%s%s%s: %s",
+                     neff ? " after adding " : "", neff ? list : "", why,
+                     R->residual_form[0] ? R->residual_form
+                                         : "not white (see the channels' Ljung-Box)") >=
+            (int)sizeof R->message)
+            R->message[sizeof R->message - 2] = '.';
     } else if (ambiguous) {
         R->verdict = MDL_CAL_AMBIGUOUS;
         snprintf(R->message, sizeof R->message,
