@@ -1,4 +1,4 @@
-/* scooping_support.h: what the long scooping validations share: a number from a JSON summary,
+/* scooping_support.h: what the long coupled validations (scooping, direct flow) share: a number from a JSON summary,
  * the mean of a CSV column over a time window, and the empty elevator's electric power at a
  * converter frequency over a window (the drive train alone, same machine, no loads). */
 #ifndef ELEVSIM_TESTS_SCOOPING_SUPPORT_H

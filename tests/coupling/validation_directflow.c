@@ -17,20 +17,7 @@
 #include <string.h>
 
 #include "check.h"
-
-static double json_num(const char *path, const char *key)
-{
-    FILE *f = fopen(path, "r");
-    if (!f) return NAN;
-    static char buf[1 << 16];
-    size_t n = fread(buf, 1, sizeof buf - 1, f);
-    fclose(f);
-    buf[n] = 0;
-    char pat[128];
-    snprintf(pat, sizeof pat, "\"%s\":", key);
-    const char *p = strstr(buf, pat);
-    return p ? atof(p + strlen(pat)) : NAN;
-}
+#include "scooping_support.h"
 
 int main(int argc, char **argv)
 {

@@ -47,19 +47,27 @@ static int record(pulloff *r, drive_state *q, double fn, double sep, double in_m
     return q->out && sep > 2e-6;
 }
 
-static dem_ctx *setup(int64_t id[2])
+/* A context with one soft material whose pair with itself is JKR (work of adhesion W), no
+ * damping (e = 1) and no friction; its index in *mat. */
+static dem_ctx *jkr_ctx(int *mat)
 {
     dem_ctx *ctx;
     dem_ctx_create(&ctx);
     dem_material m = {.name = "soft", .density_kg_m3 = 2500, .E_Pa = 1e7, .nu = 0.3};
-    int mat;
-    dem_material_add(ctx, &m, &mat);
+    dem_material_add(ctx, &m, mat);
     dem_pair p = dem_pair_default();
     p.restitution = 1.0;
     p.mu_s = 0.0;
     p.law = "jkr";
     p.law_param[0] = W;
-    if (dem_pair_set(ctx, mat, mat, &p)) printf("pair: %s\n", dem_ctx_errmsg(ctx));
+    if (dem_pair_set(ctx, *mat, *mat, &p)) printf("pair: %s\n", dem_ctx_errmsg(ctx));
+    return ctx;
+}
+
+static dem_ctx *setup(int64_t id[2])
+{
+    int mat;
+    dem_ctx *ctx = jkr_ctx(&mat);
     const double g0[3] = {0, 0, 0};
     dem_ctx_set_gravity(ctx, g0);
     dem_ctx_set_dt_fraction(ctx, 0.05);
@@ -102,17 +110,8 @@ static pulloff run(void)
  * of 1 um and back out to a gap of 2 um. */
 static pulloff run_wall(int mesh)
 {
-    dem_ctx *ctx;
-    dem_ctx_create(&ctx);
-    dem_material m = {.name = "soft", .density_kg_m3 = 2500, .E_Pa = 1e7, .nu = 0.3};
     int mat, part;
-    dem_material_add(ctx, &m, &mat);
-    dem_pair p = dem_pair_default();
-    p.restitution = 1.0;
-    p.mu_s = 0.0;
-    p.law = "jkr";
-    p.law_param[0] = W;
-    dem_pair_set(ctx, mat, mat, &p);
+    dem_ctx *ctx = jkr_ctx(&mat);
     const double g0[3] = {0, 0, 0}, p0[3] = {0, 0, 0}, n[3] = {0, 0, 1};
     if (mesh) {
         const double v[12] = {-0.01, -0.01, 0, 0.01, -0.01, 0, 0.01, 0.01, 0, -0.01, 0.01, 0};
