@@ -25,8 +25,19 @@ elevsim_add_test(mdl.elevator_case.reads_default_and_names_errors elevator_case.
 # Validation against the book (long: hours on 2 cores; ctest -L long).
 elevsim_add_test(cpl.validation.scooping_power_ratio_vs_book validation_scooping.c
   LIBS elevsim_coupling LABELS long TIMEOUT 36000)
-elevsim_add_test(cpl.validation.scooping_circulated_steady_state_vs_book
-  validation_scooping_circulated.c LIBS elevsim_coupling LABELS long TIMEOUT 36000)
+# the circulated boot: one run per speed (ctest -j2 runs them at once), then their ratio
+elevsim_add_test(cpl.validation.scooping_circulated.ratio_vs_book
+  validation_scooping_circulated.c LIBS elevsim_coupling LABELS long ARGS ratio)
+foreach(v 0.39 1.58)
+  add_test(NAME cpl.validation.scooping_circulated.steady_${v}_vs_book
+    COMMAND t_cpl_validation_scooping_circulated_ratio_vs_book ${v}
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(cpl.validation.scooping_circulated.steady_${v}_vs_book PROPERTIES
+    LABELS long TIMEOUT 36000 FIXTURES_SETUP scooping_circulated
+    ENVIRONMENT "ELEVSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR};ELEVSIM_BINARY_DIR=${PROJECT_BINARY_DIR};OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
+endforeach()
+set_tests_properties(cpl.validation.scooping_circulated.ratio_vs_book PROPERTIES
+  FIXTURES_REQUIRED scooping_circulated)
 elevsim_add_test(cpl.validation.discharge_regime_vs_table_8_1 validation_discharge.c
   LIBS elevsim_coupling LABELS long TIMEOUT 72000)
 elevsim_add_test(mdl.bucket_stl.reads_back_parametric_bucket bucket_stl.c LIBS elevsim_coupling)
