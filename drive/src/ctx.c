@@ -433,19 +433,21 @@ int drive_ctx_init(drive_ctx *ctx)
                           p->belt_length_m, F0, u0, p->takeup_travel_min_m, p->takeup_travel_max_m);
     double v0 = c->v_init, r = p->drum_radius_m;
     for (int i = 0; i < c->N; i++) y[2 * drive_slot(c->N, i) + 1] = v0;
-    /* uniform strain e0 everywhere: element lengths D_i = l0 (1 + e0), i.e. node offsets d_i
-     * that absorb the take-up's extra length 2u Phi (fixed point, Phi moves with d) */
-    for (int it = 0; it < 5; it++) {
-        double d = 0;
-        for (int i = 0; i < c->N; i++) {
-            y[2 * drive_slot(c->N, i)] = d;
-            double Pi, Pj, dP;
-            drive_phi_eval(&c->path, i * c->l_ref + d, &Pi, &dP);
-            int j = i + 1;
-            double dj = j < c->N ? y[2 * drive_slot(c->N, j)] : 0;
-            drive_phi_eval(&c->path, j * c->l_ref + dj, &Pj, &dP);
-            d += c->l0 * (1 + e0) - c->l_ref - 2 * u0 * (Pj - Pi);
-        }
+    /* uniform strain e0 everywhere: element lengths D_i = l0 (1 + e0). D_i is the difference
+     * of the real arc lengths q = s + 2u Phi(s) of the element's ends (model.c), so node i sits
+     * where q_i = i l0 (1 + e0): one root per node (drive_path_material_at), the seam closing by
+     * N l0 (1 + e0) = L + 2 u0. Not a march of d_{i+1} from d_i: that carries each node's error
+     * on to every later one, and a few sweeps of it are far off once 2 u0 > ~l_ref (F > ~EA / N;
+     * tensions of 1e5 - 1e7 N at the seam from 1000 N on the validation elevator). */
+    for (int i = 0; i < c->N; i++) {
+        double s = 0;
+        if (drive_path_material_at(&c->path, i * c->l0 * (1 + e0), u0, &s))
+            return DRIVE_FAIL(c, DRIVE_E_INPUT,
+                              "take-up travel %g m (belt_length_m = %g, take-up force %g N) folds "
+                              "the belt back on itself in the boot window (needs u > %g m)",
+                              u0, p->belt_length_m, F0,
+                              -0.5 / drive_phi_slope_max(&c->path));
+        y[2 * drive_slot(c->N, i)] = s - i * c->l_ref;
     }
     double *sc = y + c->off_s;
     sc[S_WM] = p->gear_ratio * v0 / r;

@@ -119,6 +119,12 @@ void drive_path_eval(const drive_path *pa, double p, drive_path_pt *o);
 void drive_path_eval_u(const drive_path *pa, double s, double u, drive_path_pt *o);
 /* Phi: smooth step (0 -> 1 per lap) where the take-up's extra belt length enters. */
 void drive_phi_eval(const drive_path *pa, double s, double *Phi, double *dPhi);
+/* The reference arc length s that the map s + 2u Phi(s) of drive_path_eval_u takes to the real
+ * arc length q (q in [0, L + 2u]: one lap from s = 0); 0, or 1 if the map is not monotone at
+ * this u (1 + 2u Phi' <= 0 somewhere: the boot window would fold the belt back on itself). */
+int drive_path_material_at(const drive_path *pa, double q, double u, double *s);
+/* The largest slope Phi' of the step (the smootherstep's peak, 1.875 / window). */
+double drive_phi_slope_max(const drive_path *pa);
 /* Contact of span grid point jj (0-based, z = (jj + 1) h) of leg (0 up, 1 down) at deflection w
  * with the drum beside it (take-up travel u): the penalty's force on w (+x) and on the take-up
  * (+ down), its energy and d(force on w)/dw; all 0 out of contact. Returns 1 in contact. */

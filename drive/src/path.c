@@ -108,3 +108,34 @@ void drive_phi_eval(const drive_path *pa, double s, double *Phi, double *dPhi)
         *dPhi = 30 * x * x * (1 - x) * (1 - x) / w;
     }
 }
+
+/* The material point (reference arc length s) that sits at real arc length q with take-up
+ * travel u: the root of s + 2u Phi(s) = q (drive_path_eval_u's map). The map is monotone while
+ * 1 + 2u Phi' > 0 everywhere (Phi' <= drive_phi_slope_max);
+ * then the root lies in [q - 2u, q] for u >= 0 ([q, q - 2u] for u < 0; Phi in [0, 1] on a lap
+ * starting at s = 0) and Newton, kept inside that bracket by bisection, finds it to round-off. */
+double drive_phi_slope_max(const drive_path *pa)
+{
+    return 1.875 / (PHI_WIN * (pa->a3 - pa->a2)); /* 30 x^2 (1 - x)^2 / w at x = 1/2 */
+}
+
+int drive_path_material_at(const drive_path *pa, double q, double u, double *s_out)
+{
+    if (!(1 - 2 * fabs(u) * drive_phi_slope_max(pa) > 0)) return 1;
+    double lo = fmin(q, q - 2 * u), hi = fmax(q, q - 2 * u), s = q - u;
+    for (int it = 0; it < 100; it++) {
+        double Phi, dPhi;
+        drive_phi_eval(pa, s, &Phi, &dPhi);
+        const double f = s + 2 * u * Phi - q;
+        if (f == 0) break;
+        if (f < 0) lo = s;
+        else hi = s;
+        double sn = s - f / (1 + 2 * u * dPhi);
+        if (!(sn > lo && sn < hi)) sn = 0.5 * (lo + hi);
+        const int done = fabs(sn - s) <= 4e-16 * (1 + fabs(q));
+        s = sn;
+        if (done) break;
+    }
+    *s_out = s;
+    return 0;
+}

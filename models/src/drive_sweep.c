@@ -296,6 +296,7 @@ int mdl_drive_sweep_run_takeup(const mdl_drive_sweep *sw, int k, double dur,
     const int rc = one_run(sw->ctx, &q, f0, sw->loaded ? &sw->L[sw->nf] : NULL,
                            mdl_drive_sweep_run_s(sw, dur, f0), out);
     *force_N = q.takeup_force_N;
-    *ok = out->margin_min > 0 && out->defl_max_m < sw->dlim && out->tight_max_N < sw->Tmax;
+    /* a run that failed or was refused (its zeroed point) meets no limit */
+    *ok = !rc && out->margin_min > 0 && out->defl_max_m < sw->dlim && out->tight_max_N < sw->Tmax;
     return rc;
 }

@@ -194,15 +194,21 @@ static int takeup(mdl_ctx *m, const mdl_drive_sweep *sw, const opts *o, const ch
     for (int i = 0; i < n && !rc; i++) {
         mdl_drive_sweep_point r;
         int ok;
-        if (mdl_drive_sweep_run_takeup(sw, i, o->dur, &r, &A[i], &ok))
-            rc = 1, fprintf(stderr, "elevsim sweep: %s\n", mdl_ctx_errmsg(m));
+        if (mdl_drive_sweep_run_takeup(sw, i, o->dur, &r, &A[i], &ok)) {
+            printf("  %7.1f  failed (message below)\n", A[i]);
+            fflush(stdout); /* the row before the message, also when stdout is a pipe */
+            fprintf(stderr, "elevsim sweep: %s\n", mdl_ctx_errmsg(m));
+            rc = 1;
+            break;
+        }
         if (ok && isnan(lo)) lo = A[i];
         if (ok) hi = A[i];
         D[i] = r.defl_max_m, Mg[i] = r.margin_min;
         printf("  %7.1f  %11.3f  %18.4g  %21.2f  %s%s\n", A[i], r.margin_min, r.defl_max_m,
                r.tight_max_N, ok ? "yes" : "no", steady_note(r.steady));
     }
-    if (isnan(lo)) printf("  no take-up force in [%g, %g] N meets all three limits\n", A0, A1);
+    if (rc) printf("  sweep stopped at the failed force\n");
+    else if (isnan(lo)) printf("  no take-up force in [%g, %g] N meets all three limits\n", A0, A1);
     else printf("  feasible take-up force: %g .. %g N (step %g N)\n", lo, hi, dA);
     plot_series s1 = {A, D, (size_t)n, NULL, 2}, s2 = {A, Mg, (size_t)n, NULL, 2};
     char path[PATH_MAX + 64], err[512];
