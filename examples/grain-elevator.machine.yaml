@@ -18,6 +18,7 @@ belt:
   thickness_m: 0.010           # [assumed] EP 400/3 with 3 + 1.5 mm covers
   mass_kg_m: 3.0               # [assumed] ~12 kg/m2
   EA_N: 1.0e6                  # [assumed] ~1.5 % elongation at 10 % of a 400 N/mm belt's strength
+  strength_N_mm: 400           # [assumed] EP 400/3: the nominal breaking strength per width
   retardation_s: 0.002         # [assumed]
   length_m: 25.885             # 2 x 12 + 2 pi 0.3 [derived]
   drum_friction: 0.35          # [assumed] rubber on a lagged drum, dry
@@ -52,6 +53,7 @@ motor:                         # [given] 7.5 kW, 4 poles; the rest a typical IE3
 gearbox:
   belt_speed_m_s: 2.5          # [given]; the ratio follows (18.4 at 1465 rpm)
   efficiency: 0.95             # [assumed] two-stage helical
+  rated_torque_N_m: 1200       # [assumed] a catalogue size above the motor's 884 N m at 81 min^-1
 vfd:
   f_min_Hz: 10                 # [assumed]
   f_max_Hz: 60                 # [assumed]

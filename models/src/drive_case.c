@@ -186,7 +186,10 @@ int mdl_drive_case_read(mdl_ctx *m, const char *path, mdl_drive_case *dc)
     if (read_machine(m, root, path, dc, mpath, sizeof mpath) || read_overrides(m, root, dc) ||
         read_run(m, root, dc) || read_schedule(m, root, dc) ||
         read_load(m, root, mpath, dc) || read_effects(m, root, dc) ||
-        read_output(m, root, path, dc) || mdl_node_check_known(m, root, ""))
+        read_output(m, root, path, dc))
+        rc = MDL_E_INPUT;
+    mdl_node_know(root, "design"); /* elevsim design's section (cpl/design.h) */
+    if (!rc && mdl_node_check_known(m, root, ""))
         rc = MDL_E_INPUT;
     mdl_cfg_close(&cfg);
     if (rc) mdl_drive_case_free(dc);

@@ -29,17 +29,43 @@ int mdl_drive_record_channel(const char *name)
     return -1;
 }
 
-static void mean_peak(const drive_record *rec, const char *name, double *mean, double *peak)
+/* Mean and peak of a channel over samples [i0, i1). */
+static void mean_peak(const drive_record *rec, const char *name, size_t i0, size_t i1,
+                      double *mean, double *peak)
 {
     const double *x = drive_record_channel(rec, mdl_drive_record_channel(name));
-    const size_t n = drive_record_len(rec);
     double s = 0, pk = -INFINITY;
-    for (size_t i = 0; i < n; i++) {
+    for (size_t i = i0; i < i1; i++) {
         s += x[i];
         if (x[i] > pk) pk = x[i];
     }
-    *mean = n ? s / n : 0;
+    *mean = i1 > i0 ? s / (double)(i1 - i0) : 0;
     *peak = pk;
+}
+
+/* The steady window's first sample: after the last sample whose belt speed is off its final
+ * value by more than 2 %, after 1 s (a quarter of a run shorter than 4 s), then over whole belt
+ * loops back from the end. */
+static size_t steady_start(const drive_record *rec, const drive_params *p, mdl_drive_summary *s)
+{
+    const double *t = drive_record_channel(rec, mdl_drive_record_channel("time_s"));
+    const double *v = drive_record_channel(rec, mdl_drive_record_channel("belt_speed_m_s"));
+    const size_t n = s->n;
+    if (n < 2) return 0;
+    const double vf = v[n - 1], T = t[n - 1] - t[0];
+    double ts = t[0] + (T >= 4 ? 1.0 : 0.25 * T);
+    for (size_t i = n - 1; i-- > 0;)
+        if (fabs(v[i] - vf) > 0.02 * fabs(vf)) {
+            ts = fmax(ts, t[i + 1]);
+            break;
+        }
+    s->loop_s = fabs(vf) > 0 ? p->belt_length_m / fabs(vf) : INFINITY;
+    s->steady_loops = (int)floor((t[n - 1] - ts) / s->loop_s);
+    if (s->steady_loops > 0) ts = t[n - 1] - s->steady_loops * s->loop_s;
+    size_t i0 = 0;
+    while (i0 + 1 < n && t[i0] < ts - 1e-9) i0++;
+    s->steady_t0_s = t[i0], s->steady_t1_s = t[n - 1];
+    return i0;
 }
 
 /* The deflection largest in size, the smallest slip margin and take-up travel. */
@@ -61,11 +87,14 @@ void mdl_drive_summarize(const drive_record *rec, drive_ctx *d, mdl_drive_summar
     double um, np;
     memset(s, 0, sizeof *s);
     s->n = drive_record_len(rec);
-    mean_peak(rec, "power_W", &s->power_mean_W, &s->power_peak_W);
-    mean_peak(rec, "head_shaft_torque_N_m", &s->torque_mean_N_m, &s->torque_peak_N_m);
-    mean_peak(rec, "tension_tight_N", &s->tight_mean_N, &s->tight_peak_N);
-    mean_peak(rec, "takeup_travel_m", &um, &s->takeup_peak_m);
-    mean_peak(rec, "head_speed_rad_s", &s->head_speed_mean_rad_s, &np);
+    const size_t i0 = steady_start(rec, drive_get_params(d), s), n = s->n;
+    mean_peak(rec, "power_W", i0, n, &s->power_mean_W, &s->power_peak_W);
+    mean_peak(rec, "head_shaft_torque_N_m", i0, n, &s->torque_mean_N_m, &s->torque_peak_N_m);
+    mean_peak(rec, "tension_tight_N", i0, n, &s->tight_mean_N, &s->tight_peak_N);
+    mean_peak(rec, "head_speed_rad_s", i0, n, &s->head_speed_mean_rad_s, &np);
+    mean_peak(rec, "power_W", 0, i0, &um, &s->start_power_peak_W);
+    mean_peak(rec, "head_shaft_torque_N_m", 0, i0, &um, &s->start_torque_peak_N_m);
+    mean_peak(rec, "takeup_travel_m", 0, n, &um, &s->takeup_peak_m);
     extremes(rec, s);
     drive_energy e;
     drive_get_energy(d, &e);

@@ -30,6 +30,7 @@ struct mdl_drive_sweep {
     double F[NF + 1];                /* the frequencies, f0 at [nf] */
     int nf;
     double dlim, Tmax, A0, A1, dA;
+    double boot_N_m;                 /* a resisting torque on the boot drum (a digging map) */
     int loaded;
     drive_analytic_load L[NF + 1];   /* the load at each frequency */
     int can[NF + 1];
@@ -137,6 +138,11 @@ int mdl_drive_sweep_set_takeup(mdl_drive_sweep *sw, double dlim, double Tmax, do
     return MDL_OK;
 }
 
+void mdl_drive_sweep_set_boot_load(mdl_drive_sweep *sw, double torque_N_m)
+{
+    sw->boot_N_m = torque_N_m;
+}
+
 void mdl_drive_sweep_get_takeup(const mdl_drive_sweep *sw, double *dlim, double *Tmax,
                                 double *A0, double *A1, double *dA)
 {
@@ -230,6 +236,8 @@ static int advance(drive_ctx *c, const drive_analytic_load *l, series *s, int *k
             if (q.slip_margin < o->margin_min) o->margin_min = q.slip_margin;
             if (fabs(q.deflection_max_m) > o->defl_max_m) o->defl_max_m = fabs(q.deflection_max_m);
             if (q.tension_tight_N > o->tight_max_N) o->tight_max_N = q.tension_tight_N;
+            o->travel_min_m = fmin(o->travel_min_m, q.takeup_travel_m);
+            o->travel_max_m = fmax(o->travel_max_m, q.takeup_travel_m);
         }
     }
     return rc;
@@ -249,7 +257,7 @@ static int steady(const series *s, int nk)
  * and on while the figures are not steady (up to 4 x dur). Power and speed are averaged over
  * the second half of the run. */
 static int one_run(mdl_ctx *ctx, const drive_params *p, double f, const drive_analytic_load *l,
-                   double dur, mdl_drive_sweep_point *o)
+                   double boot_N_m, double dur, mdl_drive_sweep_point *o)
 {
     drive_ctx *c = NULL;
     double w_sync = 2 * M_PI * f / (p->motor_poles / 2.0) / p->gear_ratio;
@@ -258,7 +266,8 @@ static int one_run(mdl_ctx *ctx, const drive_params *p, double f, const drive_an
     if (!rc) rc = drive_ctx_init(c);
     double ts[1] = {0}, fs[1] = {f};
     if (!rc) rc = drive_set_schedule(c, 1, ts, fs);
-    *o = (mdl_drive_sweep_point){0, 0, INFINITY, 0, 0, 0};
+    if (!rc && boot_N_m != 0) rc = drive_set_drum_loads(c, 0, boot_N_m);
+    *o = (mdl_drive_sweep_point){0, 0, INFINITY, 0, 0, INFINITY, -INFINITY, 0, 0};
     series s = {.nk0 = (int)(dur / 0.01 + 0.5)};
     s.nmax = 4 * s.nk0;
     s.P = malloc((s.nmax + 1) * sizeof *s.P), s.V = malloc((s.nmax + 1) * sizeof *s.V);
@@ -282,8 +291,8 @@ int mdl_drive_sweep_run_speed(const mdl_drive_sweep *sw, int i, int loaded, doub
                               mdl_drive_sweep_point *out)
 {
     const double f = sw->F[i];
-    return one_run(sw->ctx, &sw->p, f, loaded ? &sw->L[i] : NULL, mdl_drive_sweep_run_s(sw, dur, f),
-                   out);
+    return one_run(sw->ctx, &sw->p, f, loaded ? &sw->L[i] : NULL, loaded ? sw->boot_N_m : 0,
+                   mdl_drive_sweep_run_s(sw, dur, f), out);
 }
 
 int mdl_drive_sweep_run_takeup(const mdl_drive_sweep *sw, int k, double dur,
@@ -294,9 +303,53 @@ int mdl_drive_sweep_run_takeup(const mdl_drive_sweep *sw, int k, double dur,
     q.takeup = "gravity";
     q.takeup_force_N = sw->A0 + k * sw->dA;
     const int rc = one_run(sw->ctx, &q, f0, sw->loaded ? &sw->L[sw->nf] : NULL,
-                           mdl_drive_sweep_run_s(sw, dur, f0), out);
+                           sw->loaded ? sw->boot_N_m : 0, mdl_drive_sweep_run_s(sw, dur, f0), out);
     *force_N = q.takeup_force_N;
-    /* a run that failed or was refused (its zeroed point) meets no limit */
-    *ok = !rc && out->margin_min > 0 && out->defl_max_m < sw->dlim && out->tight_max_N < sw->Tmax;
-    return rc;
+    out->fails = rc ? MDL_SWEEP_FAIL_NOCONV : 0;
+    if (!rc && !(out->margin_min > 0)) out->fails |= MDL_SWEEP_FAIL_SLIP;
+    if (!rc && !(out->defl_max_m < sw->dlim)) out->fails |= MDL_SWEEP_FAIL_DEFLECTION;
+    if (!rc && !(out->tight_max_N < sw->Tmax)) out->fails |= MDL_SWEEP_FAIL_TENSION;
+    if (!rc && (out->travel_min_m < q.takeup_travel_min_m ||
+                out->travel_max_m > q.takeup_travel_max_m))
+        out->fails |= MDL_SWEEP_FAIL_TRAVEL;
+    *ok = out->fails == 0;
+    return MDL_OK;
+}
+
+void mdl_drive_sweep_fails_format(unsigned fails, char *buf, size_t len)
+{
+    static const char *const word[] = {"slip", "deflection", "tension", "travel",
+                                       "the drive refused or failed"};
+    size_t k = 0;
+    buf[0] = 0;
+    for (int b = 0; b < 5 && k < len; b++)
+        if (fails & (1u << b)) {
+            const int w = snprintf(buf + k, len - k, "%s%s", k ? ", " : "", word[b]);
+            k += w > 0 ? (size_t)w : 0;
+        }
+}
+
+int mdl_feasible_intervals(const double *x, const int *ok, int n, mdl_interval *out)
+{
+    int m = 0;
+    for (int i = 0; i < n; i++) {
+        if (!ok[i]) continue;
+        if (i == 0 || !ok[i - 1]) out[m++] = (mdl_interval){x[i], x[i]};
+        else out[m - 1].hi = x[i];
+    }
+    return m;
+}
+
+void mdl_intervals_format(const mdl_interval *iv, int n, const char *unit, char *buf, size_t len)
+{
+    size_t k = 0;
+    buf[0] = 0;
+    if (n == 0) snprintf(buf, len, "none");
+    for (int i = 0; i < n && k < len; i++) {
+        const char *sep = i ? ", " : "";
+        int w = iv[i].lo == iv[i].hi
+                    ? snprintf(buf + k, len - k, "%s%g %s", sep, iv[i].lo, unit)
+                    : snprintf(buf + k, len - k, "%s%g .. %g %s", sep, iv[i].lo, iv[i].hi, unit);
+        k += w > 0 ? (size_t)w : 0;
+    }
 }

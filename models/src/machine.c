@@ -406,6 +406,7 @@ static const char *const extra_keys[][2] = {
     {"belt", "wrap_deg"},           {"motor", "rated_power_W"},   {"motor", "rated_speed_rpm"},
     {"motor", "rated_voltage_V"},   {"motor", "model"},           {"buckets", "shape"},
     {"takeup", "type"},             {"numerics", "linear_solver"},
+    {"belt", "strength_N_mm"},      {"gearbox", "rated_torque_N_m"},
 };
 #define NX (sizeof extra_keys / sizeof extra_keys[0])
 
@@ -545,6 +546,9 @@ int mdl_machine_read(mdl_ctx *ctx, mdl_node *root, drive_params *p)
     if (!rc) rc = mdl_node_get_double(ctx, belt, "width_m", 0, 0, 100, &d);
     if (!rc) rc = mdl_node_get_double(ctx, belt, "thickness_m", 0, 0, 1, &d);
     if (!rc) rc = mdl_node_get_double(ctx, belt, "wrap_deg", 180, 180, 180, &d);
+    /* the ratings elevsim design holds the belt and the gearbox to (cpl/design.h) */
+    if (!rc) rc = mdl_node_get_double(ctx, belt, "strength_N_mm", 0, 0, 1e5, &d);
+    if (!rc) rc = mdl_node_get_double(ctx, gb, "rated_torque_N_m", 0, 0, 1e9, &d);
     if (!rc) rc = mdl_node_get_string(ctx, mo, "model", drive_motor_model_name(p->motor_model), &s);
     if (rc) return rc;
     if (drive_motor_model_find(s, &p->motor_model)) /* names: drive/params.h, DRIVE_MOTOR_MODEL_LIST */
@@ -634,4 +638,65 @@ int mdl_machine_override(mdl_ctx *ctx, drive_params *p, const char *name, double
                     "%s: unknown parameter '%s' (e.g. takeup_force_N, belt_EA_N, gear_efficiency; "
                     "docs/machine-format.md lists all)",
                     where, name);
+}
+
+int mdl_machine_param_get(const drive_params *p, const char *flat, double *out)
+{
+    for (size_t i = 0; i < NT; i++)
+        if (!strcmp(table[i].flat, flat)) {
+            const char *at = (const char *)p + table[i].off;
+            *out = table[i].k == K_DOUBLE ? *(const double *)at : *(const int *)at;
+            return MDL_OK;
+        }
+    return MDL_E_INPUT;
+}
+
+/* The table entry of `key` in `section` of kind double, or NULL. */
+static const entry *double_entry(const char *section, const char *key)
+{
+    for (size_t i = 0; i < NT; i++)
+        if (table[i].k == K_DOUBLE && !strcmp(table[i].section, section) &&
+            !strcmp(table[i].key, key))
+            return &table[i];
+    return NULL;
+}
+
+/* An input an uncertainty varies: a property of the machine's parts, not its geometry (the belt
+ * length is derived from the centres and the drums), a limit (converter range, take-up travel)
+ * or a numerical setting. */
+static int varies(const entry *e)
+{
+    static const char *const fixed[] = {"drum_radius_m", "head_height_m", "belt_length_m",
+                                        "deflection_probe_z_m", "takeup_travel_min_m",
+                                        "takeup_travel_max_m", "gear_ratio", "gravity_m_s2",
+                                        "motor_rated_frequency_Hz"};
+    if (!strcmp(e->section, "vfd") || !strcmp(e->section, "numerics")) return 0;
+    for (size_t i = 0; i < sizeof fixed / sizeof *fixed; i++)
+        if (!strcmp(e->flat, fixed[i])) return 0;
+    return 1;
+}
+
+int mdl_machine_assumed(mdl_ctx *ctx, const char *path, char names[][64], int max)
+{
+    FILE *f = fopen(path, "r");
+    if (!f) return MDL_FAIL(ctx, MDL_E_IO, "%s: cannot read", path);
+    char line[1024], section[64] = "";
+    int n = 0;
+    while (fgets(line, sizeof line, f) && n < max) {
+        const char *k = line + strspn(line, " ");
+        const size_t kl = strcspn(k, ":# \n");
+        if (kl == 0 || k[kl] != ':' || kl >= 64) continue;
+        if (k == line) { /* a section (or a top-level key) */
+            snprintf(section, sizeof section, "%.*s", (int)kl, k);
+            continue;
+        }
+        const char *c = strchr(k, '#');
+        if (k - line != 2 || !c || !strstr(c, "[assumed]")) continue; /* the section's own keys */
+        char key[64];
+        snprintf(key, sizeof key, "%.*s", (int)kl, k);
+        const entry *e = double_entry(section, key);
+        if (e && varies(e)) snprintf(names[n++], 64, "%s", e->flat);
+    }
+    fclose(f);
+    return n;
 }

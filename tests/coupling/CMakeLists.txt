@@ -25,6 +25,9 @@ elevsim_add_test(mdl.elevator_case.reads_default_and_names_errors elevator_case.
 # Validation against the book (long: hours on 2 cores; ctest -L long).
 elevsim_add_test(cpl.validation.scooping_power_ratio_vs_book validation_scooping.c
   LIBS elevsim_coupling LABELS long TIMEOUT 36000)
+# elevsim design: breakdown vs the drive's account, hand rule, capstan, a set with a gap
+elevsim_add_test(cpl.design.grain_hand_rule_capstan_and_takeup_gap design.c
+  LIBS elevsim_coupling TIMEOUT 900)
 # the circulated boot: one run per speed (ctest -j2 runs them at once), then their ratio
 elevsim_add_test(cpl.validation.scooping_circulated.ratio_vs_book
   validation_scooping_circulated.c LIBS elevsim_coupling LABELS long ARGS ratio)

@@ -86,11 +86,22 @@ static void print_summary(const char *case_path, const mdl_drive_case *dc, drive
                dc->duty.from_capacity ? " (given)" : "", dc->duty.belt_speed_m_s,
                dc->duty.material[0] ? ", " : "", dc->duty.material, 1e3 * dc->load.bucket_volume_m3,
                dc->duty.pitch_m, dc->duty.max_t_h, dc->load.bulk_density_kg_m3);
+    if (s->steady_loops > 0)
+        printf("  steady window %.3f .. %.3f s: %d whole belt loop%s of %.3f s after the start\n",
+               s->steady_t0_s, s->steady_t1_s, s->steady_loops, s->steady_loops > 1 ? "s" : "",
+               s->loop_s);
+    else
+        printf("  steady window %.3f .. %.3f s after the start: shorter than one belt loop "
+               "(%.3f s; run longer for loop means)\n", s->steady_t0_s, s->steady_t1_s, s->loop_s);
     printf("  electric power    mean %8.2f W    peak %8.2f W\n", s->power_mean_W, s->power_peak_W);
     printf("  head-shaft torque mean %8.3f N m  peak %8.3f N m\n", s->torque_mean_N_m,
            s->torque_peak_N_m);
     printf("  tight-side tension mean %7.2f N    peak %8.2f N\n", s->tight_mean_N, s->tight_peak_N);
     printf("  drum speed        mean %8.3f min^-1\n", s->head_speed_mean_rad_s * 60 / (2 * M_PI));
+    if (s->steady_t0_s > 0)
+        printf("  start (0 .. %.3f s): peak power %.2f W, peak head-shaft torque %.3f N m\n",
+               s->steady_t0_s, s->start_power_peak_W, s->start_torque_peak_N_m);
+    printf("  over the whole run:\n");
     printf("  take-up travel    %.5f .. %.5f m (positive down)\n", s->takeup_min_m,
            s->takeup_peak_m);
     printf("  up-leg deflection max %.3g m; slip margin min %.3f (0 = slipping)\n",

@@ -184,32 +184,42 @@ static int takeup(mdl_ctx *m, const mdl_drive_sweep *sw, const opts *o, const ch
 {
     const int n = mdl_drive_sweep_n_takeup(sw), loaded = mdl_drive_sweep_loaded(sw);
     const double f0 = mdl_drive_sweep_frequency(sw, mdl_drive_sweep_n_frequencies(sw));
-    double dlim, Tmax, A0, A1, dA, lo = NAN, hi = NAN;
+    double dlim, Tmax, A0, A1, dA;
     mdl_drive_sweep_get_takeup(sw, &dlim, &Tmax, &A0, &A1, &dA);
     double *A = malloc(n * sizeof *A), *D = malloc(n * sizeof *D), *Mg = malloc(n * sizeof *Mg);
-    int rc = !A || !D || !Mg;
-    printf("take-up sizing at %g Hz %s (deflection limit %g m, tension limit %g N)\n", f0,
-           loaded ? "with the analytic load" : "empty", dlim, Tmax);
-    printf("  F_A [N]  slip margin  max deflection [m]  max tight tension [N]  ok\n");
+    int *okv = calloc(n, sizeof *okv);
+    mdl_interval *iv = malloc(((n + 1) / 2 + 1) * sizeof *iv);
+    int rc = !A || !D || !Mg || !okv || !iv;
+    const drive_params *p = mdl_drive_sweep_machine(sw);
+    printf("take-up sizing at %g Hz %s (deflection limit %g m, tension limit %g N, travel "
+           "%g .. %g mm)\n", f0, loaded ? "with the analytic load" : "empty", dlim, Tmax,
+           1e3 * p->takeup_travel_min_m, 1e3 * p->takeup_travel_max_m);
+    printf("  F_A [N]  slip margin  max deflection [m]  max tight tension [N]  travel [mm]     "
+           "ok\n");
     for (int i = 0; i < n && !rc; i++) {
         mdl_drive_sweep_point r;
         int ok;
-        if (mdl_drive_sweep_run_takeup(sw, i, o->dur, &r, &A[i], &ok)) {
-            printf("  %7.1f  failed (message below)\n", A[i]);
-            fflush(stdout); /* the row before the message, also when stdout is a pipe */
-            fprintf(stderr, "elevsim sweep: %s\n", mdl_ctx_errmsg(m));
-            rc = 1;
-            break;
-        }
-        if (ok && isnan(lo)) lo = A[i];
-        if (ok) hi = A[i];
+        if (mdl_drive_sweep_run_takeup(sw, i, o->dur, &r, &A[i], &ok))
+            rc = 1, fprintf(stderr, "elevsim sweep: %s\n", mdl_ctx_errmsg(m));
+        char why[128];
+        mdl_drive_sweep_fails_format(r.fails, why, sizeof why);
+        okv[i] = ok;
         D[i] = r.defl_max_m, Mg[i] = r.margin_min;
-        printf("  %7.1f  %11.3f  %18.4g  %21.2f  %s%s\n", A[i], r.margin_min, r.defl_max_m,
-               r.tight_max_N, ok ? "yes" : "no", steady_note(r.steady));
+        if (r.fails & MDL_SWEEP_FAIL_NOCONV)
+            printf("  %7.1f  no: the drive refused or failed (%s)\n", A[i], mdl_ctx_errmsg(m));
+        else
+            printf("  %7.1f  %11.3f  %18.4g  %21.2f  %7.1f .. %5.1f  %s%s%s\n", A[i],
+                   r.margin_min, r.defl_max_m, r.tight_max_N, 1e3 * r.travel_min_m,
+                   1e3 * r.travel_max_m, ok ? "yes" : "no: ", why, steady_note(r.steady));
     }
-    if (rc) printf("  sweep stopped at the failed force\n");
-    else if (isnan(lo)) printf("  no take-up force in [%g, %g] N meets all three limits\n", A0, A1);
-    else printf("  feasible take-up force: %g .. %g N (step %g N)\n", lo, hi, dA);
+    const int niv = rc ? 0 : mdl_feasible_intervals(A, okv, n, iv);
+    char set[1024];
+    mdl_intervals_format(iv, niv, "N", set, sizeof set);
+    if (!rc && niv == 0)
+        printf("  no take-up force in [%g, %g] N meets the limits\n", A0, A1);
+    else if (!rc)
+        printf("  feasible take-up force: %s (step %g N%s)\n", set, dA,
+               niv > 1 ? "; the set has gaps: the forces between fail" : "");
     plot_series s1 = {A, D, (size_t)n, NULL, 2}, s2 = {A, Mg, (size_t)n, NULL, 2};
     char path[PATH_MAX + 64], err[512];
     snprintf(path, sizeof path, "%s/sweep-takeup-deflection.png", out);
@@ -220,7 +230,7 @@ static int takeup(mdl_ctx *m, const mdl_drive_sweep *sw, const opts *o, const ch
     if (!rc && !plot_png(path, "slip margin on the drive drum vs take-up force",
                          "take-up force [N]", "1 - ln(T1/T2)/(mu theta)", &s2, 1, err, sizeof err))
         printf("  wrote %s\n", path);
-    free(A), free(D), free(Mg);
+    free(A), free(D), free(Mg), free(okv), free(iv);
     return rc;
 }
 

@@ -55,9 +55,16 @@ int mdl_drive_case_run(mdl_ctx *ctx, const mdl_drive_case *dc, drive_ctx *d, dri
                        void (*progress)(void *user, double t_s, const drive_outputs *o),
                        void *user);
 
-/* The figures of a run: means and peaks over the samples, the extremes, the energy account. */
+/* The figures of a run. The means and peaks are those of the steady window: after the start
+ * (the belt speed within 2 % of its final value for good, and at least 1 s, or the first quarter
+ * of a shorter run) and over whole belt loops back from the run's end (all that is left when it
+ * is shorter than one loop: steady_loops 0); the start's own peaks beside them. The extremes
+ * (deflection, slip margin, travel) and the energy account are over the whole run. */
 typedef struct {
     size_t n;                                  /* samples */
+    double steady_t0_s, steady_t1_s, loop_s;   /* the window; one belt loop at its speed */
+    int steady_loops;                          /* whole loops in the window (0: less than one) */
+    double start_power_peak_W, start_torque_peak_N_m; /* before the window */
     double power_mean_W, power_peak_W;
     double torque_mean_N_m, torque_peak_N_m;   /* head shaft */
     double tight_mean_N, tight_peak_N;         /* tight-side tension */

@@ -58,6 +58,16 @@ int mdl_machine_read(mdl_ctx *ctx, mdl_node *root, drive_params *out);
 int mdl_machine_override(mdl_ctx *ctx, drive_params *p, const char *name, double value,
                          const char *where);
 
+/* The value of a parameter by its flat name. MDL_OK, or MDL_E_INPUT for an unknown name. */
+int mdl_machine_param_get(const drive_params *p, const char *flat, double *out);
+
+/* The flat names (mdl_machine_override's) of the numbers of the machine file at path whose line
+ * carries the mark [assumed] in its comment, in file order: the inputs a design's uncertainty
+ * varies (properties of the parts; the geometry, the limits, the numerics and the parametric
+ * bucket's shape left out). Returns the count (at most
+ * max), or MDL_E_IO when the file cannot be read. */
+int mdl_machine_assumed(mdl_ctx *ctx, const char *path, char names[][64], int max);
+
 /* Effects of a machine file, in file order. par holds every key of the type (the file's value
  * or the type's default), indexed as type->params. */
 #define MDL_MACHINE_MAX_EFFECTS 16

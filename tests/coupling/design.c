@@ -1,0 +1,150 @@
+/* elevsim design (cpl/design.h) against references it does not compute itself:
+ *  1. the grain elevator (examples/grain-elevator-design.yaml): the lift power by hand
+ *     (m' g dH) against the drive train's own account of the bucket loads' work, which it
+ *     integrates from the forces (the "other load work" row is their difference); the energy
+ *     account closing on the breakdown; the head-shaft power within the hand rule's band, 1.0 ..
+ *     1.3 x Q H / 367 (the engineer's rule, an outside reference); the capacity the case gives
+ *     (24 t/h at the nameplate's 2.5 m/s); the interval around the power; a self-contained HTML
+ *     report (the plots inline);
+ *  2. a validation-elevator case whose belt slips at low take-up force (drum friction 0.06): the
+ *     smallest feasible force of the dynamic take-up sizing against the capstan (Euler-Eytelwein)
+ *     with the steady run's own head tensions, an independent static estimate;
+ *  3. a take-up sizing whose feasible set has a gap (the grain elevator's up leg near a span
+ *     resonance at 1100 N: 22.7 mm against a 20 mm limit, 17.8 mm at 1000 N), reported as the set
+ *     it is by `elevsim sweep`, and the interval logic on a made-up sequence;
+ *  4. bad input: an unknown design key, a frequency outside the converter, named with file and
+ *     line. */
+#include "check.h"
+#include "scooping_support.h"
+
+#include <mdl/drive_sweep.h>
+
+static char src[2048], bin[2048];
+
+static int sh(const char *fmt, const char *a, const char *b)
+{
+    char cmd[8192];
+    snprintf(cmd, sizeof cmd, fmt, bin, a, b);
+    const int rc = system(cmd);
+    return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+static long file_text(const char *path, char *buf, long n)
+{
+    FILE *f = fopen(path, "r");
+    if (!f) return buf[0] = 0, -1;
+    const long k = (long)fread(buf, 1, n - 1, f);
+    fclose(f);
+    buf[k] = 0;
+    return k;
+}
+
+static void grain(void)
+{
+    char ex[4096];
+    snprintf(ex, sizeof ex, "%s/examples/grain-elevator-design.yaml", src);
+    EXPECT_CODE(sh("%s/elevsim design %s -o %s --quiet > design_grain.txt", ex, "design_grain"), 0,
+                "elevsim design on the grain elevator: every check passes");
+    const char *j = "design_grain_design.json";
+    const double lift = json_num(j, "lift_W"), other = json_num(j, "other_load_work_W");
+    const double P = json_num(j, "electric_W"), head = json_num(j, "head_shaft_W");
+    const double hand = json_num(j, "hand_lift_W"), Q = json_num(j, "mass_rate_t_h");
+    printf("grain: electric %.1f W, head shaft %.1f W, lift %.1f W, other load work %.2f W, "
+           "Q H / 367 %.1f W (x %.3f), %.3f t/h, interval %.1f .. %.1f W\n", P, head, lift, other,
+           hand, head / hand, Q, json_num(j, "power_lo_W"), json_num(j, "power_hi_W"));
+    EXPECT_ABS(other / lift, 0, 0.005, "the drive's load work is the lift by hand + eq 4.11 (rel)");
+    EXPECT_ABS(json_num(j, "audit_residual_W") / P, 0, 1e-3, "the breakdown adds up (rel)");
+    EXPECT_TRUE(head >= 1.0 * hand && head <= 1.3 * hand, "head shaft within 1.0 .. 1.3 Q H / 367");
+    EXPECT_REL(Q, 24 * 2.545 / 2.5, 0.01, "the case's 24 t/h (k_phi at 2.5 m/s, run at 2.545)");
+    EXPECT_TRUE(json_num(j, "power_lo_W") < P && P < json_num(j, "power_hi_W"),
+                "the interval holds the power");
+    static char html[1 << 21];
+    file_text("design_grain_design.html", html, sizeof html);
+    int imgs = 0;
+    for (const char *p = html; (p = strstr(p, "data:image/png;base64,")); p++) imgs++;
+    printf("grain: HTML %zu bytes, %d inline plots\n", strlen(html), imgs);
+    EXPECT_TRUE(imgs == 4, "the four plots inline in the HTML");
+    EXPECT_TRUE(strstr(html, "<h2>Verdicts</h2>") != NULL, "the verdicts in the HTML");
+    EXPECT_TRUE(strstr(html, "Against the hand rule") != NULL, "the hand rule in the HTML");
+    EXPECT_TRUE(strstr(html, "<td class=\"pass\">") != NULL, "verdict cells marked");
+    EXPECT_TRUE(strstr(html, "src=\"http") == NULL && strstr(html, "<script") == NULL,
+                "self-contained: nothing fetched, no script");
+}
+
+static void slip(void)
+{
+    FILE *f = fopen("design_slip.yaml", "w");
+    fputs("machine: validation-elevator\noverrides:\n  belt_drum_friction: 0.06\nrun:\n"
+          "  duration_s: 3\n  initial_speed_m_s: 0.98\nschedule:\n  - [0, 50]\nload:\n"
+          "  filling_factor: 0.6\n  bucket_volume_m3: 3.5e-4\n  bulk_density_kg_m3: 1070\n"
+          "  feed_height_m: 0.35\n  drop_height_m: 0.1\n  chute_angle_deg: 45\n"
+          "  direct_flow: true\ndesign:\n  takeup_min_N: 60\n  takeup_max_N: 200\n"
+          "  takeup_step_N: 10\n  deflection_limit_m: 0.5\n  uncertainty_rel: 0\n", f);
+    fclose(f);
+    EXPECT_CODE(sh("%s/elevsim design %s -o %s --quiet > design_slip.txt", "design_slip.yaml",
+                   "design_slip"), 0, "elevsim design on the slipping case");
+    const char *j = "design_slip_design.json";
+    const double cap = json_num(j, "capstan_min_N"), fmin = json_num(j, "takeup_min_N");
+    printf("slip: capstan with the run's tensions %.1f N, smallest feasible force %.0f N "
+           "(step 10 N)\n", cap, fmin);
+    EXPECT_TRUE(fmin >= cap - 1e-9 && fmin <= cap + 10 + 0.05 * cap,
+                "the sizing's smallest slip-free force is the capstan's, within one step + 5 %");
+}
+
+static void gap(void)
+{
+    char ex[4096], out[1 << 16];
+    snprintf(ex, sizeof ex, "%s/examples/grain-elevator-drive.yaml", src);
+    EXPECT_CODE(sh("%s/elevsim sweep --case %s --no-speeds --takeup-min-N 800 --takeup-max-N 1500 "
+                   "--takeup-step-N 100 --deflection-limit-m 0.02 -o %s > design_gap.txt", ex,
+                   "design_gap"), 0, "elevsim sweep with a deflection limit");
+    file_text("design_gap.txt", out, sizeof out);
+    const char *line = strstr(out, "feasible take-up force");
+    printf("gap: %.90s\n", line ? line : "(no feasible line)");
+    EXPECT_HAS(out, "feasible take-up force: 1000 N, 1200 .. 1500 N", "the set with its gap");
+    EXPECT_HAS(out, "1100.0", "the failing force listed");
+    const double x[7] = {1, 2, 3, 4, 5, 6, 7};
+    const int ok[7] = {0, 1, 0, 1, 1, 0, 1};
+    mdl_interval iv[4];
+    char text[256];
+    const int n = mdl_feasible_intervals(x, ok, 7, iv);
+    mdl_intervals_format(iv, n, "N", text, sizeof text);
+    EXPECT_CODE(n, 3, "three intervals");
+    EXPECT_HAS(text, "2 N, 4 .. 5 N, 7 N", "as text");
+}
+
+static void refusals(void)
+{
+    FILE *f = fopen("design_bad.yaml", "w");
+    fputs("machine: validation-elevator\nrun:\n  duration_s: 1\ndesign:\n  power_margn: 0.1\n", f);
+    fclose(f);
+    EXPECT_CODE(sh("%s/elevsim design %s -o %s --quiet 2> design_bad.txt", "design_bad.yaml",
+                   "design_bad"), 1, "an unknown design key is refused");
+    char msg[4096];
+    file_text("design_bad.txt", msg, sizeof msg);
+    EXPECT_HAS(msg, "design_bad.yaml:5", "the message names file and line");
+    EXPECT_HAS(msg, "power_margn", "and the key");
+    f = fopen("design_bad2.yaml", "w");
+    fputs("machine: validation-elevator\nrun:\n  duration_s: 1\ndesign:\n  frequency_Hz: 150\n", f);
+    fclose(f);
+    EXPECT_CODE(sh("%s/elevsim design %s -o %s --quiet 2> design_bad2.txt", "design_bad2.yaml",
+                   "design_bad2"), 1, "a frequency outside the converter is refused");
+    file_text("design_bad2.txt", msg, sizeof msg);
+    EXPECT_HAS(msg, "frequency_Hz 150 outside the converter's 20 .. 100 Hz", "and says why");
+    EXPECT_TRUE(fopen("design_bad_design.html", "r") == NULL, "a refused design writes nothing");
+}
+
+int main(void)
+{
+    const char *s = getenv("ELEVSIM_SOURCE_DIR"), *b = getenv("ELEVSIM_BINARY_DIR");
+    if (!s || !b) {
+        EXPECT_TRUE(0, "ELEVSIM_SOURCE_DIR and ELEVSIM_BINARY_DIR set (ctest does)");
+        return check_summary();
+    }
+    snprintf(src, sizeof src, "%s", s), snprintf(bin, sizeof bin, "%s", b);
+    refusals();
+    gap();
+    slip();
+    grain();
+    return check_summary();
+}
