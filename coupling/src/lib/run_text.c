@@ -5,6 +5,9 @@
 #include <stdio.h>
 
 #include <dem/diag.h>
+#include <drive/ctx.h>
+#include <mdl/cfg.h>
+#include <mdl/machine.h>
 
 #include "run_impl.h"
 
@@ -134,10 +137,54 @@ static void text_timing(const cpl_run *run, FILE *f)
             tm.dem_settle_cpu_s > 0 ? "; settling not included" : "");
 }
 
+/* The motor's rated power from the machine file's nameplate (NaN when it gives none). */
+static double rated_power(const cpl_run *run)
+{
+    mdl_ctx *m = NULL;
+    mdl_cfg *cfg = NULL;
+    char path[4096];
+    mdl_nameplate np = {0};
+    int declared;
+    double P = NAN;
+    if (mdl_ctx_create(&m)) return NAN;
+    if (!mdl_machine_path(m, run->S->machine, path, sizeof path) && !mdl_cfg_open(m, path, &cfg) &&
+        !mdl_machine_read_nameplate(m, mdl_cfg_root(cfg), &np, &declared) && np.rated_power_W > 0)
+        P = np.rated_power_W;
+    mdl_cfg_close(&cfg);
+    mdl_ctx_free(&m);
+    return P;
+}
+
+/* The engineer's figures first, each with its verdict: the power at the head shaft and the
+ * motor's against its rating, slip on the drive drum, the up leg's deflection against H / 320
+ * (the default limit of elevsim sweep and design), and a contact deep enough to make a power
+ * spike suspect (over 0.2 R: the step or the scaled stiffness lets spheres far into a part). */
+static void text_answer(const cpl_run *run, FILE *f)
+{
+    const drive_params *p = drive_get_params(run->drv);
+    const double head = V(RS_TORQUE_MEAN) * V(RS_BELT_SPEED) / run->r;
+    const double shaft = head / p->gear_efficiency, Pn = rated_power(run);
+    const double dlim = run->H / 320, defl = fabs(V(RS_DEFLECTION_MAX));
+    fprintf(f, "   power (second half): electric %.2f W; head shaft %.2f W, motor shaft about "
+            "%.2f W (/ gear efficiency %.2f)", V(RS_POWER_MEAN), head, shaft, p->gear_efficiency);
+    if (isfinite(Pn)) fprintf(f, "; motor loading %.1f %% of %.0f W", 100 * shaft / Pn, Pn);
+    fprintf(f, "\n   slip on the drive drum: %s (smallest margin %.3f); take-up travel %.3g .. "
+            "%.3g mm\n", V(RS_SLIP_MIN) > 0 ? "none" : "SLIPS", V(RS_SLIP_MIN),
+            1e3 * V(RS_TRAVEL_MIN), 1e3 * V(RS_TRAVEL_MAX));
+    fprintf(f, "   up-leg deflection %.3g mm against H / 320 = %.3g mm: %s\n", 1e3 * defl,
+            1e3 * dlim, defl <= dlim ? "pass" : "FAIL");
+    if (V(RS_PART_OVERLAP) > 0.2)
+        fprintf(f, "   WARNING: a sphere went %.2f R into %s at t = %.4f s: a power or torque "
+                "peak near then is likely numerical (a smaller step or a stiffer G_scale)\n",
+                V(RS_PART_OVERLAP), run->label[0], V(RS_PART_TIME));
+}
+
 int cpl_run_summary_text(const cpl_run *run, FILE *f)
 {
     if (!run->finished) return CPL_E_INPUT;
     text_run(run, f);
+    text_answer(run, f);
+    fprintf(f, "== diagnostics\n");
     text_drive(run, f);
     text_filling(run, f);
     text_energy(run, f);
