@@ -13,7 +13,10 @@
  *     resonance at 1100 N: 22.7 mm against a 20 mm limit, 17.8 mm at 1000 N), reported as the set
  *     it is by `elevsim sweep`, and the interval logic on a made-up sequence;
  *  4. bad input: an unknown design key, a frequency outside the converter, named with file and
- *     line. */
+ *     line;
+ *  5. the digging map's fit (elevsim design --fit-digging) on made-up fill summaries whose passes
+ *     follow F = 3 + 2 v^2 N with a +/- 0.5 N scatter: F0 and c recovered; applied to the
+ *     validation elevator, the map's power row is F s v / t_k by hand. */
 #include "check.h"
 #include "scooping_support.h"
 
@@ -134,6 +137,55 @@ static void refusals(void)
     EXPECT_TRUE(fopen("design_bad_design.html", "r") == NULL, "a refused design writes nothing");
 }
 
+/* A fill summary at speed v whose passes have mean force F +/- 0.5 N (one pass before the window). */
+static void summary(const char *path, double v, double F)
+{
+    FILE *f = fopen(path, "w");
+    fprintf(f, "{\"belt_speed_m_s\": %g, \"measure_window_s\": [1.0, 3.0], \"pass\": [\n", v);
+    fprintf(f, "  {\"t_out_s\": 0.5, \"force_mean_N\": 999, \"path_m\": 0.4},\n");
+    fprintf(f, "  {\"t_out_s\": 1.5, \"force_mean_N\": %g, \"path_m\": 0.4},\n", F - 0.5);
+    fprintf(f, "  {\"t_out_s\": 2.0, \"force_mean_N\": %g, \"path_m\": 0.4},\n", F);
+    fprintf(f, "  {\"t_out_s\": 2.5, \"force_mean_N\": %g, \"path_m\": 0.4}]}\n", F + 0.5);
+    fclose(f);
+}
+
+static void digging(void)
+{
+    const double v[3] = {0.5, 1.0, 1.5};
+    for (int i = 0; i < 3; i++) {
+        char p[64];
+        snprintf(p, sizeof p, "dig_%d.json", i);
+        summary(p, v[i], 3 + 2 * v[i] * v[i]);
+    }
+    EXPECT_CODE(sh("%s/elevsim design --fit-digging dig_0.json dig_1.json dig_2.json > %s%s",
+                   "dig_fit.txt", ""), 0, "the fit runs");
+    char out[8192];
+    file_text("dig_fit.txt", out, sizeof out);
+    printf("%s", out);
+    const char *a = strstr(out, "F0_N: "), *b = strstr(out, "c_N_s2_m2: ");
+    EXPECT_ABS(a ? atof(a + 6) : NAN, 3, 1e-9, "F0 recovered (N)");
+    EXPECT_ABS(b ? atof(b + 11) : NAN, 2, 1e-9, "c recovered (N s2/m2)");
+    EXPECT_CODE(sh("%s/elevsim design --fit-digging %s > %s 2>&1", "design_bad.yaml",
+                   "dig_bad.txt"), 1, "a file without the summary's keys is refused");
+    /* the map on a case: its power row by hand, F(v) s v / t_k with the run's belt speed */
+    FILE *f = fopen("design_dig.yaml", "w");
+    fputs("machine: validation-elevator\nrun:\n  duration_s: 3\n  initial_speed_m_s: 0.98\n"
+          "schedule:\n  - [0, 50]\nload:\n  filling_factor: 0.4\n  bucket_volume_m3: 3.5e-4\n"
+          "  bulk_density_kg_m3: 1070\n  feed_height_m: 0.65\n  drop_height_m: 0.01\n"
+          "  direct_flow: false\ndesign:\n  uncertainty_rel: 0\n  takeup_min_N: 150\n"
+          "  takeup_max_N: 250\n  takeup_step_N: 50\n", f);
+    const char *sect = strstr(out, "  digging:");
+    fputs(sect ? sect : "", f);
+    fclose(f);
+    EXPECT_CODE(sh("%s/elevsim design %s -o %s --quiet > design_dig.txt", "design_dig.yaml",
+                   "design_dig"), 0, "a design with the map");
+    const char *j = "design_dig_design.json";
+    const double vb = json_num(j, "belt_speed_m_s"), dig = json_num(j, "scooping_digging_W");
+    const double hand = (3 + 2 * vb * vb) * 0.4 * vb / (3.9854 / 18);
+    printf("digging row %.4f W, by hand %.4f W at %.4f m/s\n", dig, hand, vb);
+    EXPECT_REL(dig, hand, 0.01, "the digging row is F s v / t_k");
+}
+
 int main(void)
 {
     const char *s = getenv("ELEVSIM_SOURCE_DIR"), *b = getenv("ELEVSIM_BINARY_DIR");
@@ -143,6 +195,7 @@ int main(void)
     }
     snprintf(src, sizeof src, "%s", s), snprintf(bin, sizeof bin, "%s", b);
     refusals();
+    digging();
     gap();
     slip();
     grain();

@@ -146,6 +146,15 @@ int cpl_design_write_text(const cpl_design *d, FILE *f);
 /* The version text the report's plots and pages carry (the command's `elevsim --version`). */
 void cpl_design_set_version(cpl_design *d, const char *version);
 
+/* The digging map from coupled boot runs: the `elevsim fill` summaries (<prefix>
+ * _fill_summary.json) of runs at one or more speeds; the passes that closed in each run's
+ * measuring window give the mean resistance over the zone's path, fitted as F0 + c v^2 by least
+ * squares (a constant at one speed). Writes a table per run and the `design: digging:` section
+ * to paste into a design case on out. CPL_OK, or CPL_E_INPUT with the file, line and key in
+ * err. */
+int cpl_design_fit_digging(const char *const *summaries, int n, FILE *out, char *err,
+                           size_t len);
+
 /* The verdicts' words. */
 const char *cpl_verdict_name(cpl_verdict v);
 

@@ -15,6 +15,7 @@ static void usage(FILE *f)
 {
     fprintf(f,
             "usage: elevsim design <case.yaml> [-o|--out PREFIX] [--quiet] [--help] [--version]\n"
+            "       elevsim design --fit-digging RUN_fill_summary.json [...]\n"
             "  The design answer on the drive train with the case's analytic load (and its\n"
             "  design.digging map): motor power with its breakdown against the rating and the\n"
             "  hand rule Q H / 367, DOL and ramp starts, the take-up force as a feasible set with\n"
@@ -23,7 +24,8 @@ static void usage(FILE *f)
             "  `design:` section (docs/sizing.md). Writes PREFIX_design.html (self-contained),\n"
             "  PREFIX_design.md, PREFIX_design.json and PREFIX_design_*.png (default PREFIX:\n"
             "  out/<case name>). Exit status 0 when every check passes or is not checked, 3 when\n"
-            "  one fails, 1 on an error, 2 on a usage error.\n");
+            "  one fails, 1 on an error, 2 on a usage error. --fit-digging: the digging map\n"
+            "  (design.digging) from elevsim fill runs of the boot at one or more speeds.\n");
 }
 
 static void progress(void *user, const char *stage, double frac)
@@ -42,8 +44,19 @@ static void default_prefix(const char *case_path, char *buf, size_t len)
     mkdir("out", 0777);
 }
 
+/* --fit-digging S1.json S2.json ...: the digging map from elevsim fill summaries. */
+static int fit_digging(int argc, char **argv)
+{
+    char err[1024] = "";
+    if (argc < 3) return usage(stderr), 2;
+    if (cpl_design_fit_digging((const char *const *)argv + 2, argc - 2, stdout, err, sizeof err))
+        return fprintf(stderr, "elevsim design --fit-digging: %s\n", err), 1;
+    return 0;
+}
+
 int cmd_design(int argc, char **argv)
 {
+    if (argc > 1 && !strcmp(argv[1], "--fit-digging")) return fit_digging(argc, argv);
     const char *case_path = NULL, *prefix = NULL;
     int quiet = 0;
     for (int i = 1; i < argc; i++) {

@@ -54,9 +54,10 @@ double design_digging_torque(const cpl_design *d, double v)
 {
     if (!d->dig.given) return 0;
     const drive_params *p = &d->dc.p;
-    /* the buckets in the boot wrap at a time: the half wrap pi r over the pitch */
-    const double n_wrap = M_PI * p->drum_radius_m / (p->belt_length_m / p->n_buckets);
-    return (d->dig.F0_N + d->dig.c_N_s2_m2 * v * v) * n_wrap * p->drum_radius_m;
+    /* F over the zone's path is the work of one pass, F s; passes come every pitch / v, so the
+     * power is F s v / t_k, on the boot drum a torque F s r / t_k (the drum turns at v / r) */
+    const double tk = p->belt_length_m / p->n_buckets;
+    return (d->dig.F0_N + d->dig.c_N_s2_m2 * v * v) * d->dig.path_m / tk * p->drum_radius_m;
 }
 
 /* An optional number: def (NaN allowed: "not given") when the key or the map is missing. */
@@ -83,14 +84,15 @@ static int read_digging(cpl_design *d, mdl_node *dg)
     if (!dg) return MDL_OK;
     d->dig.given = 1;
     int rc = mdl_node_get_double(d->m, dg, "F0_N", MDL_REQUIRED, 0, 1e6, &d->dig.F0_N);
-    if (!rc) rc = mdl_node_get_double(d->m, dg, "c_N_s2_m2", MDL_REQUIRED, 0, 1e6,
+    if (!rc) rc = mdl_node_get_double(d->m, dg, "c_N_s2_m2", MDL_REQUIRED, -1e6, 1e6,
                                       &d->dig.c_N_s2_m2);
+    if (!rc) rc = mdl_node_get_double(d->m, dg, "path_m", MDL_REQUIRED, 1e-6, 1e3, &d->dig.path_m);
     if (!rc) rc = mdl_node_get_vec(d->m, dg, "speed_range_m_s", 2, 1, range);
     if (!rc) rc = mdl_node_get_string(d->m, dg, "source", "", &src);
-    if (!rc && !(range[0] < range[1]))
+    if (!rc && !(range[0] <= range[1] && range[0] > 0))
         rc = MDL_FAIL(d->m, MDL_E_INPUT, "%s:%d: design.digging.speed_range_m_s: [%g, %g] is "
-                      "empty (give [v_min, v_max], v_min < v_max)", d->path, mdl_node_line(dg),
-                      range[0], range[1]);
+                      "empty (give [v_min, v_max], 0 < v_min <= v_max)", d->path,
+                      mdl_node_line(dg), range[0], range[1]);
     if (!rc) rc = mdl_node_check_known(d->m, dg, "design.digging");
     d->dig.v_min_m_s = range[0], d->dig.v_max_m_s = range[1];
     snprintf(d->dig.source, sizeof d->dig.source, "%s", src);
@@ -277,8 +279,8 @@ static void breakdown(cpl_design *d, const drive_energy *e0, const drive_energy 
              mb / tk * v, r->lift_m, d->dc.load.feed_height_m);
     add_row(r, "lift", lift, how);
     add_row(r, "direct-flow filling", fill, "eq 4.11: F_s v, F_s = V_k k_phi rho (v_1 + v) v / t_k");
-    add_row(r, "scooping / digging", dig, d->dig.given ? "digging map F0 + c v^2 per bucket in "
-            "the boot wrap" : "not on the fast path without a digging map (design.digging)");
+    add_row(r, "scooping / digging", dig, d->dig.given ? "digging map: (F0 + c v^2) over the zone "
+            "path s, F s v / t_k" : "not on the fast path without a digging map (design.digging)");
     add_row(r, "other load work", load - lift - fill - dig, "the drive's bucket-load work beyond "
             "the rows above (the load's smoothing over a pitch)");
     add_row(r, "belt damping", (e1->belt_damping_J - e0->belt_damping_J) / dt,
@@ -422,8 +424,9 @@ static void hand_rule(cpl_design *d)
     r->digging = d->dig.given;
     r->digging_force_N = d->dig.given ? d->dig.F0_N + d->dig.c_N_s2_m2 * r->belt_speed_m_s *
                                                            r->belt_speed_m_s : 0;
-    r->digging_in_range = !d->dig.given || (r->belt_speed_m_s >= d->dig.v_min_m_s &&
-                                            r->belt_speed_m_s <= d->dig.v_max_m_s);
+    /* in range within 2 %: a map from one speed covers the run at that speed's slip */
+    r->digging_in_range = !d->dig.given || (r->belt_speed_m_s >= 0.98 * d->dig.v_min_m_s &&
+                                            r->belt_speed_m_s <= 1.02 * d->dig.v_max_m_s);
 }
 
 int cpl_design_run(cpl_design *d, void (*progress)(void *, const char *, double), void *user)

@@ -18,10 +18,11 @@ typedef struct {
     double *t, *power, *head_torque, *tight, *slack, *defl, *travel, *current, *speed;
 } design_series;
 
-/* The digging map: F(v) = F0 + c v^2 per bucket in the boot wrap, valid over [v_min, v_max]. */
+/* The digging map: the mean resistance F(v) = F0 + c v^2 a bucket meets over the boot zone's path
+ * path_m (the filling observer's work per pass / path), valid over [v_min, v_max]. */
 typedef struct {
     int given;
-    double F0_N, c_N_s2_m2, v_min_m_s, v_max_m_s;
+    double F0_N, c_N_s2_m2, path_m, v_min_m_s, v_max_m_s;
     char source[256];
 } design_digging;
 
