@@ -56,7 +56,7 @@ typedef struct {
     char unit[16];
     int upper;          /* 1: value must stay at or below the limit; 0: at or above */
     cpl_verdict verdict;
-    char basis[200];
+    char basis[320];
 } cpl_design_check;
 
 /* A start from rest: direct on line (the full frequency at t = 0) or the converter's ramp. */

@@ -111,7 +111,7 @@ void design_checks(cpl_design *d)
 {
     cpl_design_result *r = &d->r;
     const cpl_design_takeup *t = &r->takeup;
-    char b[200];
+    char b[320];
     r->belt_allow_N = belt_allowance(d, &r->belt_strength_N);
     const double Tpeak = fmax(r->tight_max_N, r->ramp.peak_tight_N);
     r->safety_factor = r->belt_strength_N / Tpeak;
@@ -129,8 +129,11 @@ void design_checks(cpl_design *d)
     snprintf(b, sizeof b, "strength %.4g N (belt.strength_N_mm x width) / peak tight-side "
              "tension %.4g N >= %g", r->belt_strength_N, Tpeak, d->sf_min);
     check(r, "belt safety factor", r->safety_factor, d->sf_min, 0, "", b);
-    snprintf(b, sizeof b, "the largest deflection over the up leg in the steady window <= %s",
-             d->defl_given ? "design.deflection_limit_m" : "H / 320 [assumed default]");
+    snprintf(b, sizeof b, "the largest deflection over the up leg in the steady window <= %s%s",
+             d->defl_given ? "design.deflection_limit_m" : "H / 320 [assumed default]",
+             d->dc.p.belt_transverse_damping_N_s_m2 > 0
+                 ? "" : "; undamped spans (belt.transverse_damping_N_s_m2 0): near a span "
+                        "resonance the figure grows with the run");
     check(r, "up-leg deflection", r->defl_max_m, r->defl_limit_m, 1, "m", b);
     check(r, "machine's take-up force slip-free and within limits", machine_force_feasible(d), 1, 0,
           "", "takeup.force_N in the feasible set of the take-up sizing (1 yes, 0 no)");
