@@ -39,7 +39,14 @@ int drive_load_apply(drive_ctx *ctx, const drive_analytic_load *l)
         drive_get_bucket_pose(ctx, k, pos, NULL, NULL, NULL);
         double F[3] = {0, 0, 0}, M[3] = {0, 0, 0};
         int up = pos[0] < -1e-6;
-        if (up && pos[2] > l->feed_height_m) F[2] = -m * p->gravity_m_s2;
+        if (up && pos[2] > l->feed_height_m) {
+            F[2] = -m * p->gravity_m_s2;
+            double ang;
+            drive_get_bucket_pose(ctx, k, NULL, &ang, NULL, NULL);
+            /* the outward normal of the clockwise loop is the tangent turned by +90 deg in x-z:
+             * n = (-sin a, cos a); the weight at e n about the attachment: (e n) x (0, 0, -m g) */
+            M[1] = l->content_offset_m * -sin(ang) * m * p->gravity_m_s2;
+        }
         if (up && pos[2] <= p->head_height_m) {
             double w = 1 - fabs(pos[2] - l->feed_height_m) / tk;
             if (w > 0) {

@@ -153,3 +153,21 @@ int mdl_bucket_volumes(mdl_ctx *ctx, const mdl_bucket *b, double *walls, double 
     if (cavity) *cavity = vi;
     return MDL_OK;
 }
+
+/* The cavity's profile as rear w_r, front g(u) = g0 + ta (u - u0) beyond it, for u in [u0, H]. */
+static double filled_area(double g0, double ta, double du) { return g0 * du + 0.5 * ta * du * du; }
+
+double mdl_bucket_content_offset(const mdl_bucket *b, double k_phi)
+{
+    double u[4], w[4];
+    profile(b, 1, u, w);
+    const double ta = tan(b->front_tilt_rad), u0 = u[0], wr = w[0], g0 = w[1] - w[0];
+    const double full = filled_area(g0, ta, u[2] - u0);
+    const double A = fmin(fmax(k_phi, 1e-9), 1.0) * full;
+    /* the level: g0 du + ta du^2 / 2 = A (the root of the quadratic, or linear without tilt) */
+    const double du = ta > 1e-12 ? (-g0 + sqrt(g0 * g0 + 2 * ta * A)) / ta : A / g0;
+    const double g1 = g0 + ta * du;
+    /* first moment about the pitch line: w_r A + (1/2) int g^2 du */
+    const double ig2 = ta > 1e-12 ? (g1 * g1 * g1 - g0 * g0 * g0) / (3 * ta) : g0 * g0 * du;
+    return (wr * A + 0.5 * ig2) / A;
+}

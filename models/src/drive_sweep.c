@@ -10,6 +10,7 @@
 #include <drive/drive.h>
 #include <mdl/bucket.h>
 #include <mdl/cfg.h>
+#include <mdl/drive_case.h>
 #include <mdl/duty.h>
 #include <mdl/elevator.h>
 #include <mdl/machine.h>
@@ -31,6 +32,9 @@ struct mdl_drive_sweep {
     int nf;
     double dlim, Tmax, A0, A1, dA;
     double boot_N_m;                 /* a resisting torque on the boot drum (a digging map) */
+    mdl_machine_effects eff;         /* the machine file's effects (without a case) */
+    mdl_drive_case dc;               /* the drive case's effects and their parameters */
+    int has_case;
     int loaded;
     drive_analytic_load L[NF + 1];   /* the load at each frequency */
     int can[NF + 1];
@@ -76,6 +80,10 @@ int mdl_drive_sweep_create(mdl_ctx *ctx, const char *case_path, const char *mach
     if (!rc && realpath(sw->path, abs_path) && strlen(abs_path) < sizeof sw->path)
         snprintf(sw->path, sizeof sw->path, "%s", abs_path);
     if (!rc) rc = apply_overrides(sw);
+    /* the loss effects every run gets: the case's (the machine file's, then its own), else the
+     * machine file's */
+    if (!rc && case_path) rc = mdl_drive_case_read(ctx, case_path, &sw->dc), sw->has_case = !rc;
+    else if (!rc) rc = mdl_machine_load_effects(ctx, sw->path, &sw->eff);
     if (rc) {
         mdl_drive_sweep_free(&sw);
         return rc;
@@ -88,6 +96,7 @@ void mdl_drive_sweep_free(mdl_drive_sweep **sw)
 {
     if (!sw || !*sw) return;
     mdl_cfg_close(&(*sw)->cfg);
+    mdl_drive_case_free(&(*sw)->dc);
     free(*sw);
     *sw = NULL;
 }
@@ -164,13 +173,16 @@ static void options_load(mdl_drive_sweep *sw, int i, double v, double kphi, doub
     sw->L[i] = (drive_analytic_load){kphi, Vk, rho,
                                      isnan(p->deflection_probe_z_m) ? 0.5 * p->head_height_m
                                                                     : p->deflection_probe_z_m,
-                                     0.1, 45, 1};
+                                     0.1, 45, 1, 0};
     const double pitch = p->belt_length_m / p->n_buckets;
     if (!isnan(Q) && mdl_duty_filling_factor(sw->ctx, "--mass-rate-t-h", Q, Vk, pitch, rho, v,
                                              &sw->L[i].filling_factor)) {
         sw->can[i] = 0;
         snprintf(sw->why[i], sizeof sw->why[i], "%s", mdl_ctx_errmsg(sw->ctx));
     }
+    mdl_bucket b; /* the content's lever arm, as a case's load section defaults it */
+    if (!mdl_bucket_of_machine(sw->ctx, sw->path, &b))
+        sw->L[i].content_offset_m = mdl_bucket_content_offset(&b, sw->L[i].filling_factor);
 }
 
 int mdl_drive_sweep_set_load(mdl_drive_sweep *sw, const char *material, double kphi, double Vk,
@@ -256,9 +268,23 @@ static int steady(const series *s, int nk)
 /* One run: start at the synchronous belt speed, hold f, apply the load every 10 ms, for dur,
  * and on while the figures are not steady (up to 4 x dur). Power and speed are averaged over
  * the second half of the run. */
-static int one_run(mdl_ctx *ctx, const drive_params *p, double f, const drive_analytic_load *l,
-                   double boot_N_m, double dur, mdl_drive_sweep_point *o)
+/* The sweep's loss effects on c (after its init). */
+static int apply_effects(const mdl_drive_sweep *sw, drive_ctx *c)
 {
+    if (!sw->has_case) return mdl_machine_effects_apply(sw->ctx, &sw->eff, c) ? DRIVE_E_INPUT : 0;
+    const mdl_drive_case *dc = &sw->dc;
+    int rc = 0;
+    for (int i = 0; !rc && i < dc->n_effects; i++) rc = drive_set_effect(c, dc->effect[i], 1);
+    for (int i = 0; !rc && i < dc->n_params; i++)
+        rc = drive_set_effect_param(c, dc->param_effect[i], dc->param_key[i], dc->param_value[i]);
+    return rc;
+}
+
+static int one_run(const mdl_drive_sweep *sw, const drive_params *p, double f,
+                   const drive_analytic_load *l, double boot_N_m, double dur,
+                   mdl_drive_sweep_point *o)
+{
+    mdl_ctx *ctx = sw->ctx;
     drive_ctx *c = NULL;
     double w_sync = 2 * M_PI * f / (p->motor_poles / 2.0) / p->gear_ratio;
     int rc = drive_ctx_create(p, &c);
@@ -266,6 +292,7 @@ static int one_run(mdl_ctx *ctx, const drive_params *p, double f, const drive_an
     if (!rc) rc = drive_ctx_init(c);
     double ts[1] = {0}, fs[1] = {f};
     if (!rc) rc = drive_set_schedule(c, 1, ts, fs);
+    if (!rc) rc = apply_effects(sw, c);
     if (!rc && boot_N_m != 0) rc = drive_set_drum_loads(c, 0, boot_N_m);
     *o = (mdl_drive_sweep_point){0, 0, INFINITY, 0, 0, INFINITY, -INFINITY, 0, 0};
     series s = {.nk0 = (int)(dur / 0.01 + 0.5)};
@@ -291,7 +318,7 @@ int mdl_drive_sweep_run_speed(const mdl_drive_sweep *sw, int i, int loaded, doub
                               mdl_drive_sweep_point *out)
 {
     const double f = sw->F[i];
-    return one_run(sw->ctx, &sw->p, f, loaded ? &sw->L[i] : NULL, loaded ? sw->boot_N_m : 0,
+    return one_run(sw, &sw->p, f, loaded ? &sw->L[i] : NULL, loaded ? sw->boot_N_m : 0,
                    mdl_drive_sweep_run_s(sw, dur, f), out);
 }
 
@@ -302,7 +329,7 @@ int mdl_drive_sweep_run_takeup(const mdl_drive_sweep *sw, int k, double dur,
     const double f0 = sw->F[sw->nf];
     q.takeup = "gravity";
     q.takeup_force_N = sw->A0 + k * sw->dA;
-    const int rc = one_run(sw->ctx, &q, f0, sw->loaded ? &sw->L[sw->nf] : NULL,
+    const int rc = one_run(sw, &q, f0, sw->loaded ? &sw->L[sw->nf] : NULL,
                            sw->loaded ? sw->boot_N_m : 0, mdl_drive_sweep_run_s(sw, dur, f0), out);
     *force_N = q.takeup_force_N;
     out->fails = rc ? MDL_SWEEP_FAIL_NOCONV : 0;

@@ -104,13 +104,16 @@ int mdl_duty_read_load(mdl_ctx *m, mdl_node *ld, const char *mpath, const drive_
     /* the bucket: given, or the machine's parametric bucket to its rim */
     double Vk = MDL_REQUIRED;
     mdl_cfg *mc = NULL;
-    if (!mdl_node_child(ld, "bucket_volume_m3") && !(rc = mdl_cfg_open(m, mpath, &mc))) {
+    mdl_bucket b;
+    int shaped = 0;
+    if (!(rc = mdl_cfg_open(m, mpath, &mc))) {
         mdl_node *bk = mdl_node_child(mdl_cfg_root(mc), "buckets");
-        const int shaped = bk && mdl_node_child(bk, "shape");
+        shaped = bk && mdl_node_child(bk, "shape");
         mdl_cfg_close(&mc);
-        mdl_bucket b;
         if (shaped && (rc = mdl_bucket_of_machine(m, mpath, &b))) return rc;
-        if (shaped && (rc = mdl_bucket_volumes(m, &b, NULL, &Vk))) return rc;
+        if (shaped && !mdl_node_child(ld, "bucket_volume_m3") &&
+            (rc = mdl_bucket_volumes(m, &b, NULL, &Vk)))
+            return rc;
     }
     /* the material: given, or from the library */
     double rho = MDL_REQUIRED;
@@ -164,5 +167,11 @@ int mdl_duty_read_load(mdl_ctx *m, mdl_node *ld, const char *mpath, const drive_
         info->mass_rate_t_h = mdl_duty_capacity_t_h(l->filling_factor, l->bucket_volume_m3,
                                                     info->pitch_m, l->bulk_density_kg_m3, v);
     }
+    /* the content's lever arm on the belt: given, else the machine's parametric bucket filled
+     * to k_phi (a bucket without a shape: 0, no moment) */
+    if ((rc = mdl_node_get_double(m, ld, "content_offset_m",
+                                  shaped ? mdl_bucket_content_offset(&b, l->filling_factor) : 0,
+                                  -10, 10, &l->content_offset_m)))
+        return rc;
     return mdl_node_check_known(m, ld, "load");
 }

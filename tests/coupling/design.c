@@ -10,8 +10,8 @@
  *     smallest feasible force of the dynamic take-up sizing against the capstan (Euler-Eytelwein)
  *     with the steady run's own head tensions, an independent static estimate;
  *  3. a take-up sizing whose feasible set has a gap (the grain elevator's up leg near a span
- *     resonance at 1100 N: 22.7 mm against a 20 mm limit, 17.8 mm at 1000 N), reported as the set
- *     it is by `elevsim sweep`, and the interval logic on a made-up sequence;
+ *     resonance at 1100 N: 22.7 mm against a 21 mm limit, 19.9 mm at 1000 N, 23.9 mm at 900 N),
+ *     reported as the set it is by `elevsim sweep`, and the interval logic on a made-up sequence;
  *  4. bad input: an unknown design key, a frequency outside the converter, named with file and
  *     line;
  *  5. the digging map's fit (elevsim design --fit-digging) on made-up fill summaries whose passes
@@ -98,8 +98,8 @@ static void gap(void)
 {
     char ex[4096], out[1 << 16];
     snprintf(ex, sizeof ex, "%s/examples/grain-elevator-drive.yaml", src);
-    EXPECT_CODE(sh("%s/elevsim sweep --case %s --no-speeds --takeup-min-N 800 --takeup-max-N 1500 "
-                   "--takeup-step-N 100 --deflection-limit-m 0.02 -o %s > design_gap.txt", ex,
+    EXPECT_CODE(sh("%s/elevsim sweep --case %s --no-speeds --takeup-min-N 900 --takeup-max-N 1500 "
+                   "--takeup-step-N 100 --deflection-limit-m 0.021 -o %s > design_gap.txt", ex,
                    "design_gap"), 0, "elevsim sweep with a deflection limit");
     file_text("design_gap.txt", out, sizeof out);
     const char *line = strstr(out, "feasible take-up force");

@@ -1,4 +1,6 @@
 elevsim_add_test(mdl.cfg.errors_name_file_line_key cfg_errors.c VALGRIND)
+# the content's lever arm on the belt (closed form) against the bucket mesh's interior
+elevsim_add_test(mdl.bucket.content_offset_against_the_mesh_interior bucket_content_offset.c)
 elevsim_add_test(mdl.dem_case.bad_input_names_file_line_key dem_case_errors.c)
 elevsim_add_test(mdl.dem_case.example_box_fill_loads_and_runs dem_case_example.c)
 elevsim_add_test(mdl.dem_case.parts_built_as_described dem_case_parts.c VALGRIND)

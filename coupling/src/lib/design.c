@@ -275,8 +275,8 @@ static void breakdown(cpl_design *d, const drive_energy *e0, const drive_energy 
     const double st1 = e1->kinetic_J + e1->potential_J + e1->elastic_J;
     const double st0 = e0->kinetic_J + e0->potential_J + e0->elastic_J;
     char how[160];
-    snprintf(how, sizeof how, "m' g dH: %.4g kg/s x %.3g m (feed %.3g m to the head drum's top)",
-             mb / tk * v, r->lift_m, d->dc.load.feed_height_m);
+    snprintf(how, sizeof how, "m' g dH: %.4g kg/s x %.3g m (feed %.3g m to the content's height "
+             "over the head drum's top)", mb / tk * v, r->lift_m, d->dc.load.feed_height_m);
     add_row(r, "lift", lift, how);
     add_row(r, "direct-flow filling", fill, "eq 4.11: F_s v, F_s = V_k k_phi rho (v_1 + v) v / t_k");
     add_row(r, "scooping / digging", dig, d->dig.given ? "digging map: (F0 + c v^2) over the zone "
@@ -391,7 +391,10 @@ static void duty(cpl_design *d)
     snprintf(r->machine, sizeof r->machine, "%.255s", mb ? mb + 1 : d->dc.machine);
     r->frequency_Hz = d->f_Hz, r->loops = d->loops, r->power_margin = d->power_margin;
     r->bucket_content_kg = d->dc.loaded ? drive_load_bucket_mass(&d->dc.load) : 0;
-    r->lift_m = p->head_height_m + p->drum_radius_m - (d->dc.loaded ? d->dc.load.feed_height_m : 0);
+    /* from the feed to the head drum's top, where the content's centre of mass stands its lever
+     * arm above the pitch line (drive_load_apply weighs the buckets between) */
+    r->lift_m = p->head_height_m + p->drum_radius_m +
+                (d->dc.loaded ? d->dc.load.content_offset_m - d->dc.load.feed_height_m : 0);
     r->rated_power_W = d->np.rated_power_W;
     r->defl_limit_m = d->defl_limit_m, r->safety_factor_min = d->sf_min;
     d->n_span = p->n_span_points + 2;

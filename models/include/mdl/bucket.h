@@ -40,6 +40,12 @@ int mdl_bucket_mesh(mdl_ctx *ctx, const mdl_bucket *b, double *vert, int *tri);
  * below the top rim (the bucket's water volume V_k of eq 4.1) [m^3]. */
 int mdl_bucket_volumes(mdl_ctx *ctx, const mdl_bucket *b, double *walls_m3, double *cavity_m3);
 
+/* The outward distance from the pitch line to the centre of mass of the content of an upright
+ * bucket (on the up leg) filled to the fraction k_phi of its cavity (level content, at most to
+ * the brim), from the cavity's profile in closed form [m]: the lever arm of the content's weight
+ * on the belt. */
+double mdl_bucket_content_offset(const mdl_bucket *b, double k_phi);
+
 #ifdef __cplusplus
 }
 #endif
