@@ -2,7 +2,9 @@
 # under xvfb-run (Debian's build crashes with --force-offscreen-rendering). Without ParaView the
 # test reports itself skipped with the packages to install. Two `xvfb-run -a` starting at once
 # can pick the same display number (one then aborts with "bad X server connection"): every
-# test that runs under xvfb-run holds the resource lock `xvfb`.
+# test that runs under xvfb-run holds the resource lock `xvfb`. They also run alone (RUN_SERIAL):
+# beside other tests the render view's XOpenDisplay still failed 1 time in 4
+# (the package test beside it; not traced further), never with the test alone.
 #   apt-get install -y paraview python3-paraview xvfb
 find_program(PVPYTHON_EXE pvpython)
 find_program(XVFB_RUN_EXE xvfb-run)
@@ -14,11 +16,11 @@ if(PVPYTHON_EXE AND XVFB_RUN_EXE)
     COMMAND ${XVFB_RUN_EXE} -a ${PVPYTHON_EXE} ${CMAKE_CURRENT_SOURCE_DIR}/discharge_field.py
             ${PROJECT_BINARY_DIR}/tests/analysis)
   set_tests_properties(paraview.discharge_field_opens_with_cell_values_per_angle PROPERTIES
-    LABELS paraview TIMEOUT 300 FIXTURES_REQUIRED cpl_discharge_field RESOURCE_LOCK xvfb)
+    LABELS paraview TIMEOUT 300 FIXTURES_REQUIRED cpl_discharge_field RESOURCE_LOCK xvfb RUN_SERIAL TRUE)
 else()
   add_test(NAME paraview.coupled_run_opens_with_cells_times_names_and_renders
     COMMAND sh -c "echo 'skipped: pvpython or xvfb-run not found (apt-get install -y paraview python3-paraview xvfb, then re-run cmake)'; exit 77")
 endif()
 set_tests_properties(paraview.coupled_run_opens_with_cells_times_names_and_renders PROPERTIES
-  LABELS paraview TIMEOUT 300 SKIP_RETURN_CODE 77 RESOURCE_LOCK xvfb
+  LABELS paraview TIMEOUT 300 SKIP_RETURN_CODE 77 RESOURCE_LOCK xvfb RUN_SERIAL TRUE
   ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")

@@ -16,7 +16,7 @@ if(PVPYTHON_EXE AND XVFB_RUN_EXE)
     COMMAND ${XVFB_RUN_EXE} -a ${PVPYTHON_EXE} ${CMAKE_CURRENT_SOURCE_DIR}/paraview_open.py
             ${CMAKE_CURRENT_BINARY_DIR}/snapxdmf)
   set_tests_properties(dem.io.snapshot_series_opens_in_paraview PROPERTIES
-    FIXTURES_REQUIRED dem_io_snapshots LABELS "unit;paraview" TIMEOUT 300 RESOURCE_LOCK xvfb)
+    FIXTURES_REQUIRED dem_io_snapshots LABELS "unit;paraview" TIMEOUT 300 RESOURCE_LOCK xvfb RUN_SERIAL TRUE)
 endif()
 elevsim_add_test(dem.io.same_seed_and_threads_give_identical_snapshots determinism_io.c
   LIBS PkgConfig::HDF5)
@@ -39,5 +39,5 @@ if(PVPYTHON_EXE AND XVFB_RUN_EXE)
     COMMAND ${XVFB_RUN_EXE} -a ${PVPYTHON_EXE} ${CMAKE_CURRENT_SOURCE_DIR}/paraview_wear.py
             ${CMAKE_CURRENT_BINARY_DIR}/wearmap)
   set_tests_properties(dem.io.wear_maps_open_in_paraview_with_cell_fields PROPERTIES
-    FIXTURES_REQUIRED dem_io_wear LABELS "unit;paraview" TIMEOUT 300 RESOURCE_LOCK xvfb)
+    FIXTURES_REQUIRED dem_io_wear LABELS "unit;paraview" TIMEOUT 300 RESOURCE_LOCK xvfb RUN_SERIAL TRUE)
 endif()
