@@ -2,15 +2,17 @@
 # under xvfb-run (Debian's build crashes with --force-offscreen-rendering). Without ParaView the
 # test reports itself skipped with the packages to install. Two `xvfb-run -a` starting at once
 # can pick the same display number (one then aborts with "bad X server connection"): every
-# test that runs under xvfb-run holds the resource lock `xvfb`. They also run alone (RUN_SERIAL):
-# beside other tests the render view's XOpenDisplay still failed 1 time in 4
-# (the package test beside it; not traced further), never with the test alone.
+# test that runs under xvfb-run holds the resource lock `xvfb` and runs alone (RUN_SERIAL). The
+# coupled run's render view still failed to reach its X server now and then on a loaded machine
+# (1 time in 4, also alone; not traced): that test runs through xvfb_retry.sh, which runs the
+# script once more, saying so, when that is how it ended.
 #   apt-get install -y paraview python3-paraview xvfb
 find_program(PVPYTHON_EXE pvpython)
 find_program(XVFB_RUN_EXE xvfb-run)
 if(PVPYTHON_EXE AND XVFB_RUN_EXE)
   add_test(NAME paraview.coupled_run_opens_with_cells_times_names_and_renders
-    COMMAND ${XVFB_RUN_EXE} -a ${PVPYTHON_EXE} ${CMAKE_CURRENT_SOURCE_DIR}/coupled_run.py
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/xvfb_retry.sh ${XVFB_RUN_EXE} ${PVPYTHON_EXE}
+            ${CMAKE_CURRENT_SOURCE_DIR}/coupled_run.py
             $<TARGET_FILE:elevsim> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/coupled_run)
   add_test(NAME paraview.discharge_field_opens_with_cell_values_per_angle
     COMMAND ${XVFB_RUN_EXE} -a ${PVPYTHON_EXE} ${CMAKE_CURRENT_SOURCE_DIR}/discharge_field.py

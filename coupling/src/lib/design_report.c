@@ -54,6 +54,10 @@ static void md_uncertainty(const cpl_design_result *r, FILE *f)
 static void md_hand(const cpl_design *d, FILE *f)
 {
     const cpl_design_result *r = &d->r;
+    if (!(r->hand_lift_W > 0)) {
+        fprintf(f, "## Against the hand rule\n\nNo load: Q H / 367 has nothing to compare.\n\n");
+        return;
+    }
     fprintf(f, "## Against the hand rule\n\n"
                "| | head shaft [W] | electric [W] |\n|---|---:|---:|\n"
                "| Q H / 367 (Q %.4g t/h, H %.3g m) | %.1f | |\n"
@@ -131,8 +135,12 @@ int design_write_md(const cpl_design *d, FILE *f, const char *const *png, int n_
                "|---|---:|---:|---|---|\n");
     for (int i = 0; i < r->n_checks; i++) {
         const cpl_design_check *c = &r->check[i];
-        fprintf(f, "| %s | %.4g %s | %s %.4g %s | %s | %s |\n", c->name, c->value, c->unit,
-                c->upper ? "<=" : ">=", c->limit, c->unit, cpl_verdict_name(c->verdict), c->basis);
+        char v[64] = "—", l[64] = "— (not given)";
+        if (isfinite(c->value)) snprintf(v, sizeof v, "%.4g %s", c->value, c->unit);
+        if (isfinite(c->limit))
+            snprintf(l, sizeof l, "%s %.4g %s", c->upper ? "<=" : ">=", c->limit, c->unit);
+        fprintf(f, "| %s | %s | %s | %s | %s |\n", c->name, v, l, cpl_verdict_name(c->verdict),
+                c->basis);
     }
     fprintf(f, "\n");
     md_power(r, f);
@@ -140,9 +148,14 @@ int design_write_md(const cpl_design *d, FILE *f, const char *const *png, int n_
     md_uncertainty(r, f);
     md_start(d, f);
     md_takeup(d, f);
-    fprintf(f, "## Belt\n\nPeak tight-side tension %.1f N (steady %.1f N); strength %.4g N; "
-               "safety factor %.3g (at least %g).\n\n", fmax(r->tight_max_N, r->ramp.peak_tight_N),
-            r->tight_max_N, r->belt_strength_N, r->safety_factor, r->safety_factor_min);
+    fprintf(f, "## Belt\n\nPeak tight-side tension %.1f N (steady %.1f N); ",
+            fmax(r->tight_max_N, r->ramp.peak_tight_N), r->tight_max_N);
+    if (isfinite(r->belt_strength_N))
+        fprintf(f, "strength %.4g N; safety factor %.3g (at least %g).\n\n", r->belt_strength_N,
+                r->safety_factor, r->safety_factor_min);
+    else
+        fprintf(f, "strength not given (belt.strength_N_mm and belt.width_m of the machine file): "
+                   "safety factor not checked.\n\n");
     fprintf(f, "Up-leg deflection: max %.2f mm against %.2f mm.\n\n", 1e3 * r->defl_max_m,
             1e3 * r->defl_limit_m);
     for (int i = 0; i < n_png; i++) {

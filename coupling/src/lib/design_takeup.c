@@ -119,15 +119,23 @@ void design_checks(cpl_design *d)
              r->rated_power_W, 100 * r->power_margin);
     check(r, "motor power", r->required_rating_W, r->rated_power_W, 1, "W", b);
     const double In = rated_current(&d->np);
-    snprintf(b, sizeof b, "converter overload %.0f %% of the rated current %.3g A [assumed: a "
-             "standard drive's 150 %% for 60 s]", 100 * d->vfd_overload, In);
+    if (isfinite(In))
+        snprintf(b, sizeof b, "converter overload %.0f %% of the rated current %.3g A [assumed: "
+                 "a standard drive's 150 %% for 60 s]", 100 * d->vfd_overload, In);
+    else
+        snprintf(b, sizeof b, "the rated current is not known (motor.rated_current_A, or the "
+                 "nameplate's power, voltage, power factor and efficiency)");
     check(r, "ramp start: peak current", r->ramp.peak_current_A, d->vfd_overload * In, 1, "A", b);
     check(r, "ramp start: slip margin", r->ramp.min_slip_margin, 0, 0, "",
           "the belt must not slip on the drive drum (capstan, 0 = slipping)");
     check(r, "ramp start: gearbox torque", r->ramp.peak_head_torque_N_m, d->gear_rated_N_m, 1, "N m",
           "gearbox.rated_torque_N_m of the machine file");
-    snprintf(b, sizeof b, "strength %.4g N (belt.strength_N_mm x width) / peak tight-side "
-             "tension %.4g N >= %g", r->belt_strength_N, Tpeak, d->sf_min);
+    if (isfinite(r->belt_strength_N))
+        snprintf(b, sizeof b, "strength %.4g N (belt.strength_N_mm x width) / peak tight-side "
+                 "tension %.4g N >= %g", r->belt_strength_N, Tpeak, d->sf_min);
+    else
+        snprintf(b, sizeof b, "belt.strength_N_mm and belt.width_m of the machine file give the "
+                 "strength (peak tight-side tension %.4g N)", Tpeak);
     check(r, "belt safety factor", r->safety_factor, d->sf_min, 0, "", b);
     snprintf(b, sizeof b, "the largest deflection over the up leg in the steady window <= %s%s",
              d->defl_given ? "design.deflection_limit_m" : "H / 320 [assumed default]",
