@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "atomic_file.h"
+#include "json_out.h"
 
 /* The feasible set as text ("500 .. 2000 N, 2500 N" or "none"). */
 static void set_text(const cpl_design_takeup *t, char *buf, size_t len)
@@ -171,11 +172,10 @@ static void json_num(FILE *f, const char *k, double v, const char *sep)
     else fprintf(f, "\"%s\": null%s", k, sep);
 }
 
-/* A string as a JSON string (quotes and backslashes escaped). */
 static void json_str(FILE *f, const char *k, const char *s, const char *sep)
 {
     fprintf(f, "\"%s\": \"", k);
-    for (; *s; s++) fprintf(f, *s == '"' || *s == '\\' ? "\\%c" : "%c", *s);
+    cpl_json_escaped(f, s);
     fprintf(f, "\"%s", sep);
 }
 

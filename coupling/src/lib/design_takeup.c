@@ -60,7 +60,7 @@ int design_takeup_run(cpl_design *d, void (*progress)(void *, const char *, doub
     }
     mdl_drive_sweep_free(&sw);
     if (rc) return CPL_FAIL(&d->err, CPL_E_INPUT, "take-up sizing: %s", mdl_ctx_errmsg(d->m));
-    mdl_interval iv[CPL_DESIGN_MAX_SETS * 2 + 130];
+    mdl_interval iv[(256 + 1) / 2]; /* at most every other force of the sizing */
     t->n_sets = mdl_feasible_intervals(t->force_N, ok, t->n, iv);
     if (t->n_sets > CPL_DESIGN_MAX_SETS) t->n_sets = CPL_DESIGN_MAX_SETS;
     for (int i = 0; i < t->n_sets; i++) t->set_lo_N[i] = iv[i].lo, t->set_hi_N[i] = iv[i].hi;

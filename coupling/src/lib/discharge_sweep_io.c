@@ -8,6 +8,7 @@
 #include <dem/particle.h>
 
 #include "discharge_sweep_impl.h"
+#include "json_out.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -207,23 +208,13 @@ static void json_row(FILE *f, const cpl_dsweep_point *p, int first)
             r->undecided_kg, p->cpu_s, jb[10]);
 }
 
-/* s as the inside of a JSON string (quote, backslash and control characters escaped). */
-static void json_string(FILE *f, const char *s)
-{
-    for (; *s; s++) {
-        const unsigned char c = (unsigned char)*s;
-        if (c == '"' || c == '\\') fprintf(f, "\\%c", c);
-        else if (c < 0x20) fprintf(f, "\\u%04x", c);
-        else fputc(c, f);
-    }
-}
 
 int cpl_dsweep_write_json(cpl_dsweep *sw, const char *path, const cpl_dsweep_point *p, int n)
 {
     dsw_file f;
     if (dsw_file_open(sw, &f, path)) return CPL_E_IO;
     fprintf(f.f, "{\n  \"case\": \"");
-    json_string(f.f, sw->spec.case_path);
+    cpl_json_escaped(f.f, sw->spec.case_path);
     fprintf(f.f, "\",\n  \"bucket\": %d,\n  \"points\": [", sw->spec.bucket);
     for (int i = 0; i < n; i++) json_row(f.f, &p[i], i == 0);
     fprintf(f.f, "\n  ]\n}\n");

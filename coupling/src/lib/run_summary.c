@@ -11,6 +11,7 @@
 #include <dem/diag.h>
 
 #include "atomic_file.h"
+#include "json_out.h"
 #include "run_impl.h"
 
 /* The reducer of channel c over the series (cpl/run.h: CPL_RUN_MEAN_HALF .. _ABS_MAX). */
@@ -154,12 +155,7 @@ int cpl_run_get(const cpl_run *run, const char *key, double *value)
 static void json_string(FILE *f, const char *s)
 {
     fputc('"', f);
-    for (; s && *s; s++) {
-        const unsigned char c = (unsigned char)*s;
-        if (c == '"' || c == '\\') fprintf(f, "\\%c", c);
-        else if (c < 0x20) fprintf(f, "\\u%04x", c);
-        else fputc(c, f);
-    }
+    cpl_json_escaped(f, s);
     fputc('"', f);
 }
 
