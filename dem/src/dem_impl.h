@@ -120,6 +120,10 @@ struct dem_ctx {
     int have_domain;
     double dom_lo[3], dom_hi[3];
     int sort_every;
+    /* dem_io_restart_set_branch: a restart read takes the case's material values where they
+     * differ from the file's and lists them here (io/restart_io.c) */
+    int restart_branch;
+    char restart_changes[1024];
 
     /* state */
     int initialised;

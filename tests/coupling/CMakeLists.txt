@@ -129,3 +129,9 @@ foreach(t t_cpl_drums_particle_torque_on_drums_reaches_drive
           t_cpl_belt_legs_end_segment_leaves_drum_tangentially_when_span_bends_in)
   target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/coupling/src/lib)
 endforeach()
+# --branch: a checkpoint continued with the case's material values (docs/command-line.md)
+add_test(NAME cmd.fill.branch_takes_the_cases_friction_from_a_checkpoint
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/fill_branch.sh $<TARGET_FILE:elevsim>
+          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/fill_branch)
+set_tests_properties(cmd.fill.branch_takes_the_cases_friction_from_a_checkpoint
+  PROPERTIES LABELS unit TIMEOUT 300 ENVIRONMENT OMP_NUM_THREADS=1)

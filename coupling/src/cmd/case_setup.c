@@ -13,6 +13,7 @@
 #include <sys/stat.h>
 
 #include <cpl/case.h>
+#include <cpl/checkpoint.h>
 #include <cpl/wear_map.h>
 #include <dem/dem.h>
 #include <dem/io.h>
@@ -197,4 +198,25 @@ void cmd_ckpt_written(const char *cmd, const char *path, double t_s)
 void cmd_ckpt_fault(const cmd_ckpt *k, double t_s)
 {
     if (k->kill_at_s > 0 && t_s >= k->kill_at_s) raise(SIGKILL);
+}
+
+int cmd_checkpoint_read(const char *cmd, const cmd_coupled *c, const cmd_coupled_opts *o,
+                        void **blk, size_t *n)
+{
+    const char *opt = o->branch ? "--branch" : "--resume";
+    if (dem_io_restart_set_branch(c->d, o->branch)) {
+        fprintf(stderr, "%s: %s: %s\n", cmd, opt, dem_ctx_errmsg(c->d));
+        return 1;
+    }
+    const int rc = cpl_sim_checkpoint_read(c->sim, o->resume, blk, n);
+    dem_io_restart_set_branch(c->d, 0);
+    if (rc) {
+        fprintf(stderr, "%s: %s: %s\n", cmd, opt, cpl_sim_errmsg(c->sim));
+        return 1;
+    }
+    const char *ch = dem_io_restart_changes(c->d);
+    if (o->branch) /* what the run is: printed under --quiet too */
+        fprintf(stderr, "%s: --branch %s: %s\n", cmd, o->resume,
+                *ch ? ch : "the case's material values are the checkpoint's (a plain resume)");
+    return 0;
 }

@@ -66,6 +66,11 @@ void cmd_ckpt_fault(const cmd_ckpt *k, double t_s);
  * (cmd_case_bed). 0, or 1 with "<cmd>: <case>: <why>" on stderr and nothing left open. */
 int cmd_coupled_open(const char *cmd, const cmd_coupled_opts *o, double takeup_N,
                      cmd_coupled *c);
+/* The coupled checkpoint o->resume into c's sim (--resume, or --branch: the case's material
+ * values where they differ, each printed on stderr, under --quiet too); *blk, *n: the caller's
+ * block (free it). 0, or 1 with "<cmd>: --resume|--branch: <why>" on stderr. */
+int cmd_checkpoint_read(const char *cmd, const cmd_coupled *c, const cmd_coupled_opts *o,
+                        void **blk, size_t *n);
 /* Free what cmd_coupled_open made (safe on a zeroed or closed one). */
 void cmd_coupled_close(cmd_coupled *c);
 

@@ -32,7 +32,7 @@ static void usage(FILE *f)
             "                    [--heap M] [--fall-height M] [--measure-from S] [--circulate]\n"
             "                    [--settle-s S] [--save-restart FILE] [--restart FILE]\n"
             "                    [--checkpoint-every-s S] [--checkpoint FILE] [--resume FILE]\n"
-            "                    [--threads N] [--no-plots] [--quiet] [--help] [--version]\n"
+            "                    [--branch FILE] [--threads N] [--no-plots] [--quiet] [--help] [--version]\n"
             "  Runs the coupled case (as elevsim run) with the filling observer and writes\n"
             "  <prefix>_fill_passes.csv, _fill_force.csv, _fill_summary.json and PNG plots.\n"
             "  --zone: the filling zone as belt path coordinates [m] (0 at the up-leg tangent\n"
@@ -44,7 +44,7 @@ static void usage(FILE *f)
             "  rig 0.205 .. 0.25, 0.07, 0.05 .. 0.30 m), as the book's circulation runs.\n"
             "  --settle-s, --save-restart, --restart, --threads, -o: as elevsim run (a settled\n"
             "  bed for scooping; the observer starts after them). --checkpoint-every-s,\n"
-            "  --checkpoint, --resume: as elevsim run (the observer's state is in the\n"
+            "  --checkpoint, --resume, --branch: as elevsim run (the observer's state is in the\n"
             "  checkpoint; SIGINT or SIGTERM writes one and stops). Older spellings --duration,\n"
             "  --frequency, --settle still work for one release (with a warning).\n");
 }
@@ -119,14 +119,12 @@ static int open_observer(const cmd_coupled *c, const char *case_path, const fill
 
 /* --resume: the sim and the observer from the checkpoint (the observer was created on the
  * case's start; its state is replaced). */
-static int resume(const cmd_coupled *c, cpl_filling *f, const char *path)
+static int resume(const cmd_coupled *c, const cmd_coupled_opts *o, cpl_filling *f)
 {
     void *blk = NULL;
     size_t n = 0;
-    if (cpl_sim_checkpoint_read(c->sim, path, &blk, &n)) {
-        fprintf(stderr, "elevsim fill: --resume: %s\n", cpl_sim_errmsg(c->sim));
-        return 1;
-    }
+    const char *path = o->resume;
+    if (cmd_checkpoint_read("elevsim fill", c, o, &blk, &n)) return 1;
     const int rc = !blk || cpl_filling_unpack(f, blk, n);
     if (rc)
         fprintf(stderr, "elevsim fill: --resume %s: %s\n", path,
@@ -266,7 +264,7 @@ int cmd_fill(int argc, char **argv)
     int rc = (!o.resume && cmd_case_bed("elevsim fill", o.case_path, c.sim, o.restart_in,
                                           o.settle_s, o.restart_out, o.quiet)) ||
              open_observer(&c, o.case_path, &own, o.quiet, &f) ||
-             (o.resume && resume(&c, f, o.resume)) ||
+             (o.resume && resume(&c, &o, f)) ||
              fill_to_end(&c, f, own.obs_every, &o, &wall);
     if (!rc) {
         print_results(&c, f, &own, wall);

@@ -52,6 +52,7 @@ static const cmd_opt_spec shared[] = {
     {{"checkpoint-every-s", required_argument, NULL, CMD_OPT_CK_EVERY}, 1e-9, 1e9, NULL},
     {{"checkpoint", required_argument, NULL, CMD_OPT_CK_PATH}, 0, 0, NULL},
     {{"resume", required_argument, NULL, CMD_OPT_RESUME}, 0, 0, NULL},
+    {{"branch", required_argument, NULL, CMD_OPT_BRANCH}, 0, 0, NULL},
 };
 enum { N_SHARED = sizeof shared / sizeof *shared };
 
@@ -72,7 +73,8 @@ static void set_shared(cmd_coupled_opts *o, int code, double v, const char *text
     case CMD_OPT_THREADS: o->threads = (int)v; break;
     case CMD_OPT_CK_EVERY: o->ck_every_s = v; break;
     case CMD_OPT_CK_PATH: o->ck_path = text; break;
-    case CMD_OPT_RESUME: o->resume = text; break;
+    case CMD_OPT_RESUME: o->resume = text, o->branch = 0; break;
+    case CMD_OPT_BRANCH: o->resume = text, o->branch = 1; break;
     }
 }
 
@@ -152,6 +154,11 @@ int cmd_coupled_parse(const char *cmd, int argc, char **argv, const cmd_opt_spec
             snprintf(o1, sizeof o1, "--%s", sp->opt.name);
             snprintf(o2, sizeof o2, "--%s", sp->renamed_to);
             cmd_opt_deprecated(cmd, o1, o2);
+        }
+        if ((c == CMD_OPT_RESUME || c == CMD_OPT_BRANCH) && o->resume) {
+            fprintf(stderr, "%s: --resume and --branch: one checkpoint to start from\n", cmd);
+            rc = 2;
+            break;
         }
         if (idx < N_SHARED) set_shared(o, c, v, optarg);
         else if (fn(user, c, v, optarg, argc, argv, &optind)) rc = 2;

@@ -28,7 +28,8 @@ typedef struct {
     int plots, quiet;
     double ck_every_s;   /* --checkpoint-every-s (0: only on a stop signal) */
     const char *ck_path; /* --checkpoint (NULL: <prefix>_checkpoint.h5, cmd_coupled.ck_path) */
-    const char *resume;  /* --resume FILE */
+    const char *resume;  /* --resume FILE, or --branch FILE */
+    int branch;          /* --branch: resume with the case's material values (dem/io.h) */
 } cmd_coupled_opts;
 
 /* getopt_long codes of the shared options (above any short option's character) */
@@ -43,6 +44,7 @@ enum {
     CMD_OPT_RESTART,
     CMD_OPT_SAVE_RESTART,
     CMD_OPT_NO_PLOTS,
+    CMD_OPT_BRANCH,
     CMD_OPT_QUIET,
     CMD_OPT_HELP,
     CMD_OPT_THREADS,

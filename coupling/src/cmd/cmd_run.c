@@ -35,7 +35,7 @@ static void usage(FILE *f)
             "                   [--exchange-every M] [--record-every S] [--settle-s S]\n"
             "                   [--save-restart FILE] [--restart FILE] [--prescribed M_S]\n"
             "                   [--checkpoint-every-s S] [--checkpoint FILE] [--resume FILE]\n"
-            "                   [--no-plots] [--quiet] [--help] [--version]\n"
+            "                   [--branch FILE] [--no-plots] [--quiet] [--help] [--version]\n"
             "  Runs the coupled case (DEM + drive train) and writes the summary (text and\n"
             "  <prefix>_summary.json), <prefix>_series.csv and PNG plots.\n"
             "  -o, --out PREFIX: output prefix (default: the case's output.prefix, else its name).\n"
@@ -53,7 +53,9 @@ static void usage(FILE *f)
             "  series so far) every S s of machine time to --checkpoint FILE (default\n"
             "  <prefix>_checkpoint.h5, replaced atomically); SIGINT or SIGTERM writes one and\n"
             "  stops with status 130 / 143. --resume FILE goes on from such a file with the same\n"
-            "  case and options: the outputs are the uninterrupted run's.\n"
+            "  case and options: the outputs are the uninterrupted run's. --branch FILE goes on\n"
+            "  from it with the case's material values where they differ (friction, restitution,\n"
+            "  moduli, law parameters; each printed): a sensitivity study from one state.\n"
             "  Older spellings --duration, --frequency, --takeup-force, --settle still work\n"
             "  for one release (with a warning). Conventions: docs/command-line.md.\n");
 }
@@ -112,10 +114,7 @@ static int open_run(const cmd_coupled *c, const cmd_coupled_opts *o, const run_o
     rs.settle_s = o->restart_in ? -1.0 : o->settle_s, rs.exchange_every = c->cs.exchange_every;
     rs.prescribed_m_s = c->cs.prescribed_speed_m_s;
     void *blk = NULL;
-    if (o->resume && cpl_sim_checkpoint_read(c->sim, o->resume, &blk, &rs.resume_n)) {
-        fprintf(stderr, "elevsim run: --resume: %s\n", cpl_sim_errmsg(c->sim));
-        return 1;
-    }
+    if (o->resume && cmd_checkpoint_read("elevsim run", c, o, &blk, &rs.resume_n)) return 1;
     if (o->resume && !blk) {
         fprintf(stderr, "elevsim run: --resume %s: a coupled checkpoint without a run's state "
                 "(not written by elevsim run)\n", o->resume);

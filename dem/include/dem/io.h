@@ -85,6 +85,19 @@ int dem_io_restart_write(dem_ctx *ctx, const char *path);
  * file) -- the message names the item and the numbers.
  * On failure before the state is applied, the ctx is unchanged except for the init. */
 int dem_io_restart_read(dem_ctx *ctx, const char *path);
+/* A branch (on = 1; 0, the default, is the check above): dem_io_restart_read then continues the
+ * file's state with the case's material values where they differ -- E, G, nu of a material,
+ * every pair value but the rolling model, the contact law's parameters -- and with the case's
+ * dt when dem_ctx_init set one (a stiffer material needs a shorter step). The material count
+ * and names, the densities (the particles keep their masses), the contact laws and rolling
+ * models (the histories keep their layout), parts and inserters must still match. For
+ * sensitivity studies from one steady state instead of a new run from the start; the contact
+ * histories carry over as they are (a tangential spring above the new Coulomb limit is clipped
+ * at its next evaluation). DEM_E_INPUT for another value of on. */
+int dem_io_restart_set_branch(dem_ctx *ctx, int on);
+/* What the last dem_io_restart_read took from the case ("; "-separated, each naming the item
+ * and both values; "" when nothing differed or not a branch; cut at 1023 characters). */
+const char *dem_io_restart_changes(const dem_ctx *ctx);
 
 /* ---- part loads --------------------------------------------------------------------------- */
 

@@ -16,6 +16,7 @@
 #include <dem/io.h>
 
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -362,6 +363,37 @@ static int read_any(dem_ctx *ctx, dem_hid g, const char *name, int type, size_t 
     return DEM_OK;
 }
 
+/* Append "; what" (or "what") to a branch's list of changes, cut at its capacity. */
+static void note_change(dem_ctx *ctx, const char *what, int first)
+{
+    char *c = ctx->restart_changes;
+    const size_t used = strlen(c), cap = sizeof ctx->restart_changes, n = strlen(what);
+    if (used + n + 3 >= cap) return;
+    if (first && used) {
+        memmove(c + n + 2, c, used + 1);
+        memcpy(c, what, n);
+        memcpy(c + n, "; ", 2);
+    } else
+        snprintf(c + used, cap - used, "%s%s", used ? "; " : "", what);
+}
+
+/* A value of `path` that differs from the case's: an error; in a branch, where `mode` lets it
+ * change (1: listed; 2: derived from listed ones, or the mirror of a listed pair), accepted. */
+static int differ(dem_ctx *ctx, const char *path, int mode, const char *fmt, ...)
+{
+    char what[512];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(what, sizeof what, fmt, ap);
+    va_end(ap);
+    if (!ctx->restart_branch) return DEM_FAIL(ctx, DEM_E_INPUT, "%s: %s", path, what);
+    if (!mode)
+        return DEM_FAIL(ctx, DEM_E_INPUT, "%s: %s: a branch cannot change it (it keeps the "
+                        "particles' masses and contact histories)", path, what);
+    if (mode == 1) note_change(ctx, what, 0);
+    return DEM_OK;
+}
+
 /* Version >= 3: each pair's contact law and its parameters as in the case. */
 static int check_laws(dem_ctx *ctx, dem_hid g, const char *path)
 {
@@ -389,14 +421,13 @@ static int check_laws(dem_ctx *ctx, dem_hid g, const char *path)
                 break;
             }
             const int n = pr->law ? pr->law->n_params : 0;
-            for (int k = 0; k < n; k++)
-                if (lawp[q * DEM_LAW_MAX_PARAMS + k] != par[k]) {
-                    rc = DEM_FAIL(ctx, DEM_E_INPUT, "%s: interaction '%s'-'%s': %s.%s = %.17g in "
-                                  "the restart, %.17g in the case", path, ctx->mat[a].name,
-                                  ctx->mat[b].name, name, pr->law->params[k].key,
-                                  lawp[q * DEM_LAW_MAX_PARAMS + k], par[k]);
-                    break;
-                }
+            for (int k = 0; !rc && k < n; k++)
+                if (lawp[q * DEM_LAW_MAX_PARAMS + k] != par[k])
+                    rc = differ(ctx, path, a <= b ? 1 : 2, "interaction '%s'-'%s': %s.%s = %.17g "
+                                "in the restart, %.17g in the case", ctx->mat[a].name,
+                                ctx->mat[b].name,
+                                name, pr->law->params[k].key, lawp[q * DEM_LAW_MAX_PARAMS + k],
+                                par[k]);
         }
     free(lawn);
     free(lawp);
@@ -440,26 +471,24 @@ static int check_case(dem_ctx *ctx, dem_hid f, const char *path, int ver)
             goto done;
         }
         const double have[MAT_COLS] = {m->rho, m->E, m->G, m->nu};
+        /* a branch keeps the particles' masses: the density must match */
         for (int k = 0; k < MAT_COLS; k++)
-            if (mat[a * MAT_COLS + k] != have[k]) {
-                rc = DEM_FAIL(ctx, DEM_E_INPUT, "%s: material '%s': %s = %.17g in the restart, "
-                              "%.17g in the case", path, m->name, mcol[k], mat[a * MAT_COLS + k],
-                              have[k]);
-                goto done;
-            }
+            if (mat[a * MAT_COLS + k] != have[k])
+                TRY(differ(ctx, path, k > 0, "material '%s': %s = %.17g in the restart, %.17g in "
+                           "the case", m->name, mcol[k], mat[a * MAT_COLS + k], have[k]));
     }
     for (int a = 0; a < nmat; a++)
         for (int b = 0; b < nmat; b++) {
             double row[PAIR_COLS];
             pair_row(dem_pair_of(ctx, a, b), row);
             const double *fr = pairs + (a * nmat + b) * PAIR_COLS;
+            /* a branch keeps the contact history: the rolling model (its layout) must match */
             for (int k = 0; k < PAIR_COLS; k++)
-                if (fr[k] != row[k]) {
-                    rc = DEM_FAIL(ctx, DEM_E_INPUT, "%s: interaction '%s'-'%s': %s = %.17g in "
-                                  "the restart, %.17g in the case", path, ctx->mat[a].name,
-                                  ctx->mat[b].name, pcol[k], fr[k], row[k]);
-                    goto done;
-                }
+                if (fr[k] != row[k])
+                    TRY(differ(ctx, path, k == 6 ? 0 : k < 2 || a > b ? 2 : 1,
+                               "interaction '%s'-'%s': %s = %.17g in the restart, %.17g in the "
+                               "case", ctx->mat[a].name, ctx->mat[b].name, pcol[k], fr[k],
+                               row[k]));
         }
     if (ver >= 3) rc = check_laws(ctx, g, path);
 done:
@@ -776,8 +805,15 @@ static int apply(dem_ctx *ctx, rstate *r, const char *path)
     ctx->work_parts_in = r->work_parts_in;
     ctx->U_parts = r->U_parts;
     ctx->U0 = r->U0;
-    ctx->dt = r->dt;
-    ctx->t_rayleigh = r->t_rayleigh;
+    /* a branch steps with the case's dt (its stiffness may differ), once dem_ctx_init set one */
+    if (ctx->restart_branch && ctx->dt > 0 && ctx->dt != r->dt) {
+        char what[96];
+        snprintf(what, sizeof what, "dt_s = %.6g in the restart, %.6g in the case", r->dt, ctx->dt);
+        note_change(ctx, what, 1);
+    } else {
+        ctx->dt = r->dt;
+        ctx->t_rayleigh = r->t_rayleigh;
+    }
     ctx->skin = r->skin;
     ctx->seed = (unsigned long)r->seed;
     memcpy(gsl_rng_state(ctx->rng), r->rng, r->rng_n);
@@ -796,6 +832,7 @@ static int apply(dem_ctx *ctx, rstate *r, const char *path)
 int dem_io_restart_read(dem_ctx *ctx, const char *path)
 {
     if (!path || !*path) return DEM_FAIL(ctx, DEM_E_INPUT, "restart: empty path");
+    ctx->restart_changes[0] = '\0';
     int rc;
     if (!ctx->initialised && (rc = dem_ctx_init(ctx))) return rc;
     dem_h5quiet q;
@@ -813,3 +850,13 @@ int dem_io_restart_read(dem_ctx *ctx, const char *path)
     rstate_free(&r);
     return rc;
 }
+
+int dem_io_restart_set_branch(dem_ctx *ctx, int on)
+{
+    if (on != 0 && on != 1)
+        return DEM_FAIL(ctx, DEM_E_INPUT, "restart branch: %d, expected 0 or 1", on);
+    ctx->restart_branch = on;
+    return DEM_OK;
+}
+
+const char *dem_io_restart_changes(const dem_ctx *ctx) { return ctx->restart_changes; }

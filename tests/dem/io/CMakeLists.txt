@@ -3,6 +3,8 @@
 # include hdf5.h).
 elevsim_add_test(dem.io.restart_continues_bit_identically restart_bitwise.c TIMEOUT 600)
 elevsim_add_test(dem.io.restart_refuses_another_contact_law_or_its_parameter restart_law.c VALGRIND)
+elevsim_add_test(dem.io.branch_continues_a_restart_with_the_cases_friction_and_stiffness
+  restart_branch.c VALGRIND)
 elevsim_add_test(dem.io.snapshot_xdmf_datasets_shapes_values snapshot_xdmf_io.c
   LIBS PkgConfig::HDF5)
 set_tests_properties(dem.io.snapshot_xdmf_datasets_shapes_values PROPERTIES
