@@ -16,7 +16,11 @@
  *     line;
  *  5. the digging map's fit (elevsim design --fit-digging) on made-up fill summaries whose passes
  *     follow F = 3 + 2 v^2 N with a +/- 0.5 N scatter: F0 and c recovered; applied to the
- *     validation elevator, the map's power row is F s v / t_k by hand;
+ *     validation elevator, the map's power row is F s v / t_k by hand; with the boot bed (fill
+ *     level) as a third variable, F = 3 + 2 v^2 + 1.5 (m - m_ref) over three runs (0.5 m/s at
+ *     1.0 kg, 1.5 m/s at 1.0 and 1.6 kg): F0, c and k recovered, the map applied at a bed of
+ *     1.6 kg by hand, a bed outside the runs' range fails its check, and design.boot_bed_kg
+ *     without a bed term is refused with the key;
  *  6. the comparison with a coupled run (cpl_design_add_coupled) on made-up summaries 8 % and
  *     15 % off the design's electric input: pass and fail against the 10 % tolerance, the speed
  *     check, a summary without a key refused with file and key;
@@ -167,16 +171,79 @@ static void refusals(void)
     EXPECT_TRUE(fopen("design_bad_design.html", "r") == NULL, "a refused design writes nothing");
 }
 
-/* A fill summary at speed v whose passes have mean force F +/- 0.5 N (one pass before the window). */
-static void summary(const char *path, double v, double F)
+/* A fill summary at speed v (boot bed `bed` kg when > 0) whose passes have mean force F +/- 0.5 N
+ * (one pass before the window). */
+static void summary_bed(const char *path, double v, double bed, double F)
 {
     FILE *f = fopen(path, "w");
-    fprintf(f, "{\"belt_speed_m_s\": %g, \"measure_window_s\": [1.0, 3.0], \"pass\": [\n", v);
+    fprintf(f, "{\"belt_speed_m_s\": %g, \"measure_window_s\": [1.0, 3.0], ", v);
+    if (bed > 0) fprintf(f, "\"boot_bed_mean_kg\": %g, ", bed);
+    fprintf(f, "\"pass\": [\n");
     fprintf(f, "  {\"t_out_s\": 0.5, \"force_mean_N\": 999, \"path_m\": 0.4},\n");
     fprintf(f, "  {\"t_out_s\": 1.5, \"force_mean_N\": %g, \"path_m\": 0.4},\n", F - 0.5);
     fprintf(f, "  {\"t_out_s\": 2.0, \"force_mean_N\": %g, \"path_m\": 0.4},\n", F);
     fprintf(f, "  {\"t_out_s\": 2.5, \"force_mean_N\": %g, \"path_m\": 0.4}]}\n", F + 0.5);
     fclose(f);
+}
+
+static void summary(const char *path, double v, double F) { summary_bed(path, v, 0, F); }
+
+static const char *DIG_CASE =
+    "machine: validation-elevator\nrun:\n  duration_s: 3\n  initial_speed_m_s: 0.98\n"
+    "schedule:\n  - [0, 50]\nload:\n  filling_factor: 0.4\n  bucket_volume_m3: 3.5e-4\n"
+    "  bulk_density_kg_m3: 1070\n  feed_height_m: 0.65\n  drop_height_m: 0.01\n"
+    "  direct_flow: false\ndesign:\n  uncertainty_rel: 0\n  takeup_min_N: 150\n"
+    "  takeup_max_N: 250\n  takeup_step_N: 50\n";
+
+/* The fill level as the map's third variable: three runs, F = 3 + 2 v^2 + 1.5 (m - m_ref). */
+static void digging_bed(void)
+{
+    const double v[3] = {0.5, 1.5, 1.5}, m[3] = {1.0, 1.0, 1.6}, mref = 3.6 / 3;
+    for (int i = 0; i < 3; i++) {
+        char p[64];
+        snprintf(p, sizeof p, "digb_%d.json", i);
+        summary_bed(p, v[i], m[i], 3 + 2 * v[i] * v[i] + 1.5 * (m[i] - mref));
+    }
+    EXPECT_CODE(sh("%s/elevsim design --fit-digging digb_0.json digb_1.json digb_2.json > %s%s",
+                   "digb_fit.txt", ""), 0, "the fit with the bed runs");
+    char out[8192];
+    file_text("digb_fit.txt", out, sizeof out);
+    printf("%s", out);
+    const char *a = strstr(out, "F0_N: "), *b = strstr(out, "c_N_s2_m2: "),
+               *k = strstr(out, "bed_N_kg: "), *r = strstr(out, "bed_ref_kg: ");
+    EXPECT_ABS(a ? atof(a + 6) : NAN, 3, 1e-9, "F0 recovered at the mean bed (N)");
+    EXPECT_ABS(b ? atof(b + 11) : NAN, 2, 1e-9, "c recovered (N s2/m2)");
+    EXPECT_ABS(k ? atof(k + 10) : NAN, 1.5, 1e-9, "k recovered (N/kg)");
+    EXPECT_ABS(r ? atof(r + 12) : NAN, mref, 1e-6, "about the runs' mean bed (kg)");
+    EXPECT_HAS(out, "bed_range_kg: [1, 1.6]", "over the runs' beds");
+    const char *sect = strstr(out, "  digging:");
+    for (int q = 0; q < 2; q++) {
+        FILE *f = fopen("design_digb.yaml", "w");
+        fputs(DIG_CASE, f);
+        fprintf(f, "  boot_bed_kg: %g\n%s", q ? 2.5 : 1.6, sect ? sect : "");
+        fclose(f);
+        EXPECT_CODE(sh("%s/elevsim design %s -o %s --quiet > design_digb.txt", "design_digb.yaml",
+                       "design_digb"), q ? 3 : 0, q ? "a bed beyond the map: a failed check (exit 3)"
+                                                    : "a design with the bed term");
+        const char *j = "design_digb_design.json";
+        const double vb = json_num(j, "belt_speed_m_s"), dig = json_num(j, "scooping_digging_W");
+        const double hand = (3 + 2 * vb * vb + 1.5 * ((q ? 2.5 : 1.6) - mref)) * 0.4 * vb /
+                            (3.9854 / 18);
+        printf("bed %.1f kg: digging row %.4f W, by hand %.4f W\n", q ? 2.5 : 1.6, dig, hand);
+        if (!q) EXPECT_REL(dig, hand, 0.01, "the digging row at 1.6 kg is F(v, m) s v / t_k");
+    }
+    char txt[65536];
+    file_text("design_digb.txt", txt, sizeof txt);
+    EXPECT_HAS(txt, "digging map covers the boot bed", "the bed's check is in the verdicts");
+    FILE *f = fopen("design_digc.yaml", "w");
+    fprintf(f, "%s  boot_bed_kg: 1.2\n  digging: {F0_N: 3, c_N_s2_m2: 2, path_m: 0.4, "
+            "speed_range_m_s: [0.5, 1.5]}\n", DIG_CASE);
+    fclose(f);
+    EXPECT_CODE(sh("%s/elevsim design %s -o %s --quiet 2> design_digc.txt", "design_digc.yaml",
+                   "design_digc"), 1, "boot_bed_kg without a bed term is refused");
+    file_text("design_digc.txt", txt, sizeof txt);
+    EXPECT_HAS(txt, "design_digc.yaml:19: design.boot_bed_kg: the digging map has no bed term",
+               "naming file, line and key");
 }
 
 static void digging(void)
@@ -276,6 +343,7 @@ int main(void)
     snprintf(src, sizeof src, "%s", s), snprintf(bin, sizeof bin, "%s", b);
     refusals();
     digging();
+    digging_bed();
     coupled();
     gap();
     slip();

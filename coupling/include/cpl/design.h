@@ -120,6 +120,7 @@ typedef struct {
     double res_motor_W, res_electric_W;
     int digging;         /* 1: the digging map was applied */
     double digging_force_N, digging_in_range;
+    double digging_bed_kg, digging_bed_in_range; /* the duty's bed (NaN: no bed term) */
     cpl_design_start dol, ramp;
     double tight_max_N, belt_allow_N, belt_strength_N, safety_factor, safety_factor_min;
     double defl_max_m, defl_limit_m;

@@ -50,6 +50,13 @@ void design_series_free(design_series *s)
     memset(s, 0, sizeof *s);
 }
 
+double design_digging_force(const cpl_design *d, double v)
+{
+    const design_digging *g = &d->dig;
+    if (!g->given) return 0;
+    return g->F0_N + g->c_N_s2_m2 * v * v + (g->has_bed ? g->k_N_kg * (g->bed_kg - g->bed_ref_kg) : 0);
+}
+
 double design_digging_torque(const cpl_design *d, double v)
 {
     if (!d->dig.given) return 0;
@@ -57,7 +64,7 @@ double design_digging_torque(const cpl_design *d, double v)
     /* F over the zone's path is the work of one pass, F s; passes come every pitch / v, so the
      * power is F s v / t_k, on the boot drum a torque F s r / t_k (the drum turns at v / r) */
     const double tk = p->belt_length_m / p->n_buckets;
-    return (d->dig.F0_N + d->dig.c_N_s2_m2 * v * v) * d->dig.path_m / tk * p->drum_radius_m;
+    return design_digging_force(d, v) * d->dig.path_m / tk * p->drum_radius_m;
 }
 
 /* An optional number: def (NaN allowed: "not given") when the key or the map is missing. */
@@ -74,6 +81,30 @@ static double wall_s(void)
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
     return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+/* The map's optional bed term (bed_N_kg with bed_ref_kg and bed_range_kg, all or none). */
+static int read_bed_term(cpl_design *d, mdl_node *dg)
+{
+    design_digging *g = &d->dig;
+    if (!mdl_node_child(dg, "bed_N_kg")) {
+        const char *stray = mdl_node_child(dg, "bed_ref_kg") ? "bed_ref_kg" :
+                            mdl_node_child(dg, "bed_range_kg") ? "bed_range_kg" : NULL;
+        return stray ? MDL_FAIL(d->m, MDL_E_INPUT, "%s:%d: design.digging.%s without bed_N_kg "
+                                "(the bed term is bed_N_kg, bed_ref_kg and bed_range_kg)", d->path,
+                                mdl_node_line(dg), stray) : MDL_OK;
+    }
+    double range[2] = {0, 0};
+    g->has_bed = 1;
+    int rc = mdl_node_get_double(d->m, dg, "bed_N_kg", MDL_REQUIRED, -1e6, 1e6, &g->k_N_kg);
+    if (!rc) rc = mdl_node_get_double(d->m, dg, "bed_ref_kg", MDL_REQUIRED, 0, 1e9, &g->bed_ref_kg);
+    if (!rc) rc = mdl_node_get_vec(d->m, dg, "bed_range_kg", 2, 1, range);
+    if (!rc && !(range[0] <= range[1] && range[0] >= 0))
+        rc = MDL_FAIL(d->m, MDL_E_INPUT, "%s:%d: design.digging.bed_range_kg: [%g, %g] is empty "
+                      "(give [m_min, m_max], 0 <= m_min <= m_max)", d->path, mdl_node_line(dg),
+                      range[0], range[1]);
+    g->bed_min_kg = range[0], g->bed_max_kg = range[1];
+    return rc;
 }
 
 /* The `digging:` map of the design section. */
@@ -93,6 +124,7 @@ static int read_digging(cpl_design *d, mdl_node *dg)
         rc = MDL_FAIL(d->m, MDL_E_INPUT, "%s:%d: design.digging.speed_range_m_s: [%g, %g] is "
                       "empty (give [v_min, v_max], 0 < v_min <= v_max)", d->path,
                       mdl_node_line(dg), range[0], range[1]);
+    if (!rc) rc = read_bed_term(d, dg);
     if (!rc) rc = mdl_node_check_known(d->m, dg, "design.digging");
     d->dig.v_min_m_s = range[0], d->dig.v_max_m_s = range[1];
     snprintf(d->dig.source, sizeof d->dig.source, "%s", src);
@@ -140,6 +172,11 @@ static int read_section(cpl_design *d, mdl_node *ds)
     if (!rc && ds && mdl_node_child(ds, "hand_allowance"))
         rc = mdl_node_get_vec(m, ds, "hand_allowance", 2, 1, allow);
     if (!rc && ds) rc = read_digging(d, mdl_node_child(ds, "digging"));
+    if (!rc) rc = opt(m, ds, "boot_bed_kg", d->dig.bed_ref_kg, 0, 1e9, &d->dig.bed_kg);
+    if (!rc && ds && mdl_node_child(ds, "boot_bed_kg") && !d->dig.has_bed)
+        rc = MDL_FAIL(m, MDL_E_INPUT, "%s:%d: design.boot_bed_kg: the digging map has no bed term "
+                      "(bed_N_kg; elevsim design --fit-digging gives one from runs at two fill "
+                      "levels)", d->path, mdl_node_line(mdl_node_child(ds, "boot_bed_kg")));
     if (!rc) rc = opt(m, ds, "uncertainty_rel", 0.2, 0, 0.9, &d->unc_rel);
     if (!rc) rc = read_coupled(d, ds);
     if (!rc) rc = opt(m, ds, "hand_scooping_work_J_kg", nan, 0, 1e6, &d->hand_Ah);
@@ -306,8 +343,10 @@ static void breakdown(cpl_design *d, const drive_energy *e0, const drive_energy 
              "over the head drum's top)", mb / tk * v, r->lift_m, d->dc.load.feed_height_m);
     add_row(r, "lift", lift, how);
     add_row(r, "direct-flow filling", fill, "eq 4.11: F_s v, F_s = V_k k_phi rho (v_1 + v) v / t_k");
-    add_row(r, "scooping / digging", dig, d->dig.given ? "digging map: (F0 + c v^2) over the zone "
-            "path s, F s v / t_k" : "not on the fast path without a digging map (design.digging)");
+    add_row(r, "scooping / digging", dig, !d->dig.given ? "not on the fast path without a digging "
+            "map (design.digging)" : d->dig.has_bed ? "digging map: (F0 + c v^2 + k (m_bed - m_ref)) "
+            "over the zone path s, F s v / t_k" : "digging map: (F0 + c v^2) over the zone path s, "
+            "F s v / t_k");
     add_row(r, "other load work", load - lift - fill - dig, "the drive's bucket-load work beyond "
             "the rows above (the load's smoothing over a pitch)");
     add_row(r, "belt damping", (e1->belt_damping_J - e0->belt_damping_J) / dt,
@@ -335,10 +374,14 @@ static void rating_and_map(cpl_design *d)
     r->required_rating_W = r->motor_shaft_W * (1 + d->power_margin);
     r->loading = r->rated_power_W > 0 ? r->motor_shaft_W / r->rated_power_W : NAN;
     r->digging = d->dig.given;
-    r->digging_force_N = d->dig.given ? d->dig.F0_N + d->dig.c_N_s2_m2 * v * v : 0;
+    r->digging_force_N = design_digging_force(d, v);
     /* in range within 2 %: a map from one speed covers the run at that speed's slip */
     r->digging_in_range = !d->dig.given || (v >= 0.98 * d->dig.v_min_m_s &&
                                             v <= 1.02 * d->dig.v_max_m_s);
+    const design_digging *g = &d->dig;
+    r->digging_bed_kg = g->given && g->has_bed ? g->bed_kg : NAN;
+    r->digging_bed_in_range = !g->given || !g->has_bed ||
+                              (g->bed_kg >= 0.98 * g->bed_min_kg && g->bed_kg <= 1.02 * g->bed_max_kg);
 }
 
 /* The steady duty run: start at the synchronous belt speed, hold f, settle for half a loop

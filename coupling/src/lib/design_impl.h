@@ -18,11 +18,14 @@ typedef struct {
     double *t, *power, *head_torque, *tight, *slack, *defl, *travel, *current, *speed;
 } design_series;
 
-/* The digging map: the mean resistance F(v) = F0 + c v^2 a bucket meets over the boot zone's path
- * path_m (the filling observer's work per pass / path), valid over [v_min, v_max]. */
+/* The digging map: the mean resistance F(v, m) = F0 + c v^2 + k (m - m_ref) a bucket meets over
+ * the boot zone's path path_m (the filling observer's work per pass / path) in a boot holding a
+ * bed of m kg (k = 0 without a bed term), valid over [v_min, v_max] x [bed_min, bed_max]; bed_kg
+ * is the duty's bed (design.boot_bed_kg; m_ref when not given). */
 typedef struct {
-    int given;
+    int given, has_bed;
     double F0_N, c_N_s2_m2, path_m, v_min_m_s, v_max_m_s;
+    double k_N_kg, bed_ref_kg, bed_min_kg, bed_max_kg, bed_kg;
     char source[256];
 } design_digging;
 
@@ -59,7 +62,9 @@ struct cpl_design {
 /* design_series: append one sample of d's outputs (0, or CPL_E_NOMEM). */
 int design_series_add(design_series *s, drive_ctx *d);
 void design_series_free(design_series *s);
-/* The boot-drum torque of the digging map at belt speed v (0 without a map). */
+/* The digging map's resistance at belt speed v and the duty's bed, and its boot-drum torque (0
+ * without a map). */
+double design_digging_force(const cpl_design *d, double v);
 double design_digging_torque(const cpl_design *d, double v);
 /* design.c: a drive train of the case on parameters p with the schedule (ts, fs), started at v0. */
 int design_make_drive(cpl_design *d, const drive_params *p, size_t n, const double *ts,

@@ -161,4 +161,10 @@ void design_checks(cpl_design *d)
                  "run or fill at the design point)", d->dig.v_min_m_s, d->dig.v_max_m_s);
         design_check_add(r, "digging map covers the belt speed", r->digging_in_range, 1, 0, "", b);
     }
+    if (d->dig.given && d->dig.has_bed) {
+        snprintf(b, sizeof b, "the digging map's boot beds %g .. %g kg against the duty's %g kg "
+                 "(design.boot_bed_kg; outside: elevsim fill at that fill level)", d->dig.bed_min_kg,
+                 d->dig.bed_max_kg, d->dig.bed_kg);
+        design_check_add(r, "digging map covers the boot bed", r->digging_bed_in_range, 1, 0, "", b);
+    }
 }
