@@ -17,9 +17,8 @@ SRC=$(cd "$(dirname "$0")/../.." && pwd)
 OUT=${OUT:-$(mktemp -d)}
 CASE=$SRC/examples/validation-default.yaml
 for f in $F; do
-    "$B/elevsim" run "$CASE" --duration-s "$T" --takeup-force-N "$f" --no-plots --quiet \
+    "$B/elevsim" run "$CASE" --duration-s "$T" --takeup-force-N "$f" --no-snapshots --no-plots --quiet \
         --out "$OUT/takeup-$f" > "$OUT/takeup-$f.log"
-    rm -f "$OUT/takeup-${f}"_0*.h5 "$OUT/takeup-${f}"_geom_0*.h5 # snapshots: not needed here
 done
 python3 - "$OUT" "$T" $F <<'PY'
 import csv, json, sys

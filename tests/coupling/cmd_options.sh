@@ -77,4 +77,16 @@ if [ $rc -ne 2 ] || ! grep -qF "elevsim sweep discharge: --settle-s '0.5s': not 
 else
     echo "ok: elevsim sweep discharge --settle-s 0.5s: $(head -1 "$W/stderr")"
 fi
+# --no-snapshots: the run writes its series and summary and no particle or geometry snapshot
+# (the case's output.snapshot_every_s is 0.1 s: two would be due in 0.12 s)
+mkdir -p "$W/ns"
+"$E" run "$CASE" --duration-s 0.12 --no-snapshots --no-plots --quiet --threads 1 -o "$W/ns/x" \
+    > "$W/ns.txt" 2>&1
+rc=$?
+if [ $rc -ne 0 ] || [ ! -e "$W/ns/x_series.csv" ] || ls "$W"/ns/x_*.h5 "$W"/ns/*.xdmf > /dev/null 2>&1 ||
+    grep -q "snapshots" "$W/ns.txt"; then
+    echo "FAIL: elevsim run --no-snapshots: exit $rc, files: $(ls "$W/ns")"; fail=1
+else
+    echo "ok: elevsim run --no-snapshots: $(ls "$W/ns" | tr '\n' ' ')"
+fi
 exit $fail

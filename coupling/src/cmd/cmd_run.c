@@ -35,7 +35,8 @@ static void usage(FILE *f)
             "                   [--exchange-every M] [--record-every S] [--settle-s S]\n"
             "                   [--save-restart FILE] [--restart FILE] [--prescribed M_S]\n"
             "                   [--checkpoint-every-s S] [--checkpoint FILE] [--resume FILE]\n"
-            "                   [--branch FILE] [--no-plots] [--quiet] [--help] [--version]\n"
+            "                   [--branch FILE] [--no-snapshots] [--no-plots] [--quiet] [--help]\n"
+            "                   [--version]\n"
             "  Runs the coupled case (DEM + drive train) and writes the summary (text and\n"
             "  <prefix>_summary.json), <prefix>_series.csv and PNG plots.\n"
             "  -o, --out PREFIX: output prefix (default: the case's output.prefix, else its name).\n"
@@ -45,6 +46,7 @@ static void usage(FILE *f)
             "  rigid path at V m/s without the drive (the DEM-alone reference).\n"
             "  --takeup-force-N N overrides the machine's take-up force (coupled take-up sweep).\n"
             "  --threads N: the DEM's OpenMP threads (default: the DEM case's run.threads).\n"
+            "  --no-snapshots: no particle or geometry snapshots (sweeps that read the series).\n"
             "  --settle-s S lets the particles settle for S s with the machine parked (buckets\n"
             "  and drums at rest, drive not advanced) before the coupled run; --save-restart\n"
             "  writes the settled DEM state (dem/io.h restart) and --restart starts from such a\n"
@@ -63,16 +65,19 @@ static void usage(FILE *f)
 /* `elevsim run`'s own options (cmd_opts.h gives the shared ones) */
 enum {
     OPT_RECORD_EVERY = CMD_OPT_OWN,
-    OPT_TAKEUP_FORCE
+    OPT_TAKEUP_FORCE,
+    OPT_NO_SNAPSHOTS
 };
 static const cmd_opt_spec run_opts[] = {
     {{"record-every", required_argument, NULL, OPT_RECORD_EVERY}, 1e-9, 1e3, NULL},
     {{"takeup-force-N", required_argument, NULL, OPT_TAKEUP_FORCE}, 1e-9, 1e7, NULL},
     {{"takeup-force", required_argument, NULL, OPT_TAKEUP_FORCE}, 1e-9, 1e7, "takeup-force-N"},
+    {{"no-snapshots", no_argument, NULL, OPT_NO_SNAPSHOTS}, 0, 0, NULL},
 };
 
 typedef struct {
     double record_every, takeup;
+    int no_snapshots; /* --no-snapshots: the DEM case's output.snapshot_every_s taken as 0 */
 } run_own;
 
 static int run_opt(void *user, int code, double v, const char *text, int argc, char **argv,
@@ -82,6 +87,7 @@ static int run_opt(void *user, int code, double v, const char *text, int argc, c
     run_own *r = user;
     if (code == OPT_RECORD_EVERY) r->record_every = v;
     else if (code == OPT_TAKEUP_FORCE) r->takeup = v;
+    else if (code == OPT_NO_SNAPSHOTS) r->no_snapshots = 1;
     return 0;
 }
 
@@ -110,7 +116,8 @@ static int open_run(const cmd_coupled *c, const cmd_coupled_opts *o, const run_o
 {
     cpl_run_settings rs = cpl_run_settings_default();
     rs.duration_s = c->duration_s, rs.record_every_s = own->record_every;
-    rs.snapshot_every_s = c->S->run->snapshot_every_s, rs.prefix = c->prefix;
+    rs.snapshot_every_s = own->no_snapshots ? 0 : c->S->run->snapshot_every_s;
+    rs.prefix = c->prefix;
     rs.settle_s = o->restart_in ? -1.0 : o->settle_s, rs.exchange_every = c->cs.exchange_every;
     rs.prescribed_m_s = c->cs.prescribed_speed_m_s;
     void *blk = NULL;
@@ -179,7 +186,7 @@ static int run_to_end(cpl_run *run, const cmd_coupled *c, const cmd_coupled_opts
 }
 
 /* The summary on stdout, the run's files and the wear outputs, and the list of them. */
-static int write_outputs(cpl_run *run, const cmd_coupled *c, int plots)
+static int write_outputs(cpl_run *run, const cmd_coupled *c, int plots, int snapshots)
 {
     const mdl_elevator_settings *S = c->S;
     const char *prefix = c->prefix;
@@ -200,7 +207,7 @@ static int write_outputs(cpl_run *run, const cmd_coupled *c, int plots)
                S->wear_buckets && plots ? ", _wear_map.png" : "");
     printf("   outputs: %s_summary.txt, %s_summary.json, %s_series.csv%s%s\n", prefix, prefix,
            prefix, plots ? ", _power/_torque/_deflection.png" : "",
-           S->run->snapshot_every_s > 0
+           snapshots && S->run->snapshot_every_s > 0
                ? ", particle and geometry snapshots (.xdmf), ParaView state _paraview.py"
                : "");
     return rc;
@@ -224,7 +231,7 @@ int cmd_run(int argc, char **argv)
     int rc = (!o.resume && cmd_case_bed("elevsim run", o.case_path, c.sim, o.restart_in,
                                           o.settle_s, o.restart_out, o.quiet)) ||
              open_run(&c, &o, &own, &run) || run_to_end(run, &c, &o) ||
-             write_outputs(run, &c, o.plots);
+             write_outputs(run, &c, o.plots, !own.no_snapshots);
     cpl_run_free(&run);
     cmd_coupled_close(&c);
     if (cmd_stop_signal()) return 128 + cmd_stop_signal();
