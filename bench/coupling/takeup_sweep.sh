@@ -7,7 +7,7 @@
 # tension range and the mean power of the second half. docs/validation.md ("The take-up
 # minimum against a coupled sweep") has the figures; compare with `elevsim design` on the duty.
 #   bench/coupling/takeup_sweep.sh [build-dir] [duration s] [forces N ...]
-# Defaults: build, 6.8 s (5.64 s loop + 1.13 s), 50 60 70 80 100 150 N.
+# Defaults: build, 6.8 s (5.64 s loop + 1.13 s), 50 60 70 80 100 150 N; CASE=... another case.
 set -e
 B=${1:-build}
 T=${2:-6.8}
@@ -15,7 +15,7 @@ if [ $# -ge 2 ]; then shift 2; else shift $#; fi
 F=${*:-50 60 70 80 100 150}
 SRC=$(cd "$(dirname "$0")/../.." && pwd)
 OUT=${OUT:-$(mktemp -d)}
-CASE=$SRC/examples/validation-default.yaml
+CASE=${CASE:-$SRC/examples/validation-default.yaml}
 for f in $F; do
     "$B/elevsim" run "$CASE" --duration-s "$T" --takeup-force-N "$f" --no-snapshots --no-plots --quiet \
         --out "$OUT/takeup-$f" > "$OUT/takeup-$f.log"
