@@ -8,7 +8,7 @@
  * damping ("tsuji", LIGGGHTS' formula), so that the model is the one of in.bench.liggghts.
  *
  * Modes:
- *   boot_fill [--data FILE] [--steps N] [--threads T] [--no-walls] [--gravity 0|1]
+ *   boot_fill [--data FILE] [--steps N] [--threads T] [--simd NAME] [--no-walls] [--gravity 0|1]
  *       Reads the settled bed (LAMMPS data file: Atoms "id type diameter density x y z ix iy
  *       iz", Velocities "id vx vy vz wx wy wz"), starts with zero contact history (as the peer
  *       decks must), and times N steps of dem_ctx_step (the loop only: no set-up, no output).
@@ -39,6 +39,7 @@ typedef struct {
     const char *data, *settle_out;
     long steps;
     int threads, walls, gravity;
+    const char *simd; /* --simd NAME (dem_ctx_set_simd; default auto) */
     double settle_time;
 } options;
 
@@ -95,6 +96,7 @@ static int setup_case(dem_ctx *ctx, const options *o, int *abs_id)
     if ((rc = dem_ctx_set_max_impact_speed(ctx, 0.5))) return rc;
     if ((rc = dem_ctx_set_skin(ctx, 0.4 * 0.003))) return rc;
     if ((rc = dem_ctx_set_threads(ctx, o->threads))) return rc;
+    if ((rc = dem_ctx_set_simd(ctx, o->simd ? o->simd : "auto"))) return rc;
     if ((rc = dem_ctx_set_radius_range(ctx, 0.003, 0.003))) return rc;
     /* Box walls: the six planes x = 0, 0.2; y = 0, 0.2; z = 0, 0.6 (normals into the box). */
     if (o->walls) {
@@ -327,7 +329,7 @@ static int insert_random(dem_ctx *ctx, int mat, long n, double R)
 
 static void usage(void)
 {
-    fprintf(stderr, "usage: boot_fill [--data FILE] [--steps N] [--threads T] [--no-walls] "
+    fprintf(stderr, "usage: boot_fill [--data FILE] [--steps N] [--threads T] [--simd NAME] [--no-walls] "
                     "[--gravity 0|1]\n       boot_fill --settle OUT [--settle-time S] "
                     "[--threads T]\n");
 }
@@ -343,6 +345,7 @@ int main(int argc, char **argv)
         if (!strcmp(a, "--data") && val) o.data = argv[++k];
         else if (!strcmp(a, "--steps") && val) o.steps = atol(argv[++k]);
         else if (!strcmp(a, "--threads") && val) o.threads = atoi(argv[++k]);
+        else if (!strcmp(a, "--simd") && val) o.simd = argv[++k];
         else if (!strcmp(a, "--gravity") && val) o.gravity = atoi(argv[++k]);
         else if (!strcmp(a, "--no-walls")) o.walls = 0;
         else if (!strcmp(a, "--settle") && val) o.settle_out = argv[++k];

@@ -24,6 +24,7 @@ int dem_ctx_create(dem_ctx **out)
     ctx->n_threads = 1;
     ctx->seed = 1;
     ctx->sort_every = 1;
+    ctx->simd = dem_simd_best();
     ctx->next_id = 1;
     ctx->rng = gsl_rng_alloc(gsl_rng_mt19937);
     if (!ctx->rng) {
@@ -151,6 +152,38 @@ int dem_ctx_set_threads(dem_ctx *ctx, int n)
     ctx->n_threads = n;
     return DEM_OK;
 }
+
+static const char *const simd_names[] = {"scalar", "sse2", "avx2", "avx512"};
+
+int dem_simd_best(void)
+{
+#if defined(__x86_64__) && !defined(DEM_NO_SIMD)
+    __builtin_cpu_init();
+    if (__builtin_cpu_supports("avx512f")) return DEM_SIMD_AVX512;
+    if (__builtin_cpu_supports("avx2")) return DEM_SIMD_AVX2;
+    return DEM_SIMD_SSE2;
+#else
+    return DEM_SIMD_SCALAR;
+#endif
+}
+
+int dem_ctx_set_simd(dem_ctx *ctx, const char *name)
+{
+    const int best = dem_simd_best();
+    if (name && !strcmp(name, "auto")) return ctx->simd = best, DEM_OK;
+    for (int k = 0; name && k < 4; k++)
+        if (!strcmp(name, simd_names[k])) {
+            if (k > best)
+                return DEM_FAIL(ctx, DEM_E_INPUT, "simd '%s': this CPU (or build) runs at most "
+                                "'%s'", name, simd_names[best]);
+            ctx->simd = k;
+            return DEM_OK;
+        }
+    return DEM_FAIL(ctx, DEM_E_INPUT, "simd '%s': expected auto, avx512, avx2, sse2 or scalar",
+                    name ? name : "(null)");
+}
+
+const char *dem_ctx_get_simd(const dem_ctx *ctx) { return simd_names[ctx->simd]; }
 
 int dem_ctx_set_seed(dem_ctx *ctx, unsigned long seed)
 {

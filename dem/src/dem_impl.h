@@ -24,6 +24,11 @@
 
 #define DEM_MAX_MATERIALS 32
 
+/* the contact kernel's instruction sets, narrowest first (force.c, force_lanes.h) */
+enum { DEM_SIMD_SCALAR = 0, DEM_SIMD_SSE2, DEM_SIMD_AVX2, DEM_SIMD_AVX512 };
+/* The widest set this CPU runs (ctx.c). */
+int dem_simd_best(void);
+
 typedef struct {
     char name[64];
     double rho, E, G, nu;
@@ -120,6 +125,7 @@ struct dem_ctx {
     int have_domain;
     double dom_lo[3], dom_hi[3];
     int sort_every;
+    int simd; /* DEM_SIMD_*: the contact kernel's instruction set (dem_ctx_set_simd) */
     /* dem_io_restart_set_branch: a restart read takes the case's material values where they
      * differ from the file's and lists them here (io/restart_io.c) */
     int restart_branch;

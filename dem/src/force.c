@@ -45,7 +45,8 @@ typedef struct {
     dem_nlist *nl;
     const dem_contact_coef *coef; /* [nmat * nmat] */
     int nmat;
-    int lanes;      /* every pair is Hertz–Mindlin with cdt or no rolling: the SSE2 kernel */
+    int lanes;      /* every pair is Hertz–Mindlin with cdt or no rolling: the SIMD kernels */
+    int simd;       /* the kernel's instruction set (DEM_SIMD_*, dem_ctx_set_simd) */
     double reach;   /* largest reach of the pairs' laws [m] (0: overlap only) */
     const dem_contact_coef *cf_one; /* the material pair of every contact, or NULL (mixed) */
     double dt;
@@ -139,218 +140,189 @@ static double eval_scalar(const block_ctx *b, const contact_chunk *restrict c, i
     return diss;
 }
 
-#if defined(__SSE2__) && !defined(DEM_NO_SIMD)
-/* The same contacts two at a time in SSE2 lanes (part of the x86-64 baseline, so no -march
- * flag is needed). Every lane performs exactly the operations of eval_scalar +
- * dem_hm_eval_coef in the same order (IEEE packed arithmetic is bitwise the scalar one), and
- * the branches of the law become per-lane selections, so a contact gets the same bits whichever
- * path evaluates it. Energies and forces are then added lane 0 first, as the scalar loop does.
- * Used when every pair has the Hertz–Mindlin law with cdt or no rolling (block_ctx.lanes). */
-#include <emmintrin.h>
+#if defined(__x86_64__) && !defined(DEM_NO_SIMD)
+/* The same contacts W at a time in SIMD lanes (force_lanes.h): SSE2 (part of the x86-64
+ * baseline), AVX2 and AVX-512F (compiled for their sets by target attributes, used where the
+ * CPU has them: dem_ctx_set_simd). Used when every pair has the Hertz–Mindlin law with cdt or no
+ * rolling (block_ctx.lanes). */
+#include <immintrin.h>
 
-typedef __m128d v2;
-#define V2(a, b) _mm_set_pd((b), (a)) /* lane 0 = a, lane 1 = b */
+#define W 2
+#define SFX sse2
+#define TGT
+#define VT __m128d
+#define MT __m128d
+#define VSET1 _mm_set1_pd
+#define VZERO _mm_setzero_pd
+#define VSETR(...) _mm_setr_pd(__VA_ARGS__)
+#define VLOADU _mm_loadu_pd
+#define VSTOREU _mm_storeu_pd
 #define VADD _mm_add_pd
 #define VSUB _mm_sub_pd
 #define VMUL _mm_mul_pd
 #define VDIV _mm_div_pd
-static inline v2 vsel(v2 mask, v2 a, v2 b) /* mask ? a : b, per lane */
-{
-    return _mm_or_pd(_mm_and_pd(mask, a), _mm_andnot_pd(mask, b));
-}
-static inline double lane0(v2 a) { return _mm_cvtsd_f64(a); }
-static inline double lane1(v2 a) { return _mm_cvtsd_f64(_mm_unpackhi_pd(a, a)); }
+#define VSQRT _mm_sqrt_pd
+#define VNEG(a) _mm_xor_pd((a), _mm_set1_pd(-0.0))
+#define VLT _mm_cmplt_pd
+#define VGT _mm_cmpgt_pd
+#define VNEQ _mm_cmpneq_pd
+#define VSEL(m, a, b) _mm_or_pd(_mm_and_pd((m), (a)), _mm_andnot_pd((m), (b)))
+#define MAND _mm_and_pd
+#define MANDNOT _mm_andnot_pd
+#define MANY _mm_movemask_pd
+#define MBITS(k) _mm_castsi128_pd(_mm_set_epi64x((k) & 2 ? -1 : 0, (k) & 1 ? -1 : 0))
+#define LANES(X, a, b) X(0, a, b), X(1, a, b)
+#include "force_lanes.h"
+#undef W
+#undef SFX
+#undef TGT
+#undef VT
+#undef MT
+#undef VSET1
+#undef VZERO
+#undef VSETR
+#undef VLOADU
+#undef VSTOREU
+#undef VADD
+#undef VSUB
+#undef VMUL
+#undef VDIV
+#undef VSQRT
+#undef VNEG
+#undef VLT
+#undef VGT
+#undef VNEQ
+#undef VSEL
+#undef MAND
+#undef MANDNOT
+#undef MANY
+#undef MBITS
+#undef LANES
 
-/* `uni`: every contact of the call has the material pair b->cf_one (a compile-time constant
- * in the two instances below), so its constants are broadcast once instead of gathered per
- * contact from two coefficient records: the pass is bound by such scattered loads. */
-static inline __attribute__((always_inline)) double
-eval_sse2_body(const block_ctx *b, const contact_chunk *restrict c, int m, const int uni)
-{
-    const dem_store *s = b->s;
-    const double *restrict vx = s->vx, *restrict vy = s->vy, *restrict vz = s->vz;
-    const double *restrict wx = s->wx, *restrict wy = s->wy, *restrict wz = s->wz;
-    const double *restrict r = s->r, *restrict inv_m = s->inv_m;
-    const int *restrict mat = s->mat;
-    double *fx = s->fx, *fy = s->fy, *fz = s->fz, *tx = s->tx, *ty = s->ty, *tz = s->tz;
-    double *restrict hist = b->nl->hist;
-    unsigned char *restrict touch = b->nl->touch;
-    const v2 dt = _mm_set1_pd(b->dt), zero = _mm_setzero_pd(), one = _mm_set1_pd(1.0);
-    const v2 half = _mm_set1_pd(0.5), two3 = _mm_set1_pd(2.0 / 3.0);
-    const v2 sign = _mm_set1_pd(-0.0);
-    const dem_hm_coef *co = uni ? &b->cf_one->hm : &b->coef->hm;
-    const v2 kn1 = _mm_set1_pd(co->kn), cn1 = _mm_set1_pd(co->cn), kt1 = _mm_set1_pd(co->kt);
-    const v2 ct1 = _mm_set1_pd(co->ct), mu_s1 = _mm_set1_pd(co->mu_s);
-    const v2 mu_r1 = _mm_set1_pd(co->mu_r);
-    const v2 cdt1 = _mm_castsi128_pd(_mm_set1_epi64x(co->roll == &dem_rolling_cdt ? -1 : 0));
-/* constant `f` of the two contacts' material pairs */
-#define CF2(f) (uni ? f##1 : V2(cf0->f, cf1->f))
-    double diss = 0.0;
-    int k = 0;
-    for (; k + 1 < m; k += 2) {
-        const size_t i0 = (size_t)c->i[k], j0 = (size_t)c->j[k], e0 = c->e[k];
-        const size_t i1 = (size_t)c->i[k + 1], j1 = (size_t)c->j[k + 1], e1 = c->e[k + 1];
-        const dem_hm_coef *cf0 = uni ? co : &b->coef[mat[i0] * b->nmat + mat[j0]].hm;
-        const dem_hm_coef *cf1 = uni ? co : &b->coef[mat[i1] * b->nmat + mat[j1]].hm;
-        /* geometry (eval_scalar) */
-        const v2 ri = V2(r[i0], r[i1]), rj = V2(r[j0], r[j1]), rs = VADD(ri, rj);
-        const v2 d = _mm_sqrt_pd(_mm_loadu_pd(c->d2 + k)), inv_d = VDIV(one, d);
-        const v2 n0 = VMUL(_mm_loadu_pd(c->dx + k), inv_d);
-        const v2 n1 = VMUL(_mm_loadu_pd(c->dy + k), inv_d);
-        const v2 n2 = VMUL(_mm_loadu_pd(c->dz + k), inv_d);
-        const v2 delta = VSUB(rs, d);
-        const v2 sim = VADD(V2(inv_m[i0], inv_m[i1]), V2(inv_m[j0], inv_m[j1]));
-        const v2 q = VDIV(one, VMUL(rs, sim));
-        const v2 Rst = VMUL(VMUL(VMUL(ri, rj), sim), q);
-        const v2 mst = VMUL(rs, q);
-        const v2 li = VSUB(ri, VMUL(half, delta)), lj = VSUB(rj, VMUL(half, delta));
-        const v2 wi0 = V2(wx[i0], wx[i1]), wi1 = V2(wy[i0], wy[i1]), wi2 = V2(wz[i0], wz[i1]);
-        const v2 wj0 = V2(wx[j0], wx[j1]), wj1 = V2(wy[j0], wy[j1]), wj2 = V2(wz[j0], wz[j1]);
-        const v2 vr0 = VADD(VADD(VSUB(V2(vx[i0], vx[i1]), V2(vx[j0], vx[j1])),
-                                 VMUL(li, VSUB(VMUL(wi1, n2), VMUL(wi2, n1)))),
-                            VMUL(lj, VSUB(VMUL(wj1, n2), VMUL(wj2, n1))));
-        const v2 vr1 = VADD(VADD(VSUB(V2(vy[i0], vy[i1]), V2(vy[j0], vy[j1])),
-                                 VMUL(li, VSUB(VMUL(wi2, n0), VMUL(wi0, n2)))),
-                            VMUL(lj, VSUB(VMUL(wj2, n0), VMUL(wj0, n2))));
-        const v2 vr2 = VADD(VADD(VSUB(V2(vz[i0], vz[i1]), V2(vz[j0], vz[j1])),
-                                 VMUL(li, VSUB(VMUL(wi0, n1), VMUL(wi1, n0)))),
-                            VMUL(lj, VSUB(VMUL(wj0, n1), VMUL(wj1, n0))));
-        const v2 w0 = VSUB(wi0, wj0), w1 = VSUB(wi1, wj1), w2 = VSUB(wi2, wj2);
-        touch[e0] = 1;
-        touch[e1] = 1;
-        /* the law (dem_hm_eval_coef) */
-        const v2 sRd = _mm_sqrt_pd(VMUL(Rst, delta));
-        const v2 sq = _mm_sqrt_pd(VMUL(mst, sRd));
-        const v2 vn = VADD(VADD(VMUL(vr0, n0), VMUL(vr1, n1)), VMUL(vr2, n2));
-        const v2 vt0 = VSUB(vr0, VMUL(vn, n0)), vt1 = VSUB(vr1, VMUL(vn, n1));
-        const v2 vt2 = VSUB(vr2, VMUL(vn, n2));
-        const v2 Sn = VMUL(CF2(kn), sRd);
-        const v2 gn = VMUL(CF2(cn), sq);
-        const v2 fe = VMUL(VMUL(two3, Sn), delta);
-        v2 fn = VADD(fe, VMUL(gn, vn));
-        fn = vsel(_mm_cmplt_pd(fn, zero), zero, fn);
-        v2 P = VMUL(VSUB(fn, fe), vn);
-        double *h0 = hist + e0 * DEM_HIST + DEM_H_XI, *h1 = hist + e1 * DEM_HIST + DEM_H_XI;
-        v2 x0 = V2(h0[0], h1[0]), x1 = V2(h0[1], h1[1]), x2 = V2(h0[2], h1[2]);
-        const v2 xn = VADD(VADD(VMUL(x0, n0), VMUL(x1, n1)), VMUL(x2, n2));
-        const v2 rot = _mm_cmpneq_pd(xn, zero);
-        if (_mm_movemask_pd(rot)) {
-            const v2 l0 = VADD(VADD(VMUL(x0, x0), VMUL(x1, x1)), VMUL(x2, x2));
-            const v2 p0 = VSUB(x0, VMUL(xn, n0)), p1 = VSUB(x1, VMUL(xn, n1));
-            const v2 p2 = VSUB(x2, VMUL(xn, n2));
-            const v2 xn2 = VMUL(xn, xn);
-            const v2 ser = _mm_cmplt_pd(xn2, VMUL(_mm_set1_pd(1e-5), l0));
-            const v2 rho = VDIV(xn2, l0);
-            v2 qr = VADD(one, VMUL(rho, VADD(half, VMUL(rho, VADD(_mm_set1_pd(0.375),
-                                                               VMUL(rho, _mm_set1_pd(0.3125)))))));
-            if (_mm_movemask_pd(_mm_andnot_pd(ser, rot))) {
-                const v2 l1 = VADD(VADD(VMUL(p0, p0), VMUL(p1, p1)), VMUL(p2, p2));
-                const v2 qe = vsel(_mm_cmpgt_pd(l1, zero), _mm_sqrt_pd(VDIV(l0, l1)), one);
-                qr = vsel(ser, qr, qe);
-            }
-            x0 = vsel(rot, VMUL(p0, qr), x0);
-            x1 = vsel(rot, VMUL(p1, qr), x1);
-            x2 = vsel(rot, VMUL(p2, qr), x2);
-        }
-        x0 = VADD(x0, VMUL(vt0, dt));
-        x1 = VADD(x1, VMUL(vt1, dt));
-        x2 = VADD(x2, VMUL(vt2, dt));
-        const v2 St = VMUL(CF2(kt), sRd);
-        const v2 gt = VMUL(CF2(ct), sq);
-        const v2 nSt = _mm_xor_pd(St, sign);
-        v2 ft0 = VSUB(VMUL(nSt, x0), VMUL(gt, vt0));
-        v2 ft1 = VSUB(VMUL(nSt, x1), VMUL(gt, vt1));
-        v2 ft2 = VSUB(VMUL(nSt, x2), VMUL(gt, vt2));
-        const v2 ftt = VADD(VADD(VMUL(ft0, ft0), VMUL(ft1, ft1)), VMUL(ft2, ft2));
-        const v2 fmax = VMUL(CF2(mu_s), fn);
-        const v2 sl = _mm_cmpgt_pd(ftt, VMUL(fmax, fmax));
-        const v2 Pst = VADD(P, VMUL(gt, VADD(VADD(VMUL(vt0, vt0), VMUL(vt1, vt1)),
-                                             VMUL(vt2, vt2))));
-        if (_mm_movemask_pd(sl)) {
-            const v2 qs = VDIV(fmax, _mm_sqrt_pd(ftt));
-            const v2 iSt = VDIV(one, St);
-            const v2 s0 = VMUL(ft0, qs), s1 = VMUL(ft1, qs), s2 = VMUL(ft2, qs);
-            /* the spring carries the Coulomb force alone: xi = -F_t / S_t (hertz_mindlin.h) */
-            const v2 y0 = VMUL(_mm_xor_pd(s0, sign), iSt);
-            const v2 y1 = VMUL(_mm_xor_pd(s1, sign), iSt);
-            const v2 y2 = VMUL(_mm_xor_pd(s2, sign), iSt);
-            const v2 Psl = VSUB(P, VADD(VADD(VMUL(s0, vt0), VMUL(s1, vt1)), VMUL(s2, vt2)));
-            ft0 = vsel(sl, s0, ft0);
-            ft1 = vsel(sl, s1, ft1);
-            ft2 = vsel(sl, s2, ft2);
-            x0 = vsel(sl, y0, x0);
-            x1 = vsel(sl, y1, x1);
-            x2 = vsel(sl, y2, x2);
-            P = vsel(sl, Psl, Pst);
-        } else {
-            P = Pst;
-        }
-        h0[0] = lane0(x0);
-        h0[1] = lane0(x1);
-        h0[2] = lane0(x2);
-        h1[0] = lane1(x0);
-        h1[1] = lane1(x1);
-        h1[2] = lane1(x2);
-        const v2 nfn = _mm_xor_pd(fn, sign);
-        const v2 F0 = VADD(VMUL(nfn, n0), ft0), F1 = VADD(VMUL(nfn, n1), ft1);
-        const v2 F2 = VADD(VMUL(nfn, n2), ft2);
-        const v2 c0 = VSUB(VMUL(n1, ft2), VMUL(n2, ft1));
-        const v2 c1 = VSUB(VMUL(n2, ft0), VMUL(n0, ft2));
-        const v2 c2 = VSUB(VMUL(n0, ft1), VMUL(n1, ft0));
-        v2 ti0 = VMUL(li, c0), ti1 = VMUL(li, c1), ti2 = VMUL(li, c2);
-        v2 tj0 = VMUL(lj, c0), tj1 = VMUL(lj, c1), tj2 = VMUL(lj, c2);
-        /* rolling, cdt: lanes with rolling on and w_rel != 0 */
-        const v2 ww = VADD(VADD(VMUL(w0, w0), VMUL(w1, w1)), VMUL(w2, w2));
-        const v2 cdt = uni ? cdt1
-                           : _mm_castsi128_pd(
-                                 _mm_set_epi64x(cf1->roll == &dem_rolling_cdt ? -1 : 0,
-                                                cf0->roll == &dem_rolling_cdt ? -1 : 0));
-        const v2 on = _mm_and_pd(cdt, _mm_cmpgt_pd(ww, zero));
-        if (_mm_movemask_pd(on)) {
-            const v2 f = VDIV(VMUL(CF2(mu_r), fn), _mm_sqrt_pd(ww));
-            const v2 ci = VMUL(f, ri), cj = VMUL(f, rj);
-            ti0 = vsel(on, VSUB(ti0, VMUL(ci, w0)), ti0);
-            ti1 = vsel(on, VSUB(ti1, VMUL(ci, w1)), ti1);
-            ti2 = vsel(on, VSUB(ti2, VMUL(ci, w2)), ti2);
-            tj0 = vsel(on, VADD(tj0, VMUL(cj, w0)), tj0);
-            tj1 = vsel(on, VADD(tj1, VMUL(cj, w1)), tj1);
-            tj2 = vsel(on, VADD(tj2, VMUL(cj, w2)), tj2);
-            P = vsel(on, VADD(P, VMUL(VADD(ci, cj), ww)), P);
-        }
-        /* accumulate in contact order: k (lane 0), then k + 1 (lane 1) */
-        const v2 Pdt = VMUL(P, dt);
-        diss += lane0(Pdt);
-        diss += lane1(Pdt);
-        const double Fa[3] = {lane0(F0), lane0(F1), lane0(F2)};
-        const double Fb[3] = {lane1(F0), lane1(F1), lane1(F2)};
-        const double Tia[3] = {lane0(ti0), lane0(ti1), lane0(ti2)};
-        const double Tja[3] = {lane0(tj0), lane0(tj1), lane0(tj2)};
-        const double Tib[3] = {lane1(ti0), lane1(ti1), lane1(ti2)};
-        const double Tjb[3] = {lane1(tj0), lane1(tj1), lane1(tj2)};
-        add_ft(b, fx, fy, fz, tx, ty, tz, i0, 1.0, Fa, Tia);
-        add_ft(b, fx, fy, fz, tx, ty, tz, j0, -1.0, Fa, Tja);
-        add_ft(b, fx, fy, fz, tx, ty, tz, i1, 1.0, Fb, Tib);
-        add_ft(b, fx, fy, fz, tx, ty, tz, j1, -1.0, Fb, Tjb);
-    }
-#undef CF2
-    return diss + eval_scalar(b, c, k, m) ; /* the odd one */
-}
+#define W 4
+#define SFX avx2
+#define TGT __attribute__((target("avx2")))
+#define VT __m256d
+#define MT __m256d
+#define VSET1 _mm256_set1_pd
+#define VZERO _mm256_setzero_pd
+#define VSETR(...) _mm256_setr_pd(__VA_ARGS__)
+#define VLOADU _mm256_loadu_pd
+#define VSTOREU _mm256_storeu_pd
+#define VADD _mm256_add_pd
+#define VSUB _mm256_sub_pd
+#define VMUL _mm256_mul_pd
+#define VDIV _mm256_div_pd
+#define VSQRT _mm256_sqrt_pd
+#define VNEG(a) _mm256_xor_pd((a), _mm256_set1_pd(-0.0))
+/* the predicates of SSE2's cmplt, cmpgt and cmpneq */
+#define VLT(a, b) _mm256_cmp_pd((a), (b), _CMP_LT_OS)
+#define VGT(a, b) _mm256_cmp_pd((a), (b), _CMP_GT_OS)
+#define VNEQ(a, b) _mm256_cmp_pd((a), (b), _CMP_NEQ_UQ)
+#define VSEL(m, a, b) _mm256_blendv_pd((b), (a), (m))
+#define MAND _mm256_and_pd
+#define MANDNOT _mm256_andnot_pd
+#define MANY _mm256_movemask_pd
+#define MBITS(k)                                                                                  \
+    _mm256_castsi256_pd(_mm256_setr_epi64x((k) & 1 ? -1 : 0, (k) & 2 ? -1 : 0, (k) & 4 ? -1 : 0, \
+                                           (k) & 8 ? -1 : 0))
+#define LANES(X, a, b) X(0, a, b), X(1, a, b), X(2, a, b), X(3, a, b)
+#include "force_lanes.h"
+#undef W
+#undef SFX
+#undef TGT
+#undef VT
+#undef MT
+#undef VSET1
+#undef VZERO
+#undef VSETR
+#undef VLOADU
+#undef VSTOREU
+#undef VADD
+#undef VSUB
+#undef VMUL
+#undef VDIV
+#undef VSQRT
+#undef VNEG
+#undef VLT
+#undef VGT
+#undef VNEQ
+#undef VSEL
+#undef MAND
+#undef MANDNOT
+#undef MANY
+#undef MBITS
+#undef LANES
 
-static double eval_sse2_one(const block_ctx *b, const contact_chunk *restrict c, int m)
-{
-    return eval_sse2_body(b, c, m, 1);
-}
-
-static double eval_sse2(const block_ctx *b, const contact_chunk *restrict c, int m)
-{
-    return eval_sse2_body(b, c, m, 0);
-}
+#define W 8
+#define SFX avx512
+#define TGT __attribute__((target("avx512f")))
+#define VT __m512d
+#define MT __mmask8
+#define VSET1 _mm512_set1_pd
+#define VZERO _mm512_setzero_pd
+#define VSETR(...) _mm512_setr_pd(__VA_ARGS__)
+#define VLOADU _mm512_loadu_pd
+#define VSTOREU _mm512_storeu_pd
+#define VADD _mm512_add_pd
+#define VSUB _mm512_sub_pd
+#define VMUL _mm512_mul_pd
+#define VDIV _mm512_div_pd
+#define VSQRT _mm512_sqrt_pd
+/* AVX-512F has no _mm512_xor_pd (that is AVX512DQ): the sign flip on the integer view */
+#define VNEG(a)                                                                                   \
+    _mm512_castsi512_pd(_mm512_xor_si512(_mm512_castpd_si512(a),                                  \
+                                         _mm512_set1_epi64((long long)0x8000000000000000ull)))
+#define VLT(a, b) _mm512_cmp_pd_mask((a), (b), _CMP_LT_OS)
+#define VGT(a, b) _mm512_cmp_pd_mask((a), (b), _CMP_GT_OS)
+#define VNEQ(a, b) _mm512_cmp_pd_mask((a), (b), _CMP_NEQ_UQ)
+#define VSEL(m, a, b) _mm512_mask_blend_pd((m), (b), (a))
+#define MAND(a, b) ((__mmask8)((a) & (b)))
+#define MANDNOT(a, b) ((__mmask8)(~(a) & (b)))
+#define MANY(m) ((m) != 0)
+#define MBITS(k) ((__mmask8)(k))
+#define LANES(X, a, b)                                                                            \
+    X(0, a, b), X(1, a, b), X(2, a, b), X(3, a, b), X(4, a, b), X(5, a, b), X(6, a, b), X(7, a, b)
+#include "force_lanes.h"
+#undef W
+#undef SFX
+#undef TGT
+#undef VT
+#undef MT
+#undef VSET1
+#undef VZERO
+#undef VSETR
+#undef VLOADU
+#undef VSTOREU
+#undef VADD
+#undef VSUB
+#undef VMUL
+#undef VDIV
+#undef VSQRT
+#undef VNEG
+#undef VLT
+#undef VGT
+#undef VNEQ
+#undef VSEL
+#undef MAND
+#undef MANDNOT
+#undef MANY
+#undef MBITS
+#undef LANES
 #endif
 
 static double eval_chunk(const block_ctx *b, const contact_chunk *restrict c, int m)
 {
-#if defined(__SSE2__) && !defined(DEM_NO_SIMD)
-    if (b->lanes) return b->cf_one ? eval_sse2_one(b, c, m) : eval_sse2(b, c, m);
+#if defined(__x86_64__) && !defined(DEM_NO_SIMD)
+    if (b->lanes) {
+        const int one = b->cf_one != NULL;
+        switch (b->simd) {
+        case DEM_SIMD_AVX512: return one ? eval_lanes_one_avx512(b, c, m) : eval_lanes_avx512(b, c, m);
+        case DEM_SIMD_AVX2: return one ? eval_lanes_one_avx2(b, c, m) : eval_lanes_avx2(b, c, m);
+        case DEM_SIMD_SSE2: return one ? eval_lanes_one_sse2(b, c, m) : eval_lanes_sse2(b, c, m);
+        default: break;
+        }
+    }
 #endif
     return eval_scalar(b, c, 0, m);
 }
@@ -549,6 +521,7 @@ int dem_forces_pairs(dem_ctx *ctx)
                      (!c->hm.roll || c->hm.roll == &dem_rolling_cdt);
         }
     block_ctx base = {.s = s, .nl = &ctx->nl, .coef = coef, .nmat = nmat, .lanes = lanes,
+                      .simd = ctx->simd,
                       .reach = ctx->contact_reach, .dt = ctx->dt, .own_hi = n, .spill = NULL,
                       .spill_hi = n, .cf_one = NULL};
     const int nt = ctx->n_threads > 256 ? 256 : ctx->n_threads;

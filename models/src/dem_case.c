@@ -393,7 +393,7 @@ static int complete_pairs(parser *P, mdl_node *root)
 static const char *const run_keys[] = {
     "duration_s", "dt_s", "dt_fraction", "gravity", "gravity_m_s2", "threads", "seed",
     "max_impact_speed_m_s", "skin_m", "domain", "radius_range_m", "sort_every",
-    "progress_every_s", "coarse_grain", "max_overlap_R", "max_energy_gain", NULL};
+    "progress_every_s", "coarse_grain", "max_overlap_R", "max_energy_gain", "simd", NULL};
 static const char *const domain_keys[] = {"lo_m", "hi_m", NULL};
 
 static int read_run(parser *P, mdl_node *root)
@@ -431,6 +431,10 @@ static int read_run(parser *P, mdl_node *root)
         (rc = mdl_node_get_double(P->m, run, "progress_every_s", 10.0, 0.0, 1e6, &prog)))
         return rc;
     R->progress_every_s = prog;
+    const char *simd = "auto";
+    if ((rc = mdl_node_get_string(P->m, run, "simd", "auto", &simd)) ||
+        (rc = dem_check(P, dem_ctx_set_simd(d, simd), mdl_node_child(run, "simd"), "run.simd")))
+        return rc;
     P->vmax = vmax;
     /* A sphere half a radius inside a part is no contact the step resolves (a step too long
      * for the loads, e.g. gravity 1e8 times the earth's): the run stops there. */

@@ -1,5 +1,6 @@
-/* The SSE2 two-lane contact kernel of dem/src/force.c gives bit-identical forces, torques,
- * spring histories and dissipated energy to the scalar kernel (dem_hm_eval_coef), on 1 and 2
+/* The SIMD contact kernels of dem/src/force.c (force_lanes.h: SSE2 with 2 lanes, AVX2 with 4,
+ * AVX-512F with 8, each where the CPU has it) give bit-identical forces, torques, spring
+ * histories and dissipated energy to the scalar kernel (dem_hm_eval_coef), on 1 and 2
  * threads. force.c keeps a lane-by-lane copy of the contact law for speed; this test is what
  * keeps the two from drifting apart when the law changes.
  *
@@ -33,10 +34,15 @@ static double urand(unsigned long *s)
 
 static int same(const double *a, const double *b, size_t n) { return !memcmp(a, b, n * sizeof *a); }
 
-static void run(int threads, int mixed)
+static void run(int threads, int mixed, const char *simd)
 {
     dem_ctx *ctx;
     dem_ctx_create(&ctx);
+    if (dem_ctx_set_simd(ctx, simd)) {
+        printf("%s: not on this CPU (%s): skipped\n", simd, dem_ctx_errmsg(ctx));
+        dem_ctx_free(&ctx);
+        return;
+    }
     dem_material m = {.name = "abs", .density_kg_m3 = 1780, .G_Pa = 8.89e8, .nu = 0.35};
     int id, id2;
     dem_material_add(ctx, &m, &id);
@@ -104,20 +110,22 @@ static void run(int threads, int mixed)
     const double diss_scalar = ctx->dissipated - diss0;
 
     char what[160];
-    printf("%s, threads %d: %zu particles, %zu listed pairs, %ld contacts (%ld with history "
-           "before)\n", mixed ? "two materials" : "one material", threads, n, ne, contacts_simd,
-           springs);
+    printf("%s, %s, threads %d: %zu particles, %zu listed pairs, %ld contacts (%ld with "
+           "history before)\n", dem_ctx_get_simd(ctx), mixed ? "two materials" : "one material",
+           threads, n, ne, contacts_simd, springs);
     EXPECT_TRUE(contacts_simd > 600 && contacts_simd == ctx->contacts,
                 "dense cluster, same contact count on both paths");
     const char *names[6] = {"fx", "fy", "fz", "tx", "ty", "tz"};
     for (int k = 0; k < 6; k++) {
-        snprintf(what, sizeof what, "%s, %d threads: %s bit-identical", mixed ? "2 mat" : "1 mat", threads, names[k]);
+        snprintf(what, sizeof what, "%s, %s, %d threads: %s bit-identical", simd,
+                 mixed ? "2 mat" : "1 mat", threads, names[k]);
         EXPECT_TRUE(same(f1 + k * n, arr[k], n), what);
     }
-    snprintf(what, sizeof what, "%s, %d threads: spring histories bit-identical", mixed ? "2 mat" : "1 mat", threads);
+    snprintf(what, sizeof what, "%s, %s, %d threads: spring histories bit-identical", simd,
+             mixed ? "2 mat" : "1 mat", threads);
     EXPECT_TRUE(same(h1, ctx->nl.hist, ne * DEM_HIST) && !memcmp(t1, ctx->nl.touch, ne), what);
-    snprintf(what, sizeof what, "%s, %d threads: dissipated energy bit-identical (%.17g J)",
-             mixed ? "2 mat" : "1 mat", threads, diss_simd);
+    snprintf(what, sizeof what, "%s, %s, %d threads: dissipated energy bit-identical (%.17g J)",
+             simd, mixed ? "2 mat" : "1 mat", threads, diss_simd);
     EXPECT_TRUE(diss_simd == diss_scalar, what);
     free(h0);
     free(h1);
@@ -129,9 +137,19 @@ static void run(int threads, int mixed)
 
 int main(void)
 {
-    for (int mixed = 0; mixed <= 1; mixed++) {
-        run(1, mixed);
-        run(2, mixed);
-    }
+    const char *sets[3] = {"sse2", "avx2", "avx512"};
+    for (int k = 0; k < 3; k++)
+        for (int mixed = 0; mixed <= 1; mixed++) {
+            run(1, mixed, sets[k]);
+            run(2, mixed, sets[k]);
+        }
+    dem_ctx *ctx;
+    dem_ctx_create(&ctx);
+    printf("auto: %s\n", dem_ctx_get_simd(ctx));
+    EXPECT_CODE(dem_ctx_set_simd(ctx, "neon"), DEM_E_INPUT, "an unknown set is refused");
+    EXPECT_HAS(dem_ctx_errmsg(ctx), "simd 'neon': expected auto, avx512, avx2, sse2 or scalar",
+               "naming the choices");
+    EXPECT_CODE(dem_ctx_set_simd(ctx, "scalar"), DEM_OK, "scalar is always there");
+    dem_ctx_free(&ctx);
     return check_summary();
 }

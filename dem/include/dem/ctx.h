@@ -55,6 +55,14 @@ int dem_ctx_set_radius_range(dem_ctx *ctx, double r_min_m, double r_max_m);
  * buffers grow; the thread blocks are cut anew): a run stays deterministic for a given sequence
  * of thread counts. */
 int dem_ctx_set_threads(dem_ctx *ctx, int n_threads);
+/* The instruction set of the sphere-sphere contact kernel, selected by name: "auto" (the
+ * default: the widest the CPU has), "avx512" (AVX-512F, 8 lanes), "avx2" (4), "sse2" (2) or
+ * "scalar". Every kernel gives the scalar one's bits (each lane does the scalar operations in
+ * their order, without fused multiply-add), so the choice changes the speed only. DEM_E_INPUT
+ * for an unknown name or a set this CPU (or a non-x86-64 build) lacks. */
+int dem_ctx_set_simd(dem_ctx *ctx, const char *name);
+/* The kernel in use: "avx512", "avx2", "sse2" or "scalar". */
+const char *dem_ctx_get_simd(const dem_ctx *ctx);
 /* Seed of the context's RNG stream (insertion). */
 int dem_ctx_set_seed(dem_ctx *ctx, unsigned long seed);
 /* Particles that leave this box [m] are removed (counted in dem_ctx_get_lost). Default: none. */
