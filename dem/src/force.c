@@ -173,31 +173,6 @@ static double eval_scalar(const block_ctx *b, const contact_chunk *restrict c, i
 #define MBITS(k) _mm_castsi128_pd(_mm_set_epi64x((k) & 2 ? -1 : 0, (k) & 1 ? -1 : 0))
 #define LANES(X, a, b) X(0, a, b), X(1, a, b)
 #include "force_lanes.h"
-#undef W
-#undef SFX
-#undef TGT
-#undef VT
-#undef MT
-#undef VSET1
-#undef VZERO
-#undef VSETR
-#undef VLOADU
-#undef VSTOREU
-#undef VADD
-#undef VSUB
-#undef VMUL
-#undef VDIV
-#undef VSQRT
-#undef VNEG
-#undef VLT
-#undef VGT
-#undef VNEQ
-#undef VSEL
-#undef MAND
-#undef MANDNOT
-#undef MANY
-#undef MBITS
-#undef LANES
 
 #define W 4
 #define SFX avx2
@@ -228,31 +203,6 @@ static double eval_scalar(const block_ctx *b, const contact_chunk *restrict c, i
                                            (k) & 8 ? -1 : 0))
 #define LANES(X, a, b) X(0, a, b), X(1, a, b), X(2, a, b), X(3, a, b)
 #include "force_lanes.h"
-#undef W
-#undef SFX
-#undef TGT
-#undef VT
-#undef MT
-#undef VSET1
-#undef VZERO
-#undef VSETR
-#undef VLOADU
-#undef VSTOREU
-#undef VADD
-#undef VSUB
-#undef VMUL
-#undef VDIV
-#undef VSQRT
-#undef VNEG
-#undef VLT
-#undef VGT
-#undef VNEQ
-#undef VSEL
-#undef MAND
-#undef MANDNOT
-#undef MANY
-#undef MBITS
-#undef LANES
 
 #define W 8
 #define SFX avx512
@@ -284,31 +234,6 @@ static double eval_scalar(const block_ctx *b, const contact_chunk *restrict c, i
 #define LANES(X, a, b)                                                                            \
     X(0, a, b), X(1, a, b), X(2, a, b), X(3, a, b), X(4, a, b), X(5, a, b), X(6, a, b), X(7, a, b)
 #include "force_lanes.h"
-#undef W
-#undef SFX
-#undef TGT
-#undef VT
-#undef MT
-#undef VSET1
-#undef VZERO
-#undef VSETR
-#undef VLOADU
-#undef VSTOREU
-#undef VADD
-#undef VSUB
-#undef VMUL
-#undef VDIV
-#undef VSQRT
-#undef VNEG
-#undef VLT
-#undef VGT
-#undef VNEQ
-#undef VSEL
-#undef MAND
-#undef MANDNOT
-#undef MANY
-#undef MBITS
-#undef LANES
 #endif
 
 static double eval_chunk(const block_ctx *b, const contact_chunk *restrict c, int m)

@@ -14,7 +14,7 @@
  * mask types), and the operations VSET1 VZERO VSETR(...) VLOADU VSTOREU VADD VSUB VMUL VDIV VSQRT
  * VNEG (sign flip), VLT VGT VNEQ (-> MT), VSEL(m, a, b) (m ? a : b), MAND, MANDNOT (~a & b),
  * MANY (some lane set), MBITS(bits) (lane l = bit l), and LANES(X, a, b) = X(0, a, b), ...,
- * X(W - 1, a, b). */
+ * X(W - 1, a, b). The end of this file undefines them all, ready for the next instance. */
 
 #define CAT_(a, b) a##_##b
 #define CAT(a, b) CAT_(a, b)
@@ -212,3 +212,28 @@ static TGT double CAT(eval_lanes, SFX)(const block_ctx *b, const contact_chunk *
 
 #undef CAT
 #undef CAT_
+#undef W
+#undef SFX
+#undef TGT
+#undef VT
+#undef MT
+#undef VSET1
+#undef VZERO
+#undef VSETR
+#undef VLOADU
+#undef VSTOREU
+#undef VADD
+#undef VSUB
+#undef VMUL
+#undef VDIV
+#undef VSQRT
+#undef VNEG
+#undef VLT
+#undef VGT
+#undef VNEQ
+#undef VSEL
+#undef MAND
+#undef MANDNOT
+#undef MANY
+#undef MBITS
+#undef LANES
