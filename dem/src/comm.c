@@ -67,6 +67,41 @@ void dem_comm_free(dem_comm **c)
     *c = NULL;
 }
 
+#ifdef ELEVSIM_HAVE_MPI
+/* transport.c's access to the communicator (not in a header: mpi.h stays out of dem_impl.h) */
+MPI_Comm dem_comm_mpi_of(const dem_comm *c);
+MPI_Comm dem_comm_mpi_of(const dem_comm *c) { return c->comm; }
+#endif
+
+int dem_ctx_set_comm(dem_ctx *ctx, dem_comm *c)
+{
+    if (ctx->initialised)
+        return DEM_FAIL(ctx, DEM_E_INPUT, "dem_ctx_set_comm after dem_ctx_init");
+    ctx->comm = c;
+    return DEM_OK;
+}
+
+size_t dem_ctx_get_ghost_count(const dem_ctx *ctx) { return ctx->ng; }
+
+int dem_comm_sum(dem_comm *c, double *v, int n)
+{
+    if (!c || c->size == 1 || n <= 0 || !v) return DEM_OK;
+#ifdef ELEVSIM_HAVE_MPI
+    /* every rank's values, then the sum in rank order: the same bits on every rank and in every
+     * run (MPI_Allreduce may order its sum by the network's shape) */
+    double *all = malloc((size_t)n * (size_t)c->size * sizeof *all);
+    if (!all) return DEM_E_NOMEM;
+    MPI_Allgather(v, n, MPI_DOUBLE, all, n, MPI_DOUBLE, c->comm);
+    for (int k = 0; k < n; k++) {
+        double a = 0.0;
+        for (int r = 0; r < c->size; r++) a += all[(size_t)r * (size_t)n + (size_t)k];
+        v[k] = a;
+    }
+    free(all);
+#endif
+    return DEM_OK;
+}
+
 int dem_comm_rank(const dem_comm *c) { return c->rank; }
 int dem_comm_size(const dem_comm *c) { return c->size; }
 

@@ -52,6 +52,7 @@ void dem_ctx_free(dem_ctx **pctx)
     dem_parts_free(ctx);
     dem_inserts_free(ctx);
     dem_clumps_free(ctx);
+    dem_xport_free(ctx);
     dem_nlist_free(&ctx->nl);
     tbuf_free(&ctx->tb);
     dem_store *s = &ctx->p;
@@ -214,12 +215,19 @@ double dem_ctx_get_dt(const dem_ctx *ctx) { return ctx->dt; }
 double dem_ctx_get_rayleigh_dt(const dem_ctx *ctx) { return ctx->t_rayleigh; }
 int64_t dem_ctx_get_step(const dem_ctx *ctx) { return ctx->step; }
 long dem_ctx_get_rebuilds(const dem_ctx *ctx) { return ctx->rebuilds; }
-long dem_ctx_get_contacts(const dem_ctx *ctx) { return ctx->contacts; }
+long dem_ctx_get_contacts(const dem_ctx *ctx)
+{
+    double c = (double)ctx->contacts; /* a count below 2^53: exact as a double */
+    dem_xport_sum(ctx, &c, 1);
+    return (long)c;
+}
 
 long dem_ctx_get_lost(const dem_ctx *ctx, double *mass)
 {
-    if (mass) *mass = ctx->lost_mass;
-    return ctx->lost;
+    double v[2] = {(double)ctx->lost, ctx->lost_mass};
+    dem_xport_sum(ctx, v, 2);
+    if (mass) *mass = v[1];
+    return (long)v[0];
 }
 
 long dem_ctx_get_taken(const dem_ctx *ctx, double *mass)
@@ -253,19 +261,23 @@ int dem_ctx_get_energy(const dem_ctx *ctx, dem_energy *e)
         r += br;
         u += bu;
     }
-    e->kinetic_J = k;
-    e->rotational_J = r;
-    e->potential_J = u;
+    /* over the ranks of a distributed run: each books its own particles and its own pairs */
+    double v[9] = {k, r, u, dem_elastic_energy(ctx), ctx->work_parts_in, ctx->work_contacts,
+                   ctx->U0, ctx->lost_energy, ctx->dissipated};
+    dem_xport_sum(ctx, v, 9);
+    e->kinetic_J = v[0];
+    e->rotational_J = v[1];
+    e->potential_J = v[2];
     /* The contacts take energy from the bodies (minus the work of contact forces on the
      * particles, plus the work moving parts put in) and either store it elastically or lose
      * it: dissipated = W_parts_in - W_contacts - (U - U0). Exact to round-off with respect
      * to the integrator (integrate.c), unlike summing damping power per step, which is only
      * first order in dt (the force at t+dt meets the half-step velocity). */
-    const double U = dem_elastic_energy(ctx);
+    const double U = v[3];
     e->elastic_J = U;
-    e->dissipated_J = ctx->work_parts_in - ctx->work_contacts - (U - ctx->U0);
-    e->removed_J = ctx->lost_energy;
-    e->contact_loss_J = ctx->dissipated;
+    e->dissipated_J = v[4] - v[5] - (U - v[6]);
+    e->removed_J = v[7];
+    e->contact_loss_J = v[8];
     return DEM_OK;
 }
 
@@ -307,6 +319,7 @@ int dem_ctx_get_momentum(const dem_ctx *ctx, double p[3])
         dem_clumps_energy(ctx, &k, &r, &u, bp);
         for (int a = 0; a < 3; a++) p[a] += bp[a];
     }
+    dem_xport_sum(ctx, p, 3);
     return DEM_OK;
 }
 
@@ -384,13 +397,16 @@ int dem_ctx_init(dem_ctx *ctx)
         return rc;
     if (dem_clump_type_count(ctx) && (rc = clump_contact_time_check(ctx))) return rc;
     if ((rc = dem_inserts_init(ctx))) return rc;
+    /* a distributed run: each rank keeps its slab's particles (transport.c) */
+    if ((rc = dem_xport_init(ctx))) return rc;
     ctx->initialised = 1;
     dem_nlist_invalidate(ctx);
     if ((rc = dem_nlist_build(ctx, ctx->sort_every > 0))) return rc;
     if (dem_has_clumps(ctx)) dem_clumps_filter_list(ctx);
     if ((rc = dem_parts_rebuild(ctx))) return rc;
     /* forces at t so that the first half-kick of velocity Verlet has them */
-    if ((rc = dem_forces_pairs(ctx))) return rc;
+    rc = dem_forces_pairs(ctx);
+    if ((rc = dem_xport_sync(ctx, rc, NULL)) || (rc = dem_xport_reverse(ctx))) return rc;
     if ((rc = dem_parts_forces(ctx))) return rc;
     if (dem_has_clumps(ctx)) {
         dem_clumps_gather(ctx);
@@ -477,14 +493,20 @@ int dem_ctx_step(dem_ctx *ctx, long n_steps)
             if ((rc = dem_clumps_insert_step(ctx))) return rc;
             cl = dem_has_clumps(ctx);
         }
-        if (remove_escaped(ctx) < 0) return DEM_FAIL(ctx, DEM_E_NOMEM, "removing particles");
-        if (dem_nlist_needs_rebuild(ctx, dem_parts_max_disp(ctx))) {
+        rc = remove_escaped(ctx) < 0 ? DEM_FAIL(ctx, DEM_E_NOMEM, "removing particles") : DEM_OK;
+        int rebuild = dem_nlist_needs_rebuild(ctx, dem_parts_max_disp(ctx));
+        /* a distributed run: one rank's failure stops all, one rank's rebuild is everyone's */
+        if ((rc = dem_xport_sync(ctx, rc, &rebuild))) return rc;
+        if (rebuild) {
             int resort = ctx->sort_every > 0 && (ctx->rebuilds % ctx->sort_every) == 0;
             if ((rc = dem_nlist_build(ctx, resort))) return rc;
             if (cl) dem_clumps_filter_list(ctx);
             if ((rc = dem_parts_rebuild(ctx))) return rc;
+        } else if ((rc = dem_xport_forward(ctx))) {
+            return rc;
         }
-        if ((rc = dem_forces_pairs(ctx))) return rc;
+        rc = dem_forces_pairs(ctx);
+        if ((rc = dem_xport_sync(ctx, rc, NULL)) || (rc = dem_xport_reverse(ctx))) return rc;
         if ((rc = dem_parts_forces(ctx))) return rc;
         if (cl) dem_clumps_gather(ctx);
         /* both half-kicks in one pass, unless the clumps' work comes between them */

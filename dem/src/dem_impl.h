@@ -14,7 +14,9 @@
 #include <gsl/gsl_rng.h>
 
 #include <dem/clump.h>
+#include <dem/comm.h>
 #include <dem/ctx.h>
+#include <dem/decomp.h>
 #include <dem/insert.h>
 #include <dem/material.h>
 #include <dem/particle.h>
@@ -109,6 +111,7 @@ typedef struct {
 struct dem_parts;   /* machine parts via ODE: part/part_impl.h */
 struct dem_clumps;  /* multi-sphere clumps: below, implemented in clump.c */
 struct dem_inserts; /* inserters: insert/insert_impl.h */
+struct dem_xport;   /* the slab transport of a distributed run: transport.c */
 
 struct dem_ctx {
     char msg[1024];
@@ -163,6 +166,9 @@ struct dem_ctx {
     struct dem_parts *parts;
     struct dem_inserts *ins;
     struct dem_clumps *cl; /* NULL until the first clump type: a clump-free run skips all */
+    dem_comm *comm;        /* borrowed (dem_ctx_set_comm); NULL: one process */
+    struct dem_xport *xp;  /* NULL unless comm has more than one rank (transport.c) */
+    size_t ng;             /* ghosts, at [p.n, p.n + ng) of the store (0 without xp) */
 };
 
 /* Record a failure (message with what, where and the numbers) and return code. */
@@ -186,8 +192,25 @@ void dem_store_remove(dem_ctx *ctx, size_t k);
 double dem_store_energy(const dem_ctx *ctx, size_t k);
 /* Rebuild idx_of_id from the store. */
 int dem_store_index_ids(dem_ctx *ctx);
+/* Make the id map cover ids up to max_id (the ids of other ranks' particles). */
+int dem_store_id_map(dem_ctx *ctx, int64_t max_id);
+/* Keep the particles with keep[k] != 0, in their order (stable: a migration must not reorder
+ * the particles that stay); ids of the others are unmapped. */
+void dem_store_compact(dem_ctx *ctx, const unsigned char *keep);
+/* Particle state as DEM_PACK doubles (x y z, v, w, r, m, inv_m, inv_I, mass, mat, id): what a
+ * migrating particle or a ghost carries. Ids below 2^53 are exact in a double. */
+#define DEM_PACK 16
+void dem_store_pack(const dem_ctx *ctx, size_t k, double *out);
+/* Write packed state into slot k (k <= n + ghosts < cap); maps its id to k. */
+void dem_store_unpack(dem_ctx *ctx, size_t k, const double *in);
 /* Permute the store by `perm` (new index k holds old perm[k]); uses scratch of n doubles. */
 int dem_store_permute(dem_ctx *ctx, const size_t *perm);
+
+/* A contact history saved by particle ids (a < b) across a rebuild or a migration. */
+typedef struct {
+    int64_t a, b;
+    double h[DEM_HIST];
+} dem_saved_hist;
 
 /* neighbour.c */
 /* Build (or rebuild) the list: bin, optionally re-sort, list pairs within r_i + r_j + skin,
@@ -226,6 +249,33 @@ int dem_particle_materials(const dem_ctx *ctx, unsigned char used[DEM_MAX_MATERI
 
 /* Radius range of everything the run holds or will insert (particles, inserters, declared). */
 void dem_radius_range(const dem_ctx *ctx, double *r_min, double *r_max);
+
+/* ---- the distributed run (transport.c): every call a no-op without ctx->xp ---- */
+/* Slabs over the domain's z, ghost width = the list's cut-off; keep the particles this rank
+ * owns. At dem_ctx_init, after the time step check (collective). */
+int dem_xport_init(dem_ctx *ctx);
+void dem_xport_free(dem_ctx *ctx);
+/* Agree on a status (dem_comm_agree) and on a flag (max over ranks): collective. */
+int dem_xport_sync(dem_ctx *ctx, int rc, int *flag);
+/* At a list build: drop the ghosts, send every particle outside this slab to its owner with
+ * the saved histories whose lower id it is (*sv grows with those received). */
+int dem_xport_migrate(dem_ctx *ctx, dem_saved_hist **sv, size_t *nsv);
+/* After the migration (and a re-sort): the ghosts, appended at [n, n + ng). */
+int dem_xport_ghosts(dem_ctx *ctx);
+/* Each step without a build: the ghosts' positions and velocities from their owners. */
+int dem_xport_forward(dem_ctx *ctx);
+/* After the pair forces: what this rank's pairs put on ghosts, added to their owners. */
+int dem_xport_reverse(dem_ctx *ctx);
+/* The part histories at a migration (part_contact.c): stash them now (n entries), read an
+ * entry's particle id, pack it (dem_parts_stash_width doubles), keep the entries with keep[k]
+ * and add the nin packed ones received. */
+size_t dem_parts_stash_width(void);
+int dem_parts_stash_begin(dem_ctx *ctx, size_t *n);
+int64_t dem_parts_stash_id(const dem_ctx *ctx, size_t k);
+void dem_parts_stash_pack(const dem_ctx *ctx, size_t k, double *out);
+int dem_parts_stash_keep(dem_ctx *ctx, const unsigned char *keep, const double *in, size_t nin);
+/* v[0..n) summed over the ranks in rank order (deterministic; collective). */
+int dem_xport_sum(const dem_ctx *ctx, double *v, int n);
 
 /* ---- machine parts (part/): called by the step; implemented in dem/src/part/ ---- */
 int dem_parts_init(dem_ctx *ctx);          /* at dem_ctx_init */

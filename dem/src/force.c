@@ -324,7 +324,7 @@ static const dem_contact_coef *one_pair(const block_ctx *b, size_t i0, size_t i1
 static int ensure_tbuf(dem_ctx *ctx, int nt)
 {
     dem_tbuf *tb = &ctx->tb;
-    size_t n = ctx->p.n;
+    size_t n = ctx->p.n + ctx->ng; /* a thread's spill may reach into the ghosts */
     if (tb->n < nt) {
         double **f = realloc(tb->f, (size_t)nt * sizeof *f);
         if (!f) return DEM_E_NOMEM;
@@ -419,6 +419,34 @@ static void own_blocks(dem_ctx *ctx, int nt)
     nl->own_n = n;
 }
 
+/* The ghosts' forces from the threads' spills (no block owns the ghosts): zeroed, then every
+ * thread's share added in thread order. */
+static void ghost_spills(dem_ctx *ctx, const size_t *bounds, const size_t *spill_hi, int nt)
+{
+    dem_store *s = &ctx->p;
+    const size_t n = s->n, ntot = n + ctx->ng;
+    memset(s->fx + n, 0, ctx->ng * sizeof *s->fx);
+    memset(s->fy + n, 0, ctx->ng * sizeof *s->fy);
+    memset(s->fz + n, 0, ctx->ng * sizeof *s->fz);
+    memset(s->tx + n, 0, ctx->ng * sizeof *s->tx);
+    memset(s->ty + n, 0, ctx->ng * sizeof *s->ty);
+    memset(s->tz + n, 0, ctx->ng * sizeof *s->tz);
+    for (int q = 0; q < nt; q++) {
+        const size_t a0 = bounds[q + 1] > n ? bounds[q + 1] : n;
+        const size_t a1 = spill_hi[q] < ntot ? spill_hi[q] : ntot;
+        const double *fq = ctx->tb.f[q];
+        for (size_t i = a0; i < a1; i++) {
+            const double *p = fq + 6 * (i - bounds[q + 1]);
+            s->fx[i] += p[0];
+            s->fy[i] += p[1];
+            s->fz[i] += p[2];
+            s->tx[i] += p[3];
+            s->ty[i] += p[4];
+            s->tz[i] += p[5];
+        }
+    }
+}
+
 int dem_forces_pairs(dem_ctx *ctx)
 {
 #ifdef DEM_PHASE_TIMERS
@@ -445,18 +473,20 @@ int dem_forces_pairs(dem_ctx *ctx)
             lanes &= c->law == &dem_contact_law_hertz_mindlin &&
                      (!c->hm.roll || c->hm.roll == &dem_rolling_cdt);
         }
+    /* the ghosts of a distributed run (transport.c) take forces too: sent back to their owners */
+    const size_t ntot = n + ctx->ng;
     block_ctx base = {.s = s, .nl = &ctx->nl, .coef = coef, .nmat = nmat, .lanes = lanes,
                       .simd = ctx->simd,
-                      .reach = ctx->contact_reach, .dt = ctx->dt, .own_hi = n, .spill = NULL,
-                      .spill_hi = n, .cf_one = NULL};
+                      .reach = ctx->contact_reach, .dt = ctx->dt, .own_hi = ntot, .spill = NULL,
+                      .spill_hi = ntot, .cf_one = NULL};
     const int nt = ctx->n_threads > 256 ? 256 : ctx->n_threads;
     if (nt <= 1 || n < 256) {
-        memset(s->fx, 0, n * sizeof *s->fx);
-        memset(s->fy, 0, n * sizeof *s->fy);
-        memset(s->fz, 0, n * sizeof *s->fz);
-        memset(s->tx, 0, n * sizeof *s->tx);
-        memset(s->ty, 0, n * sizeof *s->ty);
-        memset(s->tz, 0, n * sizeof *s->tz);
+        memset(s->fx, 0, ntot * sizeof *s->fx);
+        memset(s->fy, 0, ntot * sizeof *s->fy);
+        memset(s->fz, 0, ntot * sizeof *s->fz);
+        memset(s->tx, 0, ntot * sizeof *s->tx);
+        memset(s->ty, 0, ntot * sizeof *s->ty);
+        memset(s->tz, 0, ntot * sizeof *s->tz);
         long nc;
         base.cf_one = one_pair(&base, 0, n);
         ctx->dissipated += pair_block(&base, 0, n, &nc);
@@ -556,6 +586,7 @@ int dem_forces_pairs(dem_ctx *ctx)
         }
     }
 #endif
+    if (ctx->ng) ghost_spills(ctx, bounds, spill_hi, nt);
     long nc = 0;
     for (int t = 0; t < nt; t++) {
         ctx->dissipated += tb->dissip[t];

@@ -15,11 +15,6 @@
 
 #include "dem_impl.h"
 
-typedef struct {
-    int64_t a, b;
-    double h[DEM_HIST];
-} saved_hist;
-
 static int grow(void **p, size_t *cap, size_t need, size_t elem)
 {
     if (need <= *cap) return DEM_OK;
@@ -120,7 +115,7 @@ static void *save_history(const dem_ctx *ctx, size_t *count)
         return NULL;
     }
     for (size_t e = 0; e < nl->n_entries; e++) cnt += nl->touch[e];
-    saved_hist *sv = malloc((cnt ? cnt : 1) * sizeof *sv);
+    dem_saved_hist *sv = malloc((cnt ? cnt : 1) * sizeof *sv);
     if (!sv) return NULL;
     size_t k = 0;
     for (size_t i = 0; i < nl->n_listed; i++) {
@@ -145,11 +140,16 @@ static void *save_history(const dem_ctx *ctx, size_t *count)
     return sv;
 }
 
-/* Bin particles into cells of the bounding box; fills cell_start/cell_idx. */
-static int bin(dem_ctx *ctx, double cell)
+/* Bin particles [0, np) (the owned ones and, on a rank of a distributed run, its ghosts) into
+ * cells of their bounding box; fills cell_start/cell_idx. */
+static int bin(dem_ctx *ctx, double cell, size_t np)
 {
     dem_nlist *nl = &ctx->nl;
-    const dem_store *s = &ctx->p;
+    const dem_store *sp = &ctx->p;
+    struct {
+        size_t n;
+        const double *x, *y, *z;
+    } sv = {np, sp->x, sp->y, sp->z}, *s = &sv;
     double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
     const double *c[3] = {s->x, s->y, s->z};
     for (int a = 0; a < 3; a++)
@@ -204,7 +204,7 @@ int dem_nlist_build(dem_ctx *ctx, int resort)
     dem_nlist *nl = &ctx->nl;
     dem_store *s = &ctx->p;
     size_t nsaved = 0;
-    saved_hist *sv;
+    dem_saved_hist *sv;
     if (nl->pending) { /* stashed before a removal changed the indices */
         sv = nl->pending;
         nsaved = nl->npending;
@@ -219,12 +219,25 @@ int dem_nlist_build(dem_ctx *ctx, int resort)
     dem_radius_range(ctx, &rmin, &rmax);
     if (!isfinite(rmax) || rmax <= 0) rmax = rmin = 1e-3;
     const double cell = 2.0 * rmax + ctx->skin + ctx->contact_reach;
-    int rc = bin(ctx, cell);
-    if (rc) goto fail;
+    /* a distributed run: particles that left the slab go to their owners first (transport.c) */
+    int rc = dem_xport_migrate(ctx, &sv, &nsaved);
+    if (rc) {
+        free(sv);
+        return rc;
+    }
+    if ((rc = bin(ctx, cell, s->n))) goto fail;
     if (resort && s->n > 1) {
         if ((rc = dem_store_permute(ctx, nl->cell_idx))) goto fail;
         for (size_t i = 0; i < s->n; i++) nl->cell_idx[i] = i;
     }
+    if (ctx->xp) { /* then the ghosts, binned with the owned particles */
+        if ((rc = dem_xport_ghosts(ctx))) {
+            free(sv);
+            return rc;
+        }
+        if ((rc = bin(ctx, cell, s->n + ctx->ng))) goto fail;
+    }
+    const size_t n_own = s->n;
     /* inverse of cell_idx: which cell each particle is in */
     const int nx = nl->nc[0], ny = nl->nc[1], nz = nl->nc[2];
     if (grow((void **)&nl->start, &nl->cap_start, s->n + 1, sizeof(size_t))) {
@@ -250,6 +263,8 @@ int dem_nlist_build(dem_ctx *ctx, int resort)
                     for (size_t q = nl->cell_start[c]; q < nl->cell_start[c + 1]; q++) {
                         size_t j = nl->cell_idx[q];
                         if (j <= i) continue;
+                        /* a ghost pair is listed by the rank of its lower id (transport.c) */
+                        if (j >= n_own && s->id[j] < s->id[i]) continue;
                         double ddx = s->x[j] - xi, ddy = s->y[j] - yi, ddz = s->z[j] - zi;
                         double cut = ri + s->r[j] + ctx->skin + ctx->contact_reach;
                         if (ddx * ddx + ddy * ddy + ddz * ddz >= cut * cut) continue;
@@ -275,11 +290,12 @@ int dem_nlist_build(dem_ctx *ctx, int resort)
         memset(nl->hist, 0, ne * DEM_HIST * sizeof *nl->hist);
     }
     for (size_t k = 0; k < nsaved; k++) {
-        const saved_hist *f = &sv[k];
+        const dem_saved_hist *f = &sv[k];
         if (f->a < 0 || f->b < 0 || (size_t)f->a >= ctx->id_cap || (size_t)f->b >= ctx->id_cap)
             continue;
         int64_t ia = ctx->idx_of_id[f->a], ib = ctx->idx_of_id[f->b];
-        if (ia < 0 || ib < 0 || (size_t)ia >= s->n || (size_t)ib >= s->n) continue; /* gone */
+        if (ia < 0 || ib < 0 || (size_t)ia >= n_own + ctx->ng || (size_t)ib >= n_own + ctx->ng)
+            continue; /* gone */
         double sg = 1.0; /* saved as i = lower id: negated when that is the higher index */
         if (ia > ib) {
             const int64_t t = ia;
@@ -287,6 +303,7 @@ int dem_nlist_build(dem_ctx *ctx, int resort)
             ib = t;
             sg = -1.0;
         }
+        if ((size_t)ia >= n_own) continue; /* two ghosts: the pair is another rank's */
         for (size_t e = nl->start[ia]; e < nl->start[ia + 1]; e++) {
             if (nl->j[e] != (int32_t)ib) continue;
             double *h = nl->hist + e * DEM_HIST;

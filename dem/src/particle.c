@@ -69,7 +69,8 @@ int dem_particle_get_view(const dem_ctx *ctx, dem_particle_view *v)
 static long index_of(const dem_ctx *ctx, int64_t id)
 {
     if (id <= 0 || (size_t)id >= ctx->id_cap) return -1;
-    return (long)ctx->idx_of_id[id];
+    const long k = (long)ctx->idx_of_id[id];
+    return k < (long)ctx->p.n ? k : -1; /* a ghost (transport.c) is another rank's particle */
 }
 
 int dem_particle_get(const dem_ctx *ctx, int64_t id, dem_particle *out)

@@ -48,6 +48,56 @@ static int ensure_id_map(dem_ctx *ctx, int64_t id)
     return DEM_OK;
 }
 
+int dem_store_id_map(dem_ctx *ctx, int64_t max_id)
+{
+    return max_id < 0 ? DEM_OK : ensure_id_map(ctx, max_id);
+}
+
+void dem_store_compact(dem_ctx *ctx, const unsigned char *keep)
+{
+    dem_store *s = &ctx->p;
+    double **arrs[] = {DOUBLE_ARRAYS(s)};
+    size_t w = 0;
+    for (size_t k = 0; k < s->n; k++) {
+        if (!keep[k]) {
+            ctx->idx_of_id[s->id[k]] = -1;
+            continue;
+        }
+        if (w != k) {
+            for (size_t a = 0; a < sizeof arrs / sizeof arrs[0]; a++) (*arrs[a])[w] = (*arrs[a])[k];
+            s->mat[w] = s->mat[k];
+            s->clump[w] = s->clump[k];
+            s->id[w] = s->id[k];
+        }
+        ctx->idx_of_id[s->id[w]] = (int64_t)w;
+        w++;
+    }
+    s->n = w;
+}
+
+void dem_store_pack(const dem_ctx *ctx, size_t k, double *o)
+{
+    const dem_store *s = &ctx->p;
+    o[0] = s->x[k], o[1] = s->y[k], o[2] = s->z[k];
+    o[3] = s->vx[k], o[4] = s->vy[k], o[5] = s->vz[k];
+    o[6] = s->wx[k], o[7] = s->wy[k], o[8] = s->wz[k];
+    o[9] = s->r[k], o[10] = s->m[k], o[11] = s->inv_m[k], o[12] = s->inv_I[k];
+    o[13] = s->mass[k], o[14] = (double)s->mat[k], o[15] = (double)s->id[k];
+}
+
+void dem_store_unpack(dem_ctx *ctx, size_t k, const double *in)
+{
+    dem_store *s = &ctx->p;
+    s->x[k] = s->x0[k] = in[0], s->y[k] = s->y0[k] = in[1], s->z[k] = s->z0[k] = in[2];
+    s->vx[k] = in[3], s->vy[k] = in[4], s->vz[k] = in[5];
+    s->wx[k] = in[6], s->wy[k] = in[7], s->wz[k] = in[8];
+    s->r[k] = in[9], s->m[k] = in[10], s->inv_m[k] = in[11], s->inv_I[k] = in[12];
+    s->mass[k] = in[13], s->mat[k] = (int)in[14], s->id[k] = (int64_t)in[15];
+    s->fx[k] = s->fy[k] = s->fz[k] = s->tx[k] = s->ty[k] = s->tz[k] = 0.0;
+    s->clump[k] = -1;
+    ctx->idx_of_id[s->id[k]] = (int64_t)k;
+}
+
 long dem_store_append(dem_ctx *ctx, const dem_particle *p)
 {
     dem_store *s = &ctx->p;

@@ -26,6 +26,20 @@ set_tests_properties(dem.threads.set_threads_after_init_grows_buffers_determinis
 elevsim_add_test(dem.contact.jkr_pulloff_force_against_jkr_1971 contact/jkr_pulloff.c)
 # the slab decomposition of the distributed run: owners, ghosts, the ghost model, balance
 elevsim_add_test(dem.decomp.owners_ghosts_model_and_balance_against_brute_force decomp.c VALGRIND)
+# the DEM over ranks against one process (and the physics: Hertz, 5/7 v0): 1 rank always;
+# with ELEVSIM_MPI also 2 and 3 ranks under mpirun
+elevsim_add_test(dem.mpi.slabs_match_one_process_across_faces mpi_transport.c)
+if(ELEVSIM_MPI)
+  target_compile_definitions(t_dem_mpi_slabs_match_one_process_across_faces PRIVATE
+                             ELEVSIM_TEST_MPI=1)
+  foreach(n 2 3)
+    add_test(NAME dem.mpi.slabs_match_one_process_across_faces.${n}_ranks
+             COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${n}
+                     $<TARGET_FILE:t_dem_mpi_slabs_match_one_process_across_faces>)
+    set_tests_properties(dem.mpi.slabs_match_one_process_across_faces.${n}_ranks
+                         PROPERTIES LABELS "mpi" TIMEOUT 600 ENVIRONMENT "OMP_NUM_THREADS=1")
+  endforeach()
+endif()
 # the ranks' agreement on errors: one rank always; with ELEVSIM_MPI also 3 ranks under mpirun
 elevsim_add_test(dem.comm.an_error_on_one_rank_stops_all_with_its_message comm_agree.c)
 if(ELEVSIM_MPI)

@@ -1,7 +1,8 @@
 /* dem/comm.h: the ranks of a distributed run and their agreement on errors (docs/design.md,
  * "Distributed runs"). Built with ELEVSIM_MPI (CMake option) the communicator is MPI's world,
  * which the command initialises (MPI_Init) before it creates one; built without, it is one rank,
- * and every call below is what that rank alone would do. The DEM's own steps do not use it yet.
+ * and every call below is what that rank alone would do. A context given one with
+ * dem_ctx_set_comm runs its DEM over the ranks (slabs along z, ghosts, migration: transport.c).
  *
  *   dem_comm *cm;
  *   if (dem_comm_create_world(ctx, &cm)) ...;
@@ -13,6 +14,8 @@
  * the others waiting for it in their next exchange. */
 #ifndef ELEVSIM_DEM_COMM_H
 #define ELEVSIM_DEM_COMM_H
+
+#include <stddef.h>
 
 #include <dem/ctx.h>
 #include <dem/status.h>
@@ -38,6 +41,22 @@ int dem_comm_have_mpi(void);
  * failure ctx's message becomes "rank r: <its message>" on every rank. DEM_OK when no rank
  * failed. */
 int dem_comm_agree(dem_comm *c, dem_ctx *ctx, int rc);
+
+/* Values summed over the ranks, v[0..n) in place, in rank order: every rank gets the same bits,
+ * in every run with this rank count (collective). DEM_OK, DEM_E_NOMEM. */
+int dem_comm_sum(dem_comm *c, double *v, int n);
+
+/* Run ctx over the ranks of c (before dem_ctx_init; c is borrowed and must outlive ctx). With
+ * more than one rank the DEM is split into slabs along z over the domain (dem_ctx_set_domain:
+ * required), each rank owns the particles in its slab and holds those within the list's cut-off
+ * beyond its faces as ghosts; every rank must have added the same particles and parts before
+ * dem_ctx_init, which keeps the owned ones. The particle calls (dem_particle_count, _get,
+ * _get_view) then see this rank's particles; dem_ctx_get_energy, _momentum, _contacts, _lost
+ * and the part loads are sums over the ranks and are collective. DEM_OK, or DEM_E_INPUT after
+ * init. */
+int dem_ctx_set_comm(dem_ctx *ctx, dem_comm *c);
+/* Ghosts this rank holds now (0 on one rank). */
+size_t dem_ctx_get_ghost_count(const dem_ctx *ctx);
 
 #ifdef __cplusplus
 }

@@ -317,6 +317,53 @@ static int stash_history(struct dem_parts *P)
     return DEM_OK;
 }
 
+/* ---- the part histories of particles that move to another rank (transport.c) ---- */
+#define STASH_W (2 + 2 * DEM_PSLOTS + DEM_PSLOTS * DEM_PSLOT_D)
+
+size_t dem_parts_stash_width(void) { return STASH_W; }
+
+int dem_parts_stash_begin(dem_ctx *ctx, size_t *n)
+{
+    struct dem_parts *P = ctx->parts;
+    *n = 0;
+    if (!P || P->n == 0) return DEM_OK;
+    if (stash_history(P)) return DEM_FAIL(ctx, DEM_E_NOMEM, "part contact history");
+    P->ncand = 0; /* stashed: the rebuild must not stash the old candidates again */
+    *n = P->nstash;
+    return DEM_OK;
+}
+
+int64_t dem_parts_stash_id(const dem_ctx *ctx, size_t k) { return ctx->parts->stash[k].id; }
+
+void dem_parts_stash_pack(const dem_ctx *ctx, size_t k, double *o)
+{
+    const dem_pstash *st = &ctx->parts->stash[k];
+    o[0] = (double)st->id, o[1] = st->part;
+    for (int q = 0; q < DEM_PSLOTS; q++) o[2 + q] = st->act[q], o[2 + DEM_PSLOTS + q] = st->sdist[q];
+    for (int q = 0; q < DEM_PSLOTS * DEM_PSLOT_D; q++)
+        o[2 + 2 * DEM_PSLOTS + q] = st->act[q / DEM_PSLOT_D] ? st->slot[q] : 0.0;
+}
+
+int dem_parts_stash_keep(dem_ctx *ctx, const unsigned char *keep, const double *in, size_t nin)
+{
+    struct dem_parts *P = ctx->parts;
+    if (!P) return DEM_OK;
+    size_t w = 0;
+    for (size_t k = 0; k < P->nstash; k++)
+        if (keep[k]) P->stash[w++] = P->stash[k];
+    P->nstash = w;
+    if (dem_parts_grow((void **)&P->stash, &P->cap_stash, w + nin + 1, sizeof *P->stash))
+        return DEM_FAIL(ctx, DEM_E_NOMEM, "part contact history");
+    for (size_t k = 0; k < nin; k++, in += STASH_W) {
+        dem_pstash *st = &P->stash[P->nstash++];
+        st->id = (int64_t)in[0], st->part = (int32_t)in[1];
+        for (int q = 0; q < DEM_PSLOTS; q++)
+            st->act[q] = (unsigned char)in[2 + q], st->sdist[q] = in[2 + DEM_PSLOTS + q];
+        memcpy(st->slot, in + 2 + 2 * DEM_PSLOTS, DEM_PSLOTS * DEM_PSLOT_D * sizeof *in);
+    }
+    return DEM_OK;
+}
+
 /* Make *p hold at least need elements when cap (in candidates or triangles) is below need. */
 static int grow_exact(void **p, size_t cap, size_t need, size_t elem)
 {
@@ -490,7 +537,9 @@ int dem_parts_rebuild(dem_ctx *ctx)
     }
     for (size_t h = 0; h < P->nstash; h++) {
         const dem_pstash *f = &P->stash[h];
-        if (f->id < 0 || (size_t)f->id >= ctx->id_cap || ctx->idx_of_id[f->id] < 0) continue;
+        if (f->id < 0 || (size_t)f->id >= ctx->id_cap || ctx->idx_of_id[f->id] < 0 ||
+            (size_t)ctx->idx_of_id[f->id] >= s->n) /* gone, or a ghost here */
+            continue;
         const size_t i = (size_t)ctx->idx_of_id[f->id];
         for (size_t e = P->c_start[i]; e < P->c_start[i + 1]; e++) {
             if (P->c_part[e] != f->part) continue;
@@ -1182,6 +1231,29 @@ int dem_parts_sum_on_thread(dem_ctx *ctx)
     return DEM_OK;
 }
 
+/* The part loads summed over the ranks (dem_xport_sum: in rank order), so that every rank and
+ * the coupled drive see the whole machine's. The energy terms stay per rank (summed where they
+ * are reported: dem_ctx_get_energy). */
+static int reduce_loads(dem_ctx *ctx)
+{
+    struct dem_parts *P = ctx->parts;
+    double *v = malloc((size_t)P->n * 7 * sizeof *v);
+    if (!v) return DEM_FAIL(ctx, DEM_E_NOMEM, "part loads over the ranks");
+    for (int k = 0; k < P->n; k++) {
+        memcpy(v + 7 * k, P->p[k].F, 3 * sizeof *v);
+        memcpy(v + 7 * k + 3, P->p[k].T, 3 * sizeof *v);
+        v[7 * k + 6] = (double)P->p[k].ncontacts;
+    }
+    const int rc = dem_xport_sum(ctx, v, 7 * P->n);
+    for (int k = 0; !rc && k < P->n; k++) {
+        memcpy(P->p[k].F, v + 7 * k, 3 * sizeof *v);
+        memcpy(P->p[k].T, v + 7 * k + 3, 3 * sizeof *v);
+        P->p[k].ncontacts = (long)v[7 * k + 6];
+    }
+    free(v);
+    return rc ? DEM_FAIL(ctx, rc, "part loads over the ranks: out of memory") : DEM_OK;
+}
+
 int dem_parts_forces(dem_ctx *ctx)
 {
     struct dem_parts *P = ctx->parts;
@@ -1207,6 +1279,10 @@ int dem_parts_forces(dem_ctx *ctx)
     }
     if (done < 2) { /* else summed on the pair loop's thread 0 (force.c returned its status) */
         const int rc = parts_sum(ctx);
+        if (rc) return rc;
+    }
+    if (ctx->xp) { /* a distributed run: each rank has the contacts of its own particles */
+        const int rc = reduce_loads(ctx);
         if (rc) return rc;
     }
     if (nc == 0) {
