@@ -12,6 +12,8 @@
  *       Reads the settled bed (LAMMPS data file: Atoms "id type diameter density x y z ix iy
  *       iz", Velocities "id vx vy vz wx wy wz"), starts with zero contact history (as the peer
  *       decks must), and times N steps of dem_ctx_step (the loop only: no set-up, no output).
+ *       Built with ELEVSIM_MPI it runs on the ranks mpirun gives it (slabs along z over the
+ *       box, dem/comm.h): `mpirun -np 2 boot_fill --threads 1`; rank 0 prints.
  *   boot_fill --settle OUT [--threads T] [--settle-time S]
  *       Inserts the 20 000 spheres at random non-overlapping positions (zero velocity) in
  *       0..0.2 x 0..0.2 x 0.02..0.58 m, lets them fall and settle S s (default 0.45 s, as
@@ -19,6 +21,9 @@
  *
  * Output: "key = value" lines; the line starting "RESULT" is what bench/run.sh parses. */
 #include <dem/dem.h>
+#ifdef BOOT_FILL_MPI
+#include <mpi.h>
+#endif
 #ifdef BOOT_FILL_HAVE_PARTS
 #include <dem/part.h>
 #endif
@@ -61,6 +66,11 @@ static int die(dem_ctx *ctx, const char *what, int rc)
 {
     fprintf(stderr, "boot_fill: %s: %s (%s)\n", what, ctx ? dem_ctx_errmsg(ctx) : "",
             dem_strerror(rc));
+#ifdef BOOT_FILL_MPI
+    int up = 0;
+    MPI_Initialized(&up);
+    if (up) MPI_Abort(MPI_COMM_WORLD, 1); /* the other ranks would wait for this one */
+#endif
     return 1;
 }
 
@@ -235,24 +245,32 @@ static uint64_t state_hash(const dem_particle_view *v)
     return hsh;
 }
 
+/* the ranks (one without MPI): rank 0 prints; counts and sums are over all */
+static dem_comm *g_comm;
+
 static void report(const char *tag, const dem_ctx *ctx)
 {
     dem_energy e;
     dem_ctx_get_energy(ctx, &e);
     dem_particle_view v;
     dem_particle_get_view(ctx, &v);
-    double zs = 0.0, cs = 0.0;
+    double sums[3] = {0.0, 0.0, (double)v.n};
     for (size_t i = 0; i < v.n; i++) {
-        zs += v.z[i];
-        cs += v.x[i] + 2.0 * v.y[i] + 3.0 * v.z[i];
+        sums[0] += v.z[i];
+        sums[1] += v.x[i] + 2.0 * v.y[i] + 3.0 * v.z[i];
     }
+    dem_comm_sum(g_comm, sums, 3);
+    const double zs = sums[0], cs = sums[1];
+    const size_t n = (size_t)sums[2];
     long c = dem_ctx_get_contacts(ctx);
+    /* the state hash is of this rank's particles: all of them on one rank */
+    const unsigned long long hash = (unsigned long long)state_hash(&v);
+    if (dem_comm_rank(g_comm) != 0) return;
     printf("%s: step %lld t %.6f s N %zu pp_contacts %ld Z %.4f KE %.6e J KE_rot %.6e J "
            "mean_z %.9f m rebuilds %ld checksum %.17g hash %016llx\n",
-           tag, (long long)dem_ctx_get_step(ctx), dem_ctx_get_time(ctx), v.n, c,
-           v.n ? 2.0 * (double)c / (double)v.n : 0.0, e.kinetic_J, e.rotational_J,
-           v.n ? zs / (double)v.n : 0.0, dem_ctx_get_rebuilds(ctx), cs,
-           (unsigned long long)state_hash(&v));
+           tag, (long long)dem_ctx_get_step(ctx), dem_ctx_get_time(ctx), n, c,
+           n ? 2.0 * (double)c / (double)n : 0.0, e.kinetic_J, e.rotational_J,
+           n ? zs / (double)n : 0.0, dem_ctx_get_rebuilds(ctx), cs, hash);
 }
 
 /* ---- settle stage: random sequential insertion on a cell grid, then fall ---- */
@@ -336,6 +354,9 @@ static void usage(void)
 
 int main(int argc, char **argv)
 {
+#ifdef BOOT_FILL_MPI
+    MPI_Init(&argc, &argv);
+#endif
     options o = {.data = getenv("ELEVSIM_BENCH_DATA"), .steps = 20000, .threads = 1,
                  .walls = 1, .gravity = 1, .settle_time = 0.45};
     if (!o.data) o.data = "settled.data";
@@ -365,6 +386,13 @@ int main(int argc, char **argv)
     if (rc) return die(NULL, "create", rc);
     int abs;
     if ((rc = setup_case(ctx, &o, &abs))) return die(ctx, "case set-up", rc);
+    if ((rc = dem_comm_create_world(ctx, &g_comm))) return die(ctx, "communicator", rc);
+    const int rank = dem_comm_rank(g_comm), nranks = dem_comm_size(g_comm);
+    if (nranks > 1) { /* slabs over the box's height (a domain is what the slabs split) */
+        const double lo[3] = {-0.01, -0.01, -0.01}, hi[3] = {BOX_X + 0.01, BOX_Y + 0.01, BOX_Z + 0.01};
+        if ((rc = dem_ctx_set_domain(ctx, lo, hi)) || (rc = dem_ctx_set_comm(ctx, g_comm)))
+            return die(ctx, "ranks", rc);
+    }
 
     if (o.settle_out) {
         const double R = 0.003;
@@ -414,16 +442,25 @@ int main(int argc, char **argv)
         if (done < o.steps) {
             dem_energy e;
             dem_ctx_get_energy(ctx, &e);
-            printf("progress: step %ld KE %.6e J KE_rot %.6e J contacts %ld wall %.3f s\n", done,
-                   e.kinetic_J, e.rotational_J, dem_ctx_get_contacts(ctx), now_s() - t0);
+            const long nc = dem_ctx_get_contacts(ctx);
+            if (rank == 0)
+                printf("progress: step %ld KE %.6e J KE_rot %.6e J contacts %ld wall %.3f s\n", done,
+                   e.kinetic_J, e.rotational_J, nc, now_s() - t0);
         }
     }
     double loop = now_s() - t0, cpu = cpu_s() - c0;
     report("end", ctx);
-    double ps = (double)dem_particle_count(ctx) * (double)o.steps;
-    printf("RESULT code=elevsim threads=%d walls=%d nsteps=%ld loop_s=%.3f init_s=%.3f "
-           "particle_steps_per_s=%.4e cpu_s=%.3f\n",
-           o.threads, o.walls, o.steps, loop, ti, loop > 0 ? ps / loop : 0.0, cpu);
+    double cnt[2] = {(double)dem_particle_count(ctx), cpu};
+    dem_comm_sum(g_comm, cnt, 2);
+    double ps = cnt[0] * (double)o.steps;
+    if (rank == 0)
+        printf("RESULT code=elevsim ranks=%d threads=%d walls=%d nsteps=%ld loop_s=%.3f "
+               "init_s=%.3f particle_steps_per_s=%.4e cpu_s=%.3f\n",
+               nranks, o.threads, o.walls, o.steps, loop, ti, loop > 0 ? ps / loop : 0.0, cnt[1]);
     dem_ctx_free(&ctx);
+    dem_comm_free(&g_comm);
+#ifdef BOOT_FILL_MPI
+    MPI_Finalize();
+#endif
     return 0;
 }

@@ -5,7 +5,9 @@
 # usage: bench/run.sh [reps] [nsteps] [configs...]
 #   reps     repetitions of each configuration (default 3)
 #   nsteps   timed steps per run (default 20000; use e.g. 2000 for a quick look)
-#   configs  subset of: elevsim1 elevsim2 liggghts1 lammps1 (default: all four)
+#   configs  subset of: elevsim1 elevsim2 liggghts1 lammps1 (default: these four) and the
+#            distributed ones: mpi2 (elevsim on 2 MPI ranks, 1 thread each), liggghts2, lammps2
+#            (the peers on 2 MPI processes)
 # Runs are interleaved (round 1 of every configuration, then round 2, ...). Before each run the
 # script waits (up to QUIET_MAX s) until the machine is >= 95 % idle over 2 s, and it records the
 # CPU time other processes used during the run, so that a contaminated run can be spotted.
@@ -18,6 +20,7 @@
 #   WORK                scratch directory for logs (default /tmp/elevsim_bench)
 #   BUILD               elevsim build directory (default <repo>/build-bench-run; configured and
 #                       built here with the project's default RelWithDebInfo = -O2 flags)
+#   BUILD_MPI           the build with -DELEVSIM_MPI=ON for mpi2 (default <repo>/build-bench-mpi)
 #   CMAKE_ARGS          extra cmake arguments (e.g. -DELEVSIM_NATIVE=ON, a reported option only)
 #   QUIET_MAX           longest wait for an idle machine before a run [s] (default 300)
 #   NICE                scheduling priority of every timed run (default -15 when run as root,
@@ -33,6 +36,7 @@ HERE=$(cd "$(dirname "$0")" && pwd)
 REPO=$(cd "$HERE/.." && pwd)
 WORK=${WORK:-/tmp/elevsim_bench}
 BUILD=${BUILD:-$REPO/build-bench-run}
+BUILD_MPI=${BUILD_MPI:-$REPO/build-bench-mpi}
 DATA=${ELEVSIM_BENCH_DATA:-$WORK/settled.data}
 QUIET_MAX=${QUIET_MAX:-300}
 REPS=${1:-3}
@@ -58,6 +62,14 @@ cmake -S "$REPO" -B "$BUILD" ${CMAKE_ARGS:-} >/dev/null || { echo "run.sh: cmake
 cmake --build "$BUILD" --target boot_fill -j2 >/dev/null || {
   echo "run.sh: building boot_fill failed" >&2; exit 1; }
 BOOT="$BUILD/bench/boot_fill"
+MPIRUN="mpirun --allow-run-as-root --oversubscribe --bind-to none -np 2"
+case " $CONFIGS " in *" mpi2 "*)
+  command -v mpirun >/dev/null || { echo "run.sh: mpi2 needs Open MPI (apt-get install libopenmpi-dev openmpi-bin)" >&2; exit 1; }
+  cmake -S "$REPO" -B "$BUILD_MPI" -DELEVSIM_MPI=ON ${CMAKE_ARGS:-} >/dev/null &&
+    cmake --build "$BUILD_MPI" --target boot_fill -j2 >/dev/null || {
+      echo "run.sh: building boot_fill with MPI failed" >&2; exit 1; };;
+esac
+BOOT_MPI="$BUILD_MPI/bench/boot_fill"
 
 mkdir -p "$WORK"
 cd "$WORK" || exit 1
@@ -86,6 +98,9 @@ for rep in $(seq 1 "$REPS"); do
       elevsim2) cmd="$BOOT --data $DATA --steps $NSTEPS --threads 2";;
       liggghts1) cmd="liggghts -in $HERE/in.bench.liggghts -var data $DATA -var nsteps $NSTEPS";;
       lammps1) cmd="lmp -in $HERE/in.bench.lammps -var data $DATA -var nsteps $NSTEPS";;
+      mpi2) cmd="$MPIRUN $BOOT_MPI --data $DATA --steps $NSTEPS --threads 1";;
+      liggghts2) cmd="$MPIRUN liggghts -in $HERE/in.bench.liggghts -var data $DATA -var nsteps $NSTEPS";;
+      lammps2) cmd="$MPIRUN lmp -in $HERE/in.bench.lammps -var data $DATA -var nsteps $NSTEPS";;
       *) echo "unknown configuration $cfg" >&2; exit 1;;
     esac
     log=log.$cfg.$rep
@@ -94,14 +109,14 @@ for rep in $(seq 1 "$REPS"); do
       waited=$((waited + 2)); done
     b0=$(busy)
     case $cfg in
-      elevsim*) prio /usr/bin/time -f "%e %U %S" -o $log.time $cmd > $log 2>&1;;
+      elevsim*|mpi2) prio /usr/bin/time -f "%e %U %S" -o $log.time $cmd > $log 2>&1;;
       *) prio /usr/bin/time -f "%e %U %S" -o $log.time $cmd -log $log > $log.screen 2>&1;;
     esac
     rc=$?
     b1=$(busy)
     read -r wall usr sys < $log.time
     case $cfg in
-      elevsim*) loop=$(sed -n 's/^RESULT.* loop_s=\([0-9.]*\).*/\1/p' $log);;
+      elevsim*|mpi2) loop=$(sed -n 's/^RESULT.* loop_s=\([0-9.]*\).*/\1/p' $log);;
       *) loop=$(grep "^Loop time" $log | sed -n 2p | awk '{print $4}');;
     esac
     other=$(echo "$b0 $b1 $HZ $usr $sys" | awk '{o=($2-$1)/$3-($4+$5); if(o<0)o=0; printf "%.1f", o}')
@@ -131,6 +146,12 @@ awk -v N=20000 -v S="$NSTEPS" '
       printf "elevsim 1 thread / LAMMPS 1 proc:   %.2fx (min vs min), %.2fx (median vs median); target >= 1.3\n", mn["lammps1"] / mn["elevsim1"], md["lammps1"] / md["elevsim1"]
     if (("elevsim1" in mn) && ("elevsim2" in mn))
       printf "elevsim 2 threads / 1 thread:       %.2fx (min vs min), %.2fx (median vs median); target >= 1.8\n", mn["elevsim1"] / mn["elevsim2"], md["elevsim1"] / md["elevsim2"]
+    if (("mpi2" in mn) && ("liggghts2" in mn))
+      printf "elevsim 2 ranks / LIGGGHTS 2 procs: %.2fx (min vs min), %.2fx (median vs median)\n", mn["liggghts2"] / mn["mpi2"], md["liggghts2"] / md["mpi2"]
+    if (("mpi2" in mn) && ("lammps2" in mn))
+      printf "elevsim 2 ranks / LAMMPS 2 procs:   %.2fx (min vs min), %.2fx (median vs median)\n", mn["lammps2"] / mn["mpi2"], md["lammps2"] / md["mpi2"]
+    if (("mpi2" in mn) && ("elevsim1" in mn))
+      printf "elevsim 2 ranks / 1 rank:           %.2fx (min vs min), %.2fx (median vs median); target >= 1.85\n", mn["elevsim1"] / mn["mpi2"], md["elevsim1"] / md["mpi2"]
   }' results.txt | tee summary.txt
 
 # ---- same physics? bed statistics at the start and end of the timed part (first round) ----
@@ -140,7 +161,7 @@ for cfg in $CONFIGS; do
   log=log.$cfg.1
   [ -f $log ] || continue
   case $cfg in
-    elevsim*) sed -n 's/^\(start\|end\): .* pp_contacts \([0-9]*\) Z \([0-9.]*\) KE \([0-9.e+-]*\) J .* mean_z \([0-9.]*\) m .*/\1 Z \3 KE \4 mean_z \5 (pp contacts \2)/p' $log | sed "s/^/$cfg /";;
+    elevsim*|mpi2) sed -n 's/^\(start\|end\): .* pp_contacts \([0-9]*\) Z \([0-9.]*\) KE \([0-9.e+-]*\) J .* mean_z \([0-9.]*\) m .*/\1 Z \3 KE \4 mean_z \5 (pp contacts \2)/p' $log | sed "s/^/$cfg /";;
     *) awk -v c=$cfg '/^ *Step/{hdr=$0; next} /^Loop time/{n++} hdr ~ /Zpp/ && $1 ~ /^[0-9]+$/ && NF == 6 { printf "%s %s Z %s KE %s mean_z %s (step %s)\n", c, (n == 0 ? "start" : "end"), $6, $3, $5, $1 }' $log;;
   esac
 done | tee -a summary.txt

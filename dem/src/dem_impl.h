@@ -274,6 +274,12 @@ int dem_parts_stash_begin(dem_ctx *ctx, size_t *n);
 int64_t dem_parts_stash_id(const dem_ctx *ctx, size_t k);
 void dem_parts_stash_pack(const dem_ctx *ctx, size_t k, double *out);
 int dem_parts_stash_keep(dem_ctx *ctx, const unsigned char *keep, const double *in, size_t nin);
+/* 1 if this rank owns a particle at height z (1 without ranks). */
+int dem_xport_owns(const dem_ctx *ctx, double z);
+/* Every rank's owned particles inside the box [lo, hi] as x y z r (4 doubles each, in rank
+ * order; *out malloc'ed, the caller frees it): the same on every rank (collective). */
+int dem_xport_gather_box(dem_ctx *ctx, const double lo[3], const double hi[3], double **out,
+                         size_t *n);
 /* v[0..n) summed over the ranks in rank order (deterministic; collective). */
 int dem_xport_sum(const dem_ctx *ctx, double *v, int n);
 

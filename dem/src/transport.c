@@ -97,6 +97,64 @@ int dem_xport_sum(const dem_ctx *ctx, double *v, int n)
     return dem_comm_sum(ctx->comm, v, n);
 }
 
+int dem_xport_owns(const dem_ctx *ctx, double z)
+{
+    return !ctx->xp || dem_decomp_owner(ctx->xp->dd, z) == ctx->xp->rank;
+}
+
+int dem_xport_gather_box(dem_ctx *ctx, const double lo[3], const double hi[3], double **out,
+                         size_t *n)
+{
+    const dem_store *s = &ctx->p;
+    *out = NULL, *n = 0;
+    size_t m = 0;
+    for (size_t k = 0; k < s->n; k++)
+        m += s->x[k] >= lo[0] && s->x[k] <= hi[0] && s->y[k] >= lo[1] && s->y[k] <= hi[1] &&
+             s->z[k] >= lo[2] && s->z[k] <= hi[2];
+    double *mine = malloc((4 * m + 1) * sizeof *mine);
+    int st = mine ? DEM_OK : DEM_E_NOMEM;
+    size_t q = 0;
+    for (size_t k = 0; mine && k < s->n; k++)
+        if (s->x[k] >= lo[0] && s->x[k] <= hi[0] && s->y[k] >= lo[1] && s->y[k] <= hi[1] &&
+            s->z[k] >= lo[2] && s->z[k] <= hi[2]) {
+            mine[q++] = s->x[k], mine[q++] = s->y[k], mine[q++] = s->z[k], mine[q++] = s->r[k];
+        }
+    if (!ctx->xp) { /* one process: its own */
+        *out = mine, *n = m;
+        return st ? DEM_FAIL(ctx, st, "insertion: out of memory") : DEM_OK;
+    }
+    st = dem_comm_agree(ctx->comm, ctx, st ? DEM_FAIL(ctx, st, "insertion: out of memory") : DEM_OK);
+#ifdef ELEVSIM_HAVE_MPI
+    struct dem_xport *x = ctx->xp;
+    int *cnt = NULL, *dsp = NULL;
+    double *all = NULL;
+    if (!st) {
+        MPI_Comm c = dem_comm_mpi_of(ctx->comm);
+        int my = (int)(4 * m);
+        cnt = malloc(2 * (size_t)x->size * sizeof *cnt);
+        if (cnt) dsp = cnt + x->size;
+        st = cnt ? DEM_OK : DEM_E_NOMEM;
+        st = dem_comm_agree(ctx->comm, ctx, st ? DEM_FAIL(ctx, st, "insertion: out of memory") : DEM_OK);
+        if (!st) {
+            MPI_Allgather(&my, 1, MPI_INT, cnt, 1, MPI_INT, c);
+            long tot = 0;
+            for (int r = 0; r < x->size; r++) dsp[r] = (int)tot, tot += cnt[r];
+            all = malloc(((size_t)tot + 1) * sizeof *all);
+            st = dem_comm_agree(ctx->comm, ctx,
+                                all ? DEM_OK : DEM_FAIL(ctx, DEM_E_NOMEM, "insertion: out of memory"));
+            if (!st) {
+                MPI_Allgatherv(mine, my, MPI_DOUBLE, all, cnt, dsp, MPI_DOUBLE, c);
+                *out = all, *n = (size_t)tot / 4;
+                all = NULL;
+            }
+        }
+    }
+    free(cnt), free(all);
+#endif
+    free(mine);
+    return st;
+}
+
 int dem_xport_sync(dem_ctx *ctx, int rc, int *flag)
 {
     if (!ctx->xp) return rc;
@@ -174,10 +232,6 @@ int dem_xport_init(dem_ctx *ctx)
     else if (ctx->cl && (ctx->cl->ntypes || ctx->cl->nb))
         rc = DEM_FAIL(ctx, DEM_E_INPUT, "clumps are not distributed over ranks yet (%d ranks)",
                       size);
-    else if (ctx->ins && dem_insert_count(ctx))
-        rc = DEM_FAIL(ctx, DEM_E_INPUT, "inserters are not distributed over ranks yet (%d "
-                      "ranks): insert the particles in a run on one rank and go on from its "
-                      "restart", size);
     struct dem_xport *x = NULL;
     if (!rc && !(x = calloc(1, sizeof *x))) rc = DEM_FAIL(ctx, DEM_E_NOMEM, "transport");
     if (!rc) {
@@ -194,6 +248,13 @@ int dem_xport_init(dem_ctx *ctx)
     /* every rank holds the whole case: each keeps what falls in its slab (a history read from
      * a restart stays in the stash of every rank and is taken up where its particle is) */
     dem_store *st = &ctx->p;
+    /* the faces at the particles' height quantiles (every rank sees them all, so the faces come
+     * out the same on each): an equal share of particles per slab from the first step. Below
+     * 100 particles a rank the slabs stay equal (a quantile of a handful says little). */
+    double imb0 = 1, imb1 = 1;
+    if (st->n >= 100 * (size_t)size &&
+        (rc = dem_decomp_balance(ctx, x->dd, st->n, st->z, NULL, &imb0, &imb1)))
+        return dem_comm_agree(ctx->comm, ctx, rc);
     unsigned char *keep = malloc(st->n ? st->n : 1);
     if (!keep) rc = DEM_FAIL(ctx, DEM_E_NOMEM, "transport: distributing %zu particles", st->n);
     for (size_t k = 0; keep && k < st->n; k++)

@@ -15,7 +15,9 @@
  *     point against the one-process run (1e-9 m).
  *  4. A bed of 1500 spheres falling into a walled box across the faces: particle count exact; energy,
  *     contacts and mean height against the one-process run; the same rank count twice gives the
- *     same bits. */
+ *     same bits.
+ *  5. The same box fed by an inserter whose region spans the faces (2 kg/s, sizes 2.5-3.5 mm,
+ *     velocity spread): count and ids exact, energy and mean height as on one process. */
 #include <dem/dem.h>
 
 #include <math.h>
@@ -191,11 +193,12 @@ static void roll(dem_comm *cm, double z0, double *stop_z, double *v_roll)
 }
 
 typedef struct {
-    double n, e, contacts, zmean;
+    double n, e, contacts, zmean, maxid;
 } bed_fig;
 
-/* 1500 spheres on a jittered lattice over a walled box, falling for `steps` steps. */
-static bed_fig bed(dem_comm *cm, int steps, int threads)
+/* 1500 spheres on a jittered lattice over a walled box (feed 0) or fed into it from a box
+ * region across the faces at 2 kg/s with a velocity spread (feed 1), for `steps` steps. */
+static bed_fig bed(dem_comm *cm, int steps, int threads, int feed)
 {
     const double g[3] = {0, 0, -9.81}, R = 0.003;
     dem_ctx *ctx = make(cm, 0.4, 0.0, 0.5, g, 1e7);
@@ -209,8 +212,19 @@ static bed_fig bed(dem_comm *cm, int steps, int threads)
         int part;
         dem_part_create_plane(ctx, pts[k], nrm[k], 0, &part);
     }
+    if (feed) {
+        dem_insert_spec sp = dem_insert_spec_default();
+        sp.region = (dem_region){.type = "box", .lo_m = {-0.035, -0.035, -0.03},
+                                 .hi_m = {0.035, 0.035, 0.06}};
+        sp.size = (dem_size_dist){.type = "uniform", .min_m = 0.0025, .max_m = 0.0035};
+        sp.mass_rate_kg_s = 2.0;
+        sp.v_m_s[2] = -0.5;
+        sp.v_spread_m_s = 0.2;
+        dem_insert_add(ctx, &sp, NULL);
+        dem_ctx_set_radius_range(ctx, 0.0025, 0.0035);
+    }
     unsigned long st = 12345;
-    int count = 0;
+    int count = feed ? 1500 : 0;
     for (int iz = 0; iz < 24 && count < 1500; iz++)
         for (int iy = 0; iy < 11 && count < 1500; iy++)
             for (int ix = 0; ix < 11 && count < 1500; ix++, count++) {
@@ -238,6 +252,7 @@ static bed_fig bed(dem_comm *cm, int steps, int threads)
     f.zmean = s[1] / s[0];
     f.e = e.kinetic_J + e.rotational_J + e.potential_J + e.elastic_J + e.dissipated_J;
     f.contacts = (double)dem_ctx_get_contacts(ctx);
+    f.maxid = (double)dem_particle_max_id(ctx);
     printf("bed: %g particles, %g contacts, z mean %.15f m, E %.15g J, ghosts here %zu\n", f.n,
            f.contacts, f.zmean, f.e, dem_ctx_get_ghost_count(ctx));
     dem_ctx_free(&ctx);
@@ -264,13 +279,20 @@ int main(int argc, char **argv)
     roll(cm, -0.095, &zs, &vr);
     printf("rolling: rolls at %.6f m/s, stops at z = %.6f m\n", vr, zs);
     const int steps = 3000;
-    bed_fig a = bed(NULL, steps, 1), b = bed(cm, steps, 1), b2 = bed(cm, steps, 1);
+    bed_fig a = bed(NULL, steps, 1, 0), b = bed(cm, steps, 1, 0), b2 = bed(cm, steps, 1, 0);
     EXPECT_ABS(b.n, a.n, 0.0, "bed: particle count as on one process");
     EXPECT_REL(b.e, a.e, 1e-6, "bed: total energy as on one process");
     EXPECT_REL(b.contacts, a.contacts, 0.05, "bed: contacts as on one process");
     EXPECT_ABS(b.zmean, a.zmean, 1e-4, "bed: mean height as on one process [m]");
     EXPECT_TRUE(b.e == b2.e && b.zmean == b2.zmean && b.contacts == b2.contacts,
                 "bed: the same rank count twice gives the same bits");
+    /* the feed: every rank draws the candidates of one process and keeps its slab's */
+    bed_fig fa = bed(NULL, steps, 1, 1), fb = bed(cm, steps, 1, 1);
+    EXPECT_TRUE(fa.n > 500, "feed: inserted hundreds of particles on one process");
+    EXPECT_ABS(fb.n, fa.n, 0.0, "feed: particle count as on one process");
+    EXPECT_ABS(fb.maxid, fa.maxid, 0.0, "feed: the same ids as on one process (largest)");
+    EXPECT_REL(fb.e, fa.e, 1e-6, "feed: total energy as on one process");
+    EXPECT_ABS(fb.zmean, fa.zmean, 1e-4, "feed: mean height as on one process [m]");
     dem_comm_free(&cm);
     dem_ctx_free(&tmp);
     const int failed = check_summary();

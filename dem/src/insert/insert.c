@@ -94,6 +94,9 @@ struct dem_inserts {
     insert_rec *rec;
     int n, cap;
     dem_insert_grid grid;
+    /* a distributed run: the particles of every rank near the region (gathered when one is due)
+     * and those placed since, x y z r only; what the overlap test sees instead of the store */
+    dem_store obst;
 };
 
 /* restart state, one per inserter */
@@ -315,6 +318,7 @@ void dem_inserts_free(dem_ctx *ctx)
     if (!I) return;
     free(I->rec);
     dem_insert_grid_free(&I->grid);
+    free(I->obst.x), free(I->obst.y), free(I->obst.z), free(I->obst.r);
     free(I);
     ctx->ins = NULL;
 }
@@ -323,13 +327,56 @@ void dem_inserts_free(dem_ctx *ctx)
 
 /* Grid over the region's box grown by the largest contact distance r_new + r_any, holding every
  * particle of the store inside it. */
+/* What the overlap test sees: the store, or in a distributed run the obstacles. */
+static dem_store *obstacles(dem_ctx *ctx) { return ctx->xp ? &ctx->ins->obst : &ctx->p; }
+
+static int obst_reserve(dem_store *o, size_t n)
+{
+    if (n <= o->cap) return DEM_OK;
+    size_t nc = o->cap ? 2 * o->cap : 1024;
+    while (nc < n) nc *= 2;
+    double **a[4] = {&o->x, &o->y, &o->z, &o->r};
+    for (int k = 0; k < 4; k++) {
+        double *p = realloc(*a[k], nc * sizeof *p);
+        if (!p) return DEM_E_NOMEM;
+        *a[k] = p;
+    }
+    o->cap = nc;
+    return DEM_OK;
+}
+
+/* A distributed run: every rank's particles within reach of the region, the same set on every
+ * rank (collective), so that every rank takes the decisions one process would take, draws the
+ * same random numbers and issues the same ids; each then keeps what falls in its slab. */
+static int gather_obstacles(dem_ctx *ctx, const double lo[3], const double hi[3], double reach,
+                            size_t n_extra)
+{
+    dem_store *o = &ctx->ins->obst;
+    double *buf = NULL;
+    size_t n = 0;
+    const double l[3] = {lo[0] - reach, lo[1] - reach, lo[2] - reach};
+    const double h[3] = {hi[0] + reach, hi[1] + reach, hi[2] + reach};
+    int rc = dem_xport_gather_box(ctx, l, h, &buf, &n);
+    if (!rc) rc = obst_reserve(o, n + n_extra + 1);
+    for (size_t k = 0; !rc && k < n; k++)
+        o->x[k] = buf[4 * k], o->y[k] = buf[4 * k + 1], o->z[k] = buf[4 * k + 2],
+        o->r[k] = buf[4 * k + 3];
+    o->n = rc ? 0 : n;
+    free(buf);
+    return rc;
+}
+
 static int grid_build(dem_ctx *ctx, insert_rec *r, size_t n_extra)
 {
     double rmin, rmax, lo[3], hi[3];
     dem_radius_range(ctx, &rmin, &rmax);
     r->rt->bbox(&r->geo, lo, hi);
-    return dem_insert_grid_build(&ctx->ins->grid, &ctx->p, lo, hi,
-                                 r->size.r_max + fmax(rmax, r->size.r_max), n_extra);
+    const double reach = r->size.r_max + fmax(rmax, r->size.r_max);
+    if (ctx->xp) {
+        const int rc = gather_obstacles(ctx, lo, hi, reach, n_extra);
+        if (rc) return rc;
+    }
+    return dem_insert_grid_build(&ctx->ins->grid, obstacles(ctx), lo, hi, reach, n_extra);
 }
 
 /* ---- placing particles ---- */
@@ -345,6 +392,31 @@ static double next_radius(dem_ctx *ctx, insert_rec *r)
 
 static double sphere_mass(double rho, double rad) { return rho * 4.0 / 3.0 * M_PI * rad * rad * rad; }
 
+/* A particle placed in a distributed run: an obstacle on every rank, in the store of its slab's
+ * rank only; its id is used up on every rank (the ids stay those of one process). */
+static int place_distributed(dem_ctx *ctx, insert_rec *r, const dem_particle *p)
+{
+    dem_store *o = &ctx->ins->obst;
+    dem_insert_grid *g = &ctx->ins->grid;
+    if (obst_reserve(o, o->n + 1) || dem_insert_grid_reserve(g, o->n + 1))
+        return DEM_FAIL(ctx, DEM_E_NOMEM, "%s: out of memory inserting particle %ld", r->name,
+                        r->placed + 1);
+    const size_t k = o->n++;
+    o->x[k] = p->x_m[0], o->y[k] = p->x_m[1], o->z[k] = p->x_m[2], o->r[k] = p->radius_m;
+    dem_insert_grid_add(g, o, k);
+    if (dem_xport_owns(ctx, p->x_m[2])) {
+        if (dem_store_append(ctx, p) < 0)
+            return DEM_FAIL(ctx, DEM_E_NOMEM, "%s: out of memory inserting particle %ld",
+                            r->name, r->placed + 1);
+    } else {
+        ctx->next_id++;
+    }
+    r->placed++;
+    r->mass += sphere_mass(r->rho, p->radius_m); /* the store's m, bit for bit */
+    r->have_next = 0;
+    return 1;
+}
+
 /* Try to place one particle (radius already drawn). 1 placed, 0 no room, <0 error. */
 static int place_one(dem_ctx *ctx, insert_rec *r)
 {
@@ -353,7 +425,7 @@ static int place_one(dem_ctx *ctx, insert_rec *r)
     for (int att = 0; att < r->spec.max_attempts; att++) {
         double x[3];
         r->rt->sample(&r->geo, rad, ctx->rng, x);
-        if (dem_insert_grid_overlaps(g, &ctx->p, x, rad)) continue;
+        if (dem_insert_grid_overlaps(g, obstacles(ctx), x, rad)) continue;
         if (dem_parts_overlap(ctx, x, rad)) continue;
         dem_particle p;
         memset(&p, 0, sizeof p);
@@ -366,6 +438,7 @@ static int place_one(dem_ctx *ctx, insert_rec *r)
         }
         p.radius_m = rad;
         p.material = r->spec.material;
+        if (ctx->xp) return place_distributed(ctx, r, &p);
         long k = dem_store_append(ctx, &p);
         if (k < 0 || dem_insert_grid_reserve(g, (size_t)k + 1))
             return DEM_FAIL(ctx, DEM_E_NOMEM, "%s: out of memory inserting particle %ld",
