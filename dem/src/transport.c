@@ -49,6 +49,8 @@ struct dem_xport {
     double *buf[2], *rbuf[2];
     size_t cap_buf[2], cap_rbuf[2];
     long ghosts_sent;    /* over the run: ghosts built (for the communication model) */
+    long rebuilds;       /* list builds with a valid list before them (the balance's clock) */
+    double imbalance;    /* max / mean slab cost after the last balance */
 };
 
 #ifdef ELEVSIM_HAVE_MPI
@@ -309,12 +311,77 @@ static int migrate_part_history(dem_ctx *ctx, const int *dest, size_t n)
 }
 #endif
 
+#ifdef ELEVSIM_HAVE_MPI
+/* Rebalance every this many rebuilds (the first one after init included), as LAMMPS's
+ * `fix balance N` / LIGGGHTS's `fix balance`: a settled bed rebuilds rarely, a flowing one
+ * often, and the cost moves with the material. */
+#define BALANCE_EVERY 20
+
+/* The faces moved to the measured cost (collective): each particle's cost from the list it
+ * had -- its listed pairs, those in contact, its part candidates, weighted as force.c's thread
+ * blocks (one listed pair = 1, a contact 8.5, a part candidate 18, the particle 1) -- gathered
+ * with its height from every rank, so that every rank moves its faces to the same quantiles. */
+static int rebalance(dem_ctx *ctx)
+{
+    struct dem_xport *x = ctx->xp;
+    const dem_store *s = &ctx->p;
+    const dem_nlist *nl = &ctx->nl;
+    const size_t n = s->n;
+    int st = DEM_OK;
+    double *mine = malloc((2 * n + 1) * sizeof *mine);
+    if (!mine) st = DEM_E_NOMEM;
+    size_t nci = 0, e = 0;
+    const int32_t *ci = dem_parts_cand_index(ctx, &nci);
+    for (size_t i = 0; mine && i < n; i++) {
+        double c = 1.0;
+        if (nl->n_listed == n) {
+            c += (double)(nl->start[i + 1] - nl->start[i]);
+            for (size_t q = nl->start[i]; q < nl->start[i + 1]; q++) c += 8.5 * nl->touch[q];
+        }
+        while (e < nci && (size_t)ci[e] < i) e++;
+        while (e < nci && (size_t)ci[e] == i) c += 18.0, e++;
+        mine[2 * i] = s->z[i], mine[2 * i + 1] = c;
+    }
+    int *cnt = malloc(2 * (size_t)x->size * sizeof *cnt), *dsp = cnt ? cnt + x->size : NULL;
+    if (!cnt) st = DEM_E_NOMEM;
+    st = dem_comm_agree(ctx->comm, ctx, st ? DEM_FAIL(ctx, st, "balance: out of memory") : DEM_OK);
+    double *all = NULL, *z = NULL;
+    if (!st) {
+        MPI_Comm c = dem_comm_mpi_of(ctx->comm);
+        int my = (int)(2 * n);
+        MPI_Allgather(&my, 1, MPI_INT, cnt, 1, MPI_INT, c);
+        long tot = 0;
+        for (int r = 0; r < x->size; r++) dsp[r] = (int)tot, tot += cnt[r];
+        all = malloc(((size_t)tot + 1) * sizeof *all);
+        z = malloc(((size_t)tot / 2 + 1) * sizeof *z);
+        st = dem_comm_agree(ctx->comm, ctx, all && z ? DEM_OK
+                                                     : DEM_FAIL(ctx, DEM_E_NOMEM, "balance: out of memory"));
+        if (!st) {
+            MPI_Allgatherv(mine, my, MPI_DOUBLE, all, cnt, dsp, MPI_DOUBLE, c);
+            const size_t N = (size_t)tot / 2;
+            for (size_t k = 0; k < N; k++) z[k] = all[2 * k], all[k] = all[2 * k + 1];
+            double b = 1, a = 1;
+            st = dem_comm_agree(ctx->comm, ctx, dem_decomp_balance(ctx, x->dd, N, z, all, &b, &a));
+            x->imbalance = a;
+        }
+    }
+    free(mine), free(cnt), free(all), free(z);
+    return st;
+}
+#endif
+
 int dem_xport_migrate(dem_ctx *ctx, dem_saved_hist **sv, size_t *nsv)
 {
     struct dem_xport *x = ctx->xp;
     if (!x) return DEM_OK;
 #ifdef ELEVSIM_HAVE_MPI
     dem_store *s = &ctx->p;
+    /* the list's costs are read before the ghosts go (a pair's partner may be one) */
+    /* the same decision on every rank: a count of the builds (the one at init has no list) */
+    if (x->rebuilds++ % BALANCE_EVERY == 1) {
+        const int rc = rebalance(ctx);
+        if (rc) return rc;
+    }
     drop_ghosts(ctx);
     const size_t n = s->n;
     int st = DEM_OK;
