@@ -225,6 +225,9 @@ void dem_nlist_free(dem_nlist *nl);
 
 /* force.c: zero forces, add particle-particle contact forces and torques. */
 int dem_forces_pairs(dem_ctx *ctx);
+/* Each owned particle's share of a step's work, in the thread blocks' cost model (listed pairs,
+ * contacts, part candidates); one each without a valid list. cost has p.n entries. */
+void dem_forces_costs(const dem_ctx *ctx, double *cost);
 
 /* integrate.c: velocity Verlet half-kick + drift, and the closing half-kick. */
 void dem_integrate_first(dem_ctx *ctx);

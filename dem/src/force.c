@@ -391,6 +391,18 @@ static double work_of(const dem_ctx *ctx, size_t i, const int32_t *ci, size_t nc
            W_CAND * (double)nc + W_PART;
 }
 
+void dem_forces_costs(const dem_ctx *ctx, double *cost)
+{
+    const size_t n = ctx->p.n;
+    if (ctx->nl.n_listed != n) { /* no list to count from: one each */
+        for (size_t i = 0; i < n; i++) cost[i] = W_PART;
+        return;
+    }
+    size_t nci, e = 0;
+    const int32_t *ci = dem_parts_cand_index(ctx, &nci);
+    for (size_t i = 0; i < n; i++) cost[i] = work_of(ctx, i, ci, nci, &e);
+}
+
 /* Cut [0, n) into nt blocks of equal work (work_of): block t starts at the first particle
  * where the work below reaches t/nt of the total. The cuts depend only on the state, so they
  * are the same in every run with this thread count; they hold until the next list or
@@ -419,6 +431,20 @@ static void own_blocks(dem_ctx *ctx, int nt)
     nl->own_n = n;
 }
 
+/* Add a thread's spill buffer fq (which starts at particle base) to particles [a0, a1). */
+static inline void add_spill(dem_store *s, const double *fq, size_t base, size_t a0, size_t a1)
+{
+    for (size_t i = a0; i < a1; i++) {
+        const double *p = fq + 6 * (i - base);
+        s->fx[i] += p[0];
+        s->fy[i] += p[1];
+        s->fz[i] += p[2];
+        s->tx[i] += p[3];
+        s->ty[i] += p[4];
+        s->tz[i] += p[5];
+    }
+}
+
 /* The ghosts' forces from the threads' spills (no block owns the ghosts): zeroed, then every
  * thread's share added in thread order. */
 static void ghost_spills(dem_ctx *ctx, const size_t *bounds, const size_t *spill_hi, int nt)
@@ -431,20 +457,9 @@ static void ghost_spills(dem_ctx *ctx, const size_t *bounds, const size_t *spill
     memset(s->tx + n, 0, ctx->ng * sizeof *s->tx);
     memset(s->ty + n, 0, ctx->ng * sizeof *s->ty);
     memset(s->tz + n, 0, ctx->ng * sizeof *s->tz);
-    for (int q = 0; q < nt; q++) {
-        const size_t a0 = bounds[q + 1] > n ? bounds[q + 1] : n;
-        const size_t a1 = spill_hi[q] < ntot ? spill_hi[q] : ntot;
-        const double *fq = ctx->tb.f[q];
-        for (size_t i = a0; i < a1; i++) {
-            const double *p = fq + 6 * (i - bounds[q + 1]);
-            s->fx[i] += p[0];
-            s->fy[i] += p[1];
-            s->fz[i] += p[2];
-            s->tx[i] += p[3];
-            s->ty[i] += p[4];
-            s->tz[i] += p[5];
-        }
-    }
+    for (int q = 0; q < nt; q++)
+        add_spill(s, ctx->tb.f[q], bounds[q + 1], bounds[q + 1] > n ? bounds[q + 1] : n,
+                  spill_hi[q] < ntot ? spill_hi[q] : ntot);
 }
 
 int dem_forces_pairs(dem_ctx *ctx)
@@ -555,20 +570,9 @@ int dem_forces_pairs(dem_ctx *ctx)
          * sums meanwhile (in thread order; it writes only part records) */
         if (t == 0 && with_parts) parts_rc = dem_parts_sum_on_thread(ctx);
         /* add the spills of the lower threads into this block, in thread order */
-        for (int q = 0; q < t; q++) {
-            const size_t a0 = bounds[q + 1] > lo ? bounds[q + 1] : lo;
-            const size_t a1 = spill_hi[q] < hi ? spill_hi[q] : hi;
-            const double *fq = tb->f[q];
-            for (size_t i = a0; i < a1; i++) {
-                const double *p = fq + 6 * (i - bounds[q + 1]);
-                s->fx[i] += p[0];
-                s->fy[i] += p[1];
-                s->fz[i] += p[2];
-                s->tx[i] += p[3];
-                s->ty[i] += p[4];
-                s->tz[i] += p[5];
-            }
-        }
+        for (int q = 0; q < t; q++)
+            add_spill(s, tb->f[q], bounds[q + 1], bounds[q + 1] > lo ? bounds[q + 1] : lo,
+                      spill_hi[q] < hi ? spill_hi[q] : hi);
         DEM_PH_ADD(tb, t, DEM_PH_POST, ph_t);
         DEM_PH_SET(ph_done[t], ph_t);
     }

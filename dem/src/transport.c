@@ -22,7 +22,6 @@
  * Deterministic for a given rank count: everything received is placed in rank order, what
  * stays keeps its order, and sums over ranks run in rank order (dem_comm_sum). */
 #include <math.h>
-#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -54,28 +53,41 @@ struct dem_xport {
 };
 
 #ifdef ELEVSIM_HAVE_MPI
-static int grow_d(double **p, size_t *cap, size_t need)
+static int grow(void **p, size_t *cap, size_t need, size_t elem)
 {
     if (need <= *cap) return DEM_OK;
     size_t nc = *cap ? *cap : 1024;
     while (nc < need) nc *= 2;
-    double *q = realloc(*p, nc * sizeof *q);
+    void *q = realloc(*p, nc * elem);
     if (!q) return DEM_E_NOMEM;
     *p = q, *cap = nc;
     return DEM_OK;
 }
+#define grow_d(p, cap, need) grow((void **)(p), (cap), (need), sizeof(double))
 
-static int grow_z(size_t **p, size_t *cap, size_t need)
+/* Every rank's mine[0..my) one after the other in rank order, on every rank (collective);
+ * *all malloc'ed (the caller frees it), *tot its length. */
+static int allgather(dem_ctx *ctx, const double *mine, size_t my, double **all, size_t *tot)
 {
-    if (need <= *cap) return DEM_OK;
-    size_t nc = *cap ? *cap : 1024;
-    while (nc < need) nc *= 2;
-    size_t *q = realloc(*p, nc * sizeof *q);
-    if (!q) return DEM_E_NOMEM;
-    *p = q, *cap = nc;
-    return DEM_OK;
+    struct dem_xport *x = ctx->xp;
+    MPI_Comm c = dem_comm_mpi_of(ctx->comm);
+    *all = NULL, *tot = 0;
+    int *cnt = malloc(2 * (size_t)x->size * sizeof *cnt), *dsp = cnt ? cnt + x->size : NULL;
+    int st = dem_comm_agree(ctx->comm, ctx, cnt ? DEM_OK : DEM_FAIL(ctx, DEM_E_NOMEM, "gather"));
+    if (st) return st;
+    int m = (int)my;
+    MPI_Allgather(&m, 1, MPI_INT, cnt, 1, MPI_INT, c);
+    long t = 0;
+    for (int r = 0; r < x->size; r++) dsp[r] = (int)t, t += cnt[r];
+    double *a = malloc(((size_t)t + 1) * sizeof *a);
+    st = dem_comm_agree(ctx->comm, ctx, a ? DEM_OK : DEM_FAIL(ctx, DEM_E_NOMEM, "gather"));
+    if (!st) {
+        MPI_Allgatherv(mine, m, MPI_DOUBLE, a, cnt, dsp, MPI_DOUBLE, c);
+        *all = a, *tot = (size_t)t;
+    }
+    free(cnt);
+    return st;
 }
-
 #endif
 
 void dem_xport_free(dem_ctx *ctx)
@@ -104,54 +116,33 @@ int dem_xport_owns(const dem_ctx *ctx, double z)
     return !ctx->xp || dem_decomp_owner(ctx->xp->dd, z) == ctx->xp->rank;
 }
 
+static inline int in_box(const dem_store *s, size_t k, const double lo[3], const double hi[3])
+{
+    return s->x[k] >= lo[0] && s->x[k] <= hi[0] && s->y[k] >= lo[1] && s->y[k] <= hi[1] &&
+           s->z[k] >= lo[2] && s->z[k] <= hi[2];
+}
+
 int dem_xport_gather_box(dem_ctx *ctx, const double lo[3], const double hi[3], double **out,
                          size_t *n)
 {
     const dem_store *s = &ctx->p;
     *out = NULL, *n = 0;
     size_t m = 0;
-    for (size_t k = 0; k < s->n; k++)
-        m += s->x[k] >= lo[0] && s->x[k] <= hi[0] && s->y[k] >= lo[1] && s->y[k] <= hi[1] &&
-             s->z[k] >= lo[2] && s->z[k] <= hi[2];
+    for (size_t k = 0; k < s->n; k++) m += in_box(s, k, lo, hi);
     double *mine = malloc((4 * m + 1) * sizeof *mine);
-    int st = mine ? DEM_OK : DEM_E_NOMEM;
+    int st = mine ? DEM_OK : DEM_FAIL(ctx, DEM_E_NOMEM, "insertion: out of memory");
     size_t q = 0;
     for (size_t k = 0; mine && k < s->n; k++)
-        if (s->x[k] >= lo[0] && s->x[k] <= hi[0] && s->y[k] >= lo[1] && s->y[k] <= hi[1] &&
-            s->z[k] >= lo[2] && s->z[k] <= hi[2]) {
+        if (in_box(s, k, lo, hi))
             mine[q++] = s->x[k], mine[q++] = s->y[k], mine[q++] = s->z[k], mine[q++] = s->r[k];
-        }
     if (!ctx->xp) { /* one process: its own */
         *out = mine, *n = m;
-        return st ? DEM_FAIL(ctx, st, "insertion: out of memory") : DEM_OK;
+        return st;
     }
-    st = dem_comm_agree(ctx->comm, ctx, st ? DEM_FAIL(ctx, st, "insertion: out of memory") : DEM_OK);
 #ifdef ELEVSIM_HAVE_MPI
-    struct dem_xport *x = ctx->xp;
-    int *cnt = NULL, *dsp = NULL;
-    double *all = NULL;
-    if (!st) {
-        MPI_Comm c = dem_comm_mpi_of(ctx->comm);
-        int my = (int)(4 * m);
-        cnt = malloc(2 * (size_t)x->size * sizeof *cnt);
-        if (cnt) dsp = cnt + x->size;
-        st = cnt ? DEM_OK : DEM_E_NOMEM;
-        st = dem_comm_agree(ctx->comm, ctx, st ? DEM_FAIL(ctx, st, "insertion: out of memory") : DEM_OK);
-        if (!st) {
-            MPI_Allgather(&my, 1, MPI_INT, cnt, 1, MPI_INT, c);
-            long tot = 0;
-            for (int r = 0; r < x->size; r++) dsp[r] = (int)tot, tot += cnt[r];
-            all = malloc(((size_t)tot + 1) * sizeof *all);
-            st = dem_comm_agree(ctx->comm, ctx,
-                                all ? DEM_OK : DEM_FAIL(ctx, DEM_E_NOMEM, "insertion: out of memory"));
-            if (!st) {
-                MPI_Allgatherv(mine, my, MPI_DOUBLE, all, cnt, dsp, MPI_DOUBLE, c);
-                *out = all, *n = (size_t)tot / 4;
-                all = NULL;
-            }
-        }
-    }
-    free(cnt), free(all);
+    size_t tot = 0;
+    st = dem_comm_agree(ctx->comm, ctx, st);
+    if (!st && !(st = allgather(ctx, mine, 4 * m, out, &tot))) *n = tot / 4;
 #endif
     free(mine);
     return st;
@@ -317,55 +308,34 @@ static int migrate_part_history(dem_ctx *ctx, const int *dest, size_t n)
  * often, and the cost moves with the material. */
 #define BALANCE_EVERY 20
 
-/* The faces moved to the measured cost (collective): each particle's cost from the list it
- * had -- its listed pairs, those in contact, its part candidates, weighted as force.c's thread
- * blocks (one listed pair = 1, a contact 8.5, a part candidate 18, the particle 1) -- gathered
- * with its height from every rank, so that every rank moves its faces to the same quantiles. */
+/* The faces moved to the measured cost (collective): each particle's cost in the thread
+ * blocks' model (dem_forces_costs: listed pairs, contacts, part candidates), gathered with its
+ * height from every rank, so that every rank moves its faces to the same quantiles. */
 static int rebalance(dem_ctx *ctx)
 {
     struct dem_xport *x = ctx->xp;
     const dem_store *s = &ctx->p;
-    const dem_nlist *nl = &ctx->nl;
     const size_t n = s->n;
-    int st = DEM_OK;
-    double *mine = malloc((2 * n + 1) * sizeof *mine);
-    if (!mine) st = DEM_E_NOMEM;
-    size_t nci = 0, e = 0;
-    const int32_t *ci = dem_parts_cand_index(ctx, &nci);
-    for (size_t i = 0; mine && i < n; i++) {
-        double c = 1.0;
-        if (nl->n_listed == n) {
-            c += (double)(nl->start[i + 1] - nl->start[i]);
-            for (size_t q = nl->start[i]; q < nl->start[i + 1]; q++) c += 8.5 * nl->touch[q];
-        }
-        while (e < nci && (size_t)ci[e] < i) e++;
-        while (e < nci && (size_t)ci[e] == i) c += 18.0, e++;
-        mine[2 * i] = s->z[i], mine[2 * i + 1] = c;
-    }
-    int *cnt = malloc(2 * (size_t)x->size * sizeof *cnt), *dsp = cnt ? cnt + x->size : NULL;
-    if (!cnt) st = DEM_E_NOMEM;
-    st = dem_comm_agree(ctx->comm, ctx, st ? DEM_FAIL(ctx, st, "balance: out of memory") : DEM_OK);
+    double *mine = malloc((2 * n + 1) * sizeof *mine), *cost = malloc((n + 1) * sizeof *cost);
+    int st = dem_comm_agree(ctx->comm, ctx, mine && cost ? DEM_OK
+                                                         : DEM_FAIL(ctx, DEM_E_NOMEM, "balance"));
     double *all = NULL, *z = NULL;
+    size_t tot = 0;
     if (!st) {
-        MPI_Comm c = dem_comm_mpi_of(ctx->comm);
-        int my = (int)(2 * n);
-        MPI_Allgather(&my, 1, MPI_INT, cnt, 1, MPI_INT, c);
-        long tot = 0;
-        for (int r = 0; r < x->size; r++) dsp[r] = (int)tot, tot += cnt[r];
-        all = malloc(((size_t)tot + 1) * sizeof *all);
-        z = malloc(((size_t)tot / 2 + 1) * sizeof *z);
-        st = dem_comm_agree(ctx->comm, ctx, all && z ? DEM_OK
-                                                     : DEM_FAIL(ctx, DEM_E_NOMEM, "balance: out of memory"));
-        if (!st) {
-            MPI_Allgatherv(mine, my, MPI_DOUBLE, all, cnt, dsp, MPI_DOUBLE, c);
-            const size_t N = (size_t)tot / 2;
-            for (size_t k = 0; k < N; k++) z[k] = all[2 * k], all[k] = all[2 * k + 1];
-            double b = 1, a = 1;
-            st = dem_comm_agree(ctx->comm, ctx, dem_decomp_balance(ctx, x->dd, N, z, all, &b, &a));
-            x->imbalance = a;
-        }
+        dem_forces_costs(ctx, cost);
+        for (size_t i = 0; i < n; i++) mine[2 * i] = s->z[i], mine[2 * i + 1] = cost[i];
+        st = allgather(ctx, mine, 2 * n, &all, &tot);
     }
-    free(mine), free(cnt), free(all), free(z);
+    const size_t N = tot / 2;
+    if (!st) st = dem_comm_agree(ctx->comm, ctx, (z = malloc((N + 1) * sizeof *z)) ? DEM_OK
+                                     : DEM_FAIL(ctx, DEM_E_NOMEM, "balance"));
+    if (!st) {
+        for (size_t k = 0; k < N; k++) z[k] = all[2 * k], all[k] = all[2 * k + 1];
+        double b = 1, a = 1;
+        st = dem_comm_agree(ctx->comm, ctx, dem_decomp_balance(ctx, x->dd, N, z, all, &b, &a));
+        x->imbalance = a;
+    }
+    free(mine), free(cost), free(all), free(z);
     return st;
 }
 #endif
@@ -501,7 +471,9 @@ int dem_xport_ghosts(dem_ctx *ctx)
         const int ng = dem_decomp_ghost_ranks(x->dd, s->z[k], g);
         for (int q = 0; q < ng && !st; q++) {
             const int side = g[q] > x->rank;
-            if ((st = grow_z(&x->send[side], &x->cap_send[side], x->nsend[side] + 1))) break;
+            if ((st = grow((void **)&x->send[side], &x->cap_send[side], x->nsend[side] + 1,
+                           sizeof(size_t))))
+                break;
             x->send[side][x->nsend[side]++] = k;
         }
     }

@@ -14,6 +14,7 @@
  * rolling mask). */
 #define DEM_NO_SIMD
 #define dem_forces_pairs dem_forces_pairs_scalar
+#define dem_forces_costs dem_forces_costs_scalar
 #include "force.c"
 #undef dem_forces_pairs
 #undef DEM_NO_SIMD
